@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(bipedevo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(BIPEDEVO_BUILD_TESTS "Build the tests" ON)
+option(BIPEDEVO_BUILD_BENCH "Build the benchmarks" ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(cppzmq REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings on and clean, for our own targets only (generated protobuf code is exempt).
+add_library(bipedevo_warnings INTERFACE)
+target_compile_options(bipedevo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+  -Wno-sign-conversion -Wno-missing-field-initializers -Werror=return-type)
+
+add_subdirectory(proto)
+add_subdirectory(common)
+add_subdirectory(master)
+add_subdirectory(worker)
+add_subdirectory(tools)
+
+if(BIPEDEVO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BIPEDEVO_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

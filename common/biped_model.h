@@ -1,0 +1,48 @@
+// The biped's description (Table 1), built once from the model settings and the genome's
+// morphology; read-only while a world simulates it (model apart from state).
+//
+// Frame: x sagittal (walking direction, the "target" is at +x), y lateral (left is +y), z up;
+// the ground is z = 0; at the start the waist is centred above the origin.
+#pragma once
+
+#include <array>
+
+#include "common/genome.h"
+#include "common/model_config.h"
+
+namespace bipedevo {
+
+enum class Side { kLeft = 0, kRight = 1 };
+// A leg's joints in the networks' output order.
+enum class LegJoint { kHipRoll = 0, kHipPitch = 1, kKnee = 2 };
+
+inline constexpr std::array<Side, 2> kSides{Side::kLeft, Side::kRight};
+inline constexpr std::array<LegJoint, 3> kLegJoints{LegJoint::kHipRoll, LegJoint::kHipPitch, LegJoint::kKnee};
+
+struct JointRange {
+  double min_rad = 0;
+  double max_rad = 0;
+  // Network output / initial-command gene in [-1, 1] -> desired angle in the range.
+  [[nodiscard]] double from_unit(double unit) const;
+  // Angle -> proprioceptive sensor value in [-1, 1] (clamped: stops are soft).
+  [[nodiscard]] double to_unit(double angle) const;
+};
+
+struct BipedModel {
+  ModelConfig config;
+  Morphology morphology;
+  double limb_length_ul = 0;
+  double waist_width_ul = 0;
+  // Heights of the waist centre and the knee sockets in the initial upright posture.
+  double waist_height_ul = 0;
+  double knee_height_ul = 0;
+  std::array<JointRange, 3> joint_ranges;  // indexed by LegJoint
+
+  [[nodiscard]] const JointRange& range(LegJoint joint) const { return joint_ranges[static_cast<int>(joint)]; }
+  // +1 for the left leg, -1 for the right (its lateral offset sign).
+  [[nodiscard]] static double lateral_sign(Side side) { return side == Side::kLeft ? 1.0 : -1.0; }
+
+  static BipedModel build(const ModelConfig& config, const Morphology& morphology);
+};
+
+}  // namespace bipedevo

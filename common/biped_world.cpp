@@ -1,0 +1,283 @@
+#include "common/biped_world.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace bipedevo {
+namespace {
+
+// A body's mass from parts given relative to a reference point, re-centred on the parts'
+// common centre of mass (ODE needs the body origin at the centre of mass).
+struct Part {
+  dMass mass;
+  Vec3 offset;  // from the reference point
+};
+
+// Returns the centre of mass relative to the reference point; `out` is about that centre.
+Vec3 combine(std::initializer_list<Part> parts, dMass& out) {
+  double total = 0;
+  Vec3 c;
+  for (const Part& p : parts) {
+    total += p.mass.mass;
+    c.x += p.mass.mass * p.offset.x;
+    c.y += p.mass.mass * p.offset.y;
+    c.z += p.mass.mass * p.offset.z;
+  }
+  c = {c.x / total, c.y / total, c.z / total};
+  dMassSetZero(&out);
+  for (Part p : parts) {
+    dMassTranslate(&p.mass, p.offset.x - c.x, p.offset.y - c.y, p.offset.z - c.z);
+    dMassAdd(&out, &p.mass);
+  }
+  out.c[0] = out.c[1] = out.c[2] = 0;
+  return c;
+}
+
+dMass cylinder_mass(double mass, int direction, double radius, double length) {
+  dMass m;
+  dMassSetCylinderTotal(&m, mass, direction, radius, length);
+  return m;
+}
+
+dMass sphere_mass(double mass, double radius) {
+  dMass m;
+  dMassSetSphereTotal(&m, mass, radius);
+  return m;
+}
+
+Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+}  // namespace
+
+BipedWorld::BipedWorld(const BipedModel& model) : model_(&model) {
+  ensure_ode_ready_for_this_thread();
+  const ModelConfig& c = model.config;
+  world_.reset(dWorldCreate());
+  contacts_.reset(dJointGroupCreate(0));
+  ground_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
+  dWorldSetGravity(world_.get(), 0, 0, -c.gravity_ul_per_s2);
+  dWorldSetERP(world_.get(), c.world_erp);
+  dWorldSetCFM(world_.get(), c.world_cfm);
+  dWorldSetContactSurfaceLayer(world_.get(), c.contact_surface_layer_ul);
+  dWorldSetQuickStepNumIterations(world_.get(), c.quickstep_iterations);
+  // Bodies never sleep: a standing biped must stay simulated.
+  dWorldSetAutoDisableFlag(world_.get(), 0);
+
+  waist_ = make_waist();
+  for (Side side : kSides) legs_[static_cast<int>(side)] = make_leg(side, waist_);
+  contact_buffer_.resize(static_cast<std::size_t>(c.max_contacts_per_geom));
+}
+
+dGeomID BipedWorld::attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation) {
+  dGeomSetBody(geom.get(), body);
+  dGeomSetOffsetPosition(geom.get(), offset.x, offset.y, offset.z);
+  if (rotation != nullptr) dGeomSetOffsetRotation(geom.get(), *rotation);
+  geoms_.push_back(std::move(geom));
+  return geoms_.back().get();
+}
+
+dBodyID BipedWorld::make_waist() {
+  const BipedModel& m = *model_;
+  const ModelConfig& c = m.config;
+  const double half = m.waist_width_ul / 2;
+  // The waist cylinder runs laterally with a hip socket at each end.
+  dMass mass;
+  combine({{cylinder_mass(m.morphology.waist_mass_um, 2, m.morphology.waist_radius_ul, m.waist_width_ul), {}},
+           {sphere_mass(c.socket_mass_um, c.socket_radius_ul), {0, half, 0}},
+           {sphere_mass(c.socket_mass_um, c.socket_radius_ul), {0, -half, 0}}},
+          mass);
+  dBodyID body = dBodyCreate(world_.get());
+  dBodySetMass(body, &mass);
+  dBodySetPosition(body, 0, 0, m.waist_height_ul);
+  dMatrix3 lateral;
+  dRFromAxisAndAngle(lateral, 1, 0, 0, std::numbers::pi / 2);
+  attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.waist_radius_ul, m.waist_width_ul)), body, {}, &lateral);
+  attach_geom(GeomHandle(dCreateSphere(nullptr, c.socket_radius_ul)), body, {0, half, 0}, nullptr);
+  attach_geom(GeomHandle(dCreateSphere(nullptr, c.socket_radius_ul)), body, {0, -half, 0}, nullptr);
+  return body;
+}
+
+BipedWorld::Leg BipedWorld::make_leg(Side side, dBodyID waist) {
+  const BipedModel& m = *model_;
+  const ModelConfig& c = m.config;
+  const double s = BipedModel::lateral_sign(side);
+  const double y = s * m.waist_width_ul / 2;
+  const double length = m.limb_length_ul;
+  const Vec3 hip{0, y, m.waist_height_ul};
+  const Vec3 knee{0, y, m.knee_height_ul};
+  Leg leg;
+
+  // Upper leg: a vertical cylinder from the hip down to the knee socket it carries.
+  {
+    dMass mass;
+    const Vec3 com = combine(
+        {{cylinder_mass(m.morphology.upper_leg_mass_um, 3, m.morphology.upper_leg_radius_ul, length), {0, 0, -length / 2}},
+         {sphere_mass(c.socket_mass_um, c.socket_radius_ul), {0, 0, -length}}},
+        mass);
+    leg.upper = dBodyCreate(world_.get());
+    dBodySetMass(leg.upper, &mass);
+    dBodySetPosition(leg.upper, hip.x, hip.y, hip.z + com.z);
+    attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.upper_leg_radius_ul, length)), leg.upper,
+                {0, 0, -length / 2 - com.z}, nullptr);
+    attach_geom(GeomHandle(dCreateSphere(nullptr, c.socket_radius_ul)), leg.upper, {0, 0, -length - com.z}, nullptr);
+  }
+  // Lower leg: a vertical cylinder from the knee down to the foot, whose axis runs sagittally.
+  {
+    dMass mass;
+    const Vec3 com = combine(
+        {{cylinder_mass(m.morphology.lower_leg_mass_um, 3, m.morphology.lower_leg_radius_ul, length), {0, 0, -length / 2}},
+         {cylinder_mass(c.foot_mass_um, 1, c.foot_radius_ul, c.foot_width_ul), {0, 0, -length}}},
+        mass);
+    leg.lower = dBodyCreate(world_.get());
+    dBodySetMass(leg.lower, &mass);
+    dBodySetPosition(leg.lower, knee.x, knee.y, knee.z + com.z);
+    attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.lower_leg_radius_ul, length)), leg.lower,
+                {0, 0, -length / 2 - com.z}, nullptr);
+    dMatrix3 sagittal;
+    dRFromAxisAndAngle(sagittal, 0, 1, 0, std::numbers::pi / 2);
+    leg.foot_geom = attach_geom(GeomHandle(dCreateCylinder(nullptr, c.foot_radius_ul, c.foot_width_ul)), leg.lower,
+                                {0, 0, -length - com.z}, &sagittal);
+  }
+
+  // Hip: universal joint, axis 1 (on the waist) roll, axis 2 (on the upper leg) pitch. The
+  // roll axis is mirrored on the right so that positive roll is abduction on both sides, and
+  // the pitch axis points to -y so that positive pitch swings the leg forward (docs/MODEL.md).
+  leg.hip = dJointCreateUniversal(world_.get(), nullptr);
+  dJointAttach(leg.hip, waist, leg.upper);
+  dJointSetUniversalAnchor(leg.hip, hip.x, hip.y, hip.z);
+  // Axis 2 first, then 1, then 2 again: avoids ODE's "zero length vector in dRFrom2Axes".
+  dJointSetUniversalAxis2(leg.hip, 0, -1, 0);
+  dJointSetUniversalAxis1(leg.hip, -s, 0, 0);
+  dJointSetUniversalAxis2(leg.hip, 0, -1, 0);
+  // Knee: hinge about -y: flexion (the foot swinging back) is negative.
+  leg.knee = dJointCreateHinge(world_.get(), nullptr);
+  dJointAttach(leg.knee, leg.upper, leg.lower);
+  dJointSetHingeAnchor(leg.knee, knee.x, knee.y, knee.z);
+  dJointSetHingeAxis(leg.knee, 0, -1, 0);
+
+  // Joint stops at the ranges of Table 1, with restitution.
+  const JointRange& roll = m.range(LegJoint::kHipRoll);
+  const JointRange& pitch = m.range(LegJoint::kHipPitch);
+  const JointRange& knee_range = m.range(LegJoint::kKnee);
+  dJointSetUniversalParam(leg.hip, dParamLoStop, roll.min_rad);
+  dJointSetUniversalParam(leg.hip, dParamHiStop, roll.max_rad);
+  dJointSetUniversalParam(leg.hip, dParamLoStop2, pitch.min_rad);
+  dJointSetUniversalParam(leg.hip, dParamHiStop2, pitch.max_rad);
+  dJointSetUniversalParam(leg.hip, dParamBounce, c.stop_bounce);
+  dJointSetUniversalParam(leg.hip, dParamBounce2, c.stop_bounce);
+  dJointSetUniversalParam(leg.hip, dParamFMax, c.torque_max);
+  dJointSetUniversalParam(leg.hip, dParamFMax2, c.torque_max);
+  dJointSetHingeParam(leg.knee, dParamLoStop, knee_range.min_rad);
+  dJointSetHingeParam(leg.knee, dParamHiStop, knee_range.max_rad);
+  dJointSetHingeParam(leg.knee, dParamBounce, c.stop_bounce);
+  dJointSetHingeParam(leg.knee, dParamFudgeFactor, c.stop_fudge_factor);
+  dJointSetUniversalParam(leg.hip, dParamFudgeFactor, c.stop_fudge_factor);
+  dJointSetUniversalParam(leg.hip, dParamFudgeFactor2, c.stop_fudge_factor);
+  dJointSetHingeParam(leg.knee, dParamFMax, c.torque_max);
+  return leg;
+}
+
+double BipedWorld::joint_angle(const Leg& leg, LegJoint joint) const {
+  switch (joint) {
+    case LegJoint::kHipRoll: return dJointGetUniversalAngle1(leg.hip);
+    case LegJoint::kHipPitch: return dJointGetUniversalAngle2(leg.hip);
+    case LegJoint::kKnee: return dJointGetHingeAngle(leg.knee);
+  }
+  return 0;
+}
+
+double BipedWorld::joint_velocity(const Leg& leg, LegJoint joint) const {
+  switch (joint) {
+    case LegJoint::kHipRoll: return dJointGetUniversalAngle1Rate(leg.hip);
+    case LegJoint::kHipPitch: return dJointGetUniversalAngle2Rate(leg.hip);
+    case LegJoint::kKnee: return dJointGetHingeAngleRate(leg.knee);
+  }
+  return 0;
+}
+
+void BipedWorld::command(const JointTargets& targets) {
+  const double k = model_->config.motor_gain_per_s;
+  for (Side side : kSides) {
+    const Leg& leg = legs_[static_cast<int>(side)];
+    const auto& t = targets[static_cast<int>(side)];
+    // Eq. (1): velocity proportional to the angle error; ODE caps the torque at FMax.
+    auto velocity = [&](LegJoint j) { return k * (t[static_cast<int>(j)] - joint_angle(leg, j)); };
+    dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
+    dJointSetUniversalParam(leg.hip, dParamVel2, velocity(LegJoint::kHipPitch));
+    dJointSetHingeParam(leg.knee, dParamVel, velocity(LegJoint::kKnee));
+  }
+}
+
+void BipedWorld::step() {
+  const ModelConfig& c = model_->config;
+  contact_ = {false, false};
+  // Every geom collides with the ground; the parts do not collide with each other.
+  for (const GeomHandle& geom : geoms_) {
+    const int n = dCollide(geom.get(), ground_.get(), c.max_contacts_per_geom, &contact_buffer_[0].geom,
+                           sizeof(dContact));
+    for (int i = 0; i < n; ++i) {
+      dContact& contact = contact_buffer_[static_cast<std::size_t>(i)];
+      contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      contact.surface.mu = c.friction_mu;
+      contact.surface.soft_erp = c.contact_soft_erp;
+      contact.surface.soft_cfm = c.contact_soft_cfm;
+      dJointID joint = dJointCreateContact(world_.get(), contacts_.get(), &contact);
+      dJointAttach(joint, dGeomGetBody(geom.get()), nullptr);
+    }
+    if (n > 0) {
+      for (Side side : kSides) {
+        if (geom.get() == legs_[static_cast<int>(side)].foot_geom) contact_[static_cast<int>(side)] = true;
+      }
+    }
+  }
+  if (c.solver == Solver::kQuickStep) {
+    dWorldQuickStep(world_.get(), c.time_step_s);
+  } else {
+    dWorldStep(world_.get(), c.time_step_s);
+  }
+  dJointGroupEmpty(contacts_.get());
+}
+
+void BipedWorld::push_waist(const Vec3& force) { dBodyAddForce(waist_, force.x, force.y, force.z); }
+
+BipedState BipedWorld::state() const {
+  BipedState s;
+  for (Side side : kSides) {
+    const int i = static_cast<int>(side);
+    const Leg& leg = legs_[i];
+    for (LegJoint joint : kLegJoints) {
+      s.angle_rad[i][static_cast<int>(joint)] = joint_angle(leg, joint);
+      s.velocity_rad_s[i][static_cast<int>(joint)] = joint_velocity(leg, joint);
+    }
+    s.contact[i] = contact_[i];
+    s.foot[i] = to_vec(dGeomGetPosition(leg.foot_geom));
+  }
+  s.waist = to_vec(dBodyGetPosition(waist_));
+  // Heading from the waist's lateral axis (the cylinder may spin about its own axis).
+  const dReal* r = dBodyGetRotation(waist_);
+  s.heading_rad = std::atan2(-r[1], r[5]);
+
+  // Centre of mass, and the checks that tell a blown-up simulation.
+  double total = 0;
+  const std::array<dBodyID, 5> bodies{waist_, legs_[0].upper, legs_[0].lower, legs_[1].upper, legs_[1].lower};
+  for (dBodyID body : bodies) {
+    dMass mass;
+    dBodyGetMass(body, &mass);
+    const Vec3 p = to_vec(dBodyGetPosition(body));
+    const Vec3 v = to_vec(dBodyGetLinearVel(body));
+    total += mass.mass;
+    s.centre_of_mass.x += mass.mass * p.x;
+    s.centre_of_mass.y += mass.mass * p.y;
+    s.centre_of_mass.z += mass.mass * p.z;
+    const double speed = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+    const double distance = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
+    if (!std::isfinite(speed) || !std::isfinite(distance)) s.finite = false;
+    s.max_speed = std::max(s.max_speed, speed);
+    s.max_distance = std::max(s.max_distance, distance);
+  }
+  s.centre_of_mass = {s.centre_of_mass.x / total, s.centre_of_mass.y / total, s.centre_of_mass.z / total};
+  return s;
+}
+
+}  // namespace bipedevo

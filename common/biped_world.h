@@ -1,0 +1,80 @@
+// One simulated biped: its own ODE world, bodies, joints, geoms and contact group. Built from
+// a BipedModel; every evaluation owns one. Nothing in it is shared between worlds.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "common/biped_model.h"
+#include "common/ode_handle.h"
+
+namespace bipedevo {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+};
+
+// Desired angles, [side][LegJoint], radians.
+using JointTargets = std::array<std::array<double, 3>, 2>;
+
+// What the sensors and the evaluation read after a step.
+struct BipedState {
+  std::array<std::array<double, 3>, 2> angle_rad{};     // [side][LegJoint]
+  std::array<std::array<double, 3>, 2> velocity_rad_s{};
+  std::array<bool, 2> contact{};                        // foot touches the ground, this step
+  std::array<Vec3, 2> foot{};                           // foot centres
+  Vec3 waist{};
+  Vec3 centre_of_mass{};
+  double heading_rad = 0;  // waist's turn about z from its initial heading, (-pi, pi]
+  bool finite = true;      // every position and velocity is a finite number
+  double max_speed = 0;    // fastest body's linear speed
+  double max_distance = 0; // farthest body's distance from the origin
+};
+
+class BipedWorld {
+ public:
+  explicit BipedWorld(const BipedModel& model);
+  BipedWorld(const BipedWorld&) = delete;
+  BipedWorld& operator=(const BipedWorld&) = delete;
+
+  // Sets each joint motor, Eq. (1): target velocity k (theta_d - theta), torque ceiling.
+  void command(const JointTargets& targets);
+  // Collision with the ground (records foot contact), one world step, contacts cleared.
+  void step();
+  // Positions, angles and contacts as of the last step (contacts false before the first).
+  [[nodiscard]] BipedState state() const;
+
+  // Pushes the waist with a force (world frame) during the next step only (robustness tests).
+  void push_waist(const Vec3& force);
+
+  [[nodiscard]] const BipedModel& model() const { return *model_; }
+
+ private:
+  struct Leg {
+    dBodyID upper = nullptr;
+    dBodyID lower = nullptr;
+    dJointID hip = nullptr;   // universal: axis 1 roll, axis 2 pitch
+    dJointID knee = nullptr;  // hinge
+    dGeomID foot_geom = nullptr;
+  };
+
+  dBodyID make_waist();
+  Leg make_leg(Side side, dBodyID waist);
+  dGeomID attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation);
+  [[nodiscard]] double joint_angle(const Leg& leg, LegJoint joint) const;
+  [[nodiscard]] double joint_velocity(const Leg& leg, LegJoint joint) const;
+
+  const BipedModel* model_;
+  WorldHandle world_;
+  JointGroupHandle contacts_;
+  GeomHandle ground_;
+  std::vector<GeomHandle> geoms_;
+  dBodyID waist_ = nullptr;
+  std::array<Leg, 2> legs_{};
+  std::array<bool, 2> contact_{};
+  std::vector<dContact> contact_buffer_;
+};
+
+}  // namespace bipedevo

@@ -1,0 +1,137 @@
+#include "common/evaluation.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace bipedevo {
+namespace {
+
+constexpr std::array<const char*, kStopReasonCount> kStopNames{"completed", "fell", "twisted", "running", "unstable"};
+
+double sagittal_position(const BipedState& state, DistanceMeasure measure) {
+  return measure == DistanceMeasure::kWaist ? state.waist.x : state.centre_of_mass.x;
+}
+
+}  // namespace
+
+std::string to_string(StopReason stop) { return kStopNames[static_cast<std::size_t>(stop)]; }
+
+StopReason stop_reason_from_string(const std::string& text) {
+  for (std::size_t i = 0; i < kStopNames.size(); ++i) {
+    if (text == kStopNames[i]) return static_cast<StopReason>(i);
+  }
+  throw std::invalid_argument("unknown stop reason \"" + text + "\"");
+}
+
+NetworkController::NetworkController(const BipedModel& model, std::span<const double> genes, Controller controller)
+    : model_(&model),
+      controller_(controller),
+      weights_(RhythmGeneratorWeights::decode(genes, controller, model.config.weight_scale)),
+      legs_{RhythmGenerator(weights_), RhythmGenerator(weights_)} {
+  const int offset = layout_for(controller).initial_commands_offset();
+  auto gene = [&](InitialCommand c) { return genes[offset + static_cast<int>(c)]; };
+  auto set = [&](Side side, LegJoint joint, InitialCommand c) {
+    initial_[static_cast<int>(side)][static_cast<int>(joint)] = gene(c);
+  };
+  set(Side::kLeft, LegJoint::kKnee, InitialCommand::kLeftKnee);
+  set(Side::kLeft, LegJoint::kHipRoll, InitialCommand::kLeftHipRoll);
+  set(Side::kLeft, LegJoint::kHipPitch, InitialCommand::kLeftHipPitch);
+  set(Side::kRight, LegJoint::kHipPitch, InitialCommand::kRightHipPitch);
+  set(Side::kRight, LegJoint::kHipRoll, InitialCommand::kRightHipRoll);
+  set(Side::kRight, LegJoint::kKnee, InitialCommand::kRightKnee);
+}
+
+JointTargets NetworkController::commands(int step, const BipedState& state, MotorOutputs& outputs) {
+  if (step < model_->config.initial_command_steps) {
+    outputs = initial_;
+  } else {
+    for (Side side : kSides) {
+      const int i = static_cast<int>(side);
+      // Inputs: hip roll, hip pitch, knee (scaled to [-1, 1]), foot contact (+1 / -1), and
+      // with global sensing: waist orientation in [0, 0.9], waist and own foot sagittal position.
+      std::array<double, 7> in{};
+      for (LegJoint joint : kLegJoints) {
+        in[static_cast<int>(joint)] = model_->range(joint).to_unit(state.angle_rad[i][static_cast<int>(joint)]);
+      }
+      in[3] = state.contact[i] ? 1.0 : -1.0;
+      std::size_t n = 4;
+      if (controller_ == Controller::kGlobal) {
+        in[4] = std::min(std::abs(state.heading_rad), model_->config.twist_limit_rad);
+        in[5] = state.waist.x;
+        in[6] = state.foot[i].x;
+        n = 7;
+      }
+      const RhythmGenerator::Outputs o = legs_[i].step(std::span<const double>(in.data(), n));
+      for (int k = 0; k < 3; ++k) outputs[i][k] = o[k];
+    }
+  }
+  JointTargets targets{};
+  for (Side side : kSides) {
+    for (LegJoint joint : kLegJoints) {
+      const int i = static_cast<int>(side);
+      const int k = static_cast<int>(joint);
+      targets[i][k] = model_->range(joint).from_unit(outputs[i][k]);
+    }
+  }
+  return targets;
+}
+
+EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace,
+                          StepHook* hook) {
+  const ModelConfig& c = model.config;
+  BipedWorld world(model);
+  BipedState state = world.state();
+  // Sec. 3.3: at the start both haptic sensors read 1 (the feet rest on the ground).
+  state.contact = {true, true};
+  const double start = sagittal_position(state, c.distance);
+  const double fall_height = c.fall_height_fraction * model.knee_height_ul;
+
+  EvaluationResult result;
+  int airborne = 0;
+  MotorOutputs motor{};
+  for (int step = 0; step < steps; ++step) {
+    const JointTargets targets = source.commands(step, state, motor);
+    world.command(targets);
+    if (hook != nullptr) hook->before_step(step, world);
+    world.step();
+    state = world.state();
+    result.steps = step + 1;
+    if (trace != nullptr) {
+      trace->record(TraceRow{.step = step, .time_s = (step + 1) * c.time_step_s, .state = state,
+                             .targets = targets, .motor = motor});
+    }
+    // Early stops, in order: a broken simulation, a fall, a twist, running.
+    if (!state.finite || state.max_distance > c.unstable_distance_ul || state.max_speed > c.unstable_speed_ul_per_s) {
+      result.stop = StopReason::kUnstable;
+      result.fitness = 0;
+      return result;
+    }
+    airborne = (state.contact[0] || state.contact[1]) ? 0 : airborne + 1;
+    if (state.waist.z < fall_height) {
+      result.stop = StopReason::kFell;
+      break;
+    }
+    if (std::abs(state.heading_rad) > c.twist_limit_rad) {
+      result.stop = StopReason::kTwisted;
+      break;
+    }
+    if (airborne >= c.airborne_steps_limit) {
+      result.stop = StopReason::kRunning;
+      break;
+    }
+  }
+  result.fitness = sagittal_position(state, c.distance) - start;
+  return result;
+}
+
+EvaluationResult evaluate_genome(std::span<const double> genes, Controller controller, const ModelConfig& config,
+                                 int steps, TraceSink* trace) {
+  validate_genes(genes, controller);
+  config.validate();
+  if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));
+  const BipedModel model = BipedModel::build(config, decode_morphology(genes, controller, config));
+  NetworkController controller_source(model, genes, controller);
+  return simulate(model, controller_source, steps, trace);
+}
+
+}  // namespace bipedevo

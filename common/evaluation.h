@@ -1,0 +1,95 @@
+// The 2000-step evaluation (Sec. 4): initial commands, then the rhythm generators; early stop
+// on a fall, a twist or running; fitness = sagittal distance travelled.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/biped_world.h"
+#include "common/genome.h"
+#include "common/rhythm_generator.h"
+
+namespace bipedevo {
+
+enum class StopReason {
+  kCompleted,  // all steps simulated
+  kFell,       // waist centre below the knees' initial height
+  kTwisted,    // heading changed by more than twist_limit_rad
+  kRunning,    // both feet off the ground for airborne_steps_limit consecutive steps
+  kUnstable,   // the simulation produced NaN or bodies flew apart: fitness 0, not a crash
+};
+inline constexpr int kStopReasonCount = 5;
+
+[[nodiscard]] std::string to_string(StopReason stop);
+// Throws std::invalid_argument for an unknown name.
+StopReason stop_reason_from_string(const std::string& text);
+
+struct EvaluationResult {
+  double fitness = 0;  // ul, + is forward
+  int steps = 0;       // steps simulated
+  StopReason stop = StopReason::kCompleted;
+};
+
+// Motor neuron outputs in [-1, 1], [side][LegJoint] (the initial commands during the first steps).
+using MotorOutputs = std::array<std::array<double, 3>, 2>;
+
+// What drives the joints each step: the genome's networks, or an open-loop pattern in tests.
+class CommandSource {
+ public:
+  virtual ~CommandSource() = default;
+  // Desired angles for `step`, from the sensors as of the end of the previous step.
+  virtual JointTargets commands(int step, const BipedState& state, MotorOutputs& outputs) = 0;
+};
+
+// Sec. 3: the initial commands for the first steps, then one rhythm generator per leg, both
+// with the same weights; the global variant adds waist orientation, waist and foot position.
+class NetworkController final : public CommandSource {
+ public:
+  NetworkController(const BipedModel& model, std::span<const double> genes, Controller controller);
+  NetworkController(const NetworkController&) = delete;  // the legs point at weights_
+  NetworkController& operator=(const NetworkController&) = delete;
+  JointTargets commands(int step, const BipedState& state, MotorOutputs& outputs) override;
+
+ private:
+  const BipedModel* model_;
+  Controller controller_;
+  RhythmGeneratorWeights weights_;
+  std::array<RhythmGenerator, 2> legs_;
+  MotorOutputs initial_{};  // initial commands as unit values, [side][LegJoint]
+};
+
+// One row per simulated step: everything the paper's figures 7-10 need.
+struct TraceRow {
+  int step = 0;
+  double time_s = 0;
+  BipedState state;
+  JointTargets targets{};
+  MotorOutputs motor{};
+};
+
+class TraceSink {
+ public:
+  virtual ~TraceSink() = default;
+  virtual void record(const TraceRow& row) = 0;
+};
+
+// Called before every world step: lets a robustness study push the biped.
+class StepHook {
+ public:
+  virtual ~StepHook() = default;
+  virtual void before_step(int step, BipedWorld& world) = 0;
+};
+
+// Runs `steps` steps of `source` on a fresh world of `model`, with the early stops.
+EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace = nullptr,
+                          StepHook* hook = nullptr);
+
+// Validates the genes, builds the biped from them and runs the networks.
+// Throws std::invalid_argument for a bad genome or settings.
+EvaluationResult evaluate_genome(std::span<const double> genes, Controller controller, const ModelConfig& config,
+                                 int steps, TraceSink* trace = nullptr);
+
+}  // namespace bipedevo

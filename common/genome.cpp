@@ -1,0 +1,115 @@
+#include "common/genome.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "common/json_file.h"
+
+namespace bipedevo {
+
+std::string to_string(Controller controller) {
+  return controller == Controller::kGlobal ? "global" : "decoupled";
+}
+
+Controller controller_from_string(const std::string& text) {
+  if (text == "decoupled") return Controller::kDecoupled;
+  if (text == "global") return Controller::kGlobal;
+  throw std::invalid_argument("controller must be \"decoupled\" or \"global\", got \"" + text + "\"");
+}
+
+GenomeLayout layout_for(Controller controller) {
+  return GenomeLayout{.inputs = controller == Controller::kGlobal ? 7 : 4};
+}
+
+double scale_gene(double gene, double lo, double hi) { return lo + (gene + 1.0) * 0.5 * (hi - lo); }
+
+Morphology decode_morphology(std::span<const double> genes, Controller controller, const ModelConfig& model) {
+  const int offset = layout_for(controller).morphology_offset();
+  auto radius = [&](int i) { return scale_gene(genes[offset + i], model.limb_radius_min_ul, model.limb_radius_max_ul); };
+  auto mass = [&](int i) { return scale_gene(genes[offset + i], model.limb_mass_min_um, model.limb_mass_max_um); };
+  return Morphology{.lower_leg_radius_ul = radius(0),
+                    .lower_leg_mass_um = mass(0),
+                    .upper_leg_radius_ul = radius(1),
+                    .upper_leg_mass_um = mass(1),
+                    .waist_radius_ul = radius(2),
+                    .waist_mass_um = mass(2)};
+}
+
+double round_gene(double value) { return std::round(value * 100.0) / 100.0; }
+
+void validate_genes(std::span<const double> genes, Controller controller) {
+  const int expected = layout_for(controller).genes();
+  if (static_cast<int>(genes.size()) != expected) {
+    throw std::invalid_argument("genome for controller " + to_string(controller) + " must have " +
+                                std::to_string(expected) + " genes, got " + std::to_string(genes.size()));
+  }
+  for (std::size_t i = 0; i < genes.size(); ++i) {
+    if (!std::isfinite(genes[i])) {
+      throw std::invalid_argument("gene " + std::to_string(i) + " is not a finite number");
+    }
+    if (genes[i] < -1.0 || genes[i] > 1.0) {
+      std::ostringstream out;
+      out << "gene " << i << " must be in [-1, 1], got " << genes[i];
+      throw std::invalid_argument(out.str());
+    }
+  }
+}
+
+GenomeFile genome_file_from_json(const nlohmann::json& j) {
+  if (!j.is_object()) throw std::invalid_argument("genome file must hold a JSON object");
+  GenomeFile file;
+  auto controller = j.find("controller");
+  if (controller == j.end() || !controller->is_string()) {
+    throw std::invalid_argument("genome file needs \"controller\": \"decoupled\" or \"global\"");
+  }
+  file.controller = controller_from_string(controller->get<std::string>());
+  auto genes = j.find("genes");
+  if (genes == j.end() || !genes->is_array()) throw std::invalid_argument("genome file needs \"genes\": [numbers]");
+  for (std::size_t i = 0; i < genes->size(); ++i) {
+    const auto& g = (*genes)[i];
+    if (!g.is_number()) throw std::invalid_argument("gene " + std::to_string(i) + " is not a number: " + g.dump());
+    file.genes.push_back(g.get<double>());
+  }
+  validate_genes(file.genes, file.controller);
+  if (auto fitness = j.find("fitness"); fitness != j.end() && !fitness->is_null()) {
+    if (!fitness->is_number()) throw std::invalid_argument("\"fitness\" must be a number");
+    file.fitness = fitness->get<double>();
+  }
+  if (auto origin = j.find("origin"); origin != j.end() && origin->is_string()) file.origin = origin->get<std::string>();
+  if (auto settings = j.find("settings"); settings != j.end()) {
+    ModelConfig model = settings->get<ModelConfig>();
+    model.validate();
+    file.settings = model;
+  }
+  return file;
+}
+
+nlohmann::json to_json(const GenomeFile& file) {
+  nlohmann::json j = {{"controller", to_string(file.controller)}, {"genes", file.genes}};
+  if (file.fitness) j["fitness"] = *file.fitness;
+  if (!file.origin.empty()) j["origin"] = file.origin;
+  if (file.settings) {
+    j["settings"] = *file.settings;
+    j["settings_fingerprint"] = settings_fingerprint(*file.settings);
+  }
+  return j;
+}
+
+GenomeFile load_genome_file(const std::filesystem::path& path) {
+  const nlohmann::json j = read_json_file(path);
+  try {
+    return genome_file_from_json(j);
+  } catch (const std::invalid_argument& error) {
+    throw std::invalid_argument(path.string() + ": " + error.what());
+  }
+}
+
+void save_genome_file(const std::filesystem::path& path, const GenomeFile& file) {
+  write_file_atomically(path, to_json(file).dump(2) + "\n");
+}
+
+}  // namespace bipedevo

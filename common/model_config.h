@@ -1,0 +1,115 @@
+// The biped's model and simulation settings: every number of the paper's Table 1 and of the
+// simulation, with the paper's value (or the documented choice, docs/MODEL.md) as default.
+// A genome means something only under the settings it was evolved with, so these settings
+// travel with every genome file, every request and every result.
+#pragma once
+
+#include <cstdint>
+#include <numbers>
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace bipedevo {
+
+// How long the legs are and how wide the waist is (SPEC ambiguity "limb length").
+enum class LimbReading {
+  kSocketRadii,  // legs and waist 8 socket radii = 1.6 ul (the lab's later code base): default
+  kTable1,       // legs and waist h = w = 8 ul, as Table 1 is written
+};
+
+// Which point's sagittal displacement is the fitness ("the distance of the biped").
+enum class DistanceMeasure {
+  kCentreOfMass,  // whole-body centre of mass: default (docs/MODEL.md)
+  kWaist,         // the waist's centre
+};
+
+// Which ODE stepper advances the world.
+enum class Solver { kStep, kQuickStep };
+
+struct ModelConfig {
+  // --- Body (Table 1); lengths in ul, masses in um. ---
+  LimbReading limb_reading = LimbReading::kSocketRadii;
+  double socket_radius_ul = 0.2;
+  double socket_mass_um = 1.0;
+  double foot_radius_ul = 0.4;
+  double foot_width_ul = 0.8;
+  double foot_mass_um = 1.0;
+  // Evolved ranges of the limb and waist radii and masses.
+  double limb_radius_min_ul = 0.04;
+  double limb_radius_max_ul = 0.16;
+  double limb_mass_min_um = 0.1;
+  double limb_mass_max_um = 0.4;
+
+  // --- Joint ranges (Table 1 / text), radians. Knee: flexion is negative. ---
+  double knee_min_rad = -std::numbers::pi / 2;
+  double knee_max_rad = 0.0;
+  double hip_pitch_min_rad = -std::numbers::pi / 7;
+  double hip_pitch_max_rad = std::numbers::pi / 7;
+  // Table 1's [-pi/10, pi/12] (the text says [-pi/12, pi/12]). Negative = adduction.
+  double hip_roll_min_rad = -std::numbers::pi / 10;
+  double hip_roll_max_rad = std::numbers::pi / 12;
+  // Restitution at the joint stops.
+  double stop_bounce = 0.2;
+  // ODE applies a motor's full torque as a kick when its joint sits on a stop; this scales
+  // that kick (ODE's dParamFudgeFactor). At 1 a knee resting on its straight stop jumps.
+  double stop_fudge_factor = 0.0;
+
+  // --- Actuators, Eq. (1): target velocity = motor_gain * (theta_d - theta), |torque| <= max.
+  double motor_gain_per_s = 3.0;
+  double torque_max = 150.0;
+
+  // --- World and contact. ---
+  double gravity_ul_per_s2 = 9.8;
+  double time_step_s = 0.008;
+  Solver solver = Solver::kStep;
+  int quickstep_iterations = 20;
+  double world_erp = 0.2;
+  double world_cfm = 1e-5;
+  double friction_mu = 1.0;
+  double contact_soft_erp = 0.2;
+  double contact_soft_cfm = 1e-4;
+  double contact_surface_layer_ul = 0.005;
+  int max_contacts_per_geom = 4;
+
+  // --- Controller and evaluation. ---
+  // Steps during which the genome's six initial commands drive the joints (Sec. 3.3).
+  int initial_command_steps = 10;
+  // Genes are used as weights times this factor.
+  double weight_scale = 1.0;
+  // Waist turned further than this from its initial heading: "twisted".
+  double twist_limit_rad = 0.9;
+  // Both feet off the ground for this many consecutive steps: "running".
+  int airborne_steps_limit = 3;
+  // Waist centre below this fraction of the knees' initial height: "fell".
+  double fall_height_fraction = 1.0;
+  DistanceMeasure distance = DistanceMeasure::kCentreOfMass;
+  // Any body farther than this from the origin, or faster than the speed limit: "unstable".
+  double unstable_distance_ul = 1e4;
+  double unstable_speed_ul_per_s = 1e3;
+
+  // Leg and waist lengths implied by limb_reading.
+  [[nodiscard]] double limb_length_ul() const;
+  [[nodiscard]] double waist_width_ul() const;
+
+  // Throws std::invalid_argument naming the first bad field and its allowed range.
+  void validate() const;
+
+  friend bool operator==(const ModelConfig&, const ModelConfig&) = default;
+};
+
+// JSON form (field names as in the struct); from_json rejects unknown and mistyped fields.
+void to_json(nlohmann::json& j, const ModelConfig& config);
+void from_json(const nlohmann::json& j, ModelConfig& config);
+
+// A short stable digest of the settings (hex), recorded with every result and genome file.
+[[nodiscard]] std::string settings_fingerprint(const ModelConfig& config);
+
+[[nodiscard]] std::string to_string(LimbReading reading);
+[[nodiscard]] std::string to_string(DistanceMeasure measure);
+[[nodiscard]] std::string to_string(Solver solver);
+LimbReading limb_reading_from_string(const std::string& text);
+DistanceMeasure distance_measure_from_string(const std::string& text);
+Solver solver_from_string(const std::string& text);
+
+}  // namespace bipedevo

@@ -1,0 +1,60 @@
+#include "common/model_options.h"
+
+#include <algorithm>
+#include <sstream>
+#include <type_traits>
+
+#include "common/model_config_fields.h"
+
+namespace bipedevo {
+namespace {
+
+std::string flag_name(const char* field) {
+  std::string name = field;
+  std::replace(name.begin(), name.end(), '_', '-');
+  return "--" + name;
+}
+
+template <typename T>
+std::string default_text(const T& value) {
+  if constexpr (std::is_enum_v<T>) {
+    return to_string(value);
+  } else {
+    std::ostringstream out;
+    out << value;
+    return out.str();
+  }
+}
+
+}  // namespace
+
+std::vector<CLI::Option*> add_model_options(CLI::App& app, ModelConfig& config) {
+  std::vector<CLI::Option*> options;
+  visit_model_fields(config, [&](const char* name, auto& field, const char* help) {
+    using T = std::remove_reference_t<decltype(field)>;
+    const std::string flag = flag_name(name);
+    const std::string description = std::string(help) + " (default " + default_text(field) + ")";
+    CLI::Option* option = nullptr;
+    if constexpr (std::is_enum_v<T>) {
+      option = app.add_option_function<std::string>(
+          flag,
+          [&field, flag](const std::string& text) {
+            try {
+              if constexpr (std::is_same_v<T, LimbReading>) field = limb_reading_from_string(text);
+              if constexpr (std::is_same_v<T, DistanceMeasure>) field = distance_measure_from_string(text);
+              if constexpr (std::is_same_v<T, Solver>) field = solver_from_string(text);
+            } catch (const std::invalid_argument& error) {
+              throw CLI::ValidationError(flag, error.what());
+            }
+          },
+          description);
+    } else {
+      option = app.add_option(flag, field, description);
+    }
+    option->group("Model");
+    options.push_back(option);
+  });
+  return options;
+}
+
+}  // namespace bipedevo

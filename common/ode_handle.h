@@ -1,0 +1,31 @@
+// RAII owners for ODE objects, and ODE's process-wide and per-thread set-up.
+#pragma once
+
+#include <memory>
+#include <type_traits>
+
+#include <ode/ode.h>
+
+namespace bipedevo {
+
+struct WorldDeleter {
+  void operator()(dxWorld* world) const { dWorldDestroy(world); }
+};
+struct JointGroupDeleter {
+  void operator()(dxJointGroup* group) const { dJointGroupDestroy(group); }
+};
+struct GeomDeleter {
+  void operator()(dxGeom* geom) const { dGeomDestroy(geom); }
+};
+
+// Bodies and joints belong to their world and go with it.
+using WorldHandle = std::unique_ptr<dxWorld, WorldDeleter>;
+using JointGroupHandle = std::unique_ptr<dxJointGroup, JointGroupDeleter>;
+using GeomHandle = std::unique_ptr<dxGeom, GeomDeleter>;
+
+// Initialises ODE once per process (thread-safe, idempotent) and routes ODE's messages to the
+// log; then allocates ODE's data for the calling thread. Call at the start of every thread that
+// builds a world; BipedWorld's constructor does.
+void ensure_ode_ready_for_this_thread();
+
+}  // namespace bipedevo

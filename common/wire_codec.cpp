@@ -1,0 +1,149 @@
+#include "common/wire_codec.h"
+
+#include <cmath>
+
+#include "bipedevo/v1/bipedevo.pb.h"
+
+namespace bipedevo::wire {
+namespace {
+
+namespace pb = ::bipedevo::v1;
+
+template <typename Repeated>
+std::vector<double> to_vector(const Repeated& values) {
+  return {values.begin(), values.end()};
+}
+
+struct Encoder {
+  pb::Envelope& envelope;
+  void operator()(const Hello& m) const {
+    auto* h = envelope.mutable_hello();
+    h->set_protocol_version(m.protocol_version);
+    h->set_worker_id(m.worker_id);
+    h->set_build(m.build);
+    h->set_capacity(m.capacity);
+    h->set_threads(m.threads);
+  }
+  void operator()(const Request& m) const {
+    auto* r = envelope.mutable_request();
+    r->set_run_id(m.run_id);
+    r->set_generation(m.generation);
+    r->set_genome_id(m.genome_id);
+    r->set_controller(m.controller);
+    r->mutable_genes()->Add(m.genes.begin(), m.genes.end());
+    r->set_steps(m.steps);
+    r->set_model_json(m.model_json);
+  }
+  void operator()(const Result& m) const {
+    auto* r = envelope.mutable_result();
+    r->set_genome_id(m.genome_id);
+    r->set_fitness(m.fitness);
+    r->set_steps(m.steps);
+    r->set_stop(m.stop);
+    r->set_worker_id(m.worker_id);
+    r->set_eval_seconds(m.eval_seconds);
+    r->set_error(m.error);
+  }
+  void operator()(const Heartbeat& m) const { envelope.mutable_heartbeat()->set_worker_id(m.worker_id); }
+  void operator()(const ProgressRequest& m) const {
+    envelope.mutable_progress_request()->set_include_best_genome(m.include_best_genome);
+  }
+  void operator()(const ProgressReply& m) const {
+    auto* p = envelope.mutable_progress_reply();
+    p->set_run_id(m.run_id);
+    p->set_controller(m.controller);
+    p->set_generation(m.generation);
+    p->set_generations(m.generations);
+    p->set_best_fitness(m.best_fitness);
+    p->set_mean_fitness(m.mean_fitness);
+    p->set_median_fitness(m.median_fitness);
+    p->set_evaluations_done(m.evaluations_done);
+    p->set_evaluations_per_second(m.evaluations_per_second);
+    p->set_workers_connected(m.workers_connected);
+    p->set_elapsed_seconds(m.elapsed_seconds);
+    p->set_remaining_seconds(m.remaining_seconds);
+    p->set_state(m.state);
+    p->mutable_best_genes()->Add(m.best_genes.begin(), m.best_genes.end());
+    p->set_evaluations_in_flight(m.evaluations_in_flight);
+    p->set_evaluations_queued(m.evaluations_queued);
+  }
+  void operator()(const Reject& m) const { envelope.mutable_reject()->set_reason(m.reason); }
+};
+
+Decoded refuse(std::string why) { return Decoded{std::nullopt, std::move(why)}; }
+
+}  // namespace
+
+std::string encode(const Message& message) {
+  pb::Envelope envelope;
+  envelope.set_protocol_version(kProtocolVersion);
+  std::visit(Encoder{envelope}, message);
+  return envelope.SerializeAsString();
+}
+
+Decoded decode(std::string_view bytes) {
+  if (bytes.size() > kMaxMessageBytes) {
+    return refuse("oversized message: " + std::to_string(bytes.size()) + " bytes, limit " +
+                  std::to_string(kMaxMessageBytes));
+  }
+  pb::Envelope envelope;
+  if (!envelope.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
+    return refuse("malformed message: not a bipedevo.v1.Envelope (" + std::to_string(bytes.size()) + " bytes)");
+  }
+  if (envelope.protocol_version() != kProtocolVersion) {
+    return refuse("wrong protocol version " + std::to_string(envelope.protocol_version()) + ", expected " +
+                  std::to_string(kProtocolVersion));
+  }
+  switch (envelope.body_case()) {
+    case pb::Envelope::kHello: {
+      const auto& h = envelope.hello();
+      if (h.worker_id().empty() || h.worker_id().size() > 256) return refuse("hello: worker_id empty or too long");
+      if (h.capacity() < 1 || h.capacity() > 4096) {
+        return refuse("hello: capacity must be in [1, 4096], got " + std::to_string(h.capacity()));
+      }
+      return {Hello{h.protocol_version(), h.worker_id(), h.build(), h.capacity(), h.threads()}, {}};
+    }
+    case pb::Envelope::kRequest: {
+      const auto& r = envelope.request();
+      if (static_cast<std::size_t>(r.genes_size()) > kMaxGenes) return refuse("request: too many genes");
+      return {Request{r.run_id(), r.generation(), r.genome_id(), r.controller(), to_vector(r.genes()), r.steps(),
+                      r.model_json()},
+              {}};
+    }
+    case pb::Envelope::kResult: {
+      const auto& r = envelope.result();
+      if (r.error().empty() && !std::isfinite(r.fitness())) {
+        return refuse("result for genome " + std::to_string(r.genome_id()) + ": fitness is not finite");
+      }
+      if (r.stop().size() > 32 || r.worker_id().size() > 256 || r.error().size() > 4096) {
+        return refuse("result: a text field is too long");
+      }
+      return {Result{r.genome_id(), r.fitness(), r.steps(), r.stop(), r.worker_id(), r.eval_seconds(), r.error()}, {}};
+    }
+    case pb::Envelope::kHeartbeat:
+      return {Heartbeat{envelope.heartbeat().worker_id()}, {}};
+    case pb::Envelope::kProgressRequest:
+      return {ProgressRequest{envelope.progress_request().include_best_genome()}, {}};
+    case pb::Envelope::kProgressReply: {
+      const auto& p = envelope.progress_reply();
+      return {ProgressReply{p.run_id(), p.controller(), p.generation(), p.generations(), p.best_fitness(),
+                            p.mean_fitness(), p.median_fitness(), p.evaluations_done(), p.evaluations_per_second(),
+                            p.workers_connected(), p.elapsed_seconds(), p.remaining_seconds(), p.state(),
+                            to_vector(p.best_genes()), p.evaluations_in_flight(), p.evaluations_queued()},
+              {}};
+    }
+    case pb::Envelope::kReject:
+      return {Reject{envelope.reject().reason()}, {}};
+    case pb::Envelope::BODY_NOT_SET:
+      break;
+  }
+  return refuse("message has no body (or a body this version does not know)");
+}
+
+std::string kind(const Message& message) {
+  static constexpr const char* kNames[] = {"hello",           "request",        "result", "heartbeat",
+                                           "progress_request", "progress_reply", "reject"};
+  return kNames[message.index()];
+}
+
+}  // namespace bipedevo::wire

@@ -1,0 +1,95 @@
+// The one codec of the wire contract (proto/bipedevo/v1): plain C++ messages in, bytes out, and
+// back, with every received message validated before anyone acts on it. Only wire_codec.cpp
+// includes the generated protobuf header.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+namespace bipedevo::wire {
+
+inline constexpr std::uint32_t kProtocolVersion = 1;
+// Anything larger is refused unparsed (a 72-gene request with its settings is ~2 KiB).
+inline constexpr std::size_t kMaxMessageBytes = 64 * 1024;
+inline constexpr std::size_t kMaxGenes = 1024;
+
+struct Hello {
+  std::uint32_t protocol_version = kProtocolVersion;
+  std::string worker_id;
+  std::string build;
+  std::uint32_t capacity = 1;
+  std::uint32_t threads = 1;
+};
+
+struct Request {
+  std::string run_id;
+  std::uint32_t generation = 0;
+  std::uint64_t genome_id = 0;
+  std::string controller;
+  std::vector<double> genes;
+  std::uint32_t steps = 0;
+  std::string model_json;
+};
+
+struct Result {
+  std::uint64_t genome_id = 0;
+  double fitness = 0;
+  std::uint32_t steps = 0;
+  std::string stop;
+  std::string worker_id;
+  double eval_seconds = 0;
+  std::string error;  // non-empty: the worker could not evaluate the request
+};
+
+struct Heartbeat {
+  std::string worker_id;
+};
+
+struct ProgressRequest {
+  bool include_best_genome = false;
+};
+
+struct ProgressReply {
+  std::string run_id;
+  std::string controller;
+  std::uint32_t generation = 0;
+  std::uint32_t generations = 0;
+  double best_fitness = 0;
+  double mean_fitness = 0;
+  double median_fitness = 0;
+  std::uint64_t evaluations_done = 0;
+  double evaluations_per_second = 0;
+  std::uint32_t workers_connected = 0;
+  double elapsed_seconds = 0;
+  double remaining_seconds = -1;
+  std::string state;
+  std::vector<double> best_genes;
+  std::uint64_t evaluations_in_flight = 0;
+  std::uint64_t evaluations_queued = 0;
+};
+
+struct Reject {
+  std::string reason;
+};
+
+using Message = std::variant<Hello, Request, Result, Heartbeat, ProgressRequest, ProgressReply, Reject>;
+
+// Bytes of one Envelope.
+[[nodiscard]] std::string encode(const Message& message);
+
+// A decoded message, or why the bytes were refused (too large, not protobuf, wrong protocol
+// version, no body, a field out of its allowed range).
+struct Decoded {
+  std::optional<Message> message;
+  std::string error;
+};
+[[nodiscard]] Decoded decode(std::string_view bytes);
+
+// "hello", "request", ... for logs.
+[[nodiscard]] std::string kind(const Message& message);
+
+}  // namespace bipedevo::wire

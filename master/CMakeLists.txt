@@ -1,0 +1,17 @@
+# The GA, the evaluators (in-process threads, ZeroMQ dispatcher), checkpoints, progress.
+add_library(bipedevo_master STATIC
+  evolution.cpp
+  ga.cpp
+  local_evaluator.cpp
+  master_config.cpp
+  master_main.cpp
+  progress.cpp
+  random.cpp
+  run_state.cpp
+  status_server.cpp
+  zmq_dispatcher.cpp)
+add_library(bipedevo::master ALIAS bipedevo_master)
+target_link_libraries(bipedevo_master PUBLIC bipedevo::common cppzmq PRIVATE bipedevo_warnings)
+
+add_executable(bipedevo-master main.cpp)
+target_link_libraries(bipedevo-master PRIVATE bipedevo::master)

@@ -1,0 +1,198 @@
+#include "master/evolution.h"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/json_file.h"
+#include "common/logging.h"
+
+namespace bipedevo {
+namespace {
+
+std::filesystem::path checkpoint_path(const std::filesystem::path& out) { return out / "checkpoint.json"; }
+
+void append_line(const std::filesystem::path& path, const std::string& line) {
+  std::ofstream out(path, std::ios::app);
+  out << line << '\n';
+  if (!out) throw std::runtime_error(path.string() + ": cannot append: " + std::strerror(errno));
+}
+
+std::string timing_csv_header() { return "generation,evaluations,eval_seconds,wall_seconds"; }
+std::string timing_csv_row(const GenerationTiming& t) {
+  return fmt::format("{},{},{:.6f},{:.6f}", t.generation, t.evaluations, t.eval_seconds, t.wall_seconds);
+}
+
+}  // namespace
+
+std::string stats_csv_header() {
+  std::string header = "generation,best,mean,median,worst,evaluations";
+  for (int i = 0; i < kStopReasonCount; ++i) header += "," + to_string(static_cast<StopReason>(i));
+  return header + ",best_id";
+}
+
+std::string stats_csv_row(const GenerationStats& s) {
+  std::string row =
+      fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{}", s.generation, s.best, s.mean, s.median, s.worst, s.evaluations);
+  for (int count : s.stops) row += fmt::format(",{}", count);
+  return row + fmt::format(",{}", s.best_id);
+}
+
+Evolution::Evolution(const MasterConfig& config, ProgressBoard& board) : config_(config), board_(board) {
+  const auto& out = config.out;
+  std::error_code error;
+  std::filesystem::create_directories(out / "generations", error);
+  if (error) throw std::runtime_error("cannot create output folder " + out.string() + ": " + error.message());
+  const std::filesystem::path probe = out / ".write-test";
+  if (!std::ofstream(probe)) throw std::runtime_error("output folder " + out.string() + " is not writable");
+  std::filesystem::remove(probe, error);
+
+  const std::string fingerprint = results_fingerprint(config);
+  if (config.resume) {
+    state_ = load_checkpoint(checkpoint_path(out));
+    if (state_.config_fingerprint != fingerprint) {
+      throw std::invalid_argument("cannot resume " + out.string() +
+                                  ": its checkpoint was made under another configuration (fingerprint " +
+                                  state_.config_fingerprint + ", now " + fingerprint +
+                                  "); use the same seed, controller, steps, GA and model settings");
+    }
+    if (state_.generations_done > config.ga.generations) {
+      throw std::invalid_argument("cannot resume " + out.string() + ": it has " +
+                                  std::to_string(state_.generations_done) + " generations, more than --generations " +
+                                  std::to_string(config.ga.generations));
+    }
+    if (!state_.timing.empty()) wall_before_session_ = state_.timing.back().wall_seconds;
+    log::get()->info("resuming {} after generation {} ({} evaluations so far)", out.string(),
+                     state_.generations_done - 1, state_.evaluations_total);
+  } else {
+    if (std::filesystem::exists(checkpoint_path(out))) {
+      throw std::invalid_argument("output folder " + out.string() +
+                                  " already holds a run (checkpoint.json); use --resume or another --out");
+    }
+    state_.run_id = run_id(config);
+    state_.config_fingerprint = fingerprint;
+    state_.random = Random(config.ga.seed);
+  }
+  write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
+  rewrite_tables();
+
+  board_.run_id = state_.run_id;
+  board_.controller = to_string(config.evaluation.controller);
+  board_.generation = state_.generations_done;
+  board_.generations = config.ga.generations;
+  board_.evaluations_before_session = state_.evaluations_total;
+  if (!state_.stats.empty()) {
+    const GenerationStats& last = state_.stats.back();
+    board_.best = last.best;
+    board_.mean = last.mean;
+    board_.median = last.median;
+  }
+}
+
+void Evolution::rewrite_tables() const {
+  std::string stats = stats_csv_header() + "\n";
+  for (const GenerationStats& s : state_.stats) stats += stats_csv_row(s) + "\n";
+  write_file_atomically(config_.out / "stats.csv", stats);
+  std::string timing = timing_csv_header() + "\n";
+  for (const GenerationTiming& t : state_.timing) timing += timing_csv_row(t) + "\n";
+  write_file_atomically(config_.out / "timing.csv", timing);
+}
+
+void Evolution::write_best(const std::filesystem::path& path, const Individual& best, int generation) const {
+  GenomeFile file{.controller = config_.evaluation.controller,
+                  .genes = best.genes,
+                  .fitness = best.fitness(),
+                  .origin = fmt::format("{} generation {} genome {} ({})", state_.run_id, generation, best.id, best.origin),
+                  .settings = config_.evaluation.model};
+  nlohmann::json j = to_json(file);
+  j["generation"] = generation;
+  j["genome_id"] = best.id;
+  j["steps"] = best.result ? best.result->steps : 0;
+  j["stop"] = best.result ? to_string(best.result->stop) : "";
+  j["evaluation_steps"] = config_.evaluation.steps;
+  write_file_atomically(path, j.dump(2) + "\n");
+}
+
+void Evolution::write_generation(const GenerationStats& stats, const GenerationTiming& timing) {
+  append_line(config_.out / "stats.csv", stats_csv_row(stats));
+  append_line(config_.out / "timing.csv", timing_csv_row(timing));
+  const auto best = std::find_if(state_.population.begin(), state_.population.end(),
+                                 [&](const Individual& i) { return i.id == stats.best_id; });
+  write_best(config_.out / "generations" / fmt::format("{:04d}.json", stats.generation), *best, stats.generation);
+  // The checkpoint last: a crash before this line leaves the previous generation's, and resume
+  // rewrites the tables from it.
+  save_checkpoint(checkpoint_path(config_.out), state_);
+}
+
+void Evolution::run(Evaluator& evaluator) {
+  const GaConfig& ga = config_.ga;
+  const int genome_length = layout_for(config_.evaluation.controller).genes();
+  for (int generation = state_.generations_done; generation < ga.generations; ++generation) {
+    board_.generation = generation;
+    board_.state = "evaluating";
+    // Breed on copies: an interrupted generation leaves the state as the checkpoint has it.
+    Random random = state_.random;
+    std::uint64_t next_id = state_.next_id;
+    std::vector<Individual> next;
+    if (generation == 0) {
+      next = random_population(ga.population, genome_length, random, next_id);
+    } else {
+      std::vector<Individual> sorted = state_.population;
+      sort_by_fitness(sorted);
+      std::vector<Individual> children = breed(sorted, ga, random, next_id);
+      next.assign(sorted.begin(), sorted.begin() + ga.survivors);
+      next.insert(next.end(), std::make_move_iterator(children.begin()), std::make_move_iterator(children.end()));
+    }
+
+    // Survivors keep their fitness; only the new genomes are evaluated.
+    std::vector<EvaluationTask> tasks;
+    std::vector<std::size_t> task_index;
+    for (std::size_t i = 0; i < next.size(); ++i) {
+      if (next[i].result) continue;
+      tasks.push_back({.genome_id = next[i].id, .generation = static_cast<std::uint32_t>(generation), .genes = next[i].genes});
+      task_index.push_back(i);
+    }
+    const auto started = std::chrono::steady_clock::now();
+    const std::vector<EvaluationResult> results = evaluator.evaluate(tasks);
+    const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    for (std::size_t k = 0; k < tasks.size(); ++k) next[task_index[k]].result = results[k];
+
+    state_.population = std::move(next);
+    state_.random = random;
+    state_.next_id = next_id;
+    state_.generations_done = generation + 1;
+    state_.evaluations_total += tasks.size();
+    const GenerationStats stats = compute_stats(generation, state_.population, static_cast<int>(tasks.size()));
+    const double wall = wall_before_session_ +
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start_).count();
+    const GenerationTiming timing{.generation = generation, .evaluations = static_cast<int>(tasks.size()),
+                                  .eval_seconds = eval_seconds, .wall_seconds = wall};
+    state_.stats.push_back(stats);
+    state_.timing.push_back(timing);
+    write_generation(stats, timing);
+
+    board_.best = stats.best;
+    board_.mean = stats.mean;
+    board_.median = stats.median;
+    for (const Individual& individual : state_.population) {
+      if (individual.id == stats.best_id) board_.best_genes = individual.genes;
+    }
+    ++board_.generations_this_session;
+    board_.generation = generation + 1;
+    const ProgressFigures figures = progress_figures(board_, evaluator.counters());
+    const EvaluatorCounters counters = evaluator.counters();
+    log::get()->info("generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals  {:.1f} evals/s  {} workers  ETA {:.0f} s",
+                     generation + 1, ga.generations, stats.best, stats.mean, stats.median, figures.evaluations_done,
+                     figures.evaluations_per_second, counters.workers_connected, figures.remaining_seconds);
+  }
+  board_.state = "finished";
+  board_.generation = ga.generations;
+  const auto best = std::max_element(state_.population.begin(), state_.population.end(),
+                                     [](const Individual& a, const Individual& b) { return a.fitness() < b.fitness(); });
+  write_best(config_.out / "best.json", *best, state_.generations_done - 1);
+}
+
+}  // namespace bipedevo

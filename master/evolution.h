@@ -1,0 +1,48 @@
+// One evolutionary run: generation 0 at random, then keep / breed / evaluate, writing the
+// output folder and a checkpoint after every generation.
+//
+// Output folder: config.json, stats.csv, timing.csv, generations/NNNN.json, best.json,
+// checkpoint.json (README.md, "Output folder").
+#pragma once
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+
+#include "master/evaluator.h"
+#include "master/master_config.h"
+#include "master/progress.h"
+#include "master/run_state.h"
+
+namespace bipedevo {
+
+// stats.csv's header and one row (deterministic columns only).
+[[nodiscard]] std::string stats_csv_header();
+[[nodiscard]] std::string stats_csv_row(const GenerationStats& stats);
+
+class Evolution {
+ public:
+  // Prepares the output folder: a fresh run refuses a folder that already holds a checkpoint;
+  // config.resume loads it (and refuses one made under another configuration).
+  // Throws std::runtime_error / std::invalid_argument with the reason.
+  Evolution(const MasterConfig& config, ProgressBoard& board);
+
+  // Runs to the last generation. Throws Interrupted (after the last complete generation's
+  // checkpoint is safely on disk) when the evaluator is interrupted.
+  void run(Evaluator& evaluator);
+
+  [[nodiscard]] const RunState& state() const { return state_; }
+
+ private:
+  void write_generation(const GenerationStats& stats, const GenerationTiming& timing);
+  void write_best(const std::filesystem::path& path, const Individual& best, int generation) const;
+  void rewrite_tables() const;
+
+  const MasterConfig& config_;
+  ProgressBoard& board_;
+  RunState state_;
+  std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
+  double wall_before_session_ = 0;
+};
+
+}  // namespace bipedevo

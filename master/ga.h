@@ -1,0 +1,75 @@
+// The genetic algorithm of Sec. 4: keep the best, tournament selection among them, one-point
+// crossover and mutation by uniform replacement, genes with two decimals. It never sees the
+// network: a generation's new genomes are scored by whatever Evaluator it is given.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "common/evaluation.h"
+#include "common/genome.h"
+#include "master/random.h"
+
+namespace bipedevo {
+
+// What the 50 mutated copies are copies of.
+enum class CopySource {
+  kSurvivors,   // tournament among the kept 100, like the crossover parents: default
+  kPopulation,  // tournament among the whole evaluated previous generation (200)
+};
+
+struct GaConfig {
+  int population = 200;
+  int generations = 300;
+  int survivors = 100;
+  int tournament_size = 3;
+  int crossover_pairs = 25;  // each gives two children
+  int mutated_copies = 50;
+  double mutations_per_genome = 7.0;  // mean gene replacements per new genome
+  bool mutate_crossover_children = true;  // "seven mutations for each new genome created"
+  CopySource copy_source = CopySource::kSurvivors;
+  std::uint64_t seed = 1;
+
+  // Throws std::invalid_argument naming the bad value (e.g. survivors + children != population).
+  void validate(int genome_length) const;
+  friend bool operator==(const GaConfig&, const GaConfig&) = default;
+};
+
+[[nodiscard]] std::string to_string(CopySource source);
+CopySource copy_source_from_string(const std::string& text);
+
+struct Individual {
+  std::uint64_t id = 0;           // unique within the run, in creation order
+  std::vector<double> genes;
+  std::string origin;             // "random", "crossover", "mutation"
+  std::optional<EvaluationResult> result;  // empty until evaluated
+
+  [[nodiscard]] double fitness() const { return result ? result->fitness : 0.0; }
+};
+
+// Best first; ties keep the earlier position (stable), so the order depends on nothing else.
+void sort_by_fitness(std::vector<Individual>& population);
+
+// Index of the fittest of `size` uniform draws (with replacement) from `pool` (sorted best first
+// or not: compares fitness, ties to the lower index).
+std::size_t tournament(std::span<const Individual> pool, int size, Random& random);
+
+// One-point crossover at `cut` in [1, n-1]: a's prefix + b's suffix, and b's prefix + a's suffix.
+std::pair<std::vector<double>, std::vector<double>> one_point_crossover(std::span<const double> a,
+                                                                        std::span<const double> b, std::size_t cut);
+
+// Replaces each gene with probability mean / n by a fresh uniform gene; returns the count.
+int mutate(std::vector<double>& genes, double mean_mutations, Random& random);
+
+// Random genomes of the given length (generation 0).
+std::vector<Individual> random_population(int size, int genome_length, Random& random, std::uint64_t& next_id);
+
+// The next generation's new genomes from an evaluated, sorted population: crossover children
+// first, then mutated copies. Survivors are population[0, survivors).
+std::vector<Individual> breed(std::span<const Individual> sorted_population, const GaConfig& config, Random& random,
+                              std::uint64_t& next_id);
+
+}  // namespace bipedevo

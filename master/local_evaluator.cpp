@@ -1,0 +1,32 @@
+#include "master/local_evaluator.h"
+
+#include <algorithm>
+#include <thread>
+
+namespace bipedevo {
+
+LocalEvaluator::LocalEvaluator(EvaluationSettings settings, int threads)
+    : settings_(std::move(settings)), threads_(std::max(1, threads)) {
+  settings_.model.validate();
+}
+
+std::vector<EvaluationResult> LocalEvaluator::evaluate(std::span<const EvaluationTask> tasks) {
+  std::vector<EvaluationResult> results(tasks.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i = next++; i < tasks.size(); i = next++) {
+      results[i] = evaluate_genome(tasks[i].genes, settings_.controller, settings_.model, settings_.steps);
+      ++done_;
+    }
+  };
+  std::vector<std::jthread> pool;
+  for (int t = 1; t < threads_; ++t) pool.emplace_back(work);
+  work();
+  return results;
+}
+
+EvaluatorCounters LocalEvaluator::counters() const {
+  return EvaluatorCounters{.evaluations_done = done_.load(), .workers_connected = static_cast<std::uint32_t>(threads_)};
+}
+
+}  // namespace bipedevo

@@ -1,0 +1,122 @@
+#include "master/master_config.h"
+
+#include <nlohmann/json.hpp>
+
+#include "common/digest.h"
+#include "common/model_options.h"
+
+namespace bipedevo {
+
+void MasterConfig::validate() const {
+  evaluation.model.validate();
+  ga.validate(layout_for(evaluation.controller).genes());
+  if (evaluation.steps < 1 || evaluation.steps > 10'000'000) {
+    throw std::invalid_argument("steps must be in [1, 10000000], got " + std::to_string(evaluation.steps));
+  }
+  if (bind.empty()) throw std::invalid_argument("--bind must name an endpoint, e.g. tcp://127.0.0.1:5555");
+  if (heartbeat_interval_ms < 10 || heartbeat_interval_ms > 60'000) {
+    throw std::invalid_argument("heartbeat interval must be in [10, 60000] ms, got " +
+                                std::to_string(heartbeat_interval_ms));
+  }
+  if (heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
+    throw std::invalid_argument("heartbeat timeout (" + std::to_string(heartbeat_timeout_ms) +
+                                " ms) must be at least twice the interval (" + std::to_string(heartbeat_interval_ms) +
+                                " ms)");
+  }
+  if (local_threads < 0 || local_threads > 1024) {
+    throw std::invalid_argument("local threads must be in [0, 1024], got " + std::to_string(local_threads));
+  }
+  if (out.empty()) throw std::invalid_argument("--out must name a folder");
+}
+
+void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir) {
+  app.set_config("--config", "", "TOML/INI file setting any flag (key = flag name without dashes); flags override it");
+  app.add_option_function<std::string>(
+         "--controller", [&c](const std::string& text) {
+           try {
+             c.evaluation.controller = controller_from_string(text);
+           } catch (const std::invalid_argument& error) {
+             throw CLI::ValidationError("--controller", error.what());
+           }
+         },
+         "decoupled (Sec. 3.1) or global (Sec. 3.2); default decoupled")
+      ->group("Run");
+  app.add_option("--population", c.ga.population, "population size (default 200)")->group("GA");
+  app.add_option("--generations", c.ga.generations, "generations, including the random first (default 300)")->group("GA");
+  app.add_option("--survivors", c.ga.survivors, "genomes kept each generation (default 100)")->group("GA");
+  app.add_option("--tournament-size", c.ga.tournament_size, "tournament size (default 3)")->group("GA");
+  app.add_option("--crossover-pairs", c.ga.crossover_pairs, "one-point crossings, two children each (default 25)")->group("GA");
+  app.add_option("--mutated-copies", c.ga.mutated_copies, "mutated copies per generation (default 50)")->group("GA");
+  app.add_option("--mutations-per-genome", c.ga.mutations_per_genome, "mean gene replacements per new genome (default 7)")
+      ->group("GA");
+  app.add_option("--mutate-crossover-children", c.ga.mutate_crossover_children,
+                 "also mutate crossover children (default true)")
+      ->group("GA");
+  app.add_option_function<std::string>(
+         "--copy-source",
+         [&c](const std::string& text) {
+           try {
+             c.ga.copy_source = copy_source_from_string(text);
+           } catch (const std::invalid_argument& error) {
+             throw CLI::ValidationError("--copy-source", error.what());
+           }
+         },
+         "mutated copies drawn from survivors or population (default survivors)")
+      ->group("GA");
+  app.add_option("--seed", c.ga.seed, "random seed: the run is a function of seed and configuration (default 1)")->group("GA");
+  app.add_option("--steps", c.evaluation.steps, "simulation steps per evaluation (default 2000)")->group("Run");
+  app.add_option("--out", c.out, "output folder (default bipedevo-run)")->group("Run");
+  app.add_option("--resume", resume_dir, "continue the run in this folder from its last checkpoint")->group("Run");
+  app.add_option("--bind", c.bind, "endpoint workers connect to (default tcp://127.0.0.1:5555)")->group("Service");
+  app.add_option("--status-bind", c.status_bind, "endpoint answering progress requests, \"\" for none (default tcp://127.0.0.1:5556)")
+      ->group("Service");
+  app.add_option("--heartbeat-interval-ms", c.heartbeat_interval_ms, "heartbeat period (default 1000)")->group("Service");
+  app.add_option("--heartbeat-timeout-ms", c.heartbeat_timeout_ms,
+                 "a worker silent this long is dropped and its work re-sent (default 5000)")
+      ->group("Service");
+  app.add_option("--local-threads", c.local_threads, "evaluate in-process on N threads instead of workers (default 0)")
+      ->group("Service");
+  app.add_option("--log-level", c.log_level, "trace, debug, info, warn, error (default info)")->group("Service");
+  add_model_options(app, c.evaluation.model);
+}
+
+nlohmann::json to_json(const MasterConfig& c) {
+  return {{"run_id", run_id(c)},
+          {"results_fingerprint", results_fingerprint(c)},
+          {"controller", to_string(c.evaluation.controller)},
+          {"steps", c.evaluation.steps},
+          {"ga",
+           {{"population", c.ga.population},
+            {"generations", c.ga.generations},
+            {"survivors", c.ga.survivors},
+            {"tournament_size", c.ga.tournament_size},
+            {"crossover_pairs", c.ga.crossover_pairs},
+            {"mutated_copies", c.ga.mutated_copies},
+            {"mutations_per_genome", c.ga.mutations_per_genome},
+            {"mutate_crossover_children", c.ga.mutate_crossover_children},
+            {"copy_source", to_string(c.ga.copy_source)},
+            {"seed", c.ga.seed}}},
+          {"model", c.evaluation.model},
+          {"settings_fingerprint", settings_fingerprint(c.evaluation.model)},
+          {"service",
+           {{"bind", c.bind},
+            {"status_bind", c.status_bind},
+            {"heartbeat_interval_ms", c.heartbeat_interval_ms},
+            {"heartbeat_timeout_ms", c.heartbeat_timeout_ms},
+            {"local_threads", c.local_threads}}}};
+}
+
+std::string results_fingerprint(const MasterConfig& config) {
+  nlohmann::json j = to_json(config);
+  j.erase("service");
+  j.erase("run_id");
+  j.erase("results_fingerprint");
+  j["ga"].erase("generations");
+  return digest_hex(j.dump());
+}
+
+std::string run_id(const MasterConfig& config) {
+  return to_string(config.evaluation.controller) + "-seed" + std::to_string(config.ga.seed);
+}
+
+}  // namespace bipedevo

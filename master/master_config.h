@@ -1,0 +1,44 @@
+// bipedevo-master's one configuration: the GA, the evaluation, the service. Parsed and
+// validated in main (flags override the --config file), passed down by const&.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json_fwd.hpp>
+
+#include "master/evaluator.h"
+#include "master/ga.h"
+
+namespace bipedevo {
+
+struct MasterConfig {
+  GaConfig ga;
+  EvaluationSettings evaluation;
+  std::string bind = "tcp://127.0.0.1:5555";         // workers connect here
+  std::string status_bind = "tcp://127.0.0.1:5556";  // progress requests; "" for none
+  std::filesystem::path out = "bipedevo-run";
+  bool resume = false;
+  int heartbeat_interval_ms = 1000;
+  int heartbeat_timeout_ms = 5000;  // a worker silent this long is gone; its work is re-sent
+  int local_threads = 0;            // > 0: evaluate in this process, no workers
+  std::string log_level = "info";
+
+  // Throws std::invalid_argument naming the bad value.
+  void validate() const;
+};
+
+// Adds every flag; `resume_dir` receives --resume DIR.
+void add_master_options(CLI::App& app, MasterConfig& config, std::string& resume_dir);
+
+// The effective configuration as written to config.json.
+nlohmann::json to_json(const MasterConfig& config);
+
+// Digest of what shapes a run's results (GA except the generation count, controller, steps,
+// model): resuming under another configuration is refused.
+[[nodiscard]] std::string results_fingerprint(const MasterConfig& config);
+
+[[nodiscard]] std::string run_id(const MasterConfig& config);
+
+}  // namespace bipedevo

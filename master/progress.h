@@ -1,0 +1,39 @@
+// What the run has reached, as the progress socket and the progress line report it. Written by
+// the run between generations, read by the status server on the same thread.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "master/evaluator.h"
+
+namespace bipedevo {
+
+struct ProgressBoard {
+  std::string run_id;
+  std::string controller;
+  int generation = 0;   // being evaluated; == generations when finished
+  int generations = 0;
+  int generations_this_session = 0;  // completed since this process started (for the ETA)
+  double best = std::numeric_limits<double>::quiet_NaN();
+  double mean = std::numeric_limits<double>::quiet_NaN();
+  double median = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> best_genes;
+  std::uint64_t evaluations_before_session = 0;  // done by earlier sessions (resume)
+  std::string state = "starting";
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+};
+
+// The figures of a progress reply, from the board and the evaluator's live counters.
+struct ProgressFigures {
+  std::uint64_t evaluations_done = 0;
+  double evaluations_per_second = 0;
+  double elapsed_seconds = 0;
+  double remaining_seconds = -1;
+};
+[[nodiscard]] ProgressFigures progress_figures(const ProgressBoard& board, const EvaluatorCounters& counters);
+
+}  // namespace bipedevo

@@ -1,0 +1,57 @@
+// What a run has done so far: the evaluated population, the random engine, the statistics of
+// every generation. Saved after every generation as the checkpoint, from which --resume goes on
+// exactly as if the run had never stopped.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "common/evaluation.h"
+#include "master/ga.h"
+#include "master/random.h"
+
+namespace bipedevo {
+
+// One row of stats.csv: deterministic (same seed and configuration, same row).
+struct GenerationStats {
+  int generation = 0;
+  double best = 0, mean = 0, median = 0, worst = 0;
+  int evaluations = 0;  // genomes evaluated in this generation (survivors are not re-evaluated)
+  std::array<int, kStopReasonCount> stops{};  // stop reasons across the whole population
+  std::uint64_t best_id = 0;
+};
+
+// One row of timing.csv: wall-clock figures, which differ from run to run.
+struct GenerationTiming {
+  int generation = 0;
+  int evaluations = 0;
+  double eval_seconds = 0;  // wall time the evaluator took
+  double wall_seconds = 0;  // since the run (or its first start) began
+};
+
+struct RunState {
+  std::string run_id;
+  std::string config_fingerprint;  // of everything that shapes results; resume refuses a mismatch
+  int generations_done = 0;        // generations [0, generations_done) are complete
+  Random random{1};
+  std::uint64_t next_id = 0;
+  std::vector<Individual> population;  // evaluated, in the order bred (survivors, then children)
+  std::vector<GenerationStats> stats;
+  std::vector<GenerationTiming> timing;
+  std::uint64_t evaluations_total = 0;
+};
+
+[[nodiscard]] GenerationStats compute_stats(int generation, const std::vector<Individual>& population, int evaluations);
+
+// Checkpoint file: JSON with a checksum over its content. save is atomic (write, fsync, rename).
+void save_checkpoint(const std::filesystem::path& path, const RunState& state);
+// Throws std::runtime_error naming the path and the problem: missing, truncated, corrupt
+// (checksum mismatch), or inconsistent.
+RunState load_checkpoint(const std::filesystem::path& path);
+
+}  // namespace bipedevo

@@ -1,0 +1,104 @@
+// The ZeroMQ evaluator: a ROUTER socket that leases genomes to workers (proto/README.md).
+// Workers announce a capacity (their credit window); each gets up to that many requests in
+// flight. A worker silent for heartbeat_timeout_ms is dropped and its leases re-queued, so no
+// genome is lost; results land by genome id, so their arrival order does not matter.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <deque>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <zmq.hpp>
+
+#include "common/wire_codec.h"
+#include "master/evaluator.h"
+
+namespace bipedevo {
+
+// Another socket served by the dispatcher's poll loop (the progress server).
+class PollParticipant {
+ public:
+  virtual ~PollParticipant() = default;
+  virtual zmq::socket_t& socket() = 0;
+  virtual void on_readable() = 0;
+};
+
+struct DispatcherConfig {
+  std::string bind = "tcp://127.0.0.1:5555";
+  std::string run_id;
+  int heartbeat_interval_ms = 1000;
+  int heartbeat_timeout_ms = 5000;
+};
+
+// Counts of everything the dispatcher refused or ignored (logged as they happen).
+struct DispatcherIncidents {
+  std::uint64_t malformed_messages = 0;
+  std::uint64_t unexpected_messages = 0;  // valid but not something a master accepts
+  std::uint64_t unknown_workers = 0;      // messages from peers that never said hello
+  std::uint64_t late_results = 0;         // for genomes already done or never asked of the sender
+  std::uint64_t worker_errors = 0;        // workers that could not evaluate a request
+  std::uint64_t workers_lost = 0;         // dropped after the heartbeat timeout
+  std::uint64_t redispatched = 0;         // leases re-queued
+};
+
+class ZmqDispatcher final : public Evaluator {
+ public:
+  // Binds at once; throws std::runtime_error naming the endpoint if it cannot (e.g. in use).
+  ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, EvaluationSettings settings,
+                const std::atomic<bool>& stop_requested);
+
+  // The bound endpoint, with the port the system chose for "tcp://127.0.0.1:*".
+  [[nodiscard]] std::string endpoint() const;
+  void add_participant(PollParticipant& participant);
+
+  std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) override;
+  [[nodiscard]] EvaluatorCounters counters() const override;
+  [[nodiscard]] const DispatcherIncidents& incidents() const { return incidents_; }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct Worker {
+    std::string name;
+    std::uint32_t capacity = 1;
+    std::set<std::uint64_t> leases;
+    Clock::time_point last_seen;
+  };
+
+  void poll_once(std::chrono::milliseconds timeout);
+  void handle(const std::string& identity, const std::string& payload);
+  void on_result(const std::string& identity, Worker& worker, const wire::Result& result);
+  void dispatch();
+  void housekeeping();
+  void drop_worker(const std::string& identity, const char* why);
+  bool send(const std::string& identity, const wire::Message& message);
+  [[nodiscard]] std::string build_request(const EvaluationTask& task) const;
+
+  DispatcherConfig config_;
+  EvaluationSettings settings_;
+  std::string model_json_;
+  const std::atomic<bool>& stop_requested_;
+  zmq::socket_t router_;
+  std::vector<PollParticipant*> participants_;
+  std::map<std::string, Worker> workers_;
+  Clock::time_point last_heartbeat_ = Clock::now();
+  Clock::time_point last_waiting_log_{};
+
+  // The batch being evaluated.
+  std::span<const EvaluationTask> tasks_;
+  std::vector<std::optional<EvaluationResult>> results_;
+  std::unordered_map<std::uint64_t, std::size_t> index_of_;
+  std::unordered_map<std::uint64_t, std::set<std::string>> asked_;  // genome -> workers sent it
+  std::deque<std::size_t> queue_;
+  std::size_t pending_ = 0;
+
+  std::uint64_t done_ = 0;
+  DispatcherIncidents incidents_;
+};
+
+}  // namespace bipedevo

@@ -1,0 +1,2 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)

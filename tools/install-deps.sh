@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs everything bipedevo needs on a fresh Debian 12 machine. Idempotent:
+# packages already present are skipped, so a second run costs ~1 s.
+set -euo pipefail
+
+# The design card's libraries, the build tools, and the few extras named in README.md:
+# CLI11 (flags + config file), nlohmann-json (JSON files), matplotlib (figures).
+packages=(
+  build-essential cmake pkg-config
+  libode-dev libeigen3-dev cppzmq-dev libzmq3-dev
+  libprotobuf-dev protobuf-compiler libspdlog-dev libgtest-dev libbenchmark-dev
+  libcli11-dev nlohmann-json3-dev
+  python3-matplotlib python3-numpy
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+[ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,89 @@
+// bipedevo-status: asks a running master for its progress and prints a table or JSON.
+#include <cmath>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <zmq.hpp>
+
+#include "common/wire_codec.h"
+
+namespace {
+
+nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+
+nlohmann::json to_json(const bipedevo::wire::ProgressReply& p) {
+  return {{"run_id", p.run_id},
+          {"controller", p.controller},
+          {"state", p.state},
+          {"generation", p.generation},
+          {"generations", p.generations},
+          {"best_fitness", number_or_null(p.best_fitness)},
+          {"mean_fitness", number_or_null(p.mean_fitness)},
+          {"median_fitness", number_or_null(p.median_fitness)},
+          {"evaluations_done", p.evaluations_done},
+          {"evaluations_per_second", p.evaluations_per_second},
+          {"evaluations_in_flight", p.evaluations_in_flight},
+          {"evaluations_queued", p.evaluations_queued},
+          {"workers_connected", p.workers_connected},
+          {"elapsed_seconds", p.elapsed_seconds},
+          {"remaining_seconds", p.remaining_seconds < 0 ? nlohmann::json() : nlohmann::json(p.remaining_seconds)},
+          {"best_genes", p.best_genes}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bipedevo-status: progress of a running bipedevo-master"};
+  std::string endpoint = "tcp://127.0.0.1:5556";
+  bool json = false, genes = false;
+  int timeout_ms = 3000;
+  app.add_option("--connect", endpoint, "the master's --status-bind endpoint (default tcp://127.0.0.1:5556)");
+  app.add_flag("--json", json, "print one JSON object");
+  app.add_flag("--best-genome", genes, "include the best genome's genes");
+  app.add_option("--timeout-ms", timeout_ms, "give up after this long (default 3000)");
+  CLI11_PARSE(app, argc, argv);
+
+  zmq::context_t context;
+  zmq::socket_t socket(context, zmq::socket_type::req);
+  socket.set(zmq::sockopt::linger, 0);
+  try {
+    socket.connect(endpoint);
+  } catch (const zmq::error_t& error) {
+    std::cerr << "bipedevo-status: cannot connect to " << endpoint << ": " << error.what() << "\n";
+    return 2;
+  }
+  socket.send(zmq::buffer(bipedevo::wire::encode(bipedevo::wire::ProgressRequest{genes})), zmq::send_flags::none);
+  std::vector<zmq::pollitem_t> items{{socket.handle(), 0, ZMQ_POLLIN, 0}};
+  zmq::poll(items, std::chrono::milliseconds(timeout_ms));
+  zmq::message_t message;
+  if (!(items[0].revents & ZMQ_POLLIN) || !socket.recv(message, zmq::recv_flags::dontwait)) {
+    std::cerr << "bipedevo-status: no answer from " << endpoint << " within " << timeout_ms << " ms\n";
+    return 1;
+  }
+  const auto decoded = bipedevo::wire::decode(message.to_string_view());
+  const auto* reply = decoded.message ? std::get_if<bipedevo::wire::ProgressReply>(&*decoded.message) : nullptr;
+  if (reply == nullptr) {
+    std::cerr << "bipedevo-status: unexpected answer from " << endpoint << ": "
+              << (decoded.message ? bipedevo::wire::kind(*decoded.message) : decoded.error) << "\n";
+    return 1;
+  }
+  if (json) {
+    std::cout << to_json(*reply).dump() << "\n";
+    return 0;
+  }
+  const auto& p = *reply;
+  std::cout << fmt::format("run          {} ({})\n", p.run_id, p.controller)
+            << fmt::format("state        {}\n", p.state)
+            << fmt::format("generation   {} / {}\n", p.generation, p.generations)
+            << fmt::format("fitness      best {:.3f}  mean {:.3f}  median {:.3f}\n", p.best_fitness, p.mean_fitness,
+                           p.median_fitness)
+            << fmt::format("evaluations  {} done, {:.1f}/s, {} in flight, {} queued\n", p.evaluations_done,
+                           p.evaluations_per_second, p.evaluations_in_flight, p.evaluations_queued)
+            << fmt::format("workers      {}\n", p.workers_connected)
+            << fmt::format("time         {:.0f} s elapsed, {}\n", p.elapsed_seconds,
+                           p.remaining_seconds < 0 ? std::string("remaining unknown")
+                                                   : fmt::format("{:.0f} s remaining", p.remaining_seconds));
+  return 0;
+}

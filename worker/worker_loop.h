@@ -1,0 +1,28 @@
+// The worker's side of the protocol (proto/README.md): a DEALER that says hello, evaluates what
+// it is sent on N threads, returns results, heartbeats, and reconnects with back-off when the
+// master goes silent. It keeps no state that matters: kill it at any time.
+#pragma once
+
+#include <atomic>
+#include <string>
+
+namespace bipedevo {
+
+struct WorkerConfig {
+  std::string connect = "tcp://127.0.0.1:5555";
+  int threads = 1;
+  int window_per_thread = 2;        // requests in flight per thread (hides the round trip)
+  int heartbeat_interval_ms = 1000;
+  int heartbeat_timeout_ms = 5000;  // master silent this long: reconnect
+  int reconnect_min_ms = 100;
+  int reconnect_max_ms = 5000;
+  int max_runtime_s = 0;            // > 0: exit after this long (tests, batch systems)
+  std::string log_level = "info";
+
+  void validate() const;
+};
+
+// Runs until stop_requested becomes true (or max_runtime_s passes). Returns the exit code.
+int run_worker(const WorkerConfig& config, const std::atomic<bool>& stop_requested);
+
+}  // namespace bipedevo

@@ -1,0 +1,102 @@
+#include "worker/worker_main.h"
+
+#include <csignal>
+#include <iostream>
+#include <optional>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "common/evaluation.h"
+#include "common/logging.h"
+#include "common/model_options.h"
+#include "common/trace_csv.h"
+#include "worker/worker_loop.h"
+
+namespace bipedevo {
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+
+void on_signal(int) { g_stop_requested = true; }
+
+// --eval: one genome file, under its recorded settings unless flags override them.
+int evaluate_file(const std::string& path, int steps, const std::string& trace_path, const ModelConfig& flags_model,
+                  bool model_flags_given) {
+  const GenomeFile genome = load_genome_file(path);
+  ModelConfig model = genome.settings && !model_flags_given ? *genome.settings : flags_model;
+  model.validate();
+  const bool settings_match = !genome.settings || *genome.settings == model;
+  if (!settings_match) {
+    std::cerr << "bipedevo-worker: warning: " << path << " was evolved under settings "
+              << settings_fingerprint(*genome.settings) << ", evaluating under " << settings_fingerprint(model)
+              << ": its fitness may not carry over\n";
+  }
+  std::optional<TraceCsvWriter> trace;
+  if (!trace_path.empty()) trace.emplace(trace_path);
+  const EvaluationResult result =
+      evaluate_genome(genome.genes, genome.controller, model, steps, trace ? &*trace : nullptr);
+  nlohmann::json out = {{"fitness", result.fitness},
+                        {"steps", result.steps},
+                        {"stop", to_string(result.stop)},
+                        {"controller", to_string(genome.controller)},
+                        {"settings_fingerprint", settings_fingerprint(model)},
+                        {"settings_match", settings_match}};
+  std::cout << out.dump() << std::endl;
+  return 0;
+}
+
+}  // namespace
+
+int worker_main(int argc, char** argv) {
+  CLI::App app{"bipedevo-worker: evaluates biped genomes for a bipedevo-master, or one genome file with --eval"};
+  WorkerConfig config;
+  std::string eval_path, trace_path;
+  int steps = 2000;
+  ModelConfig model;
+  auto* connect = app.add_option("--connect", config.connect, "master endpoint, e.g. tcp://127.0.0.1:5555");
+  auto* eval = app.add_option("--eval", eval_path, "evaluate this genome file (JSON) and print the result");
+  connect->excludes(eval);
+  app.add_option("--steps", steps, "with --eval: simulation steps (default 2000)");
+  app.add_option("--trace", trace_path, "with --eval: write a per-step CSV trace here");
+  app.add_option("--threads", config.threads, "evaluation threads (default 1)");
+  app.add_option("--window", config.window_per_thread, "requests in flight per thread (default 2)");
+  app.add_option("--heartbeat-interval-ms", config.heartbeat_interval_ms, "heartbeat period (default 1000)");
+  app.add_option("--heartbeat-timeout-ms", config.heartbeat_timeout_ms, "master silent this long: reconnect (default 5000)");
+  app.add_option("--reconnect-max-ms", config.reconnect_max_ms, "longest back-off between reconnections (default 5000)");
+  app.add_option("--max-runtime-s", config.max_runtime_s, "exit after this many seconds (default 0: never)");
+  app.add_option("--log-level", config.log_level, "trace, debug, info, warn, error (default info)");
+  const std::vector<CLI::Option*> model_options = add_model_options(app, model);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    return app.exit(error);
+  }
+  try {
+    log::init("worker", log::level_from_string(config.log_level));
+    if (!eval_path.empty()) {
+      if (steps < 1) throw std::invalid_argument("--steps must be at least 1, got " + std::to_string(steps));
+      bool model_flags_given = false;
+      for (const CLI::Option* option : model_options) model_flags_given |= option->count() > 0;
+      return evaluate_file(eval_path, steps, trace_path, model, model_flags_given);
+    }
+    if (connect->count() == 0) throw std::invalid_argument("give --connect ENDPOINT (serve a master) or --eval FILE");
+    config.validate();
+  } catch (const std::exception& error) {
+    std::cerr << "bipedevo-worker: " << error.what() << "\n";
+    return 2;
+  }
+  struct sigaction action {};
+  action.sa_handler = &on_signal;
+  sigemptyset(&action.sa_mask);
+  sigaction(SIGINT, &action, nullptr);
+  sigaction(SIGTERM, &action, nullptr);
+  try {
+    return run_worker(config, g_stop_requested);
+  } catch (const std::exception& error) {
+    std::cerr << "bipedevo-worker: " << error.what() << "\n";
+    return 1;
+  }
+}
+
+}  // namespace bipedevo
