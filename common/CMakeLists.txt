@@ -17,4 +17,5 @@ add_library(bipedevo::common ALIAS bipedevo_common)
 target_include_directories(bipedevo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bipedevo_common
   PUBLIC PkgConfig::ODE Eigen3::Eigen spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
-  PRIVATE bipedevo::proto bipedevo_warnings)
+  PRIVATE bipedevo_warnings
+  PUBLIC bipedevo::proto)

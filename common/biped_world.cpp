@@ -53,7 +53,10 @@ Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 BipedWorld::BipedWorld(const BipedModel& model) : model_(&model) {
   ensure_ode_ready_for_this_thread();
   const ModelConfig& c = model.config;
+  threading_.reset(dThreadingAllocateSelfThreadedImplementation());
   world_.reset(dWorldCreate());
+  dWorldSetStepThreadingImplementation(world_.get(), dThreadingImplementationGetFunctions(threading_.get()),
+                                       threading_.get());
   contacts_.reset(dJointGroupCreate(0));
   ground_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
   dWorldSetGravity(world_.get(), 0, 0, -c.gravity_ul_per_s2);
@@ -240,6 +243,8 @@ void BipedWorld::step() {
 }
 
 void BipedWorld::push_waist(const Vec3& force) { dBodyAddForce(waist_, force.x, force.y, force.z); }
+
+void BipedWorld::twist_waist(const Vec3& torque) { dBodyAddTorque(waist_, torque.x, torque.y, torque.z); }
 
 BipedState BipedWorld::state() const {
   BipedState s;

@@ -46,8 +46,10 @@ class BipedWorld {
   // Positions, angles and contacts as of the last step (contacts false before the first).
   [[nodiscard]] BipedState state() const;
 
-  // Pushes the waist with a force (world frame) during the next step only (robustness tests).
+  // Pushes the waist with a force / turns it with a torque (world frame) during the next step
+  // only: robustness studies and the early-stop tests.
   void push_waist(const Vec3& force);
+  void twist_waist(const Vec3& torque);
 
   [[nodiscard]] const BipedModel& model() const { return *model_; }
 
@@ -67,6 +69,7 @@ class BipedWorld {
   [[nodiscard]] double joint_velocity(const Leg& leg, LegJoint joint) const;
 
   const BipedModel* model_;
+  ThreadingHandle threading_;  // outlives the world, which uses it
   WorldHandle world_;
   JointGroupHandle contacts_;
   GeomHandle ground_;

@@ -5,6 +5,7 @@
 #include <type_traits>
 
 #include <ode/ode.h>
+#include <ode/threading_impl.h>
 
 namespace bipedevo {
 
@@ -18,10 +19,17 @@ struct GeomDeleter {
   void operator()(dxGeom* geom) const { dGeomDestroy(geom); }
 };
 
+struct ThreadingDeleter {
+  void operator()(dxThreadingImplementation* threading) const { dThreadingFreeImplementation(threading); }
+};
+
 // Bodies and joints belong to their world and go with it.
 using WorldHandle = std::unique_ptr<dxWorld, WorldDeleter>;
 using JointGroupHandle = std::unique_ptr<dxJointGroup, JointGroupDeleter>;
 using GeomHandle = std::unique_ptr<dxGeom, GeomDeleter>;
+// ODE's default stepping "threading" is one process-wide object that concurrent worlds corrupt
+// (an assertion in ReleaseAJob); every world gets its own self-threaded implementation.
+using ThreadingHandle = std::unique_ptr<dxThreadingImplementation, ThreadingDeleter>;
 
 // Initialises ODE once per process (thread-safe, idempotent) and routes ODE's messages to the
 // log; then allocates ODE's data for the calling thread. Call at the start of every thread that

@@ -80,10 +80,11 @@ void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir)
   add_model_options(app, c.evaluation.model);
 }
 
-nlohmann::json to_json(const MasterConfig& c) {
-  return {{"run_id", run_id(c)},
-          {"results_fingerprint", results_fingerprint(c)},
-          {"controller", to_string(c.evaluation.controller)},
+namespace {
+
+// Everything that shapes a run's results.
+nlohmann::json results_json(const MasterConfig& c) {
+  return {{"controller", to_string(c.evaluation.controller)},
           {"steps", c.evaluation.steps},
           {"ga",
            {{"population", c.ga.population},
@@ -97,21 +98,55 @@ nlohmann::json to_json(const MasterConfig& c) {
             {"copy_source", to_string(c.ga.copy_source)},
             {"seed", c.ga.seed}}},
           {"model", c.evaluation.model},
-          {"settings_fingerprint", settings_fingerprint(c.evaluation.model)},
-          {"service",
-           {{"bind", c.bind},
-            {"status_bind", c.status_bind},
-            {"heartbeat_interval_ms", c.heartbeat_interval_ms},
-            {"heartbeat_timeout_ms", c.heartbeat_timeout_ms},
-            {"local_threads", c.local_threads}}}};
+          {"settings_fingerprint", settings_fingerprint(c.evaluation.model)}};
+}
+
+}  // namespace
+
+nlohmann::json to_json(const MasterConfig& c) {
+  nlohmann::json j = results_json(c);
+  j["run_id"] = run_id(c);
+  j["results_fingerprint"] = results_fingerprint(c);
+  j["service"] = {{"bind", c.bind},
+                  {"status_bind", c.status_bind},
+                  {"heartbeat_interval_ms", c.heartbeat_interval_ms},
+                  {"heartbeat_timeout_ms", c.heartbeat_timeout_ms},
+                  {"local_threads", c.local_threads}};
+  return j;
+}
+
+MasterConfig master_config_from_json(const nlohmann::json& j) {
+  try {
+    MasterConfig c;
+    c.evaluation.controller = controller_from_string(j.at("controller").get<std::string>());
+    c.evaluation.steps = j.at("steps").get<int>();
+    const auto& ga = j.at("ga");
+    c.ga.population = ga.at("population").get<int>();
+    c.ga.generations = ga.at("generations").get<int>();
+    c.ga.survivors = ga.at("survivors").get<int>();
+    c.ga.tournament_size = ga.at("tournament_size").get<int>();
+    c.ga.crossover_pairs = ga.at("crossover_pairs").get<int>();
+    c.ga.mutated_copies = ga.at("mutated_copies").get<int>();
+    c.ga.mutations_per_genome = ga.at("mutations_per_genome").get<double>();
+    c.ga.mutate_crossover_children = ga.at("mutate_crossover_children").get<bool>();
+    c.ga.copy_source = copy_source_from_string(ga.at("copy_source").get<std::string>());
+    c.ga.seed = ga.at("seed").get<std::uint64_t>();
+    c.evaluation.model = j.at("model").get<ModelConfig>();
+    const auto& service = j.at("service");
+    c.bind = service.at("bind").get<std::string>();
+    c.status_bind = service.at("status_bind").get<std::string>();
+    c.heartbeat_interval_ms = service.at("heartbeat_interval_ms").get<int>();
+    c.heartbeat_timeout_ms = service.at("heartbeat_timeout_ms").get<int>();
+    c.local_threads = service.at("local_threads").get<int>();
+    return c;
+  } catch (const nlohmann::json::exception& error) {
+    throw std::invalid_argument(std::string("config.json: ") + error.what());
+  }
 }
 
 std::string results_fingerprint(const MasterConfig& config) {
-  nlohmann::json j = to_json(config);
-  j.erase("service");
-  j.erase("run_id");
-  j.erase("results_fingerprint");
-  j["ga"].erase("generations");
+  nlohmann::json j = results_json(config);
+  j["ga"].erase("generations");  // a run may be resumed with more generations
   return digest_hex(j.dump());
 }
 

@@ -32,8 +32,11 @@ struct MasterConfig {
 // Adds every flag; `resume_dir` receives --resume DIR.
 void add_master_options(CLI::App& app, MasterConfig& config, std::string& resume_dir);
 
-// The effective configuration as written to config.json.
+// The effective configuration as written to config.json, and back (for --resume DIR, which
+// starts from DIR/config.json; flags given then override it). from_json throws
+// std::invalid_argument naming a missing or mistyped field.
 nlohmann::json to_json(const MasterConfig& config);
+MasterConfig master_config_from_json(const nlohmann::json& j);
 
 // Digest of what shapes a run's results (GA except the generation count, controller, steps,
 // model): resuming under another configuration is refused.

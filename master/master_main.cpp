@@ -6,6 +6,7 @@
 #include <memory>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
 #include "common/json_file.h"
@@ -32,21 +33,15 @@ void install_signal_handlers() {
   sigaction(SIGUSR1, &action, nullptr);  // Slurm's warning before the time limit
 }
 
-// --resume DIR without --config reads DIR/config.toml, the flags of the run being resumed.
-std::vector<std::string> with_resume_config(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  std::string resume;
-  bool has_config = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    if (args[i] == "--config" || args[i].starts_with("--config=")) has_config = true;
-    if (args[i] == "--resume" && i + 1 < args.size()) resume = args[i + 1];
-    if (args[i].starts_with("--resume=")) resume = args[i].substr(9);
+// The folder given with --resume, if any (looked up before parsing: its config.json is the
+// starting point that the other flags then override).
+std::string resume_folder(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--resume" && i + 1 < argc) return argv[i + 1];
+    if (arg.starts_with("--resume=")) return arg.substr(9);
   }
-  if (!resume.empty() && !has_config && std::filesystem::exists(std::filesystem::path(resume) / "config.toml")) {
-    args.push_back("--config");
-    args.push_back((std::filesystem::path(resume) / "config.toml").string());
-  }
-  return args;
+  return "";
 }
 
 }  // namespace
@@ -54,15 +49,21 @@ std::vector<std::string> with_resume_config(int argc, char** argv) {
 int master_main(int argc, char** argv) {
   MasterConfig config;
   std::string resume_dir;
+  if (const std::string folder = resume_folder(argc, argv); !folder.empty()) {
+    try {
+      config = master_config_from_json(read_json_file(std::filesystem::path(folder) / "config.json"));
+    } catch (const std::exception& error) {
+      std::cerr << "bipedevo-master: cannot resume " << folder << ": " << error.what() << "\n";
+      return 2;
+    }
+  }
   CLI::App app{"bipedevo-master: evolves biped rhythm generators (Paul, \"Bilateral Decoupling\"), "
                "sending genomes to bipedevo-worker processes over ZeroMQ"};
-  app.option_defaults()->always_capture_default();
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   add_master_options(app, config, resume_dir);
   app.get_option("--resume")->configurable(false);
   try {
-    std::vector<std::string> args = with_resume_config(argc, argv);
-    std::reverse(args.begin(), args.end());  // CLI11 parses a reversed vector
-    app.parse(args);
+    app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error);
   }
@@ -83,7 +84,6 @@ int master_main(int argc, char** argv) {
   try {
     ProgressBoard board;
     Evolution evolution(config, board);
-    write_file_atomically(config.out / "config.toml", app.config_to_str(true, false));
 
     zmq::context_t context;
     std::unique_ptr<Evaluator> evaluator;

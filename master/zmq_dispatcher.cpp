@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/logging.h"
+#include "common/zmq_poll.h"
 
 namespace bipedevo {
 namespace {
@@ -85,7 +86,7 @@ std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const Evaluation
 void ZmqDispatcher::poll_once(std::chrono::milliseconds timeout) {
   std::vector<zmq::pollitem_t> items{{router_.handle(), 0, ZMQ_POLLIN, 0}};
   for (PollParticipant* p : participants_) items.push_back({p->socket().handle(), 0, ZMQ_POLLIN, 0});
-  zmq::poll(items, timeout);
+  poll_interruptible(items, timeout);
   if (items[0].revents & ZMQ_POLLIN) {
     // Drain what is there, one message at a time.
     for (;;) {

@@ -1,2 +1,25 @@
 include(GoogleTest)
 find_package(GTest REQUIRED)
+
+# Unit tests, one binary; tests mirror the source folders.
+add_executable(bipedevo_tests
+  test_main.cpp
+  common/biped_test.cpp
+  common/genome_test.cpp
+  common/rhythm_generator_test.cpp
+  common/wire_codec_test.cpp
+  master/ga_test.cpp
+  master/run_state_test.cpp)
+target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(bipedevo_tests PRIVATE bipedevo::master GTest::gtest GTest::gmock)
+gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+# End-to-end tests: real master and worker processes.
+add_test(NAME service_e2e
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/service_test.sh $<TARGET_FILE:bipedevo-master>
+          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
+set_tests_properties(service_e2e PROPERTIES LABELS e2e TIMEOUT 600)
+add_test(NAME cli_e2e
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:bipedevo-master>
+          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
+set_tests_properties(cli_e2e PROPERTIES LABELS e2e TIMEOUT 300)

@@ -12,6 +12,7 @@
 #include <zmq_addon.hpp>
 
 #include "common/logging.h"
+#include "common/zmq_poll.h"
 #include "common/wire_codec.h"
 #include "worker/evaluation_pool.h"
 
@@ -66,7 +67,7 @@ class WorkerLoop {
         break;
       }
       std::vector<zmq::pollitem_t> items{{dealer_->handle(), 0, ZMQ_POLLIN, 0}, {results_.handle(), 0, ZMQ_POLLIN, 0}};
-      zmq::poll(items, std::chrono::milliseconds(config_.heartbeat_interval_ms / 2));
+      poll_interruptible(items, std::chrono::milliseconds(config_.heartbeat_interval_ms / 2));
       if (items[0].revents & ZMQ_POLLIN) {
         drain_master();
         backoff_ms = config_.reconnect_min_ms;

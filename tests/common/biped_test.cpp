@@ -1,0 +1,227 @@
+// The biped as a physical system: standing, stops, early stops, symmetry, determinism, and
+// that the body can walk at all under open-loop commands.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "common/evaluation.h"
+#include "common/open_loop.h"
+#include "common/trace_csv.h"
+
+namespace bipedevo {
+namespace {
+
+const Morphology kMidMorphology{.lower_leg_radius_ul = 0.1, .lower_leg_mass_um = 0.25, .upper_leg_radius_ul = 0.1,
+                                .upper_leg_mass_um = 0.25, .waist_radius_ul = 0.1, .waist_mass_um = 0.25};
+
+// Holds fixed desired angles.
+struct FixedCommands final : CommandSource {
+  JointTargets targets{};
+  JointTargets commands(int, const BipedState&, MotorOutputs& outputs) override {
+    outputs = {};
+    return targets;
+  }
+};
+
+struct Recorder final : TraceSink {
+  std::vector<TraceRow> rows;
+  void record(const TraceRow& row) override { rows.push_back(row); }
+};
+
+// Applies a force and torque to the waist from a given step on.
+struct WaistPush final : StepHook {
+  WaistPush(int from, Vec3 f, Vec3 t = {}) : from_step(from), force(f), torque(t) {}
+  int from_step = 0;
+  Vec3 force, torque;
+  void before_step(int step, BipedWorld& world) override {
+    if (step < from_step) return;
+    world.push_waist(force);
+    world.twist_waist(torque);
+  }
+};
+
+TEST(Biped, StandsThroughTwoThousandStepsOnNeutralCommands) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  Recorder trace;
+  const EvaluationResult result = simulate(model, neutral, 2000, &trace);
+  EXPECT_EQ(result.stop, StopReason::kCompleted);
+  EXPECT_EQ(result.steps, 2000);
+  EXPECT_LT(std::abs(result.fitness), 0.05);
+  const BipedState& last = trace.rows.back().state;
+  EXPECT_NEAR(last.waist.z, model.waist_height_ul, 0.02);
+  EXPECT_LT(std::hypot(last.waist.x, last.waist.y), 0.05);
+  EXPECT_TRUE(last.contact[0] && last.contact[1]);
+}
+
+TEST(Biped, JointsStayWithinTheirStopsWhenCommandedBeyondThem) {
+  ModelConfig config;
+  const BipedModel model = BipedModel::build(config, kMidMorphology);
+  FixedCommands beyond;
+  beyond.targets[0] = {1.0, 1.0, 1.0};     // past every upper stop
+  beyond.targets[1] = {-1.0, -1.0, -2.5};  // past every lower stop
+  Recorder trace;
+  simulate(model, beyond, 400, &trace);
+  const double tolerance = 0.05;
+  for (const TraceRow& row : trace.rows) {
+    for (int side = 0; side < 2; ++side) {
+      for (LegJoint joint : kLegJoints) {
+        const double angle = row.state.angle_rad[side][static_cast<int>(joint)];
+        EXPECT_GE(angle, model.range(joint).min_rad - tolerance) << "step " << row.step;
+        EXPECT_LE(angle, model.range(joint).max_rad + tolerance) << "step " << row.step;
+      }
+    }
+  }
+}
+
+TEST(Biped, ToppledBipedEndsWithFell) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush shove(100, {12, 0, 0});  // a steady forward shove tips the straight-legged body over
+  Recorder trace;
+  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &shove);
+  EXPECT_LT(trace.rows.back().state.waist.z, model.knee_height_ul);
+  EXPECT_EQ(result.stop, StopReason::kFell);
+  EXPECT_LT(result.steps, 2000);
+}
+
+TEST(Biped, SpunBipedEndsWithTwisted) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush spin(20, {}, {0, 0, 150});
+  Recorder trace;
+  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &spin);
+  EXPECT_EQ(result.stop, StopReason::kTwisted);
+  EXPECT_GT(std::abs(trace.rows.back().state.heading_rad), 0.9);
+}
+
+TEST(Biped, LiftedBipedEndsWithRunning) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush lift(50, {0, 0, 200});
+  Recorder trace;
+  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &lift);
+  EXPECT_EQ(result.stop, StopReason::kRunning);
+  // It ends on the third consecutive airborne step, not on the first.
+  const auto& rows = trace.rows;
+  ASSERT_GE(rows.size(), 3u);
+  for (std::size_t i = rows.size() - 3; i < rows.size(); ++i) {
+    EXPECT_FALSE(rows[i].state.contact[0] || rows[i].state.contact[1]);
+  }
+}
+
+TEST(Biped, BlownUpSimulationIsUnstableNotACrash) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush blast(5, {1e9, 0, 1e9});
+  const EvaluationResult result = simulate(model, neutral, 2000, nullptr, &blast);
+  EXPECT_EQ(result.stop, StopReason::kUnstable);
+  EXPECT_EQ(result.fitness, 0.0);
+}
+
+// A genome with varied weights whose evaluation survives a few hundred steps.
+std::vector<double> test_genome() {
+  std::vector<double> genes(60);
+  for (std::size_t i = 0; i < genes.size(); ++i) genes[i] = round_gene(std::sin(1.7 * static_cast<double>(i) + 0.3) * 0.8);
+  return genes;
+}
+
+TEST(Biped, MirroredInitialCommandsGiveAMirroredTrajectory) {
+  std::vector<double> genes = test_genome();
+  const int c = layout_for(Controller::kDecoupled).initial_commands_offset();
+  // Give the left leg a distinct start: knee, roll, pitch = -0.4, 0.6, 0.3; right = 0.9, -0.2, 0.1.
+  const std::array<double, 6> start{-0.4, 0.6, 0.3, 0.1, -0.2, 0.9};
+  std::copy(start.begin(), start.end(), genes.begin() + c);
+  std::vector<double> mirrored = genes;
+  std::reverse(mirrored.begin() + c, mirrored.begin() + c + 6);  // the paper's order is symmetric
+
+  ModelConfig config;
+  Recorder a, b;
+  const int steps = 300;
+  const EvaluationResult ra = evaluate_genome(genes, Controller::kDecoupled, config, steps, &a);
+  const EvaluationResult rb = evaluate_genome(mirrored, Controller::kDecoupled, config, steps, &b);
+  EXPECT_EQ(ra.steps, rb.steps);
+  EXPECT_EQ(ra.stop, rb.stop);
+  EXPECT_NEAR(ra.fitness, rb.fitness, 1e-6);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  double max_lateral = 0;
+  for (std::size_t i = 0; i < a.rows.size(); ++i) {
+    const BipedState& sa = a.rows[i].state;
+    const BipedState& sb = b.rows[i].state;
+    EXPECT_NEAR(sa.waist.x, sb.waist.x, 1e-6) << "step " << i;
+    EXPECT_NEAR(sa.waist.y, -sb.waist.y, 1e-6) << "step " << i;
+    EXPECT_NEAR(sa.heading_rad, -sb.heading_rad, 1e-6) << "step " << i;
+    EXPECT_NEAR(sa.angle_rad[0][1], sb.angle_rad[1][1], 1e-6) << "step " << i;
+    EXPECT_EQ(sa.contact[0], sb.contact[1]) << "step " << i;
+    max_lateral = std::max(max_lateral, std::abs(sa.waist.y));
+  }
+  EXPECT_GT(max_lateral, 1e-3) << "the test genome must move sideways for the mirror to mean something";
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Biped, SameGenomeTwiceGivesABitIdenticalResultAndTrace) {
+  const auto dir = std::filesystem::temp_directory_path();
+  const auto first = dir / ("bipedevo-trace-a-" + std::to_string(::getpid()) + ".csv");
+  const auto second = dir / ("bipedevo-trace-b-" + std::to_string(::getpid()) + ".csv");
+  const std::vector<double> genes = test_genome();
+  EvaluationResult ra, rb;
+  {
+    TraceCsvWriter trace(first);
+    ra = evaluate_genome(genes, Controller::kDecoupled, ModelConfig{}, 2000, &trace);
+  }
+  {
+    TraceCsvWriter trace(second);
+    rb = evaluate_genome(genes, Controller::kDecoupled, ModelConfig{}, 2000, &trace);
+  }
+  EXPECT_EQ(std::memcmp(&ra.fitness, &rb.fitness, sizeof(double)), 0);
+  EXPECT_EQ(ra.steps, rb.steps);
+  const std::string a = read_file(first), b = read_file(second);
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+  std::filesystem::remove(first);
+  std::filesystem::remove(second);
+}
+
+TEST(Biped, TraceHasTheDocumentedColumns) {
+  const std::string header = TraceCsvWriter::header();
+  for (const char* column : {"step,time,waist_sagittal,waist_lateral,waist_height,waist_heading", "left_hip_roll",
+                             "left_hip_pitch", "left_knee", "right_knee_vel", "left_contact,right_contact",
+                             "left_foot_x", "right_foot_y", "right_hip_pitch_motor"}) {
+    EXPECT_NE(header.find(column), std::string::npos) << column;
+  }
+}
+
+// Found by tools/open_loop_search (seed 1, the first pattern it printed that walked).
+TEST(Biped, CanWalkOpenLoopWithAlternatingSingleSupport) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  OpenLoopSource walk(OpenLoopPattern{.frequency_hz = 1.545, .roll_amplitude_rad = 0.160, .pitch_amplitude_rad = 0.430,
+                                      .pitch_phase_rad = -1.501, .knee_rad = -0.231},
+                      model.config.time_step_s);
+  ContactCounter contacts;
+  const EvaluationResult result = simulate(model, walk, 2000, &contacts);
+  EXPECT_EQ(result.stop, StopReason::kCompleted);
+  EXPECT_GE(contacts.single_support_alternations, 20);
+  EXPECT_GT(result.fitness, 3.0);
+}
+
+TEST(Biped, TheLiteralTable1ReadingIsStillAvailable) {
+  ModelConfig config;
+  config.limb_reading = LimbReading::kTable1;
+  const BipedModel model = BipedModel::build(config, kMidMorphology);
+  EXPECT_DOUBLE_EQ(model.limb_length_ul, 8.0);
+  EXPECT_DOUBLE_EQ(model.waist_height_ul, 16.4);
+  FixedCommands neutral;
+  EXPECT_EQ(simulate(model, neutral, 200).stop, StopReason::kCompleted);
+}
+
+}  // namespace
+}  // namespace bipedevo

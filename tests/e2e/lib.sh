@@ -1,0 +1,54 @@
+# Helpers for the end-to-end tests: start real processes, always reap them, fail loudly.
+set -euo pipefail
+
+MASTER=$1
+WORKER=$2
+STATUS=$3
+TMP=$(mktemp -d /tmp/bipedevo-e2e.XXXXXX)
+PIDS=()
+
+cleanup() {
+  for pid in "${PIDS[@]}"; do kill -9 "$pid" 2>/dev/null || true; done
+  for pid in "${PIDS[@]}"; do wait "$pid" 2>/dev/null || true; done
+  if [ "${KEEP_TMP:-0}" = 1 ]; then echo "kept $TMP"; else rm -rf "$TMP"; fi
+}
+trap cleanup EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+pass() { echo "ok: $*"; }
+
+# start_worker NAME ENDPOINT [flags...]: a worker in the background, its log in $TMP/NAME.log
+start_worker() {
+  local name=$1 endpoint=$2; shift 2
+  # No `timeout` wrapper: a SIGKILL must reach the worker itself; --max-runtime-s bounds it.
+  "$WORKER" --connect "$endpoint" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 \
+    --reconnect-max-ms 500 --max-runtime-s 300 "$@" >"$TMP/$name.log" 2>&1 &
+  PIDS+=($!)
+  LAST_PID=$!
+}
+
+# A short run's GA flags: population 20 = 10 kept + 3 crossings (6) + 4 copies.
+SHORT_GA=(--population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --steps 500)
+
+# wait_for CMD...: retries every 20 ms for up to 60 s
+wait_for() {
+  for _ in $(seq 1 3000); do
+    if "$@" >/dev/null 2>&1; then return 0; fi
+    sleep 0.02
+  done
+  return 1
+}
+
+# rows_at_least FILE N: FILE exists with at least N lines
+rows_at_least() { [ -f "$1" ] && [ "$(wc -l < "$1")" -ge "$2" ]; }
+
+# No error lines in a log (the house rule for tests).
+no_errors() {
+  if grep -E '\[(error|critical)\]' "$1"; then fail "error lines in $1"; fi
+}
+
+same_results() {
+  cmp "$1/stats.csv" "$2/stats.csv" || fail "stats.csv differ: $1 vs $2"
+  cmp "$1/best.json" "$2/best.json" || fail "best.json differ: $1 vs $2"
+  diff -r "$1/generations" "$2/generations" >/dev/null || fail "generations/ differ: $1 vs $2"
+}

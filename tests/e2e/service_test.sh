@@ -1,0 +1,98 @@
+#!/usr/bin/env bash
+# The evolution service end to end: real bipedevo-master and bipedevo-worker processes.
+source "$(dirname "$0")/lib.sh"
+
+MASTER_FLAGS=(--seed 7 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000)
+master() {  # master OUT ENDPOINT [flags...]: in the foreground, bounded by timeout
+  local out=$1 endpoint=$2; shift 2
+  timeout 120 "$MASTER" "${SHORT_GA[@]}" "${MASTER_FLAGS[@]}" --out "$out" --bind "$endpoint" "$@"
+}
+# master_bg OUT ENDPOINT LOG [flags...]: in the background, $! is the master itself (signals reach it)
+master_bg() {
+  local out=$1 endpoint=$2 log=$3; shift 3
+  "$MASTER" "${SHORT_GA[@]}" "${MASTER_FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$log" 2>&1 &
+  PIDS+=($!)
+  BG_PID=$!
+}
+
+# 1. One worker and three workers: byte-identical results.
+start_worker w1 "ipc://$TMP/one.ipc"
+master "$TMP/one" "ipc://$TMP/one.ipc" --generations 5 >"$TMP/one.log" 2>&1 || fail "run with 1 worker"
+for i in 1 2 3; do start_worker "w3$i" "ipc://$TMP/three.ipc"; done
+master "$TMP/three" "ipc://$TMP/three.ipc" --generations 5 >"$TMP/three.log" 2>&1 || fail "run with 3 workers"
+same_results "$TMP/one" "$TMP/three"
+no_errors "$TMP/one.log"; no_errors "$TMP/three.log"
+[ "$(wc -l < "$TMP/one/stats.csv")" -eq 6 ] || fail "expected a header and 5 rows in stats.csv"
+pass "1 worker and 3 workers give byte-identical stats.csv, best.json, generations/"
+
+# 2. In-process evaluation gives the same results as workers.
+master "$TMP/local" "ipc://$TMP/local.ipc" --generations 5 --local-threads 2 >"$TMP/local.log" 2>&1 || fail "local run"
+same_results "$TMP/one" "$TMP/local"
+pass "in-process threads give the same results as workers"
+
+# 3. Progress over the status socket, from a master waiting for its first worker (tcp, port
+#    chosen by the system and read back from the log).
+master_bg "$TMP/status" "tcp://127.0.0.1:*" "$TMP/status.log" --generations 5 --status-bind "tcp://127.0.0.1:*"
+status_master=$BG_PID
+wait_for grep -q "progress requests answered on" "$TMP/status.log" || fail "master did not bind"
+work_endpoint=$(grep -o "waiting for workers on tcp://[0-9.:]*" "$TMP/status.log" | awk '{print $5}')
+status_endpoint=$(grep -o "progress requests answered on tcp://[0-9.:]*" "$TMP/status.log" | awk '{print $5}')
+json=$("$STATUS" --connect "$status_endpoint" --json) || fail "status query"
+echo "$json" | grep -q '"generation":0' || fail "status: generation 0 expected: $json"
+echo "$json" | grep -q '"workers_connected":0' || fail "status: no workers expected: $json"
+echo "$json" | grep -q '"state":"waiting_for_workers"' || fail "status: waiting expected: $json"
+start_worker ws "$work_endpoint"
+wait ${status_master} || fail "status run"
+same_results "$TMP/one" "$TMP/status"
+"$STATUS" --connect "$status_endpoint" --timeout-ms 300 >/dev/null 2>&1 && fail "status answered after the master exited"
+pass "status --json reports generation, workers and state; the run still matches"
+
+# Longer runs for the fault tests, so that a kill lands mid-run: population 40, full evaluations.
+LONGER_GA=(--population 40 --survivors 20 --crossover-pairs 5 --mutated-copies 10 --steps 2000)
+
+# 4. Workers started before the master; a run stopped after generation 2 (Ctrl-C) and resumed
+#    equals the uninterrupted run; so does one killed with SIGKILL and restarted under the same
+#    running workers.
+start_worker wr1 "ipc://$TMP/resume.ipc"; start_worker wr2 "ipc://$TMP/resume.ipc"
+sleep 0.5
+master "$TMP/full" "ipc://$TMP/resume.ipc" --generations 20 "${LONGER_GA[@]}" >"$TMP/full.log" 2>&1 || fail "full run"
+master "$TMP/part" "ipc://$TMP/resume.ipc" --generations 3 "${LONGER_GA[@]}" >"$TMP/part.log" 2>&1 || fail "part run"
+master "$TMP/part" "ipc://$TMP/resume.ipc" --resume "$TMP/part" --generations 20 "${LONGER_GA[@]}" >"$TMP/part2.log" 2>&1 \
+  || fail "resume"
+same_results "$TMP/full" "$TMP/part"
+pass "stopped after generation 2 and resumed: identical to the uninterrupted run"
+
+master_bg "$TMP/killed" "ipc://$TMP/resume.ipc" "$TMP/killed.log" --generations 20 "${LONGER_GA[@]}"
+killed=$BG_PID
+wait_for rows_at_least "$TMP/killed/stats.csv" 4 || fail "no progress before the kill"
+kill -9 "$killed"; wait "$killed" 2>/dev/null || true
+rows_at_least "$TMP/killed/stats.csv" 21 && fail "the run ended before the kill: make it longer"
+master "$TMP/killed" "ipc://$TMP/resume.ipc" --resume "$TMP/killed" --generations 20 "${LONGER_GA[@]}" \
+  >"$TMP/killed2.log" 2>&1 || fail "resume after SIGKILL"
+same_results "$TMP/full" "$TMP/killed"
+grep -q "resuming" "$TMP/killed2.log" || fail "the restarted master did not resume"
+pass "master killed (SIGKILL) mid-run, restarted under running workers: identical results"
+
+master_bg "$TMP/int" "ipc://$TMP/resume.ipc" "$TMP/int.log" --generations 20 "${LONGER_GA[@]}"
+interrupted=$BG_PID
+wait_for rows_at_least "$TMP/int/stats.csv" 3 || fail "no progress before SIGINT"
+kill -INT "$interrupted"
+set +e; wait "$interrupted"; code=$?; set -e
+[ "$code" -eq 130 ] || fail "SIGINT should exit 130, got $code"
+grep -q "Resume with" "$TMP/int.log" || fail "no resume hint after SIGINT"
+timeout 120 "$MASTER" --resume "$TMP/int" >"$TMP/int2.log" 2>&1 || fail "resume after SIGINT (--resume DIR alone)"
+same_results "$TMP/full" "$TMP/int"
+pass "Ctrl-C leaves a resumable checkpoint (exit 130); --resume DIR alone finishes identically"
+
+# 5. A worker killed (SIGKILL) mid-run: its work is re-sent; results unchanged.
+start_worker wk1 "ipc://$TMP/kill.ipc"; victim=$LAST_PID; start_worker wk2 "ipc://$TMP/kill.ipc"
+master_bg "$TMP/wkill" "ipc://$TMP/kill.ipc" "$TMP/wkill.log" --generations 20 "${LONGER_GA[@]}"
+run=$BG_PID
+wait_for rows_at_least "$TMP/wkill/stats.csv" 3 || fail "no progress"
+kill -9 "$victim"
+wait "$run" || fail "run with a killed worker"
+same_results "$TMP/full" "$TMP/wkill"
+grep -q "lost (heartbeat timeout)" "$TMP/wkill.log" || fail "the master never noticed the killed worker"
+pass "a worker killed mid-run loses no genome: identical results"
+for log in "$TMP"/*.log; do no_errors "$log"; done
+echo "service e2e: all passed"

@@ -1,0 +1,122 @@
+#include "master/run_state.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace bipedevo {
+namespace {
+
+using ::testing::HasSubstr;
+
+class CheckpointTest : public ::testing::Test {
+ protected:
+  std::filesystem::path dir_ =
+      std::filesystem::temp_directory_path() / ("bipedevo-checkpoint-test-" + std::to_string(::getpid()));
+  void SetUp() override { std::filesystem::create_directories(dir_); }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  RunState sample() {
+    RunState state;
+    state.run_id = "decoupled-seed4";
+    state.config_fingerprint = "abc";
+    state.random = Random(4);
+    state.random.uniform01();
+    std::uint64_t next_id = 0;
+    state.population = random_population(6, 60, state.random, next_id);
+    for (auto& individual : state.population) {
+      individual.result = EvaluationResult{.fitness = 0.1 * static_cast<double>(individual.id), .steps = 12,
+                                           .stop = StopReason::kFell};
+    }
+    state.next_id = next_id;
+    state.generations_done = 1;
+    state.stats.push_back(compute_stats(0, state.population, 6));
+    state.timing.push_back({.generation = 0, .evaluations = 6, .eval_seconds = 0.5, .wall_seconds = 0.6});
+    state.evaluations_total = 6;
+    return state;
+  }
+};
+
+TEST_F(CheckpointTest, RoundTripsEverythingResumeNeeds) {
+  const RunState state = sample();
+  save_checkpoint(dir_ / "checkpoint.json", state);
+  const RunState back = load_checkpoint(dir_ / "checkpoint.json");
+  EXPECT_EQ(back.run_id, state.run_id);
+  EXPECT_TRUE(back.random == state.random);
+  EXPECT_EQ(back.next_id, state.next_id);
+  ASSERT_EQ(back.population.size(), state.population.size());
+  for (std::size_t i = 0; i < back.population.size(); ++i) {
+    EXPECT_EQ(back.population[i].genes, state.population[i].genes);
+    EXPECT_EQ(back.population[i].fitness(), state.population[i].fitness());
+    EXPECT_EQ(back.population[i].result->stop, StopReason::kFell);
+  }
+  EXPECT_EQ(back.stats[0].best, state.stats[0].best);
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "checkpoint.json.tmp"));
+}
+
+TEST_F(CheckpointTest, RefusesATruncatedCheckpoint) {
+  save_checkpoint(dir_ / "checkpoint.json", sample());
+  const auto size = std::filesystem::file_size(dir_ / "checkpoint.json");
+  std::filesystem::resize_file(dir_ / "checkpoint.json", size / 2);
+  try {
+    load_checkpoint(dir_ / "checkpoint.json");
+    FAIL() << "accepted a truncated checkpoint";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("checkpoint refused"));
+    EXPECT_THAT(e.what(), HasSubstr("not valid JSON"));
+  }
+}
+
+TEST_F(CheckpointTest, RefusesACheckpointWhoseContentWasAltered) {
+  save_checkpoint(dir_ / "checkpoint.json", sample());
+  std::string text;
+  {
+    std::ifstream in(dir_ / "checkpoint.json");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto at = text.find("decoupled-seed4");
+  text.replace(at, 15, "decoupled-seed5");
+  std::ofstream(dir_ / "checkpoint.json") << text;
+  EXPECT_THROW(
+      {
+        try {
+          load_checkpoint(dir_ / "checkpoint.json");
+        } catch (const std::runtime_error& e) {
+          EXPECT_THAT(e.what(), HasSubstr("checksum mismatch"));
+          throw;
+        }
+      },
+      std::runtime_error);
+}
+
+TEST_F(CheckpointTest, RefusesAMissingCheckpointNamingThePath) {
+  try {
+    load_checkpoint(dir_ / "nothing.json");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("nothing.json"));
+  }
+}
+
+TEST(Stats, ComputesBestMeanMedianWorstAndStopCounts) {
+  std::vector<Individual> population(4);
+  const double fitness[] = {1.0, 4.0, 2.0, 3.0};
+  for (int i = 0; i < 4; ++i) {
+    population[i].id = static_cast<std::uint64_t>(i);
+    population[i].result = EvaluationResult{.fitness = fitness[i], .steps = 1,
+                                            .stop = i == 0 ? StopReason::kTwisted : StopReason::kCompleted};
+  }
+  const GenerationStats s = compute_stats(7, population, 4);
+  EXPECT_EQ(s.best, 4.0);
+  EXPECT_EQ(s.worst, 1.0);
+  EXPECT_EQ(s.mean, 2.5);
+  EXPECT_EQ(s.median, 2.5);
+  EXPECT_EQ(s.best_id, 1u);
+  EXPECT_EQ(s.stops[static_cast<int>(StopReason::kTwisted)], 1);
+  EXPECT_EQ(s.stops[static_cast<int>(StopReason::kCompleted)], 3);
+}
+
+}  // namespace
+}  // namespace bipedevo
