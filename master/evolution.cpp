@@ -1,5 +1,9 @@
 #include "master/evolution.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -28,6 +32,24 @@ std::string timing_csv_row(const GenerationTiming& t) {
 
 }  // namespace
 
+FolderLock::FolderLock(const std::filesystem::path& folder) {
+  std::error_code error;
+  std::filesystem::create_directories(folder, error);
+  if (error) throw std::runtime_error("cannot create output folder " + folder.string() + ": " + error.message());
+  const std::filesystem::path path = folder / ".lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error("output folder " + folder.string() + " is not writable: " + std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd_);
+    fd_ = -1;
+    throw std::runtime_error("output folder " + folder.string() + " is in use by another master");
+  }
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
 std::string stats_csv_header() {
   std::string header = "generation,best,mean,median,worst,evaluations";
   for (int i = 0; i < kStopReasonCount; ++i) header += "," + to_string(static_cast<StopReason>(i));
@@ -41,7 +63,8 @@ std::string stats_csv_row(const GenerationStats& s) {
   return row + fmt::format(",{}", s.best_id);
 }
 
-Evolution::Evolution(const MasterConfig& config, ProgressBoard& board) : config_(config), board_(board) {
+Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
+    : config_(config), board_(board), lock_(config.out) {
   const auto& out = config.out;
   std::error_code error;
   std::filesystem::create_directories(out / "generations", error);

@@ -20,6 +20,19 @@ namespace bipedevo {
 [[nodiscard]] std::string stats_csv_header();
 [[nodiscard]] std::string stats_csv_row(const GenerationStats& stats);
 
+// An exclusive lock on the output folder (flock on DIR/.lock), held while the run lives, so
+// that two masters never write one folder. Throws std::runtime_error if another holds it.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& folder);
+  ~FolderLock();
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
 class Evolution {
  public:
   // Prepares the output folder: a fresh run refuses a folder that already holds a checkpoint;
@@ -40,6 +53,7 @@ class Evolution {
 
   const MasterConfig& config_;
   ProgressBoard& board_;
+  FolderLock lock_;
   RunState state_;
   std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
   double wall_before_session_ = 0;

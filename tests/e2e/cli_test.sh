@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Bad command-line input: a clear message naming the problem and a non-zero exit, before any work.
+source "$(dirname "$0")/lib.sh"
+
+# expect_failure NAME PATTERN CMD...: CMD exits non-zero and its stderr matches PATTERN
+expect_failure() {
+  local name=$1 pattern=$2; shift 2
+  set +e; timeout 30 "$@" >"$TMP/out" 2>"$TMP/err"; local code=$?; set -e
+  [ "$code" -ne 0 ] || fail "$name: exited 0"
+  [ "$code" -ne 124 ] || fail "$name: hung"
+  grep -qE -- "$pattern" "$TMP/err" || { cat "$TMP/err"; fail "$name: stderr does not match /$pattern/"; }
+  pass "$name (exit $code)"
+}
+
+expect_failure "unknown flag" "--no-such-flag" "$MASTER" --no-such-flag
+expect_failure "bad controller" "controller must be" "$MASTER" --controller cpg --out "$TMP/a"
+expect_failure "population split" "must equal the population" "$MASTER" --population 150 --out "$TMP/a"
+expect_failure "out-of-range model value" "time_step_s must be in" "$MASTER" --time-step-s 5 --out "$TMP/a"
+expect_failure "not a number" "--seed" "$MASTER" --seed abc --out "$TMP/a"
+mkdir -p "$TMP/ro" && chmod 555 "$TMP/ro"
+if [ "$(id -u)" -ne 0 ]; then
+  expect_failure "unwritable output folder" "not writable|cannot create" "$MASTER" --out "$TMP/ro/x"
+fi
+touch "$TMP/file"
+expect_failure "output folder is a file" "cannot create output folder" "$MASTER" --out "$TMP/file/x"
+expect_failure "missing config file" "none.toml was not readable" "$MASTER" --config "$TMP/none.toml" --out "$TMP/a"
+expect_failure "resume without a run" "cannot resume" "$MASTER" --resume "$TMP/nothing"
+
+# An endpoint already in use: a second master on the same endpoint.
+"$MASTER" --out "$TMP/first" --bind "ipc://$TMP/busy.ipc" --status-bind "tcp://127.0.0.1:*" >"$TMP/first.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "progress requests answered on" "$TMP/first.log" || fail "first master did not start"
+expect_failure "endpoint in use" "cannot bind status endpoint tcp://127.0.0.1:" \
+  "$MASTER" --out "$TMP/second" --bind "ipc://$TMP/other.ipc" --status-bind "$(grep -o 'progress requests answered on [^ ]*' "$TMP/first.log" | awk '{print $5}' || true)"
+expect_failure "two masters on one output folder" "in use by another master" "$MASTER" --out "$TMP/first" --bind "ipc://$TMP/x.ipc"
+
+# The worker's side.
+expect_failure "worker without a mode" "--connect ENDPOINT" "$WORKER"
+expect_failure "missing genome file" "cannot open file" "$WORKER" --eval "$TMP/none.json"
+echo '{"controller": "decoupled", "genes": [0.1, 0.2' > "$TMP/trunc.json"
+expect_failure "malformed genome JSON" "not valid JSON" "$WORKER" --eval "$TMP/trunc.json"
+python3 -c 'import json; print(json.dumps({"controller": "global", "genes": [0.0] * 60}))' > "$TMP/short.json"
+expect_failure "wrong genome length" "must have 72 genes, got 60" "$WORKER" --eval "$TMP/short.json"
+python3 -c 'import json; g=[0.0]*60; g[5]=3.0; print(json.dumps({"controller": "decoupled", "genes": g}))' > "$TMP/range.json"
+expect_failure "gene out of range" "gene 5 must be in \[-1, 1\], got 3" "$WORKER" --eval "$TMP/range.json"
+expect_failure "bad thread count" "--threads must be in" "$WORKER" --connect "ipc://$TMP/w.ipc" --threads 0
+expect_failure "status with nobody there" "no answer from" "$STATUS" --connect "ipc://$TMP/nobody.ipc" --timeout-ms 200
+
+# A good genome evaluates, prints the documented JSON and writes the trace.
+python3 -c 'import json; print(json.dumps({"controller": "decoupled", "genes": [0.0] * 60}))' > "$TMP/zero.json"
+"$WORKER" --eval "$TMP/zero.json" --steps 300 --trace "$TMP/trace.csv" > "$TMP/eval.json" || fail "--eval of a good genome"
+python3 - "$TMP/eval.json" "$TMP/trace.csv" <<'PY' || fail "--eval output"
+import csv, json, sys
+result = json.load(open(sys.argv[1]))
+assert set(["fitness", "steps", "stop", "controller"]) <= set(result), result
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert len(rows) == result["steps"], (len(rows), result["steps"])
+for column in ["step", "time", "waist_sagittal", "left_hip_roll", "right_knee_vel", "left_contact", "left_foot_x",
+               "right_hip_pitch_motor"]:
+    assert column in rows[0], column
+PY
+pass "--eval prints fitness, steps, stop, controller and writes one trace row per step"
+# Evaluating under other settings than the genome's own says so.
+"$MASTER" --local-threads 1 --population 6 --survivors 3 --crossover-pairs 1 --mutated-copies 1 --generations 1 \
+  --steps 100 --out "$TMP/tiny" >/dev/null 2>&1 || fail "tiny run"
+"$WORKER" --eval "$TMP/tiny/best.json" --steps 100 --friction-mu 0.5 >"$TMP/other.json" 2>"$TMP/other.err"
+grep -q "settings_match\":false" "$TMP/other.json" || fail "settings mismatch not reported"
+grep -q "may not carry over" "$TMP/other.err" || fail "settings mismatch not warned"
+pass "a genome evaluated under other settings says so"
+expect_failure "a fresh run over an existing one" "already holds a run" "$MASTER" --out "$TMP/tiny" --local-threads 1
+echo "cli e2e: all passed"

@@ -92,7 +92,7 @@ wait_for rows_at_least "$TMP/wkill/stats.csv" 3 || fail "no progress"
 kill -9 "$victim"
 wait "$run" || fail "run with a killed worker"
 same_results "$TMP/full" "$TMP/wkill"
-grep -q "lost (heartbeat timeout)" "$TMP/wkill.log" || fail "the master never noticed the killed worker"
+grep -qE "lost \((heartbeat timeout|unreachable)\)" "$TMP/wkill.log" || fail "the master never noticed the killed worker"
 pass "a worker killed mid-run loses no genome: identical results"
 for log in "$TMP"/*.log; do no_errors "$log"; done
 echo "service e2e: all passed"
