@@ -1,2 +1,5 @@
 add_executable(bipedevo-status status_main.cpp)
 target_link_libraries(bipedevo-status PRIVATE bipedevo::common cppzmq bipedevo_warnings)
+
+add_executable(bipedevo-open-loop-search open_loop_search.cpp)
+target_link_libraries(bipedevo-open-loop-search PRIVATE bipedevo::common bipedevo_warnings)

@@ -200,7 +200,7 @@ TEST(Biped, TraceHasTheDocumentedColumns) {
   }
 }
 
-// Found by tools/open_loop_search (seed 1, the first pattern it printed that walked).
+// Pattern 11 of build/tools/bipedevo-open-loop-search (seed 1): 12.4 ul, 50 alternations.
 TEST(Biped, CanWalkOpenLoopWithAlternatingSingleSupport) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
   OpenLoopSource walk(OpenLoopPattern{.frequency_hz = 1.545, .roll_amplitude_rad = 0.160, .pitch_amplitude_rad = 0.430,

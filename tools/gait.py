@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""Gait analysis of a bipedevo trace (bipedevo-worker --eval G.json --trace T.csv).
+
+Computes, from the trace alone: footfalls, left/right alternation, hip-pitch phase lag, step
+length and stance duration per foot, duty factor, lateral drift, heading change, path
+straightness, and the spread of successive returns to a Poincare section (a limit cycle has a
+small one). `walks_stably` applies the documented criterion (docs/MODEL.md, "Is it walking?").
+
+    /usr/bin/python3 tools/gait.py TRACE.csv [--steps N] [--json]
+"""
+import argparse
+import csv
+import json
+import math
+import sys
+
+# The criterion for "walks stably" (docs/MODEL.md): all of these over the evaluated trace.
+MIN_ALTERNATION = 0.8          # share of successive footfalls that switch foot
+MIN_FOOTFALLS_PER_FOOT = 10    # in the second half of the trace
+MIN_PROGRESS_UL = 1.0          # forward waist progress over the second half
+MAX_CYCLE_SPREAD = 0.25        # mean joint-space distance (rad) between successive section returns
+
+
+def load(path):
+    with open(path, newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise ValueError(f"{path}: no rows")
+    columns = {k: [float(r[k]) for r in rows] for k in rows[0]}
+    return columns
+
+
+def touchdowns(contact):
+    """Indices where a foot's contact goes from -1 to +1 (the first row counts if in contact)."""
+    events = []
+    previous = 1.0  # Sec. 3.3: both feet start on the ground
+    for i, c in enumerate(contact):
+        if c > 0 and previous <= 0:
+            events.append(i)
+        previous = c
+    return events
+
+
+def stance_runs(contact):
+    """Lengths (rows) of the contiguous runs in contact."""
+    runs, length = [], 0
+    for c in contact:
+        if c > 0:
+            length += 1
+        elif length:
+            runs.append(length)
+            length = 0
+    if length:
+        runs.append(length)
+    return runs
+
+
+def dominant_period(signal):
+    """Period (rows) of the strongest autocorrelation peak after the first zero crossing."""
+    n = len(signal)
+    mean = sum(signal) / n
+    x = [s - mean for s in signal]
+    energy = sum(v * v for v in x)
+    if energy < 1e-12 or n < 8:
+        return None
+    best_lag, best, crossed = None, -1.0, False
+    for lag in range(1, n // 2):
+        r = sum(x[i] * x[i + lag] for i in range(n - lag)) / energy
+        if r < 0:
+            crossed = True
+        elif crossed and r > best:
+            best, best_lag = r, lag
+    return best_lag if best > 0.2 else None
+
+
+def phase_lag_degrees(a, b, period):
+    """Lag of b behind a, as a share of the period, in degrees [0, 360)."""
+    n = len(a)
+    ma, mb = sum(a) / n, sum(b) / n
+    best_lag, best = 0, -math.inf
+    for lag in range(period):
+        r = sum((a[i] - ma) * (b[i + lag] - mb) for i in range(n - lag))
+        if r > best:
+            best, best_lag = r, lag
+    return 360.0 * best_lag / period
+
+
+def analyse(columns, requested_steps=None):
+    rows = len(columns["step"])
+    dt = columns["time"][1] - columns["time"][0] if rows > 1 else 0.0
+    half = rows // 2
+    left, right = columns["left_contact"], columns["right_contact"]
+    events = sorted([(i, "L") for i in touchdowns(left)] + [(i, "R") for i in touchdowns(right)])
+    feet = [f for _, f in events]
+    switches = sum(1 for a, b in zip(feet, feet[1:]) if a != b)
+    alternation = switches / (len(feet) - 1) if len(feet) > 1 else 0.0
+
+    def foot_stats(name, contact):
+        down = touchdowns(contact)
+        xs = [columns[f"{name}_foot_x"][i] for i in down]
+        strides = [b - a for a, b in zip(xs, xs[1:])]
+        runs = stance_runs(contact)
+        return {
+            "footfalls": len(down),
+            "footfalls_second_half": sum(1 for i in down if i >= half),
+            "stride_length_ul": sum(strides) / len(strides) if strides else 0.0,
+            "stance_duration_s": dt * sum(runs) / len(runs) if runs else 0.0,
+            "duty_factor": sum(1 for c in contact if c > 0) / rows,
+        }
+
+    x, y = columns["waist_sagittal"], columns["waist_lateral"]
+    path = sum(math.hypot(x[i + 1] - x[i], y[i + 1] - y[i]) for i in range(rows - 1))
+    net = math.hypot(x[-1] - x[0], y[-1] - y[0])
+
+    # Hip pitch phase lag over the second half (steady state); anti-phase is 180 degrees.
+    lp, rp = columns["left_hip_pitch"][half:], columns["right_hip_pitch"][half:]
+    period = dominant_period(lp)
+    lag = phase_lag_degrees(lp, rp, period) if period else None
+
+    # Poincare section: the state at each left touchdown in the second half.
+    joints = [f"{s}_{j}" for s in ("left", "right") for j in ("hip_roll", "hip_pitch", "knee")]
+    returns = [[columns[j][i] for j in joints] for i in touchdowns(left) if i >= half]
+    gaps = [math.dist(a, b) for a, b in zip(returns, returns[1:])]
+    spread = sum(gaps) / len(gaps) if gaps else None
+
+    result = {
+        "rows": rows,
+        "completed": requested_steps is None or rows >= requested_steps,
+        "footfalls": len(events),
+        "alternation": alternation,
+        "hip_pitch_period_s": period * dt if period else None,
+        "hip_pitch_phase_lag_deg": lag,
+        "left": foot_stats("left", left),
+        "right": foot_stats("right", right),
+        "distance_ul": x[-1] - x[0],
+        "progress_second_half_ul": x[-1] - x[half],
+        "lateral_drift_ul": y[-1] - y[0],
+        "heading_change_rad": columns["waist_heading"][-1] - columns["waist_heading"][0],
+        "straightness": net / path if path > 0 else 0.0,
+        "cycle_spread_rad": spread,
+    }
+    result["walks_stably"] = bool(
+        result["completed"]
+        and alternation >= MIN_ALTERNATION
+        and min(result["left"]["footfalls_second_half"], result["right"]["footfalls_second_half"]) >= MIN_FOOTFALLS_PER_FOOT
+        and result["progress_second_half_ul"] >= MIN_PROGRESS_UL
+        and spread is not None and spread <= MAX_CYCLE_SPREAD)
+    return result
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("trace")
+    parser.add_argument("--steps", type=int, help="steps requested (a shorter trace ended early)")
+    parser.add_argument("--json", action="store_true")
+    args = parser.parse_args()
+    try:
+        result = analyse(load(args.trace), args.steps)
+    except (OSError, ValueError, KeyError) as error:
+        print(f"gait.py: {error}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps(result))
+    else:
+        for key, value in result.items():
+            print(f"{key:28s} {value}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
