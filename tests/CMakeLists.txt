@@ -23,3 +23,11 @@ add_test(NAME cli_e2e
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:bipedevo-master>
           $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
 set_tests_properties(cli_e2e PROPERTIES LABELS e2e TIMEOUT 300)
+
+# The Python tools (gait metrics on synthetic traces) and a short experiment end to end.
+add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_test.py)
+set_tests_properties(gait_metrics PROPERTIES LABELS unit)
+add_test(NAME experiment_e2e
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/experiment_test.sh $<TARGET_FILE:bipedevo-master>
+          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
+set_tests_properties(experiment_e2e PROPERTIES LABELS e2e TIMEOUT 600)

@@ -19,6 +19,7 @@ MIN_ALTERNATION = 0.8          # share of successive footfalls that switch foot
 MIN_FOOTFALLS_PER_FOOT = 10    # in the second half of the trace
 MIN_PROGRESS_UL = 1.0          # forward waist progress over the second half
 MAX_CYCLE_SPREAD = 0.25        # mean joint-space distance (rad) between successive section returns
+TOGETHER_STEPS = 3             # two feet landing this close are one two-footed landing (a hop)
 
 
 def load(path):
@@ -91,8 +92,12 @@ def analyse(columns, requested_steps=None):
     half = rows // 2
     left, right = columns["left_contact"], columns["right_contact"]
     events = sorted([(i, "L") for i in touchdowns(left)] + [(i, "R") for i in touchdowns(right)])
-    feet = [f for _, f in events]
-    switches = sum(1 for a, b in zip(feet, feet[1:]) if a != b)
+    # Landings of both feet within TOGETHER_STEPS are one two-footed landing ("B"), never a switch.
+    feet = []
+    for k, (i, foot) in enumerate(events):
+        together = any(abs(j - i) <= TOGETHER_STEPS and f != foot for j, f in events[max(0, k - 1):k + 2])
+        feet.append("B" if together else foot)
+    switches = sum(1 for a, b in zip(feet, feet[1:]) if a != b and "B" not in (a, b))
     alternation = switches / (len(feet) - 1) if len(feet) > 1 else 0.0
 
     def foot_stats(name, contact):

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# A short version of the paper's experiment, end to end through real masters and workers: every
+# figure and the report must come out, and the genomes it names must re-run.
+source "$(dirname "$0")/lib.sh"
+top=$(cd "$(dirname "$0")/../.." && pwd)
+/usr/bin/python3 "$top/tools/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
+  --report "$TMP/REPRODUCTION.md" --reeval-steps 600 -- \
+  --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
+  >"$TMP/experiment.log" 2>&1 || { tail -20 "$TMP/experiment.log"; fail "experiment.py"; }
+for controller in decoupled global; do
+  for f in fitness trajectories; do
+    [ -s "$TMP/docs/figures/$controller-$f.png" ] || fail "missing $controller-$f.png"
+  done
+  for seed in 1 2; do
+    for f in best.json stats.csv gait.json footprints.png contacts.png phase.png motor.png body.png; do
+      [ -s "$TMP/docs/$controller-seed$seed/$f" ] || fail "missing $controller-seed$seed/$f"
+    done
+    "$WORKER" --eval "$TMP/docs/$controller-seed$seed/best.json" --steps 300 >/dev/null || fail "re-run of $controller $seed"
+  done
+  ls "$TMP"/docs/figures/$controller-seed*-{body,footprints,contacts,phase,motor}.png >/dev/null || fail "best-run figures"
+done
+grep -q "## Side by side" "$TMP/REPRODUCTION.md" || fail "report has no side-by-side table"
+grep -q "runs that walk stably" "$TMP/REPRODUCTION.md" || fail "report has no stability row"
+[ "$(grep -c '^| decoupled \|^| global ' "$TMP/REPRODUCTION.md")" -eq 4 ] || fail "report should list 4 runs"
+# Interrupted and run again, it resumes: nothing is redone, the report is the same.
+cp "$TMP/REPRODUCTION.md" "$TMP/first.md"
+/usr/bin/python3 "$top/tools/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
+  --report "$TMP/REPRODUCTION.md" --reeval-steps 600 -- \
+  --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
+  >"$TMP/again.log" 2>&1 || fail "second experiment.py"
+grep -q "done already" "$TMP/again.log" || fail "finished runs were redone"
+diff <(grep '^| decoupled \|^| global ' "$TMP/first.md") <(grep '^| decoupled \|^| global ' "$TMP/REPRODUCTION.md") \
+  || fail "the report changed on a second pass"
+pass "short experiment: every figure, the report, re-runnable genomes, resumable"

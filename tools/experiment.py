@@ -1,0 +1,281 @@
+#!/usr/bin/python3
+"""The paper's whole experiment: N runs per controller through the real master and workers
+(deploy/local/run.sh), each run's best re-evaluated for 5000 steps, gait analysis, the figures,
+and docs/REPRODUCTION.md generated from the measured data. Resumable: run it again after an
+interruption and it goes on where it stopped (finished runs are kept, a stopped run resumes from
+its checkpoint).
+
+    /usr/bin/python3 tools/experiment.py [--runs 6] [--controllers decoupled,global]
+        [--out runs/experiment] [--docs docs/reproduction] [--report docs/REPRODUCTION.md]
+        [--reeval-steps 5000] [--workers N] [-- bipedevo-master flags, e.g. --time-step-s 0.01]
+"""
+import argparse
+import json
+import os
+import shutil
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import figures  # noqa: E402
+import gait  # noqa: E402
+
+WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
+
+# The paper's figures (Sec. 5), for the side-by-side table.
+PAPER = {
+    "decoupled": {"final_2000": "7-10", "mean_5000": 15.6, "best_5000": 24.34, "stable": "5 of 6",
+                  "straightness": "trajectories often veered off sideways",
+                  "radii": "lower leg 0.056, upper leg 0.097, waist 0.62 (outside the stated range)",
+                  "initial": "[-0.57, 0.50, 0.62, 0.21, 0.10, 0.93]"},
+    "global": {"final_2000": "similar to decoupled (7-10)", "mean_5000": 19.14, "best_5000": 25.1,
+               "stable": "6 of 6", "straightness": "most trajectories more or less straight",
+               "radii": "lower leg 0.057, upper leg 0.1, waist 0.13",
+               "initial": "[0.00, -0.03, 0.62, -0.78, 0.61, 0.00]"},
+}
+PAPER_HOURS_PER_RUN = 3.5
+
+
+def say(text):
+    print(f"[experiment] {text}", flush=True)
+
+
+def run_folder(out, controller, seed):
+    return os.path.join(out, f"{controller}-seed{seed}")
+
+
+def evolve(out, controller, seed, workers, master_flags):
+    """One GA run through deploy/local/run.sh (which resumes a stopped run)."""
+    folder = run_folder(out, controller, seed)
+    if os.path.exists(os.path.join(folder, "best.json")):
+        say(f"{controller} seed {seed}: done already")
+        return folder
+    say(f"{controller} seed {seed}: evolving")
+    command = ["bash", os.path.join(TOP, "deploy", "local", "run.sh"), "--controller", controller, "--seed",
+               str(seed), "--out", folder]
+    if workers:
+        command += ["--workers", str(workers)]
+    subprocess.run(command + ["--"] + master_flags, check=True)
+    return folder
+
+
+def reevaluate(folder, steps):
+    """The best genome for `steps` steps, with its trace."""
+    trace = os.path.join(folder, f"best-{steps}.csv")
+    result_path = os.path.join(folder, f"best-{steps}.json")
+    if not os.path.exists(result_path):
+        output = subprocess.run([WORKER, "--eval", os.path.join(folder, "best.json"), "--steps", str(steps),
+                                 "--trace", trace], check=True, capture_output=True, text=True).stdout
+        with open(result_path, "w") as f:
+            f.write(output)
+    with open(result_path) as f:
+        return json.load(f), trace
+
+
+def summarise(out, controllers, runs, reeval_steps, docs):
+    """Per-run figures and numbers; the per-controller figures; returns the report's data."""
+    data = {}
+    figure_dir = os.path.join(docs, "figures")
+    for controller in controllers:
+        entries = []
+        for seed in range(1, runs + 1):
+            folder = run_folder(out, controller, seed)
+            with open(os.path.join(folder, "best.json")) as f:
+                best = json.load(f)
+            result, trace_path = reevaluate(folder, reeval_steps)
+            columns = gait.load(trace_path)
+            analysis = gait.analyse(columns, reeval_steps)
+            with open(os.path.join(folder, "timing.csv")) as f:
+                wall = float(f.read().strip().splitlines()[-1].split(",")[3])
+            entries.append({"seed": seed, "folder": folder, "best": best, "result": result, "gait": analysis,
+                            "columns": columns, "wall_seconds": wall})
+            target = os.path.join(docs, f"{controller}-seed{seed}")
+            os.makedirs(target, exist_ok=True)
+            shutil.copy(os.path.join(folder, "best.json"), os.path.join(target, "best.json"))
+            shutil.copy(os.path.join(folder, "stats.csv"), os.path.join(target, "stats.csv"))
+            with open(os.path.join(target, "gait.json"), "w") as f:
+                json.dump({"reevaluation": result, "gait": analysis}, f, indent=2)
+        label = "decoupled" if controller == "decoupled" else "global sensing"
+        figs = {
+            "fitness": figures.fitness_curves([(f"seed {e['seed']}", os.path.join(e["folder"], "stats.csv"))
+                                               for e in entries], f"Best fitness per generation, {label}",
+                                              os.path.join(figure_dir, f"{controller}-fitness.png")),
+            "trajectories": figures.trajectories([(f"seed {e['seed']}", e["columns"]) for e in entries],
+                                                 f"Waist trajectories of each run's best, {reeval_steps} steps, {label}",
+                                                 os.path.join(figure_dir, f"{controller}-trajectories.png")),
+        }
+        top = max(entries, key=lambda e: e["result"]["fitness"])
+        name = f"{controller}-seed{top['seed']}"
+        figs["body"] = figures.body(os.path.join(top["folder"], "best.json"), f"Best biped, {label}",
+                                    os.path.join(figure_dir, f"{name}-body.png"))
+        figs["footprints"] = figures.footprints(top["columns"], f"Footprints, best {label} (seed {top['seed']})",
+                                                os.path.join(figure_dir, f"{name}-footprints.png"))
+        figs["contacts"] = figures.contact_timeline(top["columns"], f"Foot contacts, best {label}",
+                                                    os.path.join(figure_dir, f"{name}-contacts.png"))
+        figs["phase"] = figures.phase_plots(top["columns"], f"Steady-state phase plots, best {label}",
+                                            os.path.join(figure_dir, f"{name}-phase.png"))
+        figs["motor"] = figures.motor_outputs(top["columns"], f"Right leg motor neuron outputs, best {label}",
+                                              os.path.join(figure_dir, f"{name}-motor.png"))
+        # Every run's own set, beside its genome.
+        for e in entries:
+            target = os.path.join(docs, f"{controller}-seed{e['seed']}")
+            figures.footprints(e["columns"], f"Footprints, {controller} seed {e['seed']}",
+                               os.path.join(target, "footprints.png"))
+            figures.contact_timeline(e["columns"], f"Foot contacts, {controller} seed {e['seed']}",
+                                     os.path.join(target, "contacts.png"))
+            figures.phase_plots(e["columns"], f"Phase plots, {controller} seed {e['seed']}",
+                                os.path.join(target, "phase.png"))
+            figures.motor_outputs(e["columns"], f"Motor outputs, {controller} seed {e['seed']}",
+                                  os.path.join(target, "motor.png"))
+            figures.body(os.path.join(e["folder"], "best.json"), f"{controller} seed {e['seed']}",
+                         os.path.join(target, "body.png"))
+        for e in entries:
+            del e["columns"]
+        data[controller] = {"entries": entries, "figures": figs, "top": top["seed"]}
+    return data
+
+
+def morphology_text(best):
+    n = 51 if best["controller"] == "decoupled" else 63
+    s = best.get("settings", {})
+    lo, hi = s.get("limb_radius_min_ul", 0.04), s.get("limb_radius_max_ul", 0.16)
+    r = [lo + (g + 1) / 2 * (hi - lo) for g in best["genes"][n:n + 3]]
+    return f"lower leg {r[0]:.3f}, upper leg {r[1]:.3f}, waist {r[2]:.3f}"
+
+
+def initial_text(best):
+    n = 51 if best["controller"] == "decoupled" else 63
+    return "[" + ", ".join(f"{g:.2f}" for g in best["genes"][n + 3:n + 9]) + "]"
+
+
+def report(data, args, wall_seconds, master_flags):
+    rel = lambda p: os.path.relpath(p, os.path.dirname(os.path.abspath(args.report)))  # noqa: E731
+    lines = ["# Reproduction of Paul, *Bilateral Decoupling in the Neural Control of Biped Locomotion*", "",
+             "Generated by `tools/experiment.py` from the measured data; do not edit by hand "
+             "(the discussion it includes is `docs/reproduction/discussion.md`).", "",
+             f"Command: `/usr/bin/python3 tools/experiment.py --runs {args.runs} --controllers "
+             f"{','.join(args.controllers)} --reeval-steps {args.reeval_steps}"
+             + (" -- " + " ".join(master_flags) if master_flags else "") + "`", "",
+             f"Machine: {os.cpu_count()} cores; whole experiment {wall_seconds / 60:.1f} min wall time "
+             f"(the paper: ~{PAPER_HOURS_PER_RUN} h per run, ~{PAPER_HOURS_PER_RUN * 12:.0f} h for 12).", ""]
+    header = "| | " + " | ".join(f"paper: {c} | ours: {c}" for c in data) + " |"
+    lines += ["## Side by side", "", header, "|---|" + "---|---|" * len(data)]
+
+    def row(name, paper_key, ours):
+        cells = []
+        for controller, d in data.items():
+            cells += [str(PAPER[controller][paper_key]), ours(d)]
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+
+    def fit(e):
+        return e["result"]["fitness"]
+    row("final fitness of the evolved best (ul, 2000 steps in the paper)", "final_2000",
+        lambda d: f"{min(e['best']['fitness'] for e in d['entries']):.2f} - "
+                  f"{max(e['best']['fitness'] for e in d['entries']):.2f}")
+    row(f"mean {args.reeval_steps}-step fitness (ul)", "mean_5000",
+        lambda d: f"{statistics.mean(fit(e) for e in d['entries']):.2f}")
+    row(f"best {args.reeval_steps}-step fitness (ul)", "best_5000",
+        lambda d: f"{max(fit(e) for e in d['entries']):.2f}")
+    row("runs that walk stably (tools/gait.py)", "stable",
+        lambda d: f"{sum(e['gait']['walks_stably'] for e in d['entries'])} of {len(d['entries'])}")
+    row("straightness (net / path length, mean)", "straightness",
+        lambda d: f"{statistics.mean(e['gait']['straightness'] for e in d['entries']):.3f}")
+    row("best biped's radii (ul)", "radii",
+        lambda d: morphology_text(next(e for e in d['entries'] if e['seed'] == d['top'])['best']))
+    row("best biped's initial commands (LK, LR, LP, RP, RR, RK)", "initial",
+        lambda d: initial_text(next(e for e in d['entries'] if e['seed'] == d['top'])['best']))
+    lines.append("")
+    lines += ["## Every run", "",
+              f"| controller | seed | 2000-step fitness | {args.reeval_steps}-step fitness | ended | steps | "
+              "alternation | hip phase lag (deg) | straightness | lateral drift (ul) | cycle spread (rad) | "
+              "walks stably | wall time (s) |",
+              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for controller, d in data.items():
+        for e in d["entries"]:
+            g = e["gait"]
+            lag = "-" if g["hip_pitch_phase_lag_deg"] is None else f"{g['hip_pitch_phase_lag_deg']:.0f}"
+            spread = "-" if g["cycle_spread_rad"] is None else f"{g['cycle_spread_rad']:.3f}"
+            genome = rel(os.path.join(args.docs, f"{controller}-seed{e['seed']}", "best.json"))
+            lines.append(f"| {controller} | [{e['seed']}]({genome}) | "
+                         f"{e['best']['fitness']:.2f} | {e['result']['fitness']:.2f} | {e['result']['stop']} | "
+                         f"{e['result']['steps']} | {g['alternation']:.2f} | {lag} | {g['straightness']:.3f} | "
+                         f"{g['lateral_drift_ul']:.2f} | {spread} | {'yes' if g['walks_stably'] else 'no'} | "
+                         f"{e['wall_seconds']:.0f} |")
+    lines += ["", "Re-run any best biped: `build/worker/bipedevo-worker --eval docs/reproduction/<run>/best.json "
+              f"--steps {args.reeval_steps} --trace trace.csv`, then `/usr/bin/python3 tools/gait.py trace.csv "
+              f"--steps {args.reeval_steps}`.", ""]
+    lines += ["## Figures", ""]
+    for controller, d in data.items():
+        lines.append(f"### {controller}")
+        lines.append("")
+        for key, caption in [("fitness", "Best fitness per generation (paper Fig. 4 / 11)"),
+                             ("trajectories", "Trajectories of each run's best (Fig. 5 / 12)"),
+                             ("body", "The best biped's body (Fig. 6 / 13)"),
+                             ("footprints", "Footprints of the best (Fig. 7 / 14)"),
+                             ("contacts", "Foot contacts of the best (Fig. 8 / 15)"),
+                             ("phase", "Steady-state phase plots of the best (Fig. 9 / 16)"),
+                             ("motor", "Motor neuron outputs of the best (Fig. 10 / 17)")]:
+            lines.append(f"![{caption}]({rel(d['figures'][key])})")
+            lines.append(f"*{caption}*")
+            lines.append("")
+    discussion = os.path.join(args.docs, "discussion.md")
+    if os.path.exists(discussion):
+        with open(discussion) as f:
+            lines += ["## Discussion", "", f.read()]
+    os.makedirs(os.path.dirname(os.path.abspath(args.report)), exist_ok=True)
+    with open(args.report, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=6)
+    parser.add_argument("--controllers", default="decoupled,global")
+    parser.add_argument("--out", default=os.path.join(TOP, "runs", "experiment"))
+    parser.add_argument("--docs", default=os.path.join(TOP, "docs", "reproduction"))
+    parser.add_argument("--report", default=os.path.join(TOP, "docs", "REPRODUCTION.md"))
+    parser.add_argument("--reeval-steps", type=int, default=5000)
+    parser.add_argument("--workers", type=int, default=0)
+    argv = sys.argv[1:]
+    master_flags = []
+    if "--" in argv:
+        master_flags = argv[argv.index("--") + 1:]
+        argv = argv[:argv.index("--")]
+    args = parser.parse_args(argv)
+    args.controllers = [c for c in args.controllers.split(",") if c]
+    for c in args.controllers:
+        if c not in PAPER:
+            parser.error(f"controller must be decoupled or global, got {c!r}")
+    if args.runs < 1:
+        parser.error(f"--runs must be at least 1, got {args.runs}")
+    started = time.monotonic()
+    subprocess.run(["bash", os.path.join(TOP, "tools", "build.sh")], check=True, stdout=subprocess.DEVNULL)
+    for controller in args.controllers:
+        for seed in range(1, args.runs + 1):
+            evolve(args.out, controller, seed, args.workers, master_flags)
+    say("re-evaluating, analysing, drawing")
+    data = summarise(args.out, args.controllers, args.runs, args.reeval_steps, args.docs)
+    wall = time.monotonic() - started
+    # The wall time of the evolution itself, from each run's own record (survives resumption).
+    evolution_seconds = sum(e["wall_seconds"] for d in data.values() for e in d["entries"])
+    report(data, args, max(wall, evolution_seconds), master_flags)
+    with open(os.path.join(args.docs, "summary.json"), "w") as f:
+        json.dump({c: [{k: e[k] for k in ("seed", "result", "gait", "wall_seconds")} for e in d["entries"]]
+                   for c, d in data.items()}, f, indent=2)
+    say(f"done in {wall:.0f} s; report: {args.report}")
+    return 0
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except subprocess.CalledProcessError as error:
+        print(f"experiment.py: {' '.join(error.cmd)} failed with exit code {error.returncode}", file=sys.stderr)
+        sys.exit(1)
+    except KeyboardInterrupt:
+        print("experiment.py: interrupted; run the same command again to resume", file=sys.stderr)
+        sys.exit(130)
