@@ -3,3 +3,6 @@ target_link_libraries(bipedevo-status PRIVATE bipedevo::common cppzmq bipedevo_w
 
 add_executable(bipedevo-open-loop-search open_loop_search.cpp)
 target_link_libraries(bipedevo-open-loop-search PRIVATE bipedevo::common bipedevo_warnings)
+
+add_executable(bipedevo-robustness robustness_main.cpp)
+target_link_libraries(bipedevo-robustness PRIVATE bipedevo::common bipedevo_warnings)

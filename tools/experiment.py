@@ -25,6 +25,7 @@ import figures  # noqa: E402
 import gait  # noqa: E402
 
 WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
+ROBUSTNESS = os.path.join(TOP, "build", "tools", "bipedevo-robustness")
 
 # The paper's figures (Sec. 5), for the side-by-side table.
 PAPER = {
@@ -76,6 +77,18 @@ def reevaluate(folder, steps):
         return json.load(f), trace
 
 
+def robustness(folder, steps):
+    """Pushes and friction changes against the best (bipedevo-robustness), cached in the folder."""
+    path = os.path.join(folder, f"robustness-{steps}.json")
+    if not os.path.exists(path):
+        output = subprocess.run([ROBUSTNESS, "--eval", os.path.join(folder, "best.json"), "--steps", str(steps),
+                                 "--push-step", str(steps // 2)], check=True, capture_output=True, text=True).stdout
+        with open(path, "w") as f:
+            f.write(output)
+    with open(path) as f:
+        return json.load(f)
+
+
 def summarise(out, controllers, runs, reeval_steps, docs):
     """Per-run figures and numbers; the per-controller figures; returns the report's data."""
     data = {}
@@ -92,7 +105,8 @@ def summarise(out, controllers, runs, reeval_steps, docs):
             with open(os.path.join(folder, "timing.csv")) as f:
                 wall = float(f.read().strip().splitlines()[-1].split(",")[3])
             entries.append({"seed": seed, "folder": folder, "best": best, "result": result, "gait": analysis,
-                            "columns": columns, "wall_seconds": wall})
+                            "columns": columns, "wall_seconds": wall,
+                            "robustness": robustness(folder, reeval_steps)})
             target = os.path.join(docs, f"{controller}-seed{seed}")
             os.makedirs(target, exist_ok=True)
             shutil.copy(os.path.join(folder, "best.json"), os.path.join(target, "best.json"))
@@ -208,7 +222,21 @@ def report(data, args, wall_seconds, master_flags):
     lines += ["", "Re-run any best biped: `build/worker/bipedevo-worker --eval docs/reproduction/<run>/best.json "
               f"--steps {args.reeval_steps} --trace trace.csv`, then `/usr/bin/python3 tools/gait.py trace.csv "
               f"--steps {args.reeval_steps}`.", ""]
-    lines += ["## Figures", ""]
+    lines += ["## Robustness (beyond the paper)", "",
+              "Each best, under `bipedevo-robustness`: a push on the waist for 10 steps at mid-evaluation, "
+              "both directions, forces 2, 5, 10, 20, 40, 80, 160 um ul/s^2 in turn; and the ground friction "
+              "scaled by 0.5-1.5. A trial is withstood when the biped lasts as long, and ends the same way, "
+              "as without it.", "",
+              "| controller | seed | baseline | largest lateral push withstood | largest frontal push withstood | "
+              "frictions withstood |", "|---|---|---|---|---|---|"]
+    for controller, d in data.items():
+        for e in d["entries"]:
+            r = e["robustness"]
+            frictions = ", ".join(f"{f['friction_mu']:.2f}" for f in r["friction"] if f["withstood"]) or "none"
+            lines.append(f"| {controller} | {e['seed']} | {r['baseline']['steps']} steps, {r['baseline']['stop']} | "
+                         f"{r['lateral']['largest_force_withstood']:g} | {r['frontal']['largest_force_withstood']:g} | "
+                         f"{frictions} |")
+    lines += ["", "## Figures", ""]
     for controller, d in data.items():
         lines.append(f"### {controller}")
         lines.append("")
@@ -264,7 +292,7 @@ def main():
     evolution_seconds = sum(e["wall_seconds"] for d in data.values() for e in d["entries"])
     report(data, args, max(wall, evolution_seconds), master_flags)
     with open(os.path.join(args.docs, "summary.json"), "w") as f:
-        json.dump({c: [{k: e[k] for k in ("seed", "result", "gait", "wall_seconds")} for e in d["entries"]]
+        json.dump({c: [{k: e[k] for k in ("seed", "result", "gait", "wall_seconds", "robustness")} for e in d["entries"]]
                    for c, d in data.items()}, f, indent=2)
     say(f"done in {wall:.0f} s; report: {args.report}")
     return 0

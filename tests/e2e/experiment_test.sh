@@ -21,7 +21,8 @@ for controller in decoupled global; do
 done
 grep -q "## Side by side" "$TMP/REPRODUCTION.md" || fail "report has no side-by-side table"
 grep -q "runs that walk stably" "$TMP/REPRODUCTION.md" || fail "report has no stability row"
-[ "$(grep -c '^| decoupled \|^| global ' "$TMP/REPRODUCTION.md")" -eq 4 ] || fail "report should list 4 runs"
+grep -q "## Robustness" "$TMP/REPRODUCTION.md" || fail "report has no robustness table"
+[ "$(grep -cE '^\| (decoupled|global) \| \[' "$TMP/REPRODUCTION.md")" -eq 4 ] || fail "report should list 4 runs"
 # Interrupted and run again, it resumes: nothing is redone, the report is the same.
 cp "$TMP/REPRODUCTION.md" "$TMP/first.md"
 /usr/bin/python3 "$top/tools/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \

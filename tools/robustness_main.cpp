@@ -1,0 +1,94 @@
+// bipedevo-robustness: how much a walker withstands (the "further tests of robustness" of the
+// paper's discussion). Pushes the waist sideways (lateral, y) and forward (frontal, x) with
+// impulses of increasing size at one step, and evaluates under frictions scaled around the
+// evolved value; prints one JSON object.
+//   bipedevo-robustness --eval GENOME.json [--steps 5000] [--push-step 2500] [--push-steps 10]
+#include <cmath>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "common/evaluation.h"
+
+namespace {
+
+using namespace bipedevo;
+
+// A constant force on the waist for `duration` steps from `from`.
+class Push final : public StepHook {
+ public:
+  Push(int from, int duration, Vec3 force) : from_(from), until_(from + duration), force_(force) {}
+  void before_step(int step, BipedWorld& world) override {
+    if (step >= from_ && step < until_) world.push_waist(force_);
+  }
+
+ private:
+  int from_, until_;
+  Vec3 force_;
+};
+
+EvaluationResult run(const GenomeFile& genome, const ModelConfig& model, int steps, StepHook* hook) {
+  const BipedModel biped = BipedModel::build(model, decode_morphology(genome.genes, genome.controller, model));
+  NetworkController controller(biped, genome.genes, genome.controller);
+  return simulate(biped, controller, steps, nullptr, hook);
+}
+
+nlohmann::json outcome(const EvaluationResult& r) {
+  return {{"fitness", r.fitness}, {"steps", r.steps}, {"stop", to_string(r.stop)}};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"bipedevo-robustness: pushes and friction changes against an evolved walker"};
+  std::string path;
+  int steps = 5000, push_step = 2500, push_steps = 10;
+  app.add_option("--eval", path, "genome file")->required();
+  app.add_option("--steps", steps, "steps per trial (default 5000)");
+  app.add_option("--push-step", push_step, "step at which the push starts (default 2500)");
+  app.add_option("--push-steps", push_steps, "steps the push lasts (default 10)");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const GenomeFile genome = load_genome_file(path);
+    const ModelConfig model = genome.settings.value_or(ModelConfig{});
+    model.validate();
+    const EvaluationResult baseline = run(genome, model, steps, nullptr);
+    nlohmann::json out = {{"genome", path}, {"baseline", outcome(baseline)}};
+    // A trial "withstands" when the biped then lasts as long as without the push.
+    auto withstands = [&](const EvaluationResult& r) { return r.steps >= baseline.steps && r.stop == baseline.stop; };
+    // Forces in um ul/s^2 on the waist; the impulse is force x duration.
+    for (const auto& [name, axis] : {std::pair{"lateral", Vec3{0, 1, 0}}, std::pair{"frontal", Vec3{1, 0, 0}}}) {
+      nlohmann::json trials = nlohmann::json::array();
+      double largest = 0;
+      for (double force : {2.0, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0}) {
+        bool all = true;
+        for (double sign : {1.0, -1.0}) {
+          Push push(push_step, push_steps, {sign * force * axis.x, sign * force * axis.y, 0});
+          const EvaluationResult r = run(genome, model, steps, &push);
+          trials.push_back({{"force", sign * force}, {"impulse", sign * force * push_steps * model.time_step_s},
+                            {"result", outcome(r)}, {"withstood", withstands(r)}});
+          all = all && withstands(r);
+        }
+        if (!all) break;
+        largest = force;
+      }
+      out[name] = {{"largest_force_withstood", largest},
+                   {"largest_impulse_withstood", largest * push_steps * model.time_step_s},
+                   {"trials", trials}};
+    }
+    nlohmann::json friction = nlohmann::json::array();
+    for (double factor : {0.5, 0.7, 0.8, 0.9, 1.1, 1.25, 1.5}) {
+      ModelConfig changed = model;
+      changed.friction_mu = model.friction_mu * factor;
+      const EvaluationResult r = run(genome, changed, steps, nullptr);
+      friction.push_back({{"friction_mu", changed.friction_mu}, {"result", outcome(r)}, {"withstood", withstands(r)}});
+    }
+    out["friction"] = friction;
+    std::cout << out.dump() << "\n";
+    return 0;
+  } catch (const std::exception& error) {
+    std::cerr << "bipedevo-robustness: " << error.what() << "\n";
+    return 2;
+  }
+}
