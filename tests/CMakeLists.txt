@@ -31,3 +31,15 @@ add_test(NAME experiment_e2e
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/experiment_test.sh $<TARGET_FILE:bipedevo-master>
           $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
 set_tests_properties(experiment_e2e PROPERTIES LABELS e2e TIMEOUT 600)
+
+# Cluster tests: a real single-node Slurm, and a multi-host run in network namespaces (root).
+add_test(NAME slurm_cluster
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:bipedevo-master>
+          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
+set_tests_properties(slurm_cluster PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME multihost_netns
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/multihost_test.sh $<TARGET_FILE:bipedevo-master>
+          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
+set_tests_properties(multihost_netns PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
+add_test(NAME k8s_manifests COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/k8s/validate.sh)
+set_tests_properties(k8s_manifests PROPERTIES LABELS cluster TIMEOUT 600)

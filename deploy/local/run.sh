@@ -21,14 +21,8 @@ out=${out:-$top/runs/$controller-seed$seed}
 bash "$top/tools/build.sh" >/dev/null
 source "$top/deploy/launch.sh"
 
-mkdir -p "$out"
 endpoint="ipc://$out/workers.ipc"
-flags=(--controller "$controller" --seed "$seed" --out "$out" --status-bind "ipc://$out/status.ipc")
-if [ -f "$out/checkpoint.json" ]; then
-  echo "run.sh: resuming the run in $out"
-  flags=(--resume "$out" --status-bind "ipc://$out/status.ipc")
-fi
 echo "run.sh: master + $workers workers; progress: build/tools/bipedevo-status --connect ipc://$out/status.ipc"
-launch_run "$top/build/master/bipedevo-master" "$top/build/worker/bipedevo-worker" "$workers" "$endpoint" -- \
-  "${flags[@]}" "$@"
+launch_run "$top/build/master/bipedevo-master" "$top/build/worker/bipedevo-worker" "$workers" "$endpoint" \
+  "$endpoint" "$out" -- --controller "$controller" --seed "$seed" --status-bind "ipc://$out/status.ipc" "$@"
 echo "run.sh: results in $out (stats.csv, best.json, generations/)"

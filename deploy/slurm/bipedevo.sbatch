@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# One bipedevo run as a Slurm job: the master as one step on the first node, one worker step per
+# allocated task. Results and the checkpoint go to BIPEDEVO_OUT (on a shared file system); a job
+# that is requeued, or resubmitted after its time limit or a cancellation, resumes from the
+# checkpoint. Submit with deploy/slurm/submit.sh, or directly:
+#   BIPEDEVO_OUT=/shared/runs/d1 sbatch --ntasks=9 deploy/slurm/bipedevo.sbatch --seed 1
+# Arguments are bipedevo-master flags. Environment:
+#   BIPEDEVO_OUT       output folder (required; shared between nodes)
+#   BIPEDEVO_BIN       folder holding bipedevo-master and bipedevo-worker (default: build tree)
+#   BIPEDEVO_PORT      master's worker port (default 5555); the status port is BIPEDEVO_PORT + 1
+#   BIPEDEVO_THREADS   evaluation threads per worker step (default: its CPUs, SLURM_CPUS_PER_TASK)
+#SBATCH --job-name=bipedevo
+#SBATCH --requeue
+#SBATCH --open-mode=append
+#SBATCH --signal=B:USR1@60
+set -euo pipefail
+
+here=${SLURM_SUBMIT_DIR:-$(pwd)}
+top=${BIPEDEVO_TOP:-$here}
+bin=${BIPEDEVO_BIN:-$top/build}
+out=${BIPEDEVO_OUT:?set BIPEDEVO_OUT to the (shared) output folder}
+port=${BIPEDEVO_PORT:-5555}
+threads=${BIPEDEVO_THREADS:-${SLURM_CPUS_PER_TASK:-1}}
+master_host=$(hostname -s)
+master_addr=${BIPEDEVO_MASTER_ADDR:-$(getent hosts "$master_host" | awk '{print $1; exit}')}
+master_addr=${master_addr:-127.0.0.1}
+workers=${SLURM_NTASKS:-1}
+
+source "$top/deploy/launch.sh"
+# The master shares a CPU with a worker (it is mostly idle); each worker is its own step.
+MASTER_PREFIX=(srun --overlap -n1 -N1 -w "$master_host" --kill-on-bad-exit=0)
+WORKER_PREFIX=(srun --exact -n1 -N1 --kill-on-bad-exit=0)
+WORKER_FLAGS=(--threads "$threads")
+echo "bipedevo job ${SLURM_JOB_ID:-?} (restart ${SLURM_RESTART_COUNT:-0}): master on $master_host:$port, $workers workers"
+launch_run "$bin/master/bipedevo-master" "$bin/worker/bipedevo-worker" "$workers" "tcp://$master_addr:$port" \
+  "tcp://*:$port" "$out" -- --status-bind "tcp://*:$((port + 1))" "$@"
