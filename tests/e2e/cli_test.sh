@@ -68,4 +68,17 @@ grep -q "settings_match\":false" "$TMP/other.json" || fail "settings mismatch no
 grep -q "may not carry over" "$TMP/other.err" || fail "settings mismatch not warned"
 pass "a genome evaluated under other settings says so"
 expect_failure "a fresh run over an existing one" "already holds a run" "$MASTER" --out "$TMP/tiny" --local-threads 1
+
+# A config file sets flags; flags on the command line override it.
+printf 'seed = 3\ncontroller = "global"\ntime-step-s = 0.01\n' > "$TMP/run.toml"
+"$MASTER" --config "$TMP/run.toml" --seed 4 --local-threads 1 --population 6 --survivors 3 --crossover-pairs 1 \
+  --mutated-copies 1 --generations 1 --steps 50 --out "$TMP/cfg" >/dev/null 2>&1 || fail "run with --config"
+/usr/bin/python3 - "$TMP/cfg/config.json" <<'PY' || fail "config file or override not applied"
+import json, sys
+c = json.load(open(sys.argv[1]))
+assert c["ga"]["seed"] == 4, c["ga"]["seed"]
+assert c["controller"] == "global"
+assert c["model"]["time_step_s"] == 0.01
+PY
+pass "a --config file sets flags and the command line overrides it"
 echo "cli e2e: all passed"
