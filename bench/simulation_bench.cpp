@@ -9,7 +9,7 @@
 namespace bipedevo {
 namespace {
 
-// An evolved walker (decoupled, seed 1): it completes 2000 steps, so every step is measured.
+// An evolved walker (decoupled, seed 3, dt 0.004): it completes 2000 steps, so every step is measured.
 GenomeFile walker() { return load_genome_file(BIPEDEVO_BENCH_DATA "/walker-decoupled.json"); }
 
 void BM_BareOdeStep(benchmark::State& state) {

@@ -61,7 +61,7 @@ struct ModelConfig {
 
   // --- World and contact. ---
   double gravity_ul_per_s2 = 9.8;
-  double time_step_s = 0.008;
+  double time_step_s = 0.004;
   Solver solver = Solver::kStep;
   int quickstep_iterations = 20;
   double world_erp = 0.2;

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
     const EvaluationResult r = simulate(model, source, steps, &contacts);
     if (r.stop == StopReason::kCompleted && contacts.single_support_alternations >= 20 && r.fitness > 1.0) {
       ++found;
-      std::cout << fmt::format("pattern {}: f {:.3f} Hz, roll {:.3f}, pitch {:.3f}, phase {:.3f}, knee {:.3f} -> "
+      std::cout << fmt::format("pattern {}: f {} Hz, roll {}, pitch {}, phase {}, knee {} -> "
                                "{:.3f} ul, {} alternations\n",
                                i, p.frequency_hz, p.roll_amplitude_rad, p.pitch_amplitude_rad, p.pitch_phase_rad,
                                p.knee_rad, r.fitness, contacts.single_support_alternations);

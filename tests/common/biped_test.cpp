@@ -200,11 +200,16 @@ TEST(Biped, TraceHasTheDocumentedColumns) {
   }
 }
 
-// Pattern 11 of build/tools/bipedevo-open-loop-search (seed 1): 12.4 ul, 50 alternations.
+// Pattern 11 of build/tools/bipedevo-open-loop-search (seed 1, default settings): 6.8 ul, 25
+// alternations in 2000 steps. (54 of its 600 patterns walk; the sensitivity to the last digits is
+// the chaos of a walking body, so the values are kept exact.)
 TEST(Biped, CanWalkOpenLoopWithAlternatingSingleSupport) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
-  OpenLoopSource walk(OpenLoopPattern{.frequency_hz = 1.545, .roll_amplitude_rad = 0.160, .pitch_amplitude_rad = 0.430,
-                                      .pitch_phase_rad = -1.501, .knee_rad = -0.231},
+  OpenLoopSource walk(OpenLoopPattern{.frequency_hz = 1.5450064628192683,
+                                      .roll_amplitude_rad = 0.15962396280124566,
+                                      .pitch_amplitude_rad = 0.43044104647497367,
+                                      .pitch_phase_rad = -1.5010519960287867,
+                                      .knee_rad = -0.230695373516081},
                       model.config.time_step_s);
   ContactCounter contacts;
   const EvaluationResult result = simulate(model, walk, 2000, &contacts);
