@@ -2,6 +2,7 @@
 add_library(bipedevo_common STATIC
   biped_model.cpp
   biped_world.cpp
+  curve.cpp
   evaluation.cpp
   genome.cpp
   json_file.cpp
@@ -16,6 +17,6 @@ add_library(bipedevo_common STATIC
 add_library(bipedevo::common ALIAS bipedevo_common)
 target_include_directories(bipedevo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(bipedevo_common
-  PUBLIC PkgConfig::ODE Eigen3::Eigen spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads
+  PUBLIC PkgConfig::ODE Eigen3::Eigen spdlog::spdlog nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads cppzmq
   PRIVATE bipedevo_warnings
   PUBLIC bipedevo::proto)

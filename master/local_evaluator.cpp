@@ -5,16 +5,17 @@
 
 namespace bipedevo {
 
-LocalEvaluator::LocalEvaluator(EvaluationSettings settings, int threads)
-    : settings_(std::move(settings)), threads_(std::max(1, threads)) {
+LocalEvaluator::LocalEvaluator(EvaluationSettings settings, int threads, const std::atomic<bool>* stop_requested)
+    : settings_(std::move(settings)), threads_(std::max(1, threads)), stop_requested_(stop_requested) {
   settings_.model.validate();
 }
 
 std::vector<EvaluationResult> LocalEvaluator::evaluate(std::span<const EvaluationTask> tasks) {
   std::vector<EvaluationResult> results(tasks.size());
   std::atomic<std::size_t> next{0};
+  auto stopped = [&] { return stop_requested_ != nullptr && stop_requested_->load(); };
   auto work = [&] {
-    for (std::size_t i = next++; i < tasks.size(); i = next++) {
+    for (std::size_t i = next++; i < tasks.size() && !stopped(); i = next++) {
       results[i] = evaluate_genome(tasks[i].genes, settings_.controller, settings_.model, settings_.steps);
       ++done_;
     }
@@ -22,6 +23,8 @@ std::vector<EvaluationResult> LocalEvaluator::evaluate(std::span<const Evaluatio
   std::vector<std::jthread> pool;
   for (int t = 1; t < threads_; ++t) pool.emplace_back(work);
   work();
+  pool.clear();  // joins
+  if (stopped()) throw Interrupted();
   return results;
 }
 

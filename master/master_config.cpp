@@ -27,6 +27,9 @@ void MasterConfig::validate() const {
     throw std::invalid_argument("local threads must be in [0, 1024], got " + std::to_string(local_threads));
   }
   if (out.empty()) throw std::invalid_argument("--out must name a folder");
+  if (curve_secret_key.empty() != curve_clients.empty()) {
+    throw std::invalid_argument("CURVE needs both --curve-secret-key FILE and --curve-clients DIR");
+  }
 }
 
 void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir) {
@@ -77,6 +80,11 @@ void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir)
   app.add_option("--local-threads", c.local_threads, "evaluate in-process on N threads instead of workers (default 0)")
       ->group("Service");
   app.add_option("--log-level", c.log_level, "trace, debug, info, warn, error (default info)")->group("Service");
+  app.add_option("--curve-secret-key", c.curve_secret_key,
+                 "require CURVE on the worker and status sockets: the master's secret key (bipedevo-keygen)")
+      ->group("Service");
+  app.add_option("--curve-clients", c.curve_clients, "with --curve-secret-key: folder of admitted clients' *.pub keys")
+      ->group("Service");
   add_model_options(app, c.evaluation.model);
 }
 
@@ -111,7 +119,9 @@ nlohmann::json to_json(const MasterConfig& c) {
                   {"status_bind", c.status_bind},
                   {"heartbeat_interval_ms", c.heartbeat_interval_ms},
                   {"heartbeat_timeout_ms", c.heartbeat_timeout_ms},
-                  {"local_threads", c.local_threads}};
+                  {"local_threads", c.local_threads},
+                  {"curve_secret_key", c.curve_secret_key},
+                  {"curve_clients", c.curve_clients}};
   return j;
 }
 
@@ -138,6 +148,8 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
     c.heartbeat_interval_ms = service.at("heartbeat_interval_ms").get<int>();
     c.heartbeat_timeout_ms = service.at("heartbeat_timeout_ms").get<int>();
     c.local_threads = service.at("local_threads").get<int>();
+    c.curve_secret_key = service.value("curve_secret_key", "");
+    c.curve_clients = service.value("curve_clients", "");
     return c;
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(std::string("config.json: ") + error.what());

@@ -23,6 +23,10 @@ struct MasterConfig {
   int heartbeat_interval_ms = 1000;
   int heartbeat_timeout_ms = 5000;  // a worker silent this long is gone; its work is re-sent
   int local_threads = 0;            // > 0: evaluate in this process, no workers
+  // CURVE on the worker and status sockets: the master's secret key file and a folder of the
+  // public keys (*.pub) of the clients it admits. Both empty: no CURVE.
+  std::string curve_secret_key;
+  std::string curve_clients;
   std::string log_level = "info";
 
   // Throws std::invalid_argument naming the bad value.

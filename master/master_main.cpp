@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
+#include "common/curve.h"
 #include "common/json_file.h"
 #include "common/logging.h"
 #include "master/evolution.h"
@@ -86,19 +87,29 @@ int master_main(int argc, char** argv) {
     Evolution evolution(config, board);
 
     zmq::context_t context;
+    // CURVE: the ZAP handler must be up before the server sockets bind.
+    std::unique_ptr<CurveAuthenticator> authenticator;
+    std::string curve_secret;
+    if (!config.curve_secret_key.empty()) {
+      curve_secret = read_curve_key(config.curve_secret_key);
+      const auto clients = read_curve_public_keys(config.curve_clients);
+      authenticator = std::make_unique<CurveAuthenticator>(context, clients);
+      log::get()->info("CURVE required on the worker and status sockets; {} client keys admitted", clients.size());
+    }
     std::unique_ptr<Evaluator> evaluator;
     std::unique_ptr<StatusServer> status;
     if (config.local_threads > 0) {
-      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads);
+      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &g_stop_requested);
     } else {
       auto dispatcher = std::make_unique<ZmqDispatcher>(
           context,
           DispatcherConfig{.bind = config.bind, .run_id = run_id(config),
                            .heartbeat_interval_ms = config.heartbeat_interval_ms,
-                           .heartbeat_timeout_ms = config.heartbeat_timeout_ms},
+                           .heartbeat_timeout_ms = config.heartbeat_timeout_ms,
+                           .curve_secret_key = curve_secret},
           config.evaluation, g_stop_requested);
       if (!config.status_bind.empty()) {
-        status = std::make_unique<StatusServer>(context, config.status_bind, board, *dispatcher);
+        status = std::make_unique<StatusServer>(context, config.status_bind, board, *dispatcher, curve_secret);
         dispatcher->add_participant(*status);
       }
       evaluator = std::move(dispatcher);

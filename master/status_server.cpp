@@ -2,14 +2,16 @@
 
 #include <zmq_addon.hpp>
 
+#include "common/curve.h"
 #include "common/logging.h"
 #include "common/wire_codec.h"
 
 namespace bipedevo {
 
 StatusServer::StatusServer(zmq::context_t& context, const std::string& endpoint, const ProgressBoard& board,
-                           const Evaluator& evaluator)
+                           const Evaluator& evaluator, const std::string& curve_secret_key)
     : socket_(context, zmq::socket_type::router), board_(board), evaluator_(evaluator) {
+  if (!curve_secret_key.empty()) make_curve_server(socket_, curve_secret_key);
   socket_.set(zmq::sockopt::linger, 0);
   socket_.set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(wire::kMaxMessageBytes));
   socket_.set(zmq::sockopt::sndhwm, 1000);

@@ -14,7 +14,7 @@ class StatusServer final : public PollParticipant {
  public:
   // Binds at once; throws std::runtime_error naming the endpoint if it cannot.
   StatusServer(zmq::context_t& context, const std::string& endpoint, const ProgressBoard& board,
-               const Evaluator& evaluator);
+               const Evaluator& evaluator, const std::string& curve_secret_key = "");
   zmq::socket_t& socket() override { return socket_; }
   void on_readable() override;
   [[nodiscard]] std::string endpoint() const;

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/curve.h"
 #include "common/logging.h"
 #include "common/zmq_poll.h"
 
@@ -35,6 +36,7 @@ ZmqDispatcher::ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, E
   router_.set(zmq::sockopt::sndhwm, kHighWaterMark);
   router_.set(zmq::sockopt::rcvhwm, kHighWaterMark);
   router_.set(zmq::sockopt::maxmsgsize, kTransportMaxMessageBytes);
+  if (!config_.curve_secret_key.empty()) make_curve_server(router_, config_.curve_secret_key);
   try {
     router_.bind(config_.bind);
   } catch (const zmq::error_t& error) {

@@ -34,6 +34,7 @@ struct DispatcherConfig {
   std::string run_id;
   int heartbeat_interval_ms = 1000;
   int heartbeat_timeout_ms = 5000;
+  std::string curve_secret_key;  // non-empty: CURVE server (a CurveAuthenticator must exist)
 };
 
 // Counts of everything the dispatcher refused or ignored (logged as they happen).

@@ -43,3 +43,7 @@ add_test(NAME multihost_netns
 set_tests_properties(multihost_netns PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
 add_test(NAME k8s_manifests COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/k8s/validate.sh)
 set_tests_properties(k8s_manifests PROPERTIES LABELS cluster TIMEOUT 600)
+add_test(NAME curve_e2e
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/curve_test.sh $<TARGET_FILE:bipedevo-master>
+          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
+set_tests_properties(curve_e2e PROPERTIES LABELS e2e TIMEOUT 300)

@@ -6,3 +6,6 @@ target_link_libraries(bipedevo-open-loop-search PRIVATE bipedevo::common bipedev
 
 add_executable(bipedevo-robustness robustness_main.cpp)
 target_link_libraries(bipedevo-robustness PRIVATE bipedevo::common bipedevo_warnings)
+
+add_executable(bipedevo-keygen keygen_main.cpp)
+target_link_libraries(bipedevo-keygen PRIVATE bipedevo::common bipedevo_warnings)

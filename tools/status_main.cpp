@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
+#include "common/curve.h"
 #include "common/wire_codec.h"
 
 namespace {
@@ -43,11 +44,25 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print one JSON object");
   app.add_flag("--best-genome", genes, "include the best genome's genes");
   app.add_option("--timeout-ms", timeout_ms, "give up after this long (default 3000)");
+  std::string server_key, secret_key;
+  app.add_option("--curve-server-key", server_key, "CURVE: the master's public key file");
+  app.add_option("--curve-secret-key", secret_key, "CURVE: this client's secret key file");
   CLI11_PARSE(app, argc, argv);
 
   zmq::context_t context;
   zmq::socket_t socket(context, zmq::socket_type::req);
   socket.set(zmq::sockopt::linger, 0);
+  try {
+    if (server_key.empty() != secret_key.empty()) {
+      throw std::invalid_argument("CURVE needs both --curve-server-key and --curve-secret-key");
+    }
+    if (!server_key.empty()) {
+      bipedevo::make_curve_client(socket, bipedevo::read_curve_key(server_key), bipedevo::read_curve_key(secret_key));
+    }
+  } catch (const std::exception& error) {
+    std::cerr << "bipedevo-status: " << error.what() << "\n";
+    return 2;
+  }
   try {
     socket.connect(endpoint);
   } catch (const zmq::error_t& error) {

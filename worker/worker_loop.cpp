@@ -11,6 +11,7 @@
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
+#include "common/curve.h"
 #include "common/logging.h"
 #include "common/zmq_poll.h"
 #include "common/wire_codec.h"
@@ -98,6 +99,9 @@ class WorkerLoop {
     dealer_.emplace(context_, zmq::socket_type::dealer);
     dealer_->set(zmq::sockopt::linger, 0);
     dealer_->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(1 << 20));
+    if (!config_.curve_server_key.empty()) {
+      make_curve_client(*dealer_, read_curve_key(config_.curve_server_key), read_curve_key(config_.curve_secret_key));
+    }
     dealer_->connect(config_.connect);
     say_hello();
     last_heard_ = Clock::now();
@@ -201,6 +205,13 @@ void WorkerConfig::validate() const {
   }
   if (heartbeat_interval_ms < 10 || heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
     throw std::invalid_argument("heartbeat interval must be >= 10 ms and the timeout at least twice it");
+  }
+  if (curve_server_key.empty() != curve_secret_key.empty()) {
+    throw std::invalid_argument("CURVE needs both --curve-server-key FILE and --curve-secret-key FILE");
+  }
+  if (!curve_server_key.empty()) {
+    read_curve_key(curve_server_key);  // names a missing or malformed key file now, not later
+    read_curve_key(curve_secret_key);
   }
   if (reconnect_min_ms < 1 || reconnect_max_ms < reconnect_min_ms) {
     throw std::invalid_argument("reconnect back-off must satisfy 1 <= min <= max");

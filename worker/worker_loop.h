@@ -18,6 +18,9 @@ struct WorkerConfig {
   int reconnect_max_ms = 5000;
   int max_runtime_s = 0;            // > 0: exit after this long (tests, batch systems)
   std::string log_level = "info";
+  // CURVE: the master's public key file and this worker's secret key file (both or neither).
+  std::string curve_server_key;
+  std::string curve_secret_key;
 
   void validate() const;
 };

@@ -66,6 +66,8 @@ int worker_main(int argc, char** argv) {
   app.add_option("--reconnect-max-ms", config.reconnect_max_ms, "longest back-off between reconnections (default 5000)");
   app.add_option("--max-runtime-s", config.max_runtime_s, "exit after this many seconds (default 0: never)");
   app.add_option("--log-level", config.log_level, "trace, debug, info, warn, error (default info)");
+  app.add_option("--curve-server-key", config.curve_server_key, "CURVE: the master's public key file");
+  app.add_option("--curve-secret-key", config.curve_secret_key, "CURVE: this worker's secret key file");
   const std::vector<CLI::Option*> model_options = add_model_options(app, model);
   try {
     app.parse(argc, argv);

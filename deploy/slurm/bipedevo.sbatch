@@ -9,6 +9,8 @@
 #   BIPEDEVO_BIN       folder holding bipedevo-master and bipedevo-worker (default: build tree)
 #   BIPEDEVO_PORT      master's worker port (default 5555); the status port is BIPEDEVO_PORT + 1
 #   BIPEDEVO_THREADS   evaluation threads per worker step (default: its CPUs, SLURM_CPUS_PER_TASK)
+#   BIPEDEVO_CURVE_DIR require CURVE: a folder with master.key, master.pub, worker.key and clients/
+#                      holding the admitted public keys (worker.pub at least); see bipedevo-keygen
 #SBATCH --job-name=bipedevo
 #SBATCH --requeue
 #SBATCH --open-mode=append
@@ -31,6 +33,11 @@ source "$top/deploy/launch.sh"
 MASTER_PREFIX=(srun --overlap -n1 -N1 -w "$master_host" --kill-on-bad-exit=0)
 WORKER_PREFIX=(srun --exact -n1 -N1 --kill-on-bad-exit=0)
 WORKER_FLAGS=(--threads "$threads")
+curve=()
+if [ -n "${BIPEDEVO_CURVE_DIR:-}" ]; then
+  curve=(--curve-secret-key "$BIPEDEVO_CURVE_DIR/master.key" --curve-clients "$BIPEDEVO_CURVE_DIR/clients")
+  WORKER_FLAGS+=(--curve-server-key "$BIPEDEVO_CURVE_DIR/master.pub" --curve-secret-key "$BIPEDEVO_CURVE_DIR/worker.key")
+fi
 echo "bipedevo job ${SLURM_JOB_ID:-?} (restart ${SLURM_RESTART_COUNT:-0}): master on $master_host:$port, $workers workers"
 launch_run "$bin/master/bipedevo-master" "$bin/worker/bipedevo-worker" "$workers" "tcp://$master_addr:$port" \
-  "tcp://*:$port" "$out" -- --status-bind "tcp://*:$((port + 1))" "$@"
+  "tcp://*:$port" "$out" -- --status-bind "tcp://*:$((port + 1))" ${curve[@]+"${curve[@]}"} "$@"

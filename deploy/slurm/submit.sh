@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Submits deploy/slurm/bipedevo.sbatch: one run, NODES x WORKERS_PER_NODE worker steps.
 #   deploy/slurm/submit.sh --out DIR [--nodes N] [--workers-per-node N] [--threads N]
-#                          [--time HH:MM:SS] [--port P] [--partition P] [-- master flags]
+#                          [--time HH:MM:SS] [--port P] [--partition P] [--curve-dir DIR]
+#                          [-- master flags]
 # Prints the job id. Resubmitting with the same --out resumes the run.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)
-out="" nodes=1 per_node=$(nproc) threads=1 time_limit="" port=5555 partition=""
+out="" nodes=1 per_node=$(nproc) threads=1 time_limit="" port=5555 partition="" curve_dir=""
 while [ $# -gt 0 ]; do
   case $1 in
     --out) out=$2; shift 2 ;;
@@ -15,6 +16,7 @@ while [ $# -gt 0 ]; do
     --time) time_limit=$2; shift 2 ;;
     --port) port=$2; shift 2 ;;
     --partition) partition=$2; shift 2 ;;
+    --curve-dir) curve_dir=$(cd "$2" && pwd); shift 2 ;;
     --) shift; break ;;
     -h|--help) sed -n 2,5p "$0"; exit 0 ;;
     *) echo "submit.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
@@ -27,5 +29,5 @@ args=(--parsable --nodes "$nodes" --ntasks $((nodes * per_node)) --cpus-per-task
       --output "$out/slurm-%j.out" --chdir "$top")
 [ -n "$time_limit" ] && args+=(--time "$time_limit")
 [ -n "$partition" ] && args+=(--partition "$partition")
-BIPEDEVO_OUT=$out BIPEDEVO_PORT=$port BIPEDEVO_TOP=$top BIPEDEVO_THREADS=$threads \
+BIPEDEVO_OUT=$out BIPEDEVO_PORT=$port BIPEDEVO_TOP=$top BIPEDEVO_THREADS=$threads BIPEDEVO_CURVE_DIR=$curve_dir \
   sbatch "${args[@]}" --export=ALL "$top/deploy/slurm/bipedevo.sbatch" "$@"

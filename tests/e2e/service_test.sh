@@ -84,6 +84,16 @@ timeout 120 "$MASTER" --resume "$TMP/int" >"$TMP/int2.log" 2>&1 || fail "resume 
 same_results "$TMP/full" "$TMP/int"
 pass "Ctrl-C leaves a resumable checkpoint (exit 130); --resume DIR alone finishes identically"
 
+# In-process evaluation stops on SIGTERM too, and resumes identically.
+master_bg "$TMP/lterm" "ipc://$TMP/lterm.ipc" "$TMP/lterm.log" --generations 20 "${LONGER_GA[@]}" --local-threads 2
+wait_for rows_at_least "$TMP/lterm/stats.csv" 3 || fail "no progress before SIGTERM"
+kill -TERM "$BG_PID"
+set +e; wait "$BG_PID"; code=$?; set -e
+[ "$code" -eq 130 ] || fail "SIGTERM with --local-threads should exit 130, got $code"
+timeout 120 "$MASTER" --resume "$TMP/lterm" >"$TMP/lterm2.log" 2>&1 || fail "resume after SIGTERM (local threads)"
+same_results "$TMP/full" "$TMP/lterm"
+pass "SIGTERM stops an in-process run too; it resumes identically"
+
 # 5. A worker killed (SIGKILL) mid-run: its work is re-sent; results unchanged.
 start_worker wk1 "ipc://$TMP/kill.ipc"; victim=$LAST_PID; start_worker wk2 "ipc://$TMP/kill.ipc"
 master_bg "$TMP/wkill" "ipc://$TMP/kill.ipc" "$TMP/wkill.log" --generations 20 "${LONGER_GA[@]}"
