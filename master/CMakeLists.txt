@@ -7,6 +7,7 @@ add_library(bipedevo_master STATIC
   master_main.cpp
   progress.cpp
   random.cpp
+  result_validation.cpp
   run_state.cpp
   status_server.cpp
   zmq_dispatcher.cpp)

@@ -6,6 +6,7 @@
 
 #include "common/curve.h"
 #include "common/logging.h"
+#include "master/result_validation.h"
 #include "common/zmq_poll.h"
 
 namespace bipedevo {
@@ -16,6 +17,8 @@ constexpr int kHighWaterMark = 10000;
 // Larger messages close the sender's connection inside ZeroMQ (memory bound); smaller
 // oversized ones reach the codec and are refused with a log line.
 constexpr std::int64_t kTransportMaxMessageBytes = 1 << 20;
+// Refused results (errors, malformed) after which a worker is dropped.
+constexpr int kMaxRefusedResults = 3;
 
 log::Throttle& refusal_throttle() {
   thread_local log::Throttle throttle;
@@ -169,33 +172,22 @@ void ZmqDispatcher::on_result(const std::string& identity, Worker& worker, const
     log::get()->debug("ignored a late or unrequested result for genome {} from {}", result.genome_id, worker.name);
     return;
   }
-  if (!result.error.empty()) {
-    ++incidents_.worker_errors;
-    if (refusal_throttle().allow()) {
-      log::get()->error("worker {} could not evaluate genome {}: {}", worker.name, result.genome_id, result.error);
+  std::string why;
+  const std::optional<EvaluationResult> value = validate_result(result, settings_.steps, why);
+  if (!value) {
+    queue_.push_back(index->second);
+    if (!result.error.empty()) {
+      ++incidents_.worker_errors;
+      if (refusal_throttle().allow()) log::get()->error("worker {}, genome {}: {}", worker.name, result.genome_id, why);
+    } else {
+      ++incidents_.malformed_messages;
+      if (refusal_throttle().allow()) log::get()->warn("refused a result from {}: {}", worker.name, why);
     }
-    queue_.push_back(index->second);
+    // A worker that keeps failing is dropped rather than fed the same genomes forever.
+    if (++worker.refused_results >= kMaxRefusedResults) drop_worker(identity, "too many refused results");
     return;
   }
-  EvaluationResult value;
-  try {
-    value = EvaluationResult{.fitness = result.fitness, .steps = static_cast<int>(result.steps),
-                             .stop = stop_reason_from_string(result.stop)};
-  } catch (const std::invalid_argument& error) {
-    ++incidents_.malformed_messages;
-    if (refusal_throttle().allow()) log::get()->warn("refused a result from {}: {}", worker.name, error.what());
-    queue_.push_back(index->second);
-    return;
-  }
-  if (value.steps < 1 || value.steps > settings_.steps) {
-    ++incidents_.malformed_messages;
-    if (refusal_throttle().allow()) {
-      log::get()->warn("refused a result from {}: {} steps, requested {}", worker.name, value.steps, settings_.steps);
-    }
-    queue_.push_back(index->second);
-    return;
-  }
-  results_[index->second] = value;
+  results_[index->second] = *value;
   --pending_;
   ++done_;
 }

@@ -69,6 +69,7 @@ class ZmqDispatcher final : public Evaluator {
     std::uint32_t capacity = 1;
     std::set<std::uint64_t> leases;
     Clock::time_point last_seen;
+    int refused_results = 0;
   };
 
   void poll_once(std::chrono::milliseconds timeout);

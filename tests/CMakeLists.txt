@@ -47,3 +47,11 @@ add_test(NAME curve_e2e
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/curve_test.sh $<TARGET_FILE:bipedevo-master>
           $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
 set_tests_properties(curve_e2e PROPERTIES LABELS e2e TIMEOUT 300)
+
+# Hostile input at the master and at a worker, from a rogue peer, during a real run.
+add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)
+target_link_libraries(bipedevo-rogue-peer PRIVATE bipedevo::common cppzmq)
+add_test(NAME hostile_e2e
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/hostile_test.sh $<TARGET_FILE:bipedevo-master>
+          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status> $<TARGET_FILE:bipedevo-rogue-peer>)
+set_tests_properties(hostile_e2e PROPERTIES LABELS e2e TIMEOUT 300)

@@ -16,6 +16,7 @@
 #include "common/zmq_poll.h"
 #include "common/wire_codec.h"
 #include "worker/evaluation_pool.h"
+#include "worker/request_validation.h"
 
 namespace bipedevo {
 namespace {
@@ -27,24 +28,6 @@ std::string host_name() {
   if (gethostname(name, sizeof name - 1) != 0) return "unknown-host";
   return name;
 }
-
-// Parsed model settings of the last request: every request of a run carries the same text.
-class ModelCache {
- public:
-  const ModelConfig& get(const std::string& json) {
-    if (!cached_ || json != text_) {
-      ModelConfig model = nlohmann::json::parse(json).get<ModelConfig>();
-      model.validate();
-      text_ = json;
-      cached_ = model;
-    }
-    return *cached_;
-  }
-
- private:
-  std::string text_;
-  std::optional<ModelConfig> cached_;
-};
 
 class WorkerLoop {
  public:
@@ -146,21 +129,15 @@ class WorkerLoop {
 
   // Validates a request before any work; a bad one is answered with an error result.
   void accept(const wire::Request& request) {
-    PoolTask task{.genome_id = request.genome_id, .steps = static_cast<int>(request.steps)};
+    PoolTask task;
     try {
-      task.controller = controller_from_string(request.controller);
-      validate_genes(request.genes, task.controller);
-      if (request.steps < 1 || request.steps > 10'000'000) {
-        throw std::invalid_argument("steps must be in [1, 10000000], got " + std::to_string(request.steps));
-      }
-      task.model = models_.get(request.model_json);
+      task = requests_.validate(request);
     } catch (const std::exception& error) {
       if (throttle_.allow()) log::get()->warn("refused request for genome {}: {}", request.genome_id, error.what());
       send(wire::Result{.genome_id = request.genome_id, .worker_id = connection_id_,
                         .error = std::string("bad request: ") + error.what()});
       return;
     }
-    task.genes = request.genes;
     pool_->submit(std::move(task));
   }
 
@@ -187,7 +164,7 @@ class WorkerLoop {
   std::string connection_id_;
   std::optional<zmq::socket_t> dealer_;
   std::optional<EvaluationPool> pool_;  // after the context: joined before it closes
-  ModelCache models_;
+  RequestValidator requests_;
   log::Throttle throttle_;
   Clock::time_point last_heard_ = Clock::now();
   Clock::time_point last_heartbeat_ = Clock::now();

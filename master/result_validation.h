@@ -1,0 +1,16 @@
+// Checks a worker's EvaluationResult before the GA may see it.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "common/evaluation.h"
+#include "common/wire_codec.h"
+
+namespace bipedevo {
+
+// The result as the GA sees it, or nullopt with `why` set: a worker error, an unknown stop
+// reason, a step count outside [1, max_steps], a non-finite fitness.
+std::optional<EvaluationResult> validate_result(const wire::Result& result, int max_steps, std::string& why);
+
+}  // namespace bipedevo

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Hostile input during a real run: a rogue peer attacks the master's worker socket (and its
+# status socket), another plays master to a real worker. The master must not crash, must name
+# each kind of refusal in its log, keep its memory bounded, and end with the results of an
+# undisturbed run; the worker must refuse every bad request and still answer a good one.
+source "$(dirname "$0")/lib.sh"
+ROGUE=$4
+GA=(--population 40 --survivors 20 --crossover-pairs 5 --mutated-copies 10 --steps 2000 --seed 13 --generations 60
+    --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000)
+timeout 120 "$MASTER" "${GA[@]}" --local-threads 2 --out "$TMP/calm" >/dev/null 2>&1 || fail "undisturbed run"
+
+"$MASTER" "${GA[@]}" --out "$TMP/attacked" --bind "ipc://$TMP/w.ipc" --status-bind "ipc://$TMP/s.ipc" \
+  >"$TMP/master.log" 2>&1 &
+PIDS+=($!); master=$!
+start_worker w1 "ipc://$TMP/w.ipc"; start_worker w2 "ipc://$TMP/w.ipc"
+wait_for rows_at_least "$TMP/attacked/stats.csv" 2 || fail "no progress"
+rss_before=$(awk '/VmRSS/ {print $2}' /proc/$master/status)
+timeout 60 "$ROGUE" --master "ipc://$TMP/w.ipc" --flood 20000 >"$TMP/rogue.json" || fail "rogue peer (master)"
+# The status socket gets garbage too, and a message that is not a progress request.
+"$ROGUE" --master "ipc://$TMP/s.ipc" --flood 2000 >/dev/null 2>&1 || true
+kill -0 "$master" || fail "the master died (or finished) during the attack: make the run longer"
+rss_after=$(awk '/VmRSS/ {print $2}' /proc/$master/status)
+"$STATUS" --connect "ipc://$TMP/s.ipc" --json >/dev/null || fail "status socket unusable after the attack"
+wait "$master" || fail "the attacked run failed"
+same_results "$TMP/calm" "$TMP/attacked"
+for why in "malformed message" "oversized message" "wrong protocol version" "no body" "frames" \
+           "has not said hello" "unexpected request" "fitness is not finite" "steps, requested" "unknown stop reason" \
+           "too many refused results" "status socket: refused"; do
+  grep -q "$why" "$TMP/master.log" || fail "the master did not log a refusal for: $why"
+done
+growth=$(( (rss_after - rss_before) / 1024 ))
+[ "$growth" -lt 64 ] || fail "master memory grew by $growth MiB under the flood"
+pass "master: every hostile kind refused and logged, no crash, memory +${growth} MiB, results identical"
+cat "$TMP/rogue.json"
+
+# A worker facing a rogue master.
+start_worker victim "ipc://$TMP/rogue-master.ipc"
+timeout 60 "$ROGUE" --worker-bind "ipc://$TMP/rogue-master.ipc" >"$TMP/rogue-worker.json" \
+  || { cat "$TMP/rogue-worker.json"; fail "the worker mishandled hostile requests"; }
+kill -0 "$LAST_PID" || fail "the worker died"
+for why in "malformed message" "wrong protocol version" "oversized message" "must have 60 genes" "not a finite" \
+           "must be in \[-1, 1\]" "controller must be" "steps must be in" "not valid JSON" "unknown model setting" \
+           "time_step_s must be in"; do
+  grep -q "$why" "$TMP/victim.log" || fail "the worker did not log: $why"
+done
+pass "worker: every bad request refused with an error result, the good one answered: $(cat "$TMP/rogue-worker.json")"
+echo "hostile e2e: all passed"
