@@ -98,6 +98,7 @@ int master_main(int argc, char** argv) {
     }
     std::unique_ptr<Evaluator> evaluator;
     std::unique_ptr<StatusServer> status;
+    ZmqDispatcher* dispatcher_view = nullptr;
     if (config.local_threads > 0) {
       evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &g_stop_requested);
     } else {
@@ -112,9 +113,11 @@ int master_main(int argc, char** argv) {
         status = std::make_unique<StatusServer>(context, config.status_bind, board, *dispatcher, curve_secret);
         dispatcher->add_participant(*status);
       }
+      dispatcher_view = dispatcher.get();
       evaluator = std::move(dispatcher);
     }
     evolution.run(*evaluator);
+    if (dispatcher_view != nullptr) dispatcher_view->log_incidents();
     const auto& stats = evolution.state().stats.back();
     log::get()->info("run finished: best fitness {:.3f} after {} generations; results in {}", stats.best,
                      evolution.state().generations_done, config.out.string());

@@ -259,6 +259,14 @@ void ZmqDispatcher::drop_worker(const std::string& identity, const char* why) {
   workers_.erase(it);
 }
 
+void ZmqDispatcher::log_incidents() const {
+  const DispatcherIncidents& i = incidents_;
+  log::get()->info("incidents: malformed messages: {}, unexpected messages: {}, unknown workers: {}, late results: {}, "
+                   "worker errors: {}, workers lost: {}, re-dispatched: {}",
+                   i.malformed_messages, i.unexpected_messages, i.unknown_workers, i.late_results, i.worker_errors,
+                   i.workers_lost, i.redispatched);
+}
+
 void ZmqDispatcher::housekeeping() {
   const auto now = Clock::now();
   // Drop the silent, then heartbeat the rest.

@@ -61,6 +61,8 @@ class ZmqDispatcher final : public Evaluator {
   std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) override;
   [[nodiscard]] EvaluatorCounters counters() const override;
   [[nodiscard]] const DispatcherIncidents& incidents() const { return incidents_; }
+  // One log line with every incident count (at the end of a run).
+  void log_incidents() const;
 
  private:
   using Clock = std::chrono::steady_clock;

@@ -104,5 +104,34 @@ wait "$run" || fail "run with a killed worker"
 same_results "$TMP/full" "$TMP/wkill"
 grep -qE "lost \((heartbeat timeout|unreachable)\)" "$TMP/wkill.log" || fail "the master never noticed the killed worker"
 pass "a worker killed mid-run loses no genome: identical results"
+# 6. A worker that hangs (SIGSTOP) is dropped after the heartbeat timeout and its work re-sent;
+#    resumed (SIGCONT), it sends late, duplicate results, which are ignored; results unchanged.
+start_worker wh1 "ipc://$TMP/hang.ipc"; hung=$LAST_PID; start_worker wh2 "ipc://$TMP/hang.ipc"
+master_bg "$TMP/hang" "ipc://$TMP/hang.ipc" "$TMP/hang.log" --generations 20 "${LONGER_GA[@]}" --log-level debug
+run=$BG_PID
+wait_for rows_at_least "$TMP/hang/stats.csv" 3 || fail "no progress"
+kill -STOP "$hung"
+wait_for grep -q "lost (heartbeat timeout)" "$TMP/hang.log" || fail "the hung worker was never dropped"
+kill -CONT "$hung"
+wait "$run" || fail "run with a hung worker"
+same_results "$TMP/full" "$TMP/hang"
+grep -q "ignored a late or unrequested result" "$TMP/hang.log" || fail "no late result was seen and ignored"
+grep -qE "late results: [1-9]" "$TMP/hang.log" || fail "late results not counted in the run's incident summary"
+pass "a hung worker (SIGSTOP) is dropped, its late results ignored and counted: identical results"
+
+# 7. All workers gone for a while, then new ones join: the master waits, says so, carries on.
+start_worker wg1 "ipc://$TMP/gone.ipc"; g1=$LAST_PID; start_worker wg2 "ipc://$TMP/gone.ipc"; g2=$LAST_PID
+master_bg "$TMP/gone" "ipc://$TMP/gone.ipc" "$TMP/gone.log" --generations 20 "${LONGER_GA[@]}" --status-bind "ipc://$TMP/gone-status.ipc"
+run=$BG_PID
+wait_for rows_at_least "$TMP/gone/stats.csv" 3 || fail "no progress"
+kill -9 "$g1" "$g2"
+wait_for grep -q "waiting for workers: [0-9]* evaluations pending" "$TMP/gone.log" || fail "the master did not say it is waiting"
+wait_for sh -c "'$STATUS' --connect 'ipc://$TMP/gone-status.ipc' --json | grep -q waiting_for_workers" \
+  || fail "progress did not show waiting_for_workers"
+start_worker wg3 "ipc://$TMP/gone.ipc"
+wait "$run" || fail "run after all workers were gone"
+same_results "$TMP/full" "$TMP/gone"
+pass "all workers gone, the master waits (log and progress), a new worker finishes the run: identical results"
+
 for log in "$TMP"/*.log; do no_errors "$log"; done
 echo "service e2e: all passed"
