@@ -1,8 +1,12 @@
 #include "common/wire_codec.h"
 
 #include <cmath>
+#include <mutex>
+
+#include <google/protobuf/stubs/logging.h>
 
 #include "bipedevo/v1/bipedevo.pb.h"
+#include "common/logging.h"
 
 namespace bipedevo::wire {
 namespace {
@@ -72,6 +76,18 @@ struct Encoder {
 
 Decoded refuse(std::string why) { return Decoded{std::nullopt, std::move(why)}; }
 
+// Protobuf prints its own complaints (e.g. invalid UTF-8 in a string field) straight to stderr;
+// a hostile peer could flood it. They go to the log at debug level instead: the refusal that
+// follows is logged (rate-limited) by whoever received the message.
+void route_protobuf_logs() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    google::protobuf::SetLogHandler([](google::protobuf::LogLevel, const char* file, int line, const std::string& text) {
+      log::get()->debug("protobuf {}:{}: {}", file, line, text);
+    });
+  });
+}
+
 }  // namespace
 
 std::string encode(const Message& message) {
@@ -82,6 +98,7 @@ std::string encode(const Message& message) {
 }
 
 Decoded decode(std::string_view bytes) {
+  route_protobuf_logs();
   if (bytes.size() > kMaxMessageBytes) {
     return refuse("oversized message: " + std::to_string(bytes.size()) + " bytes, limit " +
                   std::to_string(kMaxMessageBytes));

@@ -55,3 +55,9 @@ add_test(NAME hostile_e2e
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/hostile_test.sh $<TARGET_FILE:bipedevo-master>
           $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status> $<TARGET_FILE:bipedevo-rogue-peer>)
 set_tests_properties(hostile_e2e PROPERTIES LABELS e2e TIMEOUT 300)
+
+# libFuzzer on the message handling, for a bounded time (tests/fuzz/run.sh builds it with clang).
+add_executable(bipedevo-fuzz-seeds fuzz/seeds_main.cpp)
+target_link_libraries(bipedevo-fuzz-seeds PRIVATE bipedevo::common)
+add_test(NAME fuzz_messages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh)
+set_tests_properties(fuzz_messages PROPERTIES LABELS fuzz TIMEOUT 900 ENVIRONMENT "FUZZ_SECONDS=60")

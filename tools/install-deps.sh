@@ -4,12 +4,14 @@
 set -euo pipefail
 
 # The design card's libraries, the build tools, and the few extras named in README.md:
-# CLI11 (flags + config file), nlohmann-json (JSON files), matplotlib (figures).
+# CLI11 (flags + config file), nlohmann-json (JSON files), matplotlib (figures), clang and its
+# libFuzzer runtime (the fuzz test).
 packages=(
   build-essential cmake pkg-config
   libode-dev libeigen3-dev cppzmq-dev libzmq3-dev
   libprotobuf-dev protobuf-compiler libspdlog-dev libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
+  clang libclang-rt-14-dev
   python3-matplotlib python3-numpy
 )
 
