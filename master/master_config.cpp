@@ -27,6 +27,9 @@ void MasterConfig::validate() const {
     throw std::invalid_argument("local threads must be in [0, 1024], got " + std::to_string(local_threads));
   }
   if (out.empty()) throw std::invalid_argument("--out must name a folder");
+  if (!(verify_fraction >= 0 && verify_fraction <= 1)) {
+    throw std::invalid_argument("--verify-fraction must be in [0, 1], got " + std::to_string(verify_fraction));
+  }
   if (curve_secret_key.empty() != curve_clients.empty()) {
     throw std::invalid_argument("CURVE needs both --curve-secret-key FILE and --curve-clients DIR");
   }
@@ -85,6 +88,9 @@ void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir)
       ->group("Service");
   app.add_option("--curve-clients", c.curve_clients, "with --curve-secret-key: folder of admitted clients' *.pub keys")
       ->group("Service");
+  app.add_option("--verify-fraction", c.verify_fraction,
+                 "share of results re-evaluated on a second worker; a worker proven wrong is excluded (default 0)")
+      ->group("Service");
   add_model_options(app, c.evaluation.model);
 }
 
@@ -121,7 +127,8 @@ nlohmann::json to_json(const MasterConfig& c) {
                   {"heartbeat_timeout_ms", c.heartbeat_timeout_ms},
                   {"local_threads", c.local_threads},
                   {"curve_secret_key", c.curve_secret_key},
-                  {"curve_clients", c.curve_clients}};
+                  {"curve_clients", c.curve_clients},
+                  {"verify_fraction", c.verify_fraction}};
   return j;
 }
 
@@ -150,6 +157,7 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
     c.local_threads = service.at("local_threads").get<int>();
     c.curve_secret_key = service.value("curve_secret_key", "");
     c.curve_clients = service.value("curve_clients", "");
+    c.verify_fraction = service.value("verify_fraction", 0.0);
     return c;
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(std::string("config.json: ") + error.what());

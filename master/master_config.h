@@ -27,6 +27,8 @@ struct MasterConfig {
   // public keys (*.pub) of the clients it admits. Both empty: no CURVE.
   std::string curve_secret_key;
   std::string curve_clients;
+  // Share of results re-evaluated on a second worker (disagreements refereed by the master).
+  double verify_fraction = 0;
   std::string log_level = "info";
 
   // Throws std::invalid_argument naming the bad value.

@@ -107,7 +107,9 @@ int master_main(int argc, char** argv) {
           DispatcherConfig{.bind = config.bind, .run_id = run_id(config),
                            .heartbeat_interval_ms = config.heartbeat_interval_ms,
                            .heartbeat_timeout_ms = config.heartbeat_timeout_ms,
-                           .curve_secret_key = curve_secret},
+                           .curve_secret_key = curve_secret,
+                           .verify_fraction = config.verify_fraction,
+                           .verify_salt = config.ga.seed},
           config.evaluation, g_stop_requested);
       if (!config.status_bind.empty()) {
         status = std::make_unique<StatusServer>(context, config.status_bind, board, *dispatcher, curve_secret);

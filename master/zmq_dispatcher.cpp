@@ -1,5 +1,7 @@
 #include "master/zmq_dispatcher.h"
 
+#include <cstring>
+
 #include <zmq_addon.hpp>
 
 #include <nlohmann/json.hpp>
@@ -65,6 +67,9 @@ EvaluatorCounters ZmqDispatcher::counters() const {
 std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const EvaluationTask> tasks) {
   tasks_ = tasks;
   results_.assign(tasks.size(), std::nullopt);
+  provisional_.assign(tasks.size(), std::nullopt);
+  result_by_.assign(tasks.size(), std::string());
+  verify_queue_.clear();
   index_of_.clear();
   asked_.clear();
   queue_.clear();
@@ -121,6 +126,11 @@ void ZmqDispatcher::handle(const std::string& identity, const std::string& paylo
   }
   const wire::Message& message = *decoded.message;
   if (const auto* hello = std::get_if<wire::Hello>(&message)) {
+    if (banned_names_.contains(hello->worker_id.substr(0, hello->worker_id.rfind(':')))) {
+      ++incidents_.unexpected_messages;
+      if (refusal_throttle().allow()) log::get()->warn("refused hello from excluded worker {}", hello->worker_id);
+      return;
+    }
     auto [it, fresh] = workers_.try_emplace(identity);
     Worker& worker = it->second;
     if (!fresh) {
@@ -187,9 +197,81 @@ void ZmqDispatcher::on_result(const std::string& identity, Worker& worker, const
     if (++worker.refused_results >= kMaxRefusedResults) drop_worker(identity, "too many refused results");
     return;
   }
-  results_[index->second] = *value;
+  const std::size_t i = index->second;
+  if (provisional_[i]) {
+    // A second opinion, from another worker.
+    if (provisional_[i]->by == identity) return;
+    const Provisional first = *provisional_[i];
+    provisional_[i].reset();
+    const bool same = first.value.steps == value->steps && first.value.stop == value->stop &&
+                      std::memcmp(&first.value.fitness, &value->fitness, sizeof(double)) == 0;
+    if (same) {
+      ++incidents_.verified;
+      accept(i, *value, identity);
+    } else {
+      referee(i, first.value, first.by, *value, identity);
+    }
+    return;
+  }
+  if (sampled_for_verification(result.genome_id)) {
+    provisional_[i] = Provisional{*value, identity};
+    verify_queue_.push_back(i);
+    return;
+  }
+  accept(i, *value, identity);
+}
+
+bool ZmqDispatcher::sampled_for_verification(std::uint64_t genome_id) const {
+  if (config_.verify_fraction <= 0) return false;
+  if (config_.verify_fraction >= 1) return true;
+  // splitmix64 of the id and salt: a fixed pseudo-random share of the genomes.
+  std::uint64_t z = genome_id + config_.verify_salt * 0x9e3779b97f4a7c15ull + 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * 0x1.0p-53 < config_.verify_fraction;
+}
+
+void ZmqDispatcher::accept(std::size_t index, const EvaluationResult& value, const std::string& identity) {
+  results_[index] = value;
+  result_by_[index] = identity;
   --pending_;
   ++done_;
+}
+
+void ZmqDispatcher::referee(std::size_t index, const EvaluationResult& first, const std::string& first_by,
+                            const EvaluationResult& second, const std::string& second_by) {
+  ++incidents_.disagreements;
+  // Evaluations are deterministic: the master's own evaluation says who is right.
+  const EvaluationTask& task = tasks_[index];
+  const EvaluationResult truth = evaluate_genome(task.genes, settings_.controller, settings_.model, settings_.steps);
+  auto agrees = [&](const EvaluationResult& r) {
+    return r.steps == truth.steps && r.stop == truth.stop && std::memcmp(&r.fitness, &truth.fitness, sizeof(double)) == 0;
+  };
+  for (const auto& [result, by] : {std::pair{first, first_by}, std::pair{second, second_by}}) {
+    if (agrees(result)) continue;
+    auto worker = workers_.find(by);
+    const std::string name = worker != workers_.end() ? worker->second.name : by;
+    log::get()->error("worker {} returned fitness {} for genome {} where the master computes {}: excluded", name,
+                      result.fitness, task.genome_id, truth.fitness);
+    ++incidents_.liars_excluded;
+    if (worker != workers_.end()) banned_names_.insert(worker->second.name.substr(0, worker->second.name.rfind(':')));
+    // Undo everything it contributed to this batch.
+    for (std::size_t k = 0; k < results_.size(); ++k) {
+      if (results_[k] && result_by_[k] == by) {
+        results_[k].reset();
+        ++pending_;
+        --done_;
+        queue_.push_back(k);
+      }
+      if (provisional_[k] && provisional_[k]->by == by) {
+        provisional_[k].reset();
+        queue_.push_back(k);
+      }
+    }
+    drop_worker(by, "excluded: wrong results");
+  }
+  accept(index, truth, agrees(first) ? first_by : second_by);
 }
 
 std::string ZmqDispatcher::build_request(const EvaluationTask& task) const {
@@ -205,23 +287,39 @@ std::string ZmqDispatcher::build_request(const EvaluationTask& task) const {
 void ZmqDispatcher::dispatch() {
   // Round-robin, one request per worker with free credit per pass, until the queue is empty.
   bool progress = true;
-  while (!queue_.empty() && progress) {
+  while ((!queue_.empty() || !verify_queue_.empty()) && progress) {
     progress = false;
-    for (auto it = workers_.begin(); it != workers_.end() && !queue_.empty();) {
+    for (auto it = workers_.begin(); it != workers_.end() && (!queue_.empty() || !verify_queue_.empty());) {
       Worker& worker = it->second;
       const std::string identity = it->first;
       ++it;
       if (worker.leases.size() >= worker.capacity) continue;
-      const std::size_t index = queue_.front();
-      queue_.pop_front();
-      if (results_[index]) continue;  // done meanwhile (a late result from an earlier lease)
+      // Second opinions first, from any worker but the one that gave the first.
+      std::size_t index = tasks_.size();
+      for (auto v = verify_queue_.begin(); v != verify_queue_.end(); ++v) {
+        if (provisional_[*v] && provisional_[*v]->by != identity) {
+          index = *v;
+          verify_queue_.erase(v);
+          break;
+        }
+      }
+      if (index == tasks_.size()) {
+        if (queue_.empty()) continue;
+        index = queue_.front();
+        queue_.pop_front();
+        if (results_[index] || provisional_[index]) continue;  // done meanwhile (a late result)
+      }
       const EvaluationTask& task = tasks_[index];
       const std::string payload = build_request(task);
       try {
         zmq::message_t frames[] = {zmq::message_t(identity), zmq::message_t(payload)};
         zmq::send_multipart(router_, frames);
       } catch (const zmq::error_t&) {
-        queue_.push_front(index);
+        if (provisional_[index]) {
+          verify_queue_.push_front(index);
+        } else {
+          queue_.push_front(index);
+        }
         drop_worker(identity, "unreachable");
         progress = true;
         break;  // the map changed under the iterator
@@ -248,7 +346,11 @@ void ZmqDispatcher::drop_worker(const std::string& identity, const char* why) {
   std::size_t requeued = 0;
   for (std::uint64_t id : it->second.leases) {
     if (auto index = index_of_.find(id); index != index_of_.end() && !results_[index->second]) {
-      queue_.push_front(index->second);
+      if (provisional_[index->second]) {
+        verify_queue_.push_front(index->second);
+      } else {
+        queue_.push_front(index->second);
+      }
       ++requeued;
     }
   }
@@ -262,9 +364,10 @@ void ZmqDispatcher::drop_worker(const std::string& identity, const char* why) {
 void ZmqDispatcher::log_incidents() const {
   const DispatcherIncidents& i = incidents_;
   log::get()->info("incidents: malformed messages: {}, unexpected messages: {}, unknown workers: {}, late results: {}, "
-                   "worker errors: {}, workers lost: {}, re-dispatched: {}",
+                   "worker errors: {}, workers lost: {}, re-dispatched: {}, verified: {}, disagreements: {}, "
+                   "liars excluded: {}",
                    i.malformed_messages, i.unexpected_messages, i.unknown_workers, i.late_results, i.worker_errors,
-                   i.workers_lost, i.redispatched);
+                   i.workers_lost, i.redispatched, i.verified, i.disagreements, i.liars_excluded);
 }
 
 void ZmqDispatcher::housekeeping() {

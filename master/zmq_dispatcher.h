@@ -35,6 +35,10 @@ struct DispatcherConfig {
   int heartbeat_interval_ms = 1000;
   int heartbeat_timeout_ms = 5000;
   std::string curve_secret_key;  // non-empty: CURVE server (a CurveAuthenticator must exist)
+  // Share of results re-evaluated on a different worker before they count (0: none, 1: all).
+  // Which genomes are checked depends only on their id and the salt, never on timing.
+  double verify_fraction = 0;
+  std::uint64_t verify_salt = 0;
 };
 
 // Counts of everything the dispatcher refused or ignored (logged as they happen).
@@ -46,6 +50,9 @@ struct DispatcherIncidents {
   std::uint64_t worker_errors = 0;        // workers that could not evaluate a request
   std::uint64_t workers_lost = 0;         // dropped after the heartbeat timeout
   std::uint64_t redispatched = 0;         // leases re-queued
+  std::uint64_t verified = 0;             // results confirmed by a second worker
+  std::uint64_t disagreements = 0;        // second opinions that differed (the master then referees)
+  std::uint64_t liars_excluded = 0;       // workers excluded for a result that differed from the master's
 };
 
 class ZmqDispatcher final : public Evaluator {
@@ -80,6 +87,10 @@ class ZmqDispatcher final : public Evaluator {
   void dispatch();
   void housekeeping();
   void drop_worker(const std::string& identity, const char* why);
+  void accept(std::size_t index, const EvaluationResult& value, const std::string& identity);
+  void referee(std::size_t index, const EvaluationResult& first, const std::string& first_by,
+               const EvaluationResult& second, const std::string& second_by);
+  [[nodiscard]] bool sampled_for_verification(std::uint64_t genome_id) const;
   bool send(const std::string& identity, const wire::Message& message);
   [[nodiscard]] std::string build_request(const EvaluationTask& task) const;
 
@@ -100,6 +111,15 @@ class ZmqDispatcher final : public Evaluator {
   std::unordered_map<std::uint64_t, std::set<std::string>> asked_;  // genome -> workers sent it
   std::deque<std::size_t> queue_;
   std::size_t pending_ = 0;
+  // Verification: a first result held until a different worker confirms it.
+  struct Provisional {
+    EvaluationResult value;
+    std::string by;
+  };
+  std::vector<std::optional<Provisional>> provisional_;
+  std::vector<std::string> result_by_;  // who produced each final result (to undo a liar's)
+  std::deque<std::size_t> verify_queue_;
+  std::set<std::string> banned_names_;
 
   std::uint64_t done_ = 0;
   DispatcherIncidents incidents_;

@@ -44,4 +44,19 @@ for why in "malformed message" "wrong protocol version" "oversized message" "mus
   grep -q "$why" "$TMP/victim.log" || fail "the worker did not log: $why"
 done
 pass "worker: every bad request refused with an error result, the good one answered: $(cat "$TMP/rogue-worker.json")"
+# Result validation: with --verify-fraction 1 every result is checked on a second worker; a
+# worker that lies about fitness is caught, excluded, and its results redone; results unchanged.
+"$MASTER" "${GA[@]}" --generations 15 --verify-fraction 1 --out "$TMP/verified" --bind "ipc://$TMP/v.ipc" \
+  --status-bind "" >"$TMP/verified.log" 2>&1 &
+PIDS+=($!); master=$!
+"$ROGUE" --lie "ipc://$TMP/v.ipc" --seconds 15 >"$TMP/liar.json" 2>&1 &
+PIDS+=($!)
+sleep 0.3
+start_worker v1 "ipc://$TMP/v.ipc"; start_worker v2 "ipc://$TMP/v.ipc"
+wait "$master" || fail "verified run"
+timeout 120 "$MASTER" "${GA[@]}" --generations 15 --local-threads 2 --out "$TMP/calm15" >/dev/null 2>&1 || fail "calm run"
+same_results "$TMP/calm15" "$TMP/verified"
+grep -q "returned fitness 42 for genome .* excluded" "$TMP/verified.log" || fail "the liar was not caught"
+grep -q "refused hello from excluded worker\|liars excluded: 1" "$TMP/verified.log" || fail "the liar was not excluded"
+pass "a worker lying about fitness is caught by verification, excluded; results identical ($(grep -o 'verified: [0-9]*, disagreements: [0-9]*, liars excluded: [0-9]*' "$TMP/verified.log"))"
 echo "hostile e2e: all passed"

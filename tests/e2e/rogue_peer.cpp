@@ -114,6 +114,31 @@ int attack_master(const std::string& endpoint, int flood) {
   return 0;
 }
 
+// A worker that speaks the protocol perfectly and lies: every fitness it returns is 42.
+int lie(const std::string& endpoint, int seconds) {
+  zmq::context_t context;
+  auto s = dealer(context, endpoint);
+  send(s, wire::encode(wire::Hello{.worker_id = "liar-host:1:1", .capacity = 4}));
+  int lies = 0;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  auto last_heartbeat = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < until) {
+    for (const auto& m : drain(s, 50ms)) {
+      if (const auto* r = std::get_if<wire::Request>(&m)) {
+        send(s, wire::encode(wire::Result{.genome_id = r->genome_id, .fitness = 42.0, .steps = r->steps,
+                                          .stop = "completed", .worker_id = "liar-host:1:1"}));
+        ++lies;
+      }
+    }
+    if (std::chrono::steady_clock::now() - last_heartbeat > 100ms) {
+      send(s, wire::encode(wire::Heartbeat{"liar-host:1:1"}));
+      last_heartbeat = std::chrono::steady_clock::now();
+    }
+  }
+  std::cout << nlohmann::json{{"lies", lies}}.dump() << "\n";
+  return 0;
+}
+
 int attack_worker(const std::string& endpoint) {
   zmq::context_t context;
   zmq::socket_t router(context, zmq::socket_type::router);
@@ -192,14 +217,17 @@ int attack_worker(const std::string& endpoint) {
 
 int main(int argc, char** argv) {
   CLI::App app{"hostile peer for bipedevo's fault tests"};
-  std::string master, worker_bind;
-  int flood = 20000;
+  std::string master, worker_bind, liar;
+  int flood = 20000, seconds = 20;
   app.add_option("--master", master, "attack the master's worker endpoint");
   app.add_option("--worker-bind", worker_bind, "play a master at this endpoint for a worker to connect to");
   app.add_option("--flood", flood, "garbage messages in the flood (default 20000)");
+  app.add_option("--lie", liar, "be a worker at this master endpoint that lies about every fitness");
+  app.add_option("--seconds", seconds, "with --lie: for this long (default 20)");
   CLI11_PARSE(app, argc, argv);
   if (!master.empty()) return attack_master(master, flood);
   if (!worker_bind.empty()) return attack_worker(worker_bind);
+  if (!liar.empty()) return lie(liar, seconds);
   std::cerr << "give --master or --worker-bind\n";
   return 2;
 }
