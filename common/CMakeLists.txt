@@ -2,6 +2,7 @@
 add_library(bipedevo_common STATIC
   biped_model.cpp
   biped_world.cpp
+  cli.cpp
   curve.cpp
   evaluation.cpp
   genome.cpp

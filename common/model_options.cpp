@@ -4,6 +4,7 @@
 #include <sstream>
 #include <type_traits>
 
+#include "common/cli.h"
 #include "common/model_config_fields.h"
 
 namespace bipedevo {
@@ -35,19 +36,12 @@ std::vector<CLI::Option*> add_model_options(CLI::App& app, ModelConfig& config) 
     const std::string flag = flag_name(name);
     const std::string description = std::string(help) + " (default " + default_text(field) + ")";
     CLI::Option* option = nullptr;
-    if constexpr (std::is_enum_v<T>) {
-      option = app.add_option_function<std::string>(
-          flag,
-          [&field, flag](const std::string& text) {
-            try {
-              if constexpr (std::is_same_v<T, LimbReading>) field = limb_reading_from_string(text);
-              if constexpr (std::is_same_v<T, DistanceMeasure>) field = distance_measure_from_string(text);
-              if constexpr (std::is_same_v<T, Solver>) field = solver_from_string(text);
-            } catch (const std::invalid_argument& error) {
-              throw CLI::ValidationError(flag, error.what());
-            }
-          },
-          description);
+    if constexpr (std::is_same_v<T, LimbReading>) {
+      option = add_parsed_option(app, flag, field, limb_reading_from_string, description);
+    } else if constexpr (std::is_same_v<T, DistanceMeasure>) {
+      option = add_parsed_option(app, flag, field, distance_measure_from_string, description);
+    } else if constexpr (std::is_same_v<T, Solver>) {
+      option = add_parsed_option(app, flag, field, solver_from_string, description);
     } else {
       option = app.add_option(flag, field, description);
     }

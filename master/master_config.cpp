@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/cli.h"
 #include "common/digest.h"
 #include "common/model_options.h"
 
@@ -37,15 +38,8 @@ void MasterConfig::validate() const {
 
 void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir) {
   app.set_config("--config", "", "TOML/INI file setting any flag (key = flag name without dashes); flags override it");
-  app.add_option_function<std::string>(
-         "--controller", [&c](const std::string& text) {
-           try {
-             c.evaluation.controller = controller_from_string(text);
-           } catch (const std::invalid_argument& error) {
-             throw CLI::ValidationError("--controller", error.what());
-           }
-         },
-         "decoupled (Sec. 3.1) or global (Sec. 3.2); default decoupled")
+  add_parsed_option(app, "--controller", c.evaluation.controller, controller_from_string,
+                    "decoupled (Sec. 3.1) or global (Sec. 3.2); default decoupled")
       ->group("Run");
   app.add_option("--population", c.ga.population, "population size (default 200)")->group("GA");
   app.add_option("--generations", c.ga.generations, "generations, including the random first (default 300)")->group("GA");
@@ -58,16 +52,8 @@ void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir)
   app.add_option("--mutate-crossover-children", c.ga.mutate_crossover_children,
                  "also mutate crossover children (default true)")
       ->group("GA");
-  app.add_option_function<std::string>(
-         "--copy-source",
-         [&c](const std::string& text) {
-           try {
-             c.ga.copy_source = copy_source_from_string(text);
-           } catch (const std::invalid_argument& error) {
-             throw CLI::ValidationError("--copy-source", error.what());
-           }
-         },
-         "mutated copies drawn from survivors or population (default survivors)")
+  add_parsed_option(app, "--copy-source", c.ga.copy_source, copy_source_from_string,
+                    "mutated copies drawn from survivors or population (default survivors)")
       ->group("GA");
   app.add_option("--seed", c.ga.seed, "random seed: the run is a function of seed and configuration (default 1)")->group("GA");
   app.add_option("--steps", c.evaluation.steps, "simulation steps per evaluation (default 2000)")->group("Run");

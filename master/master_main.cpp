@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
+#include "common/cli.h"
 #include "common/curve.h"
 #include "common/json_file.h"
 #include "common/logging.h"
@@ -19,20 +20,6 @@
 
 namespace bipedevo {
 namespace {
-
-// Set by SIGINT/SIGTERM; the run stops at the next poll and leaves its last checkpoint.
-std::atomic<bool> g_stop_requested{false};
-
-void on_signal(int) { g_stop_requested = true; }
-
-void install_signal_handlers() {
-  struct sigaction action {};
-  action.sa_handler = &on_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
-  sigaction(SIGUSR1, &action, nullptr);  // Slurm's warning before the time limit
-}
 
 // The folder given with --resume, if any (looked up before parsing: its config.json is the
 // starting point that the other flags then override).
@@ -81,7 +68,9 @@ int master_main(int argc, char** argv) {
     return 2;
   }
 
-  install_signal_handlers();
+  // The run stops at the next poll and leaves its last checkpoint; SIGUSR1 is Slurm's warning
+  // before a time limit.
+  const std::atomic<bool>& stop_requested = stop_on_signals({SIGINT, SIGTERM, SIGUSR1});
   try {
     ProgressBoard board;
     Evolution evolution(config, board);
@@ -100,7 +89,7 @@ int master_main(int argc, char** argv) {
     std::unique_ptr<StatusServer> status;
     ZmqDispatcher* dispatcher_view = nullptr;
     if (config.local_threads > 0) {
-      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &g_stop_requested);
+      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &stop_requested);
     } else {
       auto dispatcher = std::make_unique<ZmqDispatcher>(
           context,
@@ -110,7 +99,7 @@ int master_main(int argc, char** argv) {
                            .curve_secret_key = curve_secret,
                            .verify_fraction = config.verify_fraction,
                            .verify_salt = config.ga.seed},
-          config.evaluation, g_stop_requested);
+          config.evaluation, stop_requested);
       if (!config.status_bind.empty()) {
         status = std::make_unique<StatusServer>(context, config.status_bind, board, *dispatcher, curve_secret);
         dispatcher->add_participant(*status);

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/cli.h"
 #include "common/evaluation.h"
 #include "common/logging.h"
 #include "common/model_options.h"
@@ -15,10 +16,6 @@
 
 namespace bipedevo {
 namespace {
-
-std::atomic<bool> g_stop_requested{false};
-
-void on_signal(int) { g_stop_requested = true; }
 
 // --eval: one genome file, under its recorded settings unless flags override them.
 int evaluate_file(const std::string& path, int steps, const std::string& trace_path, const ModelConfig& flags_model,
@@ -88,13 +85,9 @@ int worker_main(int argc, char** argv) {
     std::cerr << "bipedevo-worker: " << error.what() << "\n";
     return 2;
   }
-  struct sigaction action {};
-  action.sa_handler = &on_signal;
-  sigemptyset(&action.sa_mask);
-  sigaction(SIGINT, &action, nullptr);
-  sigaction(SIGTERM, &action, nullptr);
+  const std::atomic<bool>& stop_requested = stop_on_signals({SIGINT, SIGTERM});
   try {
-    return run_worker(config, g_stop_requested);
+    return run_worker(config, stop_requested);
   } catch (const std::exception& error) {
     std::cerr << "bipedevo-worker: " << error.what() << "\n";
     return 1;
