@@ -223,17 +223,20 @@ def report(data, args, wall_seconds, master_flags):
               f"--steps {args.reeval_steps} --trace trace.csv`, then `/usr/bin/python3 tools/gait.py trace.csv "
               f"--steps {args.reeval_steps}`.", ""]
     lines += ["## Robustness (beyond the paper)", "",
-              "Each best, under `bipedevo-robustness`: a push on the waist for 10 steps at mid-evaluation, "
-              "both directions, forces 2, 5, 10, 20, 40, 80, 160 um ul/s^2 in turn; and the ground friction "
-              "scaled by 0.5-1.5. A trial is withstood when the biped lasts as long, and ends the same way, "
-              "as without it.", "",
+              "Each best, under `bipedevo-robustness`: a push on the waist for 10 steps halfway through its "
+              "walk, both directions, forces 2, 5, 10, 20, 40, 80, 160 um ul/s^2 in turn (the body weighs "
+              "about 7 um, so 160 for 10 steps of 0.004 s changes its speed by about 0.9 ul/s); a push is "
+              "withstood when the biped is still going 500 steps later (or as long as it went unpushed). "
+              "And the ground friction scaled by 0.5-1.5: withstood when the biped lasts 90% of its "
+              "unchanged run.", "",
               "| controller | seed | baseline | largest lateral push withstood | largest frontal push withstood | "
               "frictions withstood |", "|---|---|---|---|---|---|"]
     for controller, d in data.items():
         for e in d["entries"]:
             r = e["robustness"]
             frictions = ", ".join(f"{f['friction_mu']:.2f}" for f in r["friction"] if f["withstood"]) or "none"
-            lines.append(f"| {controller} | {e['seed']} | {r['baseline']['steps']} steps, {r['baseline']['stop']} | "
+            lines.append(f"| {controller} | {e['seed']} | {r['baseline']['steps']} steps, {r['baseline']['stop']}; "
+                         f"push at step {r['push_step']} | "
                          f"{r['lateral']['largest_force_withstood']:g} | {r['frontal']['largest_force_withstood']:g} | "
                          f"{frictions} |")
     lines += ["", "## Figures", ""]

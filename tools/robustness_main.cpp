@@ -1,8 +1,15 @@
 // bipedevo-robustness: how much a walker withstands (the "further tests of robustness" of the
 // paper's discussion). Pushes the waist sideways (lateral, y) and forward (frontal, x) with
-// impulses of increasing size at one step, and evaluates under frictions scaled around the
-// evolved value; prints one JSON object.
+// forces of increasing size for a few steps in the middle of its walk, and evaluates it under
+// frictions scaled around the evolved value; prints one JSON object.
+//
+// A push is withstood when the biped is still going `--recovery-steps` after it (or as long as
+// it went without the push, if that is sooner); a friction when the biped lasts at least 90% of
+// its unchanged run. The push starts at --push-step, or halfway through the unpushed walk if
+// that ends sooner, so that it always lands on a walking biped.
 //   bipedevo-robustness --eval GENOME.json [--steps 5000] [--push-step 2500] [--push-steps 10]
+//                       [--recovery-steps 500]
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -43,20 +50,23 @@ nlohmann::json outcome(const EvaluationResult& r) {
 int main(int argc, char** argv) {
   CLI::App app{"bipedevo-robustness: pushes and friction changes against an evolved walker"};
   std::string path;
-  int steps = 5000, push_step = 2500, push_steps = 10;
+  int steps = 5000, push_step = 2500, push_steps = 10, recovery_steps = 500;
   app.add_option("--eval", path, "genome file")->required();
   app.add_option("--steps", steps, "steps per trial (default 5000)");
   app.add_option("--push-step", push_step, "step at which the push starts (default 2500)");
   app.add_option("--push-steps", push_steps, "steps the push lasts (default 10)");
+  app.add_option("--recovery-steps", recovery_steps, "steps it must keep going after a push (default 500)");
   CLI11_PARSE(app, argc, argv);
   try {
     const GenomeFile genome = load_genome_file(path);
     const ModelConfig model = genome.settings.value_or(ModelConfig{});
     model.validate();
     const EvaluationResult baseline = run(genome, model, steps, nullptr);
-    nlohmann::json out = {{"genome", path}, {"baseline", outcome(baseline)}};
-    // A trial "withstands" when the biped then lasts as long as without the push.
-    auto withstands = [&](const EvaluationResult& r) { return r.steps >= baseline.steps && r.stop == baseline.stop; };
+    const int start = std::min(push_step, baseline.steps / 2);
+    const int must_reach = std::min(baseline.steps, start + push_steps + recovery_steps);
+    nlohmann::json out = {{"genome", path}, {"baseline", outcome(baseline)}, {"push_step", start},
+                          {"must_reach_step", must_reach}};
+    auto withstands = [&](const EvaluationResult& r) { return r.steps >= must_reach; };
     // Forces in um ul/s^2 on the waist; the impulse is force x duration.
     for (const auto& [name, axis] : {std::pair{"lateral", Vec3{0, 1, 0}}, std::pair{"frontal", Vec3{1, 0, 0}}}) {
       nlohmann::json trials = nlohmann::json::array();
@@ -64,7 +74,7 @@ int main(int argc, char** argv) {
       for (double force : {2.0, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0}) {
         bool all = true;
         for (double sign : {1.0, -1.0}) {
-          Push push(push_step, push_steps, {sign * force * axis.x, sign * force * axis.y, 0});
+          Push push(start, push_steps, {sign * force * axis.x, sign * force * axis.y, 0});
           const EvaluationResult r = run(genome, model, steps, &push);
           trials.push_back({{"force", sign * force}, {"impulse", sign * force * push_steps * model.time_step_s},
                             {"result", outcome(r)}, {"withstood", withstands(r)}});
@@ -82,7 +92,8 @@ int main(int argc, char** argv) {
       ModelConfig changed = model;
       changed.friction_mu = model.friction_mu * factor;
       const EvaluationResult r = run(genome, changed, steps, nullptr);
-      friction.push_back({{"friction_mu", changed.friction_mu}, {"result", outcome(r)}, {"withstood", withstands(r)}});
+      friction.push_back({{"friction_mu", changed.friction_mu}, {"result", outcome(r)},
+                          {"withstood", r.steps >= 0.9 * baseline.steps}});
     }
     out["friction"] = friction;
     std::cout << out.dump() << "\n";
