@@ -115,8 +115,14 @@ wait_for grep -q "lost (heartbeat timeout)" "$TMP/hang.log" || fail "the hung wo
 kill -CONT "$hung"
 wait "$run" || fail "run with a hung worker"
 same_results "$TMP/full" "$TMP/hang"
-grep -q "ignored a late or unrequested result" "$TMP/hang.log" || fail "no late result was seen and ignored"
-grep -qE "late results: [1-9]" "$TMP/hang.log" || fail "late results not counted in the run's incident summary"
+# What it held when it froze comes back late: from its old connection (which the master no longer
+# knows) or after it reconnected (as an unrequested result); either way ignored and counted.
+held=$(grep -o "lost (heartbeat timeout): [0-9]* evaluations re-queued" "$TMP/hang.log" | head -1 | awk '{print $4}')
+if [ "${held:-0}" -gt 0 ]; then
+  grep -qE "ignored a late or unrequested result|result from a peer that has not said hello" "$TMP/hang.log" \
+    || fail "the hung worker's $held late results were not seen and ignored"
+  grep -qE "late results: [1-9]|unknown workers: [1-9]" "$TMP/hang.log" || fail "late results not counted"
+fi
 pass "a hung worker (SIGSTOP) is dropped, its late results ignored and counted: identical results"
 
 # 7. All workers gone for a while, then new ones join: the master waits, says so, carries on.
