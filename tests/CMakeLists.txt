@@ -14,50 +14,38 @@ target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bipedevo_tests PRIVATE bipedevo::master GTest::gtest GTest::gmock)
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# End-to-end tests: real master and worker processes.
-add_test(NAME service_e2e
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/service_test.sh $<TARGET_FILE:bipedevo-master>
-          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
-set_tests_properties(service_e2e PROPERTIES LABELS e2e TIMEOUT 600)
-add_test(NAME cli_e2e
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_test.sh $<TARGET_FILE:bipedevo-master>
-          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
-set_tests_properties(cli_e2e PROPERTIES LABELS e2e TIMEOUT 300)
-
-# The Python tools (gait metrics on synthetic traces) and a short experiment end to end.
+# The Python tools: gait metrics on synthetic traces.
 add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_test.py)
 set_tests_properties(gait_metrics PROPERTIES LABELS unit)
-add_test(NAME experiment_e2e
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/experiment_test.sh $<TARGET_FILE:bipedevo-master>
-          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
-set_tests_properties(experiment_e2e PROPERTIES LABELS e2e TIMEOUT 600)
 
-# Cluster tests: a real single-node Slurm, and a multi-host run in network namespaces (root).
-add_test(NAME slurm_cluster
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_test.sh $<TARGET_FILE:bipedevo-master>
-          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
-set_tests_properties(slurm_cluster PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
-add_test(NAME multihost_netns
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster/multihost_test.sh $<TARGET_FILE:bipedevo-master>
-          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
-set_tests_properties(multihost_netns PROPERTIES LABELS cluster TIMEOUT 600 RUN_SERIAL TRUE)
-add_test(NAME k8s_manifests COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/k8s/validate.sh)
-set_tests_properties(k8s_manifests PROPERTIES LABELS cluster TIMEOUT 600)
-add_test(NAME curve_e2e
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/curve_test.sh $<TARGET_FILE:bipedevo-master>
-          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status>)
-set_tests_properties(curve_e2e PROPERTIES LABELS e2e TIMEOUT 300)
-
-# Hostile input at the master and at a worker, from a rogue peer, during a real run.
+# Helpers of the end-to-end tests: a hostile peer, and the fuzzer's seed corpus.
 add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)
 target_link_libraries(bipedevo-rogue-peer PRIVATE bipedevo::common cppzmq)
-add_test(NAME hostile_e2e
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e/hostile_test.sh $<TARGET_FILE:bipedevo-master>
-          $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status> $<TARGET_FILE:bipedevo-rogue-peer>)
-set_tests_properties(hostile_e2e PROPERTIES LABELS e2e TIMEOUT 300)
-
-# libFuzzer on the message handling, for a bounded time (tests/fuzz/run.sh builds it with clang).
 add_executable(bipedevo-fuzz-seeds fuzz/seeds_main.cpp)
 target_link_libraries(bipedevo-fuzz-seeds PRIVATE bipedevo::common)
+
+# A test script that starts the real programs: bash SCRIPT MASTER WORKER STATUS ROGUE.
+function(bipedevo_script_test name script label timeout)
+  add_test(NAME ${name}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:bipedevo-master>
+            $<TARGET_FILE:bipedevo-worker> $<TARGET_FILE:bipedevo-status> $<TARGET_FILE:bipedevo-rogue-peer>)
+  set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout} ${ARGN})
+endfunction()
+
+# End to end: the service, bad input, a short experiment, CURVE, hostile peers.
+bipedevo_script_test(service_e2e e2e/service_test.sh e2e 600)
+bipedevo_script_test(cli_e2e e2e/cli_test.sh e2e 300)
+bipedevo_script_test(experiment_e2e e2e/experiment_test.sh e2e 600)
+bipedevo_script_test(curve_e2e e2e/curve_test.sh e2e 300)
+bipedevo_script_test(hostile_e2e e2e/hostile_test.sh e2e 300)
+
+# Cluster: a real single-node Slurm, a multi-host run in network namespaces (root), and the
+# Kubernetes manifests validated offline.
+bipedevo_script_test(slurm_cluster cluster/slurm_test.sh cluster 600 RUN_SERIAL TRUE)
+bipedevo_script_test(multihost_netns cluster/multihost_test.sh cluster 600 RUN_SERIAL TRUE)
+add_test(NAME k8s_manifests COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/k8s/validate.sh)
+set_tests_properties(k8s_manifests PROPERTIES LABELS cluster TIMEOUT 600)
+
+# libFuzzer on the message handling, for a bounded time (tests/fuzz/run.sh builds it with clang).
 add_test(NAME fuzz_messages COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh)
 set_tests_properties(fuzz_messages PROPERTIES LABELS fuzz TIMEOUT 900 ENVIRONMENT "FUZZ_SECONDS=60")
