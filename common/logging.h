@@ -1,6 +1,7 @@
 // The one wrapper around spdlog: a named logger per program, set up in main.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,17 +24,19 @@ spdlog::level::level_enum level_from_string(const std::string& text);
 namespace bipedevo::log {
 
 // For per-message warnings: true for the first `burst` calls, then for every `every`-th.
+// Safe to share between threads.
 class Throttle {
  public:
   explicit Throttle(std::uint64_t burst = 20, std::uint64_t every = 1000) : burst_(burst), every_(every) {}
   bool allow() {
-    ++count_;
-    return count_ <= burst_ || count_ % every_ == 0;
+    const std::uint64_t n = ++count_;
+    return n <= burst_ || n % every_ == 0;
   }
   [[nodiscard]] std::uint64_t count() const { return count_; }
 
  private:
-  std::uint64_t burst_, every_, count_ = 0;
+  std::uint64_t burst_, every_;
+  std::atomic<std::uint64_t> count_{0};
 };
 
 }  // namespace bipedevo::log

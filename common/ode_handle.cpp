@@ -9,12 +9,16 @@
 namespace bipedevo {
 namespace {
 
+// ODE calls these from any evaluation thread; one throttle for the process, like the handlers.
+log::Throttle g_ode_messages;
+
 void ode_message(int errnum, const char* msg, va_list ap) {
+  // ODE's Dantzig solver reports "LCP internal error" now and then and recovers: a warning, and
+  // only the first few and then every 1000th, so that a long run's log stays readable.
+  if (!g_ode_messages.allow()) return;
   char text[512];
   std::vsnprintf(text, sizeof text, msg, ap);
-  // ODE's Dantzig solver reports "LCP internal error" under low torque ceilings: it recovers,
-  // so these are warnings, rate-limited by spdlog's sink rather than printed raw to stderr.
-  log::get()->warn("ODE message {}: {}", errnum, text);
+  log::get()->warn("ODE message {} (#{} so far): {}", errnum, g_ode_messages.count(), text);
 }
 
 void ode_debug(int errnum, const char* msg, va_list ap) {

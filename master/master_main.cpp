@@ -1,7 +1,6 @@
 #include "master/master_main.h"
 
 #include <csignal>
-#include <cstring>
 #include <iostream>
 #include <memory>
 

@@ -27,14 +27,13 @@ StatusServer::StatusServer(zmq::context_t& context, const std::string& endpoint,
 std::string StatusServer::endpoint() const { return socket_.get(zmq::sockopt::last_endpoint); }
 
 void StatusServer::on_readable() {
-  static log::Throttle throttle;
   for (;;) {
     std::vector<zmq::message_t> frames;
     if (!zmq::recv_multipart(socket_, std::back_inserter(frames), zmq::recv_flags::dontwait)) return;
     // [identity, (empty delimiter from REQ,) payload]
     if (frames.size() < 2 || frames.size() > 3 || (frames.size() == 3 && frames[1].size() != 0)) {
       ++refused_;
-      if (throttle.allow()) log::get()->warn("status socket: refused a message of {} frames", frames.size());
+      if (throttle_.allow()) log::get()->warn("status socket: refused a message of {} frames", frames.size());
       continue;
     }
     const wire::Decoded decoded = wire::decode(frames.back().to_string_view());
@@ -44,7 +43,7 @@ void StatusServer::on_readable() {
       ++refused_;
       const std::string why = decoded.message ? "expected a progress request, got " + wire::kind(*decoded.message)
                                               : decoded.error;
-      if (throttle.allow()) log::get()->warn("status socket: refused a message: {}", why);
+      if (throttle_.allow()) log::get()->warn("status socket: refused a message: {}", why);
       reply = wire::Reject{why};
     } else {
       const EvaluatorCounters counters = evaluator_.counters();

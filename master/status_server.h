@@ -4,6 +4,7 @@
 
 #include <zmq.hpp>
 
+#include "common/logging.h"
 #include "master/evaluator.h"
 #include "master/progress.h"
 #include "master/zmq_dispatcher.h"
@@ -25,6 +26,7 @@ class StatusServer final : public PollParticipant {
   const ProgressBoard& board_;
   const Evaluator& evaluator_;
   std::uint64_t refused_ = 0;
+  log::Throttle throttle_;
 };
 
 }  // namespace bipedevo

@@ -22,11 +22,6 @@ constexpr std::int64_t kTransportMaxMessageBytes = 1 << 20;
 // Refused results (errors, malformed) after which a worker is dropped.
 constexpr int kMaxRefusedResults = 3;
 
-log::Throttle& refusal_throttle() {
-  thread_local log::Throttle throttle;
-  return throttle;
-}
-
 }  // namespace
 
 ZmqDispatcher::ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, EvaluationSettings settings,
@@ -104,7 +99,7 @@ void ZmqDispatcher::poll_once(std::chrono::milliseconds timeout) {
       if (!zmq::recv_multipart(router_, std::back_inserter(frames), zmq::recv_flags::dontwait)) break;
       if (frames.size() != 2) {
         ++incidents_.malformed_messages;
-        if (refusal_throttle().allow()) {
+        if (throttle_.allow()) {
           log::get()->warn("refused a message of {} frames (expected identity + one payload)", frames.size());
         }
         continue;
@@ -121,14 +116,14 @@ void ZmqDispatcher::handle(const std::string& identity, const std::string& paylo
   const wire::Decoded decoded = wire::decode(payload);
   if (!decoded.message) {
     ++incidents_.malformed_messages;
-    if (refusal_throttle().allow()) log::get()->warn("refused a message from a worker socket: {}", decoded.error);
+    if (throttle_.allow()) log::get()->warn("refused a message from a worker socket: {}", decoded.error);
     return;
   }
   const wire::Message& message = *decoded.message;
   if (const auto* hello = std::get_if<wire::Hello>(&message)) {
     if (banned_names_.contains(hello->worker_id.substr(0, hello->worker_id.rfind(':')))) {
       ++incidents_.unexpected_messages;
-      if (refusal_throttle().allow()) log::get()->warn("refused hello from excluded worker {}", hello->worker_id);
+      if (throttle_.allow()) log::get()->warn("refused hello from excluded worker {}", hello->worker_id);
       return;
     }
     auto [it, fresh] = workers_.try_emplace(identity);
@@ -153,7 +148,7 @@ void ZmqDispatcher::handle(const std::string& identity, const std::string& paylo
   auto it = workers_.find(identity);
   if (it == workers_.end()) {
     ++incidents_.unknown_workers;
-    if (refusal_throttle().allow()) {
+    if (throttle_.allow()) {
       log::get()->warn("{} from a peer that has not said hello: asking it to", wire::kind(message));
     }
     send(identity, wire::Reject{"unknown worker: send hello"});
@@ -167,7 +162,7 @@ void ZmqDispatcher::handle(const std::string& identity, const std::string& paylo
     return;
   }
   ++incidents_.unexpected_messages;
-  if (refusal_throttle().allow()) {
+  if (throttle_.allow()) {
     log::get()->warn("refused an unexpected {} from worker {}", wire::kind(message), worker.name);
   }
 }
@@ -188,10 +183,10 @@ void ZmqDispatcher::on_result(const std::string& identity, Worker& worker, const
     queue_.push_back(index->second);
     if (!result.error.empty()) {
       ++incidents_.worker_errors;
-      if (refusal_throttle().allow()) log::get()->error("worker {}, genome {}: {}", worker.name, result.genome_id, why);
+      if (throttle_.allow()) log::get()->error("worker {}, genome {}: {}", worker.name, result.genome_id, why);
     } else {
       ++incidents_.malformed_messages;
-      if (refusal_throttle().allow()) log::get()->warn("refused a result from {}: {}", worker.name, why);
+      if (throttle_.allow()) log::get()->warn("refused a result from {}: {}", worker.name, why);
     }
     // A worker that keeps failing is dropped rather than fed the same genomes forever.
     if (++worker.refused_results >= kMaxRefusedResults) drop_worker(identity, "too many refused results");

@@ -16,6 +16,7 @@
 
 #include <zmq.hpp>
 
+#include "common/logging.h"
 #include "common/wire_codec.h"
 #include "master/evaluator.h"
 
@@ -123,6 +124,7 @@ class ZmqDispatcher final : public Evaluator {
 
   std::uint64_t done_ = 0;
   DispatcherIncidents incidents_;
+  log::Throttle throttle_;  // per-message refusal logs
 };
 
 }  // namespace bipedevo

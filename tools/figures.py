@@ -26,6 +26,15 @@ def _save(fig, path):
     return path
 
 
+def _top_down(ax, title):
+    """Axes of a view from above: sagittal x across, lateral y up, to scale."""
+    ax.set_xlabel("sagittal x (ul)")
+    ax.set_ylabel("lateral y (ul)")
+    ax.set_title(title)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(alpha=0.3)
+
+
 def fitness_curves(runs, title, path):
     """Fig. 4 / 11: best fitness per generation, one line per run. runs: [(label, stats.csv)]."""
     fig, ax = plt.subplots(figsize=(6, 4))
@@ -47,12 +56,8 @@ def trajectories(traces, title, path):
     for label, c in traces:
         ax.plot(c["waist_sagittal"], c["waist_lateral"], label=label)
         ax.plot(c["waist_sagittal"][-1], c["waist_lateral"][-1], "k.", ms=4)
-    ax.set_xlabel("sagittal x (ul)")
-    ax.set_ylabel("lateral y (ul)")
-    ax.set_title(title)
-    ax.set_aspect("equal", adjustable="datalim")
+    _top_down(ax, title)
     ax.legend(fontsize=7)
-    ax.grid(alpha=0.3)
     return _save(fig, path)
 
 
@@ -63,12 +68,8 @@ def footprints(columns, title, path):
         down = gait.touchdowns(columns[f"{side}_contact"])
         ax.plot([columns[f"{side}_foot_x"][i] for i in down], [columns[f"{side}_foot_y"][i] for i in down], marker,
                 mfc="none", ms=4, ls="none", label=side)
-    ax.set_xlabel("sagittal x (ul)")
-    ax.set_ylabel("lateral y (ul)")
-    ax.set_title(title)
-    ax.set_aspect("equal", adjustable="datalim")
+    _top_down(ax, title)
     ax.legend(fontsize=8)
-    ax.grid(alpha=0.3)
     return _save(fig, path)
 
 
