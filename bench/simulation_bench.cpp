@@ -50,7 +50,7 @@ void BM_StepOverheadAlongAWalk(benchmark::State& state) {
     MotorOutputs motor{};
     const auto start = Clock::now();
     for (int step = 0; step < 2000; ++step) {
-      world.command(controller.commands(step, s, motor));
+      world.command(controller.commands(step, s, motor), s);
       const auto before = Clock::now();
       world.step();
       bare += std::chrono::duration<double>(Clock::now() - before).count();

@@ -70,6 +70,13 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model) {
   waist_ = make_waist();
   for (Side side : kSides) legs_[static_cast<int>(side)] = make_leg(side, waist_);
   contact_buffer_.resize(static_cast<std::size_t>(c.max_contacts_per_geom));
+  bodies_ = {waist_, legs_[0].upper, legs_[0].lower, legs_[1].upper, legs_[1].lower};
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    dMass mass;
+    dBodyGetMass(bodies_[b], &mass);
+    body_mass_[b] = mass.mass;
+    total_mass_ += mass.mass;
+  }
 }
 
 dGeomID BipedWorld::attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation) {
@@ -199,13 +206,14 @@ double BipedWorld::joint_velocity(const Leg& leg, LegJoint joint) const {
   return 0;
 }
 
-void BipedWorld::command(const JointTargets& targets) {
+void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
   const double k = model_->config.motor_gain_per_s;
   for (Side side : kSides) {
     const Leg& leg = legs_[static_cast<int>(side)];
     const auto& t = targets[static_cast<int>(side)];
     // Eq. (1): velocity proportional to the angle error; ODE caps the torque at FMax.
-    auto velocity = [&](LegJoint j) { return k * (t[static_cast<int>(j)] - joint_angle(leg, j)); };
+    const auto& angle = now.angle_rad[static_cast<int>(side)];
+    auto velocity = [&](LegJoint j) { return k * (t[static_cast<int>(j)] - angle[static_cast<int>(j)]); };
     dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
     dJointSetUniversalParam(leg.hip, dParamVel2, velocity(LegJoint::kHipPitch));
     dJointSetHingeParam(leg.knee, dParamVel, velocity(LegJoint::kKnee));
@@ -264,24 +272,21 @@ BipedState BipedWorld::state() const {
   s.heading_rad = std::atan2(-r[1], r[5]);
 
   // Centre of mass, and the checks that tell a blown-up simulation.
-  double total = 0;
-  const std::array<dBodyID, 5> bodies{waist_, legs_[0].upper, legs_[0].lower, legs_[1].upper, legs_[1].lower};
-  for (dBodyID body : bodies) {
-    dMass mass;
-    dBodyGetMass(body, &mass);
-    const Vec3 p = to_vec(dBodyGetPosition(body));
-    const Vec3 v = to_vec(dBodyGetLinearVel(body));
-    total += mass.mass;
-    s.centre_of_mass.x += mass.mass * p.x;
-    s.centre_of_mass.y += mass.mass * p.y;
-    s.centre_of_mass.z += mass.mass * p.z;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const double mass = body_mass_[b];
+    const Vec3 p = to_vec(dBodyGetPosition(bodies_[b]));
+    const Vec3 v = to_vec(dBodyGetLinearVel(bodies_[b]));
+    s.centre_of_mass.x += mass * p.x;
+    s.centre_of_mass.y += mass * p.y;
+    s.centre_of_mass.z += mass * p.z;
     const double speed = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
     const double distance = std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z);
     if (!std::isfinite(speed) || !std::isfinite(distance)) s.finite = false;
     s.max_speed = std::max(s.max_speed, speed);
     s.max_distance = std::max(s.max_distance, distance);
   }
-  s.centre_of_mass = {s.centre_of_mass.x / total, s.centre_of_mass.y / total, s.centre_of_mass.z / total};
+  s.centre_of_mass = {s.centre_of_mass.x / total_mass_, s.centre_of_mass.y / total_mass_,
+                      s.centre_of_mass.z / total_mass_};
   return s;
 }
 

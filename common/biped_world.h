@@ -40,7 +40,8 @@ class BipedWorld {
   BipedWorld& operator=(const BipedWorld&) = delete;
 
   // Sets each joint motor, Eq. (1): target velocity k (theta_d - theta), torque ceiling.
-  void command(const JointTargets& targets);
+  // `now` is this world's state() since the last step (its angles are theta).
+  void command(const JointTargets& targets, const BipedState& now);
   // Collision with the ground (records foot contact), one world step, contacts cleared.
   void step();
   // Positions, angles and contacts as of the last step (contacts false before the first).
@@ -77,6 +78,9 @@ class BipedWorld {
   dBodyID waist_ = nullptr;
   std::array<Leg, 2> legs_{};
   std::array<bool, 2> contact_{};
+  std::array<dBodyID, 5> bodies_{};  // waist, left upper, left lower, right upper, right lower
+  std::array<double, 5> body_mass_{};
+  double total_mass_ = 0;
   std::vector<dContact> contact_buffer_;
 };
 

@@ -91,7 +91,7 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
   MotorOutputs motor{};
   for (int step = 0; step < steps; ++step) {
     const JointTargets targets = source.commands(step, state, motor);
-    world.command(targets);
+    world.command(targets, state);
     if (hook != nullptr) hook->before_step(step, world);
     world.step();
     state = world.state();
