@@ -27,19 +27,28 @@ struct Encoder {
     h->set_build(m.build);
     h->set_capacity(m.capacity);
     h->set_threads(m.threads);
+    h->set_null_evaluation(m.null_evaluation);
   }
   void operator()(const Request& m) const {
     auto* r = envelope.mutable_request();
     r->set_run_id(m.run_id);
     r->set_generation(m.generation);
-    r->set_genome_id(m.genome_id);
     r->set_controller(m.controller);
-    r->mutable_genes()->Add(m.genes.begin(), m.genes.end());
     r->set_steps(m.steps);
     r->set_model_json(m.model_json);
+    r->set_settings_id(m.settings_id);
+    for (const Genome& genome : m.genomes) {
+      auto* g = r->add_genomes();
+      g->set_genome_id(genome.genome_id);
+      g->mutable_genes()->Add(genome.genes.begin(), genome.genes.end());
+    }
   }
-  void operator()(const Result& m) const {
-    auto* r = envelope.mutable_result();
+  void operator()(const Result& m) const { fill(m, envelope.mutable_result()); }
+  void operator()(const ResultBatch& m) const {
+    auto* batch = envelope.mutable_result_batch();
+    for (const Result& result : m.results) fill(result, batch->add_results());
+  }
+  static void fill(const Result& m, pb::EvaluationResult* r) {
     r->set_genome_id(m.genome_id);
     r->set_fitness(m.fitness);
     r->set_steps(m.steps);
@@ -75,6 +84,18 @@ struct Encoder {
 };
 
 Decoded refuse(std::string why) { return Decoded{std::nullopt, std::move(why)}; }
+
+// Empty when the result is well-formed, else why not.
+std::string read_result(const pb::EvaluationResult& r, Result& out) {
+  if (r.error().empty() && !std::isfinite(r.fitness())) {
+    return "result for genome " + std::to_string(r.genome_id()) + ": fitness is not finite";
+  }
+  if (r.stop().size() > 32 || r.worker_id().size() > 256 || r.error().size() > 4096) {
+    return "result: a text field is too long";
+  }
+  out = Result{r.genome_id(), r.fitness(), r.steps(), r.stop(), r.worker_id(), r.eval_seconds(), r.error()};
+  return {};
+}
 
 // Protobuf prints its own complaints (e.g. invalid UTF-8 in a string field) straight to stderr;
 // a hostile peer could flood it. They go to the log at debug level instead: the refusal that
@@ -118,24 +139,42 @@ Decoded decode(std::string_view bytes) {
       if (h.capacity() < 1 || h.capacity() > 4096) {
         return refuse("hello: capacity must be in [1, 4096], got " + std::to_string(h.capacity()));
       }
-      return {Hello{h.protocol_version(), h.worker_id(), h.build(), h.capacity(), h.threads()}, {}};
+      return {Hello{h.protocol_version(), h.worker_id(), h.build(), h.capacity(), h.threads(), h.null_evaluation()}, {}};
     }
     case pb::Envelope::kRequest: {
       const auto& r = envelope.request();
-      if (static_cast<std::size_t>(r.genes_size()) > kMaxGenes) return refuse("request: too many genes");
-      return {Request{r.run_id(), r.generation(), r.genome_id(), r.controller(), to_vector(r.genes()), r.steps(),
-                      r.model_json()},
-              {}};
+      if (r.genomes_size() < 1 || static_cast<std::size_t>(r.genomes_size()) > kMaxBatch) {
+        return refuse("request: " + std::to_string(r.genomes_size()) + " genomes, must be 1 to " +
+                      std::to_string(kMaxBatch));
+      }
+      if (r.settings_id().size() > 64) return refuse("request: settings_id too long");
+      Request request{r.run_id(), r.generation(), r.controller(), r.steps(), r.model_json(), r.settings_id(), {}};
+      request.genomes.reserve(static_cast<std::size_t>(r.genomes_size()));
+      for (const auto& g : r.genomes()) {
+        if (static_cast<std::size_t>(g.genes_size()) > kMaxGenes) return refuse("request: too many genes");
+        request.genomes.push_back(Genome{g.genome_id(), to_vector(g.genes())});
+      }
+      return {std::move(request), {}};
     }
     case pb::Envelope::kResult: {
-      const auto& r = envelope.result();
-      if (r.error().empty() && !std::isfinite(r.fitness())) {
-        return refuse("result for genome " + std::to_string(r.genome_id()) + ": fitness is not finite");
+      Result result;
+      if (std::string why = read_result(envelope.result(), result); !why.empty()) return refuse(std::move(why));
+      return {std::move(result), {}};
+    }
+    case pb::Envelope::kResultBatch: {
+      const auto& b = envelope.result_batch();
+      if (b.results_size() < 1 || static_cast<std::size_t>(b.results_size()) > kMaxBatch) {
+        return refuse("result batch: " + std::to_string(b.results_size()) + " results, must be 1 to " +
+                      std::to_string(kMaxBatch));
       }
-      if (r.stop().size() > 32 || r.worker_id().size() > 256 || r.error().size() > 4096) {
-        return refuse("result: a text field is too long");
+      ResultBatch batch;
+      batch.results.resize(static_cast<std::size_t>(b.results_size()));
+      for (int i = 0; i < b.results_size(); ++i) {
+        if (std::string why = read_result(b.results(i), batch.results[static_cast<std::size_t>(i)]); !why.empty()) {
+          return refuse("result batch: " + why);
+        }
       }
-      return {Result{r.genome_id(), r.fitness(), r.steps(), r.stop(), r.worker_id(), r.eval_seconds(), r.error()}, {}};
+      return {std::move(batch), {}};
     }
     case pb::Envelope::kHeartbeat:
       return {Heartbeat{envelope.heartbeat().worker_id()}, {}};
@@ -158,8 +197,8 @@ Decoded decode(std::string_view bytes) {
 }
 
 std::string kind(const Message& message) {
-  static constexpr const char* kNames[] = {"hello",           "request",        "result", "heartbeat",
-                                           "progress_request", "progress_reply", "reject"};
+  static constexpr const char* kNames[] = {"hello",          "request", "result",      "heartbeat", "progress_request",
+                                           "progress_reply", "reject",  "result_batch"};
   return kNames[message.index()];
 }
 

@@ -12,10 +12,13 @@
 
 namespace bipedevo::wire {
 
-inline constexpr std::uint32_t kProtocolVersion = 1;
-// Anything larger is refused unparsed (a 72-gene request with its settings is ~2 KiB).
+inline constexpr std::uint32_t kProtocolVersion = 2;
+// Anything larger is refused unparsed (a request of 64 genomes of 72 genes with its settings
+// is ~40 KiB).
 inline constexpr std::size_t kMaxMessageBytes = 64 * 1024;
 inline constexpr std::size_t kMaxGenes = 1024;
+// Genomes per request, results per batch.
+inline constexpr std::size_t kMaxBatch = 64;
 
 struct Hello {
   std::uint32_t protocol_version = kProtocolVersion;
@@ -23,16 +26,22 @@ struct Hello {
   std::string build;
   std::uint32_t capacity = 1;
   std::uint32_t threads = 1;
+  bool null_evaluation = false;  // a benchmark worker: answers without simulating
+};
+
+struct Genome {
+  std::uint64_t genome_id = 0;
+  std::vector<double> genes;
 };
 
 struct Request {
   std::string run_id;
   std::uint32_t generation = 0;
-  std::uint64_t genome_id = 0;
   std::string controller;
-  std::vector<double> genes;
   std::uint32_t steps = 0;
-  std::string model_json;
+  std::string model_json;   // empty when settings_id names settings sent earlier on the connection
+  std::string settings_id;  // digest_hex(model_json)
+  std::vector<Genome> genomes;
 };
 
 struct Result {
@@ -43,6 +52,10 @@ struct Result {
   std::string worker_id;
   double eval_seconds = 0;
   std::string error;  // non-empty: the worker could not evaluate the request
+};
+
+struct ResultBatch {
+  std::vector<Result> results;
 };
 
 struct Heartbeat {
@@ -76,7 +89,7 @@ struct Reject {
   std::string reason;
 };
 
-using Message = std::variant<Hello, Request, Result, Heartbeat, ProgressRequest, ProgressReply, Reject>;
+using Message = std::variant<Hello, Request, Result, Heartbeat, ProgressRequest, ProgressReply, Reject, ResultBatch>;
 
 // Bytes of one Envelope.
 [[nodiscard]] std::string encode(const Message& message);

@@ -1,6 +1,7 @@
 # The GA, the evaluators (in-process threads, ZeroMQ dispatcher), checkpoints, progress.
 add_library(bipedevo_master STATIC
   evolution.cpp
+  fitness_cache.cpp
   ga.cpp
   local_evaluator.cpp
   master_config.cpp

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -18,6 +19,7 @@ namespace bipedevo {
 namespace {
 
 std::filesystem::path checkpoint_path(const std::filesystem::path& out) { return out / "checkpoint.json"; }
+std::filesystem::path cache_path(const std::filesystem::path& out) { return out / "fitness-cache.bin"; }
 
 void append_line(const std::filesystem::path& path, const std::string& line) {
   std::ofstream out(path, std::ios::app);
@@ -25,10 +27,18 @@ void append_line(const std::filesystem::path& path, const std::string& line) {
   if (!out) throw std::runtime_error(path.string() + ": cannot append: " + std::strerror(errno));
 }
 
-std::string timing_csv_header() { return "generation,evaluations,eval_seconds,wall_seconds"; }
+std::string timing_csv_header() { return "generation,evaluations,eval_seconds,wall_seconds,breed_seconds"; }
 std::string timing_csv_row(const GenerationTiming& t) {
-  return fmt::format("{},{},{:.6f},{:.6f}", t.generation, t.evaluations, t.eval_seconds, t.wall_seconds);
+  return fmt::format("{},{},{:.6f},{:.6f},{:.6f}", t.generation, t.evaluations, t.eval_seconds, t.wall_seconds,
+                     t.breed_seconds);
 }
+
+// Orders genomes by their genes (exact double comparison), to find twins within a generation.
+struct GenesLess {
+  bool operator()(std::span<const double> a, std::span<const double> b) const {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+  }
+};
 
 }  // namespace
 
@@ -51,14 +61,15 @@ FolderLock::~FolderLock() {
 }
 
 std::string stats_csv_header() {
-  std::string header = "generation,best,mean,median,worst,evaluations";
+  std::string header = "generation,best,mean,median,worst,evaluations,cache_hits";
   for (int i = 0; i < kStopReasonCount; ++i) header += "," + to_string(static_cast<StopReason>(i));
   return header + ",best_id";
 }
 
 std::string stats_csv_row(const GenerationStats& s) {
   std::string row =
-      fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{}", s.generation, s.best, s.mean, s.median, s.worst, s.evaluations);
+      fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{},{}", s.generation, s.best, s.mean, s.median, s.worst,
+                  s.evaluations, s.cache_hits);
   for (int count : s.stops) row += fmt::format(",{}", count);
   return row + fmt::format(",{}", s.best_id);
 }
@@ -88,6 +99,10 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
                                   std::to_string(config.ga.generations));
     }
     if (!state_.timing.empty()) wall_before_session_ = state_.timing.back().wall_seconds;
+    if (config.fitness_cache) {
+      cache_.emplace(cache_path(out), layout_for(config.evaluation.controller).genes(),
+                     FitnessCache::Mark{state_.cache_entries, state_.cache_digest});
+    }
     log::get()->info("resuming {} after generation {} ({} evaluations so far)", out.string(),
                      state_.generations_done - 1, state_.evaluations_total);
   } else {
@@ -98,6 +113,10 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
     state_.run_id = run_id(config);
     state_.config_fingerprint = fingerprint;
     state_.random = Random(config.ga.seed);
+    if (config.fitness_cache) {
+      cache_.emplace(cache_path(out), layout_for(config.evaluation.controller).genes());
+      state_.cache_digest = cache_->flush().digest;
+    }
   }
   write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
   rewrite_tables();
@@ -145,8 +164,13 @@ void Evolution::write_generation(const GenerationStats& stats, const GenerationT
   const auto best = std::find_if(state_.population.begin(), state_.population.end(),
                                  [&](const Individual& i) { return i.id == stats.best_id; });
   write_best(config_.out / "generations" / fmt::format("{:04d}.json", stats.generation), *best, stats.generation);
+  if (cache_) {
+    const FitnessCache::Mark mark = cache_->flush();
+    state_.cache_entries = mark.entries;
+    state_.cache_digest = mark.digest;
+  }
   // The checkpoint last: a crash before this line leaves the previous generation's, and resume
-  // rewrites the tables from it.
+  // rewrites the tables (and cuts the fitness cache) from it.
   save_checkpoint(checkpoint_path(config_.out), state_);
 }
 
@@ -156,6 +180,7 @@ void Evolution::run(Evaluator& evaluator) {
   for (int generation = state_.generations_done; generation < ga.generations; ++generation) {
     board_.generation = generation;
     board_.state = "evaluating";
+    const auto bred = std::chrono::steady_clock::now();
     // Breed on copies: an interrupted generation leaves the state as the checkpoint has it.
     Random random = state_.random;
     std::uint64_t next_id = state_.next_id;
@@ -170,29 +195,51 @@ void Evolution::run(Evaluator& evaluator) {
       next.insert(next.end(), std::make_move_iterator(children.begin()), std::make_move_iterator(children.end()));
     }
 
-    // Survivors keep their fitness; only the new genomes are evaluated.
+    // Survivors keep their fitness; exact copies of genomes scored earlier in the run take the
+    // cached result; the rest are evaluated, each distinct genome once.
     std::vector<EvaluationTask> tasks;
-    std::vector<std::size_t> task_index;
+    std::vector<std::vector<std::size_t>> takers;  // takers[k]: indices in `next` that get result k
+    std::map<std::span<const double>, std::size_t, GenesLess> in_batch;
+    int cache_hits = 0;
     for (std::size_t i = 0; i < next.size(); ++i) {
       if (next[i].result) continue;
-      tasks.push_back({.genome_id = next[i].id, .generation = static_cast<std::uint32_t>(generation), .genes = next[i].genes});
-      task_index.push_back(i);
+      const std::span<const double> genes = next[i].genes;
+      if (cache_) {
+        if (auto cached = cache_->find(genes)) {
+          next[i].result = *cached;
+          ++cache_hits;
+          continue;
+        }
+        if (auto twin = in_batch.find(genes); twin != in_batch.end()) {
+          takers[twin->second].push_back(i);
+          ++cache_hits;
+          continue;
+        }
+        in_batch.emplace(genes, tasks.size());
+      }
+      tasks.push_back({.genome_id = next[i].id, .generation = static_cast<std::uint32_t>(generation), .genes = genes});
+      takers.push_back({i});
     }
     const auto started = std::chrono::steady_clock::now();
     const std::vector<EvaluationResult> results = evaluator.evaluate(tasks);
     const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    for (std::size_t k = 0; k < tasks.size(); ++k) next[task_index[k]].result = results[k];
+    for (std::size_t k = 0; k < tasks.size(); ++k) {
+      for (std::size_t i : takers[k]) next[i].result = results[k];
+      if (cache_) cache_->insert(tasks[k].genes, results[k]);
+    }
 
     state_.population = std::move(next);
     state_.random = random;
     state_.next_id = next_id;
     state_.generations_done = generation + 1;
     state_.evaluations_total += tasks.size();
-    const GenerationStats stats = compute_stats(generation, state_.population, static_cast<int>(tasks.size()));
+    const GenerationStats stats =
+        compute_stats(generation, state_.population, static_cast<int>(tasks.size()), cache_hits);
     const double wall = wall_before_session_ +
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start_).count();
     const GenerationTiming timing{.generation = generation, .evaluations = static_cast<int>(tasks.size()),
-                                  .eval_seconds = eval_seconds, .wall_seconds = wall};
+                                  .eval_seconds = eval_seconds, .wall_seconds = wall,
+                                  .breed_seconds = std::chrono::duration<double>(started - bred).count()};
     state_.stats.push_back(stats);
     state_.timing.push_back(timing);
     write_generation(stats, timing);
@@ -207,9 +254,10 @@ void Evolution::run(Evaluator& evaluator) {
     board_.generation = generation + 1;
     const ProgressFigures figures = progress_figures(board_, evaluator.counters());
     const EvaluatorCounters counters = evaluator.counters();
-    log::get()->info("generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals  {:.1f} evals/s  {} workers  ETA {:.0f} s",
+    log::get()->info("generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals ({} cached)  {:.1f} evals/s  "
+                     "{} workers  ETA {:.0f} s",
                      generation + 1, ga.generations, stats.best, stats.mean, stats.median, figures.evaluations_done,
-                     figures.evaluations_per_second, counters.workers_connected, figures.remaining_seconds);
+                     cache_hits, figures.evaluations_per_second, counters.workers_connected, figures.remaining_seconds);
   }
   board_.state = "finished";
   board_.generation = ga.generations;

@@ -2,14 +2,16 @@
 // output folder and a checkpoint after every generation.
 //
 // Output folder: config.json, stats.csv, timing.csv, generations/NNNN.json, best.json,
-// checkpoint.json (README.md, "Output folder").
+// checkpoint.json, fitness-cache.bin (README.md, "Output folder").
 #pragma once
 
 #include <atomic>
 #include <filesystem>
 #include <functional>
+#include <optional>
 
 #include "master/evaluator.h"
+#include "master/fitness_cache.h"
 #include "master/master_config.h"
 #include "master/progress.h"
 #include "master/run_state.h"
@@ -55,6 +57,7 @@ class Evolution {
   ProgressBoard& board_;
   FolderLock lock_;
   RunState state_;
+  std::optional<FitnessCache> cache_;  // when config.fitness_cache
   std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
   double wall_before_session_ = 0;
 };

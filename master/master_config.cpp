@@ -31,6 +31,10 @@ void MasterConfig::validate() const {
   if (!(verify_fraction >= 0 && verify_fraction <= 1)) {
     throw std::invalid_argument("--verify-fraction must be in [0, 1], got " + std::to_string(verify_fraction));
   }
+  if (min_workers < 0 || min_workers > 100000) {
+    throw std::invalid_argument("--min-workers must be in [0, 100000], got " + std::to_string(min_workers));
+  }
+  if (min_workers > 0 && local_threads > 0) throw std::invalid_argument("--min-workers needs workers, not --local-threads");
   if (curve_secret_key.empty() != curve_clients.empty()) {
     throw std::invalid_argument("CURVE needs both --curve-secret-key FILE and --curve-clients DIR");
   }
@@ -77,6 +81,14 @@ void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir)
   app.add_option("--verify-fraction", c.verify_fraction,
                  "share of results re-evaluated on a second worker; a worker proven wrong is excluded (default 0)")
       ->group("Service");
+  app.add_option("--fitness-cache", c.fitness_cache,
+                 "answer exact copies of genomes scored earlier from a cache; results are the same (default true)")
+      ->group("Run");
+  app.add_option("--min-workers", c.min_workers, "wait for this many workers before the first generation (default 0)")
+      ->group("Service");
+  app.add_flag("--allow-null-workers", c.allow_null_workers,
+               "BENCHMARKS ONLY: admit bipedevo-worker --null-evaluation, whose results are not fitnesses")
+      ->group("Service");
   add_model_options(app, c.evaluation.model);
 }
 
@@ -98,6 +110,7 @@ nlohmann::json results_json(const MasterConfig& c) {
             {"copy_source", to_string(c.ga.copy_source)},
             {"seed", c.ga.seed}}},
           {"model", c.evaluation.model},
+          {"fitness_cache", c.fitness_cache},
           {"settings_fingerprint", settings_fingerprint(c.evaluation.model)}};
 }
 
@@ -114,7 +127,9 @@ nlohmann::json to_json(const MasterConfig& c) {
                   {"local_threads", c.local_threads},
                   {"curve_secret_key", c.curve_secret_key},
                   {"curve_clients", c.curve_clients},
-                  {"verify_fraction", c.verify_fraction}};
+                  {"verify_fraction", c.verify_fraction},
+                  {"min_workers", c.min_workers},
+                  {"allow_null_workers", c.allow_null_workers}};
   return j;
 }
 
@@ -135,6 +150,7 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
     c.ga.copy_source = copy_source_from_string(ga.at("copy_source").get<std::string>());
     c.ga.seed = ga.at("seed").get<std::uint64_t>();
     c.evaluation.model = j.at("model").get<ModelConfig>();
+    c.fitness_cache = j.at("fitness_cache").get<bool>();
     const auto& service = j.at("service");
     c.bind = service.at("bind").get<std::string>();
     c.status_bind = service.at("status_bind").get<std::string>();
@@ -144,6 +160,8 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
     c.curve_secret_key = service.value("curve_secret_key", "");
     c.curve_clients = service.value("curve_clients", "");
     c.verify_fraction = service.value("verify_fraction", 0.0);
+    c.min_workers = service.value("min_workers", 0);
+    c.allow_null_workers = service.value("allow_null_workers", false);
     return c;
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(std::string("config.json: ") + error.what());

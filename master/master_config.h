@@ -29,6 +29,12 @@ struct MasterConfig {
   std::string curve_clients;
   // Share of results re-evaluated on a second worker (disagreements refereed by the master).
   double verify_fraction = 0;
+  // Answer exact copies of genomes scored earlier in the run from a cache (same results).
+  bool fitness_cache = true;
+  // Wait for this many workers before the first generation (benchmarks, clusters).
+  int min_workers = 0;
+  // Admit bipedevo-worker --null-evaluation (benchmarks only: fitness is not computed).
+  bool allow_null_workers = false;
   std::string log_level = "info";
 
   // Throws std::invalid_argument naming the bad value.

@@ -97,13 +97,18 @@ int master_main(int argc, char** argv) {
                            .heartbeat_timeout_ms = config.heartbeat_timeout_ms,
                            .curve_secret_key = curve_secret,
                            .verify_fraction = config.verify_fraction,
-                           .verify_salt = config.ga.seed},
+                           .verify_salt = config.ga.seed,
+                           .allow_null_workers = config.allow_null_workers},
           config.evaluation, stop_requested);
       if (!config.status_bind.empty()) {
         status = std::make_unique<StatusServer>(context, config.status_bind, board, *dispatcher, curve_secret);
         dispatcher->add_participant(*status);
       }
       dispatcher_view = dispatcher.get();
+      if (config.min_workers > 0) {
+        board.state = "waiting_for_workers";
+        dispatcher->wait_for_workers(static_cast<std::size_t>(config.min_workers));
+      }
       evaluator = std::move(dispatcher);
     }
     evolution.run(*evaluator);

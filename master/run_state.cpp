@@ -13,7 +13,7 @@
 namespace bipedevo {
 namespace {
 
-constexpr int kCheckpointVersion = 1;
+constexpr int kCheckpointVersion = 2;  // 2: fitness cache mark, cache hits, breed time
 
 std::string checksum(const std::string& text) { return digest_hex(text); }
 
@@ -42,8 +42,9 @@ Individual individual_from_json(const nlohmann::json& j) {
 
 }  // namespace
 
-GenerationStats compute_stats(int generation, const std::vector<Individual>& population, int evaluations) {
-  GenerationStats s{.generation = generation, .evaluations = evaluations};
+GenerationStats compute_stats(int generation, const std::vector<Individual>& population, int evaluations,
+                              int cache_hits) {
+  GenerationStats s{.generation = generation, .evaluations = evaluations, .cache_hits = cache_hits};
   std::vector<double> fitness;
   fitness.reserve(population.size());
   double sum = 0;
@@ -73,17 +74,19 @@ void save_checkpoint(const std::filesystem::path& path, const RunState& state) {
   body["random"] = state.random.state();
   body["next_id"] = state.next_id;
   body["evaluations_total"] = state.evaluations_total;
+  body["cache_entries"] = state.cache_entries;
+  body["cache_digest"] = state.cache_digest;
   auto& population = body["population"] = nlohmann::json::array();
   for (const Individual& individual : state.population) population.push_back(individual_to_json(individual));
   auto& stats = body["stats"] = nlohmann::json::array();
   for (const GenerationStats& s : state.stats) {
     stats.push_back({{"generation", s.generation}, {"best", s.best}, {"mean", s.mean}, {"median", s.median},
-                     {"worst", s.worst}, {"evaluations", s.evaluations}, {"stops", s.stops}, {"best_id", s.best_id}});
+                     {"worst", s.worst}, {"evaluations", s.evaluations}, {"cache_hits", s.cache_hits}, {"stops", s.stops}, {"best_id", s.best_id}});
   }
   auto& timing = body["timing"] = nlohmann::json::array();
   for (const GenerationTiming& t : state.timing) {
     timing.push_back({{"generation", t.generation}, {"evaluations", t.evaluations}, {"eval_seconds", t.eval_seconds},
-                      {"wall_seconds", t.wall_seconds}});
+                      {"wall_seconds", t.wall_seconds}, {"breed_seconds", t.breed_seconds}});
   }
   const std::string text = body.dump();
   const nlohmann::json file = {{"checksum", checksum(text)}, {"body", text}};
@@ -115,6 +118,8 @@ RunState load_checkpoint(const std::filesystem::path& path) {
     state.random = Random::from_state(body.at("random").get<std::string>());
     state.next_id = body.at("next_id").get<std::uint64_t>();
     state.evaluations_total = body.at("evaluations_total").get<std::uint64_t>();
+    state.cache_entries = body.at("cache_entries").get<std::uint64_t>();
+    state.cache_digest = body.at("cache_digest").get<std::uint64_t>();
     for (const auto& j : body.at("population")) state.population.push_back(individual_from_json(j));
     for (const auto& j : body.at("stats")) {
       GenerationStats s;
@@ -124,6 +129,7 @@ RunState load_checkpoint(const std::filesystem::path& path) {
       s.median = j.at("median").get<double>();
       s.worst = j.at("worst").get<double>();
       s.evaluations = j.at("evaluations").get<int>();
+      s.cache_hits = j.at("cache_hits").get<int>();
       s.stops = j.at("stops").get<std::array<int, kStopReasonCount>>();
       s.best_id = j.at("best_id").get<std::uint64_t>();
       state.stats.push_back(s);
@@ -132,7 +138,8 @@ RunState load_checkpoint(const std::filesystem::path& path) {
       state.timing.push_back(GenerationTiming{.generation = j.at("generation").get<int>(),
                                               .evaluations = j.at("evaluations").get<int>(),
                                               .eval_seconds = j.at("eval_seconds").get<double>(),
-                                              .wall_seconds = j.at("wall_seconds").get<double>()});
+                                              .wall_seconds = j.at("wall_seconds").get<double>(),
+                                              .breed_seconds = j.at("breed_seconds").get<double>()});
     }
     if (static_cast<int>(state.stats.size()) != state.generations_done || state.population.empty()) {
       throw fail("inconsistent: " + std::to_string(state.stats.size()) + " statistics rows for " +

@@ -22,6 +22,7 @@ struct GenerationStats {
   int generation = 0;
   double best = 0, mean = 0, median = 0, worst = 0;
   int evaluations = 0;  // genomes evaluated in this generation (survivors are not re-evaluated)
+  int cache_hits = 0;   // new genomes answered by the fitness cache instead (exact copies)
   std::array<int, kStopReasonCount> stops{};  // stop reasons across the whole population
   std::uint64_t best_id = 0;
 };
@@ -30,8 +31,10 @@ struct GenerationStats {
 struct GenerationTiming {
   int generation = 0;
   int evaluations = 0;
-  double eval_seconds = 0;  // wall time the evaluator took
-  double wall_seconds = 0;  // since the run (or its first start) began
+  double eval_seconds = 0;   // wall time the evaluator took
+  double wall_seconds = 0;   // since the run (or its first start) began
+  double breed_seconds = 0;  // selection, variation and cache look-ups before evaluating
+  // (The rest of a generation's wall_seconds step is statistics, files and the checkpoint.)
 };
 
 struct RunState {
@@ -44,9 +47,13 @@ struct RunState {
   std::vector<GenerationStats> stats;
   std::vector<GenerationTiming> timing;
   std::uint64_t evaluations_total = 0;
+  // Complete entries of fitness-cache.bin and their digest (master/fitness_cache.h).
+  std::uint64_t cache_entries = 0;
+  std::uint64_t cache_digest = 0;
 };
 
-[[nodiscard]] GenerationStats compute_stats(int generation, const std::vector<Individual>& population, int evaluations);
+[[nodiscard]] GenerationStats compute_stats(int generation, const std::vector<Individual>& population, int evaluations,
+                                            int cache_hits);
 
 // Checkpoint file: JSON with a checksum over its content. save is atomic (write, fsync, rename).
 void save_checkpoint(const std::filesystem::path& path, const RunState& state);

@@ -1,5 +1,6 @@
 #include "master/zmq_dispatcher.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include <zmq_addon.hpp>
@@ -7,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/curve.h"
+#include "common/digest.h"
 #include "common/logging.h"
 #include "master/result_validation.h"
 #include "common/zmq_poll.h"
@@ -29,6 +31,7 @@ ZmqDispatcher::ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, E
     : config_(std::move(config)),
       settings_(std::move(settings)),
       model_json_(nlohmann::json(settings_.model).dump()),
+      settings_id_(digest_hex(model_json_)),
       stop_requested_(stop_requested),
       router_(context, zmq::socket_type::router) {
   router_.set(zmq::sockopt::router_mandatory, 1);
@@ -48,6 +51,16 @@ ZmqDispatcher::ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, E
 std::string ZmqDispatcher::endpoint() const { return router_.get(zmq::sockopt::last_endpoint); }
 
 void ZmqDispatcher::add_participant(PollParticipant& participant) { participants_.push_back(&participant); }
+
+void ZmqDispatcher::wait_for_workers(std::size_t count) {
+  log::get()->info("waiting for {} workers before the first generation", count);
+  while (workers_.size() < count) {
+    if (stop_requested_) throw Interrupted();
+    poll_once(std::chrono::milliseconds(config_.heartbeat_interval_ms / 2));
+    housekeeping();
+  }
+  log::get()->info("{} workers connected", workers_.size());
+}
 
 EvaluatorCounters ZmqDispatcher::counters() const {
   std::uint64_t in_flight = 0;
@@ -73,7 +86,10 @@ std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const Evaluation
     queue_.push_back(i);
   }
   pending_ = tasks.size();
-  for (auto& [identity, worker] : workers_) worker.leases.clear();
+  for (auto& [identity, worker] : workers_) {
+    worker.leases.clear();
+    mark_hungry(identity, worker);
+  }
 
   while (pending_ > 0) {
     if (stop_requested_) throw Interrupted();
@@ -126,6 +142,15 @@ void ZmqDispatcher::handle(const std::string& identity, const std::string& paylo
       if (throttle_.allow()) log::get()->warn("refused hello from excluded worker {}", hello->worker_id);
       return;
     }
+    if (hello->null_evaluation && !config_.allow_null_workers) {
+      ++incidents_.unexpected_messages;
+      if (throttle_.allow()) {
+        log::get()->warn("refused hello from {}: a --null-evaluation benchmark worker (its results are not "
+                         "fitnesses); start the master with --allow-null-workers to benchmark",
+                         hello->worker_id);
+      }
+      return;
+    }
     auto [it, fresh] = workers_.try_emplace(identity);
     Worker& worker = it->second;
     if (!fresh) {
@@ -141,6 +166,12 @@ void ZmqDispatcher::handle(const std::string& identity, const std::string& paylo
     worker.name = hello->worker_id;
     worker.capacity = hello->capacity;
     worker.last_seen = Clock::now();
+    worker.settings_sent = false;
+    mark_hungry(identity, worker);
+    if (hello->null_evaluation) {
+      log::get()->debug("null-evaluation worker {} joined; {} connected", worker.name, workers_.size());
+      return;
+    }
     log::get()->info("worker {} joined (capacity {}, {} threads, build {}); {} connected", worker.name,
                      worker.capacity, hello->threads, hello->build, workers_.size());
     return;
@@ -161,6 +192,18 @@ void ZmqDispatcher::handle(const std::string& identity, const std::string& paylo
     on_result(identity, worker, *result);
     return;
   }
+  if (const auto* batch = std::get_if<wire::ResultBatch>(&message)) {
+    for (const wire::Result& r : batch->results) {
+      // A result may get the worker dropped (refused, or proven wrong): the rest are then late.
+      auto w = workers_.find(identity);
+      if (w == workers_.end()) {
+        ++incidents_.late_results;
+        continue;
+      }
+      on_result(identity, w->second, r);
+    }
+    return;
+  }
   ++incidents_.unexpected_messages;
   if (throttle_.allow()) {
     log::get()->warn("refused an unexpected {} from worker {}", wire::kind(message), worker.name);
@@ -168,11 +211,11 @@ void ZmqDispatcher::handle(const std::string& identity, const std::string& paylo
 }
 
 void ZmqDispatcher::on_result(const std::string& identity, Worker& worker, const wire::Result& result) {
-  worker.leases.erase(result.genome_id);
+  if (worker.leases.erase(result.genome_id) > 0) mark_hungry(identity, worker);
   const auto index = index_of_.find(result.genome_id);
   const auto asked = asked_.find(result.genome_id);
   if (index == index_of_.end() || results_[index->second] || asked == asked_.end() ||
-      !asked->second.contains(identity)) {
+      std::find(asked->second.begin(), asked->second.end(), identity) == asked->second.end()) {
     ++incidents_.late_results;
     log::get()->debug("ignored a late or unrequested result for genome {} from {}", result.genome_id, worker.name);
     return;
@@ -183,6 +226,7 @@ void ZmqDispatcher::on_result(const std::string& identity, Worker& worker, const
     queue_.push_back(index->second);
     if (!result.error.empty()) {
       ++incidents_.worker_errors;
+      worker.settings_sent = false;  // e.g. "unknown settings": the next request carries them
       if (throttle_.allow()) log::get()->error("worker {}, genome {}: {}", worker.name, result.genome_id, why);
     } else {
       ++incidents_.malformed_messages;
@@ -269,60 +313,95 @@ void ZmqDispatcher::referee(std::size_t index, const EvaluationResult& first, co
   accept(index, truth, agrees(first) ? first_by : second_by);
 }
 
-std::string ZmqDispatcher::build_request(const EvaluationTask& task) const {
-  return wire::encode(wire::Request{.run_id = config_.run_id,
-                                    .generation = task.generation,
-                                    .genome_id = task.genome_id,
-                                    .controller = to_string(settings_.controller),
-                                    .genes = {task.genes.begin(), task.genes.end()},
-                                    .steps = static_cast<std::uint32_t>(settings_.steps),
-                                    .model_json = model_json_});
+std::string ZmqDispatcher::build_request(std::span<const std::size_t> indices, bool with_settings) const {
+  wire::Request request{.run_id = config_.run_id,
+                        .generation = tasks_[indices.front()].generation,
+                        .controller = to_string(settings_.controller),
+                        .steps = static_cast<std::uint32_t>(settings_.steps),
+                        .model_json = with_settings ? model_json_ : std::string(),
+                        .settings_id = settings_id_};
+  request.genomes.reserve(indices.size());
+  for (std::size_t index : indices) {
+    const EvaluationTask& task = tasks_[index];
+    request.genomes.push_back(wire::Genome{task.genome_id, {task.genes.begin(), task.genes.end()}});
+  }
+  return wire::encode(request);
+}
+
+void ZmqDispatcher::mark_hungry(const std::string& identity, Worker& worker) {
+  if (worker.hungry || worker.leases.size() >= worker.capacity) return;
+  worker.hungry = true;
+  hungry_.push_back(identity);
+}
+
+std::size_t ZmqDispatcher::next_for(const std::string& identity) {
+  // Second opinions first, from any worker but the one that gave the first.
+  for (auto v = verify_queue_.begin(); v != verify_queue_.end(); ++v) {
+    if (provisional_[*v] && provisional_[*v]->by != identity) {
+      const std::size_t index = *v;
+      verify_queue_.erase(v);
+      return index;
+    }
+  }
+  while (!queue_.empty()) {
+    const std::size_t index = queue_.front();
+    queue_.pop_front();
+    if (!results_[index] && !provisional_[index]) return index;  // else done meanwhile (a late result)
+  }
+  return tasks_.size();
 }
 
 void ZmqDispatcher::dispatch() {
-  // Round-robin, one request per worker with free credit per pass, until the queue is empty.
-  bool progress = true;
-  while ((!queue_.empty() || !verify_queue_.empty()) && progress) {
-    progress = false;
-    for (auto it = workers_.begin(); it != workers_.end() && (!queue_.empty() || !verify_queue_.empty());) {
-      Worker& worker = it->second;
-      const std::string identity = it->first;
-      ++it;
-      if (worker.leases.size() >= worker.capacity) continue;
-      // Second opinions first, from any worker but the one that gave the first.
-      std::size_t index = tasks_.size();
-      for (auto v = verify_queue_.begin(); v != verify_queue_.end(); ++v) {
-        if (provisional_[*v] && provisional_[*v]->by != identity) {
-          index = *v;
-          verify_queue_.erase(v);
-          break;
-        }
-      }
-      if (index == tasks_.size()) {
-        if (queue_.empty()) continue;
-        index = queue_.front();
-        queue_.pop_front();
-        if (results_[index] || provisional_[index]) continue;  // done meanwhile (a late result)
-      }
-      const EvaluationTask& task = tasks_[index];
-      const std::string payload = build_request(task);
-      try {
-        zmq::message_t frames[] = {zmq::message_t(identity), zmq::message_t(payload)};
-        zmq::send_multipart(router_, frames);
-      } catch (const zmq::error_t&) {
-        if (provisional_[index]) {
-          verify_queue_.push_front(index);
-        } else {
-          queue_.push_front(index);
-        }
-        drop_worker(identity, "unreachable");
-        progress = true;
-        break;  // the map changed under the iterator
-      }
-      worker.leases.insert(task.genome_id);
-      asked_[task.genome_id].insert(identity);
-      progress = true;
+  // Workers with free credit, round-robin, one batch each per turn, while work remains. A batch
+  // is at most the worker's free credit and its share of the queue, so that the last genomes of
+  // a generation spread over the workers instead of queueing behind one.
+  std::vector<std::string> parked;  // hungry, but nothing here it may take
+  while ((!queue_.empty() || !verify_queue_.empty()) && !hungry_.empty()) {
+    const std::string identity = hungry_.front();
+    hungry_.pop_front();
+    auto it = workers_.find(identity);
+    if (it == workers_.end()) continue;  // dropped meanwhile
+    Worker& worker = it->second;
+    worker.hungry = false;
+    const std::size_t free = worker.capacity - worker.leases.size();
+    const std::size_t waiting = queue_.size() + verify_queue_.size();
+    const std::size_t share = (waiting + 2 * workers_.size() - 1) / (2 * workers_.size());
+    const std::size_t size = std::min({free, wire::kMaxBatch, std::max<std::size_t>(share, 1)});
+    std::vector<std::size_t> batch;
+    while (batch.size() < size) {
+      const std::size_t index = next_for(identity);
+      if (index == tasks_.size()) break;
+      batch.push_back(index);
     }
+    if (batch.empty()) {
+      parked.push_back(identity);
+      continue;
+    }
+    const std::string payload = build_request(batch, !worker.settings_sent);
+    try {
+      zmq::message_t frames[] = {zmq::message_t(identity), zmq::message_t(payload)};
+      zmq::send_multipart(router_, frames);
+    } catch (const zmq::error_t&) {
+      for (auto index = batch.rbegin(); index != batch.rend(); ++index) {
+        if (provisional_[*index]) {
+          verify_queue_.push_front(*index);
+        } else {
+          queue_.push_front(*index);
+        }
+      }
+      drop_worker(identity, "unreachable");
+      continue;
+    }
+    worker.settings_sent = true;
+    for (std::size_t index : batch) {
+      const std::uint64_t id = tasks_[index].genome_id;
+      worker.leases.insert(id);
+      asked_[id].push_back(identity);
+    }
+    mark_hungry(identity, worker);
+  }
+  for (const std::string& identity : parked) {
+    if (auto it = workers_.find(identity); it != workers_.end()) mark_hungry(identity, it->second);
   }
 }
 
@@ -369,11 +448,14 @@ void ZmqDispatcher::housekeeping() {
   const auto now = Clock::now();
   // Drop the silent, then heartbeat the rest.
   const auto timeout = std::chrono::milliseconds(config_.heartbeat_timeout_ms);
-  std::vector<std::string> silent;
-  for (const auto& [identity, worker] : workers_) {
-    if (now - worker.last_seen > timeout) silent.push_back(identity);
+  if (now - last_silence_check_ >= std::chrono::milliseconds(config_.heartbeat_interval_ms / 4)) {
+    last_silence_check_ = now;
+    std::vector<std::string> silent;
+    for (const auto& [identity, worker] : workers_) {
+      if (now - worker.last_seen > timeout) silent.push_back(identity);
+    }
+    for (const std::string& identity : silent) drop_worker(identity, "heartbeat timeout");
   }
-  for (const std::string& identity : silent) drop_worker(identity, "heartbeat timeout");
   if (now - last_heartbeat_ >= std::chrono::milliseconds(config_.heartbeat_interval_ms)) {
     last_heartbeat_ = now;
     std::vector<std::string> unreachable;

@@ -40,6 +40,8 @@ struct DispatcherConfig {
   // Which genomes are checked depends only on their id and the salt, never on timing.
   double verify_fraction = 0;
   std::uint64_t verify_salt = 0;
+  // Admit benchmark workers that answer without simulating (bipedevo-worker --null-evaluation).
+  bool allow_null_workers = false;
 };
 
 // Counts of everything the dispatcher refused or ignored (logged as they happen).
@@ -65,6 +67,8 @@ class ZmqDispatcher final : public Evaluator {
   // The bound endpoint, with the port the system chose for "tcp://127.0.0.1:*".
   [[nodiscard]] std::string endpoint() const;
   void add_participant(PollParticipant& participant);
+  // Serves hellos (and the participants) until `count` workers are connected. Throws Interrupted.
+  void wait_for_workers(std::size_t count);
 
   std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) override;
   [[nodiscard]] EvaluatorCounters counters() const override;
@@ -80,12 +84,19 @@ class ZmqDispatcher final : public Evaluator {
     std::set<std::uint64_t> leases;
     Clock::time_point last_seen;
     int refused_results = 0;
+    bool settings_sent = false;  // this connection has the settings text (requests name its digest)
+    bool hungry = false;         // in hungry_
   };
 
   void poll_once(std::chrono::milliseconds timeout);
   void handle(const std::string& identity, const std::string& payload);
   void on_result(const std::string& identity, Worker& worker, const wire::Result& result);
   void dispatch();
+  // Queues the worker for more work if it has free credit and is not queued yet.
+  void mark_hungry(const std::string& identity, Worker& worker);
+  // The next genome (index into tasks_) this worker may take: a second opinion it did not give
+  // the first of, else the front of the queue; tasks_.size() when there is none.
+  std::size_t next_for(const std::string& identity);
   void housekeeping();
   void drop_worker(const std::string& identity, const char* why);
   void accept(std::size_t index, const EvaluationResult& value, const std::string& identity);
@@ -93,23 +104,26 @@ class ZmqDispatcher final : public Evaluator {
                const EvaluationResult& second, const std::string& second_by);
   [[nodiscard]] bool sampled_for_verification(std::uint64_t genome_id) const;
   bool send(const std::string& identity, const wire::Message& message);
-  [[nodiscard]] std::string build_request(const EvaluationTask& task) const;
+  [[nodiscard]] std::string build_request(std::span<const std::size_t> indices, bool with_settings) const;
 
   DispatcherConfig config_;
   EvaluationSettings settings_;
   std::string model_json_;
+  std::string settings_id_;  // digest of model_json_
   const std::atomic<bool>& stop_requested_;
   zmq::socket_t router_;
   std::vector<PollParticipant*> participants_;
   std::map<std::string, Worker> workers_;
+  std::deque<std::string> hungry_;  // workers with free credit, served round-robin
   Clock::time_point last_heartbeat_ = Clock::now();
+  Clock::time_point last_silence_check_ = Clock::now();
   Clock::time_point last_waiting_log_{};
 
   // The batch being evaluated.
   std::span<const EvaluationTask> tasks_;
   std::vector<std::optional<EvaluationResult>> results_;
   std::unordered_map<std::uint64_t, std::size_t> index_of_;
-  std::unordered_map<std::uint64_t, std::set<std::string>> asked_;  // genome -> workers sent it
+  std::unordered_map<std::uint64_t, std::vector<std::string>> asked_;  // genome -> workers sent it
   std::deque<std::size_t> queue_;
   std::size_t pending_ = 0;
   // Verification: a first result held until a different worker confirms it.

@@ -8,6 +8,7 @@ add_executable(bipedevo_tests
   common/genome_test.cpp
   common/rhythm_generator_test.cpp
   common/wire_codec_test.cpp
+  master/fitness_cache_test.cpp
   master/ga_test.cpp
   master/run_state_test.cpp)
 target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})

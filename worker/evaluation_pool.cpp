@@ -3,15 +3,13 @@
 #include <chrono>
 
 #include "common/evaluation.h"
-#include "common/logging.h"
-#include "common/wire_codec.h"
 
 namespace bipedevo {
 
-EvaluationPool::EvaluationPool(zmq::context_t& context, std::string results_endpoint, int threads,
+EvaluationPool::EvaluationPool(zmq::context_t& context, std::string wake_endpoint, int threads,
                                std::string worker_id)
-    : context_(context), results_endpoint_(std::move(results_endpoint)), worker_id_(std::move(worker_id)) {
-  for (int i = 0; i < threads; ++i) threads_.emplace_back([this, i] { run(i); });
+    : context_(context), wake_endpoint_(std::move(wake_endpoint)), worker_id_(std::move(worker_id)) {
+  for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { run(); });
 }
 
 EvaluationPool::~EvaluationPool() {
@@ -24,12 +22,12 @@ EvaluationPool::~EvaluationPool() {
   for (std::thread& thread : threads_) thread.join();
 }
 
-void EvaluationPool::submit(PoolTask task) {
+void EvaluationPool::submit(std::vector<PoolTask> tasks) {
   {
     std::lock_guard lock(mutex_);
-    queue_.push_back(std::move(task));
+    for (PoolTask& task : tasks) queue_.push_back(std::move(task));
   }
-  ready_.notify_one();
+  ready_.notify_all();
 }
 
 void EvaluationPool::clear_queue() {
@@ -37,15 +35,17 @@ void EvaluationPool::clear_queue() {
   queue_.clear();
 }
 
-std::size_t EvaluationPool::queued() const {
+std::vector<wire::Result> EvaluationPool::take_results() {
+  std::vector<wire::Result> results;
   std::lock_guard lock(mutex_);
-  return queue_.size();
+  results.swap(done_);
+  return results;
 }
 
-void EvaluationPool::run(int /*index*/) {
-  zmq::socket_t push(context_, zmq::socket_type::push);
-  push.set(zmq::sockopt::linger, 0);
-  push.connect(results_endpoint_);
+void EvaluationPool::run() {
+  zmq::socket_t wake(context_, zmq::socket_type::push);
+  wake.set(zmq::sockopt::linger, 0);
+  wake.connect(wake_endpoint_);
   for (;;) {
     PoolTask task;
     {
@@ -58,7 +58,7 @@ void EvaluationPool::run(int /*index*/) {
     wire::Result result{.genome_id = task.genome_id, .worker_id = worker_id_};
     const auto started = std::chrono::steady_clock::now();
     try {
-      const EvaluationResult r = evaluate_genome(task.genes, task.controller, task.model, task.steps);
+      const EvaluationResult r = evaluate_genome(task.genes, task.controller, *task.model, task.steps);
       result.fitness = r.fitness;
       result.steps = static_cast<std::uint32_t>(r.steps);
       result.stop = to_string(r.stop);
@@ -66,7 +66,11 @@ void EvaluationPool::run(int /*index*/) {
       result.error = error.what();
     }
     result.eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    push.send(zmq::buffer(wire::encode(result)), zmq::send_flags::none);
+    {
+      std::lock_guard lock(mutex_);
+      done_.push_back(std::move(result));
+    }
+    (void)wake.send(zmq::message_t(), zmq::send_flags::dontwait);
   }
 }
 

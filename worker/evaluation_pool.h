@@ -1,9 +1,11 @@
-// N evaluation threads fed from one queue; each result is sent, encoded, to an inproc PULL
-// socket that the worker loop polls beside its DEALER (ZeroMQ sockets stay in one thread each).
+// N evaluation threads fed from one queue. Finished results wait in the pool; each one also
+// sends an empty wake-up message to an inproc PULL socket that the worker loop polls beside its
+// DEALER (ZeroMQ sockets stay in one thread each), and the loop takes them all at once.
 #pragma once
 
 #include <condition_variable>
 #include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -13,6 +15,7 @@
 
 #include "common/genome.h"
 #include "common/model_config.h"
+#include "common/wire_codec.h"
 
 namespace bipedevo {
 
@@ -21,31 +24,33 @@ struct PoolTask {
   Controller controller = Controller::kDecoupled;
   std::vector<double> genes;
   int steps = 0;
-  ModelConfig model;
+  std::shared_ptr<const ModelConfig> model;
 };
 
 class EvaluationPool {
  public:
-  // Threads connect PUSH sockets to `results_endpoint` (an inproc endpoint already bound).
-  EvaluationPool(zmq::context_t& context, std::string results_endpoint, int threads, std::string worker_id);
+  // Threads connect PUSH sockets to `wake_endpoint` (an inproc endpoint already bound).
+  EvaluationPool(zmq::context_t& context, std::string wake_endpoint, int threads, std::string worker_id);
   ~EvaluationPool();
   EvaluationPool(const EvaluationPool&) = delete;
   EvaluationPool& operator=(const EvaluationPool&) = delete;
 
-  void submit(PoolTask task);
+  void submit(std::vector<PoolTask> tasks);
   // Drops tasks not yet started (the master will re-send what it still needs).
   void clear_queue();
-  [[nodiscard]] std::size_t queued() const;
+  // The results finished since the last call.
+  [[nodiscard]] std::vector<wire::Result> take_results();
 
  private:
-  void run(int index);
+  void run();
 
   zmq::context_t& context_;
-  std::string results_endpoint_;
+  std::string wake_endpoint_;
   std::string worker_id_;
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::condition_variable ready_;
   std::deque<PoolTask> queue_;
+  std::vector<wire::Result> done_;
   bool stopping_ = false;
   std::vector<std::thread> threads_;
 };

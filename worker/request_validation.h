@@ -1,23 +1,34 @@
-// Checks an EvaluationRequest before any work is done on it: controller, genes, steps, settings.
+// Checks an EvaluationRequest before any work is done on it: controller, steps, settings, and
+// each genome's genes.
 #pragma once
 
-#include <optional>
+#include <deque>
+#include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "common/wire_codec.h"
 #include "worker/evaluation_pool.h"
 
 namespace bipedevo {
 
+struct ValidatedRequest {
+  std::vector<PoolTask> tasks;        // the genomes to evaluate
+  std::vector<wire::Result> refused;  // error results for the rest (the master re-queues them)
+};
+
 class RequestValidator {
  public:
-  // The task to run, or throws std::exception naming what is wrong with the request.
-  PoolTask validate(const wire::Request& request);
+  // A problem of the whole request (controller, steps, settings) refuses all its genomes; a bad
+  // genome refuses only itself. Each error names what is wrong.
+  ValidatedRequest validate(const wire::Request& request, const std::string& worker_id);
 
  private:
-  // Parsed settings of the last request: every request of a run carries the same text.
-  std::string model_text_;
-  std::optional<ModelConfig> model_;
+  // The settings texts received, by digest, newest last (a few: a master sends one per run).
+  std::shared_ptr<const ModelConfig> settings(const wire::Request& request);
+  std::map<std::string, std::shared_ptr<const ModelConfig>> settings_;
+  std::deque<std::string> order_;
 };
 
 }  // namespace bipedevo

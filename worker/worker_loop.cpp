@@ -3,17 +3,17 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <numeric>
 #include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include <zmq.hpp>
-#include <zmq_addon.hpp>
 
 #include "common/curve.h"
 #include "common/logging.h"
-#include "common/zmq_poll.h"
 #include "common/wire_codec.h"
+#include "common/zmq_poll.h"
 #include "worker/evaluation_pool.h"
 #include "worker/request_validation.h"
 
@@ -21,6 +21,9 @@ namespace bipedevo {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+// Results per message: a batch stays far below the codec's size limit even with long errors.
+constexpr std::size_t kResultsPerMessage = 12;
 
 std::string host_name() {
   char name[256] = {};
@@ -33,141 +36,188 @@ class WorkerLoop {
   WorkerLoop(const WorkerConfig& config, const std::atomic<bool>& stop)
       : config_(config),
         stop_(stop),
-        results_(context_, zmq::socket_type::pull),
-        results_endpoint_("inproc://bipedevo-results"),
+        wake_(context_, zmq::socket_type::pull),
         worker_id_(host_name() + ":" + std::to_string(::getpid())) {
-    results_.bind(results_endpoint_);
-    pool_.emplace(context_, results_endpoint_, config.threads, worker_id_);
+    wake_.bind(kWakeEndpoint);
+    if (!config.null_evaluation) pool_.emplace(context_, kWakeEndpoint, config.threads, worker_id_);
+    connections_.resize(static_cast<std::size_t>(config.connections));
+    for (std::size_t i = 0; i < connections_.size(); ++i) {
+      connections_[i].slot = config.connections > 1 ? ":" + std::to_string(i) : std::string();
+    }
   }
 
   int run() {
     const auto started = Clock::now();
-    connect();
-    int backoff_ms = config_.reconnect_min_ms;
+    for (Connection& c : connections_) connect(c);
     while (!stop_) {
       if (config_.max_runtime_s > 0 && Clock::now() - started > std::chrono::seconds(config_.max_runtime_s)) {
         log::get()->info("max runtime reached; exiting");
         break;
       }
-      std::vector<zmq::pollitem_t> items{{dealer_->handle(), 0, ZMQ_POLLIN, 0}, {results_.handle(), 0, ZMQ_POLLIN, 0}};
+      std::vector<zmq::pollitem_t> items{{wake_.handle(), 0, ZMQ_POLLIN, 0}};
+      std::vector<Connection*> polled;
+      for (Connection& c : connections_) {
+        if (!c.dealer) continue;
+        items.push_back({c.dealer->handle(), 0, ZMQ_POLLIN, 0});
+        polled.push_back(&c);
+      }
       poll_interruptible(items, std::chrono::milliseconds(config_.heartbeat_interval_ms / 2));
-      if (items[0].revents & ZMQ_POLLIN) {
-        drain_master();
-        backoff_ms = config_.reconnect_min_ms;
+      if (items[0].revents & ZMQ_POLLIN) forward_results();
+      for (std::size_t i = 0; i < polled.size(); ++i) {
+        if (items[i + 1].revents & ZMQ_POLLIN) drain_master(*polled[i]);
       }
-      if (items[1].revents & ZMQ_POLLIN) forward_results();
       const auto now = Clock::now();
-      if (now - last_heartbeat_ >= std::chrono::milliseconds(config_.heartbeat_interval_ms)) {
-        send(wire::Heartbeat{connection_id_});
-        last_heartbeat_ = now;
-      }
-      if (now - last_heard_ > std::chrono::milliseconds(config_.heartbeat_timeout_ms)) {
-        log::get()->warn("master silent for {} ms; reconnecting in {} ms", config_.heartbeat_timeout_ms, backoff_ms);
-        dealer_.reset();
-        pool_->clear_queue();
-        sleep_interruptibly(backoff_ms);
-        backoff_ms = std::min(2 * backoff_ms, config_.reconnect_max_ms);
-        if (!stop_) connect();
-      }
+      for (Connection& c : connections_) keep_alive(c, now);
     }
     log::get()->info("worker {} stopping after {} evaluations", worker_id_, evaluations_);
     return 0;
   }
 
  private:
-  void connect() {
-    ++connections_;
-    connection_id_ = worker_id_ + ":" + std::to_string(connections_);
-    dealer_.emplace(context_, zmq::socket_type::dealer);
-    dealer_->set(zmq::sockopt::linger, 0);
-    dealer_->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(1 << 20));
+  static constexpr const char* kWakeEndpoint = "inproc://bipedevo-results";
+
+  struct Connection {
+    std::string slot;  // ":k" when this process holds several connections
+    std::string id;
+    std::optional<zmq::socket_t> dealer;
+    int count = 0;
+    int backoff_ms = 0;
+    Clock::time_point reconnect_at{};
+    Clock::time_point last_heard{};
+    Clock::time_point last_heartbeat{};
+  };
+
+  void connect(Connection& c) {
+    ++c.count;
+    c.id = worker_id_ + c.slot + ":" + std::to_string(c.count);
+    c.dealer.emplace(context_, zmq::socket_type::dealer);
+    c.dealer->set(zmq::sockopt::linger, 0);
+    c.dealer->set(zmq::sockopt::maxmsgsize, static_cast<std::int64_t>(1 << 20));
     if (!config_.curve_server_key.empty()) {
-      make_curve_client(*dealer_, read_curve_key(config_.curve_server_key), read_curve_key(config_.curve_secret_key));
+      make_curve_client(*c.dealer, read_curve_key(config_.curve_server_key), read_curve_key(config_.curve_secret_key));
     }
-    dealer_->connect(config_.connect);
-    say_hello();
-    last_heard_ = Clock::now();
-    last_heartbeat_ = Clock::now();
-    log::get()->info("connecting to {} as {}", config_.connect, connection_id_);
+    c.dealer->connect(config_.connect);
+    say_hello(c);
+    c.last_heard = c.last_heartbeat = Clock::now();
+    if (c.backoff_ms == 0) c.backoff_ms = config_.reconnect_min_ms;
+    if (connections_.size() == 1 || c.count > 1) log::get()->info("connecting to {} as {}", config_.connect, c.id);
   }
 
-  void say_hello() {
-    send(wire::Hello{.worker_id = connection_id_,
-                     .build = std::string("bipedevo ") + BIPEDEVO_VERSION,
-                     .capacity = static_cast<std::uint32_t>(config_.threads * config_.window_per_thread),
-                     .threads = static_cast<std::uint32_t>(config_.threads)});
+  void keep_alive(Connection& c, Clock::time_point now) {
+    if (!c.dealer) {
+      if (!stop_ && now >= c.reconnect_at) connect(c);
+      return;
+    }
+    if (now - c.last_heartbeat >= std::chrono::milliseconds(config_.heartbeat_interval_ms)) {
+      send(c, wire::Heartbeat{c.id});
+      c.last_heartbeat = now;
+    }
+    if (now - c.last_heard > std::chrono::milliseconds(config_.heartbeat_timeout_ms)) {
+      log::get()->warn("master silent for {} ms; reconnecting in {} ms", config_.heartbeat_timeout_ms, c.backoff_ms);
+      c.dealer.reset();
+      if (pool_) pool_->clear_queue();
+      c.reconnect_at = now + std::chrono::milliseconds(c.backoff_ms);
+      c.backoff_ms = std::min(2 * c.backoff_ms, config_.reconnect_max_ms);
+    }
   }
 
-  void send(const wire::Message& message) {
-    if (!dealer_) return;
+  void say_hello(Connection& c) {
+    send(c, wire::Hello{.worker_id = c.id,
+                        .build = std::string("bipedevo ") + BIPEDEVO_VERSION,
+                        .capacity = static_cast<std::uint32_t>(config_.threads * config_.window_per_thread),
+                        .threads = static_cast<std::uint32_t>(config_.threads),
+                        .null_evaluation = config_.null_evaluation});
+  }
+
+  void send(Connection& c, const wire::Message& message) {
+    if (!c.dealer) return;
     // A full pipe means the master is not reading: heartbeats then are pointless, results are
     // re-sent by the master's re-dispatch, so a dropped send loses nothing.
-    (void)dealer_->send(zmq::buffer(wire::encode(message)), zmq::send_flags::dontwait);
+    (void)c.dealer->send(zmq::buffer(wire::encode(message)), zmq::send_flags::dontwait);
   }
 
-  void drain_master() {
+  void send_results(Connection& c, std::vector<wire::Result>& results) {
+    for (std::size_t first = 0; first < results.size(); first += kResultsPerMessage) {
+      const std::size_t last = std::min(results.size(), first + kResultsPerMessage);
+      if (last - first == 1) {
+        send(c, results[first]);
+      } else {
+        send(c, wire::ResultBatch{{std::make_move_iterator(results.begin() + static_cast<std::ptrdiff_t>(first)),
+                                   std::make_move_iterator(results.begin() + static_cast<std::ptrdiff_t>(last))}});
+      }
+    }
+  }
+
+  void drain_master(Connection& c) {
     for (;;) {
       zmq::message_t message;
-      if (!dealer_->recv(message, zmq::recv_flags::dontwait)) return;
-      last_heard_ = Clock::now();
+      if (!c.dealer->recv(message, zmq::recv_flags::dontwait)) return;
+      c.last_heard = Clock::now();
+      c.backoff_ms = config_.reconnect_min_ms;
       const wire::Decoded decoded = wire::decode(message.to_string_view());
       if (!decoded.message) {
         if (throttle_.allow()) log::get()->warn("refused a message from the master: {}", decoded.error);
         continue;
       }
       if (const auto* request = std::get_if<wire::Request>(&*decoded.message)) {
-        accept(*request);
+        accept(c, *request);
       } else if (const auto* reject = std::get_if<wire::Reject>(&*decoded.message)) {
         log::get()->info("master says: {}; saying hello again", reject->reason);
-        say_hello();
+        say_hello(c);
       } else if (!std::holds_alternative<wire::Heartbeat>(*decoded.message)) {
         if (throttle_.allow()) log::get()->warn("ignored an unexpected {} from the master", wire::kind(*decoded.message));
       }
     }
   }
 
-  // Validates a request before any work; a bad one is answered with an error result.
-  void accept(const wire::Request& request) {
-    PoolTask task;
-    try {
-      task = requests_.validate(request);
-    } catch (const std::exception& error) {
-      if (throttle_.allow()) log::get()->warn("refused request for genome {}: {}", request.genome_id, error.what());
-      send(wire::Result{.genome_id = request.genome_id, .worker_id = connection_id_,
-                        .error = std::string("bad request: ") + error.what()});
+  // Validates a request before any work; what is bad is answered with error results.
+  void accept(Connection& c, const wire::Request& request) {
+    ValidatedRequest validated = requests_.validate(request, c.id);
+    if (!validated.refused.empty()) {
+      if (throttle_.allow()) {
+        log::get()->warn("refused {} genome(s) of a request, e.g. genome {}: {}", validated.refused.size(),
+                         validated.refused.front().genome_id, validated.refused.front().error);
+      }
+      send_results(c, validated.refused);
+    }
+    if (validated.tasks.empty()) return;
+    if (config_.null_evaluation) {
+      std::vector<wire::Result> results;
+      results.reserve(validated.tasks.size());
+      for (const PoolTask& task : validated.tasks) {
+        const double mean = std::accumulate(task.genes.begin(), task.genes.end(), 0.0) /
+                            static_cast<double>(task.genes.size());
+        results.push_back(wire::Result{.genome_id = task.genome_id, .fitness = mean, .steps = 1, .stop = "fell",
+                                       .worker_id = c.id});
+      }
+      evaluations_ += results.size();
+      send_results(c, results);
       return;
     }
-    pool_->submit(std::move(task));
+    pool_->submit(std::move(validated.tasks));
   }
 
   void forward_results() {
     for (;;) {
-      zmq::message_t message;
-      if (!results_.recv(message, zmq::recv_flags::dontwait)) return;
-      ++evaluations_;
-      if (dealer_) (void)dealer_->send(message, zmq::send_flags::dontwait);
+      zmq::message_t wake;
+      if (!wake_.recv(wake, zmq::recv_flags::dontwait)) break;
     }
-  }
-
-  void sleep_interruptibly(int ms) {
-    const auto until = Clock::now() + std::chrono::milliseconds(ms);
-    while (!stop_ && Clock::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (!pool_) return;
+    std::vector<wire::Result> results = pool_->take_results();
+    evaluations_ += results.size();
+    // One connection when evaluating for real (WorkerConfig::validate).
+    send_results(connections_.front(), results);
   }
 
   const WorkerConfig& config_;
   const std::atomic<bool>& stop_;
   zmq::context_t context_;
-  zmq::socket_t results_;
-  std::string results_endpoint_;
+  zmq::socket_t wake_;
   std::string worker_id_;
-  std::string connection_id_;
-  std::optional<zmq::socket_t> dealer_;
+  std::vector<Connection> connections_;
   std::optional<EvaluationPool> pool_;  // after the context: joined before it closes
   RequestValidator requests_;
   log::Throttle throttle_;
-  Clock::time_point last_heard_ = Clock::now();
-  Clock::time_point last_heartbeat_ = Clock::now();
-  int connections_ = 0;
   std::uint64_t evaluations_ = 0;
 };
 
@@ -178,6 +228,16 @@ void WorkerConfig::validate() const {
   if (threads < 1 || threads > 1024) throw std::invalid_argument("--threads must be in [1, 1024], got " + std::to_string(threads));
   if (window_per_thread < 1 || window_per_thread > 64) {
     throw std::invalid_argument("--window must be in [1, 64], got " + std::to_string(window_per_thread));
+  }
+  if (threads * window_per_thread > 4096) {
+    throw std::invalid_argument("--threads x --window must be at most 4096, got " +
+                                std::to_string(threads * window_per_thread));
+  }
+  if (connections < 1 || connections > 4096) {
+    throw std::invalid_argument("--connections must be in [1, 4096], got " + std::to_string(connections));
+  }
+  if (connections > 1 && !null_evaluation) {
+    throw std::invalid_argument("--connections > 1 is for --null-evaluation benchmarks; run --threads N instead");
   }
   if (heartbeat_interval_ms < 10 || heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
     throw std::invalid_argument("heartbeat interval must be >= 10 ms and the timeout at least twice it");

@@ -17,6 +17,11 @@ struct WorkerConfig {
   int reconnect_min_ms = 100;
   int reconnect_max_ms = 5000;
   int max_runtime_s = 0;            // > 0: exit after this long (tests, batch systems)
+  // Benchmarks only: answer every genome at once, without simulating (fitness = the mean gene,
+  // steps 1, stop "fell"), over `connections` sockets, each a worker to the master. A master
+  // accepts such workers only with --allow-null-workers.
+  bool null_evaluation = false;
+  int connections = 1;
   std::string log_level = "info";
   // CURVE: the master's public key file and this worker's secret key file (both or neither).
   std::string curve_server_key;

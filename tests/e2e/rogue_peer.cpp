@@ -12,6 +12,7 @@
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
+#include "common/digest.h"
 #include "common/model_config.h"
 #include "common/wire_codec.h"
 
@@ -20,10 +21,10 @@ namespace {
 using namespace bipedevo;
 using namespace std::chrono_literals;
 
-// Envelope{protocol_version: 2, heartbeat: {worker_id: "x"}} written by hand.
-const std::string kWrongVersion{"\x08\x02\x2a\x03\x0a\x01x", 7};
-// Envelope{protocol_version: 1} with no body.
-const std::string kNoBody{"\x08\x01", 2};
+// Envelope{protocol_version: 1, heartbeat: {worker_id: "x"}} written by hand (version 1 is gone).
+const std::string kWrongVersion{"\x08\x01\x2a\x03\x0a\x01x", 7};
+// Envelope{protocol_version: 2} with no body.
+const std::string kNoBody{"\x08\x02", 2};
 
 zmq::socket_t dealer(zmq::context_t& context, const std::string& endpoint) {
   zmq::socket_t s(context, zmq::socket_type::dealer);
@@ -79,17 +80,20 @@ int attack_master(const std::string& endpoint, int flood) {
     auto s = dealer(context, endpoint);
     send(s, wire::encode(wire::Hello{.worker_id = "liar", .capacity = 4}));
     send(s, wire::encode(wire::Result{.genome_id = 987654321, .fitness = 1, .steps = 5, .stop = "fell"}));
-    send(s, wire::encode(wire::Request{.genome_id = 3}));  // a request, to a master
+    send(s, wire::encode(wire::Request{.genomes = {{3, {}}}}));  // a request, to a master
     int lies = 0;
     for (const auto& m : drain(s, 500ms)) {
-      if (const auto* r = std::get_if<wire::Request>(&m)) {
+      const auto* r = std::get_if<wire::Request>(&m);
+      if (r == nullptr) continue;
+      for (const wire::Genome& g : r->genomes) {
         // NaN does not pass the codec; then a fitness with impossible steps; then an unknown stop.
-        std::string nan_result = wire::encode(wire::Result{.genome_id = r->genome_id, .fitness = 0.0 / 0.0,
+        std::string nan_result = wire::encode(wire::Result{.genome_id = g.genome_id, .fitness = 0.0 / 0.0,
                                                            .steps = 5, .stop = "fell"});
         send(s, nan_result);
-        send(s, wire::encode(wire::Result{.genome_id = r->genome_id, .fitness = 1e6, .steps = 999999999,
-                                          .stop = "completed"}));
-        send(s, wire::encode(wire::Result{.genome_id = r->genome_id, .fitness = 1e6, .steps = 5, .stop = "flew"}));
+        send(s, wire::encode(wire::ResultBatch{{wire::Result{.genome_id = g.genome_id, .fitness = 1e6,
+                                                             .steps = 999999999, .stop = "completed"},
+                                                wire::Result{.genome_id = g.genome_id, .fitness = 1e6, .steps = 5,
+                                                             .stop = "flew"}}}));
         lies += 3;
       }
     }
@@ -124,8 +128,10 @@ int lie(const std::string& endpoint, int seconds) {
   auto last_heartbeat = std::chrono::steady_clock::now();
   while (std::chrono::steady_clock::now() < until) {
     for (const auto& m : drain(s, 50ms)) {
-      if (const auto* r = std::get_if<wire::Request>(&m)) {
-        send(s, wire::encode(wire::Result{.genome_id = r->genome_id, .fitness = 42.0, .steps = r->steps,
+      const auto* r = std::get_if<wire::Request>(&m);
+      if (r == nullptr) continue;
+      for (const wire::Genome& g : r->genomes) {
+        send(s, wire::encode(wire::Result{.genome_id = g.genome_id, .fitness = 42.0, .steps = r->steps,
                                           .stop = "completed", .worker_id = "liar-host:1:1"}));
         ++lies;
       }
@@ -167,8 +173,9 @@ int attack_worker(const std::string& endpoint) {
   const std::string model = nlohmann::json(ModelConfig{}).dump();
   auto request = [&](std::uint64_t id, std::vector<double> genes, std::string controller = "decoupled",
                      std::uint32_t steps = 100, std::string settings = "") {
-    return wire::encode(wire::Request{.genome_id = id, .controller = std::move(controller), .genes = std::move(genes),
-                                      .steps = steps, .model_json = settings.empty() ? model : settings});
+    const std::string text = settings.empty() ? model : settings;
+    return wire::encode(wire::Request{.controller = std::move(controller), .steps = steps, .model_json = text,
+                                      .settings_id = digest_hex(text), .genomes = {{id, std::move(genes)}}});
   };
   const std::vector<double> good(60, 0.1);
   std::vector<double> nan_gene = good, big_gene = good;
@@ -188,19 +195,29 @@ int attack_worker(const std::string& endpoint) {
   to_worker(request(6, good, "decoupled", 100, "{not json")), ++bad;   // malformed settings
   to_worker(request(7, good, "decoupled", 100, R"({"dt": 1})")), ++bad;  // unknown setting
   to_worker(request(8, good, "decoupled", 100, R"({"time_step_s": 5})")), ++bad;  // out of range
+  to_worker(wire::encode(wire::Request{.controller = "decoupled", .steps = 100, .settings_id = "feedfacefeedface",
+                                       .genomes = {{9, good}}})), ++bad;   // settings never sent
+  to_worker(wire::encode(wire::Request{.controller = "decoupled", .steps = 100, .model_json = model,
+                                       .settings_id = "0000000000000000", .genomes = {{10, good}}})), ++bad;  // wrong digest
+  // A batch of a bad genome and a good one: only the bad one is refused.
+  to_worker(wire::encode(wire::Request{.controller = "decoupled", .steps = 100, .model_json = model,
+                                       .settings_id = digest_hex(model), .genomes = {{11, nan_gene}, {101, good}}})), ++bad;
   to_worker(request(100, good));                                       // and a good one
   int errors = 0, answered_good = 0;
   const auto deadline = std::chrono::steady_clock::now() + 10s;
-  while (std::chrono::steady_clock::now() < deadline && (errors < bad || answered_good == 0)) {
+  while (std::chrono::steady_clock::now() < deadline && (errors < bad || answered_good < 2)) {
     std::vector<zmq::message_t> frames;
     std::vector<zmq::pollitem_t> items{{router.handle(), 0, ZMQ_POLLIN, 0}};
     zmq::poll(items, 100ms);
     while (zmq::recv_multipart(router, std::back_inserter(frames), zmq::recv_flags::dontwait)) {
       if (frames.size() == 2) {
         if (auto d = wire::decode(frames[1].to_string_view()); d.message) {
-          if (const auto* r = std::get_if<wire::Result>(&*d.message)) {
-            if (!r->error.empty()) ++errors;
-            if (r->genome_id == 100 && r->error.empty() && r->steps > 0) ++answered_good;
+          std::vector<wire::Result> results;
+          if (const auto* r = std::get_if<wire::Result>(&*d.message)) results.push_back(*r);
+          if (const auto* b = std::get_if<wire::ResultBatch>(&*d.message)) results = b->results;
+          for (const wire::Result& r : results) {
+            if (!r.error.empty()) ++errors;
+            if ((r.genome_id == 100 || r.genome_id == 101) && r.error.empty() && r.steps > 0) ++answered_good;
           }
         }
       }
@@ -210,7 +227,7 @@ int attack_worker(const std::string& endpoint) {
   std::cout << nlohmann::json{{"bad_requests", bad}, {"error_results", errors}, {"good_answered", answered_good},
                               {"dropped_unparsable", 4}}.dump()
             << "\n";
-  return errors == bad && answered_good == 1 ? 0 : 1;
+  return errors == bad && answered_good == 2 ? 0 : 1;
 }
 
 }  // namespace

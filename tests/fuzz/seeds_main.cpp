@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/digest.h"
 #include "common/model_config.h"
 #include "common/wire_codec.h"
 
@@ -16,9 +17,16 @@ int main(int argc, char** argv) {
   const std::string model = nlohmann::json(ModelConfig{}).dump();
   const std::vector<std::pair<std::string, wire::Message>> seeds{
       {"hello", wire::Hello{.worker_id = "w", .build = "b", .capacity = 2, .threads = 1}},
-      {"request", wire::Request{.run_id = "r", .genome_id = 1, .controller = "decoupled",
-                                .genes = std::vector<double>(60, 0.5), .steps = 100, .model_json = model}},
+      {"hello-null", wire::Hello{.worker_id = "n", .build = "b", .capacity = 64, .threads = 1, .null_evaluation = true}},
+      {"request", wire::Request{.run_id = "r", .controller = "decoupled", .steps = 100, .model_json = model,
+                                .settings_id = digest_hex(model),
+                                .genomes = {{1, std::vector<double>(60, 0.5)}, {2, std::vector<double>(60, -0.5)}}}},
+      {"request-known-settings", wire::Request{.run_id = "r", .controller = "decoupled", .steps = 100,
+                                               .settings_id = digest_hex(model),
+                                               .genomes = {{3, std::vector<double>(60, 0.25)}}}},
       {"result", wire::Result{.genome_id = 1, .fitness = 2.5, .steps = 100, .stop = "fell", .worker_id = "w"}},
+      {"result-batch", wire::ResultBatch{{wire::Result{.genome_id = 1, .fitness = 2.5, .steps = 100, .stop = "fell"},
+                                          wire::Result{.genome_id = 2, .error = "bad request: x"}}}},
       {"heartbeat", wire::Heartbeat{"w"}},
       {"progress", wire::ProgressRequest{true}},
       {"reject", wire::Reject{"x"}}};

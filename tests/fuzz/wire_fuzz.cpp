@@ -18,16 +18,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const wire::Decoded again = wire::decode(wire::encode(*decoded.message));
   if (!again.message || again.message->index() != decoded.message->index()) std::abort();
   if (const auto* request = std::get_if<wire::Request>(&*decoded.message)) {
+    // Every genome is either a task or refused with a reason, never both, never neither.
     RequestValidator validator;
-    try {
-      (void)validator.validate(*request);
-    } catch (const std::exception&) {
-      // Refused with a message: the expected outcome for most inputs.
+    const ValidatedRequest validated = validator.validate(*request, "fuzz");
+    if (validated.tasks.size() + validated.refused.size() != request->genomes.size()) std::abort();
+    for (const wire::Result& refused : validated.refused) {
+      if (refused.error.empty()) std::abort();
     }
   }
   if (const auto* result = std::get_if<wire::Result>(&*decoded.message)) {
     std::string why;
     (void)validate_result(*result, 2000, why);
+  }
+  if (const auto* batch = std::get_if<wire::ResultBatch>(&*decoded.message)) {
+    for (const wire::Result& result : batch->results) {
+      std::string why;
+      (void)validate_result(result, 2000, why);
+    }
   }
   return 0;
 }

@@ -32,7 +32,7 @@ class CheckpointTest : public ::testing::Test {
     }
     state.next_id = next_id;
     state.generations_done = 1;
-    state.stats.push_back(compute_stats(0, state.population, 6));
+    state.stats.push_back(compute_stats(0, state.population, 6, 0));
     state.timing.push_back({.generation = 0, .evaluations = 6, .eval_seconds = 0.5, .wall_seconds = 0.6});
     state.evaluations_total = 6;
     return state;
@@ -108,7 +108,7 @@ TEST(Stats, ComputesBestMeanMedianWorstAndStopCounts) {
     population[i].result = EvaluationResult{.fitness = fitness[i], .steps = 1,
                                             .stop = i == 0 ? StopReason::kTwisted : StopReason::kCompleted};
   }
-  const GenerationStats s = compute_stats(7, population, 4);
+  const GenerationStats s = compute_stats(7, population, 4, 1);
   EXPECT_EQ(s.best, 4.0);
   EXPECT_EQ(s.worst, 1.0);
   EXPECT_EQ(s.mean, 2.5);
