@@ -39,6 +39,7 @@ bipedevo_script_test(cli_e2e e2e/cli_test.sh e2e 300)
 bipedevo_script_test(experiment_e2e e2e/experiment_test.sh e2e 600)
 bipedevo_script_test(curve_e2e e2e/curve_test.sh e2e 300)
 bipedevo_script_test(hostile_e2e e2e/hostile_test.sh e2e 300)
+bipedevo_script_test(throughput_e2e e2e/throughput_test.sh e2e 600)
 
 # Cluster: a real single-node Slurm, a multi-host run in network namespaces (root), and the
 # Kubernetes manifests validated offline.
