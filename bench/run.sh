@@ -1,25 +1,43 @@
 #!/usr/bin/env bash
-# Prints the benchmark table: the simulation's cost against the bare ODE step (Google Benchmark,
-# bench/simulation_bench.cpp), and evaluations per second of the real service on this machine
-# (in-process threads vs master + N worker processes) over one fixed set of genomes: the 200
-# random genomes of generation 0 of seed 1 (the paper's early-ending mix) and the first
-# generations after it. Run it on an otherwise idle machine.
+# Prints the benchmark tables (docs/PERFORMANCE.md explains each figure and what limits it):
+#  1. the simulation's cost against the bare ODE step (Google Benchmark, bench/simulation_bench.cpp);
+#  2. evaluations per second of the real service: in-process threads vs master + N worker
+#     processes, over the same fixed genomes, on an early-ending mix (generations 0-2 of the
+#     paper's GA, seed 1) and a full-length mix (early stops switched off: every evaluation
+#     simulates all 2000 steps);
+#  3. the master's dispatch capacity with null-evaluation workers, 1 to 1,000 sockets;
+#  4. the master's own cost per generation as the population grows;
+#  5. memory per worker process.
+# Every ratio compares figures measured in this one run. Run it on an otherwise idle machine.
+# BENCH_QUICK=1: smaller workloads (a smoke run, not for the record).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 bash "$top/tools/build.sh" >/dev/null
 b=$top/build
+master=$b/master/bipedevo-master
+worker=$b/worker/bipedevo-worker
 tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')"
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+quick=${BENCH_QUICK:-0}
+echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(date -u +%Y-%m-%d)"
 echo
-"$b/bench/bipedevo_bench" --benchmark_format=json --benchmark_out="$tmp/sim.json" >/dev/null 2>&1
+
+# 1. Simulation step vs bare ODE step.
+"$b/bench/bipedevo_bench" --benchmark_format=json --benchmark_out="$tmp/sim.json" --benchmark_repetitions=3 \
+  --benchmark_report_aggregates_only=true >/dev/null 2>&1
 /usr/bin/python3 - "$tmp/sim.json" <<'PY'
 import json, sys
 runs = {r["name"]: r for r in json.load(open(sys.argv[1]))["benchmarks"]}
-bare = runs["BM_BareOdeStep"]["cpu_time"] / 1000
-walk = runs["BM_StepOverheadAlongAWalk"]
-full = runs["BM_Evaluation2000Steps"]["cpu_time"]
-print("| figure | value | ratio |")
+bare = runs["BM_BareOdeStep_median"]["cpu_time"] / 1000
+walk = runs["BM_StepOverheadAlongAWalk_median"]
+full = runs["BM_Evaluation2000Steps_median"]["cpu_time"]
+print("| simulation (median of 3) | value | ratio |")
 print("|---|---|---|")
 print(f"| bare ODE step (collision + dWorldStep), standing | {bare:.2f} us | - |")
 print(f"| bare ODE step along an evolved walk | {walk['bare_step_us']:.2f} us | 1 |")
@@ -27,42 +45,132 @@ print(f"| simulation step along the same walk (networks, motors, sensing, checks
 print(f"| one 2000-step evaluation of that walker | {full:.1f} ms CPU | - |")
 PY
 echo
-GA=(--population 200 --generations 3 --seed 1 --log-level warn)
-service() {  # service NAME FLAGS...: seconds spent evaluating, from timing.csv
-  local name=$1; shift
-  "$@" >/dev/null 2>&1
-  awk -F, 'NR > 1 {s += $3; n += $2} END {printf "%s %d %.3f\n", "'"$name"'", n, s}' "$tmp/$name/timing.csv"
+
+# service NAME MIX [master flags...]: evaluations and seconds spent evaluating, from timing.csv
+service() {
+  local name=$1 mix=$2; shift 2
+  local ga
+  if [ "$mix" = early ]; then
+    ga=(--population 200 --generations 3 --seed 1)
+  else
+    ga=(--population 100 --survivors 50 --crossover-pairs 12 --mutated-copies 26 --generations "$([ "$quick" = 1 ] && echo 2 || echo 4)"
+        --seed 1 --fall-height-fraction 0 --twist-limit-rad 3.14159 --airborne-steps-limit 2000)
+  fi
+  "$master" "${ga[@]}" --fitness-cache false --log-level warn --status-bind "" --out "$tmp/$mix-$name" "$@" >/dev/null 2>&1
+  awk -F, 'NR > 1 {s += $3; n += $2} END {printf "%s %d %.4f\n", "'"$name"'", n, s}' "$tmp/$mix-$name/timing.csv"
 }
-{
-  service local1 "$b/master/bipedevo-master" "${GA[@]}" --local-threads 1 --out "$tmp/local1"
-  service local2 "$b/master/bipedevo-master" "${GA[@]}" --local-threads 2 --out "$tmp/local2"
-  for workers in 1 2; do
-    pids=()
-    for _ in $(seq 1 $workers); do
-      "$b/worker/bipedevo-worker" --connect "ipc://$tmp/w$workers.ipc" --log-level warn & pids+=($!)
-    done
-    service "workers$workers" "$b/master/bipedevo-master" "${GA[@]}" --bind "ipc://$tmp/w$workers.ipc" \
-      --status-bind "" --out "$tmp/workers$workers"
-    kill "${pids[@]}"; wait "${pids[@]}" 2>/dev/null || true
+# with_workers N WORKER_FLAGS -- NAME MIX: master + N worker processes over ipc
+with_workers() {
+  local n=$1 wflags=$2 name=$3 mix=$4 ipc="ipc://$tmp/$3-$4.ipc" wp=()
+  for _ in $(seq 1 "$n"); do
+    # shellcheck disable=SC2086
+    "$worker" --connect "$ipc" --log-level warn $wflags & wp+=($!); pids+=($!)
   done
-  "$b/worker/bipedevo-worker" --connect "ipc://$tmp/t2.ipc" --threads 2 --log-level warn & pid=$!
-  service "threads2" "$b/master/bipedevo-master" "${GA[@]}" --bind "ipc://$tmp/t2.ipc" --status-bind "" \
-    --out "$tmp/threads2"
-  kill "$pid"; wait "$pid" 2>/dev/null || true
-} > "$tmp/service.txt"
-for run in local2 workers1 workers2 threads2; do
-  cmp -s "$tmp/local1/stats.csv" "$tmp/$run/stats.csv" || echo "warning: $run gave other results than local1"
+  service "$name" "$mix" --bind "$ipc" --min-workers "$n"
+  kill "${wp[@]}"; wait "${wp[@]}" 2>/dev/null || true
+}
+for mix in early full; do
+  {
+    service local1 "$mix" --local-threads 1
+    service local2 "$mix" --local-threads 2
+    with_workers 1 "" workers1 "$mix"
+    with_workers 2 "" workers2 "$mix"
+    with_workers 1 "--threads 2" threads2 "$mix"
+  } >"$tmp/service-$mix.txt"
+  for run in local2 workers1 workers2 threads2; do
+    cmp -s "$tmp/$mix-local1/stats.csv" "$tmp/$mix-$run/stats.csv" || echo "warning: $run gave other results than local1"
+  done
 done
-/usr/bin/python3 - "$tmp/service.txt" <<'PY'
+/usr/bin/python3 - "$tmp/service-early.txt" "$tmp/service-full.txt" <<'PY'
 import sys
-rows = {name: (int(n), float(s)) for name, n, s in (line.split() for line in open(sys.argv[1]))}
-base = rows["local1"][0] / rows["local1"][1]
 labels = {"local1": "in-process, 1 thread", "local2": "in-process, 2 threads",
           "workers1": "master + 1 worker process", "workers2": "master + 2 worker processes",
           "threads2": "master + 1 worker process with --threads 2"}
-print("| evaluator (generations 0-2 of seed 1, early-ending mix) | evaluations | evaluations/s | vs 1 in-process thread |")
-print("|---|---|---|---|")
-for name in ["local1", "local2", "workers1", "workers2", "threads2"]:
-    n, s = rows[name]
-    print(f"| {labels[name]} | {n} | {n / s:.0f} | {n / s / base:.2f} |")
+mixes = []
+for path in sys.argv[1:]:
+    mixes.append({name: (int(n), float(s)) for name, n, s in (line.split() for line in open(path))})
+early, full = mixes
+print("| evaluator | early-ending mix: evals/s | vs 1 in-process thread | full-length mix: evals/s | vs 1 in-process thread |")
+print("|---|---|---|---|---|")
+for name, label in labels.items():
+    cells = []
+    for mix in (early, full):
+        n, s = mix[name]
+        base = mix["local1"][0] / mix["local1"][1]
+        cells += [f"{n / s:.0f}", f"{n / s / base:.2f}"]
+    print(f"| {label} | " + " | ".join(cells) + " |")
+e, f = early["local1"][0], full["local1"][0]
+print(f"\n(early-ending mix: the {e} genomes of generations 0-2 of the paper's GA, seed 1; full-length mix: "
+      f"{f} genomes, every evaluation 2000 steps; workers over ipc, counted from the first generation after all connected)")
 PY
+echo
+
+# 3. Dispatch capacity: null-evaluation workers, S sockets spread over P processes.
+pop=$([ "$quick" = 1 ] && echo 4000 || echo 20000)
+dispatch() {  # dispatch SOCKETS PROCESSES
+  local sockets=$1 processes=$2 ipc="ipc://$tmp/null-$1.ipc" wp=() per=$(( $1 / $2 ))
+  for _ in $(seq 1 "$processes"); do
+    "$worker" --connect "$ipc" --null-evaluation --connections "$per" --window 32 --log-level warn & wp+=($!); pids+=($!)
+  done
+  /usr/bin/time -f "%U %S %M" -o "$tmp/null-$sockets.time" "$master" --allow-null-workers --min-workers "$sockets" \
+    --bind "$ipc" --status-bind "" --population "$pop" --survivors $((pop / 2)) --crossover-pairs $((pop / 8)) \
+    --mutated-copies $((pop / 4)) --generations 6 --out "$tmp/null-$sockets" --log-level warn >/dev/null 2>&1
+  local rss=0
+  for pid in "${wp[@]}"; do rss=$((rss + $(awk '/VmHWM/ {print $2}' "/proc/$pid/status"))); done
+  kill "${wp[@]}"; wait "${wp[@]}" 2>/dev/null || true
+  # evaluations and seconds of generations 1-5 (generation 0 also times the first requests)
+  awk -F, 'NR > 2 {s += $3; n += $2} END {printf "%d %.4f ", n, s}' "$tmp/null-$sockets/timing.csv"
+  echo "$sockets $processes $(cat "$tmp/null-$sockets.time") $rss"
+}
+{
+  dispatch 1 1
+  dispatch 8 1
+  dispatch 64 2
+  dispatch 256 2
+  dispatch 1000 2
+} >"$tmp/dispatch.txt"
+/usr/bin/python3 - "$tmp/dispatch.txt" <<'PY'
+import sys
+print("| null-evaluation worker sockets (processes) | evaluations/s | master CPU, whole run (s) | master peak RSS | workers' peak RSS, total |")
+print("|---|---|---|---|---|")
+for line in open(sys.argv[1]):
+    n, s, sockets, processes, user, system, rss, wrss = line.split()
+    print(f"| {sockets} ({processes}) | {int(n) / float(s):,.0f} | {float(user) + float(system):.2f} | "
+          f"{int(rss) / 1024:.0f} MiB | {int(wrss) / 1024:.0f} MiB |")
+PY
+echo "(population $pop: $((pop / 2)) new genomes per generation; rate over generations 1-5; window 32 per socket)"
+echo
+
+# 4. The master's own cost per generation (null evaluation, 8 sockets in one process).
+pergen() {
+  local p=$1 ipc="ipc://$tmp/pg-$1.ipc"
+  "$worker" --connect "$ipc" --null-evaluation --connections 8 --window 32 --log-level warn & local wp=$!; pids+=($!)
+  "$master" --allow-null-workers --min-workers 8 --bind "$ipc" --status-bind "" --population "$p" \
+    --survivors $((p / 2)) --crossover-pairs $((p / 8)) --mutated-copies $((p / 4)) --generations 11 \
+    --out "$tmp/pg-$p" --log-level warn >/dev/null 2>&1
+  kill "$wp"; wait "$wp" 2>/dev/null || true
+  # generations 1-10: breed, evaluate, and the rest of each wall-clock step (stats, files, checkpoint)
+  awk -F, -v p="$p" -v ck="$(stat -c %s "$tmp/pg-$p/checkpoint.json")" \
+    'NR > 1 {if (NR > 2) {n++; br += $5; ev += $3; rest += ($4 - prev) - $5 - $3} prev = $4}
+     END {printf "| %d | %.2f | %.2f | %.2f | %.2f | %.1f MB |\n", p, 1000*br/n, 1000*ev/n, 1000*rest/n, 1000*(br+ev+rest)/n, ck/1e6}' \
+    "$tmp/pg-$p/timing.csv"
+}
+echo "| population | selection + variation (ms) | dispatch, null evaluation (ms) | statistics, files, checkpoint (ms) | whole generation (ms) | checkpoint size |"
+echo "|---|---|---|---|---|---|"
+for p in 200 2000 $([ "$quick" = 1 ] || echo 20000); do pergen "$p"; done
+echo
+
+# 5. Memory per worker process (peak RSS after serving the early-ending mix), and of the master.
+echo "| process | peak RSS |"
+echo "|---|---|"
+for flags in "--threads 1" "--threads 2" "--null-evaluation --connections 500"; do
+  ipc="ipc://$tmp/mem.ipc"
+  # shellcheck disable=SC2086
+  "$worker" --connect "$ipc" --log-level warn $flags & wp=$!; pids+=($!)
+  n=1; [[ $flags == *connections* ]] && n=500
+  extra=(); [[ $flags == *null* ]] && extra=(--allow-null-workers)
+  "$master" --population 200 --generations 3 --seed 1 --bind "$ipc" --status-bind "" --min-workers "$n" \
+    --out "$tmp/mem-$RANDOM" --log-level warn "${extra[@]}" >/dev/null 2>&1
+  echo "| bipedevo-worker $flags | $(awk '/VmHWM/ {printf "%.1f MiB", $2 / 1024}' "/proc/$wp/status") |"
+  kill "$wp"; wait "$wp" 2>/dev/null || true
+done
