@@ -56,6 +56,7 @@ service() {
     ga=(--population 100 --survivors 50 --crossover-pairs 12 --mutated-copies 26 --generations "$([ "$quick" = 1 ] && echo 2 || echo 4)"
         --seed 1 --fall-height-fraction 0 --twist-limit-rad 3.14159 --airborne-steps-limit 2000)
   fi
+  rm -rf "$tmp/$mix-$name"
   "$master" "${ga[@]}" --fitness-cache false --log-level warn --status-bind "" --out "$tmp/$mix-$name" "$@" >/dev/null 2>&1
   awk -F, 'NR > 1 {s += $3; n += $2} END {printf "%s %d %.4f\n", "'"$name"'", n, s}' "$tmp/$mix-$name/timing.csv"
 }
@@ -69,17 +70,18 @@ with_workers() {
   service "$name" "$mix" --bind "$ipc" --min-workers "$n"
   kill "${wp[@]}"; wait "${wp[@]}" 2>/dev/null || true
 }
+reps=$([ "$quick" = 1 ] && echo 1 || echo 3)
 for mix in early full; do
-  {
+  for _ in $(seq 1 "$reps"); do  # interleaved repetitions; the table shows each one's median
     service local1 "$mix" --local-threads 1
     service local2 "$mix" --local-threads 2
     with_workers 1 "" workers1 "$mix"
     with_workers 2 "" workers2 "$mix"
     with_workers 1 "--threads 2" threads2 "$mix"
-  } >"$tmp/service-$mix.txt"
-  for run in local2 workers1 workers2 threads2; do
-    cmp -s "$tmp/$mix-local1/stats.csv" "$tmp/$mix-$run/stats.csv" || echo "warning: $run gave other results than local1"
-  done
+    for run in local2 workers1 workers2 threads2; do
+      cmp -s "$tmp/$mix-local1/stats.csv" "$tmp/$mix-$run/stats.csv" || echo "warning: $run gave other results than local1" >&2
+    done
+  done >"$tmp/service-$mix.txt"
 done
 /usr/bin/python3 - "$tmp/service-early.txt" "$tmp/service-full.txt" <<'PY'
 import sys
@@ -88,7 +90,11 @@ labels = {"local1": "in-process, 1 thread", "local2": "in-process, 2 threads",
           "threads2": "master + 1 worker process with --threads 2"}
 mixes = []
 for path in sys.argv[1:]:
-    mixes.append({name: (int(n), float(s)) for name, n, s in (line.split() for line in open(path))})
+    rates = {}
+    for name, n, s in (line.split() for line in open(path)):
+        rates.setdefault(name, []).append((int(n), float(s)))
+    # the repetition with the median rate
+    mixes.append({name: sorted(runs, key=lambda r: r[0] / r[1])[len(runs) // 2] for name, runs in rates.items()})
 early, full = mixes
 print("| evaluator | early-ending mix: evals/s | vs 1 in-process thread | full-length mix: evals/s | vs 1 in-process thread |")
 print("|---|---|---|---|---|")
@@ -100,7 +106,7 @@ for name, label in labels.items():
         cells += [f"{n / s:.0f}", f"{n / s / base:.2f}"]
     print(f"| {label} | " + " | ".join(cells) + " |")
 e, f = early["local1"][0], full["local1"][0]
-print(f"\n(early-ending mix: the {e} genomes of generations 0-2 of the paper's GA, seed 1; full-length mix: "
+print(f"\n(median of {len(open(sys.argv[1]).readlines()) // 5} interleaved repetitions; early-ending mix: the {e} genomes of generations 0-2 of the paper's GA, seed 1; full-length mix: "
       f"{f} genomes, every evaluation 2000 steps; workers over ipc, counted from the first generation after all connected)")
 PY
 echo

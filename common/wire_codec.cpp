@@ -5,13 +5,13 @@
 
 #include <google/protobuf/stubs/logging.h>
 
-#include "bipedevo/v1/bipedevo.pb.h"
+#include "bipedevo/v2/bipedevo.pb.h"
 #include "common/logging.h"
 
 namespace bipedevo::wire {
 namespace {
 
-namespace pb = ::bipedevo::v1;
+namespace pb = ::bipedevo::v2;
 
 template <typename Repeated>
 std::vector<double> to_vector(const Repeated& values) {
@@ -126,7 +126,7 @@ Decoded decode(std::string_view bytes) {
   }
   pb::Envelope envelope;
   if (!envelope.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
-    return refuse("malformed message: not a bipedevo.v1.Envelope (" + std::to_string(bytes.size()) + " bytes)");
+    return refuse("malformed message: not a bipedevo.v2.Envelope (" + std::to_string(bytes.size()) + " bytes)");
   }
   if (envelope.protocol_version() != kProtocolVersion) {
     return refuse("wrong protocol version " + std::to_string(envelope.protocol_version()) + ", expected " +

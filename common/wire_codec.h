@@ -1,4 +1,4 @@
-// The one codec of the wire contract (proto/bipedevo/v1): plain C++ messages in, bytes out, and
+// The one codec of the wire contract (proto/bipedevo/v2): plain C++ messages in, bytes out, and
 // back, with every received message validated before anyone acts on it. Only wire_codec.cpp
 // includes the generated protobuf header.
 #pragma once

@@ -1,5 +1,5 @@
 # The wire contract, compiled into the build tree (generated code never goes into git).
-add_library(bipedevo_proto STATIC bipedevo/v1/bipedevo.proto)
+add_library(bipedevo_proto STATIC bipedevo/v2/bipedevo.proto)
 add_library(bipedevo::proto ALIAS bipedevo_proto)
 protobuf_generate(TARGET bipedevo_proto LANGUAGE cpp IMPORT_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
   PROTOC_OUT_DIR ${CMAKE_CURRENT_BINARY_DIR})

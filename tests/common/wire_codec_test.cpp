@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "bipedevo/v1/bipedevo.pb.h"
+#include "bipedevo/v2/bipedevo.pb.h"
 
 namespace bipedevo::wire {
 namespace {
@@ -58,7 +58,7 @@ TEST(WireCodec, RefusesGarbageNamingWhy) {
 }
 
 TEST(WireCodec, RefusesAWrongProtocolVersion) {
-  bipedevo::v1::Envelope envelope;
+  bipedevo::v2::Envelope envelope;
   envelope.set_protocol_version(1);
   envelope.mutable_heartbeat()->set_worker_id("w");
   EXPECT_THAT(decode(envelope.SerializeAsString()).error, HasSubstr("wrong protocol version 1, expected 2"));
@@ -70,7 +70,7 @@ TEST(WireCodec, RefusesAResultWithNaNFitness) {
 }
 
 TEST(WireCodec, RefusesAnEmptyEnvelopeAndABadHello) {
-  bipedevo::v1::Envelope envelope;
+  bipedevo::v2::Envelope envelope;
   envelope.set_protocol_version(kProtocolVersion);
   EXPECT_THAT(decode(envelope.SerializeAsString()).error, HasSubstr("no body"));
   EXPECT_THAT(decode(encode(Hello{.worker_id = "w", .capacity = 0})).error, HasSubstr("capacity must be in [1, 4096]"));
