@@ -24,10 +24,15 @@ StopReason stop_reason_from_string(const std::string& text) {
 }
 
 NetworkController::NetworkController(const BipedModel& model, std::span<const double> genes, Controller controller)
-    : model_(&model),
-      controller_(controller),
-      weights_(RhythmGeneratorWeights::decode(genes, controller, model.config.weight_scale)),
-      legs_{RhythmGenerator(weights_), RhythmGenerator(weights_)} {
+    : model_(&model), controller_(controller) {
+  const double scale = model.config.weight_scale;
+  if (layout_for(controller).networks == 1) {
+    body_weights_.emplace(MonolithicWeights::decode(genes, controller, scale));
+    body_.emplace(*body_weights_);
+  } else {
+    leg_weights_.emplace(RhythmGeneratorWeights::decode(genes, controller, scale));
+    legs_.emplace(std::array<RhythmGenerator, 2>{RhythmGenerator(*leg_weights_), RhythmGenerator(*leg_weights_)});
+  }
   const int offset = layout_for(controller).initial_commands_offset();
   auto gene = [&](InitialCommand c) { return genes[offset + static_cast<int>(c)]; };
   auto set = [&](Side side, LegJoint joint, InitialCommand c) {
@@ -42,17 +47,33 @@ NetworkController::NetworkController(const BipedModel& model, std::span<const do
 }
 
 JointTargets NetworkController::commands(int step, const BipedState& state, MotorOutputs& outputs) {
+  auto unit_angle = [&](int side, LegJoint joint) {
+    return model_->range(joint).to_unit(state.angle_rad[side][static_cast<int>(joint)]);
+  };
   if (step < model_->config.initial_command_steps) {
     outputs = initial_;
+  } else if (body_) {
+    // One network: the six joint angles (left leg, then right), then the two foot contacts.
+    std::array<double, 8> in{};
+    for (Side side : kSides) {
+      const int i = static_cast<int>(side);
+      for (LegJoint joint : kLegJoints) in[3 * i + static_cast<int>(joint)] = unit_angle(i, joint);
+      in[6 + i] = state.contact[i] ? 1.0 : -1.0;
+    }
+    const MonolithicNetwork::Outputs o = body_->step(in);
+    for (int i = 0; i < 2; ++i) {
+      for (int k = 0; k < 3; ++k) outputs[i][k] = o[3 * i + k];
+    }
   } else {
+    // The other leg's hidden outputs of the previous step (read only by contralateral networks).
+    const std::array<RhythmGenerator::Hidden, 2> previous{(*legs_)[0].hidden(), (*legs_)[1].hidden()};
+    const bool contralateral = controller_ == Controller::kContralateral;
     for (Side side : kSides) {
       const int i = static_cast<int>(side);
       // Inputs: hip roll, hip pitch, knee (scaled to [-1, 1]), foot contact (+1 / -1), and
       // with global sensing: waist orientation in [0, 0.9], waist and own foot sagittal position.
       std::array<double, 7> in{};
-      for (LegJoint joint : kLegJoints) {
-        in[static_cast<int>(joint)] = model_->range(joint).to_unit(state.angle_rad[i][static_cast<int>(joint)]);
-      }
+      for (LegJoint joint : kLegJoints) in[static_cast<int>(joint)] = unit_angle(i, joint);
       in[3] = state.contact[i] ? 1.0 : -1.0;
       std::size_t n = 4;
       if (controller_ == Controller::kGlobal) {
@@ -61,7 +82,8 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
         in[6] = state.foot[i].x;
         n = 7;
       }
-      const RhythmGenerator::Outputs o = legs_[i].step(std::span<const double>(in.data(), n));
+      const RhythmGenerator::Outputs o = (*legs_)[i].step(std::span<const double>(in.data(), n),
+                                                          contralateral ? &previous[1 - i] : nullptr);
       for (int k = 0; k < 3; ++k) outputs[i][k] = o[k];
     }
   }

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -56,8 +57,11 @@ class NetworkController final : public CommandSource {
  private:
   const BipedModel* model_;
   Controller controller_;
-  RhythmGeneratorWeights weights_;
-  std::array<RhythmGenerator, 2> legs_;
+  // One rhythm generator per leg (decoupled, global, contralateral) or one monolithic network.
+  std::optional<RhythmGeneratorWeights> leg_weights_;
+  std::optional<std::array<RhythmGenerator, 2>> legs_;
+  std::optional<MonolithicWeights> body_weights_;
+  std::optional<MonolithicNetwork> body_;
   MotorOutputs initial_{};  // initial commands as unit values, [side][LegJoint]
 };
 

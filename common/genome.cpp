@@ -11,18 +11,29 @@
 
 namespace bipedevo {
 
-std::string to_string(Controller controller) {
-  return controller == Controller::kGlobal ? "global" : "decoupled";
-}
+namespace {
+constexpr std::array<const char*, kControllers.size()> kControllerNames{"decoupled", "global", "contralateral",
+                                                                      "monolithic"};
+}  // namespace
+
+std::string to_string(Controller controller) { return kControllerNames[static_cast<std::size_t>(controller)]; }
 
 Controller controller_from_string(const std::string& text) {
-  if (text == "decoupled") return Controller::kDecoupled;
-  if (text == "global") return Controller::kGlobal;
-  throw std::invalid_argument("controller must be \"decoupled\" or \"global\", got \"" + text + "\"");
+  for (Controller c : kControllers) {
+    if (text == to_string(c)) return c;
+  }
+  throw std::invalid_argument(
+      "controller must be \"decoupled\", \"global\", \"contralateral\" or \"monolithic\", got \"" + text + "\"");
 }
 
 GenomeLayout layout_for(Controller controller) {
-  return GenomeLayout{.inputs = controller == Controller::kGlobal ? 7 : 4};
+  switch (controller) {
+    case Controller::kDecoupled: return GenomeLayout{.inputs = 4};
+    case Controller::kGlobal: return GenomeLayout{.inputs = 7};
+    case Controller::kContralateral: return GenomeLayout{.inputs = 4, .contralateral = true};
+    case Controller::kMonolithic: return GenomeLayout{.inputs = 8, .hidden = 3, .outputs = 6, .networks = 1};
+  }
+  throw std::logic_error("unknown controller");
 }
 
 double scale_gene(double gene, double lo, double hi) { return lo + (gene + 1.0) * 0.5 * (hi - lo); }

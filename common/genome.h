@@ -1,13 +1,18 @@
-// The genome (Sec. 4): floats in [-1, 1] with two decimals. Gene order, for a controller with
-// n sensory inputs per leg (4 decoupled, 7 with global sensing):
-//   [0, H)            input->hidden weights, hidden neuron j's row: n inputs, then bias B1
-//                     (H = 4 (n + 1))
-//   [H, H+16)         hidden->hidden recurrent weights, row j: from hidden 0..3 (previous step)
-//   [H+16, W)         hidden->output weights, output k's row: hidden 0..3, then bias B2
-//                     (outputs: hip roll, hip pitch, knee; W = H + 16 + 15 = 51 or 63)
+// The genome (Sec. 4): floats in [-1, 1] with two decimals. Gene order, for a network with n
+// sensory inputs, h hidden and o output neurons (GenomeLayout):
+//   [0, I)            input->hidden weights, hidden neuron j's row: n inputs, then bias B1
+//                     (I = h (n + 1))
+//   [I, I+h*h)        hidden->hidden recurrent weights, row j: from hidden 0..h-1 (previous step)
+//   [.., +h*h)        contralateral controller only: row j: from the OTHER leg's hidden 0..h-1
+//                     (previous step)
+//   [.., W)           hidden->output weights, output k's row: hidden 0..h-1, then bias B2
 //   [W, W+3)          morphology: lower leg, upper leg, waist (radius and mass of each link)
 //   [W+3, W+9)        initial commands, the paper's order: left knee, left hip roll, left hip
 //                     pitch, right hip pitch, right hip roll, right knee
+// decoupled: n 4, h 4, o 3 per leg (W 51, 60 genes); global: n 7 (W 63, 72 genes);
+// contralateral: n 4 + the other leg's hidden (W 67, 76 genes); monolithic: one network,
+// n 8 (left roll, pitch, knee, right roll, pitch, knee, left contact, right contact), h 3,
+// o 6 (left roll, pitch, knee, right roll, pitch, knee) (W 60, 69 genes).
 #pragma once
 
 #include <array>
@@ -25,27 +30,36 @@
 namespace bipedevo {
 
 enum class Controller {
-  kDecoupled,  // Sec. 3.1: 4 inputs per leg
-  kGlobal,     // Sec. 3.2: + waist orientation, waist and own foot sagittal position
+  kDecoupled,      // Sec. 3.1: one rhythm generator per leg, 4 inputs each, no link between them
+  kGlobal,         // Sec. 3.2: + waist orientation, waist and own foot sagittal position
+  kContralateral,  // beyond the paper: decoupled, plus each leg's hidden layer fed by the other's
+  kMonolithic,     // Paul & Bongard 2001: one network, every sensor, 3 recurrent hidden, 6 outputs
 };
+inline constexpr std::array<Controller, 4> kControllers{Controller::kDecoupled, Controller::kGlobal,
+                                                        Controller::kContralateral, Controller::kMonolithic};
 
 [[nodiscard]] std::string to_string(Controller controller);
-// Throws std::invalid_argument for anything but "decoupled" or "global".
+// Throws std::invalid_argument for anything but "decoupled", "global", "contralateral", "monolithic".
 Controller controller_from_string(const std::string& text);
 
-// Sizes of one rhythm generator and of the genome that encodes it.
+// Sizes of one network and of the genome that encodes it.
 struct GenomeLayout {
-  static constexpr int kHidden = 4;
-  static constexpr int kOutputs = 3;
   static constexpr int kMorphology = 3;
   static constexpr int kInitialCommands = 6;
 
-  int inputs = 0;  // sensory inputs per leg
+  int inputs = 0;              // sensory inputs per network
+  int hidden = 4;              // hidden neurons per network
+  int outputs = 3;             // motor outputs per network
+  bool contralateral = false;  // hidden layer also fed by the other leg's hidden layer
+  int networks = 2;            // 2: one per leg, the same weights; 1: one for the whole body
 
-  [[nodiscard]] int input_weights() const { return kHidden * (inputs + 1); }
-  [[nodiscard]] int recurrent_weights() const { return kHidden * kHidden; }
-  [[nodiscard]] int output_weights() const { return kOutputs * (kHidden + 1); }
-  [[nodiscard]] int weights() const { return input_weights() + recurrent_weights() + output_weights(); }
+  [[nodiscard]] int input_weights() const { return hidden * (inputs + 1); }
+  [[nodiscard]] int recurrent_weights() const { return hidden * hidden; }
+  [[nodiscard]] int contralateral_weights() const { return contralateral ? hidden * hidden : 0; }
+  [[nodiscard]] int output_weights() const { return outputs * (hidden + 1); }
+  [[nodiscard]] int weights() const {
+    return input_weights() + recurrent_weights() + contralateral_weights() + output_weights();
+  }
   [[nodiscard]] int morphology_offset() const { return weights(); }
   [[nodiscard]] int initial_commands_offset() const { return weights() + kMorphology; }
   [[nodiscard]] int genes() const { return initial_commands_offset() + kInitialCommands; }

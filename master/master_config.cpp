@@ -43,7 +43,8 @@ void MasterConfig::validate() const {
 void add_master_options(CLI::App& app, MasterConfig& c, std::string& resume_dir) {
   app.set_config("--config", "", "TOML/INI file setting any flag (key = flag name without dashes); flags override it");
   add_parsed_option(app, "--controller", c.evaluation.controller, controller_from_string,
-                    "decoupled (Sec. 3.1) or global (Sec. 3.2); default decoupled")
+                    "decoupled (Sec. 3.1), global (Sec. 3.2), contralateral (+ links between the legs' "
+                    "networks) or monolithic (one network, Paul & Bongard 2001); default decoupled")
       ->group("Run");
   app.add_option("--population", c.ga.population, "population size (default 200)")->group("GA");
   app.add_option("--generations", c.ga.generations, "generations, including the random first (default 300)")->group("GA");

@@ -5,7 +5,7 @@ and docs/REPRODUCTION.md generated from the measured data. Resumable: run it aga
 interruption and it goes on where it stopped (finished runs are kept, a stopped run resumes from
 its checkpoint).
 
-    /usr/bin/python3 tools/experiment.py [--runs 6] [--controllers decoupled,global]
+    /usr/bin/python3 tools/experiment.py [--runs 6] [--controllers decoupled,global,contralateral,monolithic]
         [--out runs/experiment] [--docs docs/reproduction] [--report docs/REPRODUCTION.md]
         [--reeval-steps 5000] [--workers N] [-- bipedevo-master flags, e.g. --time-step-s 0.01]
 """
@@ -38,6 +38,8 @@ PAPER = {
                "radii": "lower leg 0.057, upper leg 0.1, waist 0.13",
                "initial": "[0.00, -0.03, 0.62, -0.78, 0.61, 0.00]"},
 }
+# Controllers beyond the paper (its open questions): nothing to compare with.
+NOT_IN_PAPER = {key: "not in the paper" for key in PAPER["decoupled"]}
 PAPER_HOURS_PER_RUN = 3.5
 
 
@@ -113,7 +115,7 @@ def summarise(out, controllers, runs, reeval_steps, docs):
             shutil.copy(os.path.join(folder, "stats.csv"), os.path.join(target, "stats.csv"))
             with open(os.path.join(target, "gait.json"), "w") as f:
                 json.dump({"reevaluation": result, "gait": analysis}, f, indent=2)
-        label = "decoupled" if controller == "decoupled" else "global sensing"
+        label = figures.LABELS[controller]
         figs = {
             "fitness": figures.fitness_curves([(f"seed {e['seed']}", os.path.join(e["folder"], "stats.csv"))
                                                for e in entries], f"Best fitness per generation, {label}",
@@ -154,7 +156,7 @@ def summarise(out, controllers, runs, reeval_steps, docs):
 
 
 def morphology_text(best):
-    n = 51 if best["controller"] == "decoupled" else 63
+    n = figures.WEIGHTS[best["controller"]]
     s = best.get("settings", {})
     lo, hi = s.get("limb_radius_min_ul", 0.04), s.get("limb_radius_max_ul", 0.16)
     r = [lo + (g + 1) / 2 * (hi - lo) for g in best["genes"][n:n + 3]]
@@ -162,7 +164,7 @@ def morphology_text(best):
 
 
 def initial_text(best):
-    n = 51 if best["controller"] == "decoupled" else 63
+    n = figures.WEIGHTS[best["controller"]]
     return "[" + ", ".join(f"{g:.2f}" for g in best["genes"][n + 3:n + 9]) + "]"
 
 
@@ -175,14 +177,17 @@ def report(data, args, wall_seconds, master_flags):
              f"{','.join(args.controllers)} --reeval-steps {args.reeval_steps}"
              + (" -- " + " ".join(master_flags) if master_flags else "") + "`", "",
              f"Machine: {os.cpu_count()} cores; whole experiment {wall_seconds / 60:.1f} min wall time "
-             f"(the paper: ~{PAPER_HOURS_PER_RUN} h per run, ~{PAPER_HOURS_PER_RUN * 12:.0f} h for 12).", ""]
+             f"(the paper: ~{PAPER_HOURS_PER_RUN} h per run). Evolution wall time per controller "
+             f"({args.runs} runs each, from each run's timing.csv): "
+             + ", ".join(f"{c} {sum(e['wall_seconds'] for e in d['entries']) / 60:.1f} min" for c, d in data.items())
+             + ".", ""]
     header = "| | " + " | ".join(f"paper: {c} | ours: {c}" for c in data) + " |"
     lines += ["## Side by side", "", header, "|---|" + "---|---|" * len(data)]
 
     def row(name, paper_key, ours):
         cells = []
         for controller, d in data.items():
-            cells += [str(PAPER[controller][paper_key]), ours(d)]
+            cells += [str(PAPER.get(controller, NOT_IN_PAPER)[paper_key]), ours(d)]
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
 
     def fit(e):
@@ -265,7 +270,7 @@ def report(data, args, wall_seconds, master_flags):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=6)
-    parser.add_argument("--controllers", default="decoupled,global")
+    parser.add_argument("--controllers", default="decoupled,global,contralateral,monolithic")
     parser.add_argument("--out", default=os.path.join(TOP, "runs", "experiment"))
     parser.add_argument("--docs", default=os.path.join(TOP, "docs", "reproduction"))
     parser.add_argument("--report", default=os.path.join(TOP, "docs", "REPRODUCTION.md"))
@@ -279,8 +284,8 @@ def main():
     args = parser.parse_args(argv)
     args.controllers = [c for c in args.controllers.split(",") if c]
     for c in args.controllers:
-        if c not in PAPER:
-            parser.error(f"controller must be decoupled or global, got {c!r}")
+        if c not in figures.LABELS:
+            parser.error(f"controller must be one of {', '.join(figures.LABELS)}, got {c!r}")
     if args.runs < 1:
         parser.error(f"--runs must be at least 1, got {args.runs}")
     started = time.monotonic()

@@ -133,12 +133,18 @@ def motor_outputs(columns, title, path, start=1000, length=400):
     return _save(fig, path)
 
 
+# Weights before the morphology genes, per controller (common/genome.h).
+WEIGHTS = {"decoupled": 51, "global": 63, "contralateral": 67, "monolithic": 60}
+LABELS = {"decoupled": "decoupled", "global": "global sensing", "contralateral": "contralateral connections",
+          "monolithic": "monolithic network"}
+
+
 def body(genome_path, title, path):
     """Fig. 6 / 13: the evolved body, frontal view, to scale (radii from the morphology genes)."""
     with open(genome_path) as f:
         genome = json.load(f)
     settings = genome.get("settings", {})
-    n_weights = 51 if genome["controller"] == "decoupled" else 63
+    n_weights = WEIGHTS[genome["controller"]]
     genes = genome["genes"]
     rmin, rmax = settings.get("limb_radius_min_ul", 0.04), settings.get("limb_radius_max_ul", 0.16)
     socket = settings.get("socket_radius_ul", 0.2)

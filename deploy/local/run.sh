@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: the paper's experiment on this machine, a master and one worker per core over
 # ipc, results in runs/<controller>-seed<N>/. Ctrl-C stops cleanly; run it again to resume.
-#   deploy/local/run.sh [--controller decoupled|global] [--seed N] [--workers N] [--out DIR]
+#   deploy/local/run.sh [--controller decoupled|global|contralateral|monolithic] [--seed N] [--workers N] [--out DIR]
 #                       [-- further bipedevo-master flags]
 set -euo pipefail
 top=$(cd "$(dirname "$0")/../.." && pwd)

@@ -191,6 +191,37 @@ TEST(Biped, SameGenomeTwiceGivesABitIdenticalResultAndTrace) {
   std::filesystem::remove(second);
 }
 
+// The contralateral controller is the decoupled one plus links: with those links at zero it
+// must walk exactly as the decoupled genome does, step for step.
+TEST(Biped, ContralateralWithZeroLinksIsExactlyTheDecoupledController) {
+  const std::vector<double> genes = test_genome();
+  const GenomeLayout d = layout_for(Controller::kDecoupled);
+  std::vector<double> contra(genes.begin(), genes.begin() + d.input_weights() + d.recurrent_weights());
+  contra.insert(contra.end(), 16, 0.0);
+  contra.insert(contra.end(), genes.begin() + d.input_weights() + d.recurrent_weights(), genes.end());
+  ASSERT_EQ(static_cast<int>(contra.size()), layout_for(Controller::kContralateral).genes());
+  const EvaluationResult a = evaluate_genome(genes, Controller::kDecoupled, ModelConfig{}, 2000);
+  const EvaluationResult b = evaluate_genome(contra, Controller::kContralateral, ModelConfig{}, 2000);
+  EXPECT_EQ(std::memcmp(&a.fitness, &b.fitness, sizeof(double)), 0);
+  EXPECT_EQ(a.steps, b.steps);
+  EXPECT_EQ(a.stop, b.stop);
+  // With links, the same genome moves differently.
+  std::fill(contra.begin() + 36, contra.begin() + 52, 0.9);
+  const EvaluationResult c = evaluate_genome(contra, Controller::kContralateral, ModelConfig{}, 2000);
+  EXPECT_TRUE(c.fitness != a.fitness || c.steps != a.steps);
+}
+
+TEST(Biped, MonolithicControllerRunsAndIsDeterministic) {
+  std::vector<double> genes(static_cast<std::size_t>(layout_for(Controller::kMonolithic).genes()));
+  for (std::size_t i = 0; i < genes.size(); ++i) genes[i] = round_gene(std::sin(static_cast<double>(i) * 1.7));
+  const EvaluationResult a = evaluate_genome(genes, Controller::kMonolithic, ModelConfig{}, 500);
+  const EvaluationResult b = evaluate_genome(genes, Controller::kMonolithic, ModelConfig{}, 500);
+  EXPECT_GT(a.steps, 50);  // the initial commands alone hold it up for a while
+  EXPECT_EQ(std::memcmp(&a.fitness, &b.fitness, sizeof(double)), 0);
+  EXPECT_THROW(evaluate_genome(std::vector<double>(60, 0.0), Controller::kMonolithic, ModelConfig{}, 10),
+               std::invalid_argument);
+}
+
 TEST(Biped, TraceHasTheDocumentedColumns) {
   const std::string header = TraceCsvWriter::header();
   for (const char* column : {"step,time,waist_sagittal,waist_lateral,waist_height,waist_heading", "left_hip_roll",

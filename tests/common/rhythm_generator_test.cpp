@@ -25,6 +25,21 @@ TEST(GenomeLayout, GlobalSensingHas63WeightsAnd72Genes) {
   EXPECT_EQ(layout.initial_commands_offset(), 66);
 }
 
+TEST(GenomeLayout, ContralateralAdds16WeightsAndMonolithicIsPaulAndBongards) {
+  const GenomeLayout contra = layout_for(Controller::kContralateral);
+  EXPECT_EQ(contra.contralateral_weights(), 16);
+  EXPECT_EQ(contra.weights(), 67);
+  EXPECT_EQ(contra.genes(), 76);
+  const GenomeLayout mono = layout_for(Controller::kMonolithic);
+  EXPECT_EQ(mono.networks, 1);
+  EXPECT_EQ(mono.input_weights(), 27);   // 3 hidden x (8 sensors + B1)
+  EXPECT_EQ(mono.recurrent_weights(), 9);
+  EXPECT_EQ(mono.output_weights(), 24);  // 6 outputs x (3 hidden + B2)
+  EXPECT_EQ(mono.genes(), 69);
+  for (Controller c : kControllers) EXPECT_EQ(controller_from_string(to_string(c)), c);
+  EXPECT_THROW(controller_from_string("cpg"), std::invalid_argument);
+}
+
 TEST(NeuronOutput, IsEquationThree) {
   EXPECT_DOUBLE_EQ(neuron_output(0.0), 0.0);
   EXPECT_DOUBLE_EQ(neuron_output(1.0), 2.0 / (1.0 + std::exp(-1.0)) - 1.0);
@@ -75,6 +90,54 @@ TEST(RhythmGenerator, WeightScaleMultipliesEveryWeight) {
   EXPECT_DOUBLE_EQ(w.recurrent(0, 0), 2.0 * 0.32);
   EXPECT_DOUBLE_EQ(w.output(0, 0), 2.0 * 0.48);
   EXPECT_DOUBLE_EQ(w.output(2, 4), 2.0 * 0.62);  // bias B2 of the knee output: the last weight
+}
+
+// The contralateral term: hidden j also sees the other leg's previous hidden outputs.
+TEST(RhythmGenerator, ContralateralWeightsFeedTheOtherLegsPreviousHiddenLayer) {
+  std::vector<double> genes(76, 0.0);
+  genes[0 * 5 + 3] = 0.6;             // hidden 0 <- foot contact
+  genes[20 + 16 + 1 * 4 + 0] = -0.8;  // hidden 1 <- the other leg's hidden 0
+  genes[52 + 1 * 5 + 1] = 1.0;        // output 1 (hip pitch) <- hidden 1
+  const auto weights = RhythmGeneratorWeights::decode(genes, Controller::kContralateral, 1.0);
+  RhythmGenerator left(weights), right(weights);
+  auto f = neuron_output;
+  const std::array<double, 4> touching{0, 0, 0, 1.0}, lifted{0, 0, 0, -1.0};
+  // Step 1: both see the other's zero hidden layer.
+  const RhythmGenerator::Hidden l0 = left.hidden(), r0 = right.hidden();
+  left.step(touching, &r0);
+  right.step(lifted, &l0);
+  EXPECT_DOUBLE_EQ(left.hidden()[0], f(0.6));
+  EXPECT_DOUBLE_EQ(right.hidden()[0], f(-0.6));
+  EXPECT_DOUBLE_EQ(left.hidden()[1], 0.0);
+  // Step 2: hidden 1 of each is driven by the other's hidden 0 of step 1.
+  const RhythmGenerator::Hidden l1 = left.hidden(), r1 = right.hidden();
+  const auto out = left.step(touching, &r1);
+  right.step(lifted, &l1);
+  EXPECT_DOUBLE_EQ(left.hidden()[1], f(-0.8 * f(-0.6)));
+  EXPECT_DOUBLE_EQ(right.hidden()[1], f(-0.8 * f(0.6)));
+  EXPECT_DOUBLE_EQ(out[1], f(left.hidden()[1]));
+  // A decoupled network must not be given the other leg, a contralateral one must.
+  EXPECT_THROW(left.step(touching), std::invalid_argument);
+  const auto decoupled = RhythmGeneratorWeights::decode(std::vector<double>(60, 0.0), Controller::kDecoupled, 1.0);
+  RhythmGenerator alone(decoupled);
+  EXPECT_THROW(alone.step(touching, &r1), std::invalid_argument);
+}
+
+TEST(MonolithicNetwork, MapsEightSensorsThroughThreeHiddenToSixOutputs) {
+  std::vector<double> genes(69, 0.0);
+  genes[2 * 9 + 7] = 0.5;       // hidden 2 <- right foot contact (sensor 7)
+  genes[2 * 9 + 8] = 0.1;       // hidden 2 bias B1
+  genes[36 + 5 * 4 + 2] = 1.0;  // output 5 (right knee) <- hidden 2
+  genes[36 + 0 * 4 + 3] = 0.3;  // output 0 (left hip roll) bias B2
+  const auto weights = MonolithicWeights::decode(genes, Controller::kMonolithic, 1.0);
+  MonolithicNetwork net(weights);
+  const std::array<double, 8> in{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, -1.0, 1.0};
+  const auto out = net.step(in);
+  auto f = neuron_output;
+  EXPECT_DOUBLE_EQ(out[5], f(f(0.5 + 0.1)));
+  EXPECT_DOUBLE_EQ(out[0], f(0.3));
+  EXPECT_DOUBLE_EQ(out[3], 0.0);
+  EXPECT_THROW(RhythmGeneratorWeights::decode(genes, Controller::kMonolithic, 1.0), std::logic_error);
 }
 
 }  // namespace

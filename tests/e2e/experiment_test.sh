@@ -7,7 +7,7 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
   --report "$TMP/REPRODUCTION.md" --reeval-steps 600 -- \
   --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
   >"$TMP/experiment.log" 2>&1 || { tail -20 "$TMP/experiment.log"; fail "experiment.py"; }
-for controller in decoupled global; do
+for controller in decoupled global contralateral monolithic; do
   for f in fitness trajectories; do
     [ -s "$TMP/docs/figures/$controller-$f.png" ] || fail "missing $controller-$f.png"
   done
@@ -22,7 +22,8 @@ done
 grep -q "## Side by side" "$TMP/REPRODUCTION.md" || fail "report has no side-by-side table"
 grep -q "runs that walk stably" "$TMP/REPRODUCTION.md" || fail "report has no stability row"
 grep -q "## Robustness" "$TMP/REPRODUCTION.md" || fail "report has no robustness table"
-[ "$(grep -cE '^\| (decoupled|global) \| \[' "$TMP/REPRODUCTION.md")" -eq 4 ] || fail "report should list 4 runs"
+[ "$(grep -cE '^\| (decoupled|global|contralateral|monolithic) \| \[' "$TMP/REPRODUCTION.md")" -eq 8 ] ||
+  fail "report should list 8 runs"
 # Interrupted and run again, it resumes: nothing is redone, the report is the same.
 cp "$TMP/REPRODUCTION.md" "$TMP/first.md"
 /usr/bin/python3 "$top/tools/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
