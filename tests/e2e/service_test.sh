@@ -119,7 +119,7 @@ same_results "$TMP/full" "$TMP/hang"
 # knows) or after it reconnected (as an unrequested result); either way ignored and counted.
 held=$(grep -o "lost (heartbeat timeout): [0-9]* evaluations re-queued" "$TMP/hang.log" | head -1 | awk '{print $4}')
 if [ "${held:-0}" -gt 0 ]; then
-  grep -qE "ignored a late or unrequested result|result from a peer that has not said hello" "$TMP/hang.log" \
+  grep -qE "ignored a late or unrequested result|result(_batch)? from a peer that has not said hello" "$TMP/hang.log" \
     || fail "the hung worker's $held late results were not seen and ignored"
   grep -qE "late results: [1-9]|unknown workers: [1-9]" "$TMP/hang.log" || fail "late results not counted"
 fi
