@@ -78,8 +78,8 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
       std::size_t n = 4;
       if (controller_ == Controller::kGlobal) {
         in[4] = std::min(std::abs(state.heading_rad), model_->config.twist_limit_rad);
-        in[5] = state.waist.x;
-        in[6] = state.foot[i].x;
+        in[5] = model_->config.global_position_gain * state.waist.x;
+        in[6] = model_->config.global_position_gain * state.foot[i].x;
         n = 7;
       }
       const RhythmGenerator::Outputs o = (*legs_)[i].step(std::span<const double>(in.data(), n),

@@ -117,6 +117,7 @@ void ModelConfig::validate() const {
   require_range("max_contacts_per_geom", max_contacts_per_geom, 1, 16);
   require_range("initial_command_steps", initial_command_steps, 0, 100000);
   require_range("weight_scale", weight_scale, 0.0, 1e3);
+  require_range("global_position_gain", global_position_gain, 0.0, 1e3);
   require_range("twist_limit_rad", twist_limit_rad, 0.0, pi);
   require_range("airborne_steps_limit", airborne_steps_limit, 1, 100000);
   require_range("fall_height_fraction", fall_height_fraction, 0.0, 2.0);

@@ -77,6 +77,9 @@ struct ModelConfig {
   int initial_command_steps = 10;
   // Genes are used as weights times this factor.
   double weight_scale = 1.0;
+  // Global sensing's waist and foot sagittal positions (Sec. 3.2: "proportional to position
+  // without further normalization"; the constant is not given) enter the networks times this.
+  double global_position_gain = 1.0;
   // Waist turned further than this from its initial heading: "twisted".
   double twist_limit_rad = 0.9;
   // Both feet off the ground for this many consecutive steps: "running".

@@ -42,6 +42,8 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("max_contacts_per_geom", config.max_contacts_per_geom, "contact points per geom and step");
   visit("initial_command_steps", config.initial_command_steps, "steps driven by the initial commands");
   visit("weight_scale", config.weight_scale, "network weight = gene x this");
+  visit("global_position_gain", config.global_position_gain,
+        "global sensing: waist and foot sagittal positions enter the networks times this");
   visit("twist_limit_rad", config.twist_limit_rad, "heading change that ends an evaluation (twisted)");
   visit("airborne_steps_limit", config.airborne_steps_limit, "consecutive both-feet-off steps that end it (running)");
   visit("fall_height_fraction", config.fall_height_fraction, "fell: waist below this x initial knee height");
