@@ -9,12 +9,19 @@
 
 namespace bipedevo {
 
-inline std::string digest_hex(std::string_view text) {
-  std::uint64_t hash = 1469598103934665603ull;
-  for (unsigned char c : text) {
+inline constexpr std::uint64_t kFnv1aOffset = 1469598103934665603ull;
+
+// FNV-1a continued over more bytes: fnv1a(fnv1a(kFnv1aOffset, a), b) == fnv1a(kFnv1aOffset, a + b).
+inline std::uint64_t fnv1a(std::uint64_t hash, std::string_view bytes) {
+  for (unsigned char c : bytes) {
     hash ^= c;
     hash *= 1099511628211ull;
   }
+  return hash;
+}
+
+inline std::string digest_hex(std::string_view text) {
+  const std::uint64_t hash = fnv1a(kFnv1aOffset, text);
   char buffer[17];
   std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
   return buffer;

@@ -7,7 +7,9 @@
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
-#include <vector>
+
+#include "common/digest.h"
+#include "common/genome.h"
 
 namespace bipedevo {
 namespace {
@@ -18,15 +20,6 @@ constexpr std::string_view kMagic = "bipedevo-fitness-cache-1\n";
 
 std::size_t entry_bytes(int genome_length) { return static_cast<std::size_t>(genome_length) + 8 + 4 + 1; }
 
-std::uint64_t fnv(std::uint64_t hash, std::string_view bytes) {
-  for (unsigned char c : bytes) {
-    hash ^= c;
-    hash *= 1099511628211ull;
-  }
-  return hash;
-}
-constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
-
 std::runtime_error fail(const std::filesystem::path& path, const std::string& why) {
   return std::runtime_error("fitness cache " + path.string() + ": " + why);
 }
@@ -35,7 +28,7 @@ std::runtime_error fail(const std::filesystem::path& path, const std::string& wh
 
 FitnessCache::FitnessCache(std::filesystem::path path, int genome_length)
     : path_(std::move(path)), genome_length_(genome_length) {
-  mark_.digest = kFnvOffset;
+  mark_.digest = kFnv1aOffset;
   std::ofstream out(path_, std::ios::binary | std::ios::trunc);
   out << kMagic;
   if (!out) throw fail(path_, std::string("cannot write: ") + std::strerror(errno));
@@ -52,12 +45,12 @@ FitnessCache::FitnessCache(std::filesystem::path path, int genome_length, const 
   if (!in || magic != kMagic) throw fail(path_, "not a bipedevo fitness cache");
   const std::size_t size = entry_bytes(genome_length_);
   std::string entry(size, '\0');
-  mark_.digest = kFnvOffset;
+  mark_.digest = kFnv1aOffset;
   for (std::uint64_t n = 0; n < mark.entries; ++n) {
     in.read(entry.data(), static_cast<std::streamsize>(size));
     if (!in) throw fail(path_, "truncated: " + std::to_string(n) + " entries, the checkpoint says " +
                                    std::to_string(mark.entries));
-    mark_.digest = fnv(mark_.digest, entry);
+    mark_.digest = fnv1a(mark_.digest, entry);
     EvaluationResult result;
     const char* p = entry.data() + genome_length_;
     std::memcpy(&result.fitness, p, 8);
@@ -92,9 +85,8 @@ std::optional<std::string> FitnessCache::key(std::span<const double> genes) cons
   std::string k(genes.size(), '\0');
   for (std::size_t i = 0; i < genes.size(); ++i) {
     // Only the exact double round_gene() makes of a hundredth: then equal keys mean equal genes.
-    const double rounded = std::round(genes[i] * 100.0);
-    if (!(std::abs(rounded) <= 100) || rounded / 100.0 != genes[i]) return std::nullopt;
-    k[i] = static_cast<char>(static_cast<signed char>(rounded));
+    if (!(std::abs(genes[i]) <= 1) || round_gene(genes[i]) != genes[i]) return std::nullopt;
+    k[i] = static_cast<char>(static_cast<signed char>(std::lround(genes[i] * 100.0)));
   }
   return k;
 }
@@ -125,7 +117,7 @@ FitnessCache::Mark FitnessCache::flush() {
       throw fail(path_, std::string("cannot write: ") + std::strerror(errno));
     }
     mark_.entries += pending_.size() / entry_bytes(genome_length_);
-    mark_.digest = fnv(mark_.digest, pending_);
+    mark_.digest = fnv1a(mark_.digest, pending_);
     pending_.clear();
   }
   return mark_;
