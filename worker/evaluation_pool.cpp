@@ -30,9 +30,11 @@ void EvaluationPool::submit(std::vector<PoolTask> tasks) {
   ready_.notify_all();
 }
 
-void EvaluationPool::clear_queue() {
+std::size_t EvaluationPool::clear_queue() {
   std::lock_guard lock(mutex_);
+  const std::size_t dropped = queue_.size();
   queue_.clear();
+  return dropped;
 }
 
 std::vector<wire::Result> EvaluationPool::take_results() {

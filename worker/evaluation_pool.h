@@ -37,7 +37,7 @@ class EvaluationPool {
 
   void submit(std::vector<PoolTask> tasks);
   // Drops tasks not yet started (the master will re-send what it still needs).
-  void clear_queue();
+  std::size_t clear_queue();  // returns how many queued tasks it dropped
   // The results finished since the last call.
   [[nodiscard]] std::vector<wire::Result> take_results();
 

@@ -115,7 +115,8 @@ class WorkerLoop {
     if (now - c.last_heard > std::chrono::milliseconds(config_.heartbeat_timeout_ms)) {
       log::get()->warn("master silent for {} ms; reconnecting in {} ms", config_.heartbeat_timeout_ms, c.backoff_ms);
       c.dealer.reset();
-      if (pool_) pool_->clear_queue();
+      const std::size_t dropped = pool_ ? pool_->clear_queue() : 0;
+      if (dropped > 0) log::get()->info("dropped {} queued evaluation(s) of the closed connection", dropped);
       c.reconnect_at = now + std::chrono::milliseconds(c.backoff_ms);
       c.backoff_ms = std::min(2 * c.backoff_ms, config_.reconnect_max_ms);
     }
@@ -205,6 +206,11 @@ class WorkerLoop {
     if (!pool_) return;
     std::vector<wire::Result> results = pool_->take_results();
     evaluations_ += results.size();
+    if (!results.empty() && !connections_.front().dealer) {
+      // The master re-sends what it leased to a connection it stopped hearing from.
+      log::get()->info("discarded {} result(s) finished while disconnected from the master", results.size());
+      return;
+    }
     // One connection when evaluating for real (WorkerConfig::validate).
     send_results(connections_.front(), results);
   }

@@ -96,7 +96,7 @@ pass "SIGTERM stops an in-process run too; it resumes identically"
 
 # 5. A worker killed (SIGKILL) mid-run: its work is re-sent; results unchanged.
 start_worker wk1 "ipc://$TMP/kill.ipc"; victim=$LAST_PID; start_worker wk2 "ipc://$TMP/kill.ipc"
-master_bg "$TMP/wkill" "ipc://$TMP/kill.ipc" "$TMP/wkill.log" --generations 20 "${LONGER_GA[@]}"
+master_bg "$TMP/wkill" "ipc://$TMP/kill.ipc" "$TMP/wkill.log" --generations 20 "${LONGER_GA[@]}" --min-workers 2
 run=$BG_PID
 wait_for rows_at_least "$TMP/wkill/stats.csv" 3 || fail "no progress"
 kill -9 "$victim"
@@ -105,9 +105,9 @@ same_results "$TMP/full" "$TMP/wkill"
 grep -qE "lost \((heartbeat timeout|unreachable)\)" "$TMP/wkill.log" || fail "the master never noticed the killed worker"
 pass "a worker killed mid-run loses no genome: identical results"
 # 6. A worker that hangs (SIGSTOP) is dropped after the heartbeat timeout and its work re-sent;
-#    resumed (SIGCONT), it sends late, duplicate results, which are ignored; results unchanged.
+#    resumed (SIGCONT), its late, duplicate results are ignored (or it drops them); results unchanged.
 start_worker wh1 "ipc://$TMP/hang.ipc"; hung=$LAST_PID; start_worker wh2 "ipc://$TMP/hang.ipc"
-master_bg "$TMP/hang" "ipc://$TMP/hang.ipc" "$TMP/hang.log" --generations 20 "${LONGER_GA[@]}" --log-level debug
+master_bg "$TMP/hang" "ipc://$TMP/hang.ipc" "$TMP/hang.log" --generations 20 "${LONGER_GA[@]}" --min-workers 2 --log-level debug
 run=$BG_PID
 wait_for rows_at_least "$TMP/hang/stats.csv" 3 || fail "no progress"
 kill -STOP "$hung"
@@ -115,19 +115,23 @@ wait_for grep -q "lost (heartbeat timeout)" "$TMP/hang.log" || fail "the hung wo
 kill -CONT "$hung"
 wait "$run" || fail "run with a hung worker"
 same_results "$TMP/full" "$TMP/hang"
-# What it held when it froze comes back late: from its old connection (which the master no longer
-# knows) or after it reconnected (as an unrequested result); either way ignored and counted.
+# What it held when it froze either comes back late — from its old connection (which the master
+# no longer knows) or after it reconnected (as an unrequested result), ignored and counted — or
+# the worker, finding the master silent, drops it itself and says so. Which one is a race.
 held=$(grep -o "lost (heartbeat timeout): [0-9]* evaluations re-queued" "$TMP/hang.log" | head -1 | awk '{print $4}')
 if [ "${held:-0}" -gt 0 ]; then
-  grep -qE "ignored a late or unrequested result|result(_batch)? from a peer that has not said hello" "$TMP/hang.log" \
-    || fail "the hung worker's $held late results were not seen and ignored"
-  grep -qE "late results: [1-9]|unknown workers: [1-9]" "$TMP/hang.log" || fail "late results not counted"
+  if grep -qE "ignored a late or unrequested result|result(_batch)? from a peer that has not said hello" "$TMP/hang.log"; then
+    grep -qE "late results: [1-9]|unknown workers: [1-9]" "$TMP/hang.log" || fail "late results not counted"
+  else
+    grep -qE "discarded [0-9]+ result\(s\) finished while disconnected|dropped [0-9]+ queued evaluation" "$TMP/wh1.log" \
+      || fail "the hung worker's $held held evaluations were neither seen late by the master nor dropped by the worker"
+  fi
 fi
-pass "a hung worker (SIGSTOP) is dropped, its late results ignored and counted: identical results"
+pass "a hung worker (SIGSTOP) is dropped, its held work ignored when late or dropped by it: identical results"
 
 # 7. All workers gone for a while, then new ones join: the master waits, says so, carries on.
 start_worker wg1 "ipc://$TMP/gone.ipc"; g1=$LAST_PID; start_worker wg2 "ipc://$TMP/gone.ipc"; g2=$LAST_PID
-master_bg "$TMP/gone" "ipc://$TMP/gone.ipc" "$TMP/gone.log" --generations 20 "${LONGER_GA[@]}" --status-bind "ipc://$TMP/gone-status.ipc"
+master_bg "$TMP/gone" "ipc://$TMP/gone.ipc" "$TMP/gone.log" --generations 20 "${LONGER_GA[@]}" --min-workers 2 --status-bind "ipc://$TMP/gone-status.ipc"
 run=$BG_PID
 wait_for rows_at_least "$TMP/gone/stats.csv" 3 || fail "no progress"
 kill -9 "$g1" "$g2"
