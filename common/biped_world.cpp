@@ -176,15 +176,23 @@ BipedWorld::Leg BipedWorld::make_leg(Side side, dBodyID waist) {
   dJointSetUniversalParam(leg.hip, dParamHiStop2, pitch.max_rad);
   dJointSetUniversalParam(leg.hip, dParamBounce, c.stop_bounce);
   dJointSetUniversalParam(leg.hip, dParamBounce2, c.stop_bounce);
-  dJointSetUniversalParam(leg.hip, dParamFMax, c.torque_max);
-  dJointSetUniversalParam(leg.hip, dParamFMax2, c.torque_max);
   dJointSetHingeParam(leg.knee, dParamLoStop, knee_range.min_rad);
   dJointSetHingeParam(leg.knee, dParamHiStop, knee_range.max_rad);
   dJointSetHingeParam(leg.knee, dParamBounce, c.stop_bounce);
   dJointSetHingeParam(leg.knee, dParamFudgeFactor, c.stop_fudge_factor);
   dJointSetUniversalParam(leg.hip, dParamFudgeFactor, c.stop_fudge_factor);
   dJointSetUniversalParam(leg.hip, dParamFudgeFactor2, c.stop_fudge_factor);
+  dJointSetUniversalParam(leg.hip, dParamFMax, c.torque_max);
+  dJointSetUniversalParam(leg.hip, dParamFMax2, c.torque_max);
   dJointSetHingeParam(leg.knee, dParamFMax, c.torque_max);
+  if (c.actuator == Actuator::kCompliantMotor) {
+    // ODE then solves the motor row as J v_next = v_target - CFM x torque: torque = I (v_target -
+    // v_next), implicit, so stable even on the waist's tiny pitch inertia.
+    const double cfm = 1.0 / c.actuator_feedback_gain;
+    dJointSetUniversalParam(leg.hip, dParamCFM, cfm);
+    dJointSetUniversalParam(leg.hip, dParamCFM2, cfm);
+    dJointSetHingeParam(leg.knee, dParamCFM, cfm);
+  }
   return leg;
 }
 
@@ -211,7 +219,8 @@ void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
   for (Side side : kSides) {
     const Leg& leg = legs_[static_cast<int>(side)];
     const auto& t = targets[static_cast<int>(side)];
-    // Eq. (1): velocity proportional to the angle error; ODE caps the torque at FMax.
+    // Eq. (1): velocity proportional to the angle error; ODE caps the torque at FMax (and, for
+    // the compliant motor, makes it I times the velocity error).
     const auto& angle = now.angle_rad[static_cast<int>(side)];
     auto velocity = [&](LegJoint j) { return k * (t[static_cast<int>(j)] - angle[static_cast<int>(j)]); };
     dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));

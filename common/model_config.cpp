@@ -49,15 +49,9 @@ nlohmann::json field_to_json(const T& value) {
 
 template <typename T>
 void field_from_json(const nlohmann::json& j, const char* name, T& value) {
-  if constexpr (std::is_same_v<T, LimbReading>) {
+  if constexpr (std::is_enum_v<T>) {
     if (!j.is_string()) throw std::invalid_argument(std::string("model setting ") + name + " must be a string");
-    value = limb_reading_from_string(j.get<std::string>());
-  } else if constexpr (std::is_same_v<T, DistanceMeasure>) {
-    if (!j.is_string()) throw std::invalid_argument(std::string("model setting ") + name + " must be a string");
-    value = distance_measure_from_string(j.get<std::string>());
-  } else if constexpr (std::is_same_v<T, Solver>) {
-    if (!j.is_string()) throw std::invalid_argument(std::string("model setting ") + name + " must be a string");
-    value = solver_from_string(j.get<std::string>());
+    from_string(j.get<std::string>(), value);
   } else if constexpr (std::is_integral_v<T>) {
     if (!j.is_number_integer()) {
       throw std::invalid_argument(std::string("model setting ") + name + " must be an integer, got " + j.dump());
@@ -105,6 +99,7 @@ void ModelConfig::validate() const {
   require_range("stop_fudge_factor", stop_fudge_factor, 0.0, 1.0);
   require_range("motor_gain_per_s", motor_gain_per_s, 0.0, 1e4);
   require_range("torque_max", torque_max, 0.0, 1e7);
+  require_range("actuator_feedback_gain", actuator_feedback_gain, 1e-3, 1e9);
   require_range("gravity_ul_per_s2", gravity_ul_per_s2, 0.0, 1e3);
   require_range("time_step_s", time_step_s, 1e-5, 0.1);
   require_range("quickstep_iterations", quickstep_iterations, 1, 1000);
@@ -155,20 +150,45 @@ std::string to_string(DistanceMeasure measure) {
 }
 std::string to_string(Solver solver) { return solver == Solver::kQuickStep ? "quickstep" : "step"; }
 
-LimbReading limb_reading_from_string(const std::string& text) {
-  if (text == "socket_radii") return LimbReading::kSocketRadii;
-  if (text == "table1") return LimbReading::kTable1;
-  throw std::invalid_argument("limb_reading must be socket_radii or table1, got \"" + text + "\"");
+std::string to_string(Actuator actuator) {
+  return actuator == Actuator::kCompliantMotor ? "compliant_motor" : "velocity_motor";
 }
-DistanceMeasure distance_measure_from_string(const std::string& text) {
-  if (text == "com") return DistanceMeasure::kCentreOfMass;
-  if (text == "waist") return DistanceMeasure::kWaist;
-  throw std::invalid_argument("distance must be com or waist, got \"" + text + "\"");
+
+void from_string(const std::string& text, LimbReading& reading) {
+  if (text == "socket_radii") {
+    reading = LimbReading::kSocketRadii;
+  } else if (text == "table1") {
+    reading = LimbReading::kTable1;
+  } else {
+    throw std::invalid_argument("limb_reading must be socket_radii or table1, got \"" + text + "\"");
+  }
 }
-Solver solver_from_string(const std::string& text) {
-  if (text == "step") return Solver::kStep;
-  if (text == "quickstep") return Solver::kQuickStep;
-  throw std::invalid_argument("solver must be step or quickstep, got \"" + text + "\"");
+void from_string(const std::string& text, DistanceMeasure& measure) {
+  if (text == "com") {
+    measure = DistanceMeasure::kCentreOfMass;
+  } else if (text == "waist") {
+    measure = DistanceMeasure::kWaist;
+  } else {
+    throw std::invalid_argument("distance must be com or waist, got \"" + text + "\"");
+  }
+}
+void from_string(const std::string& text, Solver& solver) {
+  if (text == "step") {
+    solver = Solver::kStep;
+  } else if (text == "quickstep") {
+    solver = Solver::kQuickStep;
+  } else {
+    throw std::invalid_argument("solver must be step or quickstep, got \"" + text + "\"");
+  }
+}
+void from_string(const std::string& text, Actuator& actuator) {
+  if (text == "velocity_motor") {
+    actuator = Actuator::kVelocityMotor;
+  } else if (text == "compliant_motor") {
+    actuator = Actuator::kCompliantMotor;
+  } else {
+    throw std::invalid_argument("actuator must be velocity_motor or compliant_motor, got \"" + text + "\"");
+  }
 }
 
 }  // namespace bipedevo

@@ -27,6 +27,14 @@ enum class DistanceMeasure {
 // Which ODE stepper advances the world.
 enum class Solver { kStep, kQuickStep };
 
+// How Eq. (1) becomes a joint torque (docs/MODEL.md, "Actuators").
+enum class Actuator {
+  kVelocityMotor,   // ODE's joint motor: reaches k (theta_d - theta) within one step, |torque| <= max: default
+  // Eq. (1) with a finite feedback gain I: torque I (k (theta_d - theta) - omega), |torque| <=
+  // max, solved implicitly by ODE as the motor's constraint force mixing 1/I.
+  kCompliantMotor,
+};
+
 struct ModelConfig {
   // --- Body (Table 1); lengths in ul, masses in um. ---
   LimbReading limb_reading = LimbReading::kSocketRadii;
@@ -58,6 +66,9 @@ struct ModelConfig {
   // --- Actuators, Eq. (1): target velocity = motor_gain * (theta_d - theta), |torque| <= max.
   double motor_gain_per_s = 3.0;
   double torque_max = 150.0;
+  Actuator actuator = Actuator::kVelocityMotor;
+  // Eq. (1)'s feedback gain I, um ul^2/s (used by the compliant_motor actuator only).
+  double actuator_feedback_gain = 100.0;
 
   // --- World and contact. ---
   double gravity_ul_per_s2 = 9.8;
@@ -111,8 +122,11 @@ void from_json(const nlohmann::json& j, ModelConfig& config);
 [[nodiscard]] std::string to_string(LimbReading reading);
 [[nodiscard]] std::string to_string(DistanceMeasure measure);
 [[nodiscard]] std::string to_string(Solver solver);
-LimbReading limb_reading_from_string(const std::string& text);
-DistanceMeasure distance_measure_from_string(const std::string& text);
-Solver solver_from_string(const std::string& text);
+[[nodiscard]] std::string to_string(Actuator actuator);
+// Parse a setting's name back (throws std::invalid_argument naming the setting and its choices).
+void from_string(const std::string& text, LimbReading& reading);
+void from_string(const std::string& text, DistanceMeasure& measure);
+void from_string(const std::string& text, Solver& solver);
+void from_string(const std::string& text, Actuator& actuator);
 
 }  // namespace bipedevo

@@ -29,6 +29,8 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("stop_fudge_factor", config.stop_fudge_factor, "ODE fudge factor of a motor on a stop");
   visit("motor_gain_per_s", config.motor_gain_per_s, "Eq. (1) gain k: target velocity k (theta_d - theta)");
   visit("torque_max", config.torque_max, "Eq. (1) torque ceiling, um ul^2/s^2");
+  visit("actuator", config.actuator, "Eq. (1) as velocity_motor (ODE motor) or compliant_motor (finite gain I)");
+  visit("actuator_feedback_gain", config.actuator_feedback_gain, "Eq. (1) feedback gain I of compliant_motor, um ul^2/s");
   visit("gravity_ul_per_s2", config.gravity_ul_per_s2, "gravity");
   visit("time_step_s", config.time_step_s, "simulation time step");
   visit("solver", config.solver, "ODE stepper: step or quickstep");

@@ -36,12 +36,13 @@ std::vector<CLI::Option*> add_model_options(CLI::App& app, ModelConfig& config) 
     const std::string flag = flag_name(name);
     const std::string description = std::string(help) + " (default " + default_text(field) + ")";
     CLI::Option* option = nullptr;
-    if constexpr (std::is_same_v<T, LimbReading>) {
-      option = add_parsed_option(app, flag, field, limb_reading_from_string, description);
-    } else if constexpr (std::is_same_v<T, DistanceMeasure>) {
-      option = add_parsed_option(app, flag, field, distance_measure_from_string, description);
-    } else if constexpr (std::is_same_v<T, Solver>) {
-      option = add_parsed_option(app, flag, field, solver_from_string, description);
+    if constexpr (std::is_enum_v<T>) {
+      const auto parse = [](const std::string& text) {
+        T value{};
+        from_string(text, value);
+        return value;
+      };
+      option = add_parsed_option(app, flag, field, parse, description);
     } else {
       option = app.add_option(flag, field, description);
     }

@@ -77,6 +77,45 @@ TEST(Biped, JointsStayWithinTheirStopsWhenCommandedBeyondThem) {
   }
 }
 
+// A knee bend commanded on a standing biped: how far the knee has gone after `steps`.
+double knee_after(const ModelConfig& config, int steps) {
+  const BipedModel model = BipedModel::build(config, kMidMorphology);
+  FixedCommands bend;
+  bend.targets[0][static_cast<int>(LegJoint::kKnee)] = -0.5;
+  bend.targets[1][static_cast<int>(LegJoint::kKnee)] = -0.5;
+  Recorder trace;
+  simulate(model, bend, steps, &trace);
+  return trace.rows.back().state.angle_rad[0][static_cast<int>(LegJoint::kKnee)];
+}
+
+TEST(Biped, CompliantMotorWithGainOneOverTheWorldCfmIsTheVelocityMotor) {
+  // ODE's motor rows take the world's CFM unless told otherwise: the default actuator is the
+  // compliant one with I = 1 / world_cfm.
+  ModelConfig same;
+  same.actuator = Actuator::kCompliantMotor;
+  same.actuator_feedback_gain = 1.0 / same.world_cfm;
+  EXPECT_DOUBLE_EQ(knee_after(same, 200), knee_after(ModelConfig{}, 200));
+  ModelConfig stiffer = same;
+  stiffer.actuator_feedback_gain = 1e9;
+  EXPECT_NEAR(knee_after(stiffer, 60), knee_after(ModelConfig{}, 60), 1e-3);
+}
+
+TEST(Biped, CompliantMotorWithALowGainTracksMoreSlowly) {
+  ModelConfig soft;
+  soft.actuator = Actuator::kCompliantMotor;
+  soft.actuator_feedback_gain = 10.0;
+  const double motor = knee_after(ModelConfig{}, 60), compliant = knee_after(soft, 60);
+  EXPECT_LT(motor, -0.1);               // the velocity motor has bent the knee
+  EXPECT_GT(compliant, motor + 0.02);    // the compliant one lags behind it
+  EXPECT_LT(compliant, -0.005);         // but moves the same way
+  // It still stands on neutral commands.
+  const BipedModel model = BipedModel::build(soft, kMidMorphology);
+  FixedCommands neutral;
+  const EvaluationResult result = simulate(model, neutral, 2000, nullptr);
+  EXPECT_EQ(result.stop, StopReason::kCompleted);
+  EXPECT_LT(std::abs(result.fitness), 0.05);
+}
+
 TEST(Biped, ToppledBipedEndsWithFell) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
   FixedCommands neutral;

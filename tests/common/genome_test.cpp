@@ -123,6 +123,21 @@ TEST(ModelConfig, ValidationQuotesTheValueAndTheRange) {
   EXPECT_THAT(error_of([&] { config.validate(); }), HasSubstr("time_step_s must be in [1e-05, 0.1], got 0.5"));
 }
 
+TEST(ModelConfig, ActuatorRoundTripsThroughJsonAndNamesItsChoices) {
+  ModelConfig config;
+  config.actuator = Actuator::kCompliantMotor;
+  config.actuator_feedback_gain = 60;
+  const nlohmann::json j = config;
+  EXPECT_EQ(j.at("actuator"), "compliant_motor");
+  EXPECT_EQ(j.get<ModelConfig>(), config);
+  nlohmann::json bad = j;
+  bad["actuator"] = "hydraulic";
+  EXPECT_THAT(error_of([&] { (void)bad.get<ModelConfig>(); }),
+              HasSubstr("actuator must be velocity_motor or compliant_motor, got \"hydraulic\""));
+  config.actuator_feedback_gain = 0;
+  EXPECT_THAT(error_of([&] { config.validate(); }), HasSubstr("actuator_feedback_gain must be in"));
+}
+
 TEST(ModelConfig, FingerprintChangesWithAnySetting) {
   ModelConfig a, b;
   EXPECT_EQ(settings_fingerprint(a), settings_fingerprint(b));
