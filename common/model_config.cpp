@@ -1,11 +1,13 @@
 #include "common/model_config.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -142,53 +144,53 @@ std::string settings_fingerprint(const ModelConfig& config) {
   return digest_hex(nlohmann::json(config).dump());
 }
 
-std::string to_string(LimbReading reading) {
-  return reading == LimbReading::kTable1 ? "table1" : "socket_radii";
-}
-std::string to_string(DistanceMeasure measure) {
-  return measure == DistanceMeasure::kWaist ? "waist" : "com";
-}
-std::string to_string(Solver solver) { return solver == Solver::kQuickStep ? "quickstep" : "step"; }
+namespace {
 
-std::string to_string(Actuator actuator) {
-  return actuator == Actuator::kCompliantMotor ? "compliant_motor" : "velocity_motor";
+// Each enum setting's names, in one table per type, for both directions.
+template <typename E>
+struct Choices {
+  const char* setting;
+  std::array<std::pair<E, const char*>, 2> names;
+};
+constexpr Choices<LimbReading> kLimbReadings{
+    "limb_reading", {{{LimbReading::kSocketRadii, "socket_radii"}, {LimbReading::kTable1, "table1"}}}};
+constexpr Choices<DistanceMeasure> kDistances{
+    "distance", {{{DistanceMeasure::kCentreOfMass, "com"}, {DistanceMeasure::kWaist, "waist"}}}};
+constexpr Choices<Solver> kSolvers{"solver", {{{Solver::kStep, "step"}, {Solver::kQuickStep, "quickstep"}}}};
+constexpr Choices<Actuator> kActuators{
+    "actuator", {{{Actuator::kVelocityMotor, "velocity_motor"}, {Actuator::kCompliantMotor, "compliant_motor"}}}};
+
+template <typename E>
+std::string name_of(const Choices<E>& choices, E value) {
+  for (const auto& [e, name] : choices.names) {
+    if (e == value) return name;
+  }
+  throw std::logic_error(std::string("unnamed ") + choices.setting + " value");
 }
 
-void from_string(const std::string& text, LimbReading& reading) {
-  if (text == "socket_radii") {
-    reading = LimbReading::kSocketRadii;
-  } else if (text == "table1") {
-    reading = LimbReading::kTable1;
-  } else {
-    throw std::invalid_argument("limb_reading must be socket_radii or table1, got \"" + text + "\"");
+template <typename E>
+void parse_choice(const Choices<E>& choices, const std::string& text, E& value) {
+  std::string names;
+  for (const auto& [e, name] : choices.names) {
+    if (text == name) {
+      value = e;
+      return;
+    }
+    names += names.empty() ? name : std::string(" or ") + name;
   }
+  throw std::invalid_argument(std::string(choices.setting) + " must be " + names + ", got \"" + text + "\"");
 }
-void from_string(const std::string& text, DistanceMeasure& measure) {
-  if (text == "com") {
-    measure = DistanceMeasure::kCentreOfMass;
-  } else if (text == "waist") {
-    measure = DistanceMeasure::kWaist;
-  } else {
-    throw std::invalid_argument("distance must be com or waist, got \"" + text + "\"");
-  }
-}
-void from_string(const std::string& text, Solver& solver) {
-  if (text == "step") {
-    solver = Solver::kStep;
-  } else if (text == "quickstep") {
-    solver = Solver::kQuickStep;
-  } else {
-    throw std::invalid_argument("solver must be step or quickstep, got \"" + text + "\"");
-  }
-}
-void from_string(const std::string& text, Actuator& actuator) {
-  if (text == "velocity_motor") {
-    actuator = Actuator::kVelocityMotor;
-  } else if (text == "compliant_motor") {
-    actuator = Actuator::kCompliantMotor;
-  } else {
-    throw std::invalid_argument("actuator must be velocity_motor or compliant_motor, got \"" + text + "\"");
-  }
-}
+
+}  // namespace
+
+std::string to_string(LimbReading reading) { return name_of(kLimbReadings, reading); }
+std::string to_string(DistanceMeasure measure) { return name_of(kDistances, measure); }
+std::string to_string(Solver solver) { return name_of(kSolvers, solver); }
+std::string to_string(Actuator actuator) { return name_of(kActuators, actuator); }
+
+void from_string(const std::string& text, LimbReading& reading) { parse_choice(kLimbReadings, text, reading); }
+void from_string(const std::string& text, DistanceMeasure& measure) { parse_choice(kDistances, text, measure); }
+void from_string(const std::string& text, Solver& solver) { parse_choice(kSolvers, text, solver); }
+void from_string(const std::string& text, Actuator& actuator) { parse_choice(kActuators, text, actuator); }
 
 }  // namespace bipedevo
