@@ -140,8 +140,16 @@ void from_json(const nlohmann::json& j, ModelConfig& config) {
 }
 
 std::string settings_fingerprint(const ModelConfig& config) {
-  // Over the canonical JSON text (keys sorted, doubles printed round-trip exact).
-  return digest_hex(nlohmann::json(config).dump());
+  // Over the canonical JSON text (keys sorted, doubles printed round-trip exact) of the settings
+  // that differ from the defaults: a parameter added later at a default that keeps the old
+  // behaviour leaves every earlier fingerprint, and so every earlier run's resume, as it was.
+  const ModelConfig defaults;
+  const nlohmann::json all = config, reference = defaults;
+  nlohmann::json changed = nlohmann::json::object();
+  for (const auto& [key, value] : all.items()) {
+    if (value != reference.at(key)) changed[key] = value;
+  }
+  return digest_hex(changed.dump());
 }
 
 namespace {

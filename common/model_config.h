@@ -116,7 +116,8 @@ struct ModelConfig {
 void to_json(nlohmann::json& j, const ModelConfig& config);
 void from_json(const nlohmann::json& j, ModelConfig& config);
 
-// A short stable digest of the settings (hex), recorded with every result and genome file.
+// A short stable digest of the settings (hex), recorded with every result and genome file; over
+// the settings that differ from ModelConfig{}, so adding a defaulted parameter changes no digest.
 [[nodiscard]] std::string settings_fingerprint(const ModelConfig& config);
 
 [[nodiscard]] std::string to_string(LimbReading reading);

@@ -172,6 +172,7 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
 std::string results_fingerprint(const MasterConfig& config) {
   nlohmann::json j = results_json(config);
   j["ga"].erase("generations");  // a run may be resumed with more generations
+  j.erase("model");                // named by settings_fingerprint, which ignores defaulted additions
   return digest_hex(j.dump());
 }
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/biped_model.h"
+#include "common/digest.h"
 
 namespace bipedevo {
 namespace {
@@ -143,6 +144,17 @@ TEST(ModelConfig, FingerprintChangesWithAnySetting) {
   EXPECT_EQ(settings_fingerprint(a), settings_fingerprint(b));
   b.friction_mu = 0.9;
   EXPECT_NE(settings_fingerprint(a), settings_fingerprint(b));
+}
+
+TEST(ModelConfig, FingerprintNamesOnlyTheSettingsThatDifferFromTheDefaults) {
+  // So a parameter added later at a default that keeps the old behaviour (as `actuator` was)
+  // leaves the fingerprints an older binary wrote, and so the resume of its runs, valid.
+  ModelConfig config;
+  EXPECT_EQ(settings_fingerprint(config), digest_hex("{}"));
+  config.friction_mu = 0.9;
+  EXPECT_EQ(settings_fingerprint(config), digest_hex(R"({"friction_mu":0.9})"));
+  config.actuator = Actuator::kCompliantMotor;
+  EXPECT_EQ(settings_fingerprint(config), digest_hex(R"({"actuator":"compliant_motor","friction_mu":0.9})"));
 }
 
 }  // namespace
