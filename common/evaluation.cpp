@@ -1,5 +1,6 @@
 #include "common/evaluation.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,13 +72,19 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
     for (Side side : kSides) {
       const int i = static_cast<int>(side);
       // Inputs: hip roll, hip pitch, knee (scaled to [-1, 1]), foot contact (+1 / -1), and
-      // with global sensing: waist orientation in [0, 0.9], waist and own foot sagittal position.
+      // with global sensing: waist orientation (heading_input), waist and own foot sagittal position.
       std::array<double, 7> in{};
       for (LegJoint joint : kLegJoints) in[static_cast<int>(joint)] = unit_angle(i, joint);
       in[3] = state.contact[i] ? 1.0 : -1.0;
       std::size_t n = 4;
       if (controller_ == Controller::kGlobal) {
-        in[4] = std::min(std::abs(state.heading_rad), model_->config.twist_limit_rad);
+        const double limit = model_->config.twist_limit_rad;
+        if (model_->config.heading_input == HeadingInput::kMirrored) {
+          const double towards_own_side = BipedModel::lateral_sign(side) * state.heading_rad;  // + = left turn
+          in[4] = std::clamp(towards_own_side, -limit, limit);
+        } else {
+          in[4] = std::min(std::abs(state.heading_rad), limit);
+        }
         in[5] = model_->config.global_position_gain * state.waist.x;
         in[6] = model_->config.global_position_gain * state.foot[i].x;
         n = 7;

@@ -167,6 +167,8 @@ constexpr Choices<DistanceMeasure> kDistances{
 constexpr Choices<Solver> kSolvers{"solver", {{{Solver::kStep, "step"}, {Solver::kQuickStep, "quickstep"}}}};
 constexpr Choices<Actuator> kActuators{
     "actuator", {{{Actuator::kVelocityMotor, "velocity_motor"}, {Actuator::kCompliantMotor, "compliant_motor"}}}};
+constexpr Choices<HeadingInput> kHeadingInputs{
+    "heading_input", {{{HeadingInput::kMagnitude, "magnitude"}, {HeadingInput::kMirrored, "mirrored"}}}};
 
 template <typename E>
 std::string name_of(const Choices<E>& choices, E value) {
@@ -195,10 +197,12 @@ std::string to_string(LimbReading reading) { return name_of(kLimbReadings, readi
 std::string to_string(DistanceMeasure measure) { return name_of(kDistances, measure); }
 std::string to_string(Solver solver) { return name_of(kSolvers, solver); }
 std::string to_string(Actuator actuator) { return name_of(kActuators, actuator); }
+std::string to_string(HeadingInput input) { return name_of(kHeadingInputs, input); }
 
 void from_string(const std::string& text, LimbReading& reading) { parse_choice(kLimbReadings, text, reading); }
 void from_string(const std::string& text, DistanceMeasure& measure) { parse_choice(kDistances, text, measure); }
 void from_string(const std::string& text, Solver& solver) { parse_choice(kSolvers, text, solver); }
 void from_string(const std::string& text, Actuator& actuator) { parse_choice(kActuators, text, actuator); }
+void from_string(const std::string& text, HeadingInput& input) { parse_choice(kHeadingInputs, text, input); }
 
 }  // namespace bipedevo

@@ -35,6 +35,14 @@ enum class Actuator {
   kCompliantMotor,
 };
 
+// What global sensing's waist-orientation input (WO, Sec. 3.2) tells each leg's network.
+enum class HeadingInput {
+  kMagnitude,  // |heading| clamped to [0, twist limit], the same for both legs (Sec. 3.2's range): default
+  // The heading as a turn towards the leg's own side, clamped to +-twist limit: +h for the left
+  // network, -h for the right, so a veer is something the identical networks can correct.
+  kMirrored,
+};
+
 struct ModelConfig {
   // --- Body (Table 1); lengths in ul, masses in um. ---
   LimbReading limb_reading = LimbReading::kSocketRadii;
@@ -91,6 +99,7 @@ struct ModelConfig {
   // Global sensing's waist and foot sagittal positions (Sec. 3.2: "proportional to position
   // without further normalization"; the constant is not given) enter the networks times this.
   double global_position_gain = 1.0;
+  HeadingInput heading_input = HeadingInput::kMagnitude;
   // Waist turned further than this from its initial heading: "twisted".
   double twist_limit_rad = 0.9;
   // Both feet off the ground for this many consecutive steps: "running".
@@ -124,10 +133,12 @@ void from_json(const nlohmann::json& j, ModelConfig& config);
 [[nodiscard]] std::string to_string(DistanceMeasure measure);
 [[nodiscard]] std::string to_string(Solver solver);
 [[nodiscard]] std::string to_string(Actuator actuator);
+[[nodiscard]] std::string to_string(HeadingInput input);
 // Parse a setting's name back (throws std::invalid_argument naming the setting and its choices).
 void from_string(const std::string& text, LimbReading& reading);
 void from_string(const std::string& text, DistanceMeasure& measure);
 void from_string(const std::string& text, Solver& solver);
 void from_string(const std::string& text, Actuator& actuator);
+void from_string(const std::string& text, HeadingInput& input);
 
 }  // namespace bipedevo

@@ -46,6 +46,8 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("weight_scale", config.weight_scale, "network weight = gene x this");
   visit("global_position_gain", config.global_position_gain,
         "global sensing: waist and foot sagittal positions enter the networks times this");
+  visit("heading_input", config.heading_input,
+        "global sensing's orientation input: magnitude (|heading|, both legs) or mirrored (towards own side)");
   visit("twist_limit_rad", config.twist_limit_rad, "heading change that ends an evaluation (twisted)");
   visit("airborne_steps_limit", config.airborne_steps_limit, "consecutive both-feet-off steps that end it (running)");
   visit("fall_height_fraction", config.fall_height_fraction, "fell: waist below this x initial knee height");

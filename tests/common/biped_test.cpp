@@ -162,42 +162,74 @@ TEST(Biped, BlownUpSimulationIsUnstableNotACrash) {
 }
 
 // A genome with varied weights whose evaluation survives a few hundred steps.
-std::vector<double> test_genome() {
-  std::vector<double> genes(60);
+std::vector<double> test_genome(std::size_t length = 60) {
+  std::vector<double> genes(length);
   for (std::size_t i = 0; i < genes.size(); ++i) genes[i] = round_gene(std::sin(1.7 * static_cast<double>(i) + 0.3) * 0.8);
   return genes;
 }
 
-TEST(Biped, MirroredInitialCommandsGiveAMirroredTrajectory) {
-  std::vector<double> genes = test_genome();
-  const int c = layout_for(Controller::kDecoupled).initial_commands_offset();
+// Mirrored initial commands must give the mirror-image walk for every controller that keeps the
+// paper's bilateral symmetry, global sensing with either heading input among them (a heading fed
+// to both legs with the same sign would break it).
+void expect_mirrored_trajectory(Controller controller, const ModelConfig& config) {
+  const GenomeLayout layout = layout_for(controller);
+  std::vector<double> genes = test_genome(static_cast<std::size_t>(layout.genes()));
+  const int c = layout.initial_commands_offset();
   // Give the left leg a distinct start: knee, roll, pitch = -0.4, 0.6, 0.3; right = 0.9, -0.2, 0.1.
   const std::array<double, 6> start{-0.4, 0.6, 0.3, 0.1, -0.2, 0.9};
   std::copy(start.begin(), start.end(), genes.begin() + c);
   std::vector<double> mirrored = genes;
   std::reverse(mirrored.begin() + c, mirrored.begin() + c + 6);  // the paper's order is symmetric
 
-  ModelConfig config;
   Recorder a, b;
   const int steps = 300;
-  const EvaluationResult ra = evaluate_genome(genes, Controller::kDecoupled, config, steps, &a);
-  const EvaluationResult rb = evaluate_genome(mirrored, Controller::kDecoupled, config, steps, &b);
+  const EvaluationResult ra = evaluate_genome(genes, controller, config, steps, &a);
+  const EvaluationResult rb = evaluate_genome(mirrored, controller, config, steps, &b);
   EXPECT_EQ(ra.steps, rb.steps);
   EXPECT_EQ(ra.stop, rb.stop);
   EXPECT_NEAR(ra.fitness, rb.fitness, 1e-6);
   ASSERT_EQ(a.rows.size(), b.rows.size());
-  double max_lateral = 0;
+  double max_lateral = 0, max_heading = 0;
   for (std::size_t i = 0; i < a.rows.size(); ++i) {
     const BipedState& sa = a.rows[i].state;
     const BipedState& sb = b.rows[i].state;
-    EXPECT_NEAR(sa.waist.x, sb.waist.x, 1e-6) << "step " << i;
-    EXPECT_NEAR(sa.waist.y, -sb.waist.y, 1e-6) << "step " << i;
-    EXPECT_NEAR(sa.heading_rad, -sb.heading_rad, 1e-6) << "step " << i;
-    EXPECT_NEAR(sa.angle_rad[0][1], sb.angle_rad[1][1], 1e-6) << "step " << i;
-    EXPECT_EQ(sa.contact[0], sb.contact[1]) << "step " << i;
+    ASSERT_NEAR(sa.waist.x, sb.waist.x, 1e-6) << "step " << i;
+    ASSERT_NEAR(sa.waist.y, -sb.waist.y, 1e-6) << "step " << i;
+    ASSERT_NEAR(sa.heading_rad, -sb.heading_rad, 1e-6) << "step " << i;
+    ASSERT_NEAR(sa.angle_rad[0][1], sb.angle_rad[1][1], 1e-6) << "step " << i;
+    ASSERT_EQ(sa.contact[0], sb.contact[1]) << "step " << i;
     max_lateral = std::max(max_lateral, std::abs(sa.waist.y));
+    max_heading = std::max(max_heading, std::abs(sa.heading_rad));
   }
   EXPECT_GT(max_lateral, 1e-3) << "the test genome must move sideways for the mirror to mean something";
+  if (controller == Controller::kGlobal) EXPECT_GT(max_heading, 1e-3) << "the heading input must be exercised";
+}
+
+TEST(Biped, MirroredInitialCommandsGiveAMirroredTrajectory) {
+  expect_mirrored_trajectory(Controller::kDecoupled, ModelConfig{});
+}
+
+TEST(Biped, GlobalSensingKeepsTheMirrorSymmetryWithEitherHeadingInput) {
+  ModelConfig config;
+  expect_mirrored_trajectory(Controller::kGlobal, config);
+  config.heading_input = HeadingInput::kMirrored;
+  expect_mirrored_trajectory(Controller::kGlobal, config);
+}
+
+// The mirrored heading input is a different input: same genome, another walk.
+TEST(Biped, MirroredHeadingInputChangesTheGlobalWalk) {
+  const GenomeLayout layout = layout_for(Controller::kGlobal);
+  std::vector<double> genes = test_genome(static_cast<std::size_t>(layout.genes()));
+  genes[static_cast<std::size_t>(layout.initial_commands_offset()) + 1] = 0.6;  // an asymmetric start
+  ModelConfig config;
+  Recorder a, b;
+  (void)evaluate_genome(genes, Controller::kGlobal, config, 300, &a);
+  config.heading_input = HeadingInput::kMirrored;
+  (void)evaluate_genome(genes, Controller::kGlobal, config, 300, &b);
+  ASSERT_FALSE(a.rows.empty());
+  ASSERT_FALSE(b.rows.empty());
+  const std::size_t n = std::min(a.rows.size(), b.rows.size()) - 1;
+  EXPECT_NE(a.rows[n].state.waist.y, b.rows[n].state.waist.y);
 }
 
 std::string read_file(const std::filesystem::path& path) {
