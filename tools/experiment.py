@@ -210,7 +210,7 @@ def report(data, args, wall_seconds, master_flags):
     lines.append("")
     lines += ["## Every run", "",
               f"| controller | seed | 2000-step fitness | {args.reeval_steps}-step fitness | ended | steps | "
-              "alternation | hip phase lag (deg) | straightness | lateral drift (ul) | cycle spread (rad) | "
+              "alternation, 2nd half (whole) | hip phase lag (deg) | straightness | lateral drift (ul) | cycle spread (rad) | "
               "walks stably | wall time (s) |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for controller, d in data.items():
@@ -221,7 +221,7 @@ def report(data, args, wall_seconds, master_flags):
             genome = rel(os.path.join(args.docs, f"{controller}-seed{e['seed']}", "best.json"))
             lines.append(f"| {controller} | [{e['seed']}]({genome}) | "
                          f"{e['best']['fitness']:.2f} | {e['result']['fitness']:.2f} | {e['result']['stop']} | "
-                         f"{e['result']['steps']} | {g['alternation']:.2f} | {lag} | {g['straightness']:.3f} | "
+                         f"{e['result']['steps']} | {g['alternation']:.2f} ({g['alternation_whole_trace']:.2f}) | {lag} | {g['straightness']:.3f} | "
                          f"{g['lateral_drift_ul']:.2f} | {spread} | {'yes' if g['walks_stably'] else 'no'} | "
                          f"{e['wall_seconds']:.0f} |")
     lines += ["", "Re-run any best biped: `build/worker/bipedevo-worker --eval docs/reproduction/<run>/best.json "

@@ -15,7 +15,7 @@ import math
 import sys
 
 # The criterion for "walks stably" (docs/MODEL.md): all of these over the evaluated trace.
-MIN_ALTERNATION = 0.8          # share of successive footfalls that switch foot
+MIN_ALTERNATION = 0.8          # share of successive footfalls in the second half that switch foot
 MIN_FOOTFALLS_PER_FOOT = 10    # in the second half of the trace
 MIN_PROGRESS_UL = 1.0          # forward waist progress over the second half
 MAX_CYCLE_SPREAD = 0.25        # mean joint-space distance (rad) between successive section returns
@@ -86,19 +86,30 @@ def phase_lag_degrees(a, b, period):
     return 360.0 * best_lag / period
 
 
+def alternation_of(events, first=0):
+    """Share of successive footfalls at or after row `first` that switch foot.
+
+    `events` are (row, "L" | "R") touchdowns in row order. Landings of both feet within
+    TOGETHER_STEPS are one two-footed landing, never a switch.
+    """
+    feet = []
+    for k, (i, foot) in enumerate(events):
+        together = any(abs(j - i) <= TOGETHER_STEPS and f != foot for j, f in events[max(0, k - 1):k + 2])
+        if i >= first:
+            feet.append("B" if together else foot)
+    switches = sum(1 for a, b in zip(feet, feet[1:]) if a != b and "B" not in (a, b))
+    return switches / (len(feet) - 1) if len(feet) > 1 else 0.0
+
+
 def analyse(columns, requested_steps=None):
     rows = len(columns["step"])
     dt = columns["time"][1] - columns["time"][0] if rows > 1 else 0.0
     half = rows // 2
     left, right = columns["left_contact"], columns["right_contact"]
     events = sorted([(i, "L") for i in touchdowns(left)] + [(i, "R") for i in touchdowns(right)])
-    # Landings of both feet within TOGETHER_STEPS are one two-footed landing ("B"), never a switch.
-    feet = []
-    for k, (i, foot) in enumerate(events):
-        together = any(abs(j - i) <= TOGETHER_STEPS and f != foot for j, f in events[max(0, k - 1):k + 2])
-        feet.append("B" if together else foot)
-    switches = sum(1 for a, b in zip(feet, feet[1:]) if a != b and "B" not in (a, b))
-    alternation = switches / (len(feet) - 1) if len(feet) > 1 else 0.0
+    # Steady state: the second half, as for every other measure of the criterion. The paper's own
+    # walkers settle "after a transient phase where the foot placement is irregular" (Sec. 5).
+    alternation = alternation_of(events, first=half)
 
     def foot_stats(name, contact):
         down = touchdowns(contact)
@@ -133,6 +144,7 @@ def analyse(columns, requested_steps=None):
         "completed": requested_steps is None or rows >= requested_steps,
         "footfalls": len(events),
         "alternation": alternation,
+        "alternation_whole_trace": alternation_of(events),
         "hip_pitch_period_s": period * dt if period else None,
         "hip_pitch_phase_lag_deg": lag,
         "left": foot_stats("left", left),

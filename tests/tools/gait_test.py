@@ -75,6 +75,25 @@ class Gait(unittest.TestCase):
         self.assertEqual(r["left"]["footfalls"], r["right"]["footfalls"])
         self.assertFalse(r["walks_stably"])
 
+    def test_an_irregular_start_that_settles_into_alternation_walks_stably(self):
+        # The first 800 of 2000 steps shuffle: the right foot taps twice for each left footfall.
+        shuffle_right = lambda i: 1.0 if (i % (PERIOD // 2)) < 15 else -1.0  # noqa: E731
+        c = trace(2000, left_down, lambda i: shuffle_right(i) if i < 800 else right_down(i),
+                  x=lambda i: 0.002 * i, y=lambda i: 0.0, pitch=swing)
+        r = gait.analyse(c, 2000)
+        self.assertLess(r["alternation_whole_trace"], 0.8)
+        self.assertEqual(r["alternation"], 1.0)
+        self.assertTrue(r["walks_stably"])
+
+    def test_alternation_that_decays_into_hopping_is_not_stable(self):
+        hop = lambda i: 1.0 if (i % PERIOD) < 30 else -1.0  # noqa: E731
+        c = trace(2000, left_down, lambda i: right_down(i) if i < 1000 else hop(i),
+                  x=lambda i: 0.002 * i, y=lambda i: 0.0, pitch=swing)
+        r = gait.analyse(c, 2000)
+        self.assertGreater(r["alternation_whole_trace"], 0.4)
+        self.assertEqual(r["alternation"], 0.0)
+        self.assertFalse(r["walks_stably"])
+
     def test_one_foot_stepping_alone_does_not_alternate(self):
         c = trace(2000, left_down, lambda i: 1.0, x=lambda i: 0.002 * i, y=lambda i: 0.0)
         r = gait.analyse(c, 2000)
