@@ -85,8 +85,14 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
         } else {
           in[4] = std::min(std::abs(state.heading_rad), limit);
         }
-        in[5] = model_->config.global_position_gain * state.waist.x;
-        in[6] = model_->config.global_position_gain * state.foot[i].x;
+        const double gain = model_->config.global_position_gain;
+        if (model_->config.global_position_frame == PositionFrame::kBody) {
+          in[5] = gain * (state.waist.x - 0.5 * (state.foot[0].x + state.foot[1].x));
+          in[6] = gain * (state.foot[i].x - state.waist.x);
+        } else {
+          in[5] = gain * state.waist.x;
+          in[6] = gain * state.foot[i].x;
+        }
         n = 7;
       }
       const RhythmGenerator::Outputs o = (*legs_)[i].step(std::span<const double>(in.data(), n),

@@ -169,6 +169,8 @@ constexpr Choices<Actuator> kActuators{
     "actuator", {{{Actuator::kVelocityMotor, "velocity_motor"}, {Actuator::kCompliantMotor, "compliant_motor"}}}};
 constexpr Choices<HeadingInput> kHeadingInputs{
     "heading_input", {{{HeadingInput::kMagnitude, "magnitude"}, {HeadingInput::kMirrored, "mirrored"}}}};
+constexpr Choices<PositionFrame> kPositionFrames{
+    "global_position_frame", {{{PositionFrame::kWorld, "world"}, {PositionFrame::kBody, "body"}}}};
 
 template <typename E>
 std::string name_of(const Choices<E>& choices, E value) {
@@ -198,11 +200,13 @@ std::string to_string(DistanceMeasure measure) { return name_of(kDistances, meas
 std::string to_string(Solver solver) { return name_of(kSolvers, solver); }
 std::string to_string(Actuator actuator) { return name_of(kActuators, actuator); }
 std::string to_string(HeadingInput input) { return name_of(kHeadingInputs, input); }
+std::string to_string(PositionFrame frame) { return name_of(kPositionFrames, frame); }
 
 void from_string(const std::string& text, LimbReading& reading) { parse_choice(kLimbReadings, text, reading); }
 void from_string(const std::string& text, DistanceMeasure& measure) { parse_choice(kDistances, text, measure); }
 void from_string(const std::string& text, Solver& solver) { parse_choice(kSolvers, text, solver); }
 void from_string(const std::string& text, Actuator& actuator) { parse_choice(kActuators, text, actuator); }
 void from_string(const std::string& text, HeadingInput& input) { parse_choice(kHeadingInputs, text, input); }
+void from_string(const std::string& text, PositionFrame& frame) { parse_choice(kPositionFrames, text, frame); }
 
 }  // namespace bipedevo

@@ -43,6 +43,15 @@ enum class HeadingInput {
   kMirrored,
 };
 
+// Where global sensing's waist (WP) and foot (FP) sagittal positions are measured from (Sec. 3.2).
+enum class PositionFrame {
+  kWorld,  // from the start, as the text reads (they grow with the distance walked): default
+  // From the body: WP is the waist ahead of the feet's midpoint, FP the leg's own foot ahead of
+  // the waist. Both repeat with the gait cycle instead of growing, and WP - FP is unchanged in
+  // meaning ("the difference between the two ... to detect the phase of the gait cycle").
+  kBody,
+};
+
 struct ModelConfig {
   // --- Body (Table 1); lengths in ul, masses in um. ---
   LimbReading limb_reading = LimbReading::kSocketRadii;
@@ -100,6 +109,7 @@ struct ModelConfig {
   // without further normalization"; the constant is not given) enter the networks times this.
   double global_position_gain = 1.0;
   HeadingInput heading_input = HeadingInput::kMagnitude;
+  PositionFrame global_position_frame = PositionFrame::kWorld;
   // Waist turned further than this from its initial heading: "twisted".
   double twist_limit_rad = 0.9;
   // Both feet off the ground for this many consecutive steps: "running".
@@ -134,11 +144,13 @@ void from_json(const nlohmann::json& j, ModelConfig& config);
 [[nodiscard]] std::string to_string(Solver solver);
 [[nodiscard]] std::string to_string(Actuator actuator);
 [[nodiscard]] std::string to_string(HeadingInput input);
+[[nodiscard]] std::string to_string(PositionFrame frame);
 // Parse a setting's name back (throws std::invalid_argument naming the setting and its choices).
 void from_string(const std::string& text, LimbReading& reading);
 void from_string(const std::string& text, DistanceMeasure& measure);
 void from_string(const std::string& text, Solver& solver);
 void from_string(const std::string& text, Actuator& actuator);
 void from_string(const std::string& text, HeadingInput& input);
+void from_string(const std::string& text, PositionFrame& frame);
 
 }  // namespace bipedevo

@@ -48,6 +48,8 @@ void visit_model_fields(Config& config, Visitor&& visit) {
         "global sensing: waist and foot sagittal positions enter the networks times this");
   visit("heading_input", config.heading_input,
         "global sensing's orientation input: magnitude (|heading|, both legs) or mirrored (towards own side)");
+  visit("global_position_frame", config.global_position_frame,
+        "global sensing's positions from the start (world) or the body (waist from the feet, foot from the waist)");
   visit("twist_limit_rad", config.twist_limit_rad, "heading change that ends an evaluation (twisted)");
   visit("airborne_steps_limit", config.airborne_steps_limit, "consecutive both-feet-off steps that end it (running)");
   visit("fall_height_fraction", config.fall_height_fraction, "fell: waist below this x initial knee height");

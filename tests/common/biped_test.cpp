@@ -214,22 +214,27 @@ TEST(Biped, GlobalSensingKeepsTheMirrorSymmetryWithEitherHeadingInput) {
   expect_mirrored_trajectory(Controller::kGlobal, config);
   config.heading_input = HeadingInput::kMirrored;
   expect_mirrored_trajectory(Controller::kGlobal, config);
+  config.global_position_frame = PositionFrame::kBody;
+  expect_mirrored_trajectory(Controller::kGlobal, config);
 }
 
-// The mirrored heading input is a different input: same genome, another walk.
-TEST(Biped, MirroredHeadingInputChangesTheGlobalWalk) {
+// Each global-sensing variant is a different input: the same genome walks differently.
+TEST(Biped, HeadingInputAndPositionFrameChangeTheGlobalWalk) {
   const GenomeLayout layout = layout_for(Controller::kGlobal);
   std::vector<double> genes = test_genome(static_cast<std::size_t>(layout.genes()));
   genes[static_cast<std::size_t>(layout.initial_commands_offset()) + 1] = 0.6;  // an asymmetric start
+  auto last_lateral = [&](const ModelConfig& config) {
+    Recorder r;
+    (void)evaluate_genome(genes, Controller::kGlobal, config, 300, &r);
+    return r.rows.at(std::min<std::size_t>(r.rows.size(), 200) - 1).state.waist.y;
+  };
   ModelConfig config;
-  Recorder a, b;
-  (void)evaluate_genome(genes, Controller::kGlobal, config, 300, &a);
+  const double literal = last_lateral(config);
   config.heading_input = HeadingInput::kMirrored;
-  (void)evaluate_genome(genes, Controller::kGlobal, config, 300, &b);
-  ASSERT_FALSE(a.rows.empty());
-  ASSERT_FALSE(b.rows.empty());
-  const std::size_t n = std::min(a.rows.size(), b.rows.size()) - 1;
-  EXPECT_NE(a.rows[n].state.waist.y, b.rows[n].state.waist.y);
+  EXPECT_NE(last_lateral(config), literal);
+  config = ModelConfig{};
+  config.global_position_frame = PositionFrame::kBody;
+  EXPECT_NE(last_lateral(config), literal);
 }
 
 std::string read_file(const std::filesystem::path& path) {
