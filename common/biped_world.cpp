@@ -261,6 +261,11 @@ void BipedWorld::step() {
 
 void BipedWorld::push_waist(const Vec3& force) { dBodyAddForce(waist_, force.x, force.y, force.z); }
 
+Vec3 BipedWorld::waist_force() const {
+  const dReal* f = dBodyGetForce(waist_);
+  return {f[0], f[1], f[2]};
+}
+
 void BipedWorld::twist_waist(const Vec3& torque) { dBodyAddTorque(waist_, torque.x, torque.y, torque.z); }
 
 BipedState BipedWorld::state() const {

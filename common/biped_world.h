@@ -50,6 +50,8 @@ class BipedWorld {
   // Pushes the waist with a force / turns it with a torque (world frame) during the next step
   // only: robustness studies and the early-stop tests.
   void push_waist(const Vec3& force);
+  // The force pushes have added to the waist for the coming step.
+  [[nodiscard]] Vec3 waist_force() const;
   void twist_waist(const Vec3& torque);
 
   [[nodiscard]] const BipedModel& model() const { return *model_; }

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string_view>
+
+#include "common/digest.h"
 
 namespace bipedevo {
 namespace {
@@ -159,14 +162,43 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
   return result;
 }
 
+WaistNoise::WaistNoise(double force, std::uint64_t seed) : force_(force), state_(seed) {}
+
+void WaistNoise::before_step(int /*step*/, BipedWorld& world) {
+  const double x = force_ * (2 * unit_interval(splitmix64(state_)) - 1);
+  const double y = force_ * (2 * unit_interval(splitmix64(state_)) - 1);
+  world.push_waist({x, y, 0});
+}
+
+std::uint64_t noise_seed(std::span<const double> genes, int trial) {
+  const std::string_view bytes(reinterpret_cast<const char*>(genes.data()), genes.size_bytes());
+  std::uint64_t state = fnv1a(kFnv1aOffset, bytes) + static_cast<std::uint64_t>(trial);
+  return splitmix64(state);
+}
+
 EvaluationResult evaluate_genome(std::span<const double> genes, Controller controller, const ModelConfig& config,
                                  int steps, TraceSink* trace) {
   validate_genes(genes, controller);
   config.validate();
   if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));
   const BipedModel model = BipedModel::build(config, decode_morphology(genes, controller, config));
-  NetworkController controller_source(model, genes, controller);
-  return simulate(model, controller_source, steps, trace);
+  if (config.evaluation_noise_force == 0) {
+    NetworkController controller_source(model, genes, controller);
+    return simulate(model, controller_source, steps, trace);
+  }
+  // Under noise: the mean fitness of the trials; steps and stop of the one that went least far.
+  // The trace, if asked for, is the first trial's.
+  EvaluationResult worst;
+  double total = 0;
+  for (int trial = 0; trial < config.evaluation_noise_trials; ++trial) {
+    NetworkController controller_source(model, genes, controller);
+    WaistNoise noise(config.evaluation_noise_force, noise_seed(genes, trial));
+    const EvaluationResult r = simulate(model, controller_source, steps, trial == 0 ? trace : nullptr, &noise);
+    total += r.fitness;
+    if (trial == 0 || r.fitness < worst.fitness) worst = r;
+  }
+  worst.fitness = total / config.evaluation_noise_trials;
+  return worst;
 }
 
 }  // namespace bipedevo

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <span>
@@ -87,11 +88,28 @@ class StepHook {
   virtual void before_step(int step, BipedWorld& world) = 0;
 };
 
+// Evaluation noise (ModelConfig::evaluation_noise_force): each step a horizontal force on the
+// waist, each component uniform in [-force, force], from a splitmix64 sequence.
+class WaistNoise final : public StepHook {
+ public:
+  WaistNoise(double force, std::uint64_t seed);
+  void before_step(int step, BipedWorld& world) override;
+
+ private:
+  double force_;
+  std::uint64_t state_;
+};
+
+// The noise of one trial of a genome: from its genes' bytes and the trial's index only, so the
+// same genome meets the same noise on every worker.
+[[nodiscard]] std::uint64_t noise_seed(std::span<const double> genes, int trial);
+
 // Runs `steps` steps of `source` on a fresh world of `model`, with the early stops.
 EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace = nullptr,
                           StepHook* hook = nullptr);
 
-// Validates the genes, builds the biped from them and runs the networks.
+// Validates the genes, builds the biped from them and runs the networks (under noise, the mean
+// over the noisy trials; docs/MODEL.md).
 // Throws std::invalid_argument for a bad genome or settings.
 EvaluationResult evaluate_genome(std::span<const double> genes, Controller controller, const ModelConfig& config,
                                  int steps, TraceSink* trace = nullptr);

@@ -120,6 +120,8 @@ void ModelConfig::validate() const {
   require_range("fall_height_fraction", fall_height_fraction, 0.0, 2.0);
   require_range("unstable_distance_ul", unstable_distance_ul, 1.0, 1e9);
   require_range("unstable_speed_ul_per_s", unstable_speed_ul_per_s, 1.0, 1e9);
+  require_range("evaluation_noise_force", evaluation_noise_force, 0.0, 1e4);
+  require_range("evaluation_noise_trials", evaluation_noise_trials, 1, 64);
 }
 
 void to_json(nlohmann::json& j, const ModelConfig& config) {

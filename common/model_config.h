@@ -120,6 +120,12 @@ struct ModelConfig {
   // Any body farther than this from the origin, or faster than the speed limit: "unstable".
   double unstable_distance_ul = 1e4;
   double unstable_speed_ul_per_s = 1e3;
+  // Beyond the paper: evaluation under noise (docs/MODEL.md). Each step a random horizontal force,
+  // each component uniform in [-force, force] um ul/s^2, pushes the waist; the fitness is the mean
+  // over `trials` such walks, each with its own noise drawn from the genes (the same genome gets
+  // the same noise on any worker). 0: no noise, one walk, the paper's evaluation.
+  double evaluation_noise_force = 0.0;
+  int evaluation_noise_trials = 1;
 
   // Leg and waist lengths implied by limb_reading.
   [[nodiscard]] double limb_length_ul() const;

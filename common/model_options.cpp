@@ -4,6 +4,8 @@
 #include <sstream>
 #include <type_traits>
 
+#include <nlohmann/json.hpp>
+
 #include "common/cli.h"
 #include "common/model_config_fields.h"
 
@@ -50,6 +52,19 @@ std::vector<CLI::Option*> add_model_options(CLI::App& app, ModelConfig& config) 
     options.push_back(option);
   });
   return options;
+}
+
+ModelConfig with_given_options(const ModelConfig& base, const ModelConfig& flags,
+                               const std::vector<CLI::Option*>& options) {
+  nlohmann::json result = base;
+  const nlohmann::json given = flags;
+  for (const CLI::Option* option : options) {
+    if (option->count() == 0) continue;
+    std::string key = option->get_name().substr(2);  // "--time-step-s" -> "time_step_s"
+    std::replace(key.begin(), key.end(), '-', '_');
+    result[key] = given.at(key);
+  }
+  return result.get<ModelConfig>();
 }
 
 }  // namespace bipedevo

@@ -12,4 +12,9 @@ namespace bipedevo {
 // Returns the options so that callers can tell which were given on the command line.
 std::vector<CLI::Option*> add_model_options(CLI::App& app, ModelConfig& config);
 
+// `base` with the settings of the given options (those of add_model_options that were on the
+// command line) taken from `flags`: a genome's recorded settings with the flags' changes.
+[[nodiscard]] ModelConfig with_given_options(const ModelConfig& base, const ModelConfig& flags,
+                                             const std::vector<CLI::Option*>& options);
+
 }  // namespace bipedevo

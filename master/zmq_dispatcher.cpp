@@ -264,11 +264,8 @@ bool ZmqDispatcher::sampled_for_verification(std::uint64_t genome_id) const {
   if (config_.verify_fraction <= 0) return false;
   if (config_.verify_fraction >= 1) return true;
   // splitmix64 of the id and salt: a fixed pseudo-random share of the genomes.
-  std::uint64_t z = genome_id + config_.verify_salt * 0x9e3779b97f4a7c15ull + 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) * 0x1.0p-53 < config_.verify_fraction;
+  std::uint64_t state = genome_id + config_.verify_salt * 0x9e3779b97f4a7c15ull;
+  return unit_interval(splitmix64(state)) < config_.verify_fraction;
 }
 
 void ZmqDispatcher::accept(std::size_t index, const EvaluationResult& value, const std::string& identity) {

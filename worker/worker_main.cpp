@@ -17,11 +17,11 @@
 namespace bipedevo {
 namespace {
 
-// --eval: one genome file, under its recorded settings unless flags override them.
+// --eval: one genome file, under its recorded settings with the model flags given changing them.
 int evaluate_file(const std::string& path, int steps, const std::string& trace_path, const ModelConfig& flags_model,
-                  bool model_flags_given) {
+                  const std::vector<CLI::Option*>& model_options) {
   const GenomeFile genome = load_genome_file(path);
-  ModelConfig model = genome.settings && !model_flags_given ? *genome.settings : flags_model;
+  ModelConfig model = genome.settings ? with_given_options(*genome.settings, flags_model, model_options) : flags_model;
   model.validate();
   const bool settings_match = !genome.settings || *genome.settings == model;
   if (!settings_match) {
@@ -80,9 +80,7 @@ int worker_main(int argc, char** argv) {
     log::init("worker", log::level_from_string(config.log_level));
     if (!eval_path.empty()) {
       if (steps < 1) throw std::invalid_argument("--steps must be at least 1, got " + std::to_string(steps));
-      bool model_flags_given = false;
-      for (const CLI::Option* option : model_options) model_flags_given |= option->count() > 0;
-      return evaluate_file(eval_path, steps, trace_path, model, model_flags_given);
+      return evaluate_file(eval_path, steps, trace_path, model, model_options);
     }
     if (connect->count() == 0) throw std::invalid_argument("give --connect ENDPOINT (serve a master) or --eval FILE");
     config.validate();

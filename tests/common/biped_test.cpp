@@ -335,5 +335,55 @@ TEST(Biped, TheLiteralTable1ReadingIsStillAvailable) {
   EXPECT_EQ(simulate(model, neutral, 200).stop, StopReason::kCompleted);
 }
 
+// Evaluation noise: off by default (the paper's evaluation); on, the same genome meets the same
+// noise every time, each trial its own, and even a small force changes the walk.
+TEST(Biped, EvaluationNoiseIsReproducibleAndEachTrialIsItsOwn) {
+  const std::vector<double> genes = test_genome();
+  const EvaluationResult plain = evaluate_genome(genes, Controller::kDecoupled, ModelConfig{}, 400);
+  ModelConfig noisy;
+  noisy.evaluation_noise_force = 2.0;
+  const EvaluationResult one = evaluate_genome(genes, Controller::kDecoupled, noisy, 400);
+  const EvaluationResult again = evaluate_genome(genes, Controller::kDecoupled, noisy, 400);
+  EXPECT_EQ(std::memcmp(&one.fitness, &again.fitness, sizeof(double)), 0);
+  EXPECT_EQ(one.steps, again.steps);
+  EXPECT_NE(one.fitness, plain.fitness);
+
+  // Two trials: the mean of trial 0 (the one-trial result) and another, different walk.
+  noisy.evaluation_noise_trials = 2;
+  const EvaluationResult two = evaluate_genome(genes, Controller::kDecoupled, noisy, 400);
+  EXPECT_NE(two.fitness, one.fitness);
+  EXPECT_NE(noise_seed(genes, 0), noise_seed(genes, 1));
+  std::vector<double> other = genes;
+  other[0] = round_gene(other[0] == 1.0 ? 0.99 : other[0] + 0.01);
+  EXPECT_NE(noise_seed(genes, 0), noise_seed(other, 0));
+
+  // The trace of a noisy evaluation is trial 0's walk.
+  Recorder trace;
+  noisy.evaluation_noise_trials = 1;
+  const EvaluationResult traced = evaluate_genome(genes, Controller::kDecoupled, noisy, 400, &trace);
+  EXPECT_EQ(static_cast<int>(trace.rows.size()), traced.steps);
+  EXPECT_EQ(traced.fitness, one.fitness);
+}
+
+// The noise pushes the waist sideways and forwards, within [-force, force], with mean about 0.
+TEST(Biped, WaistNoiseStaysWithinItsForceAndAveragesOut) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  BipedWorld world(model);
+  WaistNoise noise(3.0, 12345);
+  double sum = 0, largest = 0;
+  const int steps = 4000;
+  for (int step = 0; step < steps; ++step) {
+    noise.before_step(step, world);
+    const Vec3 force = world.waist_force();
+    EXPECT_EQ(force.z, 0.0);
+    largest = std::max({largest, std::abs(force.x), std::abs(force.y)});
+    sum += force.x + force.y;
+    world.step();
+  }
+  EXPECT_LE(largest, 3.0);
+  EXPECT_GT(largest, 2.9);
+  EXPECT_LT(std::abs(sum / (2 * steps)), 0.1);
+}
+
 }  // namespace
 }  // namespace bipedevo

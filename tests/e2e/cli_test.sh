@@ -67,6 +67,14 @@ pass "--eval prints fitness, steps, stop, controller and writes one trace row pe
 grep -q "settings_match\":false" "$TMP/other.json" || fail "settings mismatch not reported"
 grep -q "may not carry over" "$TMP/other.err" || fail "settings mismatch not warned"
 pass "a genome evaluated under other settings says so"
+# A model flag changes only its own setting: the genome's other recorded settings stay.
+"$MASTER" --local-threads 1 --population 6 --survivors 3 --crossover-pairs 1 --mutated-copies 1 --generations 1 \
+  --steps 100 --time-step-s 0.005 --out "$TMP/tiny5" >/dev/null 2>&1 || fail "tiny run at 0.005 s"
+"$WORKER" --eval "$TMP/tiny5/best.json" --steps 100 --friction-mu 1.0 >"$TMP/same.json" 2>"$TMP/same.err"
+grep -q "settings_match\":true" "$TMP/same.json" || fail "a flag at the recorded value lost the other recorded settings"
+"$WORKER" --eval "$TMP/tiny5/best.json" --steps 100 >"$TMP/recorded.json" 2>/dev/null
+[ "$(cut -d, -f1 "$TMP/same.json")" = "$(cut -d, -f1 "$TMP/recorded.json")" ] || fail "the same settings gave another fitness"
+pass "--eval: a model flag changes only its own setting"
 expect_failure "a fresh run over an existing one" "already holds a run" "$MASTER" --out "$TMP/tiny" --local-threads 1
 
 # A config file sets flags; flags on the command line override it.

@@ -33,4 +33,14 @@ cp "$TMP/REPRODUCTION.md" "$TMP/first.md"
 grep -q "done already" "$TMP/again.log" || fail "finished runs were redone"
 diff <(grep '^| decoupled \|^| global ' "$TMP/first.md") <(grep '^| decoupled \|^| global ' "$TMP/REPRODUCTION.md") \
   || fail "the report changed on a second pass"
-pass "short experiment: every figure, the report, re-runnable genomes, resumable"
+# tools/studies.py re-measures every committed run: the same verdicts as the experiment's own.
+cp "$TMP/docs/decoupled-seed1/gait.json" "$TMP/gait-experiment.json"
+/usr/bin/python3 "$top/tools/studies.py" --docs "$TMP/docs" --steps 600 >"$TMP/studies.log" 2>&1 ||
+  { cat "$TMP/studies.log"; fail "studies.py"; }
+cmp -s "$TMP/gait-experiment.json" "$TMP/docs/decoupled-seed1/gait.json" ||
+  fail "studies.py measured decoupled seed 1 differently from experiment.py"
+for controller in decoupled global contralateral monolithic; do
+  grep -qE "^\| $controller \| 2 \| [0-2] \| [0-2] \| " "$TMP/docs/studies.md" || fail "studies.md has no $controller row"
+done
+[ "$(grep -c '^### ' "$TMP/docs/studies.md")" -eq 4 ] || fail "studies.md should detail 4 studies"
+pass "short experiment: every figure, the report, re-runnable genomes, resumable; studies.py agrees"
