@@ -67,12 +67,13 @@ def evolve(out, controller, seed, workers, master_flags):
 
 
 def reevaluate(folder, steps):
-    """The best genome for `steps` steps, with its trace."""
+    """The best genome for `steps` steps, with its trace: the paper's test, so without evaluation noise."""
     trace = os.path.join(folder, f"best-{steps}.csv")
     result_path = os.path.join(folder, f"best-{steps}.json")
     if not os.path.exists(result_path):
         output = subprocess.run([WORKER, "--eval", os.path.join(folder, "best.json"), "--steps", str(steps),
-                                 "--trace", trace], check=True, capture_output=True, text=True).stdout
+                                 "--trace", trace] + gait.PAPER_TEST_FLAGS,
+                                check=True, capture_output=True, text=True).stdout
         with open(result_path, "w") as f:
             f.write(output)
     with open(result_path) as f:

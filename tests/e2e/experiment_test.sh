@@ -35,7 +35,7 @@ diff <(grep '^| decoupled \|^| global ' "$TMP/first.md") <(grep '^| decoupled \|
   || fail "the report changed on a second pass"
 # tools/studies.py re-measures every committed run: the same verdicts as the experiment's own.
 cp "$TMP/docs/decoupled-seed1/gait.json" "$TMP/gait-experiment.json"
-/usr/bin/python3 "$top/tools/studies.py" --docs "$TMP/docs" --steps 600 >"$TMP/studies.log" 2>&1 ||
+/usr/bin/python3 "$top/tools/studies.py" --docs "$TMP/docs" --steps 600 --long-steps 900 >"$TMP/studies.log" 2>&1 ||
   { cat "$TMP/studies.log"; fail "studies.py"; }
 cmp -s "$TMP/gait-experiment.json" "$TMP/docs/decoupled-seed1/gait.json" ||
   fail "studies.py measured decoupled seed 1 differently from experiment.py"
