@@ -51,10 +51,14 @@ def swing(i, side):
     return 0.3 * math.sin(phase)
 
 
+def straight(n, left_contact, right_contact, pitch=swing):
+    """A trace walking straight ahead at 0.002 ul per step with the given contacts."""
+    return trace(n, left_contact, right_contact, x=lambda i: 0.002 * i, y=lambda i: 0.0, pitch=pitch)
+
+
 class Gait(unittest.TestCase):
     def test_a_perfectly_alternating_gait_walks_stably(self):
-        c = trace(2000, left_down, right_down, x=lambda i: 0.002 * i, y=lambda i: 0.0, pitch=swing)
-        r = gait.analyse(c, 2000)
+        r = gait.analyse(straight(2000, left_down, right_down), 2000)
         self.assertEqual(r["alternation"], 1.0)
         self.assertEqual(r["left"]["footfalls"], 2000 // PERIOD - 1)  # the first stance is the start
         self.assertAlmostEqual(r["left"]["duty_factor"], 0.6, places=2)
@@ -78,18 +82,14 @@ class Gait(unittest.TestCase):
     def test_an_irregular_start_that_settles_into_alternation_walks_stably(self):
         # The first 800 of 2000 steps shuffle: the right foot taps twice for each left footfall.
         shuffle_right = lambda i: 1.0 if (i % (PERIOD // 2)) < 15 else -1.0  # noqa: E731
-        c = trace(2000, left_down, lambda i: shuffle_right(i) if i < 800 else right_down(i),
-                  x=lambda i: 0.002 * i, y=lambda i: 0.0, pitch=swing)
-        r = gait.analyse(c, 2000)
+        r = gait.analyse(straight(2000, left_down, lambda i: shuffle_right(i) if i < 800 else right_down(i)), 2000)
         self.assertLess(r["alternation_whole_trace"], 0.8)
         self.assertEqual(r["alternation"], 1.0)
         self.assertTrue(r["walks_stably"])
 
     def test_alternation_that_decays_into_hopping_is_not_stable(self):
         hop = lambda i: 1.0 if (i % PERIOD) < 30 else -1.0  # noqa: E731
-        c = trace(2000, left_down, lambda i: right_down(i) if i < 1000 else hop(i),
-                  x=lambda i: 0.002 * i, y=lambda i: 0.0, pitch=swing)
-        r = gait.analyse(c, 2000)
+        r = gait.analyse(straight(2000, left_down, lambda i: right_down(i) if i < 1000 else hop(i)), 2000)
         self.assertGreater(r["alternation_whole_trace"], 0.4)
         self.assertEqual(r["alternation"], 0.0)
         self.assertFalse(r["walks_stably"])
@@ -111,8 +111,7 @@ class Gait(unittest.TestCase):
         self.assertAlmostEqual(r["heading_change_rad"], math.pi / 2, places=6)
 
     def test_a_trace_that_ended_early_is_not_stable(self):
-        c = trace(1500, left_down, right_down, x=lambda i: 0.002 * i, y=lambda i: 0.0, pitch=swing)
-        r = gait.analyse(c, 2000)
+        r = gait.analyse(straight(1500, left_down, right_down), 2000)
         self.assertFalse(r["completed"])
         self.assertFalse(r["walks_stably"])
 
