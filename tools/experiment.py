@@ -156,6 +156,11 @@ def summarise(out, controllers, runs, reeval_steps, docs):
     return data
 
 
+def veer_text(entries):
+    veer = gait.mean_veer([e["gait"] for e in entries])
+    return "-" if veer is None else f"{veer:.3f}"
+
+
 def morphology_text(best):
     n = figures.WEIGHTS[best["controller"]]
     s = best.get("settings", {})
@@ -204,6 +209,8 @@ def report(data, args, wall_seconds, master_flags):
         lambda d: f"{sum(e['gait']['walks_stably'] for e in d['entries'])} of {len(d['entries'])}")
     row("straightness (net / path length, mean)", "straightness",
         lambda d: f"{statistics.mean(e['gait']['straightness'] for e in d['entries']):.3f}")
+    row("veer once settled (sideways per forward ul, 2nd half, mean)", "straightness",
+        lambda d: veer_text(d["entries"]))
     row("best biped's radii (ul)", "radii",
         lambda d: morphology_text(next(e for e in d['entries'] if e['seed'] == d['top'])['best']))
     row("best biped's initial commands (LK, LR, LP, RP, RR, RK)", "initial",

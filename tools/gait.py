@@ -157,6 +157,8 @@ def analyse(columns, requested_steps=None):
         "lateral_drift_ul": y[-1] - y[0],
         "heading_change_rad": columns["waist_heading"][-1] - columns["waist_heading"][0],
         "straightness": net / path if path > 0 else 0.0,
+        # How far the course veers in the steady state: sideways per forward ul over the second half.
+        "veer_second_half": abs(y[-1] - y[half]) / (x[-1] - x[half]) if x[-1] > x[half] else None,
         "cycle_spread_rad": spread,
     }
     result["walks_stably"] = bool(
@@ -166,6 +168,12 @@ def analyse(columns, requested_steps=None):
         and result["progress_second_half_ul"] >= MIN_PROGRESS_UL
         and spread is not None and spread <= MAX_CYCLE_SPREAD)
     return result
+
+
+def mean_veer(results):
+    """Mean steady-state veer of several analyses (those that have one), or None."""
+    veers = [r["veer_second_half"] for r in results if r["veer_second_half"] is not None]
+    return sum(veers) / len(veers) if veers else None
 
 
 def main():

@@ -39,6 +39,11 @@ def lasting(genome, steps):
     return json.loads(output)
 
 
+def veer_text(rows):
+    veer = gait.mean_veer([g for _, _, g, _ in rows])
+    return "-" if veer is None else f"{veer:.3f}"
+
+
 def why_not(result, g):
     """The first criterion a run misses (docs/MODEL.md, "Is it walking?")."""
     if g["walks_stably"]:
@@ -84,9 +89,11 @@ def main():
              "`tools/gait.py` "
              "(criterion: docs/MODEL.md, \"Is it walking?\"). Alternation is over the second half (the steady "
              "state), the whole trace's in brackets. Heading change and lateral drift are the waist's over the "
-             "walk (their mean size over a study's runs).", "",
+             "walk (their mean size over a study's runs); veer is the waist's sideways travel per forward ul over the "
+             "second half (the course once settled, the rocking averaged out).", "",
              "| study | runs | complete | walk stably | mean / best fitness (ul) | straightness | heading change (rad) | "
-             f"lateral drift (ul) | walk all {args.long_steps} steps |", "|---|---|---|---|---|---|---|---|---|"]
+             f"lateral drift (ul) | veer, 2nd half (ul per ul) | walk all {args.long_steps} steps |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     details = []
     with tempfile.TemporaryDirectory() as scratch:
         for study, runs in studies.items():
@@ -104,19 +111,20 @@ def main():
                 f"{sum(g['walks_stably'] for _, _, g, _ in rows)} | {statistics.mean(fitness):.2f} / {max(fitness):.2f} | "
                 f"{statistics.mean(g['straightness'] for _, _, g, _ in rows):.3f} | "
                 f"{statistics.mean(abs(g['heading_change_rad']) for _, _, g, _ in rows):.3f} | "
-                f"{statistics.mean(abs(g['lateral_drift_ul']) for _, _, g, _ in rows):.2f} | "
+                f"{statistics.mean(abs(g['lateral_drift_ul']) for _, _, g, _ in rows):.2f} | {veer_text(rows)} | "
                 f"{sum(long['stop'] == 'completed' for _, _, _, long in rows)} |")
             details += [f"### {study}", "", f"Controller `{controller_of(os.path.join(runs[0][1], 'best.json'))}`.", "",
                         "| seed | fitness | ended | alternation | hip phase lag (deg) | cycle spread (rad) | "
-                        f"straightness | heading change (rad) | walks stably | over {args.long_steps} steps |",
-                        "|---|---|---|---|---|---|---|---|---|---|"]
+                        f"straightness | heading change (rad) | veer, 2nd half | walks stably | over {args.long_steps} steps |",
+                        "|---|---|---|---|---|---|---|---|---|---|---|"]
             for seed, result, g, long in rows:
                 lag = "-" if g["hip_pitch_phase_lag_deg"] is None else f"{g['hip_pitch_phase_lag_deg']:.0f}"
                 spread = "-" if g["cycle_spread_rad"] is None else f"{g['cycle_spread_rad']:.3f}"
+                veer = "-" if g["veer_second_half"] is None else f"{g['veer_second_half']:.3f}"
                 details.append(
                     f"| {seed} | {result['fitness']:.2f} | {result['stop']} at {result['steps']} | "
                     f"{g['alternation']:.2f} ({g['alternation_whole_trace']:.2f}) | {lag} | {spread} | "
-                    f"{g['straightness']:.3f} | {g['heading_change_rad']:+.3f} | {why_not(result, g)} | "
+                    f"{g['straightness']:.3f} | {g['heading_change_rad']:+.3f} | {veer} | {why_not(result, g)} | "
                     f"{long['stop']} at {long['steps']} |")
             details.append("")
             print(f"[studies] {study}: {sum(g['walks_stably'] for _, _, g, _ in rows)} of {len(rows)} walk stably",

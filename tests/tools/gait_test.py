@@ -67,6 +67,7 @@ class Gait(unittest.TestCase):
         self.assertAlmostEqual(r["hip_pitch_period_s"], PERIOD * DT, delta=DT)
         self.assertAlmostEqual(r["left"]["stride_length_ul"], 0.002 * PERIOD, places=6)
         self.assertAlmostEqual(r["straightness"], 1.0, places=6)
+        self.assertEqual(r["veer_second_half"], 0.0)
         self.assertLess(r["cycle_spread_rad"], 1e-9)
         self.assertTrue(r["walks_stably"])
 
@@ -109,6 +110,8 @@ class Gait(unittest.TestCase):
         self.assertAlmostEqual(r["straightness"], (2 * math.sqrt(2) / math.pi), places=3)  # chord / arc
         self.assertAlmostEqual(r["lateral_drift_ul"], radius, places=6)
         self.assertAlmostEqual(r["heading_change_rad"], math.pi / 2, places=6)
+        # Second half, from 45 to 90 degrees of the arc: sideways R cos 45, forward R (1 - cos 45).
+        self.assertAlmostEqual(r["veer_second_half"], math.cos(math.pi / 4) / (1 - math.cos(math.pi / 4)), places=2)
 
     def test_a_trace_that_ended_early_is_not_stable(self):
         r = gait.analyse(straight(1500, left_down, right_down), 2000)
