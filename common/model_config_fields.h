@@ -57,7 +57,7 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("unstable_distance_ul", config.unstable_distance_ul, "a body this far away: unstable");
   visit("unstable_speed_ul_per_s", config.unstable_speed_ul_per_s, "a body this fast: unstable");
   visit("evaluation_noise_force", config.evaluation_noise_force,
-        "beyond the paper: random waist force per step, each component up to this, um ul^2/s^2 (0: none)");
+        "beyond the paper: random waist force per step, each component up to this, um ul/s^2 (0: none)");
   visit("evaluation_noise_trials", config.evaluation_noise_trials, "noisy walks averaged into the fitness");
 }
 
