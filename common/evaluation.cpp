@@ -171,8 +171,13 @@ void WaistNoise::before_step(int /*step*/, BipedWorld& world) {
 }
 
 std::uint64_t noise_seed(std::span<const double> genes, int trial) {
-  const std::string_view bytes(reinterpret_cast<const char*>(genes.data()), genes.size_bytes());
-  std::uint64_t state = fnv1a(kFnv1aOffset, bytes) + static_cast<std::uint64_t>(trial);
+  std::uint64_t hash = kFnv1aOffset;
+  for (double gene : genes) {
+    // By value: -0.0 (round_gene(-0.004)) is the gene 0.0, as for the networks and the fitness cache.
+    const double value = gene == 0.0 ? 0.0 : gene;
+    hash = fnv1a(hash, std::string_view(reinterpret_cast<const char*>(&value), sizeof value));
+  }
+  std::uint64_t state = hash + static_cast<std::uint64_t>(trial);
   return splitmix64(state);
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
@@ -56,13 +57,15 @@ std::vector<CLI::Option*> add_model_options(CLI::App& app, ModelConfig& config) 
 
 ModelConfig with_given_options(const ModelConfig& base, const ModelConfig& flags,
                                const std::vector<CLI::Option*>& options) {
+  // add_model_options made one option per field, in visit order: option i is field i.
+  std::vector<std::string> fields;
+  ModelConfig names = flags;
+  visit_model_fields(names, [&](const char* name, auto&, const char*) { fields.emplace_back(name); });
+  if (fields.size() != options.size()) throw std::logic_error("with_given_options: not add_model_options' options");
   nlohmann::json result = base;
   const nlohmann::json given = flags;
-  for (const CLI::Option* option : options) {
-    if (option->count() == 0) continue;
-    std::string key = option->get_name().substr(2);  // "--time-step-s" -> "time_step_s"
-    std::replace(key.begin(), key.end(), '-', '_');
-    result[key] = given.at(key);
+  for (std::size_t i = 0; i < options.size(); ++i) {
+    if (options[i]->count() > 0) result[fields[i]] = given.at(fields[i]);
   }
   return result.get<ModelConfig>();
 }

@@ -40,7 +40,7 @@ def lasting(genome, steps):
 
 
 def veer_text(rows):
-    veer = gait.mean_veer([g for _, _, g, _ in rows])
+    veer = gait.mean_veer([row["gait"] for row in rows])
     return "-" if veer is None else f"{veer:.3f}"
 
 
@@ -103,21 +103,23 @@ def main():
                 result, g = measure(os.path.join(folder, "best.json"), args.steps, scratch)
                 with open(os.path.join(folder, "gait.json"), "w") as f:
                     json.dump({"reevaluation": result, "gait": g}, f, indent=2)
-                long = lasting(os.path.join(folder, "best.json"), args.long_steps)
-                rows.append((seed, result, g, long))
-            fitness = [r["fitness"] for _, r, _, _ in rows]
+                rows.append({"seed": seed, "result": result, "gait": g,
+                             "long": lasting(os.path.join(folder, "best.json"), args.long_steps)})
+            gaits = [row["gait"] for row in rows]
+            fitness = [row["result"]["fitness"] for row in rows]
             lines.append(
-                f"| {study} | {len(rows)} | {sum(g['completed'] for _, _, g, _ in rows)} | "
-                f"{sum(g['walks_stably'] for _, _, g, _ in rows)} | {statistics.mean(fitness):.2f} / {max(fitness):.2f} | "
-                f"{statistics.mean(g['straightness'] for _, _, g, _ in rows):.3f} | "
-                f"{statistics.mean(abs(g['heading_change_rad']) for _, _, g, _ in rows):.3f} | "
-                f"{statistics.mean(abs(g['lateral_drift_ul']) for _, _, g, _ in rows):.2f} | {veer_text(rows)} | "
-                f"{sum(long['stop'] == 'completed' for _, _, _, long in rows)} |")
+                f"| {study} | {len(rows)} | {sum(g['completed'] for g in gaits)} | "
+                f"{sum(g['walks_stably'] for g in gaits)} | {statistics.mean(fitness):.2f} / {max(fitness):.2f} | "
+                f"{statistics.mean(g['straightness'] for g in gaits):.3f} | "
+                f"{statistics.mean(abs(g['heading_change_rad']) for g in gaits):.3f} | "
+                f"{statistics.mean(abs(g['lateral_drift_ul']) for g in gaits):.2f} | {veer_text(rows)} | "
+                f"{sum(row['long']['stop'] == 'completed' for row in rows)} |")
             details += [f"### {study}", "", f"Controller `{controller_of(os.path.join(runs[0][1], 'best.json'))}`.", "",
                         "| seed | fitness | ended | alternation | hip phase lag (deg) | cycle spread (rad) | "
                         f"straightness | heading change (rad) | veer, 2nd half | walks stably | over {args.long_steps} steps |",
                         "|---|---|---|---|---|---|---|---|---|---|---|"]
-            for seed, result, g, long in rows:
+            for row in rows:
+                seed, result, g, long = row["seed"], row["result"], row["gait"], row["long"]
                 lag = "-" if g["hip_pitch_phase_lag_deg"] is None else f"{g['hip_pitch_phase_lag_deg']:.0f}"
                 spread = "-" if g["cycle_spread_rad"] is None else f"{g['cycle_spread_rad']:.3f}"
                 veer = "-" if g["veer_second_half"] is None else f"{g['veer_second_half']:.3f}"
@@ -127,7 +129,7 @@ def main():
                     f"{g['straightness']:.3f} | {g['heading_change_rad']:+.3f} | {veer} | {why_not(result, g)} | "
                     f"{long['stop']} at {long['steps']} |")
             details.append("")
-            print(f"[studies] {study}: {sum(g['walks_stably'] for _, _, g, _ in rows)} of {len(rows)} walk stably",
+            print(f"[studies] {study}: {sum(g['walks_stably'] for g in gaits)} of {len(rows)} walk stably",
                   flush=True)
     with open(out, "w") as f:
         f.write("\n".join(lines + [""] + details))

@@ -356,6 +356,12 @@ TEST(Biped, EvaluationNoiseIsReproducibleAndEachTrialIsItsOwn) {
   std::vector<double> other = genes;
   other[0] = round_gene(other[0] == 1.0 ? 0.99 : other[0] + 0.01);
   EXPECT_NE(noise_seed(genes, 0), noise_seed(other, 0));
+  // A gene of -0.0 is the gene 0.0 (the fitness cache takes them as one genome): the same noise.
+  std::vector<double> zero = genes, negative_zero = genes;
+  zero[3] = 0.0;
+  negative_zero[3] = round_gene(-0.004);
+  ASSERT_TRUE(std::signbit(negative_zero[3]));
+  EXPECT_EQ(noise_seed(zero, 0), noise_seed(negative_zero, 0));
 
   // The trace of a noisy evaluation is trial 0's walk.
   Recorder trace;
