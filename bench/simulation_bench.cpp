@@ -4,7 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "common/evaluation.h"
+#include "common/sim/evaluation.h"
 
 namespace bipedevo {
 namespace {
@@ -24,7 +24,7 @@ BENCHMARK(BM_BareOdeStep);
 void BM_Evaluation2000Steps(benchmark::State& state) {
   const GenomeFile genome = walker();
   for (auto _ : state) {
-    const EvaluationResult r = evaluate_genome(genome.genes, genome.controller, *genome.settings, 2000);
+    const EvaluationResult r = evaluate_genome(genome.genes, {.controller = genome.controller, .steps = 2000, .model = *genome.settings});
     benchmark::DoNotOptimize(r.fitness);
   }
   state.counters["us_per_step"] = benchmark::Counter(

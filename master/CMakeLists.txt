@@ -1,5 +1,8 @@
 # The GA, the evaluators (in-process threads, ZeroMQ dispatcher), checkpoints, progress.
 add_library(bipedevo_master STATIC
+  lease_book.cpp
+  verifier.cpp
+  worker_table.cpp
   evolution.cpp
   fitness_cache.cpp
   ga.cpp
@@ -13,7 +16,7 @@ add_library(bipedevo_master STATIC
   status_server.cpp
   zmq_dispatcher.cpp)
 add_library(bipedevo::master ALIAS bipedevo_master)
-target_link_libraries(bipedevo_master PUBLIC bipedevo::common cppzmq PRIVATE bipedevo_warnings)
+target_link_libraries(bipedevo_master PUBLIC bipedevo::sim bipedevo::net bipedevo::cli PRIVATE bipedevo_warnings)
 
 add_executable(bipedevo-master main.cpp)
 target_link_libraries(bipedevo-master PRIVATE bipedevo::master)

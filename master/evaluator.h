@@ -7,18 +7,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "common/evaluation.h"
-#include "common/genome.h"
-#include "common/model_config.h"
+#include "common/sim/evaluation.h"
 
 namespace bipedevo {
-
-// What every evaluation of a run shares.
-struct EvaluationSettings {
-  Controller controller = Controller::kDecoupled;
-  int steps = 2000;
-  ModelConfig model;
-};
 
 struct EvaluationTask {
   std::uint64_t genome_id = 0;

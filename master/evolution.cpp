@@ -12,8 +12,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/json_file.h"
-#include "common/logging.h"
+#include "common/util/json_file.h"
+#include "common/util/logging.h"
 
 namespace bipedevo {
 namespace {

@@ -8,8 +8,8 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "common/digest.h"
-#include "common/genome.h"
+#include "common/util/digest.h"
+#include "common/sim/genome.h"
 
 namespace bipedevo {
 namespace {

@@ -18,7 +18,7 @@
 #include <string>
 #include <unordered_map>
 
-#include "common/evaluation.h"
+#include "common/sim/evaluation.h"
 
 namespace bipedevo {
 

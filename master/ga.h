@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "common/evaluation.h"
-#include "common/genome.h"
+#include "common/sim/evaluation.h"
+#include "common/sim/genome.h"
 #include "master/random.h"
 
 namespace bipedevo {

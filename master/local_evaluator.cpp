@@ -16,7 +16,7 @@ std::vector<EvaluationResult> LocalEvaluator::evaluate(std::span<const Evaluatio
   auto stopped = [&] { return stop_requested_ != nullptr && stop_requested_->load(); };
   auto work = [&] {
     for (std::size_t i = next++; i < tasks.size() && !stopped(); i = next++) {
-      results[i] = evaluate_genome(tasks[i].genes, settings_.controller, settings_.model, settings_.steps);
+      results[i] = evaluate_genome(tasks[i].genes, settings_);
       ++done_;
     }
   };

@@ -2,17 +2,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/cli.h"
-#include "common/digest.h"
-#include "common/model_options.h"
+#include "common/cli/cli.h"
+#include "common/util/digest.h"
+#include "common/cli/model_options.h"
 
 namespace bipedevo {
 
 void MasterConfig::validate() const {
   evaluation.model.validate();
   ga.validate(layout_for(evaluation.controller).genes());
-  if (evaluation.steps < 1 || evaluation.steps > 10'000'000) {
-    throw std::invalid_argument("steps must be in [1, 10000000], got " + std::to_string(evaluation.steps));
+  if (evaluation.steps < 1 || evaluation.steps > kMaxSteps) {
+    throw std::invalid_argument("steps must be in [1, " + std::to_string(kMaxSteps) + "], got " +
+                                std::to_string(evaluation.steps));
   }
   if (bind.empty()) throw std::invalid_argument("--bind must name an endpoint, e.g. tcp://127.0.0.1:5555");
   if (heartbeat_interval_ms < 10 || heartbeat_interval_ms > 60'000) {

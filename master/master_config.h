@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/net/wire_codec.h"
 #include "master/evaluator.h"
 #include "master/ga.h"
 
@@ -20,8 +21,8 @@ struct MasterConfig {
   std::string status_bind = "tcp://127.0.0.1:5556";  // progress requests; "" for none
   std::filesystem::path out = "bipedevo-run";
   bool resume = false;
-  int heartbeat_interval_ms = 1000;
-  int heartbeat_timeout_ms = 5000;  // a worker silent this long is gone; its work is re-sent
+  int heartbeat_interval_ms = wire::kHeartbeatIntervalMs;
+  int heartbeat_timeout_ms = wire::kHeartbeatTimeoutMs;  // a worker silent this long is gone; its work is re-sent
   int local_threads = 0;            // > 0: evaluate in this process, no workers
   // CURVE on the worker and status sockets: the master's secret key file and a folder of the
   // public keys (*.pub) of the clients it admits. Both empty: no CURVE.

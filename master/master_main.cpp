@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
-#include "common/cli.h"
-#include "common/curve.h"
-#include "common/json_file.h"
-#include "common/logging.h"
+#include "common/cli/cli.h"
+#include "common/net/curve.h"
+#include "common/util/json_file.h"
+#include "common/util/logging.h"
 #include "master/evolution.h"
 #include "master/local_evaluator.h"
 #include "master/status_server.h"

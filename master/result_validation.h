@@ -4,8 +4,8 @@
 #include <optional>
 #include <string>
 
-#include "common/evaluation.h"
-#include "common/wire_codec.h"
+#include "common/sim/evaluation.h"
+#include "common/net/wire_codec.h"
 
 namespace bipedevo {
 

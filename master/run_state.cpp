@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/digest.h"
-#include "common/json_file.h"
+#include "common/util/digest.h"
+#include "common/util/json_file.h"
 
 namespace bipedevo {
 namespace {

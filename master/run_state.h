@@ -11,7 +11,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "common/evaluation.h"
+#include "common/sim/evaluation.h"
 #include "master/ga.h"
 #include "master/random.h"
 

@@ -2,9 +2,9 @@
 
 #include <zmq_addon.hpp>
 
-#include "common/curve.h"
-#include "common/logging.h"
-#include "common/wire_codec.h"
+#include "common/net/curve.h"
+#include "common/util/logging.h"
+#include "common/net/wire_codec.h"
 
 namespace bipedevo {
 

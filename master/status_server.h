@@ -4,7 +4,7 @@
 
 #include <zmq.hpp>
 
-#include "common/logging.h"
+#include "common/util/logging.h"
 #include "master/evaluator.h"
 #include "master/progress.h"
 #include "master/zmq_dispatcher.h"

@@ -1,4 +1,6 @@
-// The ZeroMQ evaluator: a ROUTER socket that leases genomes to workers (proto/README.md).
+// The ZeroMQ evaluator: a ROUTER socket that leases genomes to workers (proto/README.md). It
+// wires the socket to its parts: the worker table (who is there, credit, liveness), the lease
+// book (what is queued, in flight, done) and the verifier (second opinions, the referee).
 // Workers announce a capacity (their credit window); each gets up to that many requests in
 // flight. A worker silent for heartbeat_timeout_ms is dropped and its leases re-queued, so no
 // genome is lost; results land by genome id, so their arrival order does not matter.
@@ -6,19 +8,18 @@
 
 #include <atomic>
 #include <chrono>
-#include <deque>
-#include <map>
-#include <optional>
 #include <set>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include <zmq.hpp>
 
-#include "common/logging.h"
-#include "common/wire_codec.h"
+#include "common/util/logging.h"
+#include "common/net/wire_codec.h"
 #include "master/evaluator.h"
+#include "master/lease_book.h"
+#include "master/verifier.h"
+#include "master/worker_table.h"
 
 namespace bipedevo {
 
@@ -33,8 +34,8 @@ class PollParticipant {
 struct DispatcherConfig {
   std::string bind = "tcp://127.0.0.1:5555";
   std::string run_id;
-  int heartbeat_interval_ms = 1000;
-  int heartbeat_timeout_ms = 5000;
+  int heartbeat_interval_ms = wire::kHeartbeatIntervalMs;
+  int heartbeat_timeout_ms = wire::kHeartbeatTimeoutMs;
   std::string curve_secret_key;  // non-empty: CURVE server (a CurveAuthenticator must exist)
   // Share of results re-evaluated on a different worker before they count (0: none, 1: all).
   // Which genomes are checked depends only on their id and the salt, never on timing.
@@ -77,32 +78,23 @@ class ZmqDispatcher final : public Evaluator {
   void log_incidents() const;
 
  private:
-  using Clock = std::chrono::steady_clock;
-  struct Worker {
-    std::string name;
-    std::uint32_t capacity = 1;
-    std::set<std::uint64_t> leases;
-    Clock::time_point last_seen;
-    int refused_results = 0;
-    bool settings_sent = false;  // this connection has the settings text (requests name its digest)
-    bool hungry = false;         // in hungry_
-  };
+  using Clock = WorkerTable::Clock;
 
   void poll_once(std::chrono::milliseconds timeout);
   void handle(const std::string& identity, const std::string& payload);
-  void on_result(const std::string& identity, Worker& worker, const wire::Result& result);
+  void on_hello(const std::string& identity, const wire::Hello& hello);
+  void on_result(const std::string& identity, const wire::Result& result);
+  void on_refused_result(const std::string& identity, WorkerTable::Worker& worker, std::size_t index,
+                         const wire::Result& result, const std::string& why);
+  void on_second_opinion(std::size_t index, const EvaluationResult& value, const std::string& identity);
+  void exclude(const std::string& identity, std::uint64_t genome_id, double claimed, double truth);
   void dispatch();
-  // Queues the worker for more work if it has free credit and is not queued yet.
-  void mark_hungry(const std::string& identity, Worker& worker);
-  // The next genome (index into tasks_) this worker may take: a second opinion it did not give
-  // the first of, else the front of the queue; tasks_.size() when there is none.
-  std::size_t next_for(const std::string& identity);
+  // Sends `identity` its next batch; false when there was nothing it may take.
+  bool send_batch(const std::string& identity);
   void housekeeping();
   void drop_worker(const std::string& identity, const char* why);
-  void accept(std::size_t index, const EvaluationResult& value, const std::string& identity);
-  void referee(std::size_t index, const EvaluationResult& first, const std::string& first_by,
-               const EvaluationResult& second, const std::string& second_by);
-  [[nodiscard]] bool sampled_for_verification(std::uint64_t genome_id) const;
+  // Leases go back to the front of their queues (the worker that held them is gone).
+  std::size_t requeue(const std::set<std::uint64_t>& leases);
   bool send(const std::string& identity, const wire::Message& message);
   [[nodiscard]] std::string build_request(std::span<const std::size_t> indices, bool with_settings) const;
 
@@ -113,30 +105,12 @@ class ZmqDispatcher final : public Evaluator {
   const std::atomic<bool>& stop_requested_;
   zmq::socket_t router_;
   std::vector<PollParticipant*> participants_;
-  std::map<std::string, Worker> workers_;
-  std::deque<std::string> hungry_;  // workers with free credit, served round-robin
+  WorkerTable workers_;
+  LeaseBook leases_;
+  Verifier verifier_;
   Clock::time_point last_heartbeat_ = Clock::now();
   Clock::time_point last_silence_check_ = Clock::now();
   Clock::time_point last_waiting_log_{};
-
-  // The batch being evaluated.
-  std::span<const EvaluationTask> tasks_;
-  std::vector<std::optional<EvaluationResult>> results_;
-  std::unordered_map<std::uint64_t, std::size_t> index_of_;
-  std::unordered_map<std::uint64_t, std::vector<std::string>> asked_;  // genome -> workers sent it
-  std::deque<std::size_t> queue_;
-  std::size_t pending_ = 0;
-  // Verification: a first result held until a different worker confirms it.
-  struct Provisional {
-    EvaluationResult value;
-    std::string by;
-  };
-  std::vector<std::optional<Provisional>> provisional_;
-  std::vector<std::string> result_by_;  // who produced each final result (to undo a liar's)
-  std::deque<std::size_t> verify_queue_;
-  std::set<std::string> banned_names_;
-
-  std::uint64_t done_ = 0;
   DispatcherIncidents incidents_;
   log::Throttle throttle_;  // per-message refusal logs
 };

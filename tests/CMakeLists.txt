@@ -9,10 +9,13 @@ add_executable(bipedevo_tests
   common/rhythm_generator_test.cpp
   common/wire_codec_test.cpp
   master/fitness_cache_test.cpp
+  master/lease_book_test.cpp
+  master/verifier_test.cpp
+  master/worker_table_test.cpp
   master/ga_test.cpp
   master/run_state_test.cpp)
 target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bipedevo_tests PRIVATE bipedevo::master GTest::gtest GTest::gmock)
+target_link_libraries(bipedevo_tests PRIVATE bipedevo::master bipedevo::worker bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The Python tools: gait metrics on synthetic traces.
@@ -21,9 +24,9 @@ set_tests_properties(gait_metrics PROPERTIES LABELS unit)
 
 # Helpers of the end-to-end tests: a hostile peer, and the fuzzer's seed corpus.
 add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)
-target_link_libraries(bipedevo-rogue-peer PRIVATE bipedevo::common cppzmq)
+target_link_libraries(bipedevo-rogue-peer PRIVATE bipedevo::sim bipedevo::net)
 add_executable(bipedevo-fuzz-seeds fuzz/seeds_main.cpp)
-target_link_libraries(bipedevo-fuzz-seeds PRIVATE bipedevo::common)
+target_link_libraries(bipedevo-fuzz-seeds PRIVATE bipedevo::sim bipedevo::net)
 
 # A test script that starts the real programs: bash SCRIPT MASTER WORKER STATUS ROGUE.
 function(bipedevo_script_test name script label timeout)

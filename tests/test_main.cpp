@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <spdlog/sinks/base_sink.h>
 
-#include "common/logging.h"
+#include "common/util/logging.h"
 #include "tests/expected_errors.h"
 
 namespace {

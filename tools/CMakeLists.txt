@@ -1,11 +1,16 @@
+# The open-loop patterns (can the body walk at all without a network?): the search tool and tests.
+add_library(bipedevo_open_loop STATIC open_loop.cpp)
+add_library(bipedevo::open_loop ALIAS bipedevo_open_loop)
+target_link_libraries(bipedevo_open_loop PUBLIC bipedevo::sim PRIVATE bipedevo_warnings)
+
 add_executable(bipedevo-status status_main.cpp)
-target_link_libraries(bipedevo-status PRIVATE bipedevo::common cppzmq bipedevo_warnings)
+target_link_libraries(bipedevo-status PRIVATE bipedevo::net CLI11::CLI11 bipedevo_warnings)
 
 add_executable(bipedevo-open-loop-search open_loop_search.cpp)
-target_link_libraries(bipedevo-open-loop-search PRIVATE bipedevo::common bipedevo_warnings)
+target_link_libraries(bipedevo-open-loop-search PRIVATE bipedevo::open_loop bipedevo::cli bipedevo_warnings)
 
 add_executable(bipedevo-robustness robustness_main.cpp)
-target_link_libraries(bipedevo-robustness PRIVATE bipedevo::common bipedevo_warnings)
+target_link_libraries(bipedevo-robustness PRIVATE bipedevo::cli bipedevo_warnings)
 
 add_executable(bipedevo-keygen keygen_main.cpp)
-target_link_libraries(bipedevo-keygen PRIVATE bipedevo::common bipedevo_warnings)
+target_link_libraries(bipedevo-keygen PRIVATE bipedevo::net CLI11::CLI11 bipedevo_warnings)

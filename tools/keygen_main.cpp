@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/curve.h"
+#include "common/net/curve.h"
 
 int main(int argc, char** argv) {
   CLI::App app{"bipedevo-keygen: writes a CURVE key pair (NAME.pub, NAME.key)"};

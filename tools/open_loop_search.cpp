@@ -9,8 +9,8 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "common/model_options.h"
-#include "common/open_loop.h"
+#include "common/cli/model_options.h"
+#include "tools/open_loop.h"
 
 int main(int argc, char** argv) {
   using namespace bipedevo;

@@ -16,7 +16,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "common/evaluation.h"
+#include "common/sim/evaluation.h"
 
 namespace {
 

@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <zmq.hpp>
 
-#include "common/curve.h"
-#include "common/wire_codec.h"
+#include "common/net/curve.h"
+#include "common/net/wire_codec.h"
 
 namespace {
 

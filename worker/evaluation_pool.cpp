@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "common/evaluation.h"
+#include "common/sim/evaluation.h"
 
 namespace bipedevo {
 
@@ -60,7 +60,7 @@ void EvaluationPool::run() {
     wire::Result result{.genome_id = task.genome_id, .worker_id = worker_id_};
     const auto started = std::chrono::steady_clock::now();
     try {
-      const EvaluationResult r = evaluate_genome(task.genes, task.controller, *task.model, task.steps);
+      const EvaluationResult r = evaluate_genome(task.genes, *task.settings);
       result.fitness = r.fitness;
       result.steps = static_cast<std::uint32_t>(r.steps);
       result.stop = to_string(r.stop);

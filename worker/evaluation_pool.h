@@ -13,18 +13,16 @@
 
 #include <zmq.hpp>
 
-#include "common/genome.h"
-#include "common/model_config.h"
-#include "common/wire_codec.h"
+#include "common/sim/evaluation.h"
+#include "common/net/wire_codec.h"
 
 namespace bipedevo {
 
+// One genome of a request, with the settings the request shares.
 struct PoolTask {
   std::uint64_t genome_id = 0;
-  Controller controller = Controller::kDecoupled;
   std::vector<double> genes;
-  int steps = 0;
-  std::shared_ptr<const ModelConfig> model;
+  std::shared_ptr<const EvaluationSettings> settings;
 };
 
 class EvaluationPool {

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/digest.h"
+#include "common/util/digest.h"
 
 namespace bipedevo {
 namespace {
@@ -54,28 +54,28 @@ ValidatedRequest RequestValidator::validate(const wire::Request& request, const 
                                          .error = "bad request: " + why});
     }
   };
-  Controller controller{};
-  std::shared_ptr<const ModelConfig> model;
+  std::shared_ptr<const EvaluationSettings> shared;
   try {
-    controller = controller_from_string(request.controller);
-    if (request.steps < 1 || request.steps > 10'000'000) {
-      throw std::invalid_argument("steps must be in [1, 10000000], got " + std::to_string(request.steps));
+    const Controller controller = controller_from_string(request.controller);
+    if (request.steps < 1 || request.steps > kMaxSteps) {
+      throw std::invalid_argument("steps must be in [1, " + std::to_string(kMaxSteps) + "], got " +
+                                  std::to_string(request.steps));
     }
-    model = settings(request);
+    shared = std::make_shared<const EvaluationSettings>(
+        EvaluationSettings{.controller = controller, .steps = static_cast<int>(request.steps), .model = *settings(request)});
   } catch (const std::exception& error) {
     refuse_all(error.what());
     return out;
   }
   for (const wire::Genome& genome : request.genomes) {
     try {
-      validate_genes(genome.genes, controller);
+      validate_genes(genome.genes, shared->controller);
     } catch (const std::exception& error) {
       out.refused.push_back(wire::Result{.genome_id = genome.genome_id, .worker_id = worker_id,
                                          .error = std::string("bad request: ") + error.what()});
       continue;
     }
-    out.tasks.push_back(PoolTask{.genome_id = genome.genome_id, .controller = controller, .genes = genome.genes,
-                                 .steps = static_cast<int>(request.steps), .model = model});
+    out.tasks.push_back(PoolTask{.genome_id = genome.genome_id, .genes = genome.genes, .settings = shared});
   }
   return out;
 }

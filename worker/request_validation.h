@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "common/wire_codec.h"
+#include "common/net/wire_codec.h"
 #include "worker/evaluation_pool.h"
 
 namespace bipedevo {

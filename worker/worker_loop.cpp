@@ -10,10 +10,10 @@
 
 #include <zmq.hpp>
 
-#include "common/curve.h"
-#include "common/logging.h"
-#include "common/wire_codec.h"
-#include "common/zmq_poll.h"
+#include "common/net/curve.h"
+#include "common/util/logging.h"
+#include "common/net/wire_codec.h"
+#include "common/net/zmq_poll.h"
 #include "worker/evaluation_pool.h"
 #include "worker/request_validation.h"
 

@@ -6,14 +6,16 @@
 #include <atomic>
 #include <string>
 
+#include "common/net/wire_codec.h"
+
 namespace bipedevo {
 
 struct WorkerConfig {
   std::string connect = "tcp://127.0.0.1:5555";
   int threads = 1;
   int window_per_thread = 2;        // requests in flight per thread (hides the round trip)
-  int heartbeat_interval_ms = 1000;
-  int heartbeat_timeout_ms = 5000;  // master silent this long: reconnect
+  int heartbeat_interval_ms = wire::kHeartbeatIntervalMs;
+  int heartbeat_timeout_ms = wire::kHeartbeatTimeoutMs;  // master silent this long: reconnect
   int reconnect_min_ms = 100;
   int reconnect_max_ms = 5000;
   int max_runtime_s = 0;            // > 0: exit after this long (tests, batch systems)

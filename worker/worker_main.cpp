@@ -7,11 +7,11 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "common/cli.h"
-#include "common/evaluation.h"
-#include "common/logging.h"
-#include "common/model_options.h"
-#include "common/trace_csv.h"
+#include "common/cli/cli.h"
+#include "common/sim/evaluation.h"
+#include "common/util/logging.h"
+#include "common/cli/model_options.h"
+#include "common/sim/trace_csv.h"
 #include "worker/worker_loop.h"
 
 namespace bipedevo {
@@ -32,7 +32,7 @@ int evaluate_file(const std::string& path, int steps, const std::string& trace_p
   std::optional<TraceCsvWriter> trace;
   if (!trace_path.empty()) trace.emplace(trace_path);
   const EvaluationResult result =
-      evaluate_genome(genome.genes, genome.controller, model, steps, trace ? &*trace : nullptr);
+      evaluate_genome(genome.genes, {.controller = genome.controller, .steps = steps, .model = model}, trace ? &*trace : nullptr);
   nlohmann::json out = {{"fitness", result.fitness},
                         {"steps", result.steps},
                         {"stop", to_string(result.stop)},

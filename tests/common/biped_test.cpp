@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "common/evaluation.h"
-#include "common/open_loop.h"
-#include "common/trace_csv.h"
+#include "common/sim/evaluation.h"
+#include "tools/open_loop.h"
+#include "common/sim/trace_csv.h"
 
 namespace bipedevo {
 namespace {
@@ -183,8 +183,8 @@ void expect_mirrored_trajectory(Controller controller, const ModelConfig& config
 
   Recorder a, b;
   const int steps = 300;
-  const EvaluationResult ra = evaluate_genome(genes, controller, config, steps, &a);
-  const EvaluationResult rb = evaluate_genome(mirrored, controller, config, steps, &b);
+  const EvaluationResult ra = evaluate_genome(genes, {.controller = controller, .steps = steps, .model = config}, &a);
+  const EvaluationResult rb = evaluate_genome(mirrored, {.controller = controller, .steps = steps, .model = config}, &b);
   EXPECT_EQ(ra.steps, rb.steps);
   EXPECT_EQ(ra.stop, rb.stop);
   EXPECT_NEAR(ra.fitness, rb.fitness, 1e-6);
@@ -225,7 +225,7 @@ TEST(Biped, HeadingInputAndPositionFrameChangeTheGlobalWalk) {
   genes[static_cast<std::size_t>(layout.initial_commands_offset()) + 1] = 0.6;  // an asymmetric start
   auto last_lateral = [&](const ModelConfig& config) {
     Recorder r;
-    (void)evaluate_genome(genes, Controller::kGlobal, config, 300, &r);
+    (void)evaluate_genome(genes, {.controller = Controller::kGlobal, .steps = 300, .model = config}, &r);
     return r.rows.at(std::min<std::size_t>(r.rows.size(), 200) - 1).state.waist.y;
   };
   ModelConfig config;
@@ -252,11 +252,11 @@ TEST(Biped, SameGenomeTwiceGivesABitIdenticalResultAndTrace) {
   EvaluationResult ra, rb;
   {
     TraceCsvWriter trace(first);
-    ra = evaluate_genome(genes, Controller::kDecoupled, ModelConfig{}, 2000, &trace);
+    ra = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 2000, .model = ModelConfig{}}, &trace);
   }
   {
     TraceCsvWriter trace(second);
-    rb = evaluate_genome(genes, Controller::kDecoupled, ModelConfig{}, 2000, &trace);
+    rb = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 2000, .model = ModelConfig{}}, &trace);
   }
   EXPECT_EQ(std::memcmp(&ra.fitness, &rb.fitness, sizeof(double)), 0);
   EXPECT_EQ(ra.steps, rb.steps);
@@ -276,25 +276,25 @@ TEST(Biped, ContralateralWithZeroLinksIsExactlyTheDecoupledController) {
   contra.insert(contra.end(), 16, 0.0);
   contra.insert(contra.end(), genes.begin() + d.input_weights() + d.recurrent_weights(), genes.end());
   ASSERT_EQ(static_cast<int>(contra.size()), layout_for(Controller::kContralateral).genes());
-  const EvaluationResult a = evaluate_genome(genes, Controller::kDecoupled, ModelConfig{}, 2000);
-  const EvaluationResult b = evaluate_genome(contra, Controller::kContralateral, ModelConfig{}, 2000);
+  const EvaluationResult a = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 2000, .model = ModelConfig{}});
+  const EvaluationResult b = evaluate_genome(contra, {.controller = Controller::kContralateral, .steps = 2000, .model = ModelConfig{}});
   EXPECT_EQ(std::memcmp(&a.fitness, &b.fitness, sizeof(double)), 0);
   EXPECT_EQ(a.steps, b.steps);
   EXPECT_EQ(a.stop, b.stop);
   // With links, the same genome moves differently.
   std::fill(contra.begin() + 36, contra.begin() + 52, 0.9);
-  const EvaluationResult c = evaluate_genome(contra, Controller::kContralateral, ModelConfig{}, 2000);
+  const EvaluationResult c = evaluate_genome(contra, {.controller = Controller::kContralateral, .steps = 2000, .model = ModelConfig{}});
   EXPECT_TRUE(c.fitness != a.fitness || c.steps != a.steps);
 }
 
 TEST(Biped, MonolithicControllerRunsAndIsDeterministic) {
   std::vector<double> genes(static_cast<std::size_t>(layout_for(Controller::kMonolithic).genes()));
   for (std::size_t i = 0; i < genes.size(); ++i) genes[i] = round_gene(std::sin(static_cast<double>(i) * 1.7));
-  const EvaluationResult a = evaluate_genome(genes, Controller::kMonolithic, ModelConfig{}, 500);
-  const EvaluationResult b = evaluate_genome(genes, Controller::kMonolithic, ModelConfig{}, 500);
+  const EvaluationResult a = evaluate_genome(genes, {.controller = Controller::kMonolithic, .steps = 500, .model = ModelConfig{}});
+  const EvaluationResult b = evaluate_genome(genes, {.controller = Controller::kMonolithic, .steps = 500, .model = ModelConfig{}});
   EXPECT_GT(a.steps, 50);  // the initial commands alone hold it up for a while
   EXPECT_EQ(std::memcmp(&a.fitness, &b.fitness, sizeof(double)), 0);
-  EXPECT_THROW(evaluate_genome(std::vector<double>(60, 0.0), Controller::kMonolithic, ModelConfig{}, 10),
+  EXPECT_THROW(evaluate_genome(std::vector<double>(60, 0.0), {.controller = Controller::kMonolithic, .steps = 10, .model = ModelConfig{}}),
                std::invalid_argument);
 }
 
@@ -339,18 +339,18 @@ TEST(Biped, TheLiteralTable1ReadingIsStillAvailable) {
 // noise every time, each trial its own, and even a small force changes the walk.
 TEST(Biped, EvaluationNoiseIsReproducibleAndEachTrialIsItsOwn) {
   const std::vector<double> genes = test_genome();
-  const EvaluationResult plain = evaluate_genome(genes, Controller::kDecoupled, ModelConfig{}, 400);
+  const EvaluationResult plain = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 400, .model = ModelConfig{}});
   ModelConfig noisy;
   noisy.evaluation_noise_force = 2.0;
-  const EvaluationResult one = evaluate_genome(genes, Controller::kDecoupled, noisy, 400);
-  const EvaluationResult again = evaluate_genome(genes, Controller::kDecoupled, noisy, 400);
+  const EvaluationResult one = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 400, .model = noisy});
+  const EvaluationResult again = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 400, .model = noisy});
   EXPECT_EQ(std::memcmp(&one.fitness, &again.fitness, sizeof(double)), 0);
   EXPECT_EQ(one.steps, again.steps);
   EXPECT_NE(one.fitness, plain.fitness);
 
   // Two trials: the mean of trial 0 (the one-trial result) and another, different walk.
   noisy.evaluation_noise_trials = 2;
-  const EvaluationResult two = evaluate_genome(genes, Controller::kDecoupled, noisy, 400);
+  const EvaluationResult two = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 400, .model = noisy});
   EXPECT_NE(two.fitness, one.fitness);
   EXPECT_NE(noise_seed(genes, 0), noise_seed(genes, 1));
   std::vector<double> other = genes;
@@ -366,7 +366,7 @@ TEST(Biped, EvaluationNoiseIsReproducibleAndEachTrialIsItsOwn) {
   // The trace of a noisy evaluation is trial 0's walk.
   Recorder trace;
   noisy.evaluation_noise_trials = 1;
-  const EvaluationResult traced = evaluate_genome(genes, Controller::kDecoupled, noisy, 400, &trace);
+  const EvaluationResult traced = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 400, .model = noisy}, &trace);
   EXPECT_EQ(static_cast<int>(trace.rows.size()), traced.steps);
   EXPECT_EQ(traced.fitness, one.fitness);
 }

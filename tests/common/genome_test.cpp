@@ -1,4 +1,4 @@
-#include "common/genome.h"
+#include "common/sim/genome.h"
 
 #include <filesystem>
 #include <fstream>
@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "common/biped_model.h"
-#include "common/digest.h"
+#include "common/sim/biped_model.h"
+#include "common/util/digest.h"
 
 namespace bipedevo {
 namespace {

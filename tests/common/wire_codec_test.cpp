@@ -1,4 +1,4 @@
-#include "common/wire_codec.h"
+#include "common/net/wire_codec.h"
 
 #include <cmath>
 

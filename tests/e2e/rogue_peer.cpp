@@ -12,9 +12,9 @@
 #include <zmq.hpp>
 #include <zmq_addon.hpp>
 
-#include "common/digest.h"
-#include "common/model_config.h"
-#include "common/wire_codec.h"
+#include "common/util/digest.h"
+#include "common/sim/model_config.h"
+#include "common/net/wire_codec.h"
 
 namespace {
 

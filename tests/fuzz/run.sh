@@ -8,7 +8,7 @@ out=$top/build/fuzz
 mkdir -p "$out/corpus"
 command -v clang++ >/dev/null || { echo "fuzz: clang++ is not installed (tools/install-deps.sh)"; exit 1; }
 [ -f "$top/build/proto/bipedevo/v2/bipedevo.pb.cc" ] || { echo "fuzz: build the project first"; exit 1; }
-sources=("$top"/common/*.cpp "$top/master/result_validation.cpp" "$top/worker/request_validation.cpp"
+sources=("$top"/common/util/*.cpp "$top"/common/sim/*.cpp "$top"/common/net/*.cpp "$top/master/result_validation.cpp" "$top/worker/request_validation.cpp"
          "$top/build/proto/bipedevo/v2/bipedevo.pb.cc" "$top/tests/fuzz/wire_fuzz.cpp")
 if [ ! -x "$out/wire_fuzz" ] || [ -n "$(find "${sources[@]}" -newer "$out/wire_fuzz" 2>/dev/null | head -1)" ]; then
   echo "fuzz: building (clang, -fsanitize=fuzzer,address,undefined)"

@@ -4,9 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/digest.h"
-#include "common/model_config.h"
-#include "common/wire_codec.h"
+#include "common/util/digest.h"
+#include "common/sim/model_config.h"
+#include "common/net/wire_codec.h"
 
 int main(int argc, char** argv) {
   using namespace bipedevo;

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-#include "common/wire_codec.h"
+#include "common/net/wire_codec.h"
 #include "master/result_validation.h"
 #include "worker/request_validation.h"
 

@@ -9,7 +9,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "common/genome.h"
+#include "common/sim/genome.h"
 
 namespace bipedevo {
 namespace {

@@ -1,4 +1,4 @@
-#include "common/logging.h"
+#include "common/util/logging.h"
 
 #include <stdexcept>
 

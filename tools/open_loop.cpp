@@ -1,4 +1,4 @@
-#include "common/open_loop.h"
+#include "tools/open_loop.h"
 
 #include <cmath>
 #include <numbers>

@@ -7,8 +7,8 @@
 
 #include <ode/ode.h>
 
-#include "common/biped_model.h"
-#include "common/ode_handle.h"
+#include "common/sim/biped_model.h"
+#include "common/sim/ode_handle.h"
 
 namespace bipedevo {
 

@@ -1,4 +1,4 @@
-#include "common/biped_model.h"
+#include "common/sim/biped_model.h"
 
 #include <algorithm>
 

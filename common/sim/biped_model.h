@@ -7,8 +7,8 @@
 
 #include <array>
 
-#include "common/genome.h"
-#include "common/model_config.h"
+#include "common/sim/genome.h"
+#include "common/sim/model_config.h"
 
 namespace bipedevo {
 

@@ -1,4 +1,4 @@
-#include "common/trace_csv.h"
+#include "common/sim/trace_csv.h"
 
 #include <array>
 #include <cerrno>

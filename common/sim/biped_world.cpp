@@ -1,4 +1,4 @@
-#include "common/biped_world.h"
+#include "common/sim/biped_world.h"
 
 #include <cmath>
 #include <numbers>

@@ -17,6 +17,10 @@ inline constexpr std::uint32_t kProtocolVersion = 2;
 // is ~40 KiB).
 inline constexpr std::size_t kMaxMessageBytes = 64 * 1024;
 inline constexpr std::size_t kMaxGenes = 1024;
+// The heartbeat rules' defaults (proto/README.md): each side heartbeats this often, and takes a
+// peer silent this long to be gone.
+inline constexpr int kHeartbeatIntervalMs = 1000;
+inline constexpr int kHeartbeatTimeoutMs = 5000;
 // Genomes per request, results per batch.
 inline constexpr std::size_t kMaxBatch = 64;
 

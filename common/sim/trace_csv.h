@@ -5,7 +5,7 @@
 #include <fstream>
 #include <string>
 
-#include "common/evaluation.h"
+#include "common/sim/evaluation.h"
 
 namespace bipedevo {
 

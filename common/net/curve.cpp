@@ -1,4 +1,4 @@
-#include "common/curve.h"
+#include "common/net/curve.h"
 
 #include <sys/stat.h>
 
@@ -7,8 +7,8 @@
 
 #include <zmq_addon.hpp>
 
-#include "common/json_file.h"
-#include "common/logging.h"
+#include "common/util/json_file.h"
+#include "common/util/logging.h"
 
 namespace bipedevo {
 namespace {

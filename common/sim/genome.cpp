@@ -1,4 +1,4 @@
-#include "common/genome.h"
+#include "common/sim/genome.h"
 
 #include <cmath>
 #include <fstream>
@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/json_file.h"
+#include "common/util/json_file.h"
 
 namespace bipedevo {
 

@@ -1,11 +1,11 @@
-#include "common/evaluation.h"
+#include "common/sim/evaluation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string_view>
 
-#include "common/digest.h"
+#include "common/util/digest.h"
 
 namespace bipedevo {
 namespace {
@@ -181,8 +181,10 @@ std::uint64_t noise_seed(std::span<const double> genes, int trial) {
   return splitmix64(state);
 }
 
-EvaluationResult evaluate_genome(std::span<const double> genes, Controller controller, const ModelConfig& config,
-                                 int steps, TraceSink* trace) {
+EvaluationResult evaluate_genome(std::span<const double> genes, const EvaluationSettings& settings, TraceSink* trace) {
+  const Controller controller = settings.controller;
+  const ModelConfig& config = settings.model;
+  const int steps = settings.steps;
   validate_genes(genes, controller);
   config.validate();
   if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));

@@ -3,7 +3,7 @@
 // (the "can it walk at all" test and tools/open_loop_search) and is never used in evolution.
 #pragma once
 
-#include "common/evaluation.h"
+#include "common/sim/evaluation.h"
 
 namespace bipedevo {
 

@@ -1,4 +1,4 @@
-#include "common/model_options.h"
+#include "common/cli/model_options.h"
 
 #include <algorithm>
 #include <sstream>
@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/cli.h"
-#include "common/model_config_fields.h"
+#include "common/cli/cli.h"
+#include "common/sim/model_config_fields.h"
 
 namespace bipedevo {
 namespace {

@@ -1,10 +1,10 @@
-#include "common/ode_handle.h"
+#include "common/sim/ode_handle.h"
 
 #include <cstdarg>
 #include <cstdio>
 #include <mutex>
 
-#include "common/logging.h"
+#include "common/util/logging.h"
 
 namespace bipedevo {
 namespace {

@@ -1,4 +1,4 @@
-#include "common/rhythm_generator.h"
+#include "common/sim/rhythm_generator.h"
 
 #include <cmath>
 #include <stdexcept>

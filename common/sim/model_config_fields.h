@@ -2,7 +2,7 @@
 // new parameter is added in one place.
 #pragma once
 
-#include "common/model_config.h"
+#include "common/sim/model_config.h"
 
 namespace bipedevo {
 

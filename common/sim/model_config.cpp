@@ -1,4 +1,4 @@
-#include "common/model_config.h"
+#include "common/sim/model_config.h"
 
 #include <array>
 #include <cmath>
@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/digest.h"
-#include "common/model_config_fields.h"
+#include "common/util/digest.h"
+#include "common/sim/model_config_fields.h"
 
 namespace bipedevo {
 namespace {

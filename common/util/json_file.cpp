@@ -1,4 +1,4 @@
-#include "common/json_file.h"
+#include "common/util/json_file.h"
 
 #include <fcntl.h>
 #include <unistd.h>

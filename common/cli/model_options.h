@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "common/model_config.h"
+#include "common/sim/model_config.h"
 
 namespace bipedevo {
 

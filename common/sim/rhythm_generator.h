@@ -10,7 +10,7 @@
 
 #include <Eigen/Core>
 
-#include "common/genome.h"
+#include "common/sim/genome.h"
 
 namespace bipedevo {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "common/biped_world.h"
-#include "common/genome.h"
-#include "common/rhythm_generator.h"
+#include "common/sim/biped_world.h"
+#include "common/sim/genome.h"
+#include "common/sim/rhythm_generator.h"
 
 namespace bipedevo {
 
@@ -28,6 +28,16 @@ inline constexpr int kStopReasonCount = 5;
 [[nodiscard]] std::string to_string(StopReason stop);
 // Throws std::invalid_argument for an unknown name.
 StopReason stop_reason_from_string(const std::string& text);
+
+// The longest evaluation any program accepts (steps).
+inline constexpr int kMaxSteps = 10'000'000;
+
+// What every evaluation of a run shares: the controller, the horizon, the model.
+struct EvaluationSettings {
+  Controller controller = Controller::kDecoupled;
+  int steps = 2000;
+  ModelConfig model;
+};
 
 struct EvaluationResult {
   double fitness = 0;  // ul, + is forward
@@ -111,7 +121,7 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
 // Validates the genes, builds the biped from them and runs the networks (under noise, the mean
 // over the noisy trials; docs/MODEL.md).
 // Throws std::invalid_argument for a bad genome or settings.
-EvaluationResult evaluate_genome(std::span<const double> genes, Controller controller, const ModelConfig& config,
-                                 int steps, TraceSink* trace = nullptr);
+EvaluationResult evaluate_genome(std::span<const double> genes, const EvaluationSettings& settings,
+                                 TraceSink* trace = nullptr);
 
 }  // namespace bipedevo

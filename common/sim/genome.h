@@ -25,7 +25,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "common/model_config.h"
+#include "common/sim/model_config.h"
 
 namespace bipedevo {
 

@@ -1,4 +1,4 @@
-#include "common/wire_codec.h"
+#include "common/net/wire_codec.h"
 
 #include <cmath>
 #include <mutex>
@@ -6,7 +6,7 @@
 #include <google/protobuf/stubs/logging.h>
 
 #include "bipedevo/v2/bipedevo.pb.h"
-#include "common/logging.h"
+#include "common/util/logging.h"
 
 namespace bipedevo::wire {
 namespace {
