@@ -34,6 +34,14 @@ void GaConfig::validate(int genome_length) const {
               std::to_string(mutations_per_genome));
 }
 
+void GaConfig::proportion_to(int population_size) {
+  population = population_size;
+  survivors = population_size / 2;
+  const int children = population_size - survivors;
+  crossover_pairs = children / 4;
+  mutated_copies = children - 2 * crossover_pairs;
+}
+
 void sort_by_fitness(std::vector<Individual>& population) {
   std::stable_sort(population.begin(), population.end(),
                    [](const Individual& a, const Individual& b) { return a.fitness() > b.fitness(); });

@@ -35,11 +35,15 @@ struct GaConfig {
 
   // Throws std::invalid_argument naming the bad value (e.g. survivors + children != population).
   void validate(int genome_length) const;
+  // Sec. 4's proportions for another population size: half survive, a quarter of the population
+  // are crossover children (pairs rounded down), the rest mutated copies (100 / 25 / 50 at 200).
+  void proportion_to(int population_size);
   friend bool operator==(const GaConfig&, const GaConfig&) = default;
 };
 
 [[nodiscard]] std::string to_string(CopySource source);
 CopySource copy_source_from_string(const std::string& text);
+inline void from_string(const std::string& text, CopySource& source) { source = copy_source_from_string(text); }
 
 struct Individual {
   std::uint64_t id = 0;           // unique within the run, in creation order

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -42,8 +43,21 @@ struct MasterConfig {
   void validate() const;
 };
 
-// Adds every flag; `resume_dir` receives --resume DIR.
-void add_master_options(CLI::App& app, MasterConfig& config, std::string& resume_dir);
+// Where a field of MasterConfig lives in config.json: at the top (and in the results
+// fingerprint), in "ga" (likewise), in "service", or nowhere (this session only).
+enum class FieldSection { kResults, kGa, kService, kSession };
+
+// The flags add_master_options made, by field name, to tell which were given.
+struct MasterOptions {
+  std::map<std::string, CLI::Option*> by_field;
+  [[nodiscard]] bool given(const std::string& field) const;
+};
+
+// Adds every flag (the model's included); `resume_dir` receives --resume DIR.
+MasterOptions add_master_options(CLI::App& app, MasterConfig& config, std::string& resume_dir);
+// After parsing: the GA's survivors, crossover pairs and mutated copies follow a given
+// --population in the paper's proportions, unless given themselves.
+void complete_from_options(MasterConfig& config, const MasterOptions& options);
 
 // The effective configuration as written to config.json, and back (for --resume DIR, which
 // starts from DIR/config.json; flags given then override it). from_json throws

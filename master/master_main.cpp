@@ -47,13 +47,14 @@ int master_main(int argc, char** argv) {
   CLI::App app{"bipedevo-master: evolves biped rhythm generators (Paul, \"Bilateral Decoupling\"), "
                "sending genomes to bipedevo-worker processes over ZeroMQ"};
   app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
-  add_master_options(app, config, resume_dir);
+  const MasterOptions options = add_master_options(app, config, resume_dir);
   app.get_option("--resume")->configurable(false);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
     return app.exit(error);
   }
+  complete_from_options(config, options);
 
   try {
     log::init("master", log::level_from_string(config.log_level));

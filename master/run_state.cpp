@@ -17,30 +17,55 @@ constexpr int kCheckpointVersion = 2;  // 2: fitness cache mark, cache hits, bre
 
 std::string checksum(const std::string& text) { return digest_hex(text); }
 
-nlohmann::json individual_to_json(const Individual& individual) {
-  nlohmann::json j = {{"id", individual.id}, {"genes", individual.genes}, {"origin", individual.origin}};
+}  // namespace
+
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationStats, generation, best, mean, median, worst, evaluations, cache_hits,
+                                   stops, best_id)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationTiming, generation, evaluations, eval_seconds, wall_seconds,
+                                   breed_seconds)
+
+void to_json(nlohmann::json& j, const Individual& individual) {
+  j = {{"id", individual.id}, {"genes", individual.genes}, {"origin", individual.origin}};
   if (individual.result) {
     j["fitness"] = individual.result->fitness;
     j["steps"] = individual.result->steps;
     j["stop"] = to_string(individual.result->stop);
   }
-  return j;
 }
 
-Individual individual_from_json(const nlohmann::json& j) {
-  Individual individual;
-  individual.id = j.at("id").get<std::uint64_t>();
-  individual.genes = j.at("genes").get<std::vector<double>>();
-  individual.origin = j.at("origin").get<std::string>();
+void from_json(const nlohmann::json& j, Individual& individual) {
+  j.at("id").get_to(individual.id);
+  j.at("genes").get_to(individual.genes);
+  j.at("origin").get_to(individual.origin);
   if (j.contains("fitness")) {
     individual.result = EvaluationResult{.fitness = j.at("fitness").get<double>(),
                                          .steps = j.at("steps").get<int>(),
                                          .stop = stop_reason_from_string(j.at("stop").get<std::string>())};
   }
-  return individual;
 }
 
-}  // namespace
+void to_json(nlohmann::json& j, const RunState& state) {
+  j = {{"version", kCheckpointVersion},        {"run_id", state.run_id},
+       {"config_fingerprint", state.config_fingerprint}, {"generations_done", state.generations_done},
+       {"random", state.random.state()},       {"next_id", state.next_id},
+       {"evaluations_total", state.evaluations_total},   {"cache_entries", state.cache_entries},
+       {"cache_digest", state.cache_digest},   {"population", state.population},
+       {"stats", state.stats},                 {"timing", state.timing}};
+}
+
+void from_json(const nlohmann::json& j, RunState& state) {
+  j.at("run_id").get_to(state.run_id);
+  j.at("config_fingerprint").get_to(state.config_fingerprint);
+  j.at("generations_done").get_to(state.generations_done);
+  state.random = Random::from_state(j.at("random").get<std::string>());
+  j.at("next_id").get_to(state.next_id);
+  j.at("evaluations_total").get_to(state.evaluations_total);
+  j.at("cache_entries").get_to(state.cache_entries);
+  j.at("cache_digest").get_to(state.cache_digest);
+  j.at("population").get_to(state.population);
+  j.at("stats").get_to(state.stats);
+  j.at("timing").get_to(state.timing);
+}
 
 GenerationStats compute_stats(int generation, const std::vector<Individual>& population, int evaluations,
                               int cache_hits) {
@@ -66,28 +91,7 @@ GenerationStats compute_stats(int generation, const std::vector<Individual>& pop
 }
 
 void save_checkpoint(const std::filesystem::path& path, const RunState& state) {
-  nlohmann::json body;
-  body["version"] = kCheckpointVersion;
-  body["run_id"] = state.run_id;
-  body["config_fingerprint"] = state.config_fingerprint;
-  body["generations_done"] = state.generations_done;
-  body["random"] = state.random.state();
-  body["next_id"] = state.next_id;
-  body["evaluations_total"] = state.evaluations_total;
-  body["cache_entries"] = state.cache_entries;
-  body["cache_digest"] = state.cache_digest;
-  auto& population = body["population"] = nlohmann::json::array();
-  for (const Individual& individual : state.population) population.push_back(individual_to_json(individual));
-  auto& stats = body["stats"] = nlohmann::json::array();
-  for (const GenerationStats& s : state.stats) {
-    stats.push_back({{"generation", s.generation}, {"best", s.best}, {"mean", s.mean}, {"median", s.median},
-                     {"worst", s.worst}, {"evaluations", s.evaluations}, {"cache_hits", s.cache_hits}, {"stops", s.stops}, {"best_id", s.best_id}});
-  }
-  auto& timing = body["timing"] = nlohmann::json::array();
-  for (const GenerationTiming& t : state.timing) {
-    timing.push_back({{"generation", t.generation}, {"evaluations", t.evaluations}, {"eval_seconds", t.eval_seconds},
-                      {"wall_seconds", t.wall_seconds}, {"breed_seconds", t.breed_seconds}});
-  }
+  const nlohmann::json body = state;
   const std::string text = body.dump();
   const nlohmann::json file = {{"checksum", checksum(text)}, {"body", text}};
   write_file_atomically(path, file.dump() + "\n");
@@ -111,36 +115,7 @@ RunState load_checkpoint(const std::filesystem::path& path) {
   try {
     const nlohmann::json body = nlohmann::json::parse(text);
     if (body.at("version") != kCheckpointVersion) throw fail("unsupported checkpoint version " + body.at("version").dump());
-    RunState state;
-    state.run_id = body.at("run_id").get<std::string>();
-    state.config_fingerprint = body.at("config_fingerprint").get<std::string>();
-    state.generations_done = body.at("generations_done").get<int>();
-    state.random = Random::from_state(body.at("random").get<std::string>());
-    state.next_id = body.at("next_id").get<std::uint64_t>();
-    state.evaluations_total = body.at("evaluations_total").get<std::uint64_t>();
-    state.cache_entries = body.at("cache_entries").get<std::uint64_t>();
-    state.cache_digest = body.at("cache_digest").get<std::uint64_t>();
-    for (const auto& j : body.at("population")) state.population.push_back(individual_from_json(j));
-    for (const auto& j : body.at("stats")) {
-      GenerationStats s;
-      s.generation = j.at("generation").get<int>();
-      s.best = j.at("best").get<double>();
-      s.mean = j.at("mean").get<double>();
-      s.median = j.at("median").get<double>();
-      s.worst = j.at("worst").get<double>();
-      s.evaluations = j.at("evaluations").get<int>();
-      s.cache_hits = j.at("cache_hits").get<int>();
-      s.stops = j.at("stops").get<std::array<int, kStopReasonCount>>();
-      s.best_id = j.at("best_id").get<std::uint64_t>();
-      state.stats.push_back(s);
-    }
-    for (const auto& j : body.at("timing")) {
-      state.timing.push_back(GenerationTiming{.generation = j.at("generation").get<int>(),
-                                              .evaluations = j.at("evaluations").get<int>(),
-                                              .eval_seconds = j.at("eval_seconds").get<double>(),
-                                              .wall_seconds = j.at("wall_seconds").get<double>(),
-                                              .breed_seconds = j.at("breed_seconds").get<double>()});
-    }
+    RunState state = body.get<RunState>();
     if (static_cast<int>(state.stats.size()) != state.generations_done || state.population.empty()) {
       throw fail("inconsistent: " + std::to_string(state.stats.size()) + " statistics rows for " +
                  std::to_string(state.generations_done) + " generations");

@@ -55,6 +55,16 @@ struct RunState {
 [[nodiscard]] GenerationStats compute_stats(int generation, const std::vector<Individual>& population, int evaluations,
                                             int cache_hits);
 
+// The checkpoint's JSON (nlohmann's conventions; a missing field throws).
+void to_json(nlohmann::json& j, const GenerationStats& stats);
+void from_json(const nlohmann::json& j, GenerationStats& stats);
+void to_json(nlohmann::json& j, const GenerationTiming& timing);
+void from_json(const nlohmann::json& j, GenerationTiming& timing);
+void to_json(nlohmann::json& j, const Individual& individual);
+void from_json(const nlohmann::json& j, Individual& individual);
+void to_json(nlohmann::json& j, const RunState& state);
+void from_json(const nlohmann::json& j, RunState& state);
+
 // Checkpoint file: JSON with a checksum over its content. save is atomic (write, fsync, rename).
 void save_checkpoint(const std::filesystem::path& path, const RunState& state);
 // Throws std::runtime_error naming the path and the problem: missing, truncated, corrupt

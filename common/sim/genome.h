@@ -41,6 +41,7 @@ inline constexpr std::array<Controller, 4> kControllers{Controller::kDecoupled, 
 [[nodiscard]] std::string to_string(Controller controller);
 // Throws std::invalid_argument for anything but "decoupled", "global", "contralateral", "monolithic".
 Controller controller_from_string(const std::string& text);
+inline void from_string(const std::string& text, Controller& controller) { controller = controller_from_string(text); }
 
 // Sizes of one network and of the genome that encodes it.
 struct GenomeLayout {

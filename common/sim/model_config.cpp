@@ -22,48 +22,11 @@ constexpr double kLimbLengthSocketRadii = 8.0;
 // Table 1's h = w = 8 ul.
 constexpr double kLimbLengthTable1Ul = 8.0;
 
-template <typename T>
-void require_range(const char* name, T value, T lo, T hi) {
-  if (!(value >= lo && value <= hi)) {
-    std::ostringstream out;
-    out << "model setting " << name << " must be in [" << lo << ", " << hi << "], got " << value;
-    throw std::invalid_argument(out.str());
-  }
-}
-
 void require_ordered(const char* lo_name, double lo, const char* hi_name, double hi) {
   if (!(lo < hi)) {
     std::ostringstream out;
     out << "model setting " << lo_name << " (" << lo << ") must be below " << hi_name << " (" << hi << ")";
     throw std::invalid_argument(out.str());
-  }
-}
-
-// Enum fields go to JSON as their names; numbers as numbers.
-template <typename T>
-nlohmann::json field_to_json(const T& value) {
-  if constexpr (std::is_enum_v<T>) {
-    return to_string(value);
-  } else {
-    return value;
-  }
-}
-
-template <typename T>
-void field_from_json(const nlohmann::json& j, const char* name, T& value) {
-  if constexpr (std::is_enum_v<T>) {
-    if (!j.is_string()) throw std::invalid_argument(std::string("model setting ") + name + " must be a string");
-    from_string(j.get<std::string>(), value);
-  } else if constexpr (std::is_integral_v<T>) {
-    if (!j.is_number_integer()) {
-      throw std::invalid_argument(std::string("model setting ") + name + " must be an integer, got " + j.dump());
-    }
-    value = j.get<T>();
-  } else {
-    if (!j.is_number()) {
-      throw std::invalid_argument(std::string("model setting ") + name + " must be a number, got " + j.dump());
-    }
-    value = j.get<T>();
   }
 }
 
@@ -76,65 +39,29 @@ double ModelConfig::limb_length_ul() const {
 double ModelConfig::waist_width_ul() const { return limb_length_ul(); }
 
 void ModelConfig::validate() const {
-  require_range("socket_radius_ul", socket_radius_ul, 1e-3, 10.0);
-  require_range("socket_mass_um", socket_mass_um, 1e-3, 1e3);
-  require_range("foot_radius_ul", foot_radius_ul, 1e-3, 10.0);
-  require_range("foot_width_ul", foot_width_ul, 1e-3, 10.0);
-  require_range("foot_mass_um", foot_mass_um, 1e-3, 1e3);
-  require_range("limb_radius_min_ul", limb_radius_min_ul, 1e-3, 10.0);
-  require_range("limb_radius_max_ul", limb_radius_max_ul, 1e-3, 10.0);
+  visit_model_fields(*this, [](const char* name, const auto& value, const char*, const auto& range) {
+    require_in("model setting ", name, value, range);
+  });
   require_ordered("limb_radius_min_ul", limb_radius_min_ul, "limb_radius_max_ul", limb_radius_max_ul + 1e-12);
-  require_range("limb_mass_min_um", limb_mass_min_um, 1e-3, 1e3);
-  require_range("limb_mass_max_um", limb_mass_max_um, 1e-3, 1e3);
   require_ordered("limb_mass_min_um", limb_mass_min_um, "limb_mass_max_um", limb_mass_max_um + 1e-12);
-  const double pi = std::numbers::pi;
-  require_range("knee_min_rad", knee_min_rad, -pi, pi);
-  require_range("knee_max_rad", knee_max_rad, -pi, pi);
   require_ordered("knee_min_rad", knee_min_rad, "knee_max_rad", knee_max_rad);
-  require_range("hip_pitch_min_rad", hip_pitch_min_rad, -pi / 2, pi / 2);
-  require_range("hip_pitch_max_rad", hip_pitch_max_rad, -pi / 2, pi / 2);
   require_ordered("hip_pitch_min_rad", hip_pitch_min_rad, "hip_pitch_max_rad", hip_pitch_max_rad);
-  require_range("hip_roll_min_rad", hip_roll_min_rad, -pi / 2, pi / 2);
-  require_range("hip_roll_max_rad", hip_roll_max_rad, -pi / 2, pi / 2);
   require_ordered("hip_roll_min_rad", hip_roll_min_rad, "hip_roll_max_rad", hip_roll_max_rad);
-  require_range("stop_bounce", stop_bounce, 0.0, 1.0);
-  require_range("stop_fudge_factor", stop_fudge_factor, 0.0, 1.0);
-  require_range("motor_gain_per_s", motor_gain_per_s, 0.0, 1e4);
-  require_range("torque_max", torque_max, 0.0, 1e7);
-  require_range("actuator_feedback_gain", actuator_feedback_gain, 1e-3, 1e9);
-  require_range("gravity_ul_per_s2", gravity_ul_per_s2, 0.0, 1e3);
-  require_range("time_step_s", time_step_s, 1e-5, 0.1);
-  require_range("quickstep_iterations", quickstep_iterations, 1, 1000);
-  require_range("world_erp", world_erp, 0.0, 1.0);
-  require_range("world_cfm", world_cfm, 0.0, 1.0);
-  require_range("friction_mu", friction_mu, 0.0, 100.0);
-  require_range("contact_soft_erp", contact_soft_erp, 0.0, 1.0);
-  require_range("contact_soft_cfm", contact_soft_cfm, 0.0, 1.0);
-  require_range("contact_surface_layer_ul", contact_surface_layer_ul, 0.0, 1.0);
-  require_range("max_contacts_per_geom", max_contacts_per_geom, 1, 16);
-  require_range("initial_command_steps", initial_command_steps, 0, 100000);
-  require_range("weight_scale", weight_scale, 0.0, 1e3);
-  require_range("global_position_gain", global_position_gain, 0.0, 1e3);
-  require_range("twist_limit_rad", twist_limit_rad, 0.0, pi);
-  require_range("airborne_steps_limit", airborne_steps_limit, 1, 100000);
-  require_range("fall_height_fraction", fall_height_fraction, 0.0, 2.0);
-  require_range("unstable_distance_ul", unstable_distance_ul, 1.0, 1e9);
-  require_range("unstable_speed_ul_per_s", unstable_speed_ul_per_s, 1.0, 1e9);
-  require_range("evaluation_noise_force", evaluation_noise_force, 0.0, 1e4);
-  require_range("evaluation_noise_trials", evaluation_noise_trials, 1, 64);
 }
 
 void to_json(nlohmann::json& j, const ModelConfig& config) {
   j = nlohmann::json::object();
-  visit_model_fields(config, [&](const char* name, const auto& value, const char*) { j[name] = field_to_json(value); });
+  visit_model_fields(config, [&](const char* name, const auto& value, const char*, const auto&) {
+    j[name] = field_to_json(value);
+  });
 }
 
 void from_json(const nlohmann::json& j, ModelConfig& config) {
   if (!j.is_object()) throw std::invalid_argument("model settings must be a JSON object, got " + j.dump());
   std::set<std::string> known;
-  visit_model_fields(config, [&](const char* name, auto& value, const char*) {
+  visit_model_fields(config, [&](const char* name, auto& value, const char*, const auto&) {
     known.insert(name);
-    if (auto it = j.find(name); it != j.end()) field_from_json(*it, name, value);
+    if (auto it = j.find(name); it != j.end()) field_from_json(*it, "model setting ", name, value);
   });
   for (const auto& [key, value] : j.items()) {
     if (!known.contains(key)) throw std::invalid_argument("unknown model setting \"" + key + "\"");

@@ -14,7 +14,7 @@ expect_failure() {
 
 expect_failure "unknown flag" "--no-such-flag" "$MASTER" --no-such-flag
 expect_failure "bad controller" "controller must be" "$MASTER" --controller cpg --out "$TMP/a"
-expect_failure "population split" "must equal the population" "$MASTER" --population 150 --out "$TMP/a"
+expect_failure "population split" "must equal the population" "$MASTER" --population 150 --survivors 100 --out "$TMP/a"
 expect_failure "out-of-range model value" "time_step_s must be in" "$MASTER" --time-step-s 5 --out "$TMP/a"
 expect_failure "not a number" "--seed" "$MASTER" --seed abc --out "$TMP/a"
 mkdir -p "$TMP/ro" && chmod 555 "$TMP/ro"
