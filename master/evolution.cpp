@@ -147,7 +147,7 @@ void Evolution::write_best(const std::filesystem::path& path, const Individual& 
   GenomeFile file{.controller = config_.evaluation.controller,
                   .genes = best.genes,
                   .fitness = best.fitness(),
-                  .origin = fmt::format("{} generation {} genome {} ({})", state_.run_id, generation, best.id, best.origin),
+                  .origin = fmt::format("{} generation {} genome {} ({})", state_.run_id, generation, best.id, to_string(best.origin)),
                   .settings = config_.evaluation.model};
   nlohmann::json j = to_json(file);
   j["generation"] = generation;
@@ -174,93 +174,102 @@ void Evolution::write_generation(const GenerationStats& stats, const GenerationT
   save_checkpoint(checkpoint_path(config_.out), state_);
 }
 
+// The genomes of a generation that need evaluating, each distinct genome once.
+struct Evolution::Batch {
+  std::vector<EvaluationTask> tasks;
+  std::vector<std::vector<std::size_t>> takers;  // takers[k]: indices in the generation that get result k
+  int cache_hits = 0;
+};
+
+Evolution::Batch Evolution::plan_evaluations(std::vector<Individual>& next, int generation) const {
+  // Survivors keep their fitness; exact copies of genomes scored earlier in the run take the
+  // cached result; twins within the generation share one evaluation.
+  Batch batch;
+  std::map<std::span<const double>, std::size_t, GenesLess> in_batch;
+  for (std::size_t i = 0; i < next.size(); ++i) {
+    if (next[i].result) continue;
+    const std::span<const double> genes = next[i].genes;
+    if (cache_) {
+      if (auto cached = cache_->find(genes)) {
+        next[i].result = *cached;
+        ++batch.cache_hits;
+        continue;
+      }
+      if (auto twin = in_batch.find(genes); twin != in_batch.end()) {
+        batch.takers[twin->second].push_back(i);
+        ++batch.cache_hits;
+        continue;
+      }
+      in_batch.emplace(genes, batch.tasks.size());
+    }
+    batch.tasks.push_back({.genome_id = next[i].id, .generation = static_cast<std::uint32_t>(generation), .genes = genes});
+    batch.takers.push_back({i});
+  }
+  return batch;
+}
+
+void Evolution::take_results(const Batch& batch, const std::vector<EvaluationResult>& results,
+                             std::vector<Individual>& next) {
+  for (std::size_t k = 0; k < batch.tasks.size(); ++k) {
+    for (std::size_t i : batch.takers[k]) next[i].result = results[k];
+    if (cache_) cache_->insert(batch.tasks[k].genes, results[k]);
+  }
+}
+
+void Evolution::show_progress(const GenerationStats& stats, const Evaluator& evaluator) {
+  board_.best = stats.best;
+  board_.mean = stats.mean;
+  board_.median = stats.median;
+  for (const Individual& individual : state_.population) {
+    if (individual.id == stats.best_id) board_.best_genes = individual.genes;
+  }
+  ++board_.generations_this_session;
+  board_.generation = stats.generation + 1;
+  const EvaluatorCounters counters = evaluator.counters();
+  const ProgressFigures figures = progress_figures(board_, counters);
+  log::get()->info("generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals ({} cached)  {:.1f} evals/s  "
+                   "{} workers  ETA {:.0f} s",
+                   stats.generation + 1, config_.ga.generations, stats.best, stats.mean, stats.median,
+                   figures.evaluations_done, stats.cache_hits, figures.evaluations_per_second,
+                   counters.workers_connected, figures.remaining_seconds);
+}
+
 void Evolution::run(Evaluator& evaluator) {
-  const GaConfig& ga = config_.ga;
   const int genome_length = layout_for(config_.evaluation.controller).genes();
-  for (int generation = state_.generations_done; generation < ga.generations; ++generation) {
+  for (int generation = state_.generations_done; generation < config_.ga.generations; ++generation) {
     board_.generation = generation;
-    board_.state = "evaluating";
+    board_.state = RunPhase::kEvaluating;
     const auto bred = std::chrono::steady_clock::now();
     // Breed on copies: an interrupted generation leaves the state as the checkpoint has it.
     Random random = state_.random;
     std::uint64_t next_id = state_.next_id;
-    std::vector<Individual> next;
-    if (generation == 0) {
-      next = random_population(ga.population, genome_length, random, next_id);
-    } else {
-      std::vector<Individual> sorted = state_.population;
-      sort_by_fitness(sorted);
-      std::vector<Individual> children = breed(sorted, ga, random, next_id);
-      next.assign(sorted.begin(), sorted.begin() + ga.survivors);
-      next.insert(next.end(), std::make_move_iterator(children.begin()), std::make_move_iterator(children.end()));
-    }
-
-    // Survivors keep their fitness; exact copies of genomes scored earlier in the run take the
-    // cached result; the rest are evaluated, each distinct genome once.
-    std::vector<EvaluationTask> tasks;
-    std::vector<std::vector<std::size_t>> takers;  // takers[k]: indices in `next` that get result k
-    std::map<std::span<const double>, std::size_t, GenesLess> in_batch;
-    int cache_hits = 0;
-    for (std::size_t i = 0; i < next.size(); ++i) {
-      if (next[i].result) continue;
-      const std::span<const double> genes = next[i].genes;
-      if (cache_) {
-        if (auto cached = cache_->find(genes)) {
-          next[i].result = *cached;
-          ++cache_hits;
-          continue;
-        }
-        if (auto twin = in_batch.find(genes); twin != in_batch.end()) {
-          takers[twin->second].push_back(i);
-          ++cache_hits;
-          continue;
-        }
-        in_batch.emplace(genes, tasks.size());
-      }
-      tasks.push_back({.genome_id = next[i].id, .generation = static_cast<std::uint32_t>(generation), .genes = genes});
-      takers.push_back({i});
-    }
+    std::vector<Individual> next =
+        next_generation(state_.population, generation, config_.ga, genome_length, random, next_id);
+    const Batch batch = plan_evaluations(next, generation);
     const auto started = std::chrono::steady_clock::now();
-    const std::vector<EvaluationResult> results = evaluator.evaluate(tasks);
+    const std::vector<EvaluationResult> results = evaluator.evaluate(batch.tasks);
     const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    for (std::size_t k = 0; k < tasks.size(); ++k) {
-      for (std::size_t i : takers[k]) next[i].result = results[k];
-      if (cache_) cache_->insert(tasks[k].genes, results[k]);
-    }
+    take_results(batch, results, next);
 
     state_.population = std::move(next);
     state_.random = random;
     state_.next_id = next_id;
     state_.generations_done = generation + 1;
-    state_.evaluations_total += tasks.size();
-    const GenerationStats stats =
-        compute_stats(generation, state_.population, static_cast<int>(tasks.size()), cache_hits);
+    state_.evaluations_total += batch.tasks.size();
+    const int evaluations = static_cast<int>(batch.tasks.size());
+    const GenerationStats stats = compute_stats(generation, state_.population, evaluations, batch.cache_hits);
     const double wall = wall_before_session_ +
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start_).count();
-    const GenerationTiming timing{.generation = generation, .evaluations = static_cast<int>(tasks.size()),
+    const GenerationTiming timing{.generation = generation, .evaluations = evaluations,
                                   .eval_seconds = eval_seconds, .wall_seconds = wall,
                                   .breed_seconds = std::chrono::duration<double>(started - bred).count()};
     state_.stats.push_back(stats);
     state_.timing.push_back(timing);
     write_generation(stats, timing);
-
-    board_.best = stats.best;
-    board_.mean = stats.mean;
-    board_.median = stats.median;
-    for (const Individual& individual : state_.population) {
-      if (individual.id == stats.best_id) board_.best_genes = individual.genes;
-    }
-    ++board_.generations_this_session;
-    board_.generation = generation + 1;
-    const ProgressFigures figures = progress_figures(board_, evaluator.counters());
-    const EvaluatorCounters counters = evaluator.counters();
-    log::get()->info("generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals ({} cached)  {:.1f} evals/s  "
-                     "{} workers  ETA {:.0f} s",
-                     generation + 1, ga.generations, stats.best, stats.mean, stats.median, figures.evaluations_done,
-                     cache_hits, figures.evaluations_per_second, counters.workers_connected, figures.remaining_seconds);
+    show_progress(stats, evaluator);
   }
-  board_.state = "finished";
-  board_.generation = ga.generations;
+  board_.state = RunPhase::kFinished;
+  board_.generation = config_.ga.generations;
   const auto best = std::max_element(state_.population.begin(), state_.population.end(),
                                      [](const Individual& a, const Individual& b) { return a.fitness() < b.fitness(); });
   write_best(config_.out / "best.json", *best, state_.generations_done - 1);

@@ -7,6 +7,25 @@ namespace bipedevo {
 
 std::string to_string(CopySource source) { return source == CopySource::kPopulation ? "population" : "survivors"; }
 
+std::string to_string(Origin origin) {
+  switch (origin) {
+    case Origin::kRandom: return "random";
+    case Origin::kCrossover: return "crossover";
+    case Origin::kMutation: return "mutation";
+  }
+  return "random";
+}
+
+void from_string(const std::string& text, Origin& origin) {
+  for (Origin o : {Origin::kRandom, Origin::kCrossover, Origin::kMutation}) {
+    if (text == to_string(o)) {
+      origin = o;
+      return;
+    }
+  }
+  throw std::invalid_argument("origin must be random, crossover or mutation, got \"" + text + "\"");
+}
+
 CopySource copy_source_from_string(const std::string& text) {
   if (text == "survivors") return CopySource::kSurvivors;
   if (text == "population") return CopySource::kPopulation;
@@ -84,7 +103,7 @@ std::vector<Individual> random_population(int size, int genome_length, Random& r
   std::vector<Individual> population(static_cast<std::size_t>(size));
   for (Individual& individual : population) {
     individual.id = next_id++;
-    individual.origin = "random";
+    individual.origin = Origin::kRandom;
     individual.genes.resize(static_cast<std::size_t>(genome_length));
     for (double& gene : individual.genes) gene = random.gene();
   }
@@ -97,7 +116,7 @@ std::vector<Individual> breed(std::span<const Individual> sorted_population, con
   const std::size_t length = survivors.front().genes.size();
   std::vector<Individual> children;
   children.reserve(static_cast<std::size_t>(2 * config.crossover_pairs + config.mutated_copies));
-  auto add = [&](std::vector<double> genes, const char* origin) {
+  auto add = [&](std::vector<double> genes, Origin origin) {
     children.push_back(Individual{.id = next_id++, .genes = std::move(genes), .origin = origin, .result = {}});
   };
   // 25 pairwise one-point crossings: 50 children, parents drawn by tournament among survivors.
@@ -110,17 +129,29 @@ std::vector<Individual> breed(std::span<const Individual> sorted_population, con
       mutate(first, config.mutations_per_genome, random);
       mutate(second, config.mutations_per_genome, random);
     }
-    add(std::move(first), "crossover");
-    add(std::move(second), "crossover");
+    add(std::move(first), Origin::kCrossover);
+    add(std::move(second), Origin::kCrossover);
   }
   // 50 mutated copies.
   const auto copy_pool = config.copy_source == CopySource::kPopulation ? sorted_population : survivors;
   for (int copy = 0; copy < config.mutated_copies; ++copy) {
     std::vector<double> genes = copy_pool[tournament(copy_pool, config.tournament_size, random)].genes;
     mutate(genes, config.mutations_per_genome, random);
-    add(std::move(genes), "mutation");
+    add(std::move(genes), Origin::kMutation);
   }
   return children;
+}
+
+std::vector<Individual> next_generation(std::span<const Individual> population, int generation, const GaConfig& config,
+                                        int genome_length, Random& random, std::uint64_t& next_id) {
+  if (generation == 0) return random_population(config.population, genome_length, random, next_id);
+  std::vector<Individual> sorted(population.begin(), population.end());
+  sort_by_fitness(sorted);
+  std::vector<Individual> children = breed(sorted, config, random, next_id);
+  std::vector<Individual> next(std::make_move_iterator(sorted.begin()),
+                               std::make_move_iterator(sorted.begin() + config.survivors));
+  next.insert(next.end(), std::make_move_iterator(children.begin()), std::make_move_iterator(children.end()));
+  return next;
 }
 
 }  // namespace bipedevo

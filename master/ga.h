@@ -45,10 +45,15 @@ struct GaConfig {
 CopySource copy_source_from_string(const std::string& text);
 inline void from_string(const std::string& text, CopySource& source) { source = copy_source_from_string(text); }
 
+// How a genome came to be (Sec. 4).
+enum class Origin { kRandom, kCrossover, kMutation };
+[[nodiscard]] std::string to_string(Origin origin);
+void from_string(const std::string& text, Origin& origin);
+
 struct Individual {
   std::uint64_t id = 0;           // unique within the run, in creation order
   std::vector<double> genes;
-  std::string origin;             // "random", "crossover", "mutation"
+  Origin origin = Origin::kRandom;
   std::optional<EvaluationResult> result;  // empty until evaluated
 
   [[nodiscard]] double fitness() const { return result ? result->fitness : 0.0; }
@@ -75,5 +80,10 @@ std::vector<Individual> random_population(int size, int genome_length, Random& r
 // first, then mutated copies. Survivors are population[0, survivors).
 std::vector<Individual> breed(std::span<const Individual> sorted_population, const GaConfig& config, Random& random,
                               std::uint64_t& next_id);
+
+// Sec. 4's generation step: generation 0 is random; after it, the best `survivors` of the
+// evaluated population keep their place (and fitness), followed by their children (breed).
+std::vector<Individual> next_generation(std::span<const Individual> population, int generation, const GaConfig& config,
+                                        int genome_length, Random& random, std::uint64_t& next_id);
 
 }  // namespace bipedevo

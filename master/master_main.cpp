@@ -107,7 +107,7 @@ int master_main(int argc, char** argv) {
       }
       dispatcher_view = dispatcher.get();
       if (config.min_workers > 0) {
-        board.state = "waiting_for_workers";
+        board.state = RunPhase::kWaitingForWorkers;
         dispatcher->wait_for_workers(static_cast<std::size_t>(config.min_workers));
       }
       evaluator = std::move(dispatcher);

@@ -2,6 +2,16 @@
 
 namespace bipedevo {
 
+std::string to_string(RunPhase phase) {
+  switch (phase) {
+    case RunPhase::kStarting: return "starting";
+    case RunPhase::kWaitingForWorkers: return "waiting_for_workers";
+    case RunPhase::kEvaluating: return "evaluating";
+    case RunPhase::kFinished: return "finished";
+  }
+  return "starting";
+}
+
 ProgressFigures progress_figures(const ProgressBoard& board, const EvaluatorCounters& counters) {
   ProgressFigures f;
   f.elapsed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - board.started).count();

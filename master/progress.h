@@ -12,6 +12,10 @@
 
 namespace bipedevo {
 
+// Where the run is, as the progress socket names it.
+enum class RunPhase { kStarting, kWaitingForWorkers, kEvaluating, kFinished };
+[[nodiscard]] std::string to_string(RunPhase phase);
+
 struct ProgressBoard {
   std::string run_id;
   std::string controller;
@@ -23,7 +27,7 @@ struct ProgressBoard {
   double median = std::numeric_limits<double>::quiet_NaN();
   std::vector<double> best_genes;
   std::uint64_t evaluations_before_session = 0;  // done by earlier sessions (resume)
-  std::string state = "starting";
+  RunPhase state = RunPhase::kStarting;
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 

@@ -25,7 +25,7 @@ NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationTiming, generation, evaluations, ev
                                    breed_seconds)
 
 void to_json(nlohmann::json& j, const Individual& individual) {
-  j = {{"id", individual.id}, {"genes", individual.genes}, {"origin", individual.origin}};
+  j = {{"id", individual.id}, {"genes", individual.genes}, {"origin", to_string(individual.origin)}};
   if (individual.result) {
     j["fitness"] = individual.result->fitness;
     j["steps"] = individual.result->steps;
@@ -36,7 +36,7 @@ void to_json(nlohmann::json& j, const Individual& individual) {
 void from_json(const nlohmann::json& j, Individual& individual) {
   j.at("id").get_to(individual.id);
   j.at("genes").get_to(individual.genes);
-  j.at("origin").get_to(individual.origin);
+  from_string(j.at("origin").get<std::string>(), individual.origin);
   if (j.contains("fitness")) {
     individual.result = EvaluationResult{.fitness = j.at("fitness").get<double>(),
                                          .steps = j.at("steps").get<int>(),

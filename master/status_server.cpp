@@ -60,7 +60,7 @@ void StatusServer::on_readable() {
                             .workers_connected = counters.workers_connected,
                             .elapsed_seconds = figures.elapsed_seconds,
                             .remaining_seconds = figures.remaining_seconds,
-                            .state = counters.waiting_for_workers ? "waiting_for_workers" : board_.state,
+                            .state = to_string(counters.waiting_for_workers ? RunPhase::kWaitingForWorkers : board_.state),
                             .best_genes = request->include_best_genome ? board_.best_genes : std::vector<double>{},
                             .evaluations_in_flight = counters.in_flight,
                             .evaluations_queued = counters.queued};

@@ -30,8 +30,8 @@ TEST(Selection, BreedsFiftyCrossoverChildrenAndFiftyMutatedCopies) {
   ASSERT_EQ(children.size(), 100u);
   int crossover = 0, mutation = 0;
   for (const Individual& c : children) {
-    crossover += c.origin == "crossover";
-    mutation += c.origin == "mutation";
+    crossover += c.origin == Origin::kCrossover;
+    mutation += c.origin == Origin::kMutation;
     EXPECT_FALSE(c.result.has_value());
   }
   EXPECT_EQ(crossover, 50);
@@ -68,7 +68,7 @@ TEST(Selection, ParentsComeOnlyFromTheHundredKept) {
   for (int i = 0; i < 100; ++i) kept.insert(population[i].genes);
   std::uint64_t next_id = 200;
   for (const Individual& child : breed(population, config, random, next_id)) {
-    if (child.origin == "mutation") EXPECT_TRUE(kept.contains(child.genes));
+    if (child.origin == Origin::kMutation) EXPECT_TRUE(kept.contains(child.genes));
   }
 }
 
