@@ -148,13 +148,13 @@ void Evolution::write_best(const std::filesystem::path& path, const Individual& 
                   .genes = best.genes,
                   .fitness = best.fitness(),
                   .origin = fmt::format("{} generation {} genome {} ({})", state_.run_id, generation, best.id, to_string(best.origin)),
-                  .settings = config_.evaluation.model};
+                  .settings = config_.evaluation.model,
+                  .evaluation_steps = config_.evaluation.steps};
   nlohmann::json j = to_json(file);
   j["generation"] = generation;
   j["genome_id"] = best.id;
   j["steps"] = best.result ? best.result->steps : 0;
   j["stop"] = best.result ? to_string(best.result->stop) : "";
-  j["evaluation_steps"] = config_.evaluation.steps;
   write_file_atomically(path, j.dump(2) + "\n");
 }
 

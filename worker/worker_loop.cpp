@@ -96,7 +96,12 @@ class WorkerLoop {
     if (!config_.curve_server_key.empty()) {
       make_curve_client(*c.dealer, read_curve_key(config_.curve_server_key), read_curve_key(config_.curve_secret_key));
     }
-    c.dealer->connect(config_.connect);
+    try {
+      c.dealer->connect(config_.connect);
+    } catch (const zmq::error_t& error) {
+      throw std::invalid_argument("cannot connect to \"" + config_.connect + "\": " + error.what() +
+                                  " (an endpoint is tcp://HOST:PORT or ipc://PATH)");
+    }
     say_hello(c);
     c.last_heard = c.last_heartbeat = Clock::now();
     if (c.backoff_ms == 0) c.backoff_ms = config_.reconnect_min_ms;

@@ -18,9 +18,11 @@ namespace bipedevo {
 namespace {
 
 // --eval: one genome file, under its recorded settings with the model flags given changing them.
-int evaluate_file(const std::string& path, int steps, const std::string& trace_path, const ModelConfig& flags_model,
-                  const std::vector<CLI::Option*>& model_options) {
+// --steps defaults to the steps the file records it was selected under (else 2000).
+int evaluate_file(const std::string& path, std::optional<int> steps_flag, const std::string& trace_path,
+                  const ModelConfig& flags_model, const std::vector<CLI::Option*>& model_options) {
   const GenomeFile genome = load_genome_file(path);
+  const int steps = steps_flag.value_or(genome.evaluation_steps.value_or(EvaluationSettings{}.steps));
   ModelConfig model = genome.settings ? with_given_options(*genome.settings, flags_model, model_options) : flags_model;
   model.validate();
   const bool settings_match = !genome.settings || *genome.settings == model;
@@ -54,7 +56,7 @@ int worker_main(int argc, char** argv) {
   auto* connect = app.add_option("--connect", config.connect, "master endpoint, e.g. tcp://127.0.0.1:5555");
   auto* eval = app.add_option("--eval", eval_path, "evaluate this genome file (JSON) and print the result");
   connect->excludes(eval);
-  app.add_option("--steps", steps, "with --eval: simulation steps (default 2000)");
+  auto* steps_option = app.add_option("--steps", steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
   app.add_option("--trace", trace_path, "with --eval: write a per-step CSV trace here");
   app.add_option("--threads", config.threads, "evaluation threads (default 1)");
   app.add_option("--window", config.window_per_thread, "requests in flight per thread (default 2)");
@@ -79,8 +81,11 @@ int worker_main(int argc, char** argv) {
   try {
     log::init("worker", log::level_from_string(config.log_level));
     if (!eval_path.empty()) {
-      if (steps < 1) throw std::invalid_argument("--steps must be at least 1, got " + std::to_string(steps));
-      return evaluate_file(eval_path, steps, trace_path, model, model_options);
+      if (steps < 1 || steps > kMaxSteps) {
+        throw std::invalid_argument("--steps must be in [1, " + std::to_string(kMaxSteps) + "], got " + std::to_string(steps));
+      }
+      return evaluate_file(eval_path, steps_option->count() > 0 ? std::optional<int>(steps) : std::nullopt, trace_path,
+                           model, model_options);
     }
     if (connect->count() == 0) throw std::invalid_argument("give --connect ENDPOINT (serve a master) or --eval FILE");
     config.validate();

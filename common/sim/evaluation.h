@@ -29,9 +29,6 @@ inline constexpr int kStopReasonCount = 5;
 // Throws std::invalid_argument for an unknown name.
 StopReason stop_reason_from_string(const std::string& text);
 
-// The longest evaluation any program accepts (steps).
-inline constexpr int kMaxSteps = 10'000'000;
-
 // What every evaluation of a run shares: the controller, the horizon, the model.
 struct EvaluationSettings {
   Controller controller = Controller::kDecoupled;

@@ -96,6 +96,13 @@ GenomeFile genome_file_from_json(const nlohmann::json& j) {
     model.validate();
     file.settings = model;
   }
+  if (auto steps = j.find("evaluation_steps"); steps != j.end()) {
+    if (!steps->is_number_integer() || *steps < 1 || *steps > kMaxSteps) {
+      throw std::invalid_argument("\"evaluation_steps\" must be an integer in [1, " + std::to_string(kMaxSteps) +
+                                  "], got " + steps->dump());
+    }
+    file.evaluation_steps = steps->get<int>();
+  }
   return file;
 }
 
@@ -107,6 +114,7 @@ nlohmann::json to_json(const GenomeFile& file) {
     j["settings"] = *file.settings;
     j["settings_fingerprint"] = settings_fingerprint(*file.settings);
   }
+  if (file.evaluation_steps) j["evaluation_steps"] = *file.evaluation_steps;
   return j;
 }
 

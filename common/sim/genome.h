@@ -103,6 +103,8 @@ struct GenomeFile {
   std::string origin;
   // The settings the genome was evolved/evaluated under, when the file records them.
   std::optional<ModelConfig> settings;
+  // The steps per evaluation it was selected under, when the file records them.
+  std::optional<int> evaluation_steps;
 };
 
 // Parses and validates; throws std::invalid_argument (bad content) naming the field.

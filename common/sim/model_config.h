@@ -12,6 +12,9 @@
 
 namespace bipedevo {
 
+// The longest evaluation any program accepts (steps).
+inline constexpr int kMaxSteps = 10'000'000;
+
 // How long the legs are and how wide the waist is (SPEC ambiguity "limb length").
 enum class LimbReading {
   kSocketRadii,  // legs and waist 8 socket radii = 1.6 ul (the lab's later code base): default

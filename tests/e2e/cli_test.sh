@@ -75,6 +75,24 @@ grep -q "settings_match\":true" "$TMP/same.json" || fail "a flag at the recorded
 "$WORKER" --eval "$TMP/tiny5/best.json" --steps 100 >"$TMP/recorded.json" 2>/dev/null
 [ "$(cut -d, -f1 "$TMP/same.json")" = "$(cut -d, -f1 "$TMP/recorded.json")" ] || fail "the same settings gave another fitness"
 pass "--eval: a model flag changes only its own setting"
+# --eval without --steps evaluates the horizon the file records it was selected under.
+"$WORKER" --eval "$TMP/tiny/best.json" >"$TMP/default-steps.json" 2>/dev/null || fail "--eval without --steps"
+/usr/bin/python3 - "$TMP/tiny/best.json" "$TMP/default-steps.json" "$TMP/recorded100.json" <<'PY' || fail "--eval did not default to the recorded evaluation_steps"
+import json, sys
+genome, result = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert genome["evaluation_steps"] == 100 and result["steps"] <= 100, (genome["evaluation_steps"], result)
+assert result["fitness"] == genome["fitness"], (result["fitness"], genome["fitness"])
+PY
+pass "--eval defaults to the file's evaluation_steps (and so to its recorded fitness)"
+# --population alone: the GA's proportions follow it.
+"$MASTER" --local-threads 1 --population 20 --generations 2 --steps 50 --out "$TMP/p20" >/dev/null 2>&1 || fail "--population 20 alone"
+/usr/bin/python3 - "$TMP/p20/config.json" <<'PY' || fail "--population 20: proportions"
+import json, sys
+ga = json.load(open(sys.argv[1]))["ga"]
+assert (ga["survivors"], ga["crossover_pairs"], ga["mutated_copies"]) == (10, 2, 6), ga
+PY
+pass "--population alone sets survivors, crossover pairs and mutated copies in the paper's proportions"
+expect_failure "a malformed worker endpoint" 'cannot connect to "garbage"' "$WORKER" --connect garbage
 expect_failure "a fresh run over an existing one" "already holds a run" "$MASTER" --out "$TMP/tiny" --local-threads 1
 
 # A config file sets flags; flags on the command line override it.
