@@ -1,4 +1,4 @@
-// Never evaluate the same genome twice in a run (issue 6): genes have two decimals, so crossover
+// Never evaluate the same genome twice in a run: genes have two decimals, so crossover
 // and mutation breed exact copies of genomes already scored. The cache maps a genome's genes to
 // its result; a run's settings are fixed (resume refuses others), so the genes are the key.
 // Evaluation is deterministic, so answering from the cache changes no result, only the count

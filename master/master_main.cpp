@@ -11,6 +11,7 @@
 #include "common/cli/cli.h"
 #include "common/net/curve.h"
 #include "common/util/json_file.h"
+#include "common/sim/ode_handle.h"
 #include "common/util/logging.h"
 #include "master/evolution.h"
 #include "master/local_evaluator.h"
@@ -114,6 +115,7 @@ int master_main(int argc, char** argv) {
     }
     evolution.run(*evaluator);
     if (dispatcher_view != nullptr) dispatcher_view->log_incidents();
+    log_ode_message_count();
     const auto& stats = evolution.state().stats.back();
     log::get()->info("run finished: best fitness {:.3f} after {} generations; results in {}", stats.best,
                      evolution.state().generations_done, config.out.string());

@@ -32,6 +32,9 @@ struct WorkerConfig {
   void validate() const;
 };
 
+// host:pid, naming this process to the master.
+[[nodiscard]] std::string process_id();
+
 // Runs until stop_requested becomes true (or max_runtime_s passes). Returns the exit code.
 int run_worker(const WorkerConfig& config, const std::atomic<bool>& stop_requested);
 

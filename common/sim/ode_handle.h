@@ -1,6 +1,7 @@
 // RAII owners for ODE objects, and ODE's process-wide and per-thread set-up.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <type_traits>
 
@@ -8,6 +9,11 @@
 #include <ode/threading_impl.h>
 
 namespace bipedevo {
+
+// How many messages ODE has reported in this process (its solver's recoverable complaints), and
+// one info line saying so when there were any (programs call it when they end).
+[[nodiscard]] std::uint64_t ode_message_count();
+void log_ode_message_count();
 
 struct WorldDeleter {
   void operator()(dxWorld* world) const { dWorldDestroy(world); }

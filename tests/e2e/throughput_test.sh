@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The performance features end to end (issue 6), each checked for not changing results:
+# The performance features end to end, each checked for not changing results:
 # the fitness cache (hits counted, resume-consistent, same results as without it), batched
 # requests to a multi-threaded worker, --min-workers, and null-evaluation benchmark workers
 # (refused by a master without --allow-null-workers).
