@@ -4,16 +4,24 @@ find_package(GTest REQUIRED)
 # Unit tests, one binary; tests mirror the source folders.
 add_executable(bipedevo_tests
   test_main.cpp
-  common/biped_test.cpp
-  common/genome_test.cpp
-  common/rhythm_generator_test.cpp
-  common/wire_codec_test.cpp
+  common/net/wire_codec_test.cpp
+  common/sim/biped_world_test.cpp
+  common/sim/evaluation_test.cpp
+  common/sim/genome_test.cpp
+  common/sim/model_config_test.cpp
+  common/sim/rhythm_generator_test.cpp
+  common/util/digest_test.cpp
   master/fitness_cache_test.cpp
+  master/ga_test.cpp
   master/lease_book_test.cpp
+  master/local_evaluator_test.cpp
+  master/master_config_test.cpp
+  master/random_test.cpp
+  master/run_state_test.cpp
   master/verifier_test.cpp
   master/worker_table_test.cpp
-  master/ga_test.cpp
-  master/run_state_test.cpp)
+  tools/open_loop_test.cpp
+  worker/request_validation_test.cpp)
 target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bipedevo_tests PRIVATE bipedevo::master bipedevo::worker bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

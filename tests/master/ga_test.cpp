@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include "master/local_evaluator.h"
 
 namespace bipedevo {
 namespace {
@@ -137,33 +136,6 @@ TEST(Ga, SameSeedGivesTheSamePopulations) {
   };
   EXPECT_EQ(run(42), run(42));
   EXPECT_NE(run(42), run(43));
-}
-
-TEST(Random, StateRoundTripsThroughText) {
-  Random a(7);
-  for (int i = 0; i < 10; ++i) a.uniform01();
-  Random b = Random::from_state(a.state());
-  EXPECT_TRUE(a == b);
-  EXPECT_EQ(a.below(1000), b.below(1000));
-  EXPECT_THROW(Random::from_state("not a state"), std::invalid_argument);
-}
-
-TEST(LocalEvaluator, ScoresInTaskOrderWhateverTheThreadCount) {
-  EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 300, .model = ModelConfig{}};
-  Random random(21);
-  std::uint64_t next_id = 0;
-  const auto population = random_population(16, 60, random, next_id);
-  std::vector<EvaluationTask> tasks;
-  for (const auto& individual : population) tasks.push_back({.genome_id = individual.id, .genes = individual.genes});
-  LocalEvaluator one(settings, 1), three(settings, 3);
-  const auto a = one.evaluate(tasks);
-  const auto b = three.evaluate(tasks);
-  ASSERT_EQ(a.size(), b.size());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].fitness, b[i].fitness);
-    EXPECT_EQ(a[i].steps, b[i].steps);
-  }
-  EXPECT_EQ(three.counters().evaluations_done, 16u);
 }
 
 }  // namespace

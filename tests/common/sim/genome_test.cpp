@@ -1,28 +1,23 @@
+// Genes, their decoding, and genome files.
 #include "common/sim/genome.h"
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/error_of.h"
+
 #include "common/sim/biped_model.h"
-#include "common/util/digest.h"
 
 namespace bipedevo {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing_support::error_of;
 
 TEST(Genome, ScalesAGeneLinearlyOntoItsRange) {
   EXPECT_DOUBLE_EQ(scale_gene(-1.0, 0.04, 0.16), 0.04);
@@ -116,56 +111,6 @@ TEST_F(GenomeFileTest, NamesTheProblemOfABadFile) {
       nlohmann::json{{"controller", "decoupled"}, {"genes", std::vector<double>(60, 0)}, {"settings", {{"dt", 1}}}}.dump();
   EXPECT_THAT(error_of([&] { load_genome_file(write("u.json", unknown_setting)); }),
               HasSubstr("unknown model setting \"dt\""));
-}
-
-TEST(ModelConfig, ValidationQuotesTheValueAndTheRange) {
-  ModelConfig config;
-  config.time_step_s = 0.5;
-  EXPECT_THAT(error_of([&] { config.validate(); }), HasSubstr("time_step_s must be in [1e-05, 0.1], got 0.5"));
-}
-
-TEST(ModelConfig, ActuatorRoundTripsThroughJsonAndNamesItsChoices) {
-  ModelConfig config;
-  config.actuator = Actuator::kCompliantMotor;
-  config.actuator_feedback_gain = 60;
-  const nlohmann::json j = config;
-  EXPECT_EQ(j.at("actuator"), "compliant_motor");
-  EXPECT_EQ(j.get<ModelConfig>(), config);
-  nlohmann::json bad = j;
-  bad["actuator"] = "hydraulic";
-  EXPECT_THAT(error_of([&] { (void)bad.get<ModelConfig>(); }),
-              HasSubstr("actuator must be velocity_motor or compliant_motor, got \"hydraulic\""));
-  config.actuator_feedback_gain = 0;
-  EXPECT_THAT(error_of([&] { config.validate(); }), HasSubstr("actuator_feedback_gain must be in"));
-}
-
-TEST(ModelConfig, FingerprintChangesWithAnySetting) {
-  ModelConfig a, b;
-  EXPECT_EQ(settings_fingerprint(a), settings_fingerprint(b));
-  b.friction_mu = 0.9;
-  EXPECT_NE(settings_fingerprint(a), settings_fingerprint(b));
-}
-
-TEST(ModelConfig, FingerprintNamesOnlyTheSettingsThatDifferFromTheDefaults) {
-  // So a parameter added later at a default that keeps the old behaviour (as `actuator` was)
-  // leaves the fingerprints an older binary wrote, and so the resume of its runs, valid.
-  ModelConfig config;
-  EXPECT_EQ(settings_fingerprint(config), digest_hex("{}"));
-  config.friction_mu = 0.9;
-  EXPECT_EQ(settings_fingerprint(config), digest_hex(R"({"friction_mu":0.9})"));
-  config.actuator = Actuator::kCompliantMotor;
-  EXPECT_EQ(settings_fingerprint(config), digest_hex(R"({"actuator":"compliant_motor","friction_mu":0.9})"));
-}
-
-// splitmix64's published sequence from state 0, and its unit interval: the noise and the
-// verification sample are the same numbers on every machine.
-TEST(Digest, Splitmix64GivesItsKnownSequence) {
-  std::uint64_t state = 0;
-  EXPECT_EQ(splitmix64(state), 0xe220a8397b1dcdafull);
-  EXPECT_EQ(splitmix64(state), 0x6e789e6aa1b965f4ull);
-  EXPECT_EQ(splitmix64(state), 0x06c45d188009454full);
-  EXPECT_EQ(unit_interval(0), 0.0);
-  EXPECT_LT(unit_interval(~0ull), 1.0);
 }
 
 }  // namespace

@@ -1,5 +1,4 @@
-// The biped as a physical system: standing, stops, early stops, symmetry, determinism, and
-// that the body can walk at all under open-loop commands.
+// The evaluation of a genome: symmetry, determinism, the controllers, the trace, evaluation noise.
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -8,165 +7,13 @@
 #include <gtest/gtest.h>
 
 #include "common/sim/evaluation.h"
-#include "tools/open_loop.h"
 #include "common/sim/trace_csv.h"
+#include "tests/common/sim/sim_test_support.h"
 
 namespace bipedevo {
 namespace {
 
-const Morphology kMidMorphology{.lower_leg_radius_ul = 0.1, .lower_leg_mass_um = 0.25, .upper_leg_radius_ul = 0.1,
-                                .upper_leg_mass_um = 0.25, .waist_radius_ul = 0.1, .waist_mass_um = 0.25};
-
-// Holds fixed desired angles.
-struct FixedCommands final : CommandSource {
-  JointTargets targets{};
-  JointTargets commands(int, const BipedState&, MotorOutputs& outputs) override {
-    outputs = {};
-    return targets;
-  }
-};
-
-struct Recorder final : TraceSink {
-  std::vector<TraceRow> rows;
-  void record(const TraceRow& row) override { rows.push_back(row); }
-};
-
-// Applies a force and torque to the waist from a given step on.
-struct WaistPush final : StepHook {
-  WaistPush(int from, Vec3 f, Vec3 t = {}) : from_step(from), force(f), torque(t) {}
-  int from_step = 0;
-  Vec3 force, torque;
-  void before_step(int step, BipedWorld& world) override {
-    if (step < from_step) return;
-    world.push_waist(force);
-    world.twist_waist(torque);
-  }
-};
-
-TEST(Biped, StandsThroughTwoThousandStepsOnNeutralCommands) {
-  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
-  FixedCommands neutral;
-  Recorder trace;
-  const EvaluationResult result = simulate(model, neutral, 2000, &trace);
-  EXPECT_EQ(result.stop, StopReason::kCompleted);
-  EXPECT_EQ(result.steps, 2000);
-  EXPECT_LT(std::abs(result.fitness), 0.05);
-  const BipedState& last = trace.rows.back().state;
-  EXPECT_NEAR(last.waist.z, model.waist_height_ul, 0.02);
-  EXPECT_LT(std::hypot(last.waist.x, last.waist.y), 0.05);
-  EXPECT_TRUE(last.contact[0] && last.contact[1]);
-}
-
-TEST(Biped, JointsStayWithinTheirStopsWhenCommandedBeyondThem) {
-  ModelConfig config;
-  const BipedModel model = BipedModel::build(config, kMidMorphology);
-  FixedCommands beyond;
-  beyond.targets[0] = {1.0, 1.0, 1.0};     // past every upper stop
-  beyond.targets[1] = {-1.0, -1.0, -2.5};  // past every lower stop
-  Recorder trace;
-  simulate(model, beyond, 400, &trace);
-  const double tolerance = 0.05;
-  for (const TraceRow& row : trace.rows) {
-    for (int side = 0; side < 2; ++side) {
-      for (LegJoint joint : kLegJoints) {
-        const double angle = row.state.angle_rad[side][static_cast<int>(joint)];
-        EXPECT_GE(angle, model.range(joint).min_rad - tolerance) << "step " << row.step;
-        EXPECT_LE(angle, model.range(joint).max_rad + tolerance) << "step " << row.step;
-      }
-    }
-  }
-}
-
-// A knee bend commanded on a standing biped: how far the knee has gone after `steps`.
-double knee_after(const ModelConfig& config, int steps) {
-  const BipedModel model = BipedModel::build(config, kMidMorphology);
-  FixedCommands bend;
-  bend.targets[0][static_cast<int>(LegJoint::kKnee)] = -0.5;
-  bend.targets[1][static_cast<int>(LegJoint::kKnee)] = -0.5;
-  Recorder trace;
-  simulate(model, bend, steps, &trace);
-  return trace.rows.back().state.angle_rad[0][static_cast<int>(LegJoint::kKnee)];
-}
-
-TEST(Biped, CompliantMotorWithGainOneOverTheWorldCfmIsTheVelocityMotor) {
-  // ODE's motor rows take the world's CFM unless told otherwise: the default actuator is the
-  // compliant one with I = 1 / world_cfm.
-  ModelConfig same;
-  same.actuator = Actuator::kCompliantMotor;
-  same.actuator_feedback_gain = 1.0 / same.world_cfm;
-  EXPECT_DOUBLE_EQ(knee_after(same, 200), knee_after(ModelConfig{}, 200));
-  ModelConfig stiffer = same;
-  stiffer.actuator_feedback_gain = 1e9;
-  EXPECT_NEAR(knee_after(stiffer, 60), knee_after(ModelConfig{}, 60), 1e-3);
-}
-
-TEST(Biped, CompliantMotorWithALowGainTracksMoreSlowly) {
-  ModelConfig soft;
-  soft.actuator = Actuator::kCompliantMotor;
-  soft.actuator_feedback_gain = 10.0;
-  const double motor = knee_after(ModelConfig{}, 60), compliant = knee_after(soft, 60);
-  EXPECT_LT(motor, -0.1);               // the velocity motor has bent the knee
-  EXPECT_GT(compliant, motor + 0.02);    // the compliant one lags behind it
-  EXPECT_LT(compliant, -0.005);         // but moves the same way
-  // It still stands on neutral commands.
-  const BipedModel model = BipedModel::build(soft, kMidMorphology);
-  FixedCommands neutral;
-  const EvaluationResult result = simulate(model, neutral, 2000, nullptr);
-  EXPECT_EQ(result.stop, StopReason::kCompleted);
-  EXPECT_LT(std::abs(result.fitness), 0.05);
-}
-
-TEST(Biped, ToppledBipedEndsWithFell) {
-  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
-  FixedCommands neutral;
-  WaistPush shove(100, {12, 0, 0});  // a steady forward shove tips the straight-legged body over
-  Recorder trace;
-  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &shove);
-  EXPECT_LT(trace.rows.back().state.waist.z, model.knee_height_ul);
-  EXPECT_EQ(result.stop, StopReason::kFell);
-  EXPECT_LT(result.steps, 2000);
-}
-
-TEST(Biped, SpunBipedEndsWithTwisted) {
-  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
-  FixedCommands neutral;
-  WaistPush spin(20, {}, {0, 0, 150});
-  Recorder trace;
-  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &spin);
-  EXPECT_EQ(result.stop, StopReason::kTwisted);
-  EXPECT_GT(std::abs(trace.rows.back().state.heading_rad), 0.9);
-}
-
-TEST(Biped, LiftedBipedEndsWithRunning) {
-  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
-  FixedCommands neutral;
-  WaistPush lift(50, {0, 0, 200});
-  Recorder trace;
-  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &lift);
-  EXPECT_EQ(result.stop, StopReason::kRunning);
-  // It ends on the third consecutive airborne step, not on the first.
-  const auto& rows = trace.rows;
-  ASSERT_GE(rows.size(), 3u);
-  for (std::size_t i = rows.size() - 3; i < rows.size(); ++i) {
-    EXPECT_FALSE(rows[i].state.contact[0] || rows[i].state.contact[1]);
-  }
-}
-
-TEST(Biped, BlownUpSimulationIsUnstableNotACrash) {
-  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
-  FixedCommands neutral;
-  WaistPush blast(5, {1e9, 0, 1e9});
-  const EvaluationResult result = simulate(model, neutral, 2000, nullptr, &blast);
-  EXPECT_EQ(result.stop, StopReason::kUnstable);
-  EXPECT_EQ(result.fitness, 0.0);
-}
-
-// A genome with varied weights whose evaluation survives a few hundred steps.
-std::vector<double> test_genome(std::size_t length = 60) {
-  std::vector<double> genes(length);
-  for (std::size_t i = 0; i < genes.size(); ++i) genes[i] = round_gene(std::sin(1.7 * static_cast<double>(i) + 0.3) * 0.8);
-  return genes;
-}
+using namespace testing_support;
 
 // Mirrored initial commands must give the mirror-image walk for every controller that keeps the
 // paper's bilateral symmetry, global sensing with either heading input among them (a heading fed
@@ -237,13 +84,6 @@ TEST(Biped, HeadingInputAndPositionFrameChangeTheGlobalWalk) {
   EXPECT_NE(last_lateral(config), literal);
 }
 
-std::string read_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(Biped, SameGenomeTwiceGivesABitIdenticalResultAndTrace) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto first = dir / ("bipedevo-trace-a-" + std::to_string(::getpid()) + ".csv");
@@ -305,34 +145,6 @@ TEST(Biped, TraceHasTheDocumentedColumns) {
                              "left_foot_x", "right_foot_y", "right_hip_pitch_motor"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
-}
-
-// Pattern 11 of build/tools/bipedevo-open-loop-search (seed 1, default settings): 6.8 ul, 25
-// alternations in 2000 steps. (54 of its 600 patterns walk; the sensitivity to the last digits is
-// the chaos of a walking body, so the values are kept exact.)
-TEST(Biped, CanWalkOpenLoopWithAlternatingSingleSupport) {
-  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
-  OpenLoopSource walk(OpenLoopPattern{.frequency_hz = 1.5450064628192683,
-                                      .roll_amplitude_rad = 0.15962396280124566,
-                                      .pitch_amplitude_rad = 0.43044104647497367,
-                                      .pitch_phase_rad = -1.5010519960287867,
-                                      .knee_rad = -0.230695373516081},
-                      model.config.time_step_s);
-  ContactCounter contacts;
-  const EvaluationResult result = simulate(model, walk, 2000, &contacts);
-  EXPECT_EQ(result.stop, StopReason::kCompleted);
-  EXPECT_GE(contacts.single_support_alternations, 20);
-  EXPECT_GT(result.fitness, 3.0);
-}
-
-TEST(Biped, TheLiteralTable1ReadingIsStillAvailable) {
-  ModelConfig config;
-  config.limb_reading = LimbReading::kTable1;
-  const BipedModel model = BipedModel::build(config, kMidMorphology);
-  EXPECT_DOUBLE_EQ(model.limb_length_ul, 8.0);
-  EXPECT_DOUBLE_EQ(model.waist_height_ul, 16.4);
-  FixedCommands neutral;
-  EXPECT_EQ(simulate(model, neutral, 200).stop, StopReason::kCompleted);
 }
 
 // Evaluation noise: off by default (the paper's evaluation); on, the same genome meets the same

@@ -1,0 +1,135 @@
+// The biped as a physical system: standing, stops, actuators, early stops.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "common/sim/evaluation.h"
+#include "tests/common/sim/sim_test_support.h"
+
+namespace bipedevo {
+namespace {
+
+using namespace testing_support;
+
+TEST(Biped, StandsThroughTwoThousandStepsOnNeutralCommands) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  Recorder trace;
+  const EvaluationResult result = simulate(model, neutral, 2000, &trace);
+  EXPECT_EQ(result.stop, StopReason::kCompleted);
+  EXPECT_EQ(result.steps, 2000);
+  EXPECT_LT(std::abs(result.fitness), 0.05);
+  const BipedState& last = trace.rows.back().state;
+  EXPECT_NEAR(last.waist.z, model.waist_height_ul, 0.02);
+  EXPECT_LT(std::hypot(last.waist.x, last.waist.y), 0.05);
+  EXPECT_TRUE(last.contact[0] && last.contact[1]);
+}
+
+TEST(Biped, JointsStayWithinTheirStopsWhenCommandedBeyondThem) {
+  ModelConfig config;
+  const BipedModel model = BipedModel::build(config, kMidMorphology);
+  FixedCommands beyond;
+  beyond.targets[0] = {1.0, 1.0, 1.0};     // past every upper stop
+  beyond.targets[1] = {-1.0, -1.0, -2.5};  // past every lower stop
+  Recorder trace;
+  simulate(model, beyond, 400, &trace);
+  const double tolerance = 0.05;
+  for (const TraceRow& row : trace.rows) {
+    for (int side = 0; side < 2; ++side) {
+      for (LegJoint joint : kLegJoints) {
+        const double angle = row.state.angle_rad[side][static_cast<int>(joint)];
+        EXPECT_GE(angle, model.range(joint).min_rad - tolerance) << "step " << row.step;
+        EXPECT_LE(angle, model.range(joint).max_rad + tolerance) << "step " << row.step;
+      }
+    }
+  }
+}
+
+TEST(Biped, CompliantMotorWithGainOneOverTheWorldCfmIsTheVelocityMotor) {
+  // ODE's motor rows take the world's CFM unless told otherwise: the default actuator is the
+  // compliant one with I = 1 / world_cfm.
+  ModelConfig same;
+  same.actuator = Actuator::kCompliantMotor;
+  same.actuator_feedback_gain = 1.0 / same.world_cfm;
+  EXPECT_DOUBLE_EQ(knee_after(same, 200), knee_after(ModelConfig{}, 200));
+  ModelConfig stiffer = same;
+  stiffer.actuator_feedback_gain = 1e9;
+  EXPECT_NEAR(knee_after(stiffer, 60), knee_after(ModelConfig{}, 60), 1e-3);
+}
+
+TEST(Biped, CompliantMotorWithALowGainTracksMoreSlowly) {
+  ModelConfig soft;
+  soft.actuator = Actuator::kCompliantMotor;
+  soft.actuator_feedback_gain = 10.0;
+  const double motor = knee_after(ModelConfig{}, 60), compliant = knee_after(soft, 60);
+  EXPECT_LT(motor, -0.1);               // the velocity motor has bent the knee
+  EXPECT_GT(compliant, motor + 0.02);    // the compliant one lags behind it
+  EXPECT_LT(compliant, -0.005);         // but moves the same way
+  // It still stands on neutral commands.
+  const BipedModel model = BipedModel::build(soft, kMidMorphology);
+  FixedCommands neutral;
+  const EvaluationResult result = simulate(model, neutral, 2000, nullptr);
+  EXPECT_EQ(result.stop, StopReason::kCompleted);
+  EXPECT_LT(std::abs(result.fitness), 0.05);
+}
+
+TEST(Biped, ToppledBipedEndsWithFell) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush shove(100, {12, 0, 0});  // a steady forward shove tips the straight-legged body over
+  Recorder trace;
+  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &shove);
+  EXPECT_LT(trace.rows.back().state.waist.z, model.knee_height_ul);
+  EXPECT_EQ(result.stop, StopReason::kFell);
+  EXPECT_LT(result.steps, 2000);
+}
+
+TEST(Biped, SpunBipedEndsWithTwisted) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush spin(20, {}, {0, 0, 150});
+  Recorder trace;
+  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &spin);
+  EXPECT_EQ(result.stop, StopReason::kTwisted);
+  EXPECT_GT(std::abs(trace.rows.back().state.heading_rad), 0.9);
+}
+
+TEST(Biped, LiftedBipedEndsWithRunning) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush lift(50, {0, 0, 200});
+  Recorder trace;
+  const EvaluationResult result = simulate(model, neutral, 2000, &trace, &lift);
+  EXPECT_EQ(result.stop, StopReason::kRunning);
+  // It ends on the third consecutive airborne step, not on the first.
+  const auto& rows = trace.rows;
+  ASSERT_GE(rows.size(), 3u);
+  for (std::size_t i = rows.size() - 3; i < rows.size(); ++i) {
+    EXPECT_FALSE(rows[i].state.contact[0] || rows[i].state.contact[1]);
+  }
+}
+
+TEST(Biped, BlownUpSimulationIsUnstableNotACrash) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush blast(5, {1e9, 0, 1e9});
+  const EvaluationResult result = simulate(model, neutral, 2000, nullptr, &blast);
+  EXPECT_EQ(result.stop, StopReason::kUnstable);
+  EXPECT_EQ(result.fitness, 0.0);
+}
+
+TEST(Biped, TheLiteralTable1ReadingIsStillAvailable) {
+  ModelConfig config;
+  config.limb_reading = LimbReading::kTable1;
+  const BipedModel model = BipedModel::build(config, kMidMorphology);
+  EXPECT_DOUBLE_EQ(model.limb_length_ul, 8.0);
+  EXPECT_DOUBLE_EQ(model.waist_height_ul, 16.4);
+  FixedCommands neutral;
+  EXPECT_EQ(simulate(model, neutral, 200).stop, StopReason::kCompleted);
+}
+
+}  // namespace
+}  // namespace bipedevo

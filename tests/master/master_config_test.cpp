@@ -1,0 +1,91 @@
+// The master's configuration: its one field list drives config.json both ways and the range checks.
+#include "master/master_config.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/error_of.h"
+
+namespace bipedevo {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const MasterConfig& config) {
+  return testing_support::error_of([&] { config.validate(); });
+}
+
+TEST(MasterConfig, RoundTripsThroughConfigJson) {
+  MasterConfig c;
+  c.evaluation.controller = Controller::kGlobal;
+  c.evaluation.steps = 5000;
+  c.evaluation.model.time_step_s = 0.005;
+  c.ga.seed = 9;
+  c.ga.copy_source = CopySource::kPopulation;
+  c.ga.mutate_crossover_children = false;
+  c.bind = "ipc:///tmp/x.ipc";
+  c.verify_fraction = 0.25;
+  c.allow_null_workers = true;
+  const nlohmann::json j = to_json(c);
+  EXPECT_EQ(j.at("ga").at("copy_source"), "population");
+  EXPECT_EQ(j.at("service").at("bind"), "ipc:///tmp/x.ipc");
+  EXPECT_FALSE(j.contains("out"));  // this session's, not the run's
+  const MasterConfig back = master_config_from_json(j);
+  EXPECT_EQ(to_json(back), j);
+  EXPECT_EQ(results_fingerprint(back), results_fingerprint(c));
+}
+
+TEST(MasterConfig, FromJsonNamesAMissingOrMistypedField) {
+  nlohmann::json j = to_json(MasterConfig{});
+  j["ga"].erase("seed");
+  try {
+    (void)master_config_from_json(j);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("seed"));
+  }
+  j = to_json(MasterConfig{});
+  j["steps"] = "many";
+  try {
+    (void)master_config_from_json(j);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("steps must be an integer"));
+  }
+}
+
+TEST(MasterConfig, ValidationQuotesTheFlagTheRangeAndTheValue) {
+  MasterConfig c;
+  c.verify_fraction = 1.5;
+  EXPECT_EQ(error_of(c), "--verify-fraction must be in [0, 1], got 1.5");
+  c = MasterConfig{};
+  c.local_threads = -1;
+  EXPECT_EQ(error_of(c), "--local-threads must be in [0, 1024], got -1");
+  c = MasterConfig{};
+  c.heartbeat_timeout_ms = c.heartbeat_interval_ms;
+  EXPECT_THAT(error_of(c), HasSubstr("at least twice the interval"));
+  EXPECT_EQ(error_of(MasterConfig{}), "no error");
+}
+
+TEST(MasterConfig, ResultsFingerprintIgnoresTheServiceAndTheGenerationCount) {
+  MasterConfig a, b;
+  b.bind = "tcp://127.0.0.1:7000";
+  b.ga.generations = 500;
+  EXPECT_EQ(results_fingerprint(a), results_fingerprint(b));
+  b.ga.seed = 2;
+  EXPECT_NE(results_fingerprint(a), results_fingerprint(b));
+}
+
+TEST(GaConfig, ProportionsFollowThePopulationAsInSectionFour) {
+  GaConfig ga;
+  ga.proportion_to(200);
+  EXPECT_EQ(ga, GaConfig{});  // the paper's 100 / 25 / 50
+  ga.proportion_to(20);
+  EXPECT_EQ(ga.survivors, 10);
+  EXPECT_EQ(ga.survivors + 2 * ga.crossover_pairs + ga.mutated_copies, 20);
+  EXPECT_NO_THROW(ga.validate(60));
+}
+
+}  // namespace
+}  // namespace bipedevo
