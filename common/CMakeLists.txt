@@ -14,6 +14,7 @@ add_library(bipedevo_sim STATIC
   sim/biped_world.cpp
   sim/evaluation.cpp
   sim/genome.cpp
+  sim/genome_description.cpp
   sim/model_config.cpp
   sim/ode_handle.cpp
   sim/rhythm_generator.cpp

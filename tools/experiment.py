@@ -10,6 +10,7 @@ its checkpoint).
         [--reeval-steps 5000] [--workers N] [-- bipedevo-master flags, e.g. --time-step-s 0.01]
 """
 import argparse
+import csv
 import json
 import os
 import shutil
@@ -106,7 +107,7 @@ def summarise(out, controllers, runs, reeval_steps, docs):
             columns = gait.load(trace_path)
             analysis = gait.analyse(columns, reeval_steps)
             with open(os.path.join(folder, "timing.csv")) as f:
-                wall = float(f.read().strip().splitlines()[-1].split(",")[3])
+                wall = float(list(csv.DictReader(f))[-1]["wall_seconds"])
             entries.append({"seed": seed, "folder": folder, "best": best, "result": result, "gait": analysis,
                             "columns": columns, "wall_seconds": wall,
                             "robustness": robustness(folder, reeval_steps)})
@@ -161,17 +162,20 @@ def veer_text(entries):
     return "-" if veer is None else f"{veer:.3f}"
 
 
-def morphology_text(best):
-    n = figures.WEIGHTS[best["controller"]]
-    s = best.get("settings", {})
-    lo, hi = s.get("limb_radius_min_ul", 0.04), s.get("limb_radius_max_ul", 0.16)
-    r = [lo + (g + 1) / 2 * (hi - lo) for g in best["genes"][n:n + 3]]
-    return f"lower leg {r[0]:.3f}, upper leg {r[1]:.3f}, waist {r[2]:.3f}"
+def morphology_text(genome_path):
+    m = figures.describe(genome_path)["morphology"]
+    return (f"lower leg {m['lower_leg_radius_ul']:.3f}, upper leg {m['upper_leg_radius_ul']:.3f}, "
+            f"waist {m['waist_radius_ul']:.3f}")
 
 
-def initial_text(best):
-    n = figures.WEIGHTS[best["controller"]]
-    return "[" + ", ".join(f"{g:.2f}" for g in best["genes"][n + 3:n + 9]) + "]"
+def top_genome(d):
+    """The best.json of a controller's best run."""
+    return os.path.join(next(e for e in d["entries"] if e["seed"] == d["top"])["folder"], "best.json")
+
+
+def initial_text(genome_path):
+    commands = figures.describe(genome_path)["initial_commands"]
+    return "[" + ", ".join(f"{c['gene']:.2f}" for c in commands) + "]"
 
 
 def report(data, args, wall_seconds, master_flags):
@@ -212,9 +216,9 @@ def report(data, args, wall_seconds, master_flags):
     row("veer once settled (sideways per forward ul, 2nd half, mean)", "straightness",
         lambda d: veer_text(d["entries"]))
     row("best biped's radii (ul)", "radii",
-        lambda d: morphology_text(next(e for e in d['entries'] if e['seed'] == d['top'])['best']))
+        lambda d: morphology_text(top_genome(d)))
     row("best biped's initial commands (LK, LR, LP, RP, RR, RK)", "initial",
-        lambda d: initial_text(next(e for e in d['entries'] if e['seed'] == d['top'])['best']))
+        lambda d: initial_text(top_genome(d)))
     lines.append("")
     lines += ["## Every run", "",
               f"| controller | seed | 2000-step fitness | {args.reeval_steps}-step fitness | ended | steps | "

@@ -6,6 +6,7 @@ Used by tools/experiment.py; each function writes one PNG and returns its path.
 import csv
 import json
 import os
+import subprocess
 
 import matplotlib
 
@@ -133,25 +134,26 @@ def motor_outputs(columns, title, path, start=1000, length=400):
     return _save(fig, path)
 
 
-# Weights before the morphology genes, per controller (common/genome.h).
-WEIGHTS = {"decoupled": 51, "global": 63, "contralateral": 67, "monolithic": 60}
+WORKER = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build", "worker", "bipedevo-worker")
+
+
+def describe(genome_path):
+    """What the genome means under its settings, from the binary itself (bipedevo-worker --describe)."""
+    output = subprocess.run([WORKER, "--describe", genome_path], check=True, capture_output=True, text=True).stdout
+    return json.loads(output)
+
+
 LABELS = {"decoupled": "decoupled", "global": "global sensing", "contralateral": "contralateral connections",
           "monolithic": "monolithic network"}
 
 
 def body(genome_path, title, path):
     """Fig. 6 / 13: the evolved body, frontal view, to scale (radii from the morphology genes)."""
-    with open(genome_path) as f:
-        genome = json.load(f)
-    settings = genome.get("settings", {})
-    n_weights = WEIGHTS[genome["controller"]]
-    genes = genome["genes"]
-    rmin, rmax = settings.get("limb_radius_min_ul", 0.04), settings.get("limb_radius_max_ul", 0.16)
-    socket = settings.get("socket_radius_ul", 0.2)
-    foot = settings.get("foot_radius_ul", 0.4)
-    length = 8.0 if settings.get("limb_reading") == "table1" else 8 * socket
-    radius = [rmin + (g + 1) / 2 * (rmax - rmin) for g in genes[n_weights:n_weights + 3]]
-    lower, upper, waist = radius
+    described = describe(genome_path)
+    socket = described["body"]["socket_radius_ul"]
+    foot = described["body"]["foot_radius_ul"]
+    length = described["body"]["limb_length_ul"]
+    lower, upper, waist = (described["morphology"][f"{part}_radius_ul"] for part in ("lower_leg", "upper_leg", "waist"))
     knee_z, hip_z = foot + length, foot + 2 * length
     fig, ax = plt.subplots(figsize=(4, 4.5))
     ax.add_patch(plt.Rectangle((-length / 2, hip_z - waist), length, 2 * waist, color="tab:blue"))

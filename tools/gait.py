@@ -14,6 +14,8 @@ import json
 import math
 import sys
 
+import numpy as np
+
 # The criterion for "walks stably" (docs/MODEL.md): all of these over the evaluated trace.
 MIN_ALTERNATION = 0.8          # share of successive footfalls in the second half that switch foot
 MIN_FOOTFALLS_PER_FOOT = 10    # in the second half of the trace
@@ -61,32 +63,34 @@ def stance_runs(contact):
 
 def dominant_period(signal):
     """Period (rows) of the strongest autocorrelation peak after the first zero crossing."""
-    n = len(signal)
-    mean = sum(signal) / n
-    x = [s - mean for s in signal]
-    energy = sum(v * v for v in x)
+    x = np.asarray(signal, dtype=float)
+    n = len(x)
+    x = x - x.mean()
+    energy = float(x @ x)
     if energy < 1e-12 or n < 8:
         return None
-    best_lag, best, crossed = None, -1.0, False
-    for lag in range(1, n // 2):
-        r = sum(x[i] * x[i + lag] for i in range(n - lag)) / energy
-        if r < 0:
-            crossed = True
-        elif crossed and r > best:
-            best, best_lag = r, lag
-    return best_lag if best > 0.2 else None
+    # r[k] is the autocorrelation at lag k + 1, for lags 1 .. n // 2 - 1.
+    r = np.correlate(x, x, mode="full")[n:n - 1 + n // 2] / energy
+    negative = np.flatnonzero(r < 0)
+    if len(negative) == 0:
+        return None
+    after = r[negative[0] + 1:]
+    candidates = np.where(after >= 0, after, -np.inf)
+    if len(candidates) == 0 or not np.isfinite(candidates.max()):
+        return None
+    k = int(np.argmax(candidates))
+    best = float(candidates[k])
+    return int(negative[0] + 1 + k + 1) if best > 0.2 else None
 
 
 def phase_lag_degrees(a, b, period):
     """Lag of b behind a, as a share of the period, in degrees [0, 360)."""
-    n = len(a)
-    ma, mb = sum(a) / n, sum(b) / n
-    best_lag, best = 0, -math.inf
-    for lag in range(period):
-        r = sum((a[i] - ma) * (b[i + lag] - mb) for i in range(n - lag))
-        if r > best:
-            best, best_lag = r, lag
-    return 360.0 * best_lag / period
+    a0 = np.asarray(a, dtype=float)
+    b0 = np.asarray(b, dtype=float)
+    n = len(a0)
+    a0, b0 = a0 - a0.mean(), b0 - b0.mean()
+    r = [float(a0[:n - lag] @ b0[lag:]) for lag in range(period)]
+    return 360.0 * int(np.argmax(r)) / period
 
 
 def alternation_of(events, first=0):

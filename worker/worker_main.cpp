@@ -9,6 +9,7 @@
 
 #include "common/cli/cli.h"
 #include "common/sim/evaluation.h"
+#include "common/sim/genome_description.h"
 #include "common/util/logging.h"
 #include "common/cli/model_options.h"
 #include "common/sim/trace_csv.h"
@@ -56,6 +57,11 @@ int worker_main(int argc, char** argv) {
   auto* connect = app.add_option("--connect", config.connect, "master endpoint, e.g. tcp://127.0.0.1:5555");
   auto* eval = app.add_option("--eval", eval_path, "evaluate this genome file (JSON) and print the result");
   connect->excludes(eval);
+  std::string describe_path;
+  auto* describe = app.add_option("--describe", describe_path,
+                                  "print what this genome file means (gene layout, body, initial commands, settings) "
+                                  "as JSON, without evaluating");
+  describe->excludes(connect)->excludes(eval);
   auto* steps_option = app.add_option("--steps", steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
   app.add_option("--trace", trace_path, "with --eval: write a per-step CSV trace here");
   app.add_option("--threads", config.threads, "evaluation threads (default 1)");
@@ -80,6 +86,12 @@ int worker_main(int argc, char** argv) {
   }
   try {
     log::init("worker", log::level_from_string(config.log_level));
+    if (!describe_path.empty()) {
+      const GenomeFile genome = load_genome_file(describe_path);
+      const ModelConfig settings = genome.settings ? with_given_options(*genome.settings, model, model_options) : model;
+      std::cout << describe_genome(genome, settings).dump(2) << std::endl;
+      return 0;
+    }
     if (!eval_path.empty()) {
       if (steps < 1 || steps > kMaxSteps) {
         throw std::invalid_argument("--steps must be in [1, " + std::to_string(kMaxSteps) + "], got " + std::to_string(steps));
