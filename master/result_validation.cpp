@@ -4,29 +4,26 @@
 
 namespace bipedevo {
 
-std::optional<EvaluationResult> validate_result(const wire::Result& result, int max_steps, std::string& why) {
+Checked<EvaluationResult> validate_result(const wire::Result& result, int max_steps) {
   if (!result.error.empty()) {
-    why = "the worker could not evaluate it: " + result.error;
-    return std::nullopt;
+    return Checked<EvaluationResult>::refused("the worker could not evaluate it: " + result.error);
   }
   EvaluationResult value;
   try {
     value.stop = stop_reason_from_string(result.stop);
   } catch (const std::invalid_argument& error) {
-    why = error.what();
-    return std::nullopt;
+    return Checked<EvaluationResult>::refused(error.what());
   }
   if (result.steps < 1 || static_cast<std::int64_t>(result.steps) > max_steps) {
-    why = std::to_string(result.steps) + " steps, requested " + std::to_string(max_steps);
-    return std::nullopt;
+    return Checked<EvaluationResult>::refused(std::to_string(result.steps) + " steps, requested " +
+                                              std::to_string(max_steps));
   }
   if (!std::isfinite(result.fitness)) {
-    why = "fitness is not finite";
-    return std::nullopt;
+    return Checked<EvaluationResult>::refused("fitness is not finite");
   }
   value.steps = static_cast<int>(result.steps);
   value.fitness = result.fitness;
-  return value;
+  return Checked<EvaluationResult>::ok(value);
 }
 
 }  // namespace bipedevo

@@ -9,8 +9,8 @@
 
 namespace bipedevo {
 
-// The result as the GA sees it, or nullopt with `why` set: a worker error, an unknown stop
-// reason, a step count outside [1, max_steps], a non-finite fitness.
-std::optional<EvaluationResult> validate_result(const wire::Result& result, int max_steps, std::string& why);
+// The result as the GA sees it, or why not: a worker error, an unknown stop reason, a step
+// count outside [1, max_steps], a non-finite fitness.
+Checked<EvaluationResult> validate_result(const wire::Result& result, int max_steps);
 
 }  // namespace bipedevo

@@ -37,11 +37,11 @@ void StatusServer::on_readable() {
       continue;
     }
     const wire::Decoded decoded = wire::decode(frames.back().to_string_view());
-    const auto* request = decoded.message ? std::get_if<wire::ProgressRequest>(&*decoded.message) : nullptr;
+    const auto* request = decoded.value ? std::get_if<wire::ProgressRequest>(&*decoded.value) : nullptr;
     wire::Message reply;
     if (request == nullptr) {
       ++refused_;
-      const std::string why = decoded.message ? "expected a progress request, got " + wire::kind(*decoded.message)
+      const std::string why = decoded.value ? "expected a progress request, got " + wire::kind(*decoded.value)
                                               : decoded.error;
       if (throttle_.allow()) log::get()->warn("status socket: refused a message: {}", why);
       reply = wire::Reject{why};

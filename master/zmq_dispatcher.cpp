@@ -110,12 +110,12 @@ void ZmqDispatcher::poll_once(std::chrono::milliseconds timeout) {
 
 void ZmqDispatcher::handle(const std::string& identity, const std::string& payload) {
   const wire::Decoded decoded = wire::decode(payload);
-  if (!decoded.message) {
+  if (!decoded.value) {
     ++incidents_.malformed_messages;
     if (throttle_.allow()) log::get()->warn("refused a message from a worker socket: {}", decoded.error);
     return;
   }
-  const wire::Message& message = *decoded.message;
+  const wire::Message& message = *decoded.value;
   if (const auto* hello = std::get_if<wire::Hello>(&message)) return on_hello(identity, *hello);
   WorkerTable::Worker* worker = workers_.find(identity);
   if (worker == nullptr) {
@@ -178,9 +178,8 @@ void ZmqDispatcher::on_result(const std::string& identity, const wire::Result& r
     log::get()->debug("ignored a late or unrequested result for genome {} from {}", result.genome_id, worker->name);
     return;
   }
-  std::string why;
-  const std::optional<EvaluationResult> value = validate_result(result, settings_.steps, why);
-  if (!value) return on_refused_result(identity, *worker, *index, result, why);
+  const Checked<EvaluationResult> value = validate_result(result, settings_.steps);
+  if (!value) return on_refused_result(identity, *worker, *index, result, value.error);
   if (const auto& first = leases_.provisional(*index)) {
     if (first->by != identity) on_second_opinion(*index, *value, identity);
     return;

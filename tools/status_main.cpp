@@ -78,10 +78,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   const auto decoded = bipedevo::wire::decode(message.to_string_view());
-  const auto* reply = decoded.message ? std::get_if<bipedevo::wire::ProgressReply>(&*decoded.message) : nullptr;
+  const auto* reply = decoded.value ? std::get_if<bipedevo::wire::ProgressReply>(&*decoded.value) : nullptr;
   if (reply == nullptr) {
     std::cerr << "bipedevo-status: unexpected answer from " << endpoint << ": "
-              << (decoded.message ? bipedevo::wire::kind(*decoded.message) : decoded.error) << "\n";
+              << (decoded.value ? bipedevo::wire::kind(*decoded.value) : decoded.error) << "\n";
     return 1;
   }
   if (json) {

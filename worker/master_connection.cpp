@@ -72,17 +72,17 @@ std::vector<wire::Request> MasterConnection::drain() {
     last_heard_ = Clock::now();
     backoff_ms_ = config_.reconnect_min_ms;
     wire::Decoded decoded = wire::decode(message.to_string_view());
-    if (!decoded.message) {
+    if (!decoded.value) {
       if (throttle_.allow()) log::get()->warn("refused a message from the master: {}", decoded.error);
       continue;
     }
-    if (auto* request = std::get_if<wire::Request>(&*decoded.message)) {
+    if (auto* request = std::get_if<wire::Request>(&*decoded.value)) {
       requests.push_back(std::move(*request));
-    } else if (const auto* reject = std::get_if<wire::Reject>(&*decoded.message)) {
+    } else if (const auto* reject = std::get_if<wire::Reject>(&*decoded.value)) {
       log::get()->info("master says: {}; saying hello again", reject->reason);
       say_hello();
-    } else if (!std::holds_alternative<wire::Heartbeat>(*decoded.message)) {
-      if (throttle_.allow()) log::get()->warn("ignored an unexpected {} from the master", wire::kind(*decoded.message));
+    } else if (!std::holds_alternative<wire::Heartbeat>(*decoded.value)) {
+      if (throttle_.allow()) log::get()->warn("ignored an unexpected {} from the master", wire::kind(*decoded.value));
     }
   }
   return requests;

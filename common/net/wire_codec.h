@@ -10,6 +10,8 @@
 #include <variant>
 #include <vector>
 
+#include "common/util/checked.h"
+
 namespace bipedevo::wire {
 
 inline constexpr std::uint32_t kProtocolVersion = 2;
@@ -100,10 +102,7 @@ using Message = std::variant<Hello, Request, Result, Heartbeat, ProgressRequest,
 
 // A decoded message, or why the bytes were refused (too large, not protobuf, wrong protocol
 // version, no body, a field out of its allowed range).
-struct Decoded {
-  std::optional<Message> message;
-  std::string error;
-};
+using Decoded = Checked<Message>;
 [[nodiscard]] Decoded decode(std::string_view bytes);
 
 // "hello", "request", ... for logs.

@@ -19,6 +19,10 @@ struct Range {
   T min;
   T max;
 };
+// Deduces Range<T> from its two bounds (compilers without aggregate deduction need it).
+template <typename T>
+Range(T, T) -> Range<T>;
+
 // A field any value of its type may take (names, flags, enums).
 struct Unbounded {};
 // A boolean set by its flag alone (`--allow-null-workers`), without a value.

@@ -43,7 +43,7 @@ std::vector<wire::Message> drain(zmq::socket_t& s, std::chrono::milliseconds wai
     zmq::poll(items, 50ms);
     zmq::message_t m;
     while (s.recv(m, zmq::recv_flags::dontwait)) {
-      if (auto d = wire::decode(m.to_string_view()); d.message) got.push_back(*d.message);
+      if (auto d = wire::decode(m.to_string_view()); d.value) got.push_back(*d.value);
     }
   }
   return got;
@@ -157,7 +157,7 @@ int attack_worker(const std::string& endpoint) {
     std::vector<zmq::pollitem_t> items{{router.handle(), 0, ZMQ_POLLIN, 0}};
     zmq::poll(items, 100ms);
     if (zmq::recv_multipart(router, std::back_inserter(frames), zmq::recv_flags::dontwait) && frames.size() == 2) {
-      if (auto d = wire::decode(frames[1].to_string_view()); d.message && std::holds_alternative<wire::Hello>(*d.message)) {
+      if (auto d = wire::decode(frames[1].to_string_view()); d.value && std::holds_alternative<wire::Hello>(*d.value)) {
         identity = frames[0].to_string();
       }
     }
@@ -211,10 +211,10 @@ int attack_worker(const std::string& endpoint) {
     zmq::poll(items, 100ms);
     while (zmq::recv_multipart(router, std::back_inserter(frames), zmq::recv_flags::dontwait)) {
       if (frames.size() == 2) {
-        if (auto d = wire::decode(frames[1].to_string_view()); d.message) {
+        if (auto d = wire::decode(frames[1].to_string_view()); d.value) {
           std::vector<wire::Result> results;
-          if (const auto* r = std::get_if<wire::Result>(&*d.message)) results.push_back(*r);
-          if (const auto* b = std::get_if<wire::ResultBatch>(&*d.message)) results = b->results;
+          if (const auto* r = std::get_if<wire::Result>(&*d.value)) results.push_back(*r);
+          if (const auto* b = std::get_if<wire::ResultBatch>(&*d.value)) results = b->results;
           for (const wire::Result& r : results) {
             if (!r.error.empty()) ++errors;
             if ((r.genome_id == 100 || r.genome_id == 101) && r.error.empty() && r.steps > 0) ++answered_good;

@@ -13,11 +13,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace bipedevo;
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
   const wire::Decoded decoded = wire::decode(bytes);
-  if (!decoded.message) return 0;
+  if (!decoded.value) return 0;
   // What decodes re-encodes to bytes that decode to the same kind of message.
-  const wire::Decoded again = wire::decode(wire::encode(*decoded.message));
-  if (!again.message || again.message->index() != decoded.message->index()) std::abort();
-  if (const auto* request = std::get_if<wire::Request>(&*decoded.message)) {
+  const wire::Decoded again = wire::decode(wire::encode(*decoded.value));
+  if (!again.value || again.value->index() != decoded.value->index()) std::abort();
+  if (const auto* request = std::get_if<wire::Request>(&*decoded.value)) {
     // Every genome is either a task or refused with a reason, never both, never neither.
     RequestValidator validator;
     const ValidatedRequest validated = validator.validate(*request, "fuzz");
@@ -26,15 +26,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (refused.error.empty()) std::abort();
     }
   }
-  if (const auto* result = std::get_if<wire::Result>(&*decoded.message)) {
-    std::string why;
-    (void)validate_result(*result, 2000, why);
-  }
-  if (const auto* batch = std::get_if<wire::ResultBatch>(&*decoded.message)) {
-    for (const wire::Result& result : batch->results) {
-      std::string why;
-      (void)validate_result(result, 2000, why);
-    }
+  // A result is either accepted or refused with a reason.
+  auto check = [](const wire::Result& result) {
+    const Checked<EvaluationResult> checked = validate_result(result, 2000);
+    if (checked.value.has_value() == !checked.error.empty()) std::abort();
+  };
+  if (const auto* result = std::get_if<wire::Result>(&*decoded.value)) check(*result);
+  if (const auto* batch = std::get_if<wire::ResultBatch>(&*decoded.value)) {
+    for (const wire::Result& result : batch->results) check(result);
   }
   return 0;
 }

@@ -17,8 +17,8 @@ TEST(WireCodec, RoundTripsABatchRequest) {
                   .model_json = "{}", .settings_id = "abc",
                   .genomes = {{77, std::vector<double>(72, -0.25)}, {78, std::vector<double>(72, 0.5)}}};
   const Decoded decoded = decode(encode(request));
-  ASSERT_TRUE(decoded.message.has_value()) << decoded.error;
-  const auto& back = std::get<Request>(*decoded.message);
+  ASSERT_TRUE(decoded.value.has_value()) << decoded.error;
+  const auto& back = std::get<Request>(*decoded.value);
   ASSERT_EQ(back.genomes.size(), 2u);
   EXPECT_EQ(back.genomes[0].genome_id, 77u);
   EXPECT_EQ(back.genomes[1].genes, request.genomes[1].genes);
@@ -42,8 +42,8 @@ TEST(WireCodec, RoundTripsAResultBatchAndRefusesOneBadResultInIt) {
   ResultBatch batch{{Result{.genome_id = 1, .fitness = 2.5, .steps = 9, .stop = "fell"},
                      Result{.genome_id = 2, .error = "bad request: x"}}};
   const Decoded decoded = decode(encode(batch));
-  ASSERT_TRUE(decoded.message.has_value()) << decoded.error;
-  const auto& back = std::get<ResultBatch>(*decoded.message);
+  ASSERT_TRUE(decoded.value.has_value()) << decoded.error;
+  const auto& back = std::get<ResultBatch>(*decoded.value);
   ASSERT_EQ(back.results.size(), 2u);
   EXPECT_EQ(back.results[0].fitness, 2.5);
   EXPECT_EQ(back.results[1].error, "bad request: x");
