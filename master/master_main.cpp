@@ -3,6 +3,7 @@
 #include <csignal>
 #include <iostream>
 #include <memory>
+#include <variant>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -32,9 +33,9 @@ std::string resume_folder(int argc, char** argv) {
   return "";
 }
 
-}  // namespace
-
-int master_main(int argc, char** argv) {
+// The configuration from --resume's config.json (if any), the --config file and the flags,
+// validated; or the exit code when there is nothing to run (--help, a bad value).
+std::variant<MasterConfig, int> parse_config(int argc, char** argv) {
   MasterConfig config;
   std::string resume_dir;
   if (const std::string folder = resume_folder(argc, argv); !folder.empty()) {
@@ -56,7 +57,6 @@ int master_main(int argc, char** argv) {
     return app.exit(error);
   }
   complete_from_options(config, options);
-
   try {
     log::init("master", log::level_from_string(config.log_level));
     if (!resume_dir.empty()) {
@@ -68,17 +68,23 @@ int master_main(int argc, char** argv) {
     std::cerr << "bipedevo-master: " << error.what() << "\n";
     return 2;
   }
+  return config;
+}
 
-  // The run stops at the next poll and leaves its last checkpoint; SIGUSR1 is Slurm's warning
-  // before a time limit.
-  const std::atomic<bool>& stop_requested = stop_on_signals({SIGINT, SIGTERM, SIGUSR1});
-  try {
-    ProgressBoard board;
-    Evolution evolution(config, board);
+// The sockets and the evaluator of a run: in-process threads, or the ZeroMQ dispatcher with the
+// status server on its poll loop (and CURVE's authenticator, up before the sockets bind).
+struct Service {
+  zmq::context_t context;
+  std::unique_ptr<CurveAuthenticator> authenticator;
+  std::unique_ptr<StatusServer> status;
+  ZmqDispatcher* dispatcher = nullptr;
+  std::unique_ptr<Evaluator> evaluator;
 
-    zmq::context_t context;
-    // CURVE: the ZAP handler must be up before the server sockets bind.
-    std::unique_ptr<CurveAuthenticator> authenticator;
+  Service(const MasterConfig& config, ProgressBoard& board, const std::atomic<bool>& stop_requested) {
+    if (config.local_threads > 0) {
+      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &stop_requested);
+      return;
+    }
     std::string curve_secret;
     if (!config.curve_secret_key.empty()) {
       curve_secret = read_curve_key(config.curve_secret_key);
@@ -86,35 +92,44 @@ int master_main(int argc, char** argv) {
       authenticator = std::make_unique<CurveAuthenticator>(context, clients);
       log::get()->info("CURVE required on the worker and status sockets; {} client keys admitted", clients.size());
     }
-    std::unique_ptr<Evaluator> evaluator;
-    std::unique_ptr<StatusServer> status;
-    ZmqDispatcher* dispatcher_view = nullptr;
-    if (config.local_threads > 0) {
-      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &stop_requested);
-    } else {
-      auto dispatcher = std::make_unique<ZmqDispatcher>(
-          context,
-          DispatcherConfig{.bind = config.bind, .run_id = run_id(config),
-                           .heartbeat_interval_ms = config.heartbeat_interval_ms,
-                           .heartbeat_timeout_ms = config.heartbeat_timeout_ms,
-                           .curve_secret_key = curve_secret,
-                           .verify_fraction = config.verify_fraction,
-                           .verify_salt = config.ga.seed,
-                           .allow_null_workers = config.allow_null_workers},
-          config.evaluation, stop_requested);
-      if (!config.status_bind.empty()) {
-        status = std::make_unique<StatusServer>(context, config.status_bind, board, *dispatcher, curve_secret);
-        dispatcher->add_participant(*status);
-      }
-      dispatcher_view = dispatcher.get();
-      if (config.min_workers > 0) {
-        board.state = RunPhase::kWaitingForWorkers;
-        dispatcher->wait_for_workers(static_cast<std::size_t>(config.min_workers));
-      }
-      evaluator = std::move(dispatcher);
+    auto zmq_dispatcher = std::make_unique<ZmqDispatcher>(
+        context,
+        DispatcherConfig{.bind = config.bind, .run_id = run_id(config),
+                         .heartbeat_interval_ms = config.heartbeat_interval_ms,
+                         .heartbeat_timeout_ms = config.heartbeat_timeout_ms,
+                         .curve_secret_key = curve_secret,
+                         .verify_fraction = config.verify_fraction,
+                         .verify_salt = config.ga.seed,
+                         .allow_null_workers = config.allow_null_workers},
+        config.evaluation, stop_requested);
+    if (!config.status_bind.empty()) {
+      status = std::make_unique<StatusServer>(context, config.status_bind, board, *zmq_dispatcher, curve_secret);
+      zmq_dispatcher->add_participant(*status);
     }
-    evolution.run(*evaluator);
-    if (dispatcher_view != nullptr) dispatcher_view->log_incidents();
+    dispatcher = zmq_dispatcher.get();
+    evaluator = std::move(zmq_dispatcher);
+  }
+};
+
+}  // namespace
+
+int master_main(int argc, char** argv) {
+  auto parsed = parse_config(argc, argv);
+  if (const int* code = std::get_if<int>(&parsed)) return *code;
+  const MasterConfig& config = std::get<MasterConfig>(parsed);
+  // The run stops at the next poll and leaves its last checkpoint; SIGUSR1 is Slurm's warning
+  // before a time limit.
+  const std::atomic<bool>& stop_requested = stop_on_signals({SIGINT, SIGTERM, SIGUSR1});
+  try {
+    ProgressBoard board;
+    Evolution evolution(config, board);
+    Service service(config, board, stop_requested);
+    if (service.dispatcher != nullptr && config.min_workers > 0) {
+      board.state = RunPhase::kWaitingForWorkers;
+      service.dispatcher->wait_for_workers(static_cast<std::size_t>(config.min_workers));
+    }
+    evolution.run(*service.evaluator);
+    if (service.dispatcher != nullptr) service.dispatcher->log_incidents();
     log_ode_message_count();
     const auto& stats = evolution.state().stats.back();
     log::get()->info("run finished: best fitness {:.3f} after {} generations; results in {}", stats.best,

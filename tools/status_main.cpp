@@ -33,6 +33,21 @@ nlohmann::json to_json(const bipedevo::wire::ProgressReply& p) {
           {"best_genes", p.best_genes}};
 }
 
+// The reply as lines for a person.
+void print_text(const bipedevo::wire::ProgressReply& p) {
+  std::cout << fmt::format("run          {} ({})\n", p.run_id, p.controller)
+            << fmt::format("state        {}\n", p.state)
+            << fmt::format("generation   {} / {}\n", p.generation, p.generations)
+            << fmt::format("fitness      best {:.3f}  mean {:.3f}  median {:.3f}\n", p.best_fitness, p.mean_fitness,
+                           p.median_fitness)
+            << fmt::format("evaluations  {} done, {:.1f}/s, {} in flight, {} queued\n", p.evaluations_done,
+                           p.evaluations_per_second, p.evaluations_in_flight, p.evaluations_queued)
+            << fmt::format("workers      {}\n", p.workers_connected)
+            << fmt::format("time         {:.0f} s elapsed, {}\n", p.elapsed_seconds,
+                           p.remaining_seconds < 0 ? std::string("remaining unknown")
+                                                   : fmt::format("{:.0f} s remaining", p.remaining_seconds));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,19 +101,8 @@ int main(int argc, char** argv) {
   }
   if (json) {
     std::cout << to_json(*reply).dump() << "\n";
-    return 0;
+  } else {
+    print_text(*reply);
   }
-  const auto& p = *reply;
-  std::cout << fmt::format("run          {} ({})\n", p.run_id, p.controller)
-            << fmt::format("state        {}\n", p.state)
-            << fmt::format("generation   {} / {}\n", p.generation, p.generations)
-            << fmt::format("fitness      best {:.3f}  mean {:.3f}  median {:.3f}\n", p.best_fitness, p.mean_fitness,
-                           p.median_fitness)
-            << fmt::format("evaluations  {} done, {:.1f}/s, {} in flight, {} queued\n", p.evaluations_done,
-                           p.evaluations_per_second, p.evaluations_in_flight, p.evaluations_queued)
-            << fmt::format("workers      {}\n", p.workers_connected)
-            << fmt::format("time         {:.0f} s elapsed, {}\n", p.elapsed_seconds,
-                           p.remaining_seconds < 0 ? std::string("remaining unknown")
-                                                   : fmt::format("{:.0f} s remaining", p.remaining_seconds));
   return 0;
 }

@@ -85,16 +85,62 @@ struct Encoder {
 
 Decoded refuse(std::string why) { return Decoded{std::nullopt, std::move(why)}; }
 
-// Empty when the result is well-formed, else why not.
-std::string read_result(const pb::EvaluationResult& r, Result& out) {
+// A well-formed result, or why not.
+Checked<Result> read_result(const pb::EvaluationResult& r) {
   if (r.error().empty() && !std::isfinite(r.fitness())) {
-    return "result for genome " + std::to_string(r.genome_id()) + ": fitness is not finite";
+    return Checked<Result>::refused("result for genome " + std::to_string(r.genome_id()) + ": fitness is not finite");
   }
   if (r.stop().size() > 32 || r.worker_id().size() > 256 || r.error().size() > 4096) {
-    return "result: a text field is too long";
+    return Checked<Result>::refused("result: a text field is too long");
   }
-  out = Result{r.genome_id(), r.fitness(), r.steps(), r.stop(), r.worker_id(), r.eval_seconds(), r.error()};
-  return {};
+  return Checked<Result>::ok(
+      Result{r.genome_id(), r.fitness(), r.steps(), r.stop(), r.worker_id(), r.eval_seconds(), r.error()});
+}
+
+Decoded decode_hello(const pb::WorkerHello& h) {
+  if (h.worker_id().empty() || h.worker_id().size() > 256) return refuse("hello: worker_id empty or too long");
+  if (h.capacity() < 1 || h.capacity() > 4096) {
+    return refuse("hello: capacity must be in [1, 4096], got " + std::to_string(h.capacity()));
+  }
+  return {Hello{h.protocol_version(), h.worker_id(), h.build(), h.capacity(), h.threads(), h.null_evaluation()}, {}};
+}
+
+Decoded decode_request(const pb::EvaluationRequest& r) {
+  if (r.genomes_size() < 1 || static_cast<std::size_t>(r.genomes_size()) > kMaxBatch) {
+    return refuse("request: " + std::to_string(r.genomes_size()) + " genomes, must be 1 to " +
+                  std::to_string(kMaxBatch));
+  }
+  if (r.settings_id().size() > 64) return refuse("request: settings_id too long");
+  Request request{r.run_id(), r.generation(), r.controller(), r.steps(), r.model_json(), r.settings_id(), {}};
+  request.genomes.reserve(static_cast<std::size_t>(r.genomes_size()));
+  for (const auto& g : r.genomes()) {
+    if (static_cast<std::size_t>(g.genes_size()) > kMaxGenes) return refuse("request: too many genes");
+    request.genomes.push_back(Genome{g.genome_id(), to_vector(g.genes())});
+  }
+  return {std::move(request), {}};
+}
+
+Decoded decode_result_batch(const pb::ResultBatch& b) {
+  if (b.results_size() < 1 || static_cast<std::size_t>(b.results_size()) > kMaxBatch) {
+    return refuse("result batch: " + std::to_string(b.results_size()) + " results, must be 1 to " +
+                  std::to_string(kMaxBatch));
+  }
+  ResultBatch batch;
+  batch.results.reserve(static_cast<std::size_t>(b.results_size()));
+  for (const auto& r : b.results()) {
+    Checked<Result> result = read_result(r);
+    if (!result) return refuse("result batch: " + result.error);
+    batch.results.push_back(std::move(*result.value));
+  }
+  return {std::move(batch), {}};
+}
+
+Decoded decode_progress_reply(const pb::ProgressReply& p) {
+  return {ProgressReply{p.run_id(), p.controller(), p.generation(), p.generations(), p.best_fitness(),
+                        p.mean_fitness(), p.median_fitness(), p.evaluations_done(), p.evaluations_per_second(),
+                        p.workers_connected(), p.elapsed_seconds(), p.remaining_seconds(), p.state(),
+                        to_vector(p.best_genes()), p.evaluations_in_flight(), p.evaluations_queued()},
+          {}};
 }
 
 // Protobuf prints its own complaints (e.g. invalid UTF-8 in a string field) straight to stderr;
@@ -133,61 +179,23 @@ Decoded decode(std::string_view bytes) {
                   std::to_string(kProtocolVersion));
   }
   switch (envelope.body_case()) {
-    case pb::Envelope::kHello: {
-      const auto& h = envelope.hello();
-      if (h.worker_id().empty() || h.worker_id().size() > 256) return refuse("hello: worker_id empty or too long");
-      if (h.capacity() < 1 || h.capacity() > 4096) {
-        return refuse("hello: capacity must be in [1, 4096], got " + std::to_string(h.capacity()));
-      }
-      return {Hello{h.protocol_version(), h.worker_id(), h.build(), h.capacity(), h.threads(), h.null_evaluation()}, {}};
-    }
-    case pb::Envelope::kRequest: {
-      const auto& r = envelope.request();
-      if (r.genomes_size() < 1 || static_cast<std::size_t>(r.genomes_size()) > kMaxBatch) {
-        return refuse("request: " + std::to_string(r.genomes_size()) + " genomes, must be 1 to " +
-                      std::to_string(kMaxBatch));
-      }
-      if (r.settings_id().size() > 64) return refuse("request: settings_id too long");
-      Request request{r.run_id(), r.generation(), r.controller(), r.steps(), r.model_json(), r.settings_id(), {}};
-      request.genomes.reserve(static_cast<std::size_t>(r.genomes_size()));
-      for (const auto& g : r.genomes()) {
-        if (static_cast<std::size_t>(g.genes_size()) > kMaxGenes) return refuse("request: too many genes");
-        request.genomes.push_back(Genome{g.genome_id(), to_vector(g.genes())});
-      }
-      return {std::move(request), {}};
-    }
+    case pb::Envelope::kHello:
+      return decode_hello(envelope.hello());
+    case pb::Envelope::kRequest:
+      return decode_request(envelope.request());
     case pb::Envelope::kResult: {
-      Result result;
-      if (std::string why = read_result(envelope.result(), result); !why.empty()) return refuse(std::move(why));
-      return {std::move(result), {}};
+      Checked<Result> result = read_result(envelope.result());
+      if (!result) return refuse(std::move(result.error));
+      return {std::move(*result.value), {}};
     }
-    case pb::Envelope::kResultBatch: {
-      const auto& b = envelope.result_batch();
-      if (b.results_size() < 1 || static_cast<std::size_t>(b.results_size()) > kMaxBatch) {
-        return refuse("result batch: " + std::to_string(b.results_size()) + " results, must be 1 to " +
-                      std::to_string(kMaxBatch));
-      }
-      ResultBatch batch;
-      batch.results.resize(static_cast<std::size_t>(b.results_size()));
-      for (int i = 0; i < b.results_size(); ++i) {
-        if (std::string why = read_result(b.results(i), batch.results[static_cast<std::size_t>(i)]); !why.empty()) {
-          return refuse("result batch: " + why);
-        }
-      }
-      return {std::move(batch), {}};
-    }
+    case pb::Envelope::kResultBatch:
+      return decode_result_batch(envelope.result_batch());
     case pb::Envelope::kHeartbeat:
       return {Heartbeat{envelope.heartbeat().worker_id()}, {}};
     case pb::Envelope::kProgressRequest:
       return {ProgressRequest{envelope.progress_request().include_best_genome()}, {}};
-    case pb::Envelope::kProgressReply: {
-      const auto& p = envelope.progress_reply();
-      return {ProgressReply{p.run_id(), p.controller(), p.generation(), p.generations(), p.best_fitness(),
-                            p.mean_fitness(), p.median_fitness(), p.evaluations_done(), p.evaluations_per_second(),
-                            p.workers_connected(), p.elapsed_seconds(), p.remaining_seconds(), p.state(),
-                            to_vector(p.best_genes()), p.evaluations_in_flight(), p.evaluations_queued()},
-              {}};
-    }
+    case pb::Envelope::kProgressReply:
+      return decode_progress_reply(envelope.progress_reply());
     case pb::Envelope::kReject:
       return {Reject{envelope.reject().reason()}, {}};
     case pb::Envelope::BODY_NOT_SET:

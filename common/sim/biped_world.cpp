@@ -110,46 +110,66 @@ dBodyID BipedWorld::make_waist() {
 
 BipedWorld::Leg BipedWorld::make_leg(Side side, dBodyID waist) {
   const BipedModel& m = *model_;
-  const ModelConfig& c = m.config;
   const double s = BipedModel::lateral_sign(side);
   const double y = s * m.waist_width_ul / 2;
-  const double length = m.limb_length_ul;
   const Vec3 hip{0, y, m.waist_height_ul};
   const Vec3 knee{0, y, m.knee_height_ul};
   Leg leg;
+  leg.upper = make_upper_leg(hip);
+  leg.lower = make_lower_leg(knee, leg.foot_geom);
+  join_leg(leg, s, waist, hip, knee);
+  set_stops_and_motors(leg);
+  return leg;
+}
 
-  // Upper leg: a vertical cylinder from the hip down to the knee socket it carries.
+dBodyID BipedWorld::make_upper_leg(const Vec3& hip) {
+  // A vertical cylinder from the hip down to the knee socket it carries.
+  const BipedModel& m = *model_;
+  const ModelConfig& c = m.config;
+  const double length = m.limb_length_ul;
+  dBodyID upper = nullptr;
   {
     dMass mass;
     const Vec3 com = combine(
         {{cylinder_mass(m.morphology.upper_leg_mass_um, 3, m.morphology.upper_leg_radius_ul, length), {0, 0, -length / 2}},
          {sphere_mass(c.socket_mass_um, c.socket_radius_ul), {0, 0, -length}}},
         mass);
-    leg.upper = dBodyCreate(world_.get());
-    dBodySetMass(leg.upper, &mass);
-    dBodySetPosition(leg.upper, hip.x, hip.y, hip.z + com.z);
-    attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.upper_leg_radius_ul, length)), leg.upper,
+    upper = dBodyCreate(world_.get());
+    dBodySetMass(upper, &mass);
+    dBodySetPosition(upper, hip.x, hip.y, hip.z + com.z);
+    attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.upper_leg_radius_ul, length)), upper,
                 {0, 0, -length / 2 - com.z}, nullptr);
-    attach_geom(GeomHandle(dCreateSphere(nullptr, c.socket_radius_ul)), leg.upper, {0, 0, -length - com.z}, nullptr);
+    attach_geom(GeomHandle(dCreateSphere(nullptr, c.socket_radius_ul)), upper, {0, 0, -length - com.z}, nullptr);
   }
-  // Lower leg: a vertical cylinder from the knee down to the foot, whose axis runs sagittally.
+  return upper;
+}
+
+dBodyID BipedWorld::make_lower_leg(const Vec3& knee, dGeomID& foot_geom) {
+  // A vertical cylinder from the knee down to the foot, whose axis runs sagittally.
+  const BipedModel& m = *model_;
+  const ModelConfig& c = m.config;
+  const double length = m.limb_length_ul;
+  dBodyID lower = nullptr;
   {
     dMass mass;
     const Vec3 com = combine(
         {{cylinder_mass(m.morphology.lower_leg_mass_um, 3, m.morphology.lower_leg_radius_ul, length), {0, 0, -length / 2}},
          {cylinder_mass(c.foot_mass_um, 1, c.foot_radius_ul, c.foot_width_ul), {0, 0, -length}}},
         mass);
-    leg.lower = dBodyCreate(world_.get());
-    dBodySetMass(leg.lower, &mass);
-    dBodySetPosition(leg.lower, knee.x, knee.y, knee.z + com.z);
-    attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.lower_leg_radius_ul, length)), leg.lower,
+    lower = dBodyCreate(world_.get());
+    dBodySetMass(lower, &mass);
+    dBodySetPosition(lower, knee.x, knee.y, knee.z + com.z);
+    attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.lower_leg_radius_ul, length)), lower,
                 {0, 0, -length / 2 - com.z}, nullptr);
     dMatrix3 sagittal;
     dRFromAxisAndAngle(sagittal, 0, 1, 0, std::numbers::pi / 2);
-    leg.foot_geom = attach_geom(GeomHandle(dCreateCylinder(nullptr, c.foot_radius_ul, c.foot_width_ul)), leg.lower,
-                                {0, 0, -length - com.z}, &sagittal);
+    foot_geom = attach_geom(GeomHandle(dCreateCylinder(nullptr, c.foot_radius_ul, c.foot_width_ul)), lower,
+                            {0, 0, -length - com.z}, &sagittal);
   }
+  return lower;
+}
 
+void BipedWorld::join_leg(Leg& leg, double s, dBodyID waist, const Vec3& hip, const Vec3& knee) {
   // Hip: universal joint, axis 1 (on the waist) roll, axis 2 (on the upper leg) pitch. The
   // roll axis is mirrored on the right so that positive roll is abduction on both sides, and
   // the pitch axis points to -y so that positive pitch swings the leg forward (docs/MODEL.md).
@@ -165,8 +185,12 @@ BipedWorld::Leg BipedWorld::make_leg(Side side, dBodyID waist) {
   dJointAttach(leg.knee, leg.upper, leg.lower);
   dJointSetHingeAnchor(leg.knee, knee.x, knee.y, knee.z);
   dJointSetHingeAxis(leg.knee, 0, -1, 0);
+}
 
-  // Joint stops at the ranges of Table 1, with restitution.
+void BipedWorld::set_stops_and_motors(const Leg& leg) {
+  // Joint stops at the ranges of Table 1, with restitution; Eq. (1)'s torque ceiling.
+  const BipedModel& m = *model_;
+  const ModelConfig& c = m.config;
   const JointRange& roll = m.range(LegJoint::kHipRoll);
   const JointRange& pitch = m.range(LegJoint::kHipPitch);
   const JointRange& knee_range = m.range(LegJoint::kKnee);
@@ -193,7 +217,6 @@ BipedWorld::Leg BipedWorld::make_leg(Side side, dBodyID waist) {
     dJointSetUniversalParam(leg.hip, dParamCFM2, cfm);
     dJointSetHingeParam(leg.knee, dParamCFM, cfm);
   }
-  return leg;
 }
 
 double BipedWorld::joint_angle(const Leg& leg, LegJoint joint) const {

@@ -67,6 +67,11 @@ class BipedWorld {
 
   dBodyID make_waist();
   Leg make_leg(Side side, dBodyID waist);
+  dBodyID make_upper_leg(const Vec3& hip);
+  dBodyID make_lower_leg(const Vec3& knee, dGeomID& foot_geom);
+  // The hip (universal) and knee (hinge) joints; `s` is the side's lateral sign.
+  void join_leg(Leg& leg, double s, dBodyID waist, const Vec3& hip, const Vec3& knee);
+  void set_stops_and_motors(const Leg& leg);
   dGeomID attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation);
   [[nodiscard]] double joint_angle(const Leg& leg, LegJoint joint) const;
   [[nodiscard]] double joint_velocity(const Leg& leg, LegJoint joint) const;
