@@ -105,37 +105,6 @@ class WorkerLoop {
 
 }  // namespace
 
-void WorkerConfig::validate() const {
-  if (connect.empty()) throw std::invalid_argument("--connect must name the master's endpoint");
-  if (threads < 1 || threads > 1024) throw std::invalid_argument("--threads must be in [1, 1024], got " + std::to_string(threads));
-  if (window_per_thread < 1 || window_per_thread > 64) {
-    throw std::invalid_argument("--window must be in [1, 64], got " + std::to_string(window_per_thread));
-  }
-  if (threads * window_per_thread > 4096) {
-    throw std::invalid_argument("--threads x --window must be at most 4096, got " +
-                                std::to_string(threads * window_per_thread));
-  }
-  if (connections < 1 || connections > 4096) {
-    throw std::invalid_argument("--connections must be in [1, 4096], got " + std::to_string(connections));
-  }
-  if (connections > 1 && !null_evaluation) {
-    throw std::invalid_argument("--connections > 1 is for --null-evaluation benchmarks; run --threads N instead");
-  }
-  if (heartbeat_interval_ms < 10 || heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
-    throw std::invalid_argument("heartbeat interval must be >= 10 ms and the timeout at least twice it");
-  }
-  if (curve_server_key.empty() != curve_secret_key.empty()) {
-    throw std::invalid_argument("CURVE needs both --curve-server-key FILE and --curve-secret-key FILE");
-  }
-  if (!curve_server_key.empty()) {
-    read_curve_key(curve_server_key);  // names a missing or malformed key file now, not later
-    read_curve_key(curve_secret_key);
-  }
-  if (reconnect_min_ms < 1 || reconnect_max_ms < reconnect_min_ms) {
-    throw std::invalid_argument("reconnect back-off must satisfy 1 <= min <= max");
-  }
-}
-
 std::string process_id() {
   char name[256] = {};
   if (gethostname(name, sizeof name - 1) != 0) return "unknown-host:" + std::to_string(::getpid());
@@ -143,6 +112,10 @@ std::string process_id() {
 }
 
 int run_worker(const WorkerConfig& config, const std::atomic<bool>& stop_requested) {
+  if (!config.curve_server_key.empty()) {
+    read_curve_key(config.curve_server_key);  // names a missing or malformed key file now, not later
+    read_curve_key(config.curve_secret_key);
+  }
   if (config.null_evaluation) return run_null_worker(config, stop_requested);
   WorkerLoop loop(config, stop_requested);
   return loop.run();

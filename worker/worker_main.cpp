@@ -1,6 +1,11 @@
 #include "worker/worker_main.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <csignal>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 
@@ -13,7 +18,7 @@
 #include "common/util/logging.h"
 #include "common/cli/model_options.h"
 #include "common/sim/trace_csv.h"
-#include "worker/worker_loop.h"
+#include "worker/worker_config.h"
 
 namespace bipedevo {
 namespace {
@@ -64,9 +69,25 @@ void add_serving_options(CLI::App& app, WorkerConfig& config) {
   app.add_option("--curve-secret-key", config.curve_secret_key, "CURVE: this worker's secret key file");
 }
 
+// Serving a master happens in bipedevo-worker-serve, beside this binary: the same process (pid,
+// arguments) becomes it, so that --eval and --describe never load ZeroMQ and protobuf.
+int exec_serving(char** argv) {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  const std::filesystem::path serving = self.parent_path() / "bipedevo-worker-serve";
+  if (error || !std::filesystem::exists(serving)) {
+    std::cerr << "bipedevo-worker: cannot serve a master: " << serving.string() << " is missing (it is built and "
+              << "installed beside bipedevo-worker)\n";
+    return 2;
+  }
+  ::execv(serving.c_str(), argv);
+  std::cerr << "bipedevo-worker: cannot start " << serving.string() << ": " << std::strerror(errno) << "\n";
+  return 2;
+}
+
 }  // namespace
 
-int worker_main(int argc, char** argv) {
+int worker_main(int argc, char** argv, ServeFunction serve) {
   CLI::App app{"bipedevo-worker: evaluates biped genomes for a bipedevo-master, or one genome file with --eval"};
   WorkerConfig config;
   std::string eval_path, trace_path;
@@ -110,9 +131,13 @@ int worker_main(int argc, char** argv) {
     std::cerr << "bipedevo-worker: " << error.what() << "\n";
     return 2;
   }
+  if (serve == nullptr) return exec_serving(argv);
   const std::atomic<bool>& stop_requested = stop_on_signals({SIGINT, SIGTERM});
   try {
-    return run_worker(config, stop_requested);
+    return serve(config, stop_requested);
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "bipedevo-worker: " << error.what() << "\n";
+    return 2;
   } catch (const std::exception& error) {
     std::cerr << "bipedevo-worker: " << error.what() << "\n";
     return 1;
