@@ -7,6 +7,7 @@ add_executable(bipedevo_tests
   common/net/wire_codec_test.cpp
   common/sim/biped_world_test.cpp
   common/sim/evaluation_test.cpp
+  common/sim/genome_description_test.cpp
   common/sim/genome_test.cpp
   common/sim/model_config_test.cpp
   common/sim/rhythm_generator_test.cpp
@@ -17,6 +18,7 @@ add_executable(bipedevo_tests
   master/local_evaluator_test.cpp
   master/master_config_test.cpp
   master/random_test.cpp
+  master/result_validation_test.cpp
   master/run_state_test.cpp
   master/verifier_test.cpp
   master/worker_table_test.cpp

@@ -1,0 +1,45 @@
+// What the master accepts of a worker's result before the GA may see it.
+#include "master/result_validation.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace bipedevo {
+namespace {
+
+using ::testing::HasSubstr;
+
+wire::Result good() { return wire::Result{.genome_id = 7, .fitness = 1.5, .steps = 100, .stop = "fell"}; }
+
+TEST(ResultValidation, AcceptsAWellFormedResult) {
+  const Checked<EvaluationResult> checked = validate_result(good(), 2000);
+  ASSERT_TRUE(checked);
+  EXPECT_EQ(checked->fitness, 1.5);
+  EXPECT_EQ(checked->steps, 100);
+  EXPECT_EQ(checked->stop, StopReason::kFell);
+  EXPECT_TRUE(checked.error.empty());
+}
+
+TEST(ResultValidation, RefusesEachKindOfBadResultNamingIt) {
+  wire::Result r = good();
+  r.error = "unknown settings";
+  EXPECT_THAT(validate_result(r, 2000).error, HasSubstr("could not evaluate it: unknown settings"));
+  r = good();
+  r.stop = "flew";
+  EXPECT_THAT(validate_result(r, 2000).error, HasSubstr("flew"));
+  r = good();
+  r.steps = 2001;
+  EXPECT_EQ(validate_result(r, 2000).error, "2001 steps, requested 2000");
+  r = good();
+  r.steps = 0;
+  EXPECT_FALSE(validate_result(r, 2000));
+  r = good();
+  r.fitness = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(validate_result(r, 2000).error, "fitness is not finite");
+}
+
+}  // namespace
+}  // namespace bipedevo
