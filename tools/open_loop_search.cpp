@@ -1,4 +1,4 @@
-// Random search over open-loop rocking + scissor patterns (common/open_loop.h): does the body
+// Random search over open-loop rocking + scissor patterns (tools/open_loop.h): does the body
 // walk at all under the model settings? Prints each pattern that completes the evaluation with
 // at least 20 single-support alternations and more than 1 ul of progress.
 //   bipedevo-open-loop-search [--patterns N] [--seed N] [--steps N] [model flags]
