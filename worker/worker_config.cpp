@@ -6,16 +6,12 @@ namespace bipedevo {
 
 void WorkerConfig::validate() const {
   if (connect.empty()) throw std::invalid_argument("--connect must name the master's endpoint");
-  if (threads < 1 || threads > 1024) throw std::invalid_argument("--threads must be in [1, 1024], got " + std::to_string(threads));
-  if (window_per_thread < 1 || window_per_thread > 64) {
-    throw std::invalid_argument("--window must be in [1, 64], got " + std::to_string(window_per_thread));
-  }
+  visit_worker_fields(*this, [](const char* name, const auto& field, const char*, const auto& range) {
+    require_in("--", name, field, range);
+  });
   if (threads * window_per_thread > 4096) {
     throw std::invalid_argument("--threads x --window must be at most 4096, got " +
                                 std::to_string(threads * window_per_thread));
-  }
-  if (connections < 1 || connections > 4096) {
-    throw std::invalid_argument("--connections must be in [1, 4096], got " + std::to_string(connections));
   }
   if (connections > 1 && !null_evaluation) {
     throw std::invalid_argument("--connections > 1 is for --null-evaluation benchmarks; run --threads N instead");

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/net/wire_codec.h"
+#include "common/util/fields.h"
 
 namespace bipedevo {
 
@@ -30,5 +31,26 @@ struct WorkerConfig {
   // Throws std::invalid_argument naming the bad value.
   void validate() const;
 };
+
+// WorkerConfig's one field list of serving flags: visit(flag key, field, help, range); the
+// flags, their help and validate's range checks come from it (--connect is added by main).
+template <typename Config, typename Visitor>
+void visit_worker_fields(Config& c, Visitor&& visit) {
+  visit("threads", c.threads, "evaluation threads", Range{1, 1024});
+  visit("window", c.window_per_thread, "requests in flight per thread", Range{1, 64});
+  visit("heartbeat_interval_ms", c.heartbeat_interval_ms, "heartbeat period", Range{10, 60'000});
+  visit("heartbeat_timeout_ms", c.heartbeat_timeout_ms, "master silent this long: reconnect", Range{20, 600'000});
+  visit("reconnect_max_ms", c.reconnect_max_ms, "longest back-off between reconnections", Range{1, 600'000});
+  visit("max_runtime_s", c.max_runtime_s, "exit after this many seconds (0: never)", Range{0, 100'000'000});
+  visit("null_evaluation", c.null_evaluation,
+        "BENCHMARKS ONLY: answer every genome at once without simulating (fitness = mean gene); a master accepts "
+        "it only with --allow-null-workers",
+        Switch{});
+  visit("connections", c.connections, "with --null-evaluation: connect this many worker sockets from this process",
+        Range{1, 4096});
+  visit("log_level", c.log_level, "trace, debug, info, warn, error", Unbounded{});
+  visit("curve_server_key", c.curve_server_key, "CURVE: the master's public key file", Unbounded{});
+  visit("curve_secret_key", c.curve_secret_key, "CURVE: this worker's secret key file", Unbounded{});
+}
 
 }  // namespace bipedevo

@@ -53,20 +53,9 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
 
 // The flags of serving a master (not --eval's).
 void add_serving_options(CLI::App& app, WorkerConfig& config) {
-  app.add_option("--threads", config.threads, "evaluation threads (default 1)");
-  app.add_option("--window", config.window_per_thread, "requests in flight per thread (default 2)");
-  app.add_option("--heartbeat-interval-ms", config.heartbeat_interval_ms, "heartbeat period (default 1000)");
-  app.add_option("--heartbeat-timeout-ms", config.heartbeat_timeout_ms, "master silent this long: reconnect (default 5000)");
-  app.add_option("--reconnect-max-ms", config.reconnect_max_ms, "longest back-off between reconnections (default 5000)");
-  app.add_option("--max-runtime-s", config.max_runtime_s, "exit after this many seconds (default 0: never)");
-  app.add_flag("--null-evaluation", config.null_evaluation,
-               "BENCHMARKS ONLY: answer every genome at once without simulating (fitness = mean gene); a master "
-               "accepts it only with --allow-null-workers");
-  app.add_option("--connections", config.connections,
-                 "with --null-evaluation: connect this many worker sockets from this process (default 1)");
-  app.add_option("--log-level", config.log_level, "trace, debug, info, warn, error (default info)");
-  app.add_option("--curve-server-key", config.curve_server_key, "CURVE: the master's public key file");
-  app.add_option("--curve-secret-key", config.curve_secret_key, "CURVE: this worker's secret key file");
+  visit_worker_fields(config, [&](const char* name, auto& field, const char* help, const auto& range) {
+    add_field_option(app, name, field, help, range);
+  });
 }
 
 // Serving a master happens in bipedevo-worker-serve, beside this binary: the same process (pid,
