@@ -4,6 +4,7 @@
 Used by tools/experiment.py; each function writes one PNG and returns its path.
 """
 import csv
+import functools
 import json
 import os
 import subprocess
@@ -137,8 +138,10 @@ def motor_outputs(columns, title, path, start=1000, length=400):
 WORKER = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build", "worker", "bipedevo-worker")
 
 
+@functools.lru_cache(maxsize=None)
 def describe(genome_path):
-    """What the genome means under its settings, from the binary itself (bipedevo-worker --describe)."""
+    """What the genome means under its settings, from the binary itself (bipedevo-worker --describe);
+    asked once per file (the report and the figures ask for the same genomes)."""
     output = subprocess.run([WORKER, "--describe", genome_path], check=True, capture_output=True, text=True).stdout
     return json.loads(output)
 

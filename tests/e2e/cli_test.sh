@@ -92,6 +92,12 @@ ga = json.load(open(sys.argv[1]))["ga"]
 assert (ga["survivors"], ga["crossover_pairs"], ga["mutated_copies"]) == (10, 2, 6), ga
 PY
 pass "--population alone sets survivors, crossover pairs and mutated copies in the paper's proportions"
+# bipedevo-worker serves through bipedevo-worker-serve beside it; without it, it says so.
+mkdir -p "$TMP/alone" && cp "$WORKER" "$TMP/alone/"
+expect_failure "a worker without bipedevo-worker-serve" "bipedevo-worker-serve is missing" "$TMP/alone/bipedevo-worker" \
+  --connect "ipc://$TMP/w.ipc"
+"$TMP/alone/bipedevo-worker" --eval "$TMP/tiny/best.json" >/dev/null 2>&1 || fail "--eval needs bipedevo-worker-serve"
+pass "--eval runs without bipedevo-worker-serve"
 expect_failure "a malformed worker endpoint" 'cannot connect to "garbage"' "$WORKER" --connect garbage
 expect_failure "a fresh run over an existing one" "already holds a run" "$MASTER" --out "$TMP/tiny" --local-threads 1
 

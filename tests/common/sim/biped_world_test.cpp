@@ -14,6 +14,16 @@ namespace {
 
 using namespace testing_support;
 
+double knee_after(const ModelConfig& config, int steps) {
+  const BipedModel model = BipedModel::build(config, kMidMorphology);
+  FixedCommands bend;
+  bend.targets[0][static_cast<int>(LegJoint::kKnee)] = -0.5;
+  bend.targets[1][static_cast<int>(LegJoint::kKnee)] = -0.5;
+  Recorder trace;
+  simulate(model, bend, steps, &trace);
+  return trace.rows.back().state.angle_rad[0][static_cast<int>(LegJoint::kKnee)];
+}
+
 TEST(Biped, StandsThroughTwoThousandStepsOnNeutralCommands) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
   FixedCommands neutral;

@@ -42,15 +42,6 @@ struct WaistPush final : StepHook {
 };
 
 // A knee bend commanded on a standing biped: how far the knee has gone after `steps`.
-inline double knee_after(const ModelConfig& config, int steps) {
-  const BipedModel model = BipedModel::build(config, kMidMorphology);
-  FixedCommands bend;
-  bend.targets[0][static_cast<int>(LegJoint::kKnee)] = -0.5;
-  bend.targets[1][static_cast<int>(LegJoint::kKnee)] = -0.5;
-  Recorder trace;
-  simulate(model, bend, steps, &trace);
-  return trace.rows.back().state.angle_rad[0][static_cast<int>(LegJoint::kKnee)];
-}
 
 // A genome with varied weights whose evaluation survives a few hundred steps.
 inline std::vector<double> test_genome(std::size_t length = 60) {
