@@ -1,8 +1,9 @@
 # What bipedevo-worker needs without the network: its command line, --eval and --describe.
-add_library(bipedevo_worker_cli STATIC worker_config.cpp worker_main.cpp)
+add_library(bipedevo_worker_cli STATIC video.cpp worker_config.cpp worker_main.cpp)
 add_library(bipedevo::worker_cli ALIAS bipedevo_worker_cli)
 target_include_directories(bipedevo_worker_cli PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(bipedevo_worker_cli PUBLIC bipedevo::sim bipedevo::cli PRIVATE bipedevo_warnings)
+target_compile_definitions(bipedevo_worker_cli PRIVATE BIPEDEVO_VIEWER_DIR="${PROJECT_SOURCE_DIR}/viewer")
+target_link_libraries(bipedevo_worker_cli PUBLIC bipedevo::sim bipedevo::replay bipedevo::cli PRIVATE bipedevo_warnings)
 
 # The worker loop (DEALER, heartbeats, reconnection) over the simulation core's evaluation.
 add_library(bipedevo_worker STATIC evaluation_pool.cpp master_connection.cpp null_worker.cpp request_validation.cpp

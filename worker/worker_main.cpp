@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <algorithm>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -15,32 +16,71 @@
 #include "common/cli/cli.h"
 #include "common/sim/evaluation.h"
 #include "common/sim/genome_description.h"
+#include "common/util/json_file.h"
 #include "common/util/logging.h"
 #include "common/cli/model_options.h"
 #include "common/sim/trace_csv.h"
+#include "common/replay/replay_file.h"
+#include "worker/video.h"
 #include "worker/worker_config.h"
 
 namespace bipedevo {
 namespace {
 
+// What --eval writes besides its result line.
+struct EvalOutputs {
+  std::string trace;   // per-step CSV
+  std::string replay;  // self-contained HTML replay
+  std::string video;   // .mp4 or .gif, rendered headless from the replay
+  VideoOptions video_options;
+};
+
+// Every sink of one evaluation: the CSV trace and the replay recorder, when asked for.
+class TraceFanOut final : public TraceSink {
+ public:
+  void add(TraceSink& sink) { sinks_.push_back(&sink); }
+  void begin(const BipedWorld& world) override {
+    for (TraceSink* sink : sinks_) sink->begin(world);
+  }
+  void record(const TraceRow& row) override {
+    for (TraceSink* sink : sinks_) sink->record(row);
+  }
+  [[nodiscard]] bool want_poses() const override {
+    return std::any_of(sinks_.begin(), sinks_.end(), [](const TraceSink* sink) { return sink->want_poses(); });
+  }
+
+ private:
+  std::vector<TraceSink*> sinks_;
+};
+
 // --eval: one genome file, under its recorded settings with the model flags given changing them.
 // --steps defaults to the steps the file records it was selected under (else 2000).
-int evaluate_file(const std::string& path, std::optional<int> steps_flag, const std::string& trace_path,
+int evaluate_file(const std::string& path, std::optional<int> steps_flag, const EvalOutputs& outputs,
                   const ModelConfig& flags_model, const std::vector<CLI::Option*>& model_options) {
   const GenomeFile genome = load_genome_file(path);
   const int steps = steps_flag.value_or(genome.evaluation_steps.value_or(EvaluationSettings{}.steps));
   ModelConfig model = genome.settings ? with_given_options(*genome.settings, flags_model, model_options) : flags_model;
   model.validate();
+  if (!outputs.video.empty()) outputs.video_options.validate(outputs.video);
   const bool settings_match = !genome.settings || *genome.settings == model;
   if (!settings_match) {
     std::cerr << "bipedevo-worker: warning: " << path << " was evolved under settings "
               << settings_fingerprint(*genome.settings) << ", evaluating under " << settings_fingerprint(model)
               << ": its fitness may not carry over\n";
   }
+  TraceFanOut sinks;
   std::optional<TraceCsvWriter> trace;
-  if (!trace_path.empty()) trace.emplace(trace_path);
-  const EvaluationResult result =
-      evaluate_genome(genome.genes, {.controller = genome.controller, .steps = steps, .model = model}, trace ? &*trace : nullptr);
+  if (!outputs.trace.empty()) sinks.add(trace.emplace(outputs.trace));
+  std::optional<ReplayRecorder> replay;
+  if (!outputs.replay.empty() || !outputs.video.empty()) sinks.add(replay.emplace(model.time_step_s));
+  const EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model};
+  const EvaluationResult result = evaluate_genome(genome.genes, settings, &sinks);
+  if (replay) {
+    const std::string html = replay_html(replay->payload(replay_about(genome, settings, result)),
+                                         "bipedevo replay: " + std::filesystem::path(path).filename().string());
+    if (!outputs.replay.empty()) write_file_atomically(outputs.replay, html);
+    if (!outputs.video.empty()) render_video(html, outputs.video, outputs.video_options, replay->frames(), model.time_step_s);
+  }
   nlohmann::json out = {{"fitness", result.fitness},
                         {"steps", result.steps},
                         {"stop", to_string(result.stop)},
@@ -79,7 +119,8 @@ int exec_serving(char** argv) {
 int worker_main(int argc, char** argv, ServeFunction serve) {
   CLI::App app{"bipedevo-worker: evaluates biped genomes for a bipedevo-master, or one genome file with --eval"};
   WorkerConfig config;
-  std::string eval_path, trace_path;
+  std::string eval_path;
+  EvalOutputs outputs;
   int steps = 2000;
   ModelConfig model;
   auto* connect = app.add_option("--connect", config.connect, "master endpoint, e.g. tcp://127.0.0.1:5555");
@@ -91,7 +132,14 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
                                   "as JSON, without evaluating");
   describe->excludes(connect)->excludes(eval);
   auto* steps_option = app.add_option("--steps", steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
-  app.add_option("--trace", trace_path, "with --eval: write a per-step CSV trace here");
+  app.add_option("--trace", outputs.trace, "with --eval: write a per-step CSV trace here");
+  app.add_option("--replay", outputs.replay, "with --eval: write a self-contained HTML 3D replay here (opens offline)");
+  app.add_option("--video", outputs.video, "with --eval: render the replay headless to this .mp4 or .gif "
+                                           "(Chromium and ffmpeg; no display needed)");
+  app.add_option("--video-size", outputs.video_options.size, "with --video: WIDTHxHEIGHT in pixels")
+      ->default_str(outputs.video_options.size);
+  app.add_option("--video-fps", outputs.video_options.fps, "with --video: frames per second of simulated time")
+      ->default_str(std::to_string(outputs.video_options.fps));
   add_serving_options(app, config);
   const std::vector<CLI::Option*> model_options = add_model_options(app, model);
   try {
@@ -111,7 +159,7 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
       if (steps < 1 || steps > kMaxSteps) {
         throw std::invalid_argument("--steps must be in [1, " + std::to_string(kMaxSteps) + "], got " + std::to_string(steps));
       }
-      return evaluate_file(eval_path, steps_option->count() > 0 ? std::optional<int>(steps) : std::nullopt, trace_path,
+      return evaluate_file(eval_path, steps_option->count() > 0 ? std::optional<int>(steps) : std::nullopt, outputs,
                            model, model_options);
     }
     if (connect->count() == 0) throw std::invalid_argument("give --connect ENDPOINT (serve a master) or --eval FILE");

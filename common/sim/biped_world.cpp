@@ -1,5 +1,6 @@
 #include "common/sim/biped_world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -290,6 +291,48 @@ Vec3 BipedWorld::waist_force() const {
 }
 
 void BipedWorld::twist_waist(const Vec3& torque) { dBodyAddTorque(waist_, torque.x, torque.y, torque.z); }
+
+BodyPoses BipedWorld::body_poses() const {
+  BodyPoses poses;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    poses[b].position = to_vec(dBodyGetPosition(bodies_[b]));
+    const dReal* q = dBodyGetQuaternion(bodies_[b]);
+    poses[b].quaternion = {q[0], q[1], q[2], q[3]};
+  }
+  return poses;
+}
+
+std::vector<GeomShape> BipedWorld::shapes() const {
+  std::vector<GeomShape> out;
+  for (const GeomHandle& handle : geoms_) {
+    dGeomID geom = handle.get();
+    GeomShape shape;
+    const auto body = std::find(bodies_.begin(), bodies_.end(), dGeomGetBody(geom));
+    shape.body = static_cast<int>(body - bodies_.begin());
+    if (dGeomGetClass(geom) == dCylinderClass) {
+      dReal radius = 0, length = 0;
+      dGeomCylinderGetParams(geom, &radius, &length);
+      shape.kind = GeomShape::Kind::kCylinder;
+      shape.radius = radius;
+      shape.length = length;
+    } else {
+      shape.kind = GeomShape::Kind::kSphere;
+      shape.radius = dGeomSphereGetRadius(geom);
+    }
+    shape.offset.position = to_vec(dGeomGetOffsetPosition(geom));
+    dQuaternion q;
+    dGeomGetOffsetQuaternion(geom, q);
+    shape.offset.quaternion = {q[0], q[1], q[2], q[3]};
+    for (int side = 0; side < 2; ++side) {
+      if (legs_[static_cast<std::size_t>(side)].foot_geom == geom) {
+        shape.foot = true;
+        shape.side = side;
+      }
+    }
+    out.push_back(shape);
+  }
+  return out;
+}
 
 BipedState BipedWorld::state() const {
   BipedState s;

@@ -33,6 +33,27 @@ struct BipedState {
   double max_distance = 0; // farthest body's distance from the origin
 };
 
+// Where a body is: its centre of mass and its orientation (quaternion w, x, y, z), world frame.
+struct BodyPose {
+  Vec3 position{};
+  std::array<double, 4> quaternion{1, 0, 0, 0};
+};
+inline constexpr int kBodyCount = 5;  // waist, left upper, left lower, right upper, right lower
+using BodyPoses = std::array<BodyPose, kBodyCount>;
+
+// One collision shape as ODE has it: a sphere or a capped-less cylinder (axis its local z),
+// fixed to body `body` (index as in BodyPoses) at `offset` from the body's pose.
+struct GeomShape {
+  enum class Kind { kSphere, kCylinder };
+  Kind kind = Kind::kSphere;
+  int body = 0;
+  double radius = 0;
+  double length = 0;  // cylinders only
+  BodyPose offset;
+  bool foot = false;  // a foot geom (contact with the ground is what the sensors read)
+  int side = -1;      // for feet: 0 left, 1 right
+};
+
 class BipedWorld {
  public:
   explicit BipedWorld(const BipedModel& model);
@@ -46,6 +67,10 @@ class BipedWorld {
   void step();
   // Positions, angles and contacts as of the last step (contacts false before the first).
   [[nodiscard]] BipedState state() const;
+  // Every body's pose, in BodyPoses order (replays; not read by the evaluation).
+  [[nodiscard]] BodyPoses body_poses() const;
+  // The geoms of the biped, read back from ODE (replays draw exactly what collides).
+  [[nodiscard]] std::vector<GeomShape> shapes() const;
 
   // Pushes the waist with a force / turns it with a torque (world frame) during the next step
   // only: robustness studies and the early-stop tests.
@@ -85,8 +110,8 @@ class BipedWorld {
   dBodyID waist_ = nullptr;
   std::array<Leg, 2> legs_{};
   std::array<bool, 2> contact_{};
-  std::array<dBodyID, 5> bodies_{};  // waist, left upper, left lower, right upper, right lower
-  std::array<double, 5> body_mass_{};
+  std::array<dBodyID, kBodyCount> bodies_{};  // BodyPoses order
+  std::array<double, kBodyCount> body_mass_{};
   double total_mass_ = 0;
   std::vector<dContact> contact_buffer_;
 };

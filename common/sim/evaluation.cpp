@@ -127,6 +127,8 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
   EvaluationResult result;
   int airborne = 0;
   MotorOutputs motor{};
+  const bool poses = trace != nullptr && trace->want_poses();
+  if (trace != nullptr) trace->begin(world);
   for (int step = 0; step < steps; ++step) {
     const JointTargets targets = source.commands(step, state, motor);
     world.command(targets, state);
@@ -136,7 +138,8 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
     result.steps = step + 1;
     if (trace != nullptr) {
       trace->record(TraceRow{.step = step, .time_s = (step + 1) * c.time_step_s, .state = state,
-                             .targets = targets, .motor = motor});
+                             .targets = targets, .motor = motor,
+                             .bodies = poses ? world.body_poses() : BodyPoses{}});
     }
     // Early stops, in order: a broken simulation, a fall, a twist, running.
     if (!state.finite || state.max_distance > c.unstable_distance_ul || state.max_speed > c.unstable_speed_ul_per_s) {

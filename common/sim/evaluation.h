@@ -80,12 +80,17 @@ struct TraceRow {
   BipedState state;
   JointTargets targets{};
   MotorOutputs motor{};
+  BodyPoses bodies{};  // filled only for sinks that want_poses()
 };
 
 class TraceSink {
  public:
   virtual ~TraceSink() = default;
+  // Once, before the first step: the world being simulated (its shapes, for replays).
+  virtual void begin(const BipedWorld& /*world*/) {}
   virtual void record(const TraceRow& row) = 0;
+  // Whether rows should carry every body's pose (replays); the CSV trace does not need them.
+  [[nodiscard]] virtual bool want_poses() const { return false; }
 };
 
 // Called before every world step: lets a robustness study push the biped.

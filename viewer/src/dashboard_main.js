@@ -1,0 +1,4 @@
+// The dashboard page (served by bipedevo-dashboard).
+import { injectStyles } from './styles.js';
+
+injectStyles();

@@ -1,0 +1,251 @@
+// The 3D replay of one evaluation: the biped's real geoms posed frame by frame, a ground grid,
+// footprints, the waist's path, a following camera, play / pause / speed / scrubber, and the
+// joint angles and motor outputs beside it with a cursor at the current time.
+import * as THREE from 'three';
+import uPlot from 'uplot';
+
+const BODY_COLOURS = [0x4f6d8f, 0x8f5a4f, 0xb07a6a, 0x4f8f62, 0x6ab07e];
+const SIDE_COLOURS = ['#c0504d', '#4f81bd'];
+
+function poseOf(frames, base, body) {
+  const o = base + 1 + body * 7;
+  return [frames[o], frames[o + 1], frames[o + 2], frames[o + 3], frames[o + 4], frames[o + 5], frames[o + 6]];
+}
+
+// The ground: a plane with a 1 ul grid drawn into a repeating texture.
+function groundPlane() {
+  const tile = document.createElement('canvas');
+  tile.width = tile.height = 64;
+  const context = tile.getContext('2d');
+  context.fillStyle = '#dfe5ec';
+  context.fillRect(0, 0, 64, 64);
+  context.strokeStyle = '#9fadbd';
+  context.lineWidth = 2;
+  context.strokeRect(0, 0, 64, 64);
+  const texture = new THREE.CanvasTexture(tile);
+  texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
+  texture.repeat.set(400, 400);
+  texture.anisotropy = 8;
+  const plane = new THREE.Mesh(new THREE.PlaneGeometry(400, 400), new THREE.MeshStandardMaterial({ map: texture, roughness: 1 }));
+  plane.position.z = -0.001;
+  return plane;
+}
+
+function makeShapeMesh(shape) {
+  const colour = shape.foot ? 0x333333 : BODY_COLOURS[shape.body] ?? 0x888888;
+  const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6, metalness: 0.1 });
+  let geometry;
+  if (shape.kind === 'cylinder') {
+    geometry = new THREE.CylinderGeometry(shape.radius, shape.radius, shape.length, 24);
+    geometry.rotateX(Math.PI / 2);  // three's cylinders run along y, ODE's along z
+  } else {
+    geometry = new THREE.SphereGeometry(shape.radius, 20, 14);
+  }
+  const mesh = new THREE.Mesh(geometry, material);
+  mesh.position.set(...shape.position);
+  const [w, x, y, z] = shape.quaternion;
+  mesh.quaternion.set(x, y, z, w);
+  return mesh;
+}
+
+// Footfalls: the frames where a foot's contact sensor turns on, and where the foot was.
+function footfalls(replay) {
+  const { header, frames, count } = replay;
+  const list = [];
+  const feet = header.shapes.filter((s) => s.foot);
+  let previous = [false, false];
+  for (let f = 0; f < count; ++f) {
+    const base = f * header.stride;
+    for (const foot of feet) {
+      const on = frames[base + header.offsets.contact + foot.side] > 0.5;
+      if (on && !previous[foot.side]) {
+        const p = footPosition(frames, base, foot);
+        list.push({ frame: f, side: foot.side, x: p.x, y: p.y });
+      }
+      previous[foot.side] = on;
+    }
+  }
+  return list;
+}
+
+function footPosition(frames, base, foot) {
+  const [px, py, pz, qw, qx, qy, qz] = poseOf(frames, base, foot.body);
+  const offset = new THREE.Vector3(...foot.position).applyQuaternion(new THREE.Quaternion(qx, qy, qz, qw));
+  return new THREE.Vector3(px, py, pz).add(offset);
+}
+
+function chart(element, title, names, replay, offset, range) {
+  const { header, frames, count } = replay;
+  const time = new Float64Array(count);
+  const series = names.map(() => new Float64Array(count));
+  for (let f = 0; f < count; ++f) {
+    const base = f * header.stride;
+    time[f] = frames[base];
+    names.forEach((_, k) => { series[k][f] = frames[base + offset + k]; });
+  }
+  const width = Math.max(240, element.clientWidth - 8);
+  return new uPlot({
+    title, width, height: 170,
+    scales: { x: { time: false }, y: range ? { range } : {} },
+    axes: [{ label: 's' }, {}],
+    legend: { live: false },
+    cursor: { drag: { x: false, y: false } },
+    series: [{ label: 't' }, ...names.map((name, k) => ({
+      label: name, width: 1.2, stroke: SIDE_COLOURS[k < names.length / 2 ? 0 : 1], dash: k % 3 === 0 ? [] : k % 3 === 1 ? [6, 3] : [2, 2],
+    }))],
+  }, [time, ...series], element);
+}
+
+export function createReplay(container, replay, options = {}) {
+  const { header, frames, count } = replay;
+  const stride = header.stride;
+  container.classList.add('bipedevo-replay');
+  container.innerHTML = `
+    <div class="stage"><canvas></canvas>
+      <div class="caption"></div>
+      <div class="controls">
+        <button class="play" title="play / pause">Pause</button>
+        <select class="speed" title="speed">
+          <option value="0.25">0.25x</option><option value="0.5">0.5x</option><option value="1" selected>1x</option>
+          <option value="2">2x</option><option value="4">4x</option></select>
+        <input class="scrub" type="range" min="0" max="${count - 1}" value="0" step="1">
+        <span class="clock"></span>
+      </div></div>
+    <div class="charts"><div class="angles"></div><div class="motors"></div></div>`;
+  const canvas = container.querySelector('canvas');
+  const caption = container.querySelector('.caption');
+  const about = header.about ?? {};
+  caption.textContent = `${about.controller ?? ''} · fitness ${Number(about.fitness).toFixed(3)} ul · ${about.steps} steps (${about.stop})` +
+    (about.origin ? ` · ${about.origin}` : '');
+
+  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+  renderer.setPixelRatio(1);
+  const scene = new THREE.Scene();
+  scene.background = new THREE.Color(0xeef2f6);
+  const camera = new THREE.PerspectiveCamera(40, 1, 0.1, 1000);
+  camera.up.set(0, 0, 1);
+  scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
+  const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+  sun.position.set(10, -20, 30);
+  scene.add(sun);
+
+  const height = header.waist_height;
+  scene.fog = new THREE.Fog(0xeef2f6, 6 * height, 22 * height);
+  scene.add(groundPlane());
+
+  const bodies = [];
+  for (let b = 0; b < header.bodies; ++b) { const g = new THREE.Group(); bodies.push(g); scene.add(g); }
+  const feetMeshes = [];
+  for (const shape of header.shapes) {
+    const mesh = makeShapeMesh(shape);
+    bodies[shape.body].add(mesh);
+    if (shape.foot) feetMeshes[shape.side] = mesh;
+  }
+
+  const path = new Float32Array(count * 3);
+  for (let f = 0; f < count; ++f) {
+    const [x, y] = poseOf(frames, f * stride, 0);
+    path.set([x, y, 0.02], f * 3);
+  }
+  const pathGeometry = new THREE.BufferGeometry();
+  pathGeometry.setAttribute('position', new THREE.BufferAttribute(path, 3));
+  scene.add(new THREE.Line(pathGeometry, new THREE.LineBasicMaterial({ color: 0x2a6f2a })));
+
+  const prints = footfalls(replay);
+  const printMeshes = prints.map((p) => {
+    const m = new THREE.Mesh(new THREE.CircleGeometry(0.45, 20),
+      new THREE.MeshBasicMaterial({ color: SIDE_COLOURS[p.side], transparent: true, opacity: 0.55 }));
+    m.position.set(p.x, p.y, 0.01);
+    m.visible = false;
+    scene.add(m);
+    return m;
+  });
+
+  const jointNames = header.joint_names;
+  const angles = chart(container.querySelector('.angles'), 'joint angles (rad)', jointNames, replay, header.offsets.angle);
+  const motors = chart(container.querySelector('.motors'), 'motor neuron outputs', jointNames, replay, header.offsets.motor, [-1.05, 1.05]);
+  const cursors = [angles, motors].map((u) => {
+    const line = document.createElement('div');
+    line.className = 'cursor-line';
+    u.over.appendChild(line);
+    return { u, line };
+  });
+
+  const scrub = container.querySelector('.scrub');
+  const clock = container.querySelector('.clock');
+  const playButton = container.querySelector('.play');
+  const speedSelect = container.querySelector('.speed');
+  let frame = 0;
+  let playing = options.autoplay !== false;
+  let speed = 1;
+  let clockTime = 0;
+  const target = new THREE.Vector3();
+  let cameraReady = false;
+
+  function resize() {
+    const w = canvas.parentElement.clientWidth, h = canvas.parentElement.clientHeight;
+    renderer.setSize(w, h, false);
+    camera.aspect = w / Math.max(1, h);
+    camera.updateProjectionMatrix();
+  }
+
+  function pose(f, snap) {
+    frame = Math.max(0, Math.min(count - 1, f));
+    const base = frame * stride;
+    for (let b = 0; b < header.bodies; ++b) {
+      const [px, py, pz, qw, qx, qy, qz] = poseOf(frames, base, b);
+      bodies[b].position.set(px, py, pz);
+      bodies[b].quaternion.set(qx, qy, qz, qw);
+    }
+    for (let side = 0; side < 2; ++side) {
+      const on = frames[base + header.offsets.contact + side] > 0.5;
+      if (feetMeshes[side]) feetMeshes[side].material.color.set(on ? 0xf0a020 : 0x333333);
+    }
+    prints.forEach((p, i) => { printMeshes[i].visible = p.frame <= frame; });
+    pathGeometry.setDrawRange(0, frame + 1);
+    const [wx, wy] = poseOf(frames, base, 0);
+    const goal = new THREE.Vector3(wx, wy, 0);
+    if (snap || !cameraReady) { target.copy(goal); cameraReady = true; } else target.lerp(goal, 0.08);
+    camera.position.set(target.x + 2.0 * height, target.y - 2.9 * height, 1.1 * height);
+    camera.lookAt(target.x, target.y, 0.45 * height);
+    scrub.value = String(frame);
+    const t = frames[base];
+    clock.textContent = `${t.toFixed(2)} s · step ${frame + 1} / ${count}`;
+    for (const { u, line } of cursors) line.style.left = `${u.valToPos(t, 'x')}px`;
+  }
+
+  function render() { renderer.render(scene, camera); }
+
+  let last = null;
+  function tick(now) {
+    if (last !== null && playing) {
+      clockTime += ((now - last) / 1000) * speed;
+      let f = Math.floor(clockTime / header.time_step_s);
+      if (f >= count) { f = 0; clockTime = 0; }
+      pose(f, false);
+    }
+    last = now;
+    render();
+    if (!stopped) requestAnimationFrame(tick);
+  }
+  let stopped = options.manual === true;
+
+  playButton.addEventListener('click', () => { playing = !playing; playButton.textContent = playing ? 'Pause' : 'Play'; });
+  speedSelect.addEventListener('change', () => { speed = Number(speedSelect.value); });
+  scrub.addEventListener('input', () => { clockTime = Number(scrub.value) * header.time_step_s; pose(Number(scrub.value), true); render(); });
+  window.addEventListener('resize', () => { resize(); render(); });
+
+  resize();
+  pose(0, true);
+  render();
+  if (!stopped) requestAnimationFrame(tick);
+  playButton.textContent = playing ? 'Pause' : 'Play';
+
+  return {
+    count, timeStep: header.time_step_s, header,
+    // For headless capture: pose a frame (the camera follows smoothly unless `snap`), draw it.
+    seek(f, snap = true) { playing = false; pose(f, snap); render(); },
+    frame: () => frame,
+    dispose() { stopped = true; renderer.dispose(); },
+  };
+}
