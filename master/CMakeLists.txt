@@ -1,5 +1,6 @@
 # The GA, the evaluators (in-process threads, ZeroMQ dispatcher), checkpoints, progress.
 add_library(bipedevo_master STATIC
+  evaluator.cpp
   lease_book.cpp
   verifier.cpp
   worker_table.cpp

@@ -2,7 +2,9 @@
 // ZeroMQ dispatcher to workers. Results come back in task order, whatever order they arrive in.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <string>
 #include <span>
 #include <stdexcept>
 #include <vector>
@@ -17,13 +19,51 @@ struct EvaluationTask {
   std::span<const double> genes;
 };
 
-// Live figures for the progress socket.
+// Counts of everything the dispatcher refused or ignored (logged as they happen).
+struct DispatcherIncidents {
+  std::uint64_t malformed_messages = 0;
+  std::uint64_t unexpected_messages = 0;  // valid but not something a master accepts
+  std::uint64_t unknown_workers = 0;      // messages from peers that never said hello
+  std::uint64_t late_results = 0;         // for genomes already done or never asked of the sender
+  std::uint64_t worker_errors = 0;        // workers that could not evaluate a request
+  std::uint64_t workers_lost = 0;         // dropped after the heartbeat timeout
+  std::uint64_t redispatched = 0;         // leases re-queued
+  std::uint64_t verified = 0;             // results confirmed by a second worker
+  std::uint64_t disagreements = 0;        // second opinions that differed (the master then referees)
+  std::uint64_t liars_excluded = 0;       // workers excluded for a result that differed from the master's
+};
+
+// How long evaluations took (seconds, as the evaluating process measured them), in fixed
+// buckets: buckets[i] counts times <= kBounds[i] (and > the bound before); `over` the rest.
+struct EvaluationTimes {
+  static constexpr std::array<double, 11> kBounds{0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5};
+  std::array<std::uint64_t, kBounds.size()> buckets{};
+  std::uint64_t over = 0;
+  std::uint64_t count = 0;
+  double sum = 0;
+  void add(double seconds);
+};
+
+// One connected worker, for the dashboard.
+struct WorkerRow {
+  std::string name;
+  std::uint32_t threads = 0;
+  std::uint32_t capacity = 0;
+  std::uint64_t evaluations_done = 0;
+  double evaluations_per_second = 0;
+  std::uint32_t in_flight = 0;
+  double seconds_since_heard = 0;
+};
+
+// Live figures for the progress socket, the dashboard and /metrics.
 struct EvaluatorCounters {
   std::uint64_t evaluations_done = 0;
   std::uint32_t workers_connected = 0;
   std::uint64_t in_flight = 0;
   std::uint64_t queued = 0;
   bool waiting_for_workers = false;
+  DispatcherIncidents incidents;
+  EvaluationTimes times;
 };
 
 // Thrown by evaluate() when the run was asked to stop (Ctrl-C, SIGTERM) before it finished.
@@ -36,7 +76,9 @@ class Evaluator {
   virtual ~Evaluator() = default;
   // Scores every task; results[i] belongs to tasks[i].
   virtual std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) = 0;
+  // Safe to call from any thread while evaluate() runs (the status and metrics threads do).
   [[nodiscard]] virtual EvaluatorCounters counters() const = 0;
+  [[nodiscard]] virtual std::vector<WorkerRow> workers() const { return {}; }
 };
 
 }  // namespace bipedevo

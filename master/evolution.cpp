@@ -33,13 +33,6 @@ std::string timing_csv_row(const GenerationTiming& t) {
                      t.breed_seconds);
 }
 
-// Orders genomes by their genes (exact double comparison), to find twins within a generation.
-struct GenesLess {
-  bool operator()(std::span<const double> a, std::span<const double> b) const {
-    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
-  }
-};
-
 }  // namespace
 
 FolderLock::FolderLock(const std::filesystem::path& folder) {
@@ -121,16 +114,22 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
   write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
   rewrite_tables();
 
+  const std::lock_guard lock(board_.mutex);
   board_.run_id = state_.run_id;
   board_.controller = to_string(config.evaluation.controller);
+  board_.out = config.out;
   board_.generation = state_.generations_done;
   board_.generations = config.ga.generations;
   board_.evaluations_before_session = state_.evaluations_total;
+  for (const GenerationStats& stats : state_.stats) board_.history.push_back({.stats = stats});
   if (!state_.stats.empty()) {
     const GenerationStats& last = state_.stats.back();
     board_.best = last.best;
     board_.mean = last.mean;
     board_.median = last.median;
+    const Diversity diversity = population_diversity(state_.population);
+    board_.history.back().diversity = diversity.mean_distance;
+    board_.history.back().distinct = diversity.distinct;
   }
 }
 
@@ -216,15 +215,22 @@ void Evolution::take_results(const Batch& batch, const std::vector<EvaluationRes
   }
 }
 
-void Evolution::show_progress(const GenerationStats& stats, const Evaluator& evaluator) {
-  board_.best = stats.best;
-  board_.mean = stats.mean;
-  board_.median = stats.median;
-  for (const Individual& individual : state_.population) {
-    if (individual.id == stats.best_id) board_.best_genes = individual.genes;
+void Evolution::show_progress(const GenerationStats& stats, const std::vector<EvaluationResult>& results,
+                              const Evaluator& evaluator) {
+  const Diversity diversity = population_diversity(state_.population);
+  {
+    const std::lock_guard lock(board_.mutex);
+    board_.best = stats.best;
+    board_.mean = stats.mean;
+    board_.median = stats.median;
+    for (const Individual& individual : state_.population) {
+      if (individual.id == stats.best_id) board_.best_genes = individual.genes;
+    }
+    ++board_.generations_this_session;
+    board_.generation = stats.generation + 1;
+    board_.history.push_back({.stats = stats, .diversity = diversity.mean_distance, .distinct = diversity.distinct});
+    for (const EvaluationResult& result : results) ++board_.evaluations_by_stop[static_cast<std::size_t>(result.stop)];
   }
-  ++board_.generations_this_session;
-  board_.generation = stats.generation + 1;
   const EvaluatorCounters counters = evaluator.counters();
   const ProgressFigures figures = progress_figures(board_, counters);
   log::get()->info("generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals ({} cached)  {:.1f} evals/s  "
@@ -237,8 +243,11 @@ void Evolution::show_progress(const GenerationStats& stats, const Evaluator& eva
 void Evolution::run(Evaluator& evaluator) {
   const int genome_length = layout_for(config_.evaluation.controller).genes();
   for (int generation = state_.generations_done; generation < config_.ga.generations; ++generation) {
-    board_.generation = generation;
-    board_.state = RunPhase::kEvaluating;
+    {
+      const std::lock_guard lock(board_.mutex);
+      board_.generation = generation;
+      board_.state = RunPhase::kEvaluating;
+    }
     const auto bred = std::chrono::steady_clock::now();
     // Breed on copies: an interrupted generation leaves the state as the checkpoint has it.
     Random random = state_.random;
@@ -266,10 +275,13 @@ void Evolution::run(Evaluator& evaluator) {
     state_.stats.push_back(stats);
     state_.timing.push_back(timing);
     write_generation(stats, timing);
-    show_progress(stats, evaluator);
+    show_progress(stats, results, evaluator);
   }
-  board_.state = RunPhase::kFinished;
-  board_.generation = config_.ga.generations;
+  {
+    const std::lock_guard lock(board_.mutex);
+    board_.state = RunPhase::kFinished;
+    board_.generation = config_.ga.generations;
+  }
   const auto best = std::max_element(state_.population.begin(), state_.population.end(),
                                      [](const Individual& a, const Individual& b) { return a.fitness() < b.fitness(); });
   write_best(config_.out / "best.json", *best, state_.generations_done - 1);

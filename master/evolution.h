@@ -53,7 +53,8 @@ class Evolution {
   Batch plan_evaluations(std::vector<Individual>& next, int generation) const;
   void take_results(const Batch& batch, const std::vector<EvaluationResult>& results, std::vector<Individual>& next);
   // The progress board and the progress line, after a generation.
-  void show_progress(const GenerationStats& stats, const Evaluator& evaluator);
+  void show_progress(const GenerationStats& stats, const std::vector<EvaluationResult>& results,
+                     const Evaluator& evaluator);
   void write_generation(const GenerationStats& stats, const GenerationTiming& timing);
   void write_best(const std::filesystem::path& path, const Individual& best, int generation) const;
   void rewrite_tables() const;

@@ -3,6 +3,7 @@
 // network: a generation's new genomes are scored by whatever Evaluator it is given.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -57,6 +58,14 @@ struct Individual {
   std::optional<EvaluationResult> result;  // empty until evaluated
 
   [[nodiscard]] double fitness() const { return result ? result->fitness : 0.0; }
+};
+
+// Orders genomes by their genes (exact double comparison): twins within a generation, distinct
+// genomes of a population.
+struct GenesLess {
+  bool operator()(std::span<const double> a, std::span<const double> b) const {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end());
+  }
 };
 
 // Best first; ties keep the earlier position (stable), so the order depends on nothing else.

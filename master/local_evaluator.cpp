@@ -1,6 +1,7 @@
 #include "master/local_evaluator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <thread>
 
 namespace bipedevo {
@@ -16,7 +17,13 @@ std::vector<EvaluationResult> LocalEvaluator::evaluate(std::span<const Evaluatio
   auto stopped = [&] { return stop_requested_ != nullptr && stop_requested_->load(); };
   auto work = [&] {
     for (std::size_t i = next++; i < tasks.size() && !stopped(); i = next++) {
+      const auto started = std::chrono::steady_clock::now();
       results[i] = evaluate_genome(tasks[i].genes, settings_);
+      const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      {
+        const std::lock_guard lock(times_mutex_);
+        times_.add(seconds);
+      }
       ++done_;
     }
   };
@@ -29,7 +36,9 @@ std::vector<EvaluationResult> LocalEvaluator::evaluate(std::span<const Evaluatio
 }
 
 EvaluatorCounters LocalEvaluator::counters() const {
-  return EvaluatorCounters{.evaluations_done = done_.load(), .workers_connected = static_cast<std::uint32_t>(threads_)};
+  const std::lock_guard lock(times_mutex_);
+  return EvaluatorCounters{.evaluations_done = done_.load(), .workers_connected = static_cast<std::uint32_t>(threads_),
+                           .times = times_};
 }
 
 }  // namespace bipedevo

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <mutex>
 
 #include "master/evaluator.h"
 
@@ -20,6 +21,8 @@ class LocalEvaluator final : public Evaluator {
   int threads_;
   const std::atomic<bool>* stop_requested_;
   std::atomic<std::uint64_t> done_{0};
+  mutable std::mutex times_mutex_;
+  EvaluationTimes times_;
 };
 
 }  // namespace bipedevo

@@ -71,20 +71,16 @@ std::variant<MasterConfig, int> parse_config(int argc, char** argv) {
   return config;
 }
 
-// The sockets and the evaluator of a run: in-process threads, or the ZeroMQ dispatcher with the
-// status server on its poll loop (and CURVE's authenticator, up before the sockets bind).
+// The sockets and the evaluator of a run: in-process threads or the ZeroMQ dispatcher (with
+// CURVE's authenticator, up before the sockets bind), and the status server on its own thread.
 struct Service {
   zmq::context_t context;
   std::unique_ptr<CurveAuthenticator> authenticator;
-  std::unique_ptr<StatusServer> status;
   ZmqDispatcher* dispatcher = nullptr;
   std::unique_ptr<Evaluator> evaluator;
+  std::unique_ptr<StatusServer> status;  // after the evaluator: stops before it goes
 
   Service(const MasterConfig& config, ProgressBoard& board, const std::atomic<bool>& stop_requested) {
-    if (config.local_threads > 0) {
-      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &stop_requested);
-      return;
-    }
     std::string curve_secret;
     if (!config.curve_secret_key.empty()) {
       curve_secret = read_curve_key(config.curve_secret_key);
@@ -92,22 +88,25 @@ struct Service {
       authenticator = std::make_unique<CurveAuthenticator>(context, clients);
       log::get()->info("CURVE required on the worker and status sockets; {} client keys admitted", clients.size());
     }
-    auto zmq_dispatcher = std::make_unique<ZmqDispatcher>(
-        context,
-        DispatcherConfig{.bind = config.bind, .run_id = run_id(config),
-                         .heartbeat_interval_ms = config.heartbeat_interval_ms,
-                         .heartbeat_timeout_ms = config.heartbeat_timeout_ms,
-                         .curve_secret_key = curve_secret,
-                         .verify_fraction = config.verify_fraction,
-                         .verify_salt = config.ga.seed,
-                         .allow_null_workers = config.allow_null_workers},
-        config.evaluation, stop_requested);
-    if (!config.status_bind.empty()) {
-      status = std::make_unique<StatusServer>(context, config.status_bind, board, *zmq_dispatcher, curve_secret);
-      zmq_dispatcher->add_participant(*status);
+    if (config.local_threads > 0) {
+      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &stop_requested);
+    } else {
+      auto zmq_dispatcher = std::make_unique<ZmqDispatcher>(
+          context,
+          DispatcherConfig{.bind = config.bind, .run_id = run_id(config),
+                           .heartbeat_interval_ms = config.heartbeat_interval_ms,
+                           .heartbeat_timeout_ms = config.heartbeat_timeout_ms,
+                           .curve_secret_key = curve_secret,
+                           .verify_fraction = config.verify_fraction,
+                           .verify_salt = config.ga.seed,
+                           .allow_null_workers = config.allow_null_workers},
+          config.evaluation, stop_requested);
+      dispatcher = zmq_dispatcher.get();
+      evaluator = std::move(zmq_dispatcher);
     }
-    dispatcher = zmq_dispatcher.get();
-    evaluator = std::move(zmq_dispatcher);
+    if (!config.status_bind.empty()) {
+      status = std::make_unique<StatusServer>(context, config.status_bind, board, *evaluator, curve_secret);
+    }
   }
 };
 
@@ -125,7 +124,10 @@ int master_main(int argc, char** argv) {
     Evolution evolution(config, board);
     Service service(config, board, stop_requested);
     if (service.dispatcher != nullptr && config.min_workers > 0) {
-      board.state = RunPhase::kWaitingForWorkers;
+      {
+        const std::lock_guard lock(board.mutex);
+        board.state = RunPhase::kWaitingForWorkers;
+      }
       service.dispatcher->wait_for_workers(static_cast<std::size_t>(config.min_workers));
     }
     evolution.run(*service.evaluator);

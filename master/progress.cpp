@@ -1,5 +1,9 @@
 #include "master/progress.h"
 
+#include <cmath>
+#include <set>
+#include <span>
+
 namespace bipedevo {
 
 std::string to_string(RunPhase phase) {
@@ -22,6 +26,27 @@ ProgressFigures progress_figures(const ProgressBoard& board, const EvaluatorCoun
     f.remaining_seconds = per_generation * (board.generations - board.generation);
   }
   return f;
+}
+
+Diversity population_diversity(const std::vector<Individual>& population) {
+  Diversity d;
+  std::set<std::span<const double>, GenesLess> distinct;
+  double total = 0;
+  std::size_t pairs = 0;
+  for (std::size_t a = 0; a < population.size(); ++a) {
+    const std::vector<double>& x = population[a].genes;
+    distinct.insert(x);
+    for (std::size_t b = a + 1; b < population.size(); ++b) {
+      const std::vector<double>& y = population[b].genes;
+      double squares = 0;
+      for (std::size_t k = 0; k < x.size() && k < y.size(); ++k) squares += (x[k] - y[k]) * (x[k] - y[k]);
+      total += x.empty() ? 0 : std::sqrt(squares / static_cast<double>(x.size()));
+      ++pairs;
+    }
+  }
+  d.mean_distance = pairs > 0 ? total / static_cast<double>(pairs) : 0;
+  d.distinct = static_cast<int>(distinct.size());
+  return d;
 }
 
 }  // namespace bipedevo

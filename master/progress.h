@@ -1,14 +1,19 @@
-// What the run has reached, as the progress socket and the progress line report it. Written by
-// the run between generations, read by the status server on the same thread.
+// What the run has reached, as the progress socket, the metrics and the progress line report it.
+// Written by the run between generations under `mutex`; read under it by the status and metrics
+// threads at any moment.
 #pragma once
 
+#include <array>
 #include <chrono>
+#include <filesystem>
+#include <mutex>
 #include <cstdint>
 #include <limits>
 #include <string>
 #include <vector>
 
 #include "master/evaluator.h"
+#include "master/run_state.h"
 
 namespace bipedevo {
 
@@ -16,7 +21,23 @@ namespace bipedevo {
 enum class RunPhase { kStarting, kWaitingForWorkers, kEvaluating, kFinished };
 [[nodiscard]] std::string to_string(RunPhase phase);
 
+// One completed generation, as the dashboard draws it.
+struct GenerationRow {
+  GenerationStats stats;
+  double diversity = std::numeric_limits<double>::quiet_NaN();  // NaN: unknown (before a resume)
+  int distinct = 0;                                             // 0: unknown
+};
+
+// The population's spread: mean over all pairs of the RMS difference of their genes, and the
+// number of distinct genomes.
+struct Diversity {
+  double mean_distance = 0;
+  int distinct = 0;
+};
+[[nodiscard]] Diversity population_diversity(const std::vector<Individual>& population);
+
 struct ProgressBoard {
+  mutable std::mutex mutex;
   std::string run_id;
   std::string controller;
   int generation = 0;   // being evaluated; == generations when finished
@@ -28,6 +49,9 @@ struct ProgressBoard {
   std::vector<double> best_genes;
   std::uint64_t evaluations_before_session = 0;  // done by earlier sessions (resume)
   RunPhase state = RunPhase::kStarting;
+  std::filesystem::path out;                 // the run's folder (generations/NNNN.json)
+  std::vector<GenerationRow> history;        // every completed generation
+  std::array<std::uint64_t, kStopReasonCount> evaluations_by_stop{};  // this session's evaluations
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
 };
 

@@ -1,12 +1,82 @@
 #include "master/status_server.h"
 
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
 #include <zmq_addon.hpp>
 
 #include "common/net/curve.h"
+#include "common/net/zmq_poll.h"
 #include "common/util/logging.h"
-#include "common/net/wire_codec.h"
 
 namespace bipedevo {
+namespace {
+
+// The generation's best genome file as the run wrote it, or "" when it is not there.
+std::string generation_best_json(const std::filesystem::path& out, std::uint32_t generation) {
+  std::ifstream in(out / "generations" / fmt::format("{:04d}.json", generation), std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return in ? text.str() : "";
+}
+
+}  // namespace
+
+wire::ProgressReply progress_reply(const ProgressBoard& board, const Evaluator& evaluator,
+                                   const wire::ProgressRequest& request) {
+  const EvaluatorCounters counters = evaluator.counters();
+  wire::ProgressReply p;
+  std::filesystem::path out;
+  std::size_t generations_done = 0;
+  {
+    const std::lock_guard lock(board.mutex);
+    const ProgressFigures figures = progress_figures(board, counters);
+    p = wire::ProgressReply{.run_id = board.run_id,
+                            .controller = board.controller,
+                            .generation = static_cast<std::uint32_t>(board.generation),
+                            .generations = static_cast<std::uint32_t>(board.generations),
+                            .best_fitness = board.best,
+                            .mean_fitness = board.mean,
+                            .median_fitness = board.median,
+                            .evaluations_done = figures.evaluations_done,
+                            .evaluations_per_second = figures.evaluations_per_second,
+                            .workers_connected = counters.workers_connected,
+                            .elapsed_seconds = figures.elapsed_seconds,
+                            .remaining_seconds = figures.remaining_seconds,
+                            .state = to_string(counters.waiting_for_workers ? RunPhase::kWaitingForWorkers : board.state),
+                            .best_genes = request.include_best_genome ? board.best_genes : std::vector<double>{},
+                            .evaluations_in_flight = counters.in_flight,
+                            .evaluations_queued = counters.queued};
+    if (request.include_history) {
+      for (int i = 0; i < kStopReasonCount; ++i) p.stop_reasons.push_back(to_string(static_cast<StopReason>(i)));
+      for (std::size_t g = request.history_from; g < board.history.size() && p.history.size() < wire::kMaxHistoryRows; ++g) {
+        const GenerationRow& row = board.history[g];
+        const GenerationStats& s = row.stats;
+        p.history.push_back({.generation = static_cast<std::uint32_t>(s.generation), .best = s.best, .mean = s.mean,
+                             .median = s.median, .worst = s.worst,
+                             .evaluations = static_cast<std::uint32_t>(s.evaluations),
+                             .cache_hits = static_cast<std::uint32_t>(s.cache_hits),
+                             .stops = {s.stops.begin(), s.stops.end()}, .diversity = row.diversity,
+                             .distinct = static_cast<std::uint32_t>(row.distinct)});
+      }
+    }
+    out = board.out;
+    generations_done = board.history.size();
+  }
+  if (request.include_workers) {
+    for (const WorkerRow& w : evaluator.workers()) {
+      if (p.workers.size() == wire::kMaxWorkerRows) break;
+      p.workers.push_back({.worker_id = w.name, .threads = w.threads, .capacity = w.capacity,
+                           .evaluations_done = w.evaluations_done, .evaluations_per_second = w.evaluations_per_second,
+                           .in_flight = w.in_flight, .seconds_since_heard = w.seconds_since_heard});
+    }
+  }
+  if (request.include_generation_best && request.generation_best < generations_done) {
+    p.generation_best_json = generation_best_json(out, request.generation_best);
+  }
+  return p;
+}
 
 StatusServer::StatusServer(zmq::context_t& context, const std::string& endpoint, const ProgressBoard& board,
                            const Evaluator& evaluator, const std::string& curve_secret_key)
@@ -21,12 +91,20 @@ StatusServer::StatusServer(zmq::context_t& context, const std::string& endpoint,
   } catch (const zmq::error_t& error) {
     throw std::runtime_error("cannot bind status endpoint " + endpoint + ": " + error.what());
   }
-  log::get()->info("progress requests answered on {}", this->endpoint());
+  endpoint_ = socket_.get(zmq::sockopt::last_endpoint);
+  log::get()->info("progress requests answered on {}", endpoint_);
+  thread_ = std::jthread([this](const std::stop_token& stop) { serve(stop); });
 }
 
-std::string StatusServer::endpoint() const { return socket_.get(zmq::sockopt::last_endpoint); }
+void StatusServer::serve(const std::stop_token& stop) {
+  while (!stop.stop_requested()) {
+    std::vector<zmq::pollitem_t> items{{socket_.handle(), 0, ZMQ_POLLIN, 0}};
+    poll_interruptible(items, std::chrono::milliseconds(100));
+    if (items[0].revents & ZMQ_POLLIN) answer_waiting();
+  }
+}
 
-void StatusServer::on_readable() {
+void StatusServer::answer_waiting() {
   for (;;) {
     std::vector<zmq::message_t> frames;
     if (!zmq::recv_multipart(socket_, std::back_inserter(frames), zmq::recv_flags::dontwait)) return;
@@ -46,25 +124,7 @@ void StatusServer::on_readable() {
       if (throttle_.allow()) log::get()->warn("status socket: refused a message: {}", why);
       reply = wire::Reject{why};
     } else {
-      const EvaluatorCounters counters = evaluator_.counters();
-      const ProgressFigures figures = progress_figures(board_, counters);
-      wire::ProgressReply p{.run_id = board_.run_id,
-                            .controller = board_.controller,
-                            .generation = static_cast<std::uint32_t>(board_.generation),
-                            .generations = static_cast<std::uint32_t>(board_.generations),
-                            .best_fitness = board_.best,
-                            .mean_fitness = board_.mean,
-                            .median_fitness = board_.median,
-                            .evaluations_done = figures.evaluations_done,
-                            .evaluations_per_second = figures.evaluations_per_second,
-                            .workers_connected = counters.workers_connected,
-                            .elapsed_seconds = figures.elapsed_seconds,
-                            .remaining_seconds = figures.remaining_seconds,
-                            .state = to_string(counters.waiting_for_workers ? RunPhase::kWaitingForWorkers : board_.state),
-                            .best_genes = request->include_best_genome ? board_.best_genes : std::vector<double>{},
-                            .evaluations_in_flight = counters.in_flight,
-                            .evaluations_queued = counters.queued};
-      reply = p;
+      reply = progress_reply(board_, evaluator_, *request);
     }
     std::vector<zmq::message_t> out;
     out.emplace_back(frames[0].data(), frames[0].size());

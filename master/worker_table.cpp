@@ -9,7 +9,9 @@ std::string process_of(const std::string& name) { return name.substr(0, name.rfi
 
 std::set<std::uint64_t> WorkerTable::join(const std::string& identity, const std::string& name, std::uint32_t capacity,
                                           Clock::time_point now) {
+  const bool fresh = !workers_.contains(identity);
   Worker& worker = workers_[identity];
+  if (fresh) worker.joined = now;
   std::set<std::uint64_t> held = std::move(worker.leases);
   worker.leases.clear();
   worker.name = name;

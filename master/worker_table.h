@@ -25,6 +25,9 @@ class WorkerTable {
     int refused_results = 0;
     bool settings_sent = false;  // this connection has the settings text (requests name its digest)
     bool hungry = false;         // in the queue of workers with free credit
+    std::uint32_t threads = 0;           // as its hello said
+    std::uint64_t results = 0;           // valid results it returned
+    Clock::time_point joined;            // its first hello on this connection
     [[nodiscard]] std::size_t free_credit() const { return capacity > leases.size() ? capacity - leases.size() : 0; }
   };
 
@@ -54,6 +57,8 @@ class WorkerTable {
   [[nodiscard]] bool excluded(const std::string& name) const;
 
   [[nodiscard]] std::size_t size() const { return workers_.size(); }
+  // Every connected worker, by connection identity.
+  [[nodiscard]] const std::map<std::string, Worker>& all() const { return workers_; }
   [[nodiscard]] bool empty() const { return workers_.empty(); }
   [[nodiscard]] std::uint64_t in_flight() const;
 

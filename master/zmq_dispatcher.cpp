@@ -50,8 +50,6 @@ ZmqDispatcher::ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, E
 
 std::string ZmqDispatcher::endpoint() const { return router_.get(zmq::sockopt::last_endpoint); }
 
-void ZmqDispatcher::add_participant(PollParticipant& participant) { participants_.push_back(&participant); }
-
 void ZmqDispatcher::wait_for_workers(std::size_t count) {
   log::get()->info("waiting for {} workers before the first generation", count);
   while (workers_.size() < count) {
@@ -59,15 +57,42 @@ void ZmqDispatcher::wait_for_workers(std::size_t count) {
     poll_once(std::chrono::milliseconds(config_.heartbeat_interval_ms / 2));
     housekeeping();
   }
+  publish(true);
   log::get()->info("{} workers connected", workers_.size());
 }
 
 EvaluatorCounters ZmqDispatcher::counters() const {
-  return EvaluatorCounters{.evaluations_done = leases_.done_total(),
-                           .workers_connected = static_cast<std::uint32_t>(workers_.size()),
-                           .in_flight = workers_.in_flight(),
-                           .queued = leases_.queued(),
-                           .waiting_for_workers = workers_.empty() && leases_.pending() > 0};
+  const std::lock_guard lock(published_mutex_);
+  return published_;
+}
+
+std::vector<WorkerRow> ZmqDispatcher::workers() const {
+  const std::lock_guard lock(published_mutex_);
+  return published_workers_;
+}
+
+void ZmqDispatcher::publish(bool now) {
+  const Clock::time_point at = Clock::now();
+  if (!now && at - last_publish_ < std::chrono::milliseconds(50)) return;
+  last_publish_ = at;
+  std::vector<WorkerRow> rows;
+  rows.reserve(workers_.size());
+  for (const auto& [identity, w] : workers_.all()) {
+    const double age = std::chrono::duration<double>(at - w.joined).count();
+    rows.push_back({.name = w.name, .threads = w.threads, .capacity = w.capacity, .evaluations_done = w.results,
+                    .evaluations_per_second = age > 0 ? static_cast<double>(w.results) / age : 0,
+                    .in_flight = static_cast<std::uint32_t>(w.leases.size()),
+                    .seconds_since_heard = std::chrono::duration<double>(at - w.last_seen).count()});
+  }
+  const std::lock_guard lock(published_mutex_);
+  published_ = EvaluatorCounters{.evaluations_done = leases_.done_total(),
+                                 .workers_connected = static_cast<std::uint32_t>(workers_.size()),
+                                 .in_flight = workers_.in_flight(),
+                                 .queued = leases_.queued(),
+                                 .waiting_for_workers = workers_.empty() && leases_.pending() > 0,
+                                 .incidents = incidents_,
+                                 .times = times_};
+  published_workers_ = std::move(rows);
 }
 
 std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const EvaluationTask> tasks) {
@@ -78,15 +103,16 @@ std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const Evaluation
     dispatch();
     poll_once(std::chrono::milliseconds(config_.heartbeat_interval_ms / 2));
     housekeeping();
+    publish();
   }
   std::vector<EvaluationResult> results = leases_.results();
   leases_.close();
+  publish(true);
   return results;
 }
 
 void ZmqDispatcher::poll_once(std::chrono::milliseconds timeout) {
   std::vector<zmq::pollitem_t> items{{router_.handle(), 0, ZMQ_POLLIN, 0}};
-  for (PollParticipant* p : participants_) items.push_back({p->socket().handle(), 0, ZMQ_POLLIN, 0});
   poll_interruptible(items, timeout);
   if (items[0].revents & ZMQ_POLLIN) {
     // Drain what is there, one message at a time.
@@ -102,9 +128,6 @@ void ZmqDispatcher::poll_once(std::chrono::milliseconds timeout) {
       }
       handle(frames[0].to_string(), frames[1].to_string());
     }
-  }
-  for (std::size_t i = 0; i < participants_.size(); ++i) {
-    if (items[i + 1].revents & ZMQ_POLLIN) participants_[i]->on_readable();
   }
 }
 
@@ -156,6 +179,7 @@ void ZmqDispatcher::on_hello(const std::string& identity, const wire::Hello& hel
   }
   // A repeated hello means the worker restarted its work: what it held is re-queued.
   incidents_.redispatched += requeue(workers_.join(identity, hello.worker_id, hello.capacity, Clock::now()));
+  workers_.find(identity)->threads = hello.threads;
   if (hello.null_evaluation) {
     log::get()->debug("null-evaluation worker {} joined; {} connected", hello.worker_id, workers_.size());
     return;
@@ -180,6 +204,8 @@ void ZmqDispatcher::on_result(const std::string& identity, const wire::Result& r
   }
   const Checked<EvaluationResult> value = validate_result(result, settings_.steps);
   if (!value) return on_refused_result(identity, *worker, *index, result, value.error);
+  ++worker->results;
+  times_.add(result.eval_seconds);
   if (const auto& first = leases_.provisional(*index)) {
     if (first->by != identity) on_second_opinion(*index, *value, identity);
     return;

@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <set>
 #include <string>
 #include <vector>
@@ -23,14 +24,6 @@
 
 namespace bipedevo {
 
-// Another socket served by the dispatcher's poll loop (the progress server).
-class PollParticipant {
- public:
-  virtual ~PollParticipant() = default;
-  virtual zmq::socket_t& socket() = 0;
-  virtual void on_readable() = 0;
-};
-
 struct DispatcherConfig {
   std::string bind = "tcp://127.0.0.1:5555";
   std::string run_id;
@@ -45,20 +38,6 @@ struct DispatcherConfig {
   bool allow_null_workers = false;
 };
 
-// Counts of everything the dispatcher refused or ignored (logged as they happen).
-struct DispatcherIncidents {
-  std::uint64_t malformed_messages = 0;
-  std::uint64_t unexpected_messages = 0;  // valid but not something a master accepts
-  std::uint64_t unknown_workers = 0;      // messages from peers that never said hello
-  std::uint64_t late_results = 0;         // for genomes already done or never asked of the sender
-  std::uint64_t worker_errors = 0;        // workers that could not evaluate a request
-  std::uint64_t workers_lost = 0;         // dropped after the heartbeat timeout
-  std::uint64_t redispatched = 0;         // leases re-queued
-  std::uint64_t verified = 0;             // results confirmed by a second worker
-  std::uint64_t disagreements = 0;        // second opinions that differed (the master then referees)
-  std::uint64_t liars_excluded = 0;       // workers excluded for a result that differed from the master's
-};
-
 class ZmqDispatcher final : public Evaluator {
  public:
   // Binds at once; throws std::runtime_error naming the endpoint if it cannot (e.g. in use).
@@ -67,12 +46,12 @@ class ZmqDispatcher final : public Evaluator {
 
   // The bound endpoint, with the port the system chose for "tcp://127.0.0.1:*".
   [[nodiscard]] std::string endpoint() const;
-  void add_participant(PollParticipant& participant);
   // Serves hellos (and the participants) until `count` workers are connected. Throws Interrupted.
   void wait_for_workers(std::size_t count);
 
   std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) override;
   [[nodiscard]] EvaluatorCounters counters() const override;
+  [[nodiscard]] std::vector<WorkerRow> workers() const override;
   [[nodiscard]] const DispatcherIncidents& incidents() const { return incidents_; }
   // One log line with every incident count (at the end of a run).
   void log_incidents() const;
@@ -92,6 +71,9 @@ class ZmqDispatcher final : public Evaluator {
   // Sends `identity` its next batch; false when there was nothing it may take.
   bool send_batch(const std::string& identity);
   void housekeeping();
+  // Copies the live figures for other threads (counters(), workers()); at most every 50 ms
+  // unless `now`.
+  void publish(bool now = false);
   void drop_worker(const std::string& identity, const char* why);
   // Leases go back to the front of their queues (the worker that held them is gone).
   std::size_t requeue(const std::set<std::uint64_t>& leases);
@@ -104,7 +86,6 @@ class ZmqDispatcher final : public Evaluator {
   std::string settings_id_;  // digest of model_json_
   const std::atomic<bool>& stop_requested_;
   zmq::socket_t router_;
-  std::vector<PollParticipant*> participants_;
   WorkerTable workers_;
   LeaseBook leases_;
   Verifier verifier_;
@@ -112,7 +93,13 @@ class ZmqDispatcher final : public Evaluator {
   Clock::time_point last_silence_check_ = Clock::now();
   Clock::time_point last_waiting_log_{};
   DispatcherIncidents incidents_;
+  EvaluationTimes times_;
   log::Throttle throttle_;  // per-message refusal logs
+  // What other threads read: written by publish() on the dispatcher's thread.
+  mutable std::mutex published_mutex_;
+  EvaluatorCounters published_;
+  std::vector<WorkerRow> published_workers_;
+  Clock::time_point last_publish_{};
 };
 
 }  // namespace bipedevo

@@ -59,7 +59,13 @@ struct Encoder {
   }
   void operator()(const Heartbeat& m) const { envelope.mutable_heartbeat()->set_worker_id(m.worker_id); }
   void operator()(const ProgressRequest& m) const {
-    envelope.mutable_progress_request()->set_include_best_genome(m.include_best_genome);
+    auto* r = envelope.mutable_progress_request();
+    r->set_include_best_genome(m.include_best_genome);
+    r->set_include_history(m.include_history);
+    r->set_history_from(m.history_from);
+    r->set_include_workers(m.include_workers);
+    r->set_include_generation_best(m.include_generation_best);
+    r->set_generation_best(m.generation_best);
   }
   void operator()(const ProgressReply& m) const {
     auto* p = envelope.mutable_progress_reply();
@@ -79,6 +85,31 @@ struct Encoder {
     p->mutable_best_genes()->Add(m.best_genes.begin(), m.best_genes.end());
     p->set_evaluations_in_flight(m.evaluations_in_flight);
     p->set_evaluations_queued(m.evaluations_queued);
+    for (const GenerationSummary& g : m.history) {
+      auto* row = p->add_history();
+      row->set_generation(g.generation);
+      row->set_best(g.best);
+      row->set_mean(g.mean);
+      row->set_median(g.median);
+      row->set_worst(g.worst);
+      row->set_evaluations(g.evaluations);
+      row->set_cache_hits(g.cache_hits);
+      row->mutable_stops()->Add(g.stops.begin(), g.stops.end());
+      row->set_diversity(g.diversity);
+      row->set_distinct(g.distinct);
+    }
+    for (const WorkerSummary& w : m.workers) {
+      auto* row = p->add_workers();
+      row->set_worker_id(w.worker_id);
+      row->set_threads(w.threads);
+      row->set_capacity(w.capacity);
+      row->set_evaluations_done(w.evaluations_done);
+      row->set_evaluations_per_second(w.evaluations_per_second);
+      row->set_in_flight(w.in_flight);
+      row->set_seconds_since_heard(w.seconds_since_heard);
+    }
+    for (const std::string& reason : m.stop_reasons) p->add_stop_reasons(reason);
+    p->set_generation_best_json(m.generation_best_json);
   }
   void operator()(const Reject& m) const { envelope.mutable_reject()->set_reason(m.reason); }
 };
@@ -136,11 +167,24 @@ Decoded decode_result_batch(const pb::ResultBatch& b) {
 }
 
 Decoded decode_progress_reply(const pb::ProgressReply& p) {
-  return {ProgressReply{p.run_id(), p.controller(), p.generation(), p.generations(), p.best_fitness(),
-                        p.mean_fitness(), p.median_fitness(), p.evaluations_done(), p.evaluations_per_second(),
-                        p.workers_connected(), p.elapsed_seconds(), p.remaining_seconds(), p.state(),
-                        to_vector(p.best_genes()), p.evaluations_in_flight(), p.evaluations_queued()},
-          {}};
+  ProgressReply reply{p.run_id(), p.controller(), p.generation(), p.generations(), p.best_fitness(),
+                      p.mean_fitness(), p.median_fitness(), p.evaluations_done(), p.evaluations_per_second(),
+                      p.workers_connected(), p.elapsed_seconds(), p.remaining_seconds(), p.state(),
+                      to_vector(p.best_genes()), p.evaluations_in_flight(), p.evaluations_queued()};
+  for (const auto& g : p.history()) {
+    reply.history.push_back({.generation = g.generation(), .best = g.best(), .mean = g.mean(), .median = g.median(),
+                             .worst = g.worst(), .evaluations = g.evaluations(), .cache_hits = g.cache_hits(),
+                             .stops = {g.stops().begin(), g.stops().end()}, .diversity = g.diversity(),
+                             .distinct = g.distinct()});
+  }
+  for (const auto& w : p.workers()) {
+    reply.workers.push_back({.worker_id = w.worker_id(), .threads = w.threads(), .capacity = w.capacity(),
+                             .evaluations_done = w.evaluations_done(), .evaluations_per_second = w.evaluations_per_second(),
+                             .in_flight = w.in_flight(), .seconds_since_heard = w.seconds_since_heard()});
+  }
+  reply.stop_reasons.assign(p.stop_reasons().begin(), p.stop_reasons().end());
+  reply.generation_best_json = p.generation_best_json();
+  return {std::move(reply), {}};
 }
 
 // Protobuf prints its own complaints (e.g. invalid UTF-8 in a string field) straight to stderr;
@@ -192,8 +236,14 @@ Decoded decode(std::string_view bytes) {
       return decode_result_batch(envelope.result_batch());
     case pb::Envelope::kHeartbeat:
       return {Heartbeat{envelope.heartbeat().worker_id()}, {}};
-    case pb::Envelope::kProgressRequest:
-      return {ProgressRequest{envelope.progress_request().include_best_genome()}, {}};
+    case pb::Envelope::kProgressRequest: {
+      const auto& r = envelope.progress_request();
+      return {ProgressRequest{.include_best_genome = r.include_best_genome(), .include_history = r.include_history(),
+                              .history_from = r.history_from(), .include_workers = r.include_workers(),
+                              .include_generation_best = r.include_generation_best(),
+                              .generation_best = r.generation_best()},
+              {}};
+    }
     case pb::Envelope::kProgressReply:
       return decode_progress_reply(envelope.progress_reply());
     case pb::Envelope::kReject:

@@ -70,6 +70,36 @@ struct Heartbeat {
 
 struct ProgressRequest {
   bool include_best_genome = false;
+  bool include_history = false;
+  std::uint32_t history_from = 0;
+  bool include_workers = false;
+  bool include_generation_best = false;
+  std::uint32_t generation_best = 0;
+};
+
+// The most GenerationSummary / WorkerSummary rows one reply carries (replies stay well under
+// kMaxMessageBytes; ask again for the rest of the history; workers_connected counts them all).
+inline constexpr std::size_t kMaxHistoryRows = 400;
+inline constexpr std::size_t kMaxWorkerRows = 256;
+
+struct GenerationSummary {
+  std::uint32_t generation = 0;
+  double best = 0, mean = 0, median = 0, worst = 0;
+  std::uint32_t evaluations = 0;
+  std::uint32_t cache_hits = 0;
+  std::vector<std::uint32_t> stops;
+  double diversity = 0;
+  std::uint32_t distinct = 0;
+};
+
+struct WorkerSummary {
+  std::string worker_id;
+  std::uint32_t threads = 0;
+  std::uint32_t capacity = 0;
+  std::uint64_t evaluations_done = 0;
+  double evaluations_per_second = 0;
+  std::uint32_t in_flight = 0;
+  double seconds_since_heard = 0;
 };
 
 struct ProgressReply {
@@ -89,6 +119,10 @@ struct ProgressReply {
   std::vector<double> best_genes;
   std::uint64_t evaluations_in_flight = 0;
   std::uint64_t evaluations_queued = 0;
+  std::vector<GenerationSummary> history;
+  std::vector<WorkerSummary> workers;
+  std::vector<std::string> stop_reasons;
+  std::string generation_best_json;
 };
 
 struct Reject {
