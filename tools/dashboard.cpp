@@ -1,0 +1,310 @@
+#include "tools/dashboard.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "common/net/curve.h"
+#include "common/replay/replay_file.h"
+#include "common/sim/genome.h"
+#include "common/util/logging.h"
+
+// Last: it includes <resolv.h>, whose _res macro breaks Eigen's headers (included above).
+#include <httplib.h>
+
+namespace bipedevo {
+namespace {
+
+nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
+
+nlohmann::json progress_json(const wire::ProgressReply& p) {
+  return {{"run_id", p.run_id},
+          {"controller", p.controller},
+          {"state", p.state},
+          {"generation", p.generation},
+          {"generations", p.generations},
+          {"best_fitness", number_or_null(p.best_fitness)},
+          {"mean_fitness", number_or_null(p.mean_fitness)},
+          {"median_fitness", number_or_null(p.median_fitness)},
+          {"evaluations_done", p.evaluations_done},
+          {"evaluations_per_second", p.evaluations_per_second},
+          {"evaluations_in_flight", p.evaluations_in_flight},
+          {"evaluations_queued", p.evaluations_queued},
+          {"workers_connected", p.workers_connected},
+          {"elapsed_seconds", p.elapsed_seconds},
+          {"remaining_seconds", p.remaining_seconds < 0 ? nlohmann::json() : nlohmann::json(p.remaining_seconds)}};
+}
+
+nlohmann::json workers_json(const std::vector<wire::WorkerSummary>& workers) {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const wire::WorkerSummary& w : workers) {
+    const auto colon = w.worker_id.rfind(':');
+    rows.push_back({{"id", w.worker_id},
+                    {"host", colon == std::string::npos ? w.worker_id : w.worker_id.substr(0, colon)},
+                    {"threads", w.threads},
+                    {"capacity", w.capacity},
+                    {"evaluations_done", w.evaluations_done},
+                    {"evaluations_per_second", w.evaluations_per_second},
+                    {"in_flight", w.in_flight},
+                    {"seconds_since_heard", w.seconds_since_heard}});
+  }
+  return rows;
+}
+
+// A non-negative integer query parameter, or nullopt (absent or not a number).
+std::optional<std::size_t> size_parameter(const httplib::Request& request, const char* name) {
+  if (!request.has_param(name)) return std::nullopt;
+  const std::string text = request.get_param_value(name);
+  if (text.empty() || text.size() > 9 || text.find_first_not_of("0123456789") != std::string::npos) return std::nullopt;
+  return std::stoul(text);
+}
+
+void send_error(httplib::Response& response, int status, const std::string& why) {
+  response.status = status;
+  response.set_content(nlohmann::json{{"error", why}}.dump(), "application/json");
+}
+
+std::string page(const std::string& title) {
+  return fmt::format(
+      "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title></head>\n"
+      "<body><div id=\"app\"></div><script src=\"/dashboard.js\"></script></body></html>\n",
+      title);
+}
+
+}  // namespace
+
+MasterWatch::MasterWatch(zmq::context_t& context, WatchConfig config) : context_(context), config_(std::move(config)) {
+  (void)make_socket();  // a bad endpoint or key fails here, not in the thread
+  thread_ = std::jthread([this](const std::stop_token& stop) { run(stop); });
+}
+
+zmq::socket_t MasterWatch::make_socket() const {
+  zmq::socket_t socket(context_, zmq::socket_type::req);
+  socket.set(zmq::sockopt::linger, 0);
+  if (!config_.curve_server_key.empty()) make_curve_client(socket, config_.curve_server_key, config_.curve_secret_key);
+  try {
+    socket.connect(config_.endpoint);
+  } catch (const zmq::error_t& error) {
+    throw std::runtime_error("cannot connect to " + config_.endpoint + ": " + error.what());
+  }
+  return socket;
+}
+
+std::optional<wire::ProgressReply> MasterWatch::ask(const wire::ProgressRequest& request) const {
+  zmq::socket_t socket = make_socket();
+  socket.send(zmq::buffer(wire::encode(request)), zmq::send_flags::none);
+  std::vector<zmq::pollitem_t> items{{socket.handle(), 0, ZMQ_POLLIN, 0}};
+  zmq::poll(items, config_.timeout);
+  zmq::message_t message;
+  if (!(items[0].revents & ZMQ_POLLIN) || !socket.recv(message, zmq::recv_flags::dontwait)) return std::nullopt;
+  const wire::Decoded decoded = wire::decode(message.to_string_view());
+  const auto* reply = decoded.value ? std::get_if<wire::ProgressReply>(&*decoded.value) : nullptr;
+  if (reply == nullptr) {
+    throw std::runtime_error("the master answered with " + (decoded.value ? wire::kind(*decoded.value) : decoded.error));
+  }
+  return *reply;
+}
+
+void MasterWatch::run(const std::stop_token& stop) {
+  while (!stop.stop_requested()) {
+    const auto started = std::chrono::steady_clock::now();
+    wire::ProgressRequest request{.include_history = true, .include_workers = true};
+    {
+      const std::lock_guard lock(mutex_);
+      request.history_from = static_cast<std::uint32_t>(history_.size());
+    }
+    try {
+      if (auto reply = ask(request)) {
+        take(std::move(*reply));
+      } else {
+        const std::lock_guard lock(mutex_);
+        if (reachable_) log::get()->warn("master unreachable at {}", config_.endpoint);
+        reachable_ = false;
+        error_ = fmt::format("no answer from {} within {} ms", config_.endpoint, config_.timeout.count());
+      }
+    } catch (const std::exception& error) {
+      const std::lock_guard lock(mutex_);
+      reachable_ = false;
+      error_ = error.what();
+    }
+    while (!stop.stop_requested() && std::chrono::steady_clock::now() - started < config_.poll) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  }
+}
+
+void MasterWatch::take(wire::ProgressReply reply) {
+  const std::lock_guard lock(mutex_);
+  if (!reachable_) log::get()->info("master at {} answers (run {})", config_.endpoint, reply.run_id);
+  // Another run behind the same endpoint: start its history afresh.
+  if (last_ && last_->run_id != reply.run_id) history_.clear();
+  for (wire::GenerationSummary& row : reply.history) {
+    if (row.generation == history_.size()) history_.push_back(std::move(row));
+  }
+  if (!reply.stop_reasons.empty()) stop_reasons_ = reply.stop_reasons;
+  reply.history.clear();
+  last_ = std::move(reply);
+  last_contact_ = std::chrono::steady_clock::now();
+  reachable_ = true;
+  error_.clear();
+}
+
+nlohmann::json MasterWatch::status() const {
+  const std::lock_guard lock(mutex_);
+  nlohmann::json j = {{"reachable", reachable_},
+                      {"endpoint", config_.endpoint},
+                      {"history_length", history_.size()},
+                      {"error", error_}};
+  if (last_) {
+    j["seconds_since_contact"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_contact_).count();
+    j["progress"] = progress_json(*last_);
+    j["workers"] = workers_json(last_->workers);
+  }
+  return j;
+}
+
+nlohmann::json MasterWatch::history(std::size_t from, std::size_t limit) const {
+  const std::lock_guard lock(mutex_);
+  nlohmann::json generation = nlohmann::json::array(), best = nlohmann::json::array(), mean = nlohmann::json::array(),
+                 median = nlohmann::json::array(), worst = nlohmann::json::array(),
+                 evaluations = nlohmann::json::array(), diversity = nlohmann::json::array(),
+                 distinct = nlohmann::json::array();
+  nlohmann::json stops = nlohmann::json::object();
+  for (const std::string& reason : stop_reasons_) stops[reason] = nlohmann::json::array();
+  for (std::size_t g = from; g < history_.size() && g < from + limit; ++g) {
+    const wire::GenerationSummary& row = history_[g];
+    generation.push_back(row.generation);
+    best.push_back(number_or_null(row.best));
+    mean.push_back(number_or_null(row.mean));
+    median.push_back(number_or_null(row.median));
+    worst.push_back(number_or_null(row.worst));
+    evaluations.push_back(row.evaluations);
+    diversity.push_back(number_or_null(row.diversity));
+    distinct.push_back(row.distinct == 0 ? nlohmann::json() : nlohmann::json(row.distinct));
+    for (std::size_t k = 0; k < stop_reasons_.size(); ++k) {
+      stops[stop_reasons_[k]].push_back(k < row.stops.size() ? row.stops[k] : 0);
+    }
+  }
+  return {{"from", from},         {"generation", generation}, {"best", best},           {"mean", mean},
+          {"median", median},     {"worst", worst},           {"evaluations", evaluations}, {"stops", stops},
+          {"diversity", diversity}, {"distinct", distinct},   {"length", history_.size()}};
+}
+
+struct DashboardServer::Impl {
+  MasterWatch& watch;
+  DashboardConfig config;
+  httplib::Server http;
+  std::mutex replay_mutex;
+  std::map<std::size_t, std::string> replays;  // generation -> payload (a few, most recent)
+
+  // The genome file of generation `g`: from the run folder when given, else from the master.
+  std::string genome_text(std::size_t g) {
+    if (!config.run.empty()) {
+      std::ifstream in(config.run / "generations" / fmt::format("{:04d}.json", g), std::ios::binary);
+      std::ostringstream text;
+      text << in.rdbuf();
+      return in ? text.str() : "";
+    }
+    const auto reply = watch.ask({.include_generation_best = true, .generation_best = static_cast<std::uint32_t>(g)});
+    if (!reply) throw std::runtime_error("master unreachable");
+    return reply->generation_best_json;
+  }
+
+  void replay(const httplib::Request& request, httplib::Response& response) {
+    const auto generation = size_parameter(request, "generation");
+    if (!generation) return send_error(response, 400, "give ?generation=N (a generation number)");
+    {
+      const std::lock_guard lock(replay_mutex);
+      if (auto it = replays.find(*generation); it != replays.end()) {
+        return response.set_content(it->second, "application/octet-stream");
+      }
+    }
+    std::string text;
+    try {
+      text = genome_text(*generation);
+    } catch (const std::exception& error) {
+      return send_error(response, 503, error.what());
+    }
+    if (text.empty()) return send_error(response, 404, fmt::format("generation {} is not done (or not kept)", *generation));
+    std::string payload;
+    try {
+      const GenomeFile genome = genome_file_from_json(nlohmann::json::parse(text));
+      const EvaluationSettings settings{.controller = genome.controller,
+                                        .steps = genome.evaluation_steps.value_or(EvaluationSettings{}.steps),
+                                        .model = genome.settings.value_or(ModelConfig{})};
+      payload = record_replay(genome, settings);
+    } catch (const std::exception& error) {
+      return send_error(response, 422, fmt::format("generation {}'s genome cannot be replayed: {}", *generation, error.what()));
+    }
+    {
+      const std::lock_guard lock(replay_mutex);
+      if (replays.size() >= 8) replays.erase(replays.begin());
+      replays[*generation] = payload;
+    }
+    response.set_content(payload, "application/octet-stream");
+  }
+
+  void routes() {
+    http.set_payload_max_length(4096);
+    http.set_read_timeout(5, 0);
+    http.set_write_timeout(10, 0);
+    http.set_keep_alive_max_count(1000);
+    http.new_task_queue = [] { return new httplib::ThreadPool(4); };
+    http.set_default_headers({{"Content-Security-Policy", "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:"},
+                              {"X-Content-Type-Options", "nosniff"},
+                              {"Cache-Control", "no-store"}});
+    http.Get("/", [](const httplib::Request&, httplib::Response& r) { r.set_content(page("bipedevo dashboard"), "text/html"); });
+    http.Get("/replay", [](const httplib::Request&, httplib::Response& r) { r.set_content(page("bipedevo replay"), "text/html"); });
+    http.Get("/dashboard.js", [](const httplib::Request&, httplib::Response& r) {
+      r.set_content(dashboard_script(), "text/javascript");
+    });
+    http.Get("/api/status", [this](const httplib::Request&, httplib::Response& r) {
+      r.set_content(watch.status().dump(), "application/json");
+    });
+    http.Get("/api/history", [this](const httplib::Request& request, httplib::Response& r) {
+      const auto from = request.has_param("from") ? size_parameter(request, "from") : std::optional<std::size_t>(0);
+      if (!from) return send_error(r, 400, "?from= must be a generation number");
+      r.set_content(watch.history(*from, 2000).dump(), "application/json");
+    });
+    http.Get("/api/replay", [this](const httplib::Request& request, httplib::Response& r) { replay(request, r); });
+    // Read-only: nothing but GET (and HEAD) is served.
+    const auto refuse = [](const httplib::Request&, httplib::Response& r) {
+      send_error(r, 405, "the dashboard is read-only: only GET is served");
+    };
+    http.Post(".*", refuse);
+    http.Put(".*", refuse);
+    http.Patch(".*", refuse);
+    http.Delete(".*", refuse);
+    http.set_error_handler([](const httplib::Request& request, httplib::Response& r) {
+      if (r.status == 404 && r.body.empty()) send_error(r, 404, "no such page: " + request.path);
+    });
+  }
+};
+
+DashboardServer::DashboardServer(MasterWatch& watch, DashboardConfig config)
+    : impl_(new Impl{.watch = watch, .config = std::move(config)}) {
+  impl_->routes();
+}
+
+DashboardServer::~DashboardServer() = default;
+
+int DashboardServer::bind() {
+  if (impl_->config.port == 0) {
+    const int port = impl_->http.bind_to_any_port(impl_->config.host);
+    if (port <= 0) throw std::runtime_error("cannot bind the dashboard to " + impl_->config.host);
+    return port;
+  }
+  if (!impl_->http.bind_to_port(impl_->config.host, impl_->config.port)) {
+    throw std::runtime_error(fmt::format("cannot bind the dashboard to {}:{} (in use, or not an address of this host)",
+                                         impl_->config.host, impl_->config.port));
+  }
+  return impl_->config.port;
+}
+
+void DashboardServer::serve() { impl_->http.listen_after_bind(); }
+
+void DashboardServer::stop() { impl_->http.stop(); }
+
+}  // namespace bipedevo
