@@ -1,6 +1,7 @@
 # The GA, the evaluators (in-process threads, ZeroMQ dispatcher), checkpoints, progress.
 add_library(bipedevo_master STATIC
   evaluator.cpp
+  metrics.cpp
   lease_book.cpp
   verifier.cpp
   worker_table.cpp
@@ -17,7 +18,9 @@ add_library(bipedevo_master STATIC
   status_server.cpp
   zmq_dispatcher.cpp)
 add_library(bipedevo::master ALIAS bipedevo_master)
-target_link_libraries(bipedevo_master PUBLIC bipedevo::sim bipedevo::net bipedevo::cli PRIVATE bipedevo_warnings)
+find_package(prometheus-cpp CONFIG REQUIRED)
+target_link_libraries(bipedevo_master PUBLIC bipedevo::sim bipedevo::net bipedevo::cli PRIVATE prometheus-cpp::pull
+  bipedevo_warnings)
 
 add_executable(bipedevo-master main.cpp)
 target_link_libraries(bipedevo-master PRIVATE bipedevo::master)

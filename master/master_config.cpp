@@ -48,6 +48,8 @@ void visit_master_fields(Config& c, Visitor&& visit) {
         "a worker silent this long is dropped and its work re-sent", Range{20, 600'000});
   visit("local_threads", S::kService, "Service", c.local_threads,
         "evaluate in-process on N threads instead of workers", Range{0, 1024});
+  visit("metrics_bind", S::kSession, "Service", c.metrics_bind,
+        "serve Prometheus /metrics on HOST:PORT (e.g. 127.0.0.1:9464), \"\" for none", Unbounded{});
   visit("log_level", S::kSession, "Service", c.log_level, "trace, debug, info, warn, error", Unbounded{});
   visit("curve_secret_key", S::kService, "Service", c.curve_secret_key,
         "require CURVE on the worker and status sockets: the master's secret key (bipedevo-keygen)", Unbounded{});
@@ -99,6 +101,13 @@ void MasterConfig::validate() const {
   }
   if (out.empty()) throw std::invalid_argument("--out must name a folder");
   if (min_workers > 0 && local_threads > 0) throw std::invalid_argument("--min-workers needs workers, not --local-threads");
+  if (!metrics_bind.empty()) {
+    const auto colon = metrics_bind.rfind(':');
+    const std::string port = colon == std::string::npos ? "" : metrics_bind.substr(colon + 1);
+    if (colon == 0 || port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) {
+      throw std::invalid_argument("--metrics-bind must be HOST:PORT (e.g. 127.0.0.1:9464), got '" + metrics_bind + "'");
+    }
+  }
   if (curve_secret_key.empty() != curve_clients.empty()) {
     throw std::invalid_argument("CURVE needs both --curve-secret-key FILE and --curve-clients DIR");
   }

@@ -20,6 +20,7 @@ struct MasterConfig {
   EvaluationSettings evaluation;
   std::string bind = "tcp://127.0.0.1:5555";         // workers connect here
   std::string status_bind = "tcp://127.0.0.1:5556";  // progress requests; "" for none
+  std::string metrics_bind;                            // Prometheus /metrics (HOST:PORT); "" for none
   std::filesystem::path out = "bipedevo-run";
   bool resume = false;
   int heartbeat_interval_ms = wire::kHeartbeatIntervalMs;

@@ -16,6 +16,7 @@
 #include "common/util/logging.h"
 #include "master/evolution.h"
 #include "master/local_evaluator.h"
+#include "master/metrics.h"
 #include "master/status_server.h"
 #include "master/zmq_dispatcher.h"
 
@@ -79,6 +80,7 @@ struct Service {
   ZmqDispatcher* dispatcher = nullptr;
   std::unique_ptr<Evaluator> evaluator;
   std::unique_ptr<StatusServer> status;  // after the evaluator: stops before it goes
+  std::unique_ptr<MetricsServer> metrics;
 
   Service(const MasterConfig& config, ProgressBoard& board, const std::atomic<bool>& stop_requested) {
     std::string curve_secret;
@@ -106,6 +108,10 @@ struct Service {
     }
     if (!config.status_bind.empty()) {
       status = std::make_unique<StatusServer>(context, config.status_bind, board, *evaluator, curve_secret);
+    }
+    if (!config.metrics_bind.empty()) {
+      metrics = std::make_unique<MetricsServer>(config.metrics_bind, board, *evaluator,
+                                                status ? &status->refused() : nullptr);
     }
   }
 };

@@ -26,7 +26,7 @@ class StatusServer {
   StatusServer(const StatusServer&) = delete;
   StatusServer& operator=(const StatusServer&) = delete;
   [[nodiscard]] const std::string& endpoint() const { return endpoint_; }
-  [[nodiscard]] std::uint64_t refused() const { return refused_.load(); }
+  [[nodiscard]] const std::atomic<std::uint64_t>& refused() const { return refused_; }
 
  private:
   void serve(const std::stop_token& stop);

@@ -53,9 +53,11 @@ bipedevo_script_test(experiment_e2e e2e/experiment_test.sh e2e 600)
 bipedevo_script_test(curve_e2e e2e/curve_test.sh e2e 300)
 bipedevo_script_test(hostile_e2e e2e/hostile_test.sh e2e 300)
 bipedevo_script_test(throughput_e2e e2e/throughput_test.sh e2e 600)
+bipedevo_script_test(metrics_e2e e2e/metrics_test.sh e2e 300)
 
 # In a real browser (Debian's Chromium through playwright-core): the replay file and the video.
 bipedevo_script_test(replay_browser browser/replay_test.sh e2e 600)
+bipedevo_script_test(dashboard_browser browser/dashboard_test.sh e2e 600)
 
 # Cluster: a real single-node Slurm, a multi-host run in network namespaces (root), and the
 # Kubernetes manifests validated offline.

@@ -52,3 +52,13 @@ same_results() {
   cmp "$1/best.json" "$2/best.json" || fail "best.json differ: $1 vs $2"
   diff -r "$1/generations" "$2/generations" >/dev/null || fail "generations/ differ: $1 vs $2"
 }
+
+# free_port: a TCP port on 127.0.0.1 that nothing listens on now.
+free_port() {
+  local port
+  for _ in $(seq 1 100); do
+    port=$((20000 + RANDOM % 30000))
+    if ! (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; then echo "$port"; return 0; fi
+  done
+  return 1
+}

@@ -1,0 +1,64 @@
+# The live dashboard of a real run (master with --local-threads: its status socket must answer
+# while it evaluates), in a real browser; the master killed and resumed under it; the HTTP port's
+# answers to bad and hostile requests. bash dashboard_test.sh MASTER WORKER STATUS ROGUE
+source "$(dirname "$0")/../e2e/lib.sh"
+here=$(cd "$(dirname "$0")" && pwd)
+DASHBOARD=$(dirname "$MASTER")/../tools/bipedevo-dashboard
+GA=(--seed 3 --generations 400 --local-threads 1 --log-level info)
+
+"$MASTER" "${GA[@]}" --out "$TMP/run" --status-bind "tcp://127.0.0.1:*" >"$TMP/master.log" 2>&1 &
+PIDS+=($!); master=$!
+wait_for grep -q "progress requests answered on" "$TMP/master.log" || fail "master did not start"
+status=$(grep -o "progress requests answered on tcp://[0-9.:]*" "$TMP/master.log" | awk '{print $5}')
+"$DASHBOARD" --connect "$status" --http-bind 127.0.0.1:0 --poll-ms 300 --timeout-ms 800 >"$TMP/dashboard.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "dashboard of" "$TMP/dashboard.log" || fail "dashboard did not start: $(cat "$TMP/dashboard.log")"
+url=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/dashboard.log")
+pass "dashboard of $status on $url"
+
+# The browser test asks for the master to go and come back through files in $TMP/control.
+mkdir -p "$TMP/control"
+(
+  while [ ! -e "$TMP/control/kill-master" ]; do sleep 0.1; done
+  kill -9 "$master"; touch "$TMP/control/kill-master.done"
+  while [ ! -e "$TMP/control/restart-master" ]; do sleep 0.1; done
+  "$MASTER" --resume "$TMP/run" --status-bind "$status" >"$TMP/master2.log" 2>&1 &
+  echo $! > "$TMP/master2.pid"
+  touch "$TMP/control/restart-master.done"
+) &
+PIDS+=($!)
+node "$here/dashboard_test.mjs" "$url" "$TMP/control" "${DASHBOARD_SCREENSHOTS:-}"
+PIDS+=("$(cat "$TMP/master2.pid")")
+
+# HTTP: read-only, bounded, clear about what it refuses.
+code() { curl -s -o "$TMP/body" -w "%{http_code}" "$@"; }
+[ "$(code "${url}nowhere")" = 404 ] && grep -q "no such page" "$TMP/body" || fail "unknown URL: $(cat "$TMP/body")"
+[ "$(code -X POST -d x=1 "${url}api/status")" = 405 ] && grep -q "read-only" "$TMP/body" || fail "POST: $(cat "$TMP/body")"
+[ "$(code -X DELETE "${url}api/history")" = 405 ] || fail "DELETE was not refused"
+[ "$(code "${url}api/history?from=-1")" = 400 ] && grep -q "generation number" "$TMP/body" || fail "bad from"
+[ "$(code "${url}api/replay?generation=abc")" = 400 ] || fail "bad generation"
+head -c 2000000 /dev/zero | tr '\0' 'a' > "$TMP/big"
+big=$(code -X POST --data-binary @"$TMP/big" "${url}api/status" || true)
+[ "$big" = 413 ] || [ "$big" = 000 ] || fail "a 2 MB request was answered with $big"
+long=$(code -H "X-Junk: $(head -c 100000 /dev/zero | tr '\0' 'b')" "${url}api/status" || true)
+[ "$long" != 200 ] || fail "a 100 kB header was accepted"
+port=$(echo "$url" | grep -o '[0-9]*/$' | tr -d /)
+(exec 3<>"/dev/tcp/127.0.0.1/$port" && printf 'GARBAGE \0\1\2\r\n\r\n' >&3 && timeout 5 cat <&3 >/dev/null) || true
+[ "$(code "${url}api/status")" = 200 ] || fail "the dashboard stopped answering after hostile requests"
+pass "unknown URL 404, writes 405, bad parameters 400, huge requests refused; it still serves"
+
+# A run folder with a malformed genome: the replay names the problem.
+mkdir -p "$TMP/bad/generations"
+echo '{"controller": "decoupled", "genes": [0.5]}' > "$TMP/bad/generations/0000.json"
+"$DASHBOARD" --connect tcp://127.0.0.1:1 --run "$TMP/bad" --http-bind 127.0.0.1:0 >"$TMP/bad.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "dashboard of" "$TMP/bad.log" || fail "dashboard with --run did not start"
+bad_url=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/bad.log")
+[ "$(code "${bad_url}api/replay?generation=0")" = 422 ] && grep -q "genes" "$TMP/body" || fail "bad genome: $(cat "$TMP/body")"
+pass "a wrong-length genome gets 422 naming the genes: $(cat "$TMP/body")"
+"$DASHBOARD" --http-bind nonsense >/dev/null 2>"$TMP/err" && fail "accepted --http-bind nonsense"
+grep -q "HOST:PORT" "$TMP/err" || fail "bad --http-bind message: $(cat "$TMP/err")"
+"$DASHBOARD" --run "$TMP/nothing" >/dev/null 2>"$TMP/err" && fail "accepted a missing --run"
+grep -q "not a run folder" "$TMP/err" || fail "bad --run message"
+no_errors "$TMP/master.log"
+echo "dashboard: all passed"
