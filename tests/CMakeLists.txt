@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 add_executable(bipedevo_tests
   test_main.cpp
   common/net/wire_codec_test.cpp
+  common/replay/replay_file_test.cpp
   common/sim/biped_world_test.cpp
   common/sim/evaluation_test.cpp
   common/sim/genome_description_test.cpp
@@ -20,12 +21,13 @@ add_executable(bipedevo_tests
   master/random_test.cpp
   master/result_validation_test.cpp
   master/run_state_test.cpp
+  master/status_server_test.cpp
   master/verifier_test.cpp
   master/worker_table_test.cpp
   tools/open_loop_test.cpp
   worker/request_validation_test.cpp)
 target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bipedevo_tests PRIVATE bipedevo::master bipedevo::worker bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
+target_link_libraries(bipedevo_tests PRIVATE bipedevo::master bipedevo::worker bipedevo::replay bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The Python tools: gait metrics on synthetic traces.

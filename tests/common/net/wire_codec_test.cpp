@@ -78,3 +78,53 @@ TEST(WireCodec, RefusesAnEmptyEnvelopeAndABadHello) {
 
 }  // namespace
 }  // namespace bipedevo::wire
+
+namespace bipedevo::wire {
+namespace {
+
+TEST(WireCodec, RoundTripsTheDashboardsQuestionsAndAnswers) {
+  const ProgressRequest request{.include_history = true, .history_from = 12, .include_workers = true,
+                                .include_generation_best = true, .generation_best = 7};
+  const Decoded a = decode(encode(request));
+  ASSERT_TRUE(a.value) << a.error;
+  const auto& r = std::get<ProgressRequest>(*a.value);
+  EXPECT_TRUE(r.include_history && r.include_workers && r.include_generation_best);
+  EXPECT_EQ(r.history_from, 12u);
+  EXPECT_EQ(r.generation_best, 7u);
+
+  ProgressReply reply{.run_id = "r", .generation = 3};
+  reply.history.push_back({.generation = 2, .best = 1.5, .mean = 1, .median = 1.25, .worst = 0, .evaluations = 9,
+                           .cache_hits = 1, .stops = {4, 5, 0, 1, 0}, .diversity = 0.25, .distinct = 8});
+  reply.workers.push_back({.worker_id = "host:1", .threads = 2, .capacity = 4, .evaluations_done = 10,
+                           .evaluations_per_second = 3.5, .in_flight = 2, .seconds_since_heard = 0.1});
+  reply.stop_reasons = {"completed", "fell"};
+  reply.generation_best_json = "{\"genes\": []}";
+  const Decoded b = decode(encode(reply));
+  ASSERT_TRUE(b.value) << b.error;
+  const auto& p = std::get<ProgressReply>(*b.value);
+  ASSERT_EQ(p.history.size(), 1u);
+  EXPECT_EQ(p.history[0].stops, (std::vector<std::uint32_t>{4, 5, 0, 1, 0}));
+  EXPECT_EQ(p.history[0].diversity, 0.25);
+  ASSERT_EQ(p.workers.size(), 1u);
+  EXPECT_EQ(p.workers[0].worker_id, "host:1");
+  EXPECT_EQ(p.workers[0].in_flight, 2u);
+  EXPECT_EQ(p.stop_reasons, reply.stop_reasons);
+  EXPECT_EQ(p.generation_best_json, reply.generation_best_json);
+}
+
+TEST(WireCodec, AFullHistoryReplyStaysUnderTheMessageLimit) {
+  ProgressReply reply;
+  for (std::uint32_t g = 0; g < kMaxHistoryRows; ++g) {
+    reply.history.push_back({.generation = g, .best = 1e300, .mean = -1e300, .median = 0.1, .worst = 0.2,
+                             .evaluations = 4'000'000'000u, .cache_hits = 4'000'000'000u,
+                             .stops = {4'000'000'000u, 4'000'000'000u, 4'000'000'000u, 4'000'000'000u, 4'000'000'000u},
+                             .diversity = 0.3, .distinct = 4'000'000'000u});
+  }
+  for (std::size_t w = 0; w < kMaxWorkerRows; ++w) {
+    reply.workers.push_back({.worker_id = std::string(64, 'w'), .evaluations_done = ~0ull});
+  }
+  EXPECT_LT(encode(reply).size(), kMaxMessageBytes);
+}
+
+}  // namespace
+}  // namespace bipedevo::wire
