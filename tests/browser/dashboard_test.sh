@@ -16,8 +16,10 @@ wait_for grep -q "dashboard of" "$TMP/dashboard.log" || fail "dashboard did not 
 url=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/dashboard.log")
 pass "dashboard of $status on $url"
 
-# The browser test asks for the master to go and come back through files in $TMP/control.
+# The browser test asks for the master to go and come back through files in $TMP/control; the
+# restarted master is the harness subshell's child, so its pid goes through a file.
 mkdir -p "$TMP/control"
+trap 'kill -9 "$(cat "$TMP/master2.pid" 2>/dev/null)" 2>/dev/null || true; cleanup' EXIT
 (
   while [ ! -e "$TMP/control/kill-master" ]; do sleep 0.1; done
   kill -9 "$master"; touch "$TMP/control/kill-master.done"

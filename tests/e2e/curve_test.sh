@@ -35,15 +35,14 @@ pass "unknown keys and plain clients are refused (workers and status), the admit
 
 # The dashboard over CURVE: live with the admitted key, unreachable with a stranger's.
 DASHBOARD=$(dirname "$MASTER")/../tools/bipedevo-dashboard
-dashboard_with() {  # KEY LOG: a dashboard with that client key; prints its URL
+for key in good stranger; do  # a dashboard with each client key (not in $(...): PIDS must see it)
   "$DASHBOARD" --connect "$status" --http-bind 127.0.0.1:0 --poll-ms 100 --timeout-ms 500 \
-    --curve-server-key "$TMP/keys/master.pub" --curve-secret-key "$TMP/keys/$1.key" >"$TMP/$2" 2>&1 &
+    --curve-server-key "$TMP/keys/master.pub" --curve-secret-key "$TMP/keys/$key.key" >"$TMP/dashboard-$key.log" 2>&1 &
   PIDS+=($!)
-  wait_for grep -q "dashboard of" "$TMP/$2" || fail "dashboard ($1) did not start"
-  grep -o "http://127.0.0.1:[0-9]*/" "$TMP/$2"
-}
-good_url=$(dashboard_with good dashboard-good.log)
-stranger_url=$(dashboard_with stranger dashboard-stranger.log)
+  wait_for grep -q "dashboard of" "$TMP/dashboard-$key.log" || fail "dashboard ($key) did not start"
+done
+good_url=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/dashboard-good.log")
+stranger_url=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/dashboard-stranger.log")
 wait_for sh -c "curl -s ${good_url}api/status | grep -q '\"reachable\":true'" || fail "the dashboard with the admitted key"
 sleep 1
 curl -s "${stranger_url}api/status" | grep -q '"reachable":false' || fail "a dashboard with a stranger's key was answered"
