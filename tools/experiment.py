@@ -138,6 +138,8 @@ def summarise(out, controllers, runs, reeval_steps, docs):
                                             os.path.join(figure_dir, f"{name}-phase.png"))
         figs["motor"] = figures.motor_outputs(top["columns"], f"Right leg motor neuron outputs, best {label}",
                                               os.path.join(figure_dir, f"{name}-motor.png"))
+        figs["walker"] = figures.walker_gif(os.path.join(top["folder"], "best.json"), reeval_steps,
+                                            os.path.join(figure_dir, f"{name}-walker.gif"))
         # Every run's own set, beside its genome.
         for e in entries:
             target = os.path.join(docs, f"{controller}-seed{e['seed']}")
@@ -260,7 +262,9 @@ def report(data, args, wall_seconds, master_flags):
     for controller, d in data.items():
         lines.append(f"### {controller}")
         lines.append("")
-        for key, caption in [("fitness", "Best fitness per generation (paper Fig. 4 / 11)"),
+        for key, caption in [("walker", f"The best walker, {args.reeval_steps} steps (3D replay: bipedevo-worker --eval "
+                                        f"G --replay walk.html)"),
+                             ("fitness", "Best fitness per generation (paper Fig. 4 / 11)"),
                              ("trajectories", "Trajectories of each run's best (Fig. 5 / 12)"),
                              ("body", "The best biped's body (Fig. 6 / 13)"),
                              ("footprints", "Footprints of the best (Fig. 7 / 14)"),

@@ -146,6 +146,14 @@ def describe(genome_path):
     return json.loads(output)
 
 
+def walker_gif(genome_path, steps, path):
+    """The walker itself: its 3D replay rendered headless to an animated GIF (bipedevo-worker --video)."""
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    subprocess.run([WORKER, "--eval", genome_path, "--steps", str(steps), "--video", path, "--video-size", "360x200",
+                    "--video-fps", "10"], check=True, capture_output=True, text=True)
+    return path
+
+
 LABELS = {"decoupled": "decoupled", "global": "global sensing", "contralateral": "contralateral connections",
           "monolithic": "monolithic network"}
 

@@ -16,7 +16,7 @@ const frames = Number(values.frames), timeStep = Number(values['time-step']);
 const gif = values.out.endsWith('.gif');
 
 const encode = gif
-  ? ['-vf', 'split[a][b];[a]palettegen=max_colors=64:stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=4', '-loop', '0']
+  ? ['-vf', 'split[a][b];[a]palettegen=max_colors=32:stats_mode=diff[p];[b][p]paletteuse=dither=none:diff_mode=rectangle', '-loop', '0']
   : ['-c:v', 'libx264', '-pix_fmt', 'yuv420p', '-preset', 'veryfast', '-crf', '26', '-movflags', '+faststart'];
 const ffmpeg = spawn('ffmpeg', ['-loglevel', 'error', '-y', '-f', 'image2pipe', '-framerate', String(fps), '-i', '-',
   ...encode, '-r', String(fps), values.out], { stdio: ['pipe', 'inherit', 'inherit'] });
@@ -34,7 +34,7 @@ try {
   // The page is self-contained: nothing may leave it.
   await context.route('**/*', (route) => (route.request().url().startsWith('file:') ? route.continue() : route.abort()));
   const page = await context.newPage();
-  await page.goto(`file://${values.page}?capture`);
+  await page.goto(`file://${values.page}?capture${gif ? '&plain' : ''}`);
   await page.waitForFunction(() => window.bipedevoReplay !== undefined, null, { timeout: 30000 });
   const count = await page.evaluate(() => window.bipedevoReplay.count);
   for (let k = 0; k < frames; ++k) {

@@ -18,6 +18,10 @@ for controller in decoupled global contralateral monolithic; do
     "$WORKER" --eval "$TMP/docs/$controller-seed$seed/best.json" --steps 300 >/dev/null || fail "re-run of $controller $seed"
   done
   ls "$TMP"/docs/figures/$controller-seed*-{body,footprints,contacts,phase,motor}.png >/dev/null || fail "best-run figures"
+  gif=$(ls "$TMP"/docs/figures/$controller-seed*-walker.gif) || fail "no walker GIF for $controller"
+  frames=$(ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames -of csv=p=0 "$gif")
+  [ "$frames" -ge 1 ] && [ "$frames" -le 24 ] || fail "$gif has $frames frames (at most 600 steps x 4 ms x 10 fps = 24)"
+  grep -q "$(basename "$gif")" "$TMP/REPRODUCTION.md" || fail "the report does not show $(basename "$gif")"
 done
 grep -q "## Side by side" "$TMP/REPRODUCTION.md" || fail "report has no side-by-side table"
 grep -q "runs that walk stably" "$TMP/REPRODUCTION.md" || fail "report has no stability row"

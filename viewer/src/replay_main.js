@@ -11,7 +11,7 @@ const capture = new URLSearchParams(location.search).has('capture');
 if (capture) document.body.classList.add('capture');
 try {
   const replay = parsePayload(decodeBase64(element.textContent));
-  window.bipedevoReplay = createReplay(root, replay, { manual: capture });
+  window.bipedevoReplay = createReplay(root, replay, { manual: capture, plainGround: new URLSearchParams(location.search).has('plain') });
 } catch (error) {
   root.textContent = `cannot show this replay: ${error.message}`;
   console.error(error);

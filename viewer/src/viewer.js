@@ -13,7 +13,7 @@ function poseOf(frames, base, body) {
 }
 
 // The ground: a plane with a 1 ul grid drawn into a repeating texture.
-function groundPlane() {
+function groundPlane(plain) {
   const tile = document.createElement('canvas');
   tile.width = tile.height = 64;
   const context = tile.getContext('2d');
@@ -22,6 +22,9 @@ function groundPlane() {
   context.strokeStyle = '#9fadbd';
   context.lineWidth = 2;
   context.strokeRect(0, 0, 64, 64);
+  if (plain) {  // few colours for GIFs: the ground does not change as the camera follows
+    return new THREE.Mesh(new THREE.PlaneGeometry(400, 400), new THREE.MeshBasicMaterial({ color: 0xdfe5ec }));
+  }
   const texture = new THREE.CanvasTexture(tile);
   texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
   texture.repeat.set(400, 400);
@@ -131,7 +134,7 @@ export function createReplay(container, replay, options = {}) {
 
   const height = header.waist_height;
   scene.fog = new THREE.Fog(0xeef2f6, 6 * height, 22 * height);
-  scene.add(groundPlane());
+  scene.add(groundPlane(options.plainGround === true));
 
   const bodies = [];
   for (let b = 0; b < header.bodies; ++b) { const g = new THREE.Group(); bodies.push(g); scene.add(g); }
