@@ -8,8 +8,10 @@ const browser = await launch();
 try {
   const { context, page, foreign, errors } = await guardedPage(browser);
   await context.setOffline(true);
+  const loading = Date.now();
   await page.goto(`file://${file}`);
   await page.waitForFunction(() => window.bipedevoReplay !== undefined, null, { timeout: 30000 });
+  const loaded = Date.now() - loading;
   const count = await page.evaluate(() => window.bipedevoReplay.count);
   check(count > 100, `the replay holds ${count} frames`);
 
@@ -22,6 +24,13 @@ try {
   const frameB = await page.evaluate(() => window.bipedevoReplay.frame());
   const second = await canvasStats(page, '.stage canvas');
   check(frameB > frameA, `playing advances the frames (${frameA} -> ${frameB})`);
+  const drawn = await page.evaluate(() => new Promise((resolve) => {
+    let n = 0;
+    const start = performance.now();
+    const tick = () => { if (performance.now() - start < 1000) { n++; requestAnimationFrame(tick); } else resolve(n); };
+    requestAnimationFrame(tick);
+  }));
+  console.log(`measured: ${count} steps loaded in ${loaded} ms; ${drawn} frames drawn in 1 s (headless, software WebGL)`);
   check(second.hash !== first.hash, 'the picture changes while it plays (the biped moves)');
 
   await page.click('.play');  // pause

@@ -28,7 +28,7 @@ function groundPlane(plain) {
   const texture = new THREE.CanvasTexture(tile);
   texture.wrapS = texture.wrapT = THREE.RepeatWrapping;
   texture.repeat.set(400, 400);
-  texture.anisotropy = 8;
+  texture.anisotropy = 4;
   const plane = new THREE.Mesh(new THREE.PlaneGeometry(400, 400), new THREE.MeshStandardMaterial({ map: texture, roughness: 1 }));
   plane.position.z = -0.001;
   return plane;
@@ -154,15 +154,17 @@ export function createReplay(container, replay, options = {}) {
   pathGeometry.setAttribute('position', new THREE.BufferAttribute(path, 3));
   scene.add(new THREE.Line(pathGeometry, new THREE.LineBasicMaterial({ color: 0x2a6f2a })));
 
+  // Footprints: one instanced mesh (a draw call for all of them), shown up to the current frame.
   const prints = footfalls(replay);
-  const printMeshes = prints.map((p) => {
-    const m = new THREE.Mesh(new THREE.CircleGeometry(0.45, 20),
-      new THREE.MeshBasicMaterial({ color: SIDE_COLOURS[p.side], transparent: true, opacity: 0.55 }));
-    m.position.set(p.x, p.y, 0.01);
-    m.visible = false;
-    scene.add(m);
-    return m;
+  const printMesh = new THREE.InstancedMesh(new THREE.CircleGeometry(0.45, 20),
+    new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.55 }), Math.max(1, prints.length));
+  const place = new THREE.Matrix4();
+  prints.forEach((p, i) => {
+    printMesh.setMatrixAt(i, place.makeTranslation(p.x, p.y, 0.01));
+    printMesh.setColorAt(i, new THREE.Color(SIDE_COLOURS[p.side]));
   });
+  printMesh.count = 0;
+  scene.add(printMesh);
 
   const jointNames = header.joint_names;
   const angles = chart(container.querySelector('.angles'), 'joint angles (rad)', jointNames, replay, header.offsets.angle);
@@ -204,7 +206,9 @@ export function createReplay(container, replay, options = {}) {
       const on = frames[base + header.offsets.contact + side] > 0.5;
       if (feetMeshes[side]) feetMeshes[side].material.color.set(on ? 0xf0a020 : 0x333333);
     }
-    prints.forEach((p, i) => { printMeshes[i].visible = p.frame <= frame; });
+    let shown = 0;
+    while (shown < prints.length && prints[shown].frame <= frame) shown++;
+    printMesh.count = shown;
     pathGeometry.setDrawRange(0, frame + 1);
     const [wx, wy] = poseOf(frames, base, 0);
     const goal = new THREE.Vector3(wx, wy, 0);
