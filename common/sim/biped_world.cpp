@@ -65,6 +65,8 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model) {
   dWorldSetCFM(world_.get(), c.world_cfm);
   dWorldSetContactSurfaceLayer(world_.get(), c.contact_surface_layer_ul);
   dWorldSetQuickStepNumIterations(world_.get(), c.quickstep_iterations);
+  if (c.linear_damping > 0) dWorldSetLinearDamping(world_.get(), c.linear_damping);
+  if (c.angular_damping > 0) dWorldSetAngularDamping(world_.get(), c.angular_damping);
   // Bodies never sleep: a standing biped must stay simulated.
   dWorldSetAutoDisableFlag(world_.get(), 0);
 
@@ -250,6 +252,12 @@ void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
     dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
     dJointSetUniversalParam(leg.hip, dParamVel2, velocity(LegJoint::kHipPitch));
     dJointSetHingeParam(leg.knee, dParamVel, velocity(LegJoint::kKnee));
+    if (const double c = model_->config.joint_damping; c > 0) {
+      const auto& spin = now.velocity_rad_s[static_cast<int>(side)];
+      dJointAddUniversalTorques(leg.hip, -c * spin[static_cast<int>(LegJoint::kHipRoll)],
+                                -c * spin[static_cast<int>(LegJoint::kHipPitch)]);
+      dJointAddHingeTorque(leg.knee, -c * spin[static_cast<int>(LegJoint::kKnee)]);
+    }
   }
 }
 
@@ -262,7 +270,8 @@ void BipedWorld::step() {
                            sizeof(dContact));
     for (int i = 0; i < n; ++i) {
       dContact& contact = contact_buffer_[static_cast<std::size_t>(i)];
-      contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      contact.surface.mode = dContactSoftERP | dContactSoftCFM;
+      if (c.friction_model == FrictionModel::kApprox1) contact.surface.mode |= dContactApprox1;
       contact.surface.mu = c.friction_mu;
       contact.surface.soft_erp = c.contact_soft_erp;
       contact.surface.soft_cfm = c.contact_soft_cfm;

@@ -94,6 +94,8 @@ constexpr Choices<LimbReading> kLimbReadings{
 constexpr Choices<DistanceMeasure> kDistances{
     "distance", {{{DistanceMeasure::kCentreOfMass, "com"}, {DistanceMeasure::kWaist, "waist"}}}};
 constexpr Choices<Solver> kSolvers{"solver", {{{Solver::kStep, "step"}, {Solver::kQuickStep, "quickstep"}}}};
+constexpr Choices<FrictionModel> kFrictionModels{
+    "friction_model", {{{FrictionModel::kApprox1, "approx1"}, {FrictionModel::kPyramid, "pyramid"}}}};
 constexpr Choices<Actuator> kActuators{
     "actuator", {{{Actuator::kVelocityMotor, "velocity_motor"}, {Actuator::kCompliantMotor, "compliant_motor"}}}};
 constexpr Choices<HeadingInput> kHeadingInputs{
@@ -127,6 +129,7 @@ void parse_choice(const Choices<E>& choices, const std::string& text, E& value) 
 std::string to_string(LimbReading reading) { return name_of(kLimbReadings, reading); }
 std::string to_string(DistanceMeasure measure) { return name_of(kDistances, measure); }
 std::string to_string(Solver solver) { return name_of(kSolvers, solver); }
+std::string to_string(FrictionModel model) { return name_of(kFrictionModels, model); }
 std::string to_string(Actuator actuator) { return name_of(kActuators, actuator); }
 std::string to_string(HeadingInput input) { return name_of(kHeadingInputs, input); }
 std::string to_string(PositionFrame frame) { return name_of(kPositionFrames, frame); }
@@ -134,6 +137,7 @@ std::string to_string(PositionFrame frame) { return name_of(kPositionFrames, fra
 void from_string(const std::string& text, LimbReading& reading) { parse_choice(kLimbReadings, text, reading); }
 void from_string(const std::string& text, DistanceMeasure& measure) { parse_choice(kDistances, text, measure); }
 void from_string(const std::string& text, Solver& solver) { parse_choice(kSolvers, text, solver); }
+void from_string(const std::string& text, FrictionModel& model) { parse_choice(kFrictionModels, text, model); }
 void from_string(const std::string& text, Actuator& actuator) { parse_choice(kActuators, text, actuator); }
 void from_string(const std::string& text, HeadingInput& input) { parse_choice(kHeadingInputs, text, input); }
 void from_string(const std::string& text, PositionFrame& frame) { parse_choice(kPositionFrames, text, frame); }

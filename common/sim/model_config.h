@@ -30,6 +30,11 @@ enum class DistanceMeasure {
 // Which ODE stepper advances the world.
 enum class Solver { kStep, kQuickStep };
 
+// ODE's friction at the ground contacts (docs/MODEL.md, "Contacts"): approx1 = Coulomb, the
+// friction bound mu x the normal force (default); pyramid = ODE's plain friction pyramid, whose
+// bound is mu itself, a force (um ul/s^2), whatever the load.
+enum class FrictionModel { kApprox1, kPyramid };
+
 // How Eq. (1) becomes a joint torque (docs/MODEL.md, "Actuators").
 enum class Actuator {
   kVelocityMotor,   // ODE's joint motor: reaches k (theta_d - theta) within one step, |torque| <= max: default
@@ -98,6 +103,13 @@ struct ModelConfig {
   double world_erp = 0.2;
   double world_cfm = 1e-5;
   double friction_mu = 1.0;
+  FrictionModel friction_model = FrictionModel::kApprox1;
+  // Velocity damping of every body (ODE's world damping, fraction per step; 0: none, the paper).
+  double linear_damping = 0.0;
+  double angular_damping = 0.0;
+  // Viscous joint friction: a torque -joint_damping x angular velocity at every joint axis,
+  // um ul^2/s per rad/s (0: none, the paper).
+  double joint_damping = 0.0;
   double contact_soft_erp = 0.2;
   double contact_soft_cfm = 1e-4;
   double contact_surface_layer_ul = 0.005;
@@ -151,6 +163,7 @@ void from_json(const nlohmann::json& j, ModelConfig& config);
 [[nodiscard]] std::string to_string(LimbReading reading);
 [[nodiscard]] std::string to_string(DistanceMeasure measure);
 [[nodiscard]] std::string to_string(Solver solver);
+[[nodiscard]] std::string to_string(FrictionModel model);
 [[nodiscard]] std::string to_string(Actuator actuator);
 [[nodiscard]] std::string to_string(HeadingInput input);
 [[nodiscard]] std::string to_string(PositionFrame frame);
@@ -158,6 +171,7 @@ void from_json(const nlohmann::json& j, ModelConfig& config);
 void from_string(const std::string& text, LimbReading& reading);
 void from_string(const std::string& text, DistanceMeasure& measure);
 void from_string(const std::string& text, Solver& solver);
+void from_string(const std::string& text, FrictionModel& model);
 void from_string(const std::string& text, Actuator& actuator);
 void from_string(const std::string& text, HeadingInput& input);
 void from_string(const std::string& text, PositionFrame& frame);

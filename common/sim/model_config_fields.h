@@ -42,7 +42,14 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("quickstep_iterations", config.quickstep_iterations, "iterations of quickstep", Range{1, 1000});
   visit("world_erp", config.world_erp, "world error reduction parameter", Range{0.0, 1.0});
   visit("world_cfm", config.world_cfm, "world constraint force mixing", Range{0.0, 1.0});
-  visit("friction_mu", config.friction_mu, "Coulomb friction coefficient (dContactApprox1)", Range{0.0, 100.0});
+  visit("friction_mu", config.friction_mu, "friction: coefficient (approx1) or force bound (pyramid)", Range{0.0, 1e4});
+  visit("friction_model", config.friction_model, "ground friction: approx1 (Coulomb, mu x load) or pyramid (bound mu)",
+        Unbounded{});
+  visit("linear_damping", config.linear_damping, "beyond the paper: ODE world linear velocity damping per step", Range{0.0, 1.0});
+  visit("angular_damping", config.angular_damping, "beyond the paper: ODE world angular velocity damping per step",
+        Range{0.0, 1.0});
+  visit("joint_damping", config.joint_damping, "beyond the paper: viscous joint torque per rad/s, um ul^2/s",
+        Range{0.0, 1e4});
   visit("contact_soft_erp", config.contact_soft_erp, "contact ERP", Range{0.0, 1.0});
   visit("contact_soft_cfm", config.contact_soft_cfm, "contact CFM", Range{0.0, 1.0});
   visit("contact_surface_layer_ul", config.contact_surface_layer_ul, "contact surface layer", Range{0.0, 1.0});

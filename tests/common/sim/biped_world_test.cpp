@@ -143,3 +143,47 @@ TEST(Biped, TheLiteralTable1ReadingIsStillAvailable) {
 
 }  // namespace
 }  // namespace bipedevo
+
+namespace bipedevo {
+namespace {
+
+using namespace testing_support;
+
+// How far the standing biped's waist slides in `steps` under a steady sideways push.
+double slide_under_push(const ModelConfig& config, int steps, double force) {
+  const BipedModel model = BipedModel::build(config, kMidMorphology);
+  FixedCommands neutral;
+  WaistPush push(0, {0, force, 0});
+  Recorder trace;
+  simulate(model, neutral, steps, &trace, &push);
+  return std::abs(trace.rows.back().state.waist.y);
+}
+
+TEST(Biped, PyramidFrictionBoundsTheForceNotTheCoefficient) {
+  // A push of 10 um ul/s^2 sideways: Coulomb friction (mu 1 x a load of about 69) holds it; a
+  // pyramid bound of 1 (a force) does not.
+  ModelConfig coulomb;
+  ModelConfig pyramid;
+  pyramid.friction_model = FrictionModel::kPyramid;
+  pyramid.friction_mu = 1.0;
+  EXPECT_LT(slide_under_push(coulomb, 300, 10), 0.05);
+  EXPECT_GT(slide_under_push(pyramid, 300, 10), 0.5);
+}
+
+TEST(Biped, DampingOptionsChangeTheMotionAndAreOffByDefault) {
+  ModelConfig plain;
+  ModelConfig world_damped = plain;
+  world_damped.linear_damping = 0.05;
+  world_damped.angular_damping = 0.05;
+  ModelConfig joint_damped = plain;
+  joint_damped.joint_damping = 50;
+  const double free_knee = knee_after(plain, 30);
+  EXPECT_NE(knee_after(world_damped, 30), free_knee);
+  EXPECT_NE(knee_after(joint_damped, 30), free_knee);
+  EXPECT_EQ(knee_after(ModelConfig{}, 30), free_knee);  // bit for bit
+  EXPECT_EQ(ModelConfig{}.friction_model, FrictionModel::kApprox1);
+  EXPECT_EQ(ModelConfig{}.joint_damping, 0.0);
+}
+
+}  // namespace
+}  // namespace bipedevo
