@@ -58,6 +58,7 @@ function showDashboard() {
     </div>`;
   const history = { generation: [], best: [], mean: [], median: [], stops: {}, diversity: [], distinct: [] };
   let stopNames = [];
+  let drawn = -1;
   const openGeneration = (g) => { location.href = `/replay?generation=${g}`; };
   const fitness = makeChart(app.querySelector('.fitness'), 'fitness (ul)', [
     { label: 'best', stroke: '#2a7f3f', width: 2 }, { label: 'mean', stroke: '#4f81bd' }, { label: 'median', stroke: '#8064a2', dash: [5, 3] },
@@ -130,7 +131,8 @@ function showDashboard() {
         for (const key of Object.keys(history)) history[key] = key === 'stops' ? {} : [];
         stopNames = [];
       }
-      redraw();
+      // Redraw only when there is something new: a long run costs the page nothing between generations.
+      if (history.generation.length !== drawn) { drawn = history.generation.length; redraw(); }
     } catch (error) {
       const reach = app.querySelector('.reachability');
       reach.textContent = `dashboard unreachable (${error.message})`;
