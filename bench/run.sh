@@ -11,22 +11,7 @@
 # Every ratio compares figures measured in this one run. Run it on an otherwise idle machine.
 # BENCH_QUICK=1: smaller workloads (a smoke run, not for the record).
 set -euo pipefail
-top=$(cd "$(dirname "$0")/.." && pwd)
-bash "$top/tools/build.sh" >/dev/null
-b=$top/build
-master=$b/master/bipedevo-master
-worker=$b/worker/bipedevo-worker
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-quick=${BENCH_QUICK:-0}
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(date -u +%Y-%m-%d)"
-echo
+source "$(dirname "$0")/lib.sh"
 
 # 1. Simulation step vs bare ODE step.
 "$b/bench/bipedevo_bench" --benchmark_format=json --benchmark_out="$tmp/sim.json" --benchmark_repetitions=3 \

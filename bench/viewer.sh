@@ -6,24 +6,11 @@
 #  3. a Prometheus scrape of /metrics: time and size.
 # Every ratio compares figures measured in this one run. BENCH_QUICK=1: fewer repetitions.
 set -euo pipefail
-top=$(cd "$(dirname "$0")/.." && pwd)
-bash "$top/tools/build.sh" >/dev/null
-b=$top/build
-master=$b/master/bipedevo-master worker=$b/worker/bipedevo-worker dashboard=$b/tools/bipedevo-dashboard
-tmp=$(mktemp -d)
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill "$pid" 2>/dev/null || true; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
-  rm -rf "$tmp"
-}
-trap cleanup EXIT
-quick=${BENCH_QUICK:-0}
+source "$(dirname "$0")/lib.sh"
+dashboard=$b/tools/bipedevo-dashboard
 reps=$([ "$quick" = 1 ] && echo 1 || echo 5)
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 seconds() { local s; s=$(date +%s.%N); "$@" >/dev/null 2>&1; echo "$(date +%s.%N) - $s" | bc -l; }
-echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(date -u +%Y-%m-%d)"
-echo
 
 # 1. The replay file of a walker that completes 5000 steps.
 genome=$top/docs/reproduction/steps5000-noise0.25x3-decoupled-seed1/best.json

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "common/net/wire_codec.h"
 #include "common/sim/evaluation.h"
 
 namespace bipedevo {
@@ -44,16 +45,8 @@ struct EvaluationTimes {
   void add(double seconds);
 };
 
-// One connected worker, for the dashboard.
-struct WorkerRow {
-  std::string name;
-  std::uint32_t threads = 0;
-  std::uint32_t capacity = 0;
-  std::uint64_t evaluations_done = 0;
-  double evaluations_per_second = 0;
-  std::uint32_t in_flight = 0;
-  double seconds_since_heard = 0;
-};
+// One connected worker, for the dashboard: the status socket's row as it is.
+using WorkerRow = wire::WorkerSummary;
 
 // Live figures for the progress socket, the dashboard and /metrics.
 struct EvaluatorCounters {

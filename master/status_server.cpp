@@ -65,12 +65,8 @@ wire::ProgressReply progress_reply(const ProgressBoard& board, const Evaluator& 
     generations_done = board.history.size();
   }
   if (request.include_workers) {
-    for (const WorkerRow& w : evaluator.workers()) {
-      if (p.workers.size() == wire::kMaxWorkerRows) break;
-      p.workers.push_back({.worker_id = w.name, .threads = w.threads, .capacity = w.capacity,
-                           .evaluations_done = w.evaluations_done, .evaluations_per_second = w.evaluations_per_second,
-                           .in_flight = w.in_flight, .seconds_since_heard = w.seconds_since_heard});
-    }
+    p.workers = evaluator.workers();
+    if (p.workers.size() > wire::kMaxWorkerRows) p.workers.resize(wire::kMaxWorkerRows);
   }
   if (request.include_generation_best && request.generation_best < generations_done) {
     p.generation_best_json = generation_best_json(out, request.generation_best);

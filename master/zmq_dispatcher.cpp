@@ -79,7 +79,7 @@ void ZmqDispatcher::publish(bool now) {
   rows.reserve(workers_.size());
   for (const auto& [identity, w] : workers_.all()) {
     const double age = std::chrono::duration<double>(at - w.joined).count();
-    rows.push_back({.name = w.name, .threads = w.threads, .capacity = w.capacity, .evaluations_done = w.results,
+    rows.push_back({.worker_id = w.name, .threads = w.threads, .capacity = w.capacity, .evaluations_done = w.results,
                     .evaluations_per_second = age > 0 ? static_cast<double>(w.results) / age : 0,
                     .in_flight = static_cast<std::uint32_t>(w.leases.size()),
                     .seconds_since_heard = std::chrono::duration<double>(at - w.last_seen).count()});

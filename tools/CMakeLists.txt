@@ -3,8 +3,13 @@ add_library(bipedevo_open_loop STATIC open_loop.cpp)
 add_library(bipedevo::open_loop ALIAS bipedevo_open_loop)
 target_link_libraries(bipedevo_open_loop PUBLIC bipedevo::sim PRIVATE bipedevo_warnings)
 
+# A progress reply as JSON (bipedevo-status --json, the dashboard).
+add_library(bipedevo_progress_json STATIC progress_json.cpp)
+target_include_directories(bipedevo_progress_json PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bipedevo_progress_json PUBLIC bipedevo::net PRIVATE bipedevo_warnings)
+
 add_executable(bipedevo-status status_main.cpp)
-target_link_libraries(bipedevo-status PRIVATE bipedevo::net CLI11::CLI11 bipedevo_warnings)
+target_link_libraries(bipedevo-status PRIVATE bipedevo_progress_json CLI11::CLI11 bipedevo_warnings)
 
 add_executable(bipedevo-open-loop-search open_loop_search.cpp)
 target_link_libraries(bipedevo-open-loop-search PRIVATE bipedevo::open_loop bipedevo::cli bipedevo_warnings)
@@ -18,5 +23,5 @@ target_link_libraries(bipedevo-keygen PRIVATE bipedevo::net CLI11::CLI11 bipedev
 # The live dashboard: the status socket's client and an HTTP server (cpp-httplib) of its page.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_executable(bipedevo-dashboard dashboard_main.cpp dashboard.cpp)
-target_link_libraries(bipedevo-dashboard PRIVATE bipedevo::net bipedevo::replay bipedevo::cli PkgConfig::HTTPLIB
+target_link_libraries(bipedevo-dashboard PRIVATE bipedevo_progress_json bipedevo::replay bipedevo::cli PkgConfig::HTTPLIB
   bipedevo_warnings)

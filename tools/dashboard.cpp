@@ -10,32 +10,13 @@
 #include "common/replay/replay_file.h"
 #include "common/sim/genome.h"
 #include "common/util/logging.h"
+#include "tools/progress_json.h"
 
 // Last: it includes <resolv.h>, whose _res macro breaks Eigen's headers (included above).
 #include <httplib.h>
 
 namespace bipedevo {
 namespace {
-
-nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
-
-nlohmann::json progress_json(const wire::ProgressReply& p) {
-  return {{"run_id", p.run_id},
-          {"controller", p.controller},
-          {"state", p.state},
-          {"generation", p.generation},
-          {"generations", p.generations},
-          {"best_fitness", number_or_null(p.best_fitness)},
-          {"mean_fitness", number_or_null(p.mean_fitness)},
-          {"median_fitness", number_or_null(p.median_fitness)},
-          {"evaluations_done", p.evaluations_done},
-          {"evaluations_per_second", p.evaluations_per_second},
-          {"evaluations_in_flight", p.evaluations_in_flight},
-          {"evaluations_queued", p.evaluations_queued},
-          {"workers_connected", p.workers_connected},
-          {"elapsed_seconds", p.elapsed_seconds},
-          {"remaining_seconds", p.remaining_seconds < 0 ? nlohmann::json() : nlohmann::json(p.remaining_seconds)}};
-}
 
 nlohmann::json workers_json(const std::vector<wire::WorkerSummary>& workers) {
   nlohmann::json rows = nlohmann::json::array();
@@ -159,7 +140,7 @@ nlohmann::json MasterWatch::status() const {
                       {"error", error_}};
   if (last_) {
     j["seconds_since_contact"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_contact_).count();
-    j["progress"] = progress_json(*last_);
+    j["progress"] = progress_json(*last_, false);
     j["workers"] = workers_json(last_->workers);
   }
   return j;

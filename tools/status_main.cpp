@@ -9,29 +9,9 @@
 
 #include "common/net/curve.h"
 #include "common/net/wire_codec.h"
+#include "tools/progress_json.h"
 
 namespace {
-
-nlohmann::json number_or_null(double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(); }
-
-nlohmann::json to_json(const bipedevo::wire::ProgressReply& p) {
-  return {{"run_id", p.run_id},
-          {"controller", p.controller},
-          {"state", p.state},
-          {"generation", p.generation},
-          {"generations", p.generations},
-          {"best_fitness", number_or_null(p.best_fitness)},
-          {"mean_fitness", number_or_null(p.mean_fitness)},
-          {"median_fitness", number_or_null(p.median_fitness)},
-          {"evaluations_done", p.evaluations_done},
-          {"evaluations_per_second", p.evaluations_per_second},
-          {"evaluations_in_flight", p.evaluations_in_flight},
-          {"evaluations_queued", p.evaluations_queued},
-          {"workers_connected", p.workers_connected},
-          {"elapsed_seconds", p.elapsed_seconds},
-          {"remaining_seconds", p.remaining_seconds < 0 ? nlohmann::json() : nlohmann::json(p.remaining_seconds)},
-          {"best_genes", p.best_genes}};
-}
 
 // The reply as lines for a person.
 void print_text(const bipedevo::wire::ProgressReply& p) {
@@ -100,7 +80,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (json) {
-    std::cout << to_json(*reply).dump() << "\n";
+    std::cout << bipedevo::progress_json(*reply, true).dump() << "\n";
   } else {
     print_text(*reply);
   }
