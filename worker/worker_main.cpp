@@ -39,6 +39,7 @@ struct EvalOutputs {
 class TraceFanOut final : public TraceSink {
  public:
   void add(TraceSink& sink) { sinks_.push_back(&sink); }
+  [[nodiscard]] bool empty() const { return sinks_.empty(); }
   void begin(const BipedWorld& world) override {
     for (TraceSink* sink : sinks_) sink->begin(world);
   }
@@ -74,7 +75,7 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   std::optional<ReplayRecorder> replay;
   if (!outputs.replay.empty() || !outputs.video.empty()) sinks.add(replay.emplace(model.time_step_s));
   const EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model};
-  const EvaluationResult result = evaluate_genome(genome.genes, settings, &sinks);
+  const EvaluationResult result = evaluate_genome(genome.genes, settings, sinks.empty() ? nullptr : &sinks);
   if (replay) {
     const std::string html = replay_html(replay->payload(replay_about(genome, settings, result)),
                                          "bipedevo replay: " + std::filesystem::path(path).filename().string());
