@@ -32,32 +32,35 @@ echo
 # 2. The dashboard's cost to the master.
 GA=(--population 200 --generations "$([ "$quick" = 1 ] && echo 3 || echo 6)" --seed 1 --fitness-cache false
     --fall-height-fraction 0 --twist-limit-rad 3.14159 --airborne-steps-limit 2000)
-run() {  # NAME DASHBOARD(0/1): evaluations per second over the run's evaluation time
+run() {  # NAME DASHBOARD(0/1): "evaluations/s over the run's evaluation time, the master's CPU seconds"
   local name=$1 with=$2 ipc="ipc://$tmp/$1.ipc" wp=() dp=""
   rm -rf "$tmp/$name"
   for _ in 1 2; do "$worker" --connect "$ipc" --log-level warn & wp+=($!); pids+=($!); done
-  "$master" "${GA[@]}" --log-level warn --bind "$ipc" --min-workers 2 --status-bind "ipc://$tmp/$name-status.ipc" \
-    --out "$tmp/$name" >/dev/null 2>&1 &
-  local mp=$!
   if [ "$with" = 1 ]; then
-    "$dashboard" --connect "ipc://$tmp/$name-status.ipc" --http-bind 127.0.0.1:0 --poll-ms 500 --log-level warn & dp=$!
+    "$dashboard" --connect "ipc://$tmp/$name-status.ipc" --http-bind 127.0.0.1:0 --poll-ms 500 --log-level error >/dev/null 2>&1 & dp=$!
     pids+=("$dp")
   fi
-  wait "$mp"
+  local cpu
+  cpu=$( { TIMEFORMAT='%U %S'; time "$master" "${GA[@]}" --log-level warn --bind "$ipc" --min-workers 2 \
+    --status-bind "ipc://$tmp/$name-status.ipc" --out "$tmp/$name" >/dev/null 2>&1; } 2>&1 | awk '{print $1 + $2}')
   kill "${wp[@]}" $dp 2>/dev/null; wait "${wp[@]}" $dp 2>/dev/null || true
-  awk -F, 'NR > 1 {s += $3; n += $2} END {printf "%.2f\n", n / s}' "$tmp/$name/timing.csv"
+  awk -F, -v cpu="$cpu" 'NR > 1 {s += $3; n += $2} END {printf "%.2f %.3f %.1f\n", n / s, cpu, s}' "$tmp/$name/timing.csv"
 }
-without=() with=()
+without=() with=() cpu0=() cpu1=() span=()
 for i in $(seq 1 "$reps"); do
-  without+=("$(run "plain$i" 0)")
-  with+=("$(run "dash$i" 1)")
+  read -r e c t < <(run "plain$i" 0); without+=("$e"); cpu0+=("$c")
+  read -r e c t < <(run "dash$i" 1); with+=("$e"); cpu1+=("$c"); span+=("$t")
 done
 w0=$(printf '%s\n' "${without[@]}" | median) w1=$(printf '%s\n' "${with[@]}" | median)
-echo "| the dashboard's cost (master + 2 workers, full-length evaluations, median of $reps) | evaluations/s | ratio |"
-echo "|---|---|---|"
-echo "| no dashboard | $w0 | 1 |"
-printf '| a dashboard polling every 500 ms | %s | %.4f |\n' "$w1" "$(echo "$w1 / $w0" | bc -l)"
-echo "runs without: ${without[*]}; with: ${with[*]}"
+c0=$(printf '%s\n' "${cpu0[@]}" | median) c1=$(printf '%s\n' "${cpu1[@]}" | median)
+t1=$(printf '%s\n' "${span[@]}" | median)
+echo "| the dashboard's cost (master + 2 workers, full-length evaluations, median of $reps) | no dashboard | dashboard polling every 500 ms | ratio |"
+echo "|---|---|---|---|"
+printf '| evaluations per second | %s | %s | %.4f |\n' "$w0" "$w1" "$(echo "$w1 / $w0" | bc -l)"
+printf '| master CPU time (user + system) | %.3f s | %.3f s | %+.3f s |\n' "$c0" "$c1" "$(echo "$c1 - $c0" | bc -l)"
+printf '| master CPU per status request answered (about %d requests) | - | %.0f us | %.4f%% of a core at 2 requests/s |\n' \
+  "$(echo "$t1 * 2 / 1" | bc)" "$(echo "($c1 - $c0) / ($t1 * 2) * 1000000" | bc -l)" "$(echo "($c1 - $c0) / $t1 * 100" | bc -l)"
+echo "each run's evaluations/s without: ${without[*]}; with: ${with[*]}"
 echo
 
 # 3. A Prometheus scrape, while a run goes on.
