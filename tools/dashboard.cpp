@@ -21,7 +21,7 @@ namespace {
 nlohmann::json workers_json(const std::vector<wire::WorkerSummary>& workers) {
   nlohmann::json rows = nlohmann::json::array();
   for (const wire::WorkerSummary& w : workers) {
-    const auto colon = w.worker_id.rfind(':');
+    const auto colon = w.worker_id.find(':');  // ids are host:pid[:connection]
     rows.push_back({{"id", w.worker_id},
                     {"host", colon == std::string::npos ? w.worker_id : w.worker_id.substr(0, colon)},
                     {"threads", w.threads},
