@@ -5,7 +5,9 @@
 # undisturbed run; the worker must refuse every bad request and still answer a good one.
 source "$(dirname "$0")/lib.sh"
 ROGUE=$4
-GA=(--population 40 --survivors 20 --crossover-pairs 5 --mutated-copies 10 --steps 2000 --seed 13 --generations 60
+# A population of 80: about 40 evaluations queued at each generation's start, so the lying peer
+# (capacity 4) gets the 3 leases it must lie about to be dropped whenever it joins.
+GA=(--population 80 --survivors 40 --crossover-pairs 10 --mutated-copies 20 --steps 2000 --seed 13 --generations 60
     --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000)
 timeout 120 "$MASTER" "${GA[@]}" --local-threads 2 --out "$TMP/calm" >/dev/null 2>&1 || fail "undisturbed run"
 
