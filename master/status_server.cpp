@@ -32,6 +32,9 @@ wire::ProgressReply progress_reply(const ProgressBoard& board, const Evaluator& 
   {
     const std::lock_guard lock(board.mutex);
     const ProgressFigures figures = progress_figures(board, counters);
+    // Evaluating with no worker connected is waiting, also before the dispatcher's first snapshot.
+    const bool waiting = counters.waiting_for_workers ||
+                         (board.state == RunPhase::kEvaluating && counters.workers_connected == 0);
     p = wire::ProgressReply{.run_id = board.run_id,
                             .controller = board.controller,
                             .generation = static_cast<std::uint32_t>(board.generation),
@@ -44,7 +47,7 @@ wire::ProgressReply progress_reply(const ProgressBoard& board, const Evaluator& 
                             .workers_connected = counters.workers_connected,
                             .elapsed_seconds = figures.elapsed_seconds,
                             .remaining_seconds = figures.remaining_seconds,
-                            .state = to_string(counters.waiting_for_workers ? RunPhase::kWaitingForWorkers : board.state),
+                            .state = to_string(waiting ? RunPhase::kWaitingForWorkers : board.state),
                             .best_genes = request.include_best_genome ? board.best_genes : std::vector<double>{},
                             .evaluations_in_flight = counters.in_flight,
                             .evaluations_queued = counters.queued};

@@ -98,6 +98,7 @@ void ZmqDispatcher::publish(bool now) {
 std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const EvaluationTask> tasks) {
   leases_.open(tasks);
   workers_.start_batch();
+  publish(true);
   while (leases_.pending() > 0) {
     if (stop_requested_) throw Interrupted();
     dispatch();
