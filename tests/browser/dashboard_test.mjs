@@ -28,7 +28,8 @@ try {
     first, { timeout: 60000 });
   const later = await generationOf(page);
   check(later > first && navigations === 1, `the generation advances without a reload (${first} -> ${later})`);
-  await page.waitForFunction(() => window.bipedevoDashboard.history.generation.length >= 3, null, { timeout: 60000 });
+  // The table is drawn once the page has taken in a refresh's rows: wait for the rows themselves.
+  await page.waitForFunction(() => document.querySelectorAll('.generations tbody tr').length >= 3, null, { timeout: 60000 });
   const rows = await page.$$eval('.generations tbody tr', (list) => list.length);
   check(rows >= 3, `the latest generations are listed (${rows} rows)`);
   check(await page.$eval('.reachability', (el) => el.textContent) === 'live', 'the page says the master is live');
