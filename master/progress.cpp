@@ -1,5 +1,6 @@
 #include "master/progress.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <span>
@@ -31,13 +32,19 @@ ProgressFigures progress_figures(const ProgressBoard& board, const EvaluatorCoun
 Diversity population_diversity(const std::vector<Individual>& population) {
   Diversity d;
   std::set<std::span<const double>, GenesLess> distinct;
+  for (const Individual& individual : population) distinct.insert(individual.genes);
+  // All pairs of up to kDiversitySample individuals (evenly spaced through a larger population):
+  // the pairs grow with the square of the population, and this runs every generation.
+  const std::size_t n = std::min(population.size(), kDiversitySample);
+  const auto pick = [&](std::size_t i) -> const std::vector<double>& {
+    return population[i * population.size() / n].genes;
+  };
   double total = 0;
   std::size_t pairs = 0;
-  for (std::size_t a = 0; a < population.size(); ++a) {
-    const std::vector<double>& x = population[a].genes;
-    distinct.insert(x);
-    for (std::size_t b = a + 1; b < population.size(); ++b) {
-      const std::vector<double>& y = population[b].genes;
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::vector<double>& x = pick(a);
+    for (std::size_t b = a + 1; b < n; ++b) {
+      const std::vector<double>& y = pick(b);
       double squares = 0;
       for (std::size_t k = 0; k < x.size() && k < y.size(); ++k) squares += (x[k] - y[k]) * (x[k] - y[k]);
       total += x.empty() ? 0 : std::sqrt(squares / static_cast<double>(x.size()));

@@ -28,12 +28,14 @@ struct GenerationRow {
   int distinct = 0;                                             // 0: unknown
 };
 
-// The population's spread: mean over all pairs of the RMS difference of their genes, and the
-// number of distinct genomes.
+// The population's spread: mean over all pairs of the RMS difference of their genes (pairs of
+// kDiversitySample evenly spaced individuals in a larger population), and the number of distinct
+// genomes.
 struct Diversity {
   double mean_distance = 0;
   int distinct = 0;
 };
+inline constexpr std::size_t kDiversitySample = 400;
 [[nodiscard]] Diversity population_diversity(const std::vector<Individual>& population);
 
 struct ProgressBoard {
