@@ -1,6 +1,7 @@
 # The GA, the evaluators (in-process threads, ZeroMQ dispatcher), checkpoints, progress.
 add_library(bipedevo_master STATIC
   evaluator.cpp
+  evaluation_service.cpp
   metrics.cpp
   lease_book.cpp
   verifier.cpp

@@ -50,6 +50,10 @@ void visit_master_fields(Config& c, Visitor&& visit) {
         "evaluate in-process on N threads instead of workers", Range{0, 1024});
   visit("metrics_bind", S::kSession, "Service", c.metrics_bind,
         "serve Prometheus /metrics on HOST:PORT (e.g. 127.0.0.1:9464), \"\" for none", Unbounded{});
+  visit("serve", S::kSession, "Service", c.serve,
+        "run no GA: serve evaluation requests from clients (tools/bipedevo_client.py) on --client-bind", Switch{});
+  visit("client_bind", S::kSession, "Service", c.client_bind, "with --serve: endpoint clients connect to",
+        Unbounded{});
   visit("log_level", S::kSession, "Service", c.log_level, "trace, debug, info, warn, error", Unbounded{});
   visit("curve_secret_key", S::kService, "Service", c.curve_secret_key,
         "require CURVE on the worker and status sockets: the master's secret key (bipedevo-keygen)", Unbounded{});
@@ -101,6 +105,9 @@ void MasterConfig::validate() const {
   }
   if (out.empty()) throw std::invalid_argument("--out must name a folder");
   if (min_workers > 0 && local_threads > 0) throw std::invalid_argument("--min-workers needs workers, not --local-threads");
+  if (serve && local_threads > 0) throw std::invalid_argument("--serve needs workers, not --local-threads");
+  if (serve && client_bind.empty()) throw std::invalid_argument("--serve needs --client-bind ENDPOINT");
+  if (serve && resume) throw std::invalid_argument("--serve runs no GA: there is nothing to --resume");
   if (!metrics_bind.empty()) {
     const auto colon = metrics_bind.rfind(':');
     const std::string port = colon == std::string::npos ? "" : metrics_bind.substr(colon + 1);

@@ -21,6 +21,9 @@ struct MasterConfig {
   std::string bind = "tcp://127.0.0.1:5555";         // workers connect here
   std::string status_bind = "tcp://127.0.0.1:5556";  // progress requests; "" for none
   std::string metrics_bind;                            // Prometheus /metrics (HOST:PORT); "" for none
+  // The evaluation service: no GA; clients send batches of genomes to client_bind.
+  bool serve = false;
+  std::string client_bind = "tcp://127.0.0.1:5557";
   std::filesystem::path out = "bipedevo-run";
   bool resume = false;
   int heartbeat_interval_ms = wire::kHeartbeatIntervalMs;

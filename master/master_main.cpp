@@ -14,6 +14,7 @@
 #include "common/util/json_file.h"
 #include "common/sim/ode_handle.h"
 #include "common/util/logging.h"
+#include "master/evaluation_service.h"
 #include "master/evolution.h"
 #include "master/local_evaluator.h"
 #include "master/metrics.h"
@@ -81,6 +82,7 @@ struct Service {
   std::unique_ptr<Evaluator> evaluator;
   std::unique_ptr<StatusServer> status;  // after the evaluator: stops before it goes
   std::unique_ptr<MetricsServer> metrics;
+  std::unique_ptr<EvaluationService> evaluation;  // --serve
 
   Service(const MasterConfig& config, ProgressBoard& board, const std::atomic<bool>& stop_requested) {
     std::string curve_secret;
@@ -88,7 +90,8 @@ struct Service {
       curve_secret = read_curve_key(config.curve_secret_key);
       const auto clients = read_curve_public_keys(config.curve_clients);
       authenticator = std::make_unique<CurveAuthenticator>(context, clients);
-      log::get()->info("CURVE required on the worker and status sockets; {} client keys admitted", clients.size());
+      log::get()->info("CURVE required on the worker, status and client sockets; {} client keys admitted",
+                       clients.size());
     }
     if (config.local_threads > 0) {
       evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &stop_requested);
@@ -105,6 +108,13 @@ struct Service {
           config.evaluation, stop_requested);
       dispatcher = zmq_dispatcher.get();
       evaluator = std::move(zmq_dispatcher);
+    }
+    if (config.serve) {
+      evaluation = std::make_unique<EvaluationService>(
+          context,
+          ServiceConfig{.bind = config.client_bind, .heartbeat_timeout_ms = config.heartbeat_timeout_ms,
+                        .curve_secret_key = curve_secret, .cache = config.fitness_cache},
+          *dispatcher, stop_requested);
     }
     if (!config.status_bind.empty()) {
       status = std::make_unique<StatusServer>(context, config.status_bind, board, *evaluator, curve_secret);
@@ -127,6 +137,17 @@ int master_main(int argc, char** argv) {
   const std::atomic<bool>& stop_requested = stop_on_signals({SIGINT, SIGTERM, SIGUSR1});
   try {
     ProgressBoard board;
+    if (config.serve) {
+      {
+        const std::lock_guard lock(board.mutex);
+        board.state = RunPhase::kServing;
+      }
+      Service service(config, board, stop_requested);
+      service.evaluation->run();
+      service.dispatcher->log_incidents();
+      log_ode_message_count();
+      return 0;
+    }
     Evolution evolution(config, board);
     Service service(config, board, stop_requested);
     if (service.dispatcher != nullptr && config.min_workers > 0) {

@@ -13,6 +13,7 @@ std::string to_string(RunPhase phase) {
     case RunPhase::kWaitingForWorkers: return "waiting_for_workers";
     case RunPhase::kEvaluating: return "evaluating";
     case RunPhase::kFinished: return "finished";
+    case RunPhase::kServing: return "serving";
   }
   return "starting";
 }

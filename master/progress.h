@@ -18,7 +18,7 @@
 namespace bipedevo {
 
 // Where the run is, as the progress socket names it.
-enum class RunPhase { kStarting, kWaitingForWorkers, kEvaluating, kFinished };
+enum class RunPhase { kStarting, kWaitingForWorkers, kEvaluating, kFinished, kServing };
 [[nodiscard]] std::string to_string(RunPhase phase);
 
 // One completed generation, as the dashboard draws it.

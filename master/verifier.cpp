@@ -10,8 +10,7 @@ bool identical(const EvaluationResult& a, const EvaluationResult& b) {
   return a.steps == b.steps && a.stop == b.stop && std::memcmp(&a.fitness, &b.fitness, sizeof(double)) == 0;
 }
 
-Verifier::Verifier(double fraction, std::uint64_t salt, const EvaluationSettings& settings)
-    : fraction_(fraction), salt_(salt), settings_(settings) {}
+Verifier::Verifier(double fraction, std::uint64_t salt) : fraction_(fraction), salt_(salt) {}
 
 bool Verifier::sampled(std::uint64_t genome_id) const {
   if (fraction_ <= 0) return false;
@@ -21,9 +20,9 @@ bool Verifier::sampled(std::uint64_t genome_id) const {
   return unit_interval(splitmix64(state)) < fraction_;
 }
 
-Verifier::Verdict Verifier::referee(std::span<const double> genes, const EvaluationResult& first,
-                                    const EvaluationResult& second) const {
-  const EvaluationResult truth = evaluate_genome(genes, settings_);
+Verifier::Verdict Verifier::referee(std::span<const double> genes, const EvaluationSettings& settings,
+                                    const EvaluationResult& first, const EvaluationResult& second) const {
+  const EvaluationResult truth = evaluate_genome(genes, settings);
   return Verdict{.truth = truth, .first_wrong = !identical(first, truth), .second_wrong = !identical(second, truth)};
 }
 

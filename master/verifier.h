@@ -17,7 +17,7 @@ namespace bipedevo {
 class Verifier {
  public:
   // `fraction` of the genomes (0: none, 1: all), chosen by their id and `salt`, never by timing.
-  Verifier(double fraction, std::uint64_t salt, const EvaluationSettings& settings);
+  Verifier(double fraction, std::uint64_t salt);
 
   [[nodiscard]] bool sampled(std::uint64_t genome_id) const;
 
@@ -27,13 +27,12 @@ class Verifier {
     bool second_wrong = false;
   };
   // Two opinions that differ: the master evaluates the genome itself and says who was wrong.
-  [[nodiscard]] Verdict referee(std::span<const double> genes, const EvaluationResult& first,
-                                const EvaluationResult& second) const;
+  [[nodiscard]] Verdict referee(std::span<const double> genes, const EvaluationSettings& settings,
+                                const EvaluationResult& first, const EvaluationResult& second) const;
 
  private:
   double fraction_;
   std::uint64_t salt_;
-  const EvaluationSettings& settings_;
 };
 
 }  // namespace bipedevo

@@ -1,5 +1,9 @@
 #include "master/worker_table.h"
 
+#include <algorithm>
+
+#include "common/net/wire_codec.h"
+
 namespace bipedevo {
 namespace {
 
@@ -17,7 +21,7 @@ std::set<std::uint64_t> WorkerTable::join(const std::string& identity, const std
   worker.name = name;
   worker.capacity = capacity;
   worker.last_seen = now;
-  worker.settings_sent = false;
+  worker.settings_sent.clear();
   mark_hungry(identity);
   return held;
 }
@@ -35,11 +39,16 @@ std::optional<WorkerTable::Worker> WorkerTable::remove(const std::string& identi
   return worker;
 }
 
-void WorkerTable::start_batch() {
-  for (auto& [identity, worker] : workers_) {
-    worker.leases.clear();
-    mark_hungry(identity);
+bool WorkerTable::Worker::has_settings(const std::string& id) const {
+  return std::find(settings_sent.begin(), settings_sent.end(), id) != settings_sent.end();
+}
+
+void WorkerTable::Worker::sent_settings(const std::string& id) {
+  if (const auto known = std::find(settings_sent.begin(), settings_sent.end(), id); known != settings_sent.end()) {
+    settings_sent.erase(known);
   }
+  settings_sent.push_back(id);
+  if (settings_sent.size() > wire::kSettingsKept) settings_sent.pop_front();
 }
 
 void WorkerTable::mark_hungry(const std::string& identity) {

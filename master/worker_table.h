@@ -23,11 +23,15 @@ class WorkerTable {
     std::set<std::uint64_t> leases;  // genome ids in flight
     Clock::time_point last_seen;
     int refused_results = 0;
-    bool settings_sent = false;  // this connection has the settings text (requests name its digest)
+    // The settings texts this connection was sent, oldest first: the worker keeps the last
+    // wire::kSettingsKept of them by digest, so the master names the ones it has.
+    std::deque<std::string> settings_sent;
     bool hungry = false;         // in the queue of workers with free credit
     std::uint32_t threads = 0;           // as its hello said
     std::uint64_t results = 0;           // valid results it returned
     Clock::time_point joined;            // its first hello on this connection
+    [[nodiscard]] bool has_settings(const std::string& id) const;
+    void sent_settings(const std::string& id);
     [[nodiscard]] std::size_t free_credit() const { return capacity > leases.size() ? capacity - leases.size() : 0; }
   };
 
@@ -38,9 +42,6 @@ class WorkerTable {
   [[nodiscard]] Worker* find(const std::string& identity);
   // Removes the worker and returns what it was (its leases are to be re-queued).
   std::optional<Worker> remove(const std::string& identity);
-  // Forgets every lease (a new batch begins) and makes every worker hungry.
-  void start_batch();
-
   // Queues the worker for more work if it has free credit and is not queued yet.
   void mark_hungry(const std::string& identity);
   // The next worker with free credit, round-robin; it leaves the queue.

@@ -1,6 +1,7 @@
 #include "master/zmq_dispatcher.h"
 
 #include <algorithm>
+#include <tuple>
 
 #include <zmq_addon.hpp>
 
@@ -29,11 +30,9 @@ ZmqDispatcher::ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, E
                              const std::atomic<bool>& stop_requested)
     : config_(std::move(config)),
       settings_(std::move(settings)),
-      model_json_(nlohmann::json(settings_.model).dump()),
-      settings_id_(digest_hex(model_json_)),
       stop_requested_(stop_requested),
       router_(context, zmq::socket_type::router),
-      verifier_(config_.verify_fraction, config_.verify_salt, settings_) {
+      verifier_(config_.verify_fraction, config_.verify_salt) {
   router_.set(zmq::sockopt::router_mandatory, 1);
   router_.set(zmq::sockopt::linger, 0);
   router_.set(zmq::sockopt::sndhwm, kHighWaterMark);
@@ -85,36 +84,113 @@ void ZmqDispatcher::publish(bool now) {
                     .seconds_since_heard = std::chrono::duration<double>(at - w.last_seen).count()});
   }
   const std::lock_guard lock(published_mutex_);
-  published_ = EvaluatorCounters{.evaluations_done = leases_.done_total(),
+  std::uint64_t done = done_in_closed_;
+  for (const auto& [id, job] : jobs_) done += job->leases.done_total();
+  published_ = EvaluatorCounters{.evaluations_done = done,
                                  .workers_connected = static_cast<std::uint32_t>(workers_.size()),
                                  .in_flight = workers_.in_flight(),
-                                 .queued = leases_.queued(),
-                                 .waiting_for_workers = workers_.empty() && leases_.pending() > 0,
+                                 .queued = queued(),
+                                 .waiting_for_workers = workers_.empty() && pending() > 0,
                                  .incidents = incidents_,
                                  .times = times_};
   published_workers_ = std::move(rows);
 }
 
 std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const EvaluationTask> tasks) {
-  leases_.open(tasks);
-  workers_.start_batch();
-  publish(true);
-  while (leases_.pending() > 0) {
+  const JobId job = submit(tasks, settings_);
+  while (!finished(job)) {
     if (stop_requested_) throw Interrupted();
-    dispatch();
-    poll_once(std::chrono::milliseconds(config_.heartbeat_interval_ms / 2));
-    housekeeping();
-    publish();
+    step();
   }
-  std::vector<EvaluationResult> results = leases_.results();
-  leases_.close();
+  return take(job);
+}
+
+ZmqDispatcher::JobId ZmqDispatcher::submit(std::span<const EvaluationTask> tasks, const EvaluationSettings& settings,
+                                           const std::string& owner) {
+  for (const EvaluationTask& task : tasks) {
+    if (job_of_.contains(task.genome_id)) {
+      throw std::invalid_argument("genome id " + std::to_string(task.genome_id) + " is in an open job already");
+    }
+  }
+  auto job = std::make_unique<Job>();
+  job->owner = owner;
+  job->settings = settings;
+  job->model_json = nlohmann::json(settings.model).dump();
+  job->settings_id = digest_hex(job->model_json);
+  std::size_t genes = 0;
+  for (const EvaluationTask& task : tasks) genes += task.genes.size();
+  job->genes.reserve(genes);
+  for (const EvaluationTask& task : tasks) job->genes.insert(job->genes.end(), task.genes.begin(), task.genes.end());
+  job->tasks.reserve(tasks.size());
+  std::size_t at = 0;
+  for (const EvaluationTask& task : tasks) {
+    job->tasks.push_back({task.genome_id, task.generation, std::span(job->genes).subspan(at, task.genes.size())});
+    at += task.genes.size();
+  }
+  job->leases.open(job->tasks);
+  const JobId id = next_job_++;
+  for (const EvaluationTask& task : tasks) job_of_[task.genome_id] = id;
+  jobs_.emplace(id, std::move(job));
+  publish(true);
+  return id;
+}
+
+bool ZmqDispatcher::finished(JobId job) const {
+  const auto it = jobs_.find(job);
+  return it != jobs_.end() && it->second->leases.pending() == 0;
+}
+
+std::vector<EvaluationResult> ZmqDispatcher::take(JobId job) {
+  std::vector<EvaluationResult> results = jobs_.at(job)->leases.results();
+  forget(job);
   publish(true);
   return results;
 }
 
-void ZmqDispatcher::poll_once(std::chrono::milliseconds timeout) {
+void ZmqDispatcher::cancel(JobId job) {
+  if (!jobs_.contains(job)) return;
+  forget(job);
+  publish(true);
+}
+
+void ZmqDispatcher::forget(JobId job) {
+  const auto it = jobs_.find(job);
+  done_in_closed_ += it->second->leases.done_total();
+  for (const EvaluationTask& task : it->second->tasks) job_of_.erase(task.genome_id);
+  jobs_.erase(it);
+}
+
+std::optional<ZmqDispatcher::Lease> ZmqDispatcher::find_lease(std::uint64_t genome_id) {
+  const auto it = job_of_.find(genome_id);
+  if (it == job_of_.end()) return std::nullopt;
+  Job& job = *jobs_.at(it->second);
+  return Lease{&job, *job.leases.find(genome_id)};
+}
+
+std::size_t ZmqDispatcher::queued() const {
+  std::size_t n = 0;
+  for (const auto& [id, job] : jobs_) n += job->leases.queued();
+  return n;
+}
+
+std::size_t ZmqDispatcher::pending() const {
+  std::size_t n = 0;
+  for (const auto& [id, job] : jobs_) n += job->leases.pending();
+  return n;
+}
+
+void ZmqDispatcher::step(std::span<zmq::pollitem_t> also) {
+  dispatch();
+  poll_once(std::chrono::milliseconds(config_.heartbeat_interval_ms / 2), also);
+  housekeeping();
+  publish();
+}
+
+void ZmqDispatcher::poll_once(std::chrono::milliseconds timeout, std::span<zmq::pollitem_t> also) {
   std::vector<zmq::pollitem_t> items{{router_.handle(), 0, ZMQ_POLLIN, 0}};
+  items.insert(items.end(), also.begin(), also.end());
   poll_interruptible(items, timeout);
+  for (std::size_t k = 0; k < also.size(); ++k) also[k].revents = items[k + 1].revents;
   if (items[0].revents & ZMQ_POLLIN) {
     // Drain what is there, one message at a time.
     for (;;) {
@@ -197,33 +273,34 @@ void ZmqDispatcher::on_result(const std::string& identity, const wire::Result& r
     return;
   }
   if (worker->leases.erase(result.genome_id) > 0) workers_.mark_hungry(identity);
-  const std::optional<std::size_t> index = leases_.find(result.genome_id);
-  if (!index || leases_.finished(*index) || !leases_.was_asked(*index, identity)) {
+  const std::optional<Lease> lease = find_lease(result.genome_id);
+  if (!lease || lease->job->leases.finished(lease->index) || !lease->job->leases.was_asked(lease->index, identity)) {
     ++incidents_.late_results;
     log::get()->debug("ignored a late or unrequested result for genome {} from {}", result.genome_id, worker->name);
     return;
   }
-  const Checked<EvaluationResult> value = validate_result(result, settings_.steps);
-  if (!value) return on_refused_result(identity, *worker, *index, result, value.error);
+  LeaseBook& leases = lease->job->leases;
+  const Checked<EvaluationResult> value = validate_result(result, lease->job->settings.steps);
+  if (!value) return on_refused_result(identity, *worker, *lease, result, value.error);
   ++worker->results;
   times_.add(result.eval_seconds);
-  if (const auto& first = leases_.provisional(*index)) {
-    if (first->by != identity) on_second_opinion(*index, *value, identity);
+  if (const auto& first = leases.provisional(lease->index)) {
+    if (first->by != identity) on_second_opinion(*lease, *value, identity);
     return;
   }
   if (verifier_.sampled(result.genome_id)) {
-    leases_.hold(*index, *value, identity);
+    leases.hold(lease->index, *value, identity);
     return;
   }
-  leases_.accept(*index, *value, identity);
+  leases.accept(lease->index, *value, identity);
 }
 
-void ZmqDispatcher::on_refused_result(const std::string& identity, WorkerTable::Worker& worker, std::size_t index,
+void ZmqDispatcher::on_refused_result(const std::string& identity, WorkerTable::Worker& worker, const Lease& lease,
                                       const wire::Result& result, const std::string& why) {
-  leases_.retry(index);
+  lease.job->leases.retry(lease.index);
   if (!result.error.empty()) {
     ++incidents_.worker_errors;
-    worker.settings_sent = false;  // e.g. "unknown settings": the next request carries them
+    worker.settings_sent.clear();  // e.g. "unknown settings": the next request carries them
     if (throttle_.allow()) log::get()->error("worker {}, genome {}: {}", worker.name, result.genome_id, why);
   } else {
     ++incidents_.malformed_messages;
@@ -233,19 +310,20 @@ void ZmqDispatcher::on_refused_result(const std::string& identity, WorkerTable::
   if (++worker.refused_results >= kMaxRefusedResults) drop_worker(identity, "too many refused results");
 }
 
-void ZmqDispatcher::on_second_opinion(std::size_t index, const EvaluationResult& value, const std::string& identity) {
-  const LeaseBook::Opinion first = leases_.take_provisional(index);
+void ZmqDispatcher::on_second_opinion(const Lease& lease, const EvaluationResult& value, const std::string& identity) {
+  LeaseBook& leases = lease.job->leases;
+  const LeaseBook::Opinion first = leases.take_provisional(lease.index);
   if (identical(first.value, value)) {
     ++incidents_.verified;
-    leases_.accept(index, value, identity);
+    leases.accept(lease.index, value, identity);
     return;
   }
   ++incidents_.disagreements;
-  const EvaluationTask& task = leases_.task(index);
-  const Verifier::Verdict verdict = verifier_.referee(task.genes, first.value, value);
+  const EvaluationTask& task = leases.task(lease.index);
+  const Verifier::Verdict verdict = verifier_.referee(task.genes, lease.job->settings, first.value, value);
   if (verdict.first_wrong) exclude(first.by, task.genome_id, first.value.fitness, verdict.truth.fitness);
   if (verdict.second_wrong) exclude(identity, task.genome_id, value.fitness, verdict.truth.fitness);
-  leases_.accept(index, verdict.truth, verdict.first_wrong ? identity : first.by);
+  leases.accept(lease.index, verdict.truth, verdict.first_wrong ? identity : first.by);
 }
 
 void ZmqDispatcher::exclude(const std::string& identity, std::uint64_t genome_id, double claimed, double truth) {
@@ -255,21 +333,22 @@ void ZmqDispatcher::exclude(const std::string& identity, std::uint64_t genome_id
                     claimed, genome_id, truth);
   ++incidents_.liars_excluded;
   if (worker != nullptr) workers_.exclude(worker->name);
-  // Undo everything it contributed to this batch.
-  leases_.revoke(identity);
+  // Undo everything it contributed to the open jobs.
+  for (auto& [id, job] : jobs_) job->leases.revoke(identity);
   drop_worker(identity, "excluded: wrong results");
 }
 
-std::string ZmqDispatcher::build_request(std::span<const std::size_t> indices, bool with_settings) const {
+std::string ZmqDispatcher::build_request(const Job& job, std::span<const std::size_t> indices,
+                                         bool with_settings) const {
   wire::Request request{.run_id = config_.run_id,
-                        .generation = leases_.task(indices.front()).generation,
-                        .controller = to_string(settings_.controller),
-                        .steps = static_cast<std::uint32_t>(settings_.steps),
-                        .model_json = with_settings ? model_json_ : std::string(),
-                        .settings_id = settings_id_};
+                        .generation = job.leases.task(indices.front()).generation,
+                        .controller = to_string(job.settings.controller),
+                        .steps = static_cast<std::uint32_t>(job.settings.steps),
+                        .model_json = with_settings ? job.model_json : std::string(),
+                        .settings_id = job.settings_id};
   request.genomes.reserve(indices.size());
   for (std::size_t index : indices) {
-    const EvaluationTask& task = leases_.task(index);
+    const EvaluationTask& task = job.leases.task(index);
     request.genomes.push_back(wire::Genome{task.genome_id, {task.genes.begin(), task.genes.end()}});
   }
   return wire::encode(request);
@@ -278,7 +357,7 @@ std::string ZmqDispatcher::build_request(std::span<const std::size_t> indices, b
 void ZmqDispatcher::dispatch() {
   // Workers with free credit, round-robin, one batch each per turn, while work remains.
   std::vector<std::string> parked;  // hungry, but nothing here it may take
-  while (leases_.queued() > 0) {
+  while (queued() > 0) {
     const std::optional<std::string> identity = workers_.pop_hungry();
     if (!identity) break;
     if (!send_batch(*identity)) parked.push_back(*identity);
@@ -290,28 +369,44 @@ bool ZmqDispatcher::send_batch(const std::string& identity) {
   WorkerTable::Worker& worker = *workers_.find(identity);
   // At most the worker's free credit and its share of the queue, so that the last genomes of a
   // generation spread over the workers instead of queueing behind one.
-  const std::size_t share = (leases_.queued() + 2 * workers_.size() - 1) / (2 * workers_.size());
+  const std::size_t share = (queued() + 2 * workers_.size() - 1) / (2 * workers_.size());
   const std::size_t size = std::min({worker.free_credit(), wire::kMaxBatch, std::max<std::size_t>(share, 1)});
+  // The owners in turn, starting after the one served last; an owner's jobs in order.
+  std::vector<Job*> order;
+  for (const auto& [id, job] : jobs_) order.push_back(job.get());
+  static constexpr int kAfter = 0, kBefore = 1, kLast = 2;
+  const auto turn = [&](const Job* job) {
+    return std::tie(job->owner > last_owner_ ? kAfter : job->owner < last_owner_ ? kBefore : kLast, job->owner);
+  };
+  std::stable_sort(order.begin(), order.end(), [&](const Job* a, const Job* b) { return turn(a) < turn(b); });
   std::vector<std::size_t> batch;
-  while (batch.size() < size) {
-    const std::optional<std::size_t> index = leases_.next_for(identity);
-    if (!index) break;
-    batch.push_back(*index);
+  Job* job = nullptr;
+  for (Job* candidate : order) {
+    while (batch.size() < size) {
+      const std::optional<std::size_t> index = candidate->leases.next_for(identity);
+      if (!index) break;
+      batch.push_back(*index);
+    }
+    if (!batch.empty()) {
+      job = candidate;
+      break;
+    }
   }
-  if (batch.empty()) return false;
-  const std::string payload = build_request(batch, !worker.settings_sent);
+  if (job == nullptr) return false;
+  last_owner_ = job->owner;
+  const std::string payload = build_request(*job, batch, !worker.has_settings(job->settings_id));
   try {
     zmq::message_t frames[] = {zmq::message_t(identity), zmq::message_t(payload)};
     zmq::send_multipart(router_, frames);
   } catch (const zmq::error_t&) {
-    for (auto index = batch.rbegin(); index != batch.rend(); ++index) leases_.requeue(*index);
+    for (auto index = batch.rbegin(); index != batch.rend(); ++index) job->leases.requeue(*index);
     drop_worker(identity, "unreachable");
     return true;
   }
-  worker.settings_sent = true;
+  worker.sent_settings(job->settings_id);
   for (std::size_t index : batch) {
-    worker.leases.insert(leases_.task(index).genome_id);
-    leases_.leased(index, identity);
+    worker.leases.insert(job->leases.task(index).genome_id);
+    job->leases.leased(index, identity);
   }
   workers_.mark_hungry(identity);
   return true;
@@ -329,7 +424,7 @@ bool ZmqDispatcher::send(const std::string& identity, const wire::Message& messa
 std::size_t ZmqDispatcher::requeue(const std::set<std::uint64_t>& leases) {
   std::size_t requeued = 0;
   for (std::uint64_t id : leases) {
-    if (const auto index = leases_.find(id); index && leases_.requeue(*index)) ++requeued;
+    if (const auto lease = find_lease(id); lease && lease->job->leases.requeue(lease->index)) ++requeued;
   }
   return requeued;
 }
@@ -367,9 +462,9 @@ void ZmqDispatcher::housekeeping() {
       if (!send(identity, wire::Heartbeat{"master"})) drop_worker(identity, "unreachable");
     }
   }
-  if (workers_.empty() && leases_.pending() > 0 && now - last_waiting_log_ > std::chrono::seconds(10)) {
+  if (workers_.empty() && pending() > 0 && now - last_waiting_log_ > std::chrono::seconds(10)) {
     last_waiting_log_ = now;
-    log::get()->info("waiting for workers: {} evaluations pending", leases_.pending());
+    log::get()->info("waiting for workers: {} evaluations pending", pending());
   }
 }
 

@@ -1,6 +1,9 @@
 // The ZeroMQ evaluator: a ROUTER socket that leases genomes to workers (proto/README.md). It
-// wires the socket to its parts: the worker table (who is there, credit, liveness), the lease
-// book (what is queued, in flight, done) and the verifier (second opinions, the referee).
+// wires the socket to its parts: the worker table (who is there, credit, liveness), a lease
+// book per job (what is queued, in flight, done) and the verifier (second opinions, the referee).
+// A job is a batch of genomes under one set of settings: a GA generation (evaluate()) or a batch
+// of an evaluation-service client (submit()); several can be open at once, and the jobs of
+// different owners take turns for the workers.
 // Workers announce a capacity (their credit window); each gets up to that many requests in
 // flight. A worker silent for heartbeat_timeout_ms is dropped and its leases re-queued, so no
 // genome is lost; results land by genome id, so their arrival order does not matter.
@@ -8,8 +11,11 @@
 
 #include <atomic>
 #include <chrono>
+#include <map>
+#include <memory>
 #include <mutex>
 #include <set>
+#include <unordered_map>
 #include <string>
 #include <vector>
 
@@ -49,7 +55,24 @@ class ZmqDispatcher final : public Evaluator {
   // Serves hellos (and the participants) until `count` workers are connected. Throws Interrupted.
   void wait_for_workers(std::size_t count);
 
+  // A GA generation under the dispatcher's settings: one job, served until it is done.
   std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) override;
+
+  using JobId = std::uint64_t;
+  // Queues `tasks` (their genes are copied) under `settings` for `owner`. Owners take turns, one
+  // batch to a worker each; one owner's jobs go in the order submitted. Genome ids must be unique
+  // among the open jobs (std::invalid_argument otherwise).
+  JobId submit(std::span<const EvaluationTask> tasks, const EvaluationSettings& settings,
+               const std::string& owner = "");
+  [[nodiscard]] bool finished(JobId job) const;
+  // The results of a finished job in task order; the job is gone afterwards.
+  std::vector<EvaluationResult> take(JobId job);
+  // Drops a job: its queued genomes are never sent, results for those in flight are ignored.
+  void cancel(JobId job);
+  // One turn: sends what workers may take, waits up to half a heartbeat interval for messages on
+  // the worker socket and on `also` (whose revents the caller then reads), handles the workers'.
+  void step(std::span<zmq::pollitem_t> also = {});
+
   [[nodiscard]] EvaluatorCounters counters() const override;
   [[nodiscard]] std::vector<WorkerRow> workers() const override;
   [[nodiscard]] const DispatcherIncidents& incidents() const { return incidents_; }
@@ -59,13 +82,32 @@ class ZmqDispatcher final : public Evaluator {
  private:
   using Clock = WorkerTable::Clock;
 
-  void poll_once(std::chrono::milliseconds timeout);
+  struct Job {
+    std::string owner;
+    EvaluationSettings settings;
+    std::string model_json;   // what workers are sent
+    std::string settings_id;  // its digest
+    std::vector<double> genes;
+    std::vector<EvaluationTask> tasks;  // their genes point into `genes`
+    LeaseBook leases;
+  };
+  // The job and index of a genome of an open job.
+  struct Lease {
+    Job* job = nullptr;
+    std::size_t index = 0;
+  };
+  [[nodiscard]] std::optional<Lease> find_lease(std::uint64_t genome_id);
+  void forget(JobId job);
+  [[nodiscard]] std::size_t queued() const;
+  [[nodiscard]] std::size_t pending() const;
+
+  void poll_once(std::chrono::milliseconds timeout, std::span<zmq::pollitem_t> also = {});
   void handle(const std::string& identity, const std::string& payload);
   void on_hello(const std::string& identity, const wire::Hello& hello);
   void on_result(const std::string& identity, const wire::Result& result);
-  void on_refused_result(const std::string& identity, WorkerTable::Worker& worker, std::size_t index,
+  void on_refused_result(const std::string& identity, WorkerTable::Worker& worker, const Lease& lease,
                          const wire::Result& result, const std::string& why);
-  void on_second_opinion(std::size_t index, const EvaluationResult& value, const std::string& identity);
+  void on_second_opinion(const Lease& lease, const EvaluationResult& value, const std::string& identity);
   void exclude(const std::string& identity, std::uint64_t genome_id, double claimed, double truth);
   void dispatch();
   // Sends `identity` its next batch; false when there was nothing it may take.
@@ -78,16 +120,19 @@ class ZmqDispatcher final : public Evaluator {
   // Leases go back to the front of their queues (the worker that held them is gone).
   std::size_t requeue(const std::set<std::uint64_t>& leases);
   bool send(const std::string& identity, const wire::Message& message);
-  [[nodiscard]] std::string build_request(std::span<const std::size_t> indices, bool with_settings) const;
+  [[nodiscard]] std::string build_request(const Job& job, std::span<const std::size_t> indices,
+                                          bool with_settings) const;
 
   DispatcherConfig config_;
-  EvaluationSettings settings_;
-  std::string model_json_;
-  std::string settings_id_;  // digest of model_json_
+  EvaluationSettings settings_;  // the GA's
   const std::atomic<bool>& stop_requested_;
   zmq::socket_t router_;
   WorkerTable workers_;
-  LeaseBook leases_;
+  std::map<JobId, std::unique_ptr<Job>> jobs_;
+  std::unordered_map<std::uint64_t, JobId> job_of_;  // genome id -> its open job
+  JobId next_job_ = 1;
+  std::string last_owner_;             // whose job the last batch came from (owners take turns)
+  std::uint64_t done_in_closed_ = 0;   // evaluations done in jobs taken or cancelled
   Verifier verifier_;
   Clock::time_point last_heartbeat_ = Clock::now();
   Clock::time_point last_silence_check_ = Clock::now();

@@ -5,7 +5,8 @@ set -euo pipefail
 
 # The design card's libraries, the build tools, and the few extras named in README.md:
 # CLI11 (flags + config file), nlohmann-json (JSON files), matplotlib (figures), clang and its
-# libFuzzer runtime (the fuzz test); Chromium, ffmpeg and Prometheus for the replay's video and
+# libFuzzer runtime (the fuzz test); ZeroMQ, protobuf and DEAP for Python (the evaluation service's client
+# and its examples); Chromium, ffmpeg and Prometheus for the replay's video and
 # the browser and metrics tests; prometheus-cpp (the master's /metrics) and cpp-httplib (the dashboard).
 packages=(
   build-essential cmake pkg-config
@@ -13,7 +14,7 @@ packages=(
   libprotobuf-dev protobuf-compiler libspdlog-dev libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   clang libclang-rt-14-dev
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-zmq python3-protobuf python3-deap
   chromium ffmpeg prometheus prometheus-cpp-dev libcpp-httplib-dev
 )
 # Node.js and npm build the viewer (viewer/, npm ci from package-lock.json); the machine's own

@@ -1,18 +1,11 @@
 #include "worker/request_validation.h"
 
+#include <algorithm>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "common/util/digest.h"
 
 namespace bipedevo {
-namespace {
-
-constexpr std::size_t kSettingsKept = 8;
-
-}  // namespace
-
 std::shared_ptr<const ModelConfig> RequestValidator::settings(const wire::Request& request) {
   if (request.model_json.empty()) {
     const auto known = settings_.find(request.settings_id);
@@ -27,19 +20,16 @@ std::shared_ptr<const ModelConfig> RequestValidator::settings(const wire::Reques
     throw std::invalid_argument("settings_id \"" + request.settings_id + "\" is not the digest of model_json (" +
                                 digest + ")");
   }
-  if (const auto known = settings_.find(digest); known != settings_.end()) return known->second;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(request.model_json);
-  } catch (const nlohmann::json::exception& error) {
-    throw std::invalid_argument(std::string("model settings are not valid JSON: ") + error.what());
+  if (const auto known = settings_.find(digest); known != settings_.end()) {
+    // Received again: the newest, as the master counts it.
+    order_.erase(std::find(order_.begin(), order_.end(), digest));
+    order_.push_back(digest);
+    return known->second;
   }
-  auto model = std::make_shared<ModelConfig>();
-  from_json(j, *model);
-  model->validate();
+  auto model = std::make_shared<ModelConfig>(parse_model_json(request.model_json));
   settings_[digest] = model;
   order_.push_back(digest);
-  if (order_.size() > kSettingsKept) {
+  if (order_.size() > wire::kSettingsKept) {
     settings_.erase(order_.front());
     order_.pop_front();
   }
@@ -56,13 +46,8 @@ ValidatedRequest RequestValidator::validate(const wire::Request& request, const 
   };
   std::shared_ptr<const EvaluationSettings> shared;
   try {
-    const Controller controller = controller_from_string(request.controller);
-    if (request.steps < 1 || request.steps > kMaxSteps) {
-      throw std::invalid_argument("steps must be in [1, " + std::to_string(kMaxSteps) + "], got " +
-                                  std::to_string(request.steps));
-    }
     shared = std::make_shared<const EvaluationSettings>(
-        EvaluationSettings{.controller = controller, .steps = static_cast<int>(request.steps), .model = *settings(request)});
+        evaluation_settings(request.controller, request.steps, *settings(request)));
   } catch (const std::exception& error) {
     refuse_all(error.what());
     return out;

@@ -112,6 +112,27 @@ struct Encoder {
     p->set_generation_best_json(m.generation_best_json);
   }
   void operator()(const Reject& m) const { envelope.mutable_reject()->set_reason(m.reason); }
+  void operator()(const ClientBatch& m) const {
+    auto* b = envelope.mutable_client_batch();
+    b->set_batch_id(m.batch_id);
+    b->set_controller(m.controller);
+    b->set_steps(m.steps);
+    b->set_model_json(m.model_json);
+    b->set_genome_count(m.genome_count);
+    b->mutable_genes()->Add(m.genes.begin(), m.genes.end());
+  }
+  void operator()(const ClientReply& m) const {
+    auto* r = envelope.mutable_client_reply();
+    r->set_batch_id(m.batch_id);
+    r->set_error(m.error);
+    r->mutable_fitness()->Add(m.fitness.begin(), m.fitness.end());
+    r->mutable_steps()->Add(m.steps.begin(), m.steps.end());
+    for (const std::string& stop : m.stop) r->add_stop(stop);
+    r->set_cache_hits(m.cache_hits);
+  }
+  void operator()(const ClientCancel& m) const {
+    envelope.mutable_client_cancel()->mutable_batch_ids()->Add(m.batch_ids.begin(), m.batch_ids.end());
+  }
 };
 
 Decoded refuse(std::string why) { return Decoded{std::nullopt, std::move(why)}; }
@@ -166,6 +187,22 @@ Decoded decode_result_batch(const pb::ResultBatch& b) {
   return {std::move(batch), {}};
 }
 
+Decoded decode_client_batch(const pb::ClientBatch& b) {
+  if (b.controller().size() > 64) return refuse("client batch: controller name too long");
+  if (b.model_json().size() > kMaxMessageBytes) return refuse("client batch: model_json too long");
+  return {ClientBatch{b.batch_id(), b.controller(), b.steps(), b.model_json(), b.genome_count(), to_vector(b.genes())},
+          {}};
+}
+
+Decoded decode_client_reply(const pb::ClientReply& r) {
+  if (r.fitness_size() != r.steps_size() || r.fitness_size() != r.stop_size()) {
+    return refuse("client reply: fitness, steps and stop differ in length");
+  }
+  return {ClientReply{r.batch_id(), r.error(), to_vector(r.fitness()), {r.steps().begin(), r.steps().end()},
+                      {r.stop().begin(), r.stop().end()}, r.cache_hits()},
+          {}};
+}
+
 Decoded decode_progress_reply(const pb::ProgressReply& p) {
   ProgressReply reply{p.run_id(), p.controller(), p.generation(), p.generations(), p.best_fitness(),
                       p.mean_fitness(), p.median_fitness(), p.evaluations_done(), p.evaluations_per_second(),
@@ -208,11 +245,10 @@ std::string encode(const Message& message) {
   return envelope.SerializeAsString();
 }
 
-Decoded decode(std::string_view bytes) {
+Decoded decode(std::string_view bytes, std::size_t max_bytes) {
   route_protobuf_logs();
-  if (bytes.size() > kMaxMessageBytes) {
-    return refuse("oversized message: " + std::to_string(bytes.size()) + " bytes, limit " +
-                  std::to_string(kMaxMessageBytes));
+  if (bytes.size() > max_bytes) {
+    return refuse("oversized message: " + std::to_string(bytes.size()) + " bytes, limit " + std::to_string(max_bytes));
   }
   pb::Envelope envelope;
   if (!envelope.ParseFromArray(bytes.data(), static_cast<int>(bytes.size()))) {
@@ -248,6 +284,14 @@ Decoded decode(std::string_view bytes) {
       return decode_progress_reply(envelope.progress_reply());
     case pb::Envelope::kReject:
       return {Reject{envelope.reject().reason()}, {}};
+    case pb::Envelope::kClientBatch:
+      return decode_client_batch(envelope.client_batch());
+    case pb::Envelope::kClientReply:
+      return decode_client_reply(envelope.client_reply());
+    case pb::Envelope::kClientCancel: {
+      const auto& ids = envelope.client_cancel().batch_ids();
+      return {ClientCancel{{ids.begin(), ids.end()}}, {}};
+    }
     case pb::Envelope::BODY_NOT_SET:
       break;
   }
@@ -255,8 +299,9 @@ Decoded decode(std::string_view bytes) {
 }
 
 std::string kind(const Message& message) {
-  static constexpr const char* kNames[] = {"hello",          "request", "result",      "heartbeat", "progress_request",
-                                           "progress_reply", "reject",  "result_batch"};
+  static constexpr const char* kNames[] = {"hello",        "request",      "result",       "heartbeat",
+                                           "progress_request", "progress_reply", "reject",   "result_batch",
+                                           "client_batch", "client_reply", "client_cancel"};
   return kNames[message.index()];
 }
 

@@ -25,6 +25,8 @@ inline constexpr int kHeartbeatIntervalMs = 1000;
 inline constexpr int kHeartbeatTimeoutMs = 5000;
 // Genomes per request, results per batch.
 inline constexpr std::size_t kMaxBatch = 64;
+// Settings texts a worker keeps by digest (the newest received; a text received again is newest).
+inline constexpr std::size_t kSettingsKept = 8;
 
 struct Hello {
   std::uint32_t protocol_version = kProtocolVersion;
@@ -129,15 +131,43 @@ struct Reject {
   std::string reason;
 };
 
-using Message = std::variant<Hello, Request, Result, Heartbeat, ProgressRequest, ProgressReply, Reject, ResultBatch>;
+// The evaluation service's client socket allows larger messages: a batch of up to
+// kMaxClientGenomes genomes of at most 76 genes fits.
+inline constexpr std::size_t kMaxClientMessageBytes = 32 * 1024 * 1024;
+inline constexpr std::size_t kMaxClientGenomes = 50'000;
+
+struct ClientBatch {
+  std::uint64_t batch_id = 0;
+  std::string controller;
+  std::uint32_t steps = 0;
+  std::string model_json;
+  std::uint32_t genome_count = 0;
+  std::vector<double> genes;  // genome after genome
+};
+
+struct ClientReply {
+  std::uint64_t batch_id = 0;
+  std::string error;  // non-empty: refused
+  std::vector<double> fitness;
+  std::vector<std::uint32_t> steps;
+  std::vector<std::string> stop;
+  std::uint32_t cache_hits = 0;
+};
+
+struct ClientCancel {
+  std::vector<std::uint64_t> batch_ids;
+};
+
+using Message = std::variant<Hello, Request, Result, Heartbeat, ProgressRequest, ProgressReply, Reject, ResultBatch,
+                             ClientBatch, ClientReply, ClientCancel>;
 
 // Bytes of one Envelope.
 [[nodiscard]] std::string encode(const Message& message);
 
-// A decoded message, or why the bytes were refused (too large, not protobuf, wrong protocol
-// version, no body, a field out of its allowed range).
+// A decoded message, or why the bytes were refused (larger than `max_bytes`, not protobuf,
+// wrong protocol version, no body, a field out of its allowed range).
 using Decoded = Checked<Message>;
-[[nodiscard]] Decoded decode(std::string_view bytes);
+[[nodiscard]] Decoded decode(std::string_view bytes, std::size_t max_bytes = kMaxMessageBytes);
 
 // "hello", "request", ... for logs.
 [[nodiscard]] std::string kind(const Message& message);

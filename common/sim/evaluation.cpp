@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include <nlohmann/json.hpp>
+
 #include "common/util/digest.h"
 
 namespace bipedevo {
@@ -209,6 +211,29 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   }
   worst.fitness = total / config.evaluation_noise_trials;
   return worst;
+}
+
+EvaluationSettings evaluation_settings(const std::string& controller, std::int64_t steps, ModelConfig model) {
+  EvaluationSettings settings{.controller = controller_from_string(controller), .model = std::move(model)};
+  if (steps < 1 || steps > kMaxSteps) {
+    throw std::invalid_argument("steps must be in [1, " + std::to_string(kMaxSteps) + "], got " +
+                                std::to_string(steps));
+  }
+  settings.steps = static_cast<int>(steps);
+  return settings;
+}
+
+ModelConfig parse_model_json(const std::string& text) {
+  nlohmann::json j;
+  try {
+    j = text.empty() ? nlohmann::json::object() : nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception& error) {
+    throw std::invalid_argument(std::string("model settings are not valid JSON: ") + error.what());
+  }
+  ModelConfig model;
+  from_json(j, model);
+  model.validate();
+  return model;
 }
 
 }  // namespace bipedevo

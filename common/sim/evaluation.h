@@ -36,6 +36,14 @@ struct EvaluationSettings {
   ModelConfig model;
 };
 
+// The settings a peer names, validated: a controller by name, a horizon in [1, kMaxSteps] and a
+// model. Throws std::invalid_argument naming what is wrong.
+EvaluationSettings evaluation_settings(const std::string& controller, std::int64_t steps, ModelConfig model);
+// A model sent as JSON text (any subset of the model settings; the rest take their defaults),
+// validated. Throws std::invalid_argument naming what is wrong (not JSON, an unknown setting, a
+// value out of its range).
+ModelConfig parse_model_json(const std::string& text);
+
 struct EvaluationResult {
   double fitness = 0;  // ul, + is forward
   int steps = 0;       // steps simulated

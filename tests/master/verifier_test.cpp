@@ -8,8 +8,7 @@ namespace bipedevo {
 namespace {
 
 TEST(Verifier, SamplesAFixedShareByGenomeIdOnly) {
-  const EvaluationSettings settings;
-  const Verifier none(0, 1, settings), all(1, 1, settings), some(0.25, 1, settings), again(0.25, 1, settings);
+  const Verifier none(0, 1), all(1, 1), some(0.25, 1), again(0.25, 1);
   int sampled = 0;
   for (std::uint64_t id = 0; id < 4000; ++id) {
     EXPECT_FALSE(none.sampled(id));
@@ -36,16 +35,16 @@ TEST(Verifier, IdenticalMeansBitForBit) {
 
 TEST(Verifier, TheRefereeSaysWhichOpinionIsWrong) {
   const EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 200, .model = ModelConfig{}};
-  const Verifier verifier(0.5, 1, settings);
+  const Verifier verifier(0.5, 1);
   const std::vector<double> genes(60, 0.1);
   const EvaluationResult truth = evaluate_genome(genes, settings);
   EvaluationResult lie = truth;
   lie.fitness += 1;
-  const Verifier::Verdict first_lied = verifier.referee(genes, lie, truth);
+  const Verifier::Verdict first_lied = verifier.referee(genes, settings, lie, truth);
   EXPECT_TRUE(first_lied.first_wrong);
   EXPECT_FALSE(first_lied.second_wrong);
   EXPECT_TRUE(identical(first_lied.truth, truth));
-  const Verifier::Verdict both = verifier.referee(genes, lie, lie);
+  const Verifier::Verdict both = verifier.referee(genes, settings, lie, lie);
   EXPECT_TRUE(both.first_wrong && both.second_wrong);
 }
 

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/net/wire_codec.h"
+
 namespace bipedevo {
 namespace {
 
@@ -30,11 +32,11 @@ TEST(WorkerTable, ARepeatedHelloHandsBackWhatTheConnectionHeld) {
   const auto now = Clock::now();
   EXPECT_TRUE(table.join("a", "host:1:1", 4, now).empty());
   table.find("a")->leases = {3, 4};
-  table.find("a")->settings_sent = true;
+  table.find("a")->sent_settings("0123456789abcdef");
   const auto held = table.join("a", "host:1:1", 4, now);
   EXPECT_EQ(held, (std::set<std::uint64_t>{3, 4}));
   EXPECT_TRUE(table.find("a")->leases.empty());
-  EXPECT_FALSE(table.find("a")->settings_sent);  // the new connection needs the settings again
+  EXPECT_TRUE(table.find("a")->settings_sent.empty());  // the new connection needs the settings again
 }
 
 TEST(WorkerTable, RemovedWorkersLeaveTheHungryQueueAndReturnTheirLeases) {
@@ -66,15 +68,17 @@ TEST(WorkerTable, ExcludesAProcessAcrossItsReconnections) {
   EXPECT_FALSE(table.excluded("node7:1235:1"));
 }
 
-TEST(WorkerTable, ANewBatchForgetsLeasesAndMakesEveryoneHungry) {
+TEST(WorkerTable, NamesTheSettingsAWorkerStillKeeps) {
   WorkerTable table;
-  const auto now = Clock::now();
-  table.join("a", "host:1:1", 1, now);
-  table.find("a")->leases = {1};
-  ASSERT_EQ(table.pop_hungry(), "a");
-  table.start_batch();
-  EXPECT_EQ(table.in_flight(), 0u);
-  EXPECT_EQ(table.pop_hungry(), "a");
+  table.join("a", "host:1:1", 1, Clock::now());
+  WorkerTable::Worker& worker = *table.find("a");
+  for (std::size_t k = 0; k < wire::kSettingsKept; ++k) worker.sent_settings("s" + std::to_string(k));
+  EXPECT_TRUE(worker.has_settings("s0"));
+  worker.sent_settings("s0");  // sent again: newest
+  worker.sent_settings("new");  // the oldest (s1) is forgotten, as the worker forgets it
+  EXPECT_TRUE(worker.has_settings("s0"));
+  EXPECT_FALSE(worker.has_settings("s1"));
+  EXPECT_EQ(worker.settings_sent.size(), wire::kSettingsKept);
 }
 
 }  // namespace

@@ -1,0 +1,229 @@
+"""A client of bipedevo's evaluation service (bipedevo-master --serve).
+
+Any optimizer can score biped genomes on bipedevo's workers:
+
+    from bipedevo_client import Client
+    with Client("tcp://127.0.0.1:5557") as client:
+        fitnesses = client.evaluate(genomes, controller="decoupled", steps=2000)
+
+A genome is a sequence of floats in [-1, 1] (60 genes decoupled, 72 global, 76 contralateral,
+69 monolithic: docs/MODEL.md, "Genome"). Model settings are keyword arguments named as in the
+"model" section of config.json (e.g. friction_mu=0.5); the rest keep their defaults. The fitness
+of a genome is exactly what `bipedevo-worker --eval` computes for it, bit for bit.
+
+Runs with Debian's python3-zmq and python3-protobuf (/usr/bin/python3). The wire module is
+generated from proto/ at build time into build/python (or the folder $BIPEDEVO_PYTHON names).
+"""
+
+import json
+import math
+import os
+import sys
+import time
+from dataclasses import dataclass
+
+import zmq
+
+_HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.environ.get("BIPEDEVO_PYTHON", os.path.join(_HERE, "..", "build", "python")))
+try:
+    from bipedevo.v2 import bipedevo_pb2 as pb  # noqa: E402
+except ImportError as error:  # pragma: no cover - a setup problem, named
+    raise ImportError(
+        "bipedevo_client needs the generated wire module (build/python/bipedevo/v2/bipedevo_pb2.py): "
+        "build bipedevo first (bash tools/build.sh) or point $BIPEDEVO_PYTHON at it") from error
+
+PROTOCOL_VERSION = 2
+GENES = {"decoupled": 60, "global": 72, "contralateral": 76, "monolithic": 69}
+# Genomes per message (the master takes up to 50,000; smaller chunks pipeline better).
+CHUNK = 2048
+# Batches the master lets one client have in flight.
+MAX_IN_FLIGHT = 64
+
+
+class BipedevoError(Exception):
+    """Anything the service refused or could not do."""
+
+
+class MasterUnreachable(BipedevoError):
+    """No answer from the master within the timeout."""
+
+
+class BatchRefused(BipedevoError):
+    """The master refused a batch; the message says why (settings, genes, limits)."""
+
+
+@dataclass(frozen=True)
+class Result:
+    fitness: float  # sagittal distance walked, ul
+    steps: int  # steps simulated before the evaluation ended
+    stop: str  # completed, fell, twisted, running or unstable
+
+
+def check_genomes(genomes, controller):
+    """The genomes as lists of floats; ValueError naming the first bad one."""
+    if controller not in GENES:
+        raise ValueError(f"unknown controller {controller!r}: one of {', '.join(GENES)}")
+    length = GENES[controller]
+    out = []
+    for k, genome in enumerate(genomes):
+        genes = [float(g) for g in genome]
+        if len(genes) != length:
+            raise ValueError(f"genome {k} has {len(genes)} genes; a {controller} genome has {length}")
+        for i, g in enumerate(genes):
+            if not math.isfinite(g):
+                raise ValueError(f"genome {k}, gene {i} is not a finite number ({g})")
+            if not -1.0 <= g <= 1.0:
+                raise ValueError(f"genome {k}, gene {i} must be in [-1, 1], got {g}")
+        out.append(genes)
+    return out
+
+
+def _read_key(path):
+    with open(path, "rb") as f:
+        return f.readline().strip()
+
+
+class Client:
+    """One connection to the service. Not thread-safe: one Client per thread."""
+
+    def __init__(self, endpoint, timeout=30.0, heartbeat=1.0, curve_server_key=None, curve_public_key=None,
+                 curve_secret_key=None):
+        """timeout: seconds without any word from the master before MasterUnreachable (the master
+        answers heartbeats, so a long batch does not time out while the master is there).
+        CURVE: the master's public key file and this client's key pair (bipedevo-keygen)."""
+        self.endpoint = endpoint
+        self.timeout = float(timeout)
+        self.heartbeat = float(heartbeat)
+        self._curve = (curve_server_key, curve_public_key, curve_secret_key)
+        if any(self._curve) and not all(self._curve):
+            raise ValueError("CURVE needs curve_server_key, curve_public_key and curve_secret_key")
+        self._context = zmq.Context.instance()
+        self._socket = None
+        self._next_batch = 1
+        self.evaluations = 0  # genomes scored through this client
+        self.cache_hits = 0
+        self._connect()
+
+    def _connect(self):
+        socket = self._context.socket(zmq.DEALER)
+        socket.linger = 0
+        if all(self._curve):
+            server, public, secret = self._curve
+            socket.curve_serverkey = _read_key(server)
+            socket.curve_publickey = _read_key(public)
+            socket.curve_secretkey = _read_key(secret)
+        try:
+            socket.connect(self.endpoint)
+        except zmq.ZMQError as error:
+            socket.close()
+            raise BipedevoError(f"cannot connect to {self.endpoint!r}: {error}") from error
+        self._socket = socket
+
+    def close(self):
+        if self._socket is not None:
+            self._socket.close()
+            self._socket = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def _send(self, envelope):
+        envelope.protocol_version = PROTOCOL_VERSION
+        self._socket.send(envelope.SerializeToString())
+
+    def evaluate(self, genomes, controller="decoupled", steps=2000, **model):
+        """The fitness of each genome, in order."""
+        return [r.fitness for r in self.evaluate_results(genomes, controller, steps, **model)]
+
+    def evaluate_results(self, genomes, controller="decoupled", steps=2000, **model):
+        """A Result (fitness, steps, stop) for each genome, in order."""
+        genomes = check_genomes(genomes, controller)
+        if not genomes:
+            return []
+        if self._socket is None:
+            self._connect()
+        model_json = json.dumps(model) if model else ""
+        chunks = [genomes[k:k + CHUNK] for k in range(0, len(genomes), CHUNK)]
+        results = [None] * len(chunks)
+        waiting = {}  # batch id -> chunk index
+        sent = 0
+        try:
+            while sent < len(chunks) or waiting:
+                while sent < len(chunks) and len(waiting) < MAX_IN_FLIGHT:
+                    batch_id = self._next_batch
+                    self._next_batch += 1
+                    envelope = pb.Envelope()
+                    batch = envelope.client_batch
+                    batch.batch_id = batch_id
+                    batch.controller = controller
+                    batch.steps = int(steps)
+                    batch.model_json = model_json
+                    batch.genome_count = len(chunks[sent])
+                    for genome in chunks[sent]:
+                        batch.genes.extend(genome)
+                    self._send(envelope)
+                    waiting[batch_id] = sent
+                    sent += 1
+                reply = self._receive()
+                if reply is None:
+                    continue
+                index = waiting.pop(reply.batch_id, None)
+                if index is None:
+                    continue  # a reply to a batch given up earlier
+                if reply.error:
+                    raise BatchRefused(reply.error)
+                results[index] = [Result(f, s, stop) for f, s, stop in zip(reply.fitness, reply.steps, reply.stop)]
+                self.cache_hits += reply.cache_hits
+        except BaseException:
+            # Whatever stopped us (a refusal, Ctrl-C): the master need not finish the rest.
+            if waiting and self._socket is not None:
+                cancel = pb.Envelope()
+                cancel.client_cancel.batch_ids.extend(waiting)
+                try:
+                    self._send(cancel)
+                except zmq.ZMQError:
+                    pass
+            raise
+        out = [r for chunk in results for r in chunk]
+        self.evaluations += len(out)
+        return out
+
+    def _receive(self):
+        """The next client reply, or None after a heartbeat; MasterUnreachable after the timeout."""
+        deadline = time.monotonic() + self.timeout
+        while True:
+            now = time.monotonic()
+            if now >= deadline:
+                self.close()  # a fresh connection next time
+                raise MasterUnreachable(f"no answer from the master at {self.endpoint} within {self.timeout:g} s")
+            if self._socket.poll(int(1000 * min(self.heartbeat, deadline - now))):
+                envelope = pb.Envelope.FromString(self._socket.recv())
+                kind = envelope.WhichOneof("body")
+                if kind == "client_reply":
+                    return envelope.client_reply
+                if kind == "reject":
+                    raise BipedevoError(f"the master refused a message: {envelope.reject.reason}")
+                deadline = time.monotonic() + self.timeout  # a heartbeat: the master is there
+                continue
+            beat = pb.Envelope()
+            beat.heartbeat.worker_id = "client"
+            self._send(beat)
+
+    def ask_tell(self, ask, tell, evaluations, controller="decoupled", steps=2000, **model):
+        """Runs an ask/tell optimizer until `evaluations` genomes were scored.
+
+        ask() returns a list of genomes; tell(genomes, fitnesses) takes their fitnesses. Returns
+        the history: (evaluations so far, best fitness so far) after each generation."""
+        history, used, best = [], 0, -math.inf
+        while used < evaluations:
+            genomes = ask()
+            fitnesses = self.evaluate(genomes, controller, steps, **model)
+            tell(genomes, fitnesses)
+            used += len(genomes)
+            best = max(best, max(fitnesses))
+            history.append((used, best))
+        return history
