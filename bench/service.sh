@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# The evaluation service against the GA path, with the same workers (docs/PERFORMANCE.md,
+# "The evaluation service"):
+#  1. evaluations per second, full-length mix (early stops off, every evaluation 2000 steps):
+#     the paper's GA through the dispatcher vs a Python client sending batches of the same size
+#     (50 new genomes a generation), both with master + 2 worker processes over ipc;
+#  2. the client's overhead: the round trip of a one-genome one-step batch, and the per-genome
+#     cost of the whole path (Python encoding, the master, null-evaluation workers) in one batch.
+# Every ratio compares figures measured in this one run. Run it on an otherwise idle machine.
+# BENCH_QUICK=1: smaller workloads (a smoke run, not for the record).
+set -euo pipefail
+source "$(dirname "$0")/lib.sh"
+py=/usr/bin/python3
+client=$top/bench/service_client.py
+generations=$([ "$quick" = 1 ] && echo 3 || echo 9)
+reps=$([ "$quick" = 1 ] && echo 1 || echo 3)
+n=$(( 50 * (generations - 1) ))
+
+workers() {  # workers ENDPOINT N [flags]: N worker processes
+  local endpoint=$1 count=$2; shift 2
+  for _ in $(seq 1 "$count"); do "$worker" --connect "$endpoint" --log-level warn "$@" & pids+=($!); done
+}
+stop_all() { kill "${pids[@]}" 2>/dev/null || true; wait "${pids[@]}" 2>/dev/null || true; pids=(); }
+
+ga_rate() {  # the GA: generations 1.. (50 new genomes each), from timing.csv
+  rm -rf "$tmp/ga"
+  workers "ipc://$tmp/ga.ipc" 2
+  "$master" --population 100 --survivors 50 --crossover-pairs 12 --mutated-copies 26 --generations "$generations" \
+    --seed 1 --fall-height-fraction 0 --twist-limit-rad 3.14159 --airborne-steps-limit 2000 --fitness-cache false \
+    --bind "ipc://$tmp/ga.ipc" --min-workers 2 --status-bind "" --log-level warn --out "$tmp/ga" >/dev/null 2>&1
+  stop_all
+  awk -F, 'NR > 2 {s += $3; n += $2} END {printf "%.2f\n", n / s}' "$tmp/ga/timing.csv"
+}
+service() {  # service [master flags] -- CLIENT ARGS: a master --serve with 2 workers, one client run
+  local flags=()
+  while [ "$1" != -- ]; do flags+=("$1"); shift; done; shift
+  "$master" --serve --fitness-cache false --bind "ipc://$tmp/s.ipc" --client-bind "ipc://$tmp/c.ipc" --status-bind "" \
+    --log-level warn "${flags[@]}" >/dev/null 2>&1 & pids+=($!)
+  workers "ipc://$tmp/s.ipc" 2 "${wflags[@]}"
+  sleep 0.5
+  "$py" "$client" "ipc://$tmp/c.ipc" "$@" | awk '{print $2}'
+  stop_all
+}
+
+ga=(); svc=()
+for _ in $(seq 1 "$reps"); do  # interleaved repetitions; the table shows the medians
+  ga+=("$(ga_rate)")
+  wflags=(); svc+=("$(service -- full "$n" 50)")
+done
+wflags=(); roundtrip=$(service -- roundtrip 200)
+wflags=(--null-evaluation --window 32); bulk=$(service --allow-null-workers -- bulk 20000)
+"$py" - "${ga[*]}" "${svc[*]}" "$roundtrip" "$bulk" "$n" <<'PY'
+import statistics, sys
+ga = statistics.median(map(float, sys.argv[1].split()))
+svc = statistics.median(map(float, sys.argv[2].split()))
+print("| path (master + 2 worker processes, ipc) | evaluations/s | vs the GA path |")
+print("|---|---|---|")
+print(f"| the paper's GA (bipedevo-master) | {ga:.1f} | 1 |")
+print(f"| evaluation service, Python client, batches of 50 | {svc:.1f} | {svc / ga:.3f} |")
+print(f"\n(full-length mix: {sys.argv[5]} genomes, every evaluation 2000 steps; median of "
+      f"{len(sys.argv[1].split())} interleaved repetitions)\n")
+print("| client overhead | value |")
+print("|---|---|")
+print(f"| round trip of a one-genome, one-step batch (median of 200) | {float(sys.argv[3]):.2f} ms |")
+print(f"| whole path per genome, one batch of 20,000 (null-evaluation workers) | {float(sys.argv[4]):.1f} us |")
+PY
