@@ -3,10 +3,12 @@
 and the client's overhead per batch. Prints one "name value" line per figure.
 
     /usr/bin/python3 bench/service_client.py ENDPOINT MODE
-MODE: full GENOMES BATCH  (random genomes, early stops off: every evaluation 2000 steps)
+MODE: same CHECKPOINT BATCH  (the population of a GA checkpoint, in batches of BATCH genomes,
+                              early stops off: every evaluation 2000 steps)
       roundtrip N         (N one-genome, one-step batches: the round trip)
       bulk GENOMES        (one batch, null-evaluation workers: the per-genome cost of the path)
 """
+import json
 import os
 import random
 import statistics
@@ -26,13 +28,14 @@ def genomes(n):
 
 
 with Client(endpoint, timeout=120) as client:
-    if mode == "full":
-        n, size = int(sys.argv[3]), int(sys.argv[4])
-        batches = [genomes(size) for _ in range(n // size)]
+    if mode == "same":
+        with open(sys.argv[3]) as f:
+            population = [i["genes"] for i in json.loads(json.load(f)["body"])["population"]]
+        size = int(sys.argv[4])
         start = time.perf_counter()
-        for batch in batches:
-            client.evaluate(batch, "decoupled", 2000, **FULL_LENGTH)
-        print("rate", len(batches) * size / (time.perf_counter() - start))
+        for k in range(0, len(population), size):
+            client.evaluate(population[k:k + size], "decoupled", 2000, **FULL_LENGTH)
+        print("rate", len(population) / (time.perf_counter() - start))
     elif mode == "roundtrip":
         g = genomes(1)
         times = []

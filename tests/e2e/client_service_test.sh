@@ -32,3 +32,18 @@ grep -q "evaluation service stopping: [0-9]* batches served, [1-9][0-9]* refused
   || fail "no summary line"
 no_errors "$TMP/master.log"
 pass "master log: the worker lost with leases re-queued, the silent client's batches cancelled, a clean stop"
+
+# The README's ten lines are python/examples/ten_lines.py, and they run.
+/usr/bin/python3 - "$top/README.md" "$top/python/examples/ten_lines.py" <<'PY' || fail "README's example differs from ten_lines.py"
+import sys
+readme, example = (open(p).read() for p in sys.argv[1:])
+assert example.count("\n") == 10 and "```python\n" + example + "```" in readme
+PY
+"$MASTER" --serve --bind "ipc://$TMP/ten.ipc" --client-bind "ipc://$TMP/ten-clients.ipc" --status-bind "" \
+  >"$TMP/ten.log" 2>&1 &
+PIDS+=($!)
+start_worker t1 "ipc://$TMP/ten.ipc"
+(cd "$top" && timeout 120 /usr/bin/python3 python/examples/ten_lines.py "ipc://$TMP/ten-clients.ipc") >"$TMP/ten.out" \
+  || fail "the ten-line example"
+grep -qE "^best fitness [0-9.-]+ after 1001 evaluations$" "$TMP/ten.out" || fail "ten-line example: $(cat "$TMP/ten.out")"
+pass "the README's ten-line example is python/examples/ten_lines.py and runs: $(cat "$TMP/ten.out")"
