@@ -70,6 +70,7 @@ std::vector<wire::Request> MasterConnection::drain() {
     zmq::message_t message;
     if (!dealer_->recv(message, zmq::recv_flags::dontwait)) break;
     last_heard_ = Clock::now();
+    ever_heard_ = true;
     backoff_ms_ = config_.reconnect_min_ms;
     wire::Decoded decoded = wire::decode(message.to_string_view());
     if (!decoded.value) {
@@ -98,7 +99,13 @@ bool MasterConnection::keep_alive(Clock::time_point now, bool may_reconnect) {
     last_heartbeat_ = now;
   }
   if (now - last_heard_ <= std::chrono::milliseconds(config_.heartbeat_timeout_ms)) return false;
-  log::get()->warn("master silent for {} ms; reconnecting in {} ms", config_.heartbeat_timeout_ms, backoff_ms_);
+  if (ever_heard_) {
+    log::get()->warn("master silent for {} ms; reconnecting in {} ms", config_.heartbeat_timeout_ms, backoff_ms_);
+  } else {
+    log::get()->warn("no answer from a master at {} yet: is it running, and can this host reach that address and "
+                     "port? retrying in {} ms",
+                     config_.connect, backoff_ms_);
+  }
   dealer_.reset();
   reconnect_at_ = now + std::chrono::milliseconds(backoff_ms_);
   backoff_ms_ = std::min(2 * backoff_ms_, config_.reconnect_max_ms);

@@ -51,6 +51,7 @@ class MasterConnection {
   Clock::time_point reconnect_at_{};
   Clock::time_point last_heard_{};
   Clock::time_point last_heartbeat_{};
+  bool ever_heard_ = false;  // from any master, since this process started
   log::Throttle throttle_;
 };
 

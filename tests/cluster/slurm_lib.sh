@@ -19,7 +19,7 @@ slurm_start() {
   chown munge:munge /run/munge /var/log/munge /var/lib/munge
   [ -f /etc/munge/munge.key ] || { dd if=/dev/urandom of=/etc/munge/munge.key bs=1024 count=1 2>/dev/null;
                                    chown munge:munge /etc/munge/munge.key; chmod 400 /etc/munge/munge.key; }
-  if ! pgrep -x munged >/dev/null; then
+  if ! munge -n </dev/null >/dev/null 2>&1; then  # no munged answering (a zombie one does not count)
     runuser -u munge -- /usr/sbin/munged
     SLURM_STARTED_MUNGE=1
   fi

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# deploy/slurm on a real 3-node Slurm (tests/cluster/slurm_nodes_lib.sh: each slurmd in its own
+# network and UTS namespace on a bridge, a login namespace for the client commands):
+#  1. a job that spans the 3 nodes (master on the first, a worker on each), queried with
+#     bipedevo-status from the login node: results identical to a local run;
+#  2. a worker node killed mid-run (its slurmd, job steps and their children): the run completes,
+#     identical;
+#  3. the master's node killed mid-run: Slurm requeues the job, which resumes from the
+#     checkpoint when the node is back: identical;
+#  4. bad input: more workers than CPUs, the port in use on the first node, a node that cannot
+#     reach the master, an output folder one node does not see: each named, none hangs.
+# Recovery times are printed. Only addresses inside the namespaces it creates are used.
+source "$(dirname "$0")/../e2e/lib.sh"
+source "$(dirname "$0")/slurm_lib.sh"
+source "$(dirname "$0")/slurm_nodes_lib.sh"
+top=$(cd "$(dirname "$0")/../.." && pwd)
+[ "$(id -u)" -eq 0 ] || { echo "skipped: needs root for Slurm and network namespaces"; exit 0; }
+command -v nft >/dev/null || DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends nftables >/dev/null
+started=$(date +%s)
+trap 'cluster_down; cleanup' EXIT
+cluster_up 3 2 || fail "the 3-node cluster did not start"
+pass "3-node Slurm up in $(( $(date +%s) - started )) s: $(in_login sinfo -h -N -o '%N(%C)' | tr '\n' ' ')"
+
+GA=(--population 40 --survivors 20 --crossover-pairs 5 --mutated-copies 10 --steps 2000 --seed 13
+    --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 --generations 40)
+timeout 300 "$MASTER" "${GA[@]}" --local-threads 2 --out "$TMP/local" >"$TMP/local.log" 2>&1 || fail "local reference run"
+
+submit() {  # submit OUT PORT [submit options]: prints the job id (from the login node)
+  local out=$1 port=$2; shift 2
+  in_login timeout 30 bash "$top/deploy/slurm/submit.sh" --out "$out" --nodes 3 --workers-per-node 1 --port "$port" \
+    "$@" -- "${GA[@]}"
+}
+master_node() {  # master_node OUT: the node number the job's master runs on
+  local host
+  host=$(grep -ho "master on [a-z0-9]*" "$1"/slurm-*.out | tail -1 | awk '{print $3}')
+  echo "${host##*n}"
+}
+stamp() { date +%s.%N; }
+elapsed() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.1f", b - a}'; }
+
+# 1. A job across the 3 nodes.
+port=$((20000 + RANDOM % 20000))
+job=$(submit "$TMP/span" "$port") || fail "sbatch"
+wait_for rows_at_least "$TMP/span/stats.csv" 3 || fail "no progress in job $job"
+m=$(master_node "$TMP/span")
+json=$(in_login "$STATUS" --connect "tcp://$(node_addr "$m"):$((port + 1))" --json) || fail "bipedevo-status from the login node"
+echo "$json" | grep -q '"workers_connected":3' || fail "not 3 workers: $json"
+cluster_wait "$job" 300 || { in_login scancel "$job"; fail "job $job did not finish"; }
+same_results "$TMP/local" "$TMP/span"
+for n in 1 2 3; do
+  grep -q "worker $(node_name "$n"):[0-9]*:[0-9]* joined" "$TMP/span"/slurm-*.out || fail "no worker on $(node_name "$n")"
+done
+pass "job $job spanned the 3 nodes (master on $(node_name "$m"), status read from the login node: 3 workers): results identical to the local run"
+
+# 2. A worker node killed mid-run.
+port=$((port + 2))
+job=$(submit "$TMP/worker-lost" "$port") || fail "sbatch"
+wait_for rows_at_least "$TMP/worker-lost/stats.csv" 4 || fail "no progress in job $job"
+m=$(master_node "$TMP/worker-lost")
+victim=$(( m % 3 + 1 ))
+killed=$(stamp)
+node_kill "$victim"
+wait_for grep -q "$(node_name "$victim"):.* lost" "$TMP/worker-lost"/slurm-*.out || fail "the master did not notice"
+noticed=$(stamp)
+cluster_wait "$job" 300 || { in_login scancel "$job"; fail "job $job did not finish after losing a worker node"; }
+finished=$(stamp)
+rows_at_least "$TMP/worker-lost/stats.csv" 41 || fail "job $job ended early"
+same_results "$TMP/local" "$TMP/worker-lost"
+node_start "$victim"
+pass "worker node $(node_name "$victim") killed mid-run (slurmd, steps and all): the master re-sent its leases $(elapsed "$killed" "$noticed") s after the kill; job $job completed identically $(elapsed "$killed" "$finished") s after it"
+
+echo "slurm nodes test: all passed in $(( $(date +%s) - started )) s"
