@@ -69,4 +69,32 @@ same_results "$TMP/local" "$TMP/worker-lost"
 node_start "$victim"
 pass "worker node $(node_name "$victim") killed mid-run (slurmd, steps and all): the master re-sent its leases $(elapsed "$killed" "$noticed") s after the kill; job $job completed identically $(elapsed "$killed" "$finished") s after it"
 
+# 3. The master's node killed mid-run. With --no-kill (so that a worker node's loss does not end
+#    the job) Slurm keeps the job but loses its batch step; the documented procedure (README, "On
+#    a cluster") requeues it: scontrol requeue, and StartTime=now to skip Slurm's requeue delay.
+#    It starts again when the node is back and resumes from the checkpoint.
+port=$((port + 2))
+job=$(submit "$TMP/master-lost" "$port") || fail "sbatch"
+wait_for rows_at_least "$TMP/master-lost/stats.csv" 6 || fail "no progress in job $job"
+m=$(master_node "$TMP/master-lost")
+killed=$(stamp)
+node_kill "$m"
+done_before=$(( $(wc -l < "$TMP/master-lost/stats.csv") - 1 ))
+for _ in $(seq 1 300); do
+  case $(node_state "$m") in down*) break ;; esac
+  sleep 0.2
+done
+case $(node_state "$m") in down*) ;; *) fail "slurmctld never took $(node_name "$m") for down: $(node_state "$m")" ;; esac
+down=$(stamp)
+in_login scontrol requeue "$job" || fail "scontrol requeue $job"
+in_login scontrol update JobId="$job" StartTime=now || fail "scontrol update $job StartTime=now"
+node_start "$m"
+wait_for grep -q "resuming the run" "$TMP/master-lost"/slurm-*.out || fail "job $job was not requeued and resumed"
+resumed=$(stamp)
+cluster_wait "$job" 300 || { in_login scancel "$job"; fail "requeued job $job did not finish"; }
+finished=$(stamp)
+grep -q "restart 1" "$TMP/master-lost"/slurm-*.out || fail "job $job did not restart as a requeue"
+same_results "$TMP/local" "$TMP/master-lost"
+pass "the master's node $(node_name "$m") killed after $done_before generations: down in Slurm $(elapsed "$killed" "$down") s later (SlurmdTimeout 10 s); requeued, node back, job $job resuming $(elapsed "$killed" "$resumed") s after the kill, finished identically $(elapsed "$killed" "$finished") s after it"
+
 echo "slurm nodes test: all passed in $(( $(date +%s) - started )) s"
