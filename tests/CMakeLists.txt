@@ -63,10 +63,12 @@ bipedevo_script_test(client_service_e2e e2e/client_service_test.sh e2e 300)
 bipedevo_script_test(replay_browser browser/replay_test.sh e2e 600)
 bipedevo_script_test(dashboard_browser browser/dashboard_test.sh e2e 600)
 
-# Cluster: a real single-node Slurm, a multi-host run in network namespaces (root), and the
+# Cluster: a real single-node Slurm, a real 3-node Slurm in namespaces, a multi-host run in
+# network namespaces (root), and the
 # Kubernetes manifests validated offline.
 bipedevo_script_test(slurm_cluster cluster/slurm_test.sh cluster 600 RUN_SERIAL TRUE)
 bipedevo_script_test(multihost_netns cluster/multihost_test.sh cluster 600 RUN_SERIAL TRUE)
+bipedevo_script_test(slurm_nodes cluster/slurm_nodes_test.sh cluster 900 RUN_SERIAL TRUE)
 add_test(NAME k8s_manifests COMMAND bash ${PROJECT_SOURCE_DIR}/deploy/k8s/validate.sh)
 set_tests_properties(k8s_manifests PROPERTIES LABELS cluster TIMEOUT 600)
 

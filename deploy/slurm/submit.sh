@@ -23,6 +23,13 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$out" ] || { echo "submit.sh: --out DIR is required (a folder every node can write)" >&2; exit 2; }
+# Workers x threads per node against the CPUs a node of the partition has (sbatch's own refusal
+# does not say which).
+cpus=$(sinfo -h ${partition:+-p "$partition"} -o '%c' 2>/dev/null | tr -d '+' | sort -n | tail -1)
+if [ -n "$cpus" ] && [ $((per_node * threads)) -gt "$cpus" ]; then
+  echo "submit.sh: $per_node workers x $threads threads per node need $((per_node * threads)) CPUs per node; the nodes here have at most $cpus" >&2
+  exit 2
+fi
 mkdir -p "$out"
 out=$(cd "$out" && pwd)
 args=(--parsable --nodes "$nodes" --ntasks $((nodes * per_node)) --cpus-per-task "$threads"

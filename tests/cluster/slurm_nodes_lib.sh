@@ -10,7 +10,8 @@
 #   in_login CMD...         run a command on the login node (SLURM_CONF set)
 #   on_node N CMD...        run a command in node N's network namespace
 #   node_kill N             SIGKILL everything in node N (its slurmd, job steps, their children)
-#   node_start N            start node N's slurmd again
+#   node_start N [DIR]      start node N's slurmd again (with DIR: a private, empty DIR there)
+#   node_wait_idle N        until node N is idle
 #   cluster_down
 
 CLUSTER_PREFIX=${CLUSTER_PREFIX:-bs$$}
@@ -33,10 +34,17 @@ _attach() {  # _attach NS ADDRESS: a veth from the bridge into NS, with ADDRESS
   ip -n "$ns" link set eth0 up
 }
 
-_slurmd() {  # _slurmd N: node N's slurmd, in its namespaces, daemonized
+_slurmd() {  # _slurmd N [DIR]: node N's slurmd, in its namespaces, daemonized; with DIR, the node
+             # has a mount namespace of its own where DIR is an empty tmpfs (it does not see the
+             # files there that the other nodes see)
   local name; name=$(node_name "$1")
-  nsenter --net="/var/run/netns/$(_ns "n$1")" unshare --uts \
-    sh -c "hostname $name && exec /usr/sbin/slurmd -f $CLUSTER_DIR/slurm.conf -N $name"
+  if [ -n "${2:-}" ]; then
+    nsenter --net="/var/run/netns/$(_ns "n$1")" unshare --uts --mount --propagation private \
+      sh -c "mount -t tmpfs tmpfs $2 && hostname $name && exec /usr/sbin/slurmd -f $CLUSTER_DIR/slurm.conf -N $name"
+  else
+    nsenter --net="/var/run/netns/$(_ns "n$1")" unshare --uts \
+      sh -c "hostname $name && exec /usr/sbin/slurmd -f $CLUSTER_DIR/slurm.conf -N $name"
+  fi
 }
 
 cluster_up() {
@@ -115,7 +123,16 @@ node_kill() {
   [ -n "$pids" ] && kill -9 $pids 2>/dev/null || true
 }
 
-node_start() { _slurmd "$1"; }
+node_start() { _slurmd "$1" "${2:-}"; }  # node_start N [DIR]: see _slurmd
+
+# node_wait_idle N: until slurmctld has node N idle again (60 s)
+node_wait_idle() {
+  for _ in $(seq 1 300); do
+    [ "$(node_state "$1")" = idle ] && return 0
+    sleep 0.2
+  done
+  return 1
+}
 
 # node_state N: its state as slurmctld sees it (idle, allocated, down*, ...)
 node_state() { in_login sinfo -h -n "$(node_name "$1")" -o '%T' 2>/dev/null; }

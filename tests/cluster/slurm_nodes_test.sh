@@ -97,4 +97,40 @@ grep -q "restart 1" "$TMP/master-lost"/slurm-*.out || fail "job $job did not res
 same_results "$TMP/local" "$TMP/master-lost"
 pass "the master's node $(node_name "$m") killed after $done_before generations: down in Slurm $(elapsed "$killed" "$down") s later (SlurmdTimeout 10 s); requeued, node back, job $job resuming $(elapsed "$killed" "$resumed") s after the kill, finished identically $(elapsed "$killed" "$finished") s after it"
 
+# 4. Bad input: each named, none hangs.
+node_wait_idle "$m" || fail "$(node_name "$m") did not come back"
+out=$(in_login timeout 30 bash "$top/deploy/slurm/submit.sh" --out "$TMP/big" --nodes 3 --workers-per-node 3 \
+  -- "${GA[@]}" 2>&1) && fail "3 workers per 2-CPU node were accepted"
+echo "$out" | grep -q "3 workers x 1 threads per node need 3 CPUs per node; the nodes here have at most 2" \
+  || fail "more workers than CPUs: $out"
+busy=$((port + 10))
+on_node 1 /usr/bin/python3 -c "import socket, time; s = socket.socket(); s.bind(('0.0.0.0', $busy)); s.listen(); time.sleep(120)" &
+PIDS+=($!); squatter=$!
+wait_for on_node 1 bash -c "exec 3<>/dev/tcp/$(node_addr 1)/$busy" || fail "the squatter did not listen"
+job=$(submit "$TMP/busy" "$busy") || fail "sbatch"
+cluster_wait "$job" 60 || { in_login scancel "$job"; fail "job $job hung with its port in use"; }
+grep -q "cannot bind worker endpoint tcp://\*:$busy: Address already in use" "$TMP/busy"/slurm-*.out \
+  || fail "port in use not named: $(tail -3 "$TMP/busy"/slurm-*.out)"
+kill "$squatter"
+mkdir -p "$TMP/private"
+node_kill 3; node_start 3 "$TMP/private"; node_wait_idle 3 || fail "node 3 did not come back with its private folder"
+job=$(submit "$TMP/private/run" "$((port + 12))") || fail "sbatch"
+cluster_wait "$job" 60 || { in_login scancel "$job"; fail "job $job hung with an unshared output folder"; }
+grep -q "the output folder $TMP/private/run is not shared with every node: not visible on $(node_name 3)" \
+  "$TMP/private/run"/slurm-*.out || fail "unshared folder not named: $(cat "$TMP/private/run"/slurm-*.out)"
+node_kill 3; node_start 3; node_wait_idle 3 || fail "node 3 did not come back"
+port=$((port + 14))
+on_node 3 nft -f - <<NFT
+table inet bdvcut {
+  chain output { type filter hook output priority 0; ip daddr $CLUSTER_NET.0/24 tcp dport $port drop; }
+}
+NFT
+job=$(submit "$TMP/cut" "$port") || fail "sbatch"
+cluster_wait "$job" 300 || { in_login scancel "$job"; fail "job $job did not finish with a node cut off"; }
+on_node 3 nft delete table inet bdvcut
+grep -q "no answer from a master at tcp://[0-9.]*:$port yet: is it running, and can this host reach that address" \
+  "$TMP/cut"/slurm-*.out || fail "the cut-off node did not say so"
+same_results "$TMP/local" "$TMP/cut"
+pass "bad input named: more workers than CPUs (by submit.sh), the port in use on the first node, an output folder node 3 does not see (jobs ended at once); a node that cannot reach the master says so, the run completes identically without it"
+
 echo "slurm nodes test: all passed in $(( $(date +%s) - started )) s"
