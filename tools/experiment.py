@@ -8,11 +8,20 @@ its checkpoint).
     /usr/bin/python3 tools/experiment.py [--runs 6] [--controllers decoupled,global,contralateral,monolithic]
         [--out runs/experiment] [--docs docs/reproduction] [--report docs/REPRODUCTION.md]
         [--reeval-steps 5000] [--workers N] [-- bipedevo-master flags, e.g. --time-step-s 0.01]
+
+On a Slurm cluster, --slurm submits the same experiment and returns: each run is a job
+(deploy/slurm/submit.sh; --nodes, --workers-per-node, --threads, --partition, --time per run),
+and the re-evaluation, analysis, figures and report are one more job that depends on them all
+(--dependency=afterok). --out (and --docs, --report) must be on a folder every node sees. Run
+the same command again after an interruption (a job cancelled, a node lost): finished runs are
+kept, the others are submitted again and resume from their checkpoints, and a new report job
+replaces the old one. OUT/slurm-jobs.json records the jobs.
 """
 import argparse
 import csv
 import json
 import os
+import shlex
 import shutil
 import statistics
 import subprocess
@@ -65,6 +74,63 @@ def evolve(out, controller, seed, workers, master_flags):
         command += ["--workers", str(workers)]
     subprocess.run(command + ["--"] + master_flags, check=True)
     return folder
+
+
+def slurm_submit(args, master_flags):
+    """Submits every unfinished run as a job and the analysis as a job depending on them all."""
+    os.makedirs(args.out, exist_ok=True)
+    record_path = os.path.join(args.out, "slurm-jobs.json")
+    record = {"runs": {}, "report": None}
+    if os.path.exists(record_path):
+        with open(record_path) as f:
+            record = json.load(f)
+    queued = set(subprocess.run(["squeue", "-h", "-o", "%i"], check=True, capture_output=True,
+                                text=True).stdout.split())
+    if record.get("report") in queued:
+        subprocess.run(["scancel", record["report"]], check=True)
+        say(f"cancelled the previous report job {record['report']} (a new one follows)")
+    runs = []
+    for controller in args.controllers:
+        for seed in range(1, args.runs + 1):
+            folder = run_folder(args.out, controller, seed)
+            name = f"{controller}-seed{seed}"
+            if os.path.exists(os.path.join(folder, "best.json")):
+                say(f"{name}: done already")
+                continue
+            if record["runs"].get(name) in queued:
+                say(f"{name}: job {record['runs'][name]} is still queued or running")
+                runs.append(record["runs"][name])
+                continue
+            command = ["bash", os.path.join(TOP, "deploy", "slurm", "submit.sh"), "--out", folder,
+                       "--nodes", str(args.nodes), "--workers-per-node", str(args.workers_per_node),
+                       "--threads", str(args.threads),
+                       "--port", str(args.port + 2 * (args.controllers.index(controller) * args.runs + seed - 1))]
+            if args.partition:
+                command += ["--partition", args.partition]
+            if args.time:
+                command += ["--time", args.time]
+            command += ["--", "--controller", controller, "--seed", str(seed)] + master_flags
+            job = subprocess.run(command, check=True, capture_output=True, text=True).stdout.strip().split(";")[0]
+            record["runs"][name] = job
+            runs.append(job)
+            say(f"{name}: job {job}{' (resumes its checkpoint)' if os.path.exists(os.path.join(folder, 'checkpoint.json')) else ''}")
+    analyse = [sys.executable, os.path.abspath(__file__), "--analyse-only", "--runs", str(args.runs), "--controllers",
+               ",".join(args.controllers), "--out", os.path.abspath(args.out), "--docs", os.path.abspath(args.docs),
+               "--report", os.path.abspath(args.report), "--reeval-steps", str(args.reeval_steps), "--"] + master_flags
+    sbatch = ["sbatch", "--parsable", "--job-name=bipedevo-report", "--ntasks=1", "--chdir", TOP,
+              "--output", os.path.join(os.path.abspath(args.out), "report-%j.out")]
+    if runs:
+        sbatch.append("--dependency=afterok:" + ":".join(runs))
+    if args.partition:
+        sbatch += ["--partition", args.partition]
+    report_job = subprocess.run(sbatch + ["--wrap", shlex.join(analyse)], check=True,
+                                capture_output=True, text=True).stdout.strip().split(";")[0]
+    record["report"] = report_job
+    with open(record_path, "w") as f:
+        json.dump(record, f, indent=1)
+    say(f"report: job {report_job}{', after ' + ', '.join(runs) if runs else ''}; output in {args.out}")
+    print(report_job)
+    return 0
 
 
 def reevaluate(folder, steps):
@@ -292,6 +358,15 @@ def main():
     parser.add_argument("--report", default=os.path.join(TOP, "docs", "REPRODUCTION.md"))
     parser.add_argument("--reeval-steps", type=int, default=5000)
     parser.add_argument("--workers", type=int, default=0)
+    parser.add_argument("--slurm", action="store_true", help="submit to Slurm and return (see above)")
+    parser.add_argument("--nodes", type=int, default=1, help="with --slurm: nodes per run")
+    parser.add_argument("--workers-per-node", type=int, default=1, help="with --slurm: worker processes per node")
+    parser.add_argument("--threads", type=int, default=os.cpu_count(), help="with --slurm: threads per worker")
+    parser.add_argument("--partition", default="", help="with --slurm: the partition")
+    parser.add_argument("--time", default="", help="with --slurm: each run's time limit (HH:MM:SS)")
+    parser.add_argument("--port", type=int, default=5555, help="with --slurm: first master port (runs use the next ones)")
+    parser.add_argument("--analyse-only", action="store_true",
+                        help="only re-evaluate, analyse and report (every run must be done)")
     argv = sys.argv[1:]
     master_flags = []
     if "--" in argv:
@@ -305,10 +380,17 @@ def main():
     if args.runs < 1:
         parser.error(f"--runs must be at least 1, got {args.runs}")
     started = time.monotonic()
-    subprocess.run(["bash", os.path.join(TOP, "tools", "build.sh")], check=True, stdout=subprocess.DEVNULL)
+    if not args.analyse_only:
+        subprocess.run(["bash", os.path.join(TOP, "tools", "build.sh")], check=True, stdout=subprocess.DEVNULL)
+    if args.slurm:
+        return slurm_submit(args, master_flags)
     for controller in args.controllers:
         for seed in range(1, args.runs + 1):
-            evolve(args.out, controller, seed, args.workers, master_flags)
+            if args.analyse_only:
+                if not os.path.exists(os.path.join(run_folder(args.out, controller, seed), "best.json")):
+                    parser.error(f"--analyse-only: {controller} seed {seed} is not done ({run_folder(args.out, controller, seed)})")
+            else:
+                evolve(args.out, controller, seed, args.workers, master_flags)
     say("re-evaluating, analysing, drawing")
     data = summarise(args.out, args.controllers, args.runs, args.reeval_steps, args.docs)
     wall = time.monotonic() - started

@@ -133,4 +133,35 @@ grep -q "no answer from a master at tcp://[0-9.]*:$port yet: is it running, and 
 same_results "$TMP/local" "$TMP/cut"
 pass "bad input named: more workers than CPUs (by submit.sh), the port in use on the first node, an output folder node 3 does not see (jobs ended at once); a node that cannot reach the master says so, the run completes identically without it"
 
+# 5. The paper's experiment (a short version) as one submission: 2 controllers x 2 seeds, each run
+#    a job, the report a job after them all. One run cancelled mid-run; the same command again
+#    resumes it, keeps the finished ones and replaces the report job.
+EXP=(--runs 2 --controllers decoupled,global --out "$TMP/exp/runs" --docs "$TMP/exp/docs" --report "$TMP/exp/REPRODUCTION.md"
+     --reeval-steps 600 --slurm --nodes 1 --workers-per-node 2 --threads 1 --port $((port + 20)) --
+     --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 40 --steps 300)
+exp_started=$(date +%s)
+in_login /usr/bin/python3 "$top/tools/experiment.py" "${EXP[@]}" >"$TMP/exp1.log" 2>&1 || { cat "$TMP/exp1.log"; fail "experiment.py --slurm"; }
+victim_job=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['runs']['global-seed2'])" "$TMP/exp/runs/slurm-jobs.json")
+first_report=$(tail -1 "$TMP/exp1.log")
+wait_for rows_at_least "$TMP/exp/runs/global-seed2/stats.csv" 4 || fail "global seed 2 made no progress"
+in_login scancel "$victim_job"
+cluster_wait "$victim_job" 60 || fail "cancelled run job $victim_job stayed"
+rows_at_least "$TMP/exp/runs/global-seed2/stats.csv" 41 && fail "global seed 2 finished before it was cancelled"
+for name in decoupled-seed1 decoupled-seed2 global-seed1; do
+  wait_for test -f "$TMP/exp/runs/$name/best.json" || fail "$name did not finish"
+done
+in_login /usr/bin/python3 "$top/tools/experiment.py" "${EXP[@]}" >"$TMP/exp2.log" 2>&1 || { cat "$TMP/exp2.log"; fail "experiment.py --slurm again"; }
+[ "$(grep -c "done already" "$TMP/exp2.log")" -eq 3 ] || fail "finished runs resubmitted: $(cat "$TMP/exp2.log")"
+grep -q "global-seed2: job [0-9]* (resumes its checkpoint)" "$TMP/exp2.log" || fail "the cancelled run was not resubmitted"
+grep -q "cancelled the previous report job $first_report" "$TMP/exp2.log" || fail "the stale report job stayed"
+report_job=$(tail -1 "$TMP/exp2.log")
+cluster_wait "$report_job" 600 || { in_login scancel "$report_job"; fail "report job $report_job did not finish"; }
+[ -s "$TMP/exp/REPRODUCTION.md" ] || fail "no report: $(tail -5 "$TMP/exp/runs"/report-*.out)"
+[ "$(grep -cE '^\| (decoupled|global) \| \[' "$TMP/exp/REPRODUCTION.md")" -eq 4 ] || fail "the report should list 4 runs"
+grep -q "resuming the run" "$TMP/exp/runs/global-seed2"/slurm-*.out || fail "global seed 2 did not resume"
+timeout 300 "$MASTER" --controller global --seed 2 --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 \
+  --generations 40 --steps 300 --local-threads 2 --out "$TMP/exp-local" >/dev/null 2>&1 || fail "local global seed 2"
+same_results "$TMP/exp-local" "$TMP/exp/runs/global-seed2"
+pass "the experiment as one submission (4 run jobs + a report job afterok), one run cancelled and the command run again: 3 kept, 1 resumed (identical to an uninterrupted run), report made, in $(( $(date +%s) - exp_started )) s"
+
 echo "slurm nodes test: all passed in $(( $(date +%s) - started )) s"
