@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs everything bipedevo needs on a fresh Debian 12 machine. Idempotent:
 # packages already present are skipped, so a second run costs ~1 s.
+#   tools/install-deps.sh           everything: build, tests, figures, browser, cluster tests
+#   tools/install-deps.sh --image   only what building the container image's programs needs
 set -euo pipefail
 
 # The design card's libraries, the build tools, and the few extras named in README.md:
@@ -17,6 +19,10 @@ packages=(
   python3-matplotlib python3-numpy python3-zmq python3-protobuf python3-deap
   chromium ffmpeg prometheus prometheus-cpp-dev libcpp-httplib-dev
 )
+if [ "${1:-}" = --image ]; then
+  packages=(build-essential cmake pkg-config libode-dev libeigen3-dev cppzmq-dev libzmq3-dev libprotobuf-dev
+            protobuf-compiler libspdlog-dev libcli11-dev nlohmann-json3-dev prometheus-cpp-dev libcpp-httplib-dev)
+fi
 # Node.js and npm build the viewer (viewer/, npm ci from package-lock.json); the machine's own
 # are used when present, Debian's otherwise.
 command -v npm >/dev/null 2>&1 || packages+=(nodejs npm)

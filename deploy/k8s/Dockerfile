@@ -1,17 +1,23 @@
 # bipedevo image: build stage on Debian 12 with the project's own installer, slim runtime stage.
-#   docker build -f deploy/k8s/Dockerfile -t bipedevo:0.1.0 .
+#   podman build --pull=never -f deploy/k8s/Dockerfile -t bipedevo:0.1.0 .   (or docker build)
+# Built with the same build type as tools/build.sh, so that the image's evaluations equal a local
+# build's bit for bit (tests/cluster/container_test.sh checks it).
 FROM debian:bookworm AS build
 WORKDIR /src
 COPY . .
-RUN bash tools/install-deps.sh \
- && cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DBIPEDEVO_BUILD_TESTS=OFF -DBIPEDEVO_BUILD_BENCH=OFF \
- && cmake --build /build -j"$(nproc)" --target bipedevo-master bipedevo-worker bipedevo-worker-serve bipedevo-status
+RUN bash tools/install-deps.sh --image \
+ && npm ci --no-audit --no-fund --loglevel=error \
+ && cmake -S . -B /build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBIPEDEVO_BUILD_TESTS=OFF -DBIPEDEVO_BUILD_BENCH=OFF \
+ && cmake --build /build -j"$(nproc)" --target bipedevo-master bipedevo-worker bipedevo-worker-serve bipedevo-status \
+ && mkdir /out && cp /build/master/bipedevo-master /build/worker/bipedevo-worker /build/worker/bipedevo-worker-serve \
+      /build/tools/bipedevo-status /out/ && strip /out/*
 
 FROM debian:bookworm-slim
 RUN apt-get update \
  && apt-get install -y --no-install-recommends libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 \
+      libprometheus-cpp-core1.0 libprometheus-cpp-pull1.0 \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 bipedevo
-COPY --from=build /build/master/bipedevo-master /build/worker/bipedevo-worker /build/worker/bipedevo-worker-serve /build/tools/bipedevo-status /usr/local/bin/
+COPY --from=build /out/ /usr/local/bin/
 USER 10001
 ENTRYPOINT ["/usr/local/bin/bipedevo-worker"]

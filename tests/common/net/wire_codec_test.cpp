@@ -112,6 +112,37 @@ TEST(WireCodec, RoundTripsTheDashboardsQuestionsAndAnswers) {
   EXPECT_EQ(p.generation_best_json, reply.generation_best_json);
 }
 
+TEST(WireCodec, RoundTripsTheEvaluationServiceMessages) {
+  const ClientBatch batch{.batch_id = 9, .controller = "decoupled", .steps = 1500, .model_json = R"({"friction_mu":0.5})",
+                          .genome_count = 2, .genes = std::vector<double>(120, 0.25)};
+  const Decoded a = decode(encode(batch), kMaxClientMessageBytes);
+  ASSERT_TRUE(a.value.has_value()) << a.error;
+  const auto& b = std::get<ClientBatch>(*a.value);
+  EXPECT_EQ(b.batch_id, 9u);
+  EXPECT_EQ(b.genome_count, 2u);
+  EXPECT_EQ(b.genes, batch.genes);
+  EXPECT_EQ(b.model_json, batch.model_json);
+  const ClientReply reply{.batch_id = 9, .fitness = {1.5, -0.25}, .steps = {2000, 17}, .stop = {"completed", "fell"},
+                          .cache_hits = 1};
+  const Decoded r = decode(encode(reply), kMaxClientMessageBytes);
+  ASSERT_TRUE(r.value.has_value()) << r.error;
+  EXPECT_EQ(std::get<ClientReply>(*r.value).fitness, reply.fitness);
+  EXPECT_EQ(std::get<ClientReply>(*r.value).stop, reply.stop);
+  const Decoded c = decode(encode(ClientCancel{{3, 4}}));
+  ASSERT_TRUE(c.value.has_value()) << c.error;
+  EXPECT_EQ(std::get<ClientCancel>(*c.value).batch_ids, (std::vector<std::uint64_t>{3, 4}));
+}
+
+TEST(WireCodec, AClientBatchOverTheWorkerLimitNeedsTheClientLimit) {
+  const ClientBatch batch{.batch_id = 1, .controller = "decoupled", .steps = 100, .genome_count = 200,
+                          .genes = std::vector<double>(200 * 60, 0.5)};
+  const std::string bytes = encode(batch);
+  EXPECT_THAT(decode(bytes).error, HasSubstr("oversized message"));
+  EXPECT_TRUE(decode(bytes, kMaxClientMessageBytes).value.has_value());
+  ClientReply uneven{.batch_id = 1, .fitness = {1.0}, .steps = {}, .stop = {"fell"}};
+  EXPECT_THAT(decode(encode(uneven)).error, HasSubstr("differ in length"));
+}
+
 TEST(WireCodec, AFullHistoryReplyStaysUnderTheMessageLimit) {
   ProgressReply reply;
   for (std::uint32_t g = 0; g < kMaxHistoryRows; ++g) {

@@ -203,5 +203,28 @@ TEST(Biped, WaistNoiseStaysWithinItsForceAndAveragesOut) {
   EXPECT_LT(std::abs(sum / (2 * steps)), 0.1);
 }
 
+TEST(EvaluationSettings, APeersSettingsAreValidatedAndNamed) {
+  const EvaluationSettings s = evaluation_settings("global", 1200, parse_model_json(R"({"friction_mu": 0.5})"));
+  EXPECT_EQ(s.controller, Controller::kGlobal);
+  EXPECT_EQ(s.steps, 1200);
+  EXPECT_EQ(s.model.friction_mu, 0.5);
+  EXPECT_EQ(parse_model_json("").time_step_s, ModelConfig{}.time_step_s);  // empty: the defaults
+  const auto why = [](auto&& f) {
+    try {
+      f();
+    } catch (const std::invalid_argument& error) {
+      return std::string(error.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(why([] { (void)evaluation_settings("quadruped", 10, {}); }).find("quadruped"), std::string::npos);
+  EXPECT_NE(why([] { (void)evaluation_settings("decoupled", 0, {}); }).find("steps must be in"), std::string::npos);
+  EXPECT_NE(why([] { (void)parse_model_json(R"({"frction_mu": 1})"); }).find("unknown model setting \"frction_mu\""),
+            std::string::npos);
+  EXPECT_NE(why([] { (void)parse_model_json("[1, 2]"); }).find("JSON object"), std::string::npos);
+  EXPECT_NE(why([] { (void)parse_model_json("{"); }).find("not valid JSON"), std::string::npos);
+  EXPECT_NE(why([] { (void)parse_model_json(R"({"friction_mu": -1})"); }).find("friction_mu"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace bipedevo
