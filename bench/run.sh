@@ -10,10 +10,14 @@
 #  5. memory per worker process.
 # Every ratio compares figures measured in this one run. Run it on an otherwise idle machine.
 # BENCH_QUICK=1: smaller workloads (a smoke run, not for the record).
+# Arguments: the sections to run (e.g. `bash bench/run.sh 3 4`); none: all five.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
+sections=" ${*:-1 2 3 4 5} "
+want() { [[ $sections == *" $1 "* ]]; }
 
 # 1. Simulation step vs bare ODE step.
+if want 1; then
 "$b/bench/bipedevo_bench" --benchmark_format=json --benchmark_out="$tmp/sim.json" --benchmark_repetitions=3 \
   --benchmark_report_aggregates_only=true >/dev/null 2>&1
 /usr/bin/python3 - "$tmp/sim.json" <<'PY'
@@ -30,7 +34,10 @@ print(f"| simulation step along the same walk (networks, motors, sensing, checks
 print(f"| one 2000-step evaluation of that walker | {full:.1f} ms CPU | - |")
 PY
 echo
+fi
 
+# 2. Evaluations per second: in-process threads vs master + worker processes.
+if want 2; then
 # service NAME MIX [master flags...]: evaluations and seconds spent evaluating, from timing.csv
 service() {
   local name=$1 mix=$2; shift 2
@@ -96,7 +103,10 @@ print(f"\n(median of {len(open(sys.argv[1]).readlines()) // 5} interleaved repet
 PY
 echo
 
+fi
+
 # 3. Dispatch capacity: null-evaluation workers, S sockets spread over P processes.
+if want 3; then
 pop=$([ "$quick" = 1 ] && echo 4000 || echo 20000)
 dispatch() {  # dispatch SOCKETS PROCESSES
   local sockets=$1 processes=$2 ipc="ipc://$tmp/null-$1.ipc" wp=() per=$(( $1 / $2 ))
@@ -110,7 +120,7 @@ dispatch() {  # dispatch SOCKETS PROCESSES
   for pid in "${wp[@]}"; do rss=$((rss + $(awk '/VmHWM/ {print $2}' "/proc/$pid/status"))); done
   kill "${wp[@]}"; wait "${wp[@]}" 2>/dev/null || true
   # evaluations and seconds of generations 1-5 (generation 0 also times the first requests)
-  awk -F, 'NR > 2 {s += $3; n += $2} END {printf "%d %.4f ", n, s}' "$tmp/null-$sockets/timing.csv"
+  awk -F, 'NR > 2 {s += $3; n += $2; c += $6} END {printf "%d %.4f %.4f ", n, s, c}' "$tmp/null-$sockets/timing.csv"
   echo "$sockets $processes $(cat "$tmp/null-$sockets.time") $rss"
 }
 {
@@ -122,17 +132,21 @@ dispatch() {  # dispatch SOCKETS PROCESSES
 } >"$tmp/dispatch.txt"
 /usr/bin/python3 - "$tmp/dispatch.txt" <<'PY'
 import sys
-print("| null-evaluation worker sockets (processes) | evaluations/s | master CPU, whole run (s) | master peak RSS | workers' peak RSS, total |")
-print("|---|---|---|---|---|")
+print("| null-evaluation worker sockets (processes) | evaluations/s | master CPU per evaluation | master's share of a core while dispatching | master CPU, whole run (s) | master peak RSS | workers' peak RSS, total |")
+print("|---|---|---|---|---|---|---|")
 for line in open(sys.argv[1]):
-    n, s, sockets, processes, user, system, rss, wrss = line.split()
-    print(f"| {sockets} ({processes}) | {int(n) / float(s):,.0f} | {float(user) + float(system):.2f} | "
+    n, s, cpu, sockets, processes, user, system, rss, wrss = line.split()
+    print(f"| {sockets} ({processes}) | {int(n) / float(s):,.0f} | {1e6 * float(cpu) / int(n):.2f} us | "
+          f"{float(cpu) / float(s):.0%} | {float(user) + float(system):.2f} | "
           f"{int(rss) / 1024:.0f} MiB | {int(wrss) / 1024:.0f} MiB |")
 PY
 echo "(population $pop: $((pop / 2)) new genomes per generation; rate over generations 1-5; window 32 per socket)"
 echo
 
+fi
+
 # 4. The master's own cost per generation (null evaluation, 8 sockets in one process).
+if want 4; then
 pergen() {
   local p=$1 ipc="ipc://$tmp/pg-$1.ipc"
   "$worker" --connect "$ipc" --null-evaluation --connections 8 --window 32 --log-level warn & local wp=$!; pids+=($!)
@@ -151,7 +165,10 @@ echo "|---|---|---|---|---|---|"
 for p in 200 2000 $([ "$quick" = 1 ] || echo 20000); do pergen "$p"; done
 echo
 
+fi
+
 # 5. Memory per worker process (peak RSS after serving the early-ending mix), and of the master.
+if want 5; then
 echo "| process | peak RSS |"
 echo "|---|---|"
 for flags in "--threads 1" "--threads 2" "--null-evaluation --connections 500"; do
@@ -165,3 +182,4 @@ for flags in "--threads 1" "--threads 2" "--null-evaluation --connections 500"; 
   echo "| bipedevo-worker $flags | $(awk '/VmHWM/ {printf "%.1f MiB", $2 / 1024}' "/proc/$wp/status") |"
   kill "$wp"; wait "$wp" 2>/dev/null || true
 done
+fi

@@ -6,6 +6,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 #include <fstream>
 #include <map>
 
@@ -27,10 +28,18 @@ void append_line(const std::filesystem::path& path, const std::string& line) {
   if (!out) throw std::runtime_error(path.string() + ": cannot append: " + std::strerror(errno));
 }
 
-std::string timing_csv_header() { return "generation,evaluations,eval_seconds,wall_seconds,breed_seconds"; }
+std::string timing_csv_header() {
+  return "generation,evaluations,eval_seconds,wall_seconds,breed_seconds,eval_cpu_seconds";
+}
 std::string timing_csv_row(const GenerationTiming& t) {
-  return fmt::format("{},{},{:.6f},{:.6f},{:.6f}", t.generation, t.evaluations, t.eval_seconds, t.wall_seconds,
-                     t.breed_seconds);
+  return fmt::format("{},{},{:.6f},{:.6f},{:.6f},{:.6f}", t.generation, t.evaluations, t.eval_seconds, t.wall_seconds,
+                     t.breed_seconds, t.eval_cpu_seconds);
+}
+
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 }  // namespace
@@ -256,7 +265,9 @@ void Evolution::run(Evaluator& evaluator) {
         next_generation(state_.population, generation, config_.ga, genome_length, random, next_id);
     const Batch batch = plan_evaluations(next, generation);
     const auto started = std::chrono::steady_clock::now();
+    const double cpu_started = process_cpu_seconds();
     const std::vector<EvaluationResult> results = evaluator.evaluate(batch.tasks);
+    const double eval_cpu_seconds = process_cpu_seconds() - cpu_started;
     const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     take_results(batch, results, next);
 
@@ -271,7 +282,8 @@ void Evolution::run(Evaluator& evaluator) {
                         std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start_).count();
     const GenerationTiming timing{.generation = generation, .evaluations = evaluations,
                                   .eval_seconds = eval_seconds, .wall_seconds = wall,
-                                  .breed_seconds = std::chrono::duration<double>(started - bred).count()};
+                                  .breed_seconds = std::chrono::duration<double>(started - bred).count(),
+                                  .eval_cpu_seconds = eval_cpu_seconds};
     state_.stats.push_back(stats);
     state_.timing.push_back(timing);
     write_generation(stats, timing);

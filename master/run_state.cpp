@@ -21,8 +21,9 @@ std::string checksum(const std::string& text) { return digest_hex(text); }
 
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationStats, generation, best, mean, median, worst, evaluations, cache_hits,
                                    stops, best_id)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationTiming, generation, evaluations, eval_seconds, wall_seconds,
-                                   breed_seconds)
+// With defaults: checkpoints written before eval_cpu_seconds existed still load.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GenerationTiming, generation, evaluations, eval_seconds, wall_seconds,
+                                                breed_seconds, eval_cpu_seconds)
 
 void to_json(nlohmann::json& j, const Individual& individual) {
   j = {{"id", individual.id}, {"genes", individual.genes}, {"origin", to_string(individual.origin)}};

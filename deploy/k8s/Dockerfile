@@ -3,6 +3,10 @@
 # Built with the same build type as tools/build.sh, so that the image's evaluations equal a local
 # build's bit for bit (tests/cluster/container_test.sh checks it).
 FROM debian:bookworm AS build
+# Behind a TLS-intercepting proxy, npm needs its CA: mount it for the build and name it, e.g.
+#   podman build -v /etc/ssl/certs/ca-certificates.crt:/run/host-ca.crt:ro \
+#     --build-arg NODE_EXTRA_CA_CERTS=/run/host-ca.crt ...
+ARG NODE_EXTRA_CA_CERTS
 WORKDIR /src
 COPY . .
 RUN bash tools/install-deps.sh --image \

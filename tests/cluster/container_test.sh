@@ -54,7 +54,9 @@ if ! podman image exists localhost/debian:bookworm; then
 fi
 podman tag localhost/debian:bookworm docker.io/library/debian:bookworm docker.io/library/debian:bookworm-slim
 build_started=$(date +%s)
-podman build --pull=never -f "$top/deploy/k8s/Dockerfile" -t "$image" "$top" >"$TMP/build.log" 2>&1 \
+# The machine's CA bundle for npm inside the build (this sandbox intercepts TLS), not kept in the image.
+podman build --pull=never -v /etc/ssl/certs/ca-certificates.crt:/run/host-ca.crt:ro \
+  --build-arg NODE_EXTRA_CA_CERTS=/run/host-ca.crt -f "$top/deploy/k8s/Dockerfile" -t "$image" "$top" >"$TMP/build.log" 2>&1 \
   || { tail -30 "$TMP/build.log"; fail "podman build"; }
 pass "image $image built in $(( $(date +%s) - build_started )) s ($(podman image inspect "$image" --format '{{.Size}}' | awk '{printf "%.0f MB", $1 / 1e6}'))"
 
