@@ -39,11 +39,15 @@ import sys
 readme, example = (open(p).read() for p in sys.argv[1:])
 assert example.count("\n") == 10 and "```python\n" + example + "```" in readme
 PY
-"$MASTER" --serve --bind "ipc://$TMP/ten.ipc" --client-bind "ipc://$TMP/ten-clients.ipc" --status-bind "" \
-  >"$TMP/ten.log" 2>&1 &
-PIDS+=($!)
+# Against a master that verifies every result on a second worker (--verify-fraction 1).
+"$MASTER" --serve --verify-fraction 1 --bind "ipc://$TMP/ten.ipc" --client-bind "ipc://$TMP/ten-clients.ipc" \
+  --status-bind "" >"$TMP/ten.log" 2>&1 &
+PIDS+=($!); ten=$!
 start_worker t1 "ipc://$TMP/ten.ipc"
+start_worker t2 "ipc://$TMP/ten.ipc"
 (cd "$top" && timeout 120 /usr/bin/python3 python/examples/ten_lines.py "ipc://$TMP/ten-clients.ipc") >"$TMP/ten.out" \
   || fail "the ten-line example"
 grep -qE "^best fitness [0-9.-]+ after 1001 evaluations$" "$TMP/ten.out" || fail "ten-line example: $(cat "$TMP/ten.out")"
-pass "the README's ten-line example is python/examples/ten_lines.py and runs: $(cat "$TMP/ten.out")"
+kill -TERM "$ten"; wait "$ten" || fail "the verifying master did not stop cleanly"
+grep -qE "verified: [1-9][0-9]*, disagreements: 0" "$TMP/ten.log" || fail "no result was verified: $(grep incidents "$TMP/ten.log")"
+pass "the README's ten-line example is python/examples/ten_lines.py and runs, every result verified by a second worker: $(cat "$TMP/ten.out")"
