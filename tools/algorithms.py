@@ -85,7 +85,10 @@ def judge(folder, scratch):
                                            check=True, capture_output=True, text=True).stdout.splitlines()[-1])
         g = gait.analyse(gait.load(trace), steps)
         out[str(steps)] = {"fitness": result["fitness"], "steps": result["steps"], "stop": result["stop"],
-                           "walks_stably": bool(g["walks_stably"]), "alternation": g["alternation"]}
+                           "walks_stably": bool(g["walks_stably"]), "alternation": g["alternation"],
+                           "footfalls_second_half": [g["left"]["footfalls_second_half"],
+                                                     g["right"]["footfalls_second_half"]],
+                           "cycle_spread_rad": g["cycle_spread_rad"]}
     with open(os.path.join(folder, "gait.json"), "w") as f:
         json.dump(out, f, indent=1)
     return out
@@ -169,13 +172,25 @@ def main():
         at5000 = sum(j["5000"]["walks_stably"] for _, _, j in judged)
         lines.append(f"| {LABELS[algorithm]} | {bests} ({mean:.2f}) | {at2000} of {len(judged)} | "
                      f"{at5000} of {len(judged)} |")
-    lines += ["", "Per run (the best genome re-evaluated: stop reason and steps at 2000 / 5000 steps):", "",
-              "| run | fitness | 2000 steps | 5000 steps |", "|---|---|---|---|"]
+    lines += ["", "Per run: the best genome re-evaluated for 2000 and 5000 steps (stop reason and steps; by the gait "
+              "criterion of tools/gait.py: alternation of footfalls, footfalls per foot in the second half (the "
+              f"criterion asks for {gait.MIN_FOOTFALLS_PER_FOOT}), spread of the returns to the Poincare section "
+              f"(at most {gait.MAX_CYCLE_SPREAD} rad)):", "",
+              "| run | fitness | 2000 steps | alternation, footfalls L/R, spread | 5000 steps | alternation, footfalls L/R, spread |",
+              "|---|---|---|---|---|---|"]
+
+    def gait_cell(j):
+        spread = j["cycle_spread_rad"]
+        spread = "-" if spread is None or spread != spread else f"{spread:.3f}"
+        return f"{j['alternation']:.2f}, {j['footfalls_second_half'][0]}/{j['footfalls_second_half'][1]}, {spread}"
+
     for algorithm, judged in rows:
         for seed, b, j in judged:
-            cells = [f"{j[s]['stop']} {j[s]['steps']}, {'walks' if j[s]['walks_stably'] else 'does not walk'} stably"
-                     for s in ("2000", "5000")]
-            lines.append(f"| {algorithm}-seed{seed} | {b:.3f} | {cells[0]} | {cells[1]} |")
+            cells = []
+            for s in ("2000", "5000"):
+                cells += [f"{j[s]['stop']} {j[s]['steps']}, {'walks' if j[s]['walks_stably'] else 'does not walk'} stably",
+                          gait_cell(j[s])]
+            lines.append(f"| {algorithm}-seed{seed} | {b:.3f} | " + " | ".join(cells) + " |")
     with open(os.path.join(args.out, "summary.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
