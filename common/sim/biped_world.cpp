@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <stdexcept>
 
@@ -285,7 +286,14 @@ void BipedWorld::step() {
     }
   }
   if (c.solver == Solver::kQuickStep) {
+    // QuickStep reorders its constraints with ODE's one global random generator (dRandInt), which
+    // every world of the process shares: each world keeps its own generator state and swaps it in
+    // under a lock for its step, so that an evaluation is the same whatever else the process runs.
+    static std::mutex generator;
+    const std::lock_guard lock(generator);
+    dRandSetSeed(quickstep_random_);
     dWorldQuickStep(world_.get(), c.time_step_s);
+    quickstep_random_ = dRandGetSeed();
   } else {
     dWorldStep(world_.get(), c.time_step_s);
   }

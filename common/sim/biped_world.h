@@ -89,6 +89,7 @@ class BipedWorld {
     dJointID knee = nullptr;  // hinge
     dGeomID foot_geom = nullptr;
   };
+  unsigned long quickstep_random_ = 0;  // this world's state of ODE's generator (--solver quickstep)
 
   dBodyID make_waist();
   Leg make_leg(Side side, dBodyID waist);

@@ -8,10 +8,13 @@ FROM debian:bookworm AS build
 #     --build-arg NODE_EXTRA_CA_CERTS=/run/host-ca.crt ...
 ARG NODE_EXTRA_CA_CERTS
 WORKDIR /src
+# Dependencies first, each its own layer: a change to the sources rebuilds only the last one.
+COPY tools/install-deps.sh tools/
+RUN bash tools/install-deps.sh --image
+COPY package.json package-lock.json ./
+RUN npm ci --no-audit --no-fund --loglevel=error
 COPY . .
-RUN bash tools/install-deps.sh --image \
- && npm ci --no-audit --no-fund --loglevel=error \
- && cmake -S . -B /build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBIPEDEVO_BUILD_TESTS=OFF -DBIPEDEVO_BUILD_BENCH=OFF \
+RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBIPEDEVO_BUILD_TESTS=OFF -DBIPEDEVO_BUILD_BENCH=OFF \
  && cmake --build /build -j"$(nproc)" --target bipedevo-master bipedevo-worker bipedevo-worker-serve bipedevo-status \
  && mkdir /out && cp /build/master/bipedevo-master /build/worker/bipedevo-worker /build/worker/bipedevo-worker-serve \
       /build/tools/bipedevo-status /out/ && strip /out/*

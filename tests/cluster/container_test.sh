@@ -67,7 +67,7 @@ podman network create "$prefix-net" >/dev/null
 podman volume create "$prefix-results" >/dev/null
 containers+=("$prefix-master")
 podman run -d --name "$prefix-master" --network "$prefix-net" -v "$prefix-results:/results" --user 0 \
-  --entrypoint /usr/local/bin/bipedevo-master "$image" "${GA[@]}" --out /results/run --bind 'tcp://*:5555' \
+  --entrypoint /usr/local/bin/bipedevo-master "$image" "${GA[@]}" --min-workers 2 --out /results/run --bind 'tcp://*:5555' \
   --status-bind 'tcp://*:5556' >/dev/null || fail "master container"
 master_ip=$(podman inspect "$prefix-master" --format '{{range .NetworkSettings.Networks}}{{.IPAddress}}{{end}}')
 for w in 1 2; do
@@ -83,9 +83,10 @@ pass "master + 2 worker containers on a podman network, results on a volume: ide
 
 # 3. The manifests, played. The master's Job becomes the Pod of its template (same container,
 #    command, volumes); the run parameters come from the ConfigMap, shortened for the test.
+bash "$top/deploy/k8s/validate.sh" >/dev/null || fail "the manifests do not validate"  # and installs yaml for node
 node - "$top/deploy/k8s" "$TMP" "${GA[*]}" <<'JS' || fail "preparing the manifests"
 const fs = require('fs'), path = require('path');
-const YAML = require(path.join(process.argv[2], '..', '..', 'node_modules', 'yaml'));
+const YAML = require(path.join(process.argv[2], '..', '..', 'build', 'k8s-validate', 'node_modules', 'yaml'));
 const [dir, tmp, ga] = process.argv.slice(2);
 const load = (f) => YAML.parseAllDocuments(fs.readFileSync(path.join(dir, f), 'utf8')).map((d) => d.toJS());
 const config = load('configmap.yaml')[0];

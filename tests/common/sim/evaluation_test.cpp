@@ -1,10 +1,13 @@
 // The evaluation of a genome: symmetry, determinism, the controllers, the trace, evaluation noise.
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include <gtest/gtest.h>
+#include <ode/ode.h>
 
 #include "common/sim/evaluation.h"
 #include "common/sim/trace_csv.h"
@@ -105,6 +108,28 @@ TEST(Biped, SameGenomeTwiceGivesABitIdenticalResultAndTrace) {
   EXPECT_EQ(a, b);
   std::filesystem::remove(first);
   std::filesystem::remove(second);
+}
+
+// QuickStep draws from ODE's one global random generator: an evaluation must not depend on what
+// else used it before, nor on evaluations running at the same time on other threads.
+TEST(Biped, QuickStepEvaluationsDoNotDependOnOtherWorlds) {
+  ModelConfig model;
+  model.solver = Solver::kQuickStep;
+  const EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 1500, .model = model};
+  const std::vector<double> genes = test_genome();
+  const EvaluationResult alone = evaluate_genome(genes, settings);
+  dRandSetSeed(12345);  // someone else's use of the generator
+  const EvaluationResult after = evaluate_genome(genes, settings);
+  EXPECT_EQ(std::memcmp(&alone.fitness, &after.fitness, sizeof(double)), 0);
+  std::vector<EvaluationResult> parallel(4);
+  {
+    std::vector<std::jthread> threads;
+    for (auto& result : parallel) threads.emplace_back([&] { result = evaluate_genome(genes, settings); });
+  }
+  for (const EvaluationResult& r : parallel) {
+    EXPECT_EQ(std::memcmp(&alone.fitness, &r.fitness, sizeof(double)), 0);
+    EXPECT_EQ(alone.steps, r.steps);
+  }
 }
 
 // The contralateral controller is the decoupled one plus links: with those links at zero it
