@@ -8,7 +8,6 @@ strategy is told the clipped genome's fitness (it keeps its own unclipped sample
 maximised. Prints (evaluations, best so far) per generation; --out writes the history (CSV) and
 the best genome (a genome file, re-evaluable with bipedevo-worker --eval).
 """
-import argparse
 import os
 import sys
 
@@ -16,8 +15,8 @@ import numpy as np
 from deap import base, cma, creator
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from bipedevo_client import GENES, Client  # noqa: E402
-from examples.common import clip, save_run  # noqa: E402
+from bipedevo_client import GENES  # noqa: E402
+from examples.common import clip, main  # noqa: E402
 
 if not hasattr(creator, "FitnessMax"):
     creator.create("FitnessMax", base.Fitness, weights=(1.0,))
@@ -50,19 +49,5 @@ def run(client, seed, evaluations, controller="decoupled", steps=2000, sigma=0.3
     return history, best[0], best[1]
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--connect", default="tcp://127.0.0.1:5557")
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--evaluations", type=int, default=6000)
-    parser.add_argument("--steps", type=int, default=2000)
-    parser.add_argument("--out", help="folder for history.csv and best.json")
-    args = parser.parse_args()
-    with Client(args.connect) as client:
-        history, genes, fitness = run(client, args.seed, args.evaluations, steps=args.steps)
-    if args.out:
-        save_run(args.out, history, genes, fitness, "decoupled", args.steps, f"deap cma-es seed {args.seed}")
-
-
 if __name__ == "__main__":
-    main()
+    main(__doc__, run, "deap cma-es")

@@ -7,7 +7,6 @@ evolving the decoupled biped through bipedevo's evaluation service.
 Genes stay in [-1, 1] (mutants are clipped). Only new individuals are evaluated, as DEAP does;
 the service's cache answers exact repeats. --out writes the history (CSV) and the best genome.
 """
-import argparse
 import os
 import random
 import sys
@@ -15,8 +14,8 @@ import sys
 from deap import base, creator, tools
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-from bipedevo_client import GENES, Client  # noqa: E402
-from examples.common import clip, save_run  # noqa: E402
+from bipedevo_client import GENES  # noqa: E402
+from examples.common import clip, main  # noqa: E402
 
 if not hasattr(creator, "FitnessMax"):
     creator.create("FitnessMax", base.Fitness, weights=(1.0,))
@@ -69,19 +68,5 @@ def run(client, seed, evaluations, controller="decoupled", steps=2000, mu=100, l
     return history, list(hall[0]), hall[0].fitness.values[0]
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--connect", default="tcp://127.0.0.1:5557")
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--evaluations", type=int, default=6000)
-    parser.add_argument("--steps", type=int, default=2000)
-    parser.add_argument("--out", help="folder for history.csv and best.json")
-    args = parser.parse_args()
-    with Client(args.connect) as client:
-        history, genes, fitness = run(client, args.seed, args.evaluations, steps=args.steps)
-    if args.out:
-        save_run(args.out, history, genes, fitness, "decoupled", args.steps, f"deap ga seed {args.seed}")
-
-
 if __name__ == "__main__":
-    main()
+    main(__doc__, run, "deap ga")

@@ -12,21 +12,9 @@ slurm_install() {
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 }
 
-slurm_start() {
-  slurm_install
-  local host; host=$(hostname -s)
-  mkdir -p /run/munge /var/log/munge /var/lib/munge /etc/munge
-  chown munge:munge /run/munge /var/log/munge /var/lib/munge
-  [ -f /etc/munge/munge.key ] || { dd if=/dev/urandom of=/etc/munge/munge.key bs=1024 count=1 2>/dev/null;
-                                   chown munge:munge /etc/munge/munge.key; chmod 400 /etc/munge/munge.key; }
-  if ! munge -n </dev/null >/dev/null 2>&1; then  # no munged answering (a zombie one does not count)
-    runuser -u munge -- /usr/sbin/munged
-    SLURM_STARTED_MUNGE=1
-  fi
-  mkdir -p /var/spool/slurmctld /var/spool/slurmd /var/log/slurm /run/slurm /etc/slurm
-  cat > /etc/slurm/slurm.conf <<CONF
-ClusterName=bipedevo-test
-SlurmctldHost=$host(127.0.0.1)
+# The slurm.conf lines every test cluster here shares (no cgroups, no accounting daemon).
+slurm_conf_common() {
+  cat <<'CONF'
 SlurmUser=root
 AuthType=auth/munge
 ProctrackType=proctrack/linuxproc
@@ -35,6 +23,30 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_CPU
 AccountingStorageType=accounting_storage/none
 JobCompType=jobcomp/filetxt
+CONF
+}
+
+# munge_start: munged running (started here, and SLURM_STARTED_MUNGE=1, unless one answers)
+munge_start() {
+  mkdir -p /run/munge /var/log/munge /var/lib/munge /etc/munge
+  chown munge:munge /run/munge /var/log/munge /var/lib/munge
+  [ -f /etc/munge/munge.key ] || { dd if=/dev/urandom of=/etc/munge/munge.key bs=1024 count=1 2>/dev/null;
+                                   chown munge:munge /etc/munge/munge.key; chmod 400 /etc/munge/munge.key; }
+  if ! munge -n </dev/null >/dev/null 2>&1; then  # no munged answering (a zombie one does not count)
+    runuser -u munge -- /usr/sbin/munged
+    SLURM_STARTED_MUNGE=1
+  fi
+}
+
+slurm_start() {
+  slurm_install
+  local host; host=$(hostname -s)
+  munge_start
+  mkdir -p /var/spool/slurmctld /var/spool/slurmd /var/log/slurm /run/slurm /etc/slurm
+  cat > /etc/slurm/slurm.conf <<CONF
+ClusterName=bipedevo-test
+SlurmctldHost=$host(127.0.0.1)
+$(slurm_conf_common)
 JobCompLoc=/var/log/slurm/jobcomp.txt
 StateSaveLocation=/var/spool/slurmctld
 SlurmdSpoolDir=/var/spool/slurmd
@@ -62,6 +74,11 @@ slurm_stop() {
     [ -f "$f" ] && kill "$(cat "$f")" 2>/dev/null || true
   done
   sleep 0.5
+  munge_stop
+}
+
+# munge_stop: stops munged if munge_start started it
+munge_stop() {
   if [ "${SLURM_STARTED_MUNGE:-0}" = 1 ] && [ -f /run/munge/munged.pid ]; then
     kill "$(cat /run/munge/munged.pid)" 2>/dev/null || true
   fi

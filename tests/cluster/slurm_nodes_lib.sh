@@ -4,7 +4,7 @@
 # A "login" namespace on the same bridge runs the client commands (sbatch, squeue, bipedevo-status).
 # munge is shared (its socket is a file). Everything lives under $CLUSTER_DIR and is removed by
 # cluster_down, which stops only the processes this started (by pid file, and whatever runs in the
-# namespaces it created). Root only; source it after tests/cluster/slurm_lib.sh (slurm_install).
+# namespaces it created). Root only; source it after tests/cluster/slurm_lib.sh (slurm_install, munge_start).
 #
 #   cluster_up NODES CPUS   start the cluster (nodes PREFIXn1..n<NODES>, CPUS each)
 #   in_login CMD...         run a command on the login node (SLURM_CONF set)
@@ -63,28 +63,14 @@ cluster_up() {
     names+=("$(node_name "$n")")
     node_lines+="NodeName=$(node_name "$n") NodeAddr=$(node_addr "$n") CPUs=$cpus RealMemory=1024 State=UNKNOWN"$'\n'
   done
-  mkdir -p /run/munge /var/log/munge /var/lib/munge /etc/munge
-  chown munge:munge /run/munge /var/log/munge /var/lib/munge
-  [ -f /etc/munge/munge.key ] || { dd if=/dev/urandom of=/etc/munge/munge.key bs=1024 count=1 2>/dev/null;
-                                   chown munge:munge /etc/munge/munge.key; chmod 400 /etc/munge/munge.key; }
-  if ! munge -n </dev/null >/dev/null 2>&1; then  # no munged answering (a zombie one does not count)
-    runuser -u munge -- /usr/sbin/munged
-    CLUSTER_STARTED_MUNGE=1
-  fi
+  munge_start
   host=$(hostname -s)
   mkdir -p "$CLUSTER_DIR"/{state,spool,log,run}
   local IFS=,
   cat > "$CLUSTER_DIR/slurm.conf" <<CONF
 ClusterName=$CLUSTER_PREFIX
 SlurmctldHost=$host($CTL_ADDR)
-SlurmUser=root
-AuthType=auth/munge
-ProctrackType=proctrack/linuxproc
-TaskPlugin=task/none
-SelectType=select/cons_tres
-SelectTypeParameters=CR_CPU
-AccountingStorageType=accounting_storage/none
-JobCompType=jobcomp/filetxt
+$(slurm_conf_common)
 JobCompLoc=$CLUSTER_DIR/log/jobcomp.txt
 StateSaveLocation=$CLUSTER_DIR/state
 SlurmdSpoolDir=$CLUSTER_DIR/spool/%n
@@ -148,9 +134,7 @@ cluster_down() {
     # shellcheck disable=SC2086
     [ -n "$pids" ] && kill -9 $pids 2>/dev/null || true
   done
-  if [ "${CLUSTER_STARTED_MUNGE:-0}" = 1 ] && [ -f /run/munge/munged.pid ]; then
-    kill "$(cat /run/munge/munged.pid)" 2>/dev/null || true
-  fi
+  munge_stop
   for n in $(seq 1 "$CLUSTER_NODES"); do ip netns del "$(_ns "n$n")" 2>/dev/null || true; done
   for ns in ctl login br; do ip netns del "$(_ns "$ns")" 2>/dev/null || true; done
   rm -rf "$CLUSTER_DIR"
