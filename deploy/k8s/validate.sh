@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # Offline validation of the Kubernetes manifests (no cluster runs here): installs the npm
-# packages kubernetes-models and yaml into build/k8s-validate once, validates every manifest,
-# and checks that the validator does reject a broken one.
+# packages kubernetes-models and yaml into build/k8s-validate (npm ci from this folder's
+# package-lock.json, again only when it changes), validates every manifest, and checks that the
+# validator does reject a broken one.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 top=$(cd "$here/../.." && pwd)
 work=$top/build/k8s-validate
 mkdir -p "$work"
 cp "$here/validate.mjs" "$work/"
-if [ ! -d "$work/node_modules/kubernetes-models" ]; then
-  (cd "$work" && npm install --silent --no-audit --no-fund kubernetes-models@4.5.1 yaml@2 >/dev/null)
+# Its own package.json makes $work the npm project (else npm would take the repository's).
+if ! cmp -s "$here/package-lock.json" "$work/package-lock.json"; then
+  cp "$here/package.json" "$here/package-lock.json" "$work/"
+  (cd "$work" && npm ci --silent --no-audit --no-fund >/dev/null)
 fi
 node "$work/validate.mjs" "$here"
 # A manifest with a wrong type must be refused, or the validation above proves nothing.

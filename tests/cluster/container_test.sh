@@ -31,9 +31,9 @@ trap teardown EXIT
 
 # 1. podman, a base image, the project's image.
 missing=()
-for p in podman runc debootstrap; do command -v "$p" >/dev/null || missing+=("$p"); done
+for p in podman runc debootstrap catatonit; do command -v "$p" >/dev/null || missing+=("$p"); done
 [ ${#missing[@]} -eq 0 ] || DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-  podman runc debootstrap >/dev/null
+  podman runc debootstrap catatonit >/dev/null  # catatonit: the pause process of kube play's pods
 mkdir -p /etc/containers
 if ! grep -q 'runtime = "runc"' /etc/containers/containers.conf 2>/dev/null; then
   cat >> /etc/containers/containers.conf <<'CONF'
@@ -78,7 +78,8 @@ done
 [ "$(podman wait "$prefix-master")" = 0 ] || { podman logs "$prefix-master" | tail; fail "the master container failed"; }
 mountpoint=$(podman volume inspect "$prefix-results" --format '{{.Mountpoint}}')
 same_results "$TMP/local" "$mountpoint/run"
-podman logs "$prefix-master" 2>&1 | grep -q "2 connected" || fail "the two worker containers did not both join"
+podman logs "$prefix-master" >"$TMP/master.log" 2>&1
+grep -q "2 connected" "$TMP/master.log" || { tail "$TMP/master.log"; fail "the two worker containers did not both join"; }
 pass "master + 2 worker containers on a podman network, results on a volume: identical to the local run"
 
 # 3. The manifests, played. The master's Job becomes the Pod of its template (same container,
@@ -111,6 +112,7 @@ for _ in $(seq 1 600); do
   [ "$state" = exited ] && break
   sleep 0.5
 done
+[ "$state" = exited ] || { podman logs bipedevo-master-master 2>&1 | tail -5; fail "the master pod did not finish: $state"; }
 [ "$(podman inspect bipedevo-master-master --format '{{.State.ExitCode}}')" = 0 ] \
   || { podman logs bipedevo-master-master | tail; fail "the master pod failed"; }
 mountpoint=$(podman volume inspect bipedevo-results --format '{{.Mountpoint}}')
