@@ -23,7 +23,7 @@ teardown() {
   for c in "${containers[@]}"; do podman rm -f "$c" >/dev/null 2>&1 || true; done
   podman kube down "$TMP/pod.yaml" >/dev/null 2>&1 || true
   podman kube down "$TMP/workers.yaml" >/dev/null 2>&1 || true
-  podman volume rm -f "$prefix-results" bipedevo-results >/dev/null 2>&1 || true
+  podman volume rm -f "$prefix-results" bipedevo-results bipedevo-run >/dev/null 2>&1 || true
   podman network rm -f "$prefix-net" >/dev/null 2>&1 || true
   cleanup
 }
