@@ -32,8 +32,11 @@ trap teardown EXIT
 # 1. podman, a base image, the project's image.
 missing=()
 for p in podman runc debootstrap catatonit; do command -v "$p" >/dev/null || missing+=("$p"); done
+[ -x /usr/lib/cni/dnsname ] || missing+=(golang-github-containernetworking-plugin-dnsname)
 [ ${#missing[@]} -eq 0 ] || DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
-  podman runc debootstrap catatonit >/dev/null  # catatonit: the pause process of kube play's pods
+  podman runc debootstrap catatonit golang-github-containernetworking-plugin-dnsname >/dev/null
+# (catatonit: the pause process of kube play's pods; dnsname: names on a podman network, so that
+# the workers find "bipedevo-master" as they would through the Service)
 mkdir -p /etc/containers
 if ! grep -q 'runtime = "runc"' /etc/containers/containers.conf 2>/dev/null; then
   cat >> /etc/containers/containers.conf <<'CONF'
