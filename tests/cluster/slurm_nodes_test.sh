@@ -125,12 +125,17 @@ table inet bdvcut {
   chain output { type filter hook output priority 0; ip daddr $CLUSTER_NET.0/24 tcp dport $port drop; }
 }
 NFT
-job=$(submit "$TMP/cut" "$port") || fail "sbatch"
+# A run long enough (300 generations, ~30 s) for the cut-off worker's 5 s heartbeat timeout.
+LONG=(--generations 300)
+timeout 300 "$MASTER" "${GA[@]}" "${LONG[@]}" --local-threads 2 --out "$TMP/local-long" >/dev/null 2>&1 \
+  || fail "local 300-generation run"
+job=$(in_login timeout 30 bash "$top/deploy/slurm/submit.sh" --out "$TMP/cut" --nodes 3 --workers-per-node 1 \
+  --port "$port" -- "${GA[@]}" "${LONG[@]}") || fail "sbatch"
 cluster_wait "$job" 300 || { in_login scancel "$job"; fail "job $job did not finish with a node cut off"; }
 on_node 3 nft delete table inet bdvcut
 grep -q "no answer from a master at tcp://[0-9.]*:$port yet: is it running, and can this host reach that address" \
   "$TMP/cut"/slurm-*.out || fail "the cut-off node did not say so"
-same_results "$TMP/local" "$TMP/cut"
+same_results "$TMP/local-long" "$TMP/cut"
 pass "bad input named: more workers than CPUs (by submit.sh), the port in use on the first node, an output folder node 3 does not see (jobs ended at once); a node that cannot reach the master says so, the run completes identically without it"
 
 # 5. The paper's experiment (a short version) as one submission: 2 controllers x 2 seeds, each run
