@@ -57,9 +57,10 @@ void EvaluationService::run() {
     reply_finished();
     drop_silent();
   }
-  log::get()->info("evaluation service stopping: {} batches served, {} refused, {} cancelled, {} cache hits",
+  log::get()->info("evaluation service stopping: {} batches served, {} refused, {} cancelled, {} cache hits, "
+                   "{} replies dropped",
                    counters_.batches_served, counters_.batches_refused, counters_.batches_cancelled,
-                   counters_.cache_hits);
+                   counters_.cache_hits, counters_.replies_dropped);
 }
 
 void EvaluationService::receive() {
@@ -247,8 +248,12 @@ void EvaluationService::send(const std::string& identity, const wire::Message& m
   try {
     zmq::message_t frames[] = {zmq::message_t(identity), zmq::message_t(wire::encode(message))};
     // A client that stopped reading loses its replies, not the service's time.
-    (void)zmq::send_multipart(router_, frames, zmq::send_flags::dontwait);
+    if (zmq::send_multipart(router_, frames, zmq::send_flags::dontwait)) return;
   } catch (const zmq::error_t&) {
+  }
+  ++counters_.replies_dropped;
+  if (throttle_.allow()) {
+    log::get()->warn("client {}: dropped a {} (its queue is full or it is gone)", hex(identity), wire::kind(message));
   }
 }
 

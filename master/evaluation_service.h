@@ -40,6 +40,7 @@ struct ServiceCounters {
   std::uint64_t batches_cancelled = 0;  // by the client, or because it went silent
   std::uint64_t messages_refused = 0;   // not decodable, or not a client's message
   std::uint64_t cache_hits = 0;
+  std::uint64_t replies_dropped = 0;    // to a client that does not read them (or is gone)
 };
 
 class EvaluationService {

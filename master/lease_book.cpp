@@ -20,14 +20,6 @@ void LeaseBook::open(std::span<const EvaluationTask> tasks) {
   pending_ = tasks.size();
 }
 
-void LeaseBook::close() {
-  tasks_ = {};
-  index_of_.clear();
-  queue_.clear();
-  second_opinions_.clear();
-  pending_ = 0;
-}
-
 std::optional<std::size_t> LeaseBook::find(std::uint64_t genome_id) const {
   const auto it = index_of_.find(genome_id);
   if (it == index_of_.end()) return std::nullopt;

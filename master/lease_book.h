@@ -24,9 +24,8 @@ class LeaseBook {
     std::string by;
   };
 
-  // Starts a batch: every task queued, in order.
+  // Starts the book of one job: every task queued, in order.
   void open(std::span<const EvaluationTask> tasks);
-  void close();
 
   [[nodiscard]] const EvaluationTask& task(std::size_t index) const { return tasks_[index]; }
   [[nodiscard]] std::size_t size() const { return tasks_.size(); }
@@ -76,7 +75,7 @@ class LeaseBook {
   std::deque<std::size_t> queue_;
   std::deque<std::size_t> second_opinions_;
   std::size_t pending_ = 0;
-  std::uint64_t done_total_ = 0;  // over every batch
+  std::uint64_t done_total_ = 0;  // results accepted, less those revoked
 };
 
 }  // namespace bipedevo
