@@ -164,6 +164,18 @@ echo "| population | selection + variation (ms) | dispatch, null evaluation (ms)
 echo "|---|---|---|---|---|---|"
 for p in 200 2000 $([ "$quick" = 1 ] || echo 20000); do pergen "$p"; done
 echo
+# The same at the paper's population with real evaluations (2 worker processes): the writer
+# thread's files then overlap the next generation's evaluation.
+ipc="ipc://$tmp/pg-real.ipc" wp=()
+for _ in 1 2; do "$worker" --connect "$ipc" --log-level warn & wp+=($!); pids+=($!); done
+"$master" --bind "$ipc" --min-workers 2 --status-bind "" --seed 1 --generations "$([ "$quick" = 1 ] && echo 6 || echo 21)" \
+  --out "$tmp/pg-real" --log-level warn >/dev/null 2>&1
+kill "${wp[@]}"; wait "${wp[@]}" 2>/dev/null || true
+echo "| population 200, real evaluation (2 worker processes) | selection + variation (ms) | evaluation (ms) | statistics, files, checkpoint (ms) |"
+echo "|---|---|---|---|"
+awk -F, 'NR > 1 {if (NR > 2) {n++; br += $5; ev += $3; rest += ($4 - prev) - $5 - $3} prev = $4}
+     END {printf "| generations 1-%d, mean | %.2f | %.1f | %.2f |\n", n, 1000*br/n, 1000*ev/n, 1000*rest/n}' "$tmp/pg-real/timing.csv"
+echo
 
 fi
 

@@ -6,6 +6,7 @@ add_library(bipedevo_master STATIC
   lease_book.cpp
   verifier.cpp
   worker_table.cpp
+  writer_thread.cpp
   evolution.cpp
   fitness_cache.cpp
   ga.cpp

@@ -166,20 +166,18 @@ void Evolution::write_best(const std::filesystem::path& path, const Individual& 
   write_file_atomically(path, j.dump(2) + "\n");
 }
 
-void Evolution::write_generation(const GenerationStats& stats, const GenerationTiming& timing) {
-  append_line(config_.out / "stats.csv", stats_csv_row(stats));
-  append_line(config_.out / "timing.csv", timing_csv_row(timing));
-  const auto best = std::find_if(state_.population.begin(), state_.population.end(),
-                                 [&](const Individual& i) { return i.id == stats.best_id; });
-  write_best(config_.out / "generations" / fmt::format("{:04d}.json", stats.generation), *best, stats.generation);
-  if (cache_) {
-    const FitnessCache::Mark mark = cache_->flush();
-    state_.cache_entries = mark.entries;
-    state_.cache_digest = mark.digest;
-  }
+void Evolution::write_generation(const GenerationFiles& files, const Evaluator& evaluator) {
+  append_line(config_.out / "stats.csv", stats_csv_row(files.stats));
+  append_line(config_.out / "timing.csv", timing_csv_row(files.timing));
+  const auto best = std::find_if(files.state.population.begin(), files.state.population.end(),
+                                 [&](const Individual& i) { return i.id == files.stats.best_id; });
+  write_best(config_.out / "generations" / fmt::format("{:04d}.json", files.stats.generation), *best,
+             files.stats.generation);
+  if (cache_) cache_->append(files.cache_entries);
   // The checkpoint last: a crash before this line leaves the previous generation's, and resume
   // rewrites the tables (and cuts the fitness cache) from it.
-  save_checkpoint(checkpoint_path(config_.out), state_);
+  save_checkpoint(checkpoint_path(config_.out), files.state);
+  show_progress(files, evaluator);
 }
 
 // The genomes of a generation that need evaluating, each distinct genome once.
@@ -224,24 +222,26 @@ void Evolution::take_results(const Batch& batch, const std::vector<EvaluationRes
   }
 }
 
-void Evolution::show_progress(const GenerationStats& stats, const std::vector<EvaluationResult>& results,
-                              const Evaluator& evaluator) {
-  const Diversity diversity = population_diversity(state_.population);
+void Evolution::show_progress(const GenerationFiles& files, const Evaluator& evaluator) {
+  const GenerationStats& stats = files.stats;
+  const Diversity diversity = population_diversity(files.state.population);
+  const EvaluatorCounters counters = evaluator.counters();
+  ProgressFigures figures;
   {
     const std::lock_guard lock(board_.mutex);
     board_.best = stats.best;
     board_.mean = stats.mean;
     board_.median = stats.median;
-    for (const Individual& individual : state_.population) {
+    for (const Individual& individual : files.state.population) {
       if (individual.id == stats.best_id) board_.best_genes = individual.genes;
     }
     ++board_.generations_this_session;
-    board_.generation = stats.generation + 1;
     board_.history.push_back({.stats = stats, .diversity = diversity.mean_distance, .distinct = diversity.distinct});
-    for (const EvaluationResult& result : results) ++board_.evaluations_by_stop[static_cast<std::size_t>(result.stop)];
+    for (const EvaluationResult& result : files.results) {
+      ++board_.evaluations_by_stop[static_cast<std::size_t>(result.stop)];
+    }
+    figures = progress_figures(board_, counters);
   }
-  const EvaluatorCounters counters = evaluator.counters();
-  const ProgressFigures figures = progress_figures(board_, counters);
   log::get()->info("generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals ({} cached)  {:.1f} evals/s  "
                    "{} workers  ETA {:.0f} s",
                    stats.generation + 1, config_.ga.generations, stats.best, stats.mean, stats.median,
@@ -250,6 +250,24 @@ void Evolution::show_progress(const GenerationStats& stats, const std::vector<Ev
 }
 
 void Evolution::run(Evaluator& evaluator) {
+  try {
+    run_generations(evaluator);
+    writer_.wait();
+  } catch (...) {
+    writer_.wait();  // the last completed generation's checkpoint on disk (or its write's error) first
+    throw;
+  }
+  {
+    const std::lock_guard lock(board_.mutex);
+    board_.state = RunPhase::kFinished;
+    board_.generation = config_.ga.generations;
+  }
+  const auto best = std::max_element(state_.population.begin(), state_.population.end(),
+                                     [](const Individual& a, const Individual& b) { return a.fitness() < b.fitness(); });
+  write_best(config_.out / "best.json", *best, state_.generations_done - 1);
+}
+
+void Evolution::run_generations(Evaluator& evaluator) {
   const int genome_length = layout_for(config_.evaluation.controller).genes();
   for (int generation = state_.generations_done; generation < config_.ga.generations; ++generation) {
     {
@@ -265,9 +283,9 @@ void Evolution::run(Evaluator& evaluator) {
         next_generation(state_.population, generation, config_.ga, genome_length, random, next_id);
     const Batch batch = plan_evaluations(next, generation);
     const auto started = std::chrono::steady_clock::now();
-    const double cpu_started = process_cpu_seconds();
+    const double cpu_started = process_cpu_seconds() - writer_.cpu_seconds();
     const std::vector<EvaluationResult> results = evaluator.evaluate(batch.tasks);
-    const double eval_cpu_seconds = process_cpu_seconds() - cpu_started;
+    const double eval_cpu_seconds = process_cpu_seconds() - writer_.cpu_seconds() - cpu_started;
     const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     take_results(batch, results, next);
 
@@ -286,17 +304,17 @@ void Evolution::run(Evaluator& evaluator) {
                                   .eval_cpu_seconds = eval_cpu_seconds};
     state_.stats.push_back(stats);
     state_.timing.push_back(timing);
-    write_generation(stats, timing);
-    show_progress(stats, results, evaluator);
+    GenerationFiles files{.stats = stats, .timing = timing, .results = results};
+    if (cache_) {
+      FitnessCache::Sealed sealed = cache_->seal();
+      state_.cache_entries = sealed.mark.entries;
+      state_.cache_digest = sealed.mark.digest;
+      files.cache_entries = std::move(sealed.entries);
+    }
+    files.state = state_;
+    // After the previous generation's files (run waits for them).
+    writer_.run([this, files = std::move(files), &evaluator] { write_generation(files, evaluator); });
   }
-  {
-    const std::lock_guard lock(board_.mutex);
-    board_.state = RunPhase::kFinished;
-    board_.generation = config_.ga.generations;
-  }
-  const auto best = std::max_element(state_.population.begin(), state_.population.end(),
-                                     [](const Individual& a, const Individual& b) { return a.fitness() < b.fitness(); });
-  write_best(config_.out / "best.json", *best, state_.generations_done - 1);
 }
 
 }  // namespace bipedevo

@@ -1,6 +1,10 @@
 // One evolutionary run: generation 0 at random, then keep / breed / evaluate, writing the
 // output folder and a checkpoint after every generation.
 //
+// A generation's files are written on a thread of their own while the next generation breeds
+// and evaluates (at most one generation in writing: the next waits for it). The progress board
+// and the progress line report a generation once its files and checkpoint are on disk.
+//
 // Output folder: config.json, stats.csv, timing.csv, generations/NNNN.json, best.json,
 // checkpoint.json, fitness-cache.bin (README.md, "Output folder").
 #pragma once
@@ -15,6 +19,7 @@
 #include "master/master_config.h"
 #include "master/progress.h"
 #include "master/run_state.h"
+#include "master/writer_thread.h"
 
 namespace bipedevo {
 
@@ -50,12 +55,21 @@ class Evolution {
 
  private:
   struct Batch;
+  void run_generations(Evaluator& evaluator);
+  // What the writer thread needs of a completed generation: copies, so the run can go on.
+  struct GenerationFiles {
+    GenerationStats stats;
+    GenerationTiming timing;
+    RunState state;                         // as the checkpoint records it
+    std::string cache_entries;              // the fitness cache's entries sealed with it
+    std::vector<EvaluationResult> results;  // its evaluations, for the progress board
+  };
   Batch plan_evaluations(std::vector<Individual>& next, int generation) const;
   void take_results(const Batch& batch, const std::vector<EvaluationResult>& results, std::vector<Individual>& next);
-  // The progress board and the progress line, after a generation.
-  void show_progress(const GenerationStats& stats, const std::vector<EvaluationResult>& results,
-                     const Evaluator& evaluator);
-  void write_generation(const GenerationStats& stats, const GenerationTiming& timing);
+  // On the writer thread: stats.csv and timing.csv rows, the generation's best, the fitness
+  // cache's entries, the checkpoint; then the progress board and the progress line.
+  void write_generation(const GenerationFiles& files, const Evaluator& evaluator);
+  void show_progress(const GenerationFiles& files, const Evaluator& evaluator);
   void write_best(const std::filesystem::path& path, const Individual& best, int generation) const;
   void rewrite_tables() const;
 
@@ -66,6 +80,7 @@ class Evolution {
   std::optional<FitnessCache> cache_;  // when config.fitness_cache
   std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
   double wall_before_session_ = 0;
+  WriterThread writer_;  // the generation being written
 };
 
 }  // namespace bipedevo

@@ -110,17 +110,26 @@ void FitnessCache::insert(std::span<const double> genes, const EvaluationResult&
   pending_ += entry;
 }
 
-FitnessCache::Mark FitnessCache::flush() {
-  if (!pending_.empty()) {
-    if (std::fwrite(pending_.data(), 1, pending_.size(), file_) != pending_.size() || std::fflush(file_) != 0 ||
-        ::fsync(::fileno(file_)) != 0) {
-      throw fail(path_, std::string("cannot write: ") + std::strerror(errno));
-    }
-    mark_.entries += pending_.size() / entry_bytes(genome_length_);
-    mark_.digest = fnv1a(mark_.digest, pending_);
-    pending_.clear();
+FitnessCache::Sealed FitnessCache::seal() {
+  mark_.entries += pending_.size() / entry_bytes(genome_length_);
+  mark_.digest = fnv1a(mark_.digest, pending_);
+  Sealed sealed{.entries = std::move(pending_), .mark = mark_};
+  pending_.clear();
+  return sealed;
+}
+
+void FitnessCache::append(const std::string& entries) {
+  if (entries.empty()) return;
+  if (std::fwrite(entries.data(), 1, entries.size(), file_) != entries.size() || std::fflush(file_) != 0 ||
+      ::fsync(::fileno(file_)) != 0) {
+    throw fail(path_, std::string("cannot write: ") + std::strerror(errno));
   }
-  return mark_;
+}
+
+FitnessCache::Mark FitnessCache::flush() {
+  const Sealed sealed = seal();
+  append(sealed.entries);
+  return sealed.mark;
 }
 
 }  // namespace bipedevo

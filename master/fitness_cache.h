@@ -44,7 +44,17 @@ class FitnessCache {
   // Records a result (appended to the file at the next flush). Genes that are not exactly
   // round_gene() hundredths are not cached (they cannot be keyed exactly).
   void insert(std::span<const double> genes, const EvaluationResult& result);
-  // Writes and syncs the pending entries; returns the mark to record in the checkpoint.
+  // The entries inserted since the last seal, encoded, and the mark that includes them (what the
+  // checkpoint records once they are on disk).
+  struct Sealed {
+    std::string entries;
+    Mark mark;
+  };
+  Sealed seal();
+  // Appends sealed entries to the file and syncs it. Touches only the file, so one other thread
+  // may call it while this one goes on finding and inserting; sealed batches in seal order.
+  void append(const std::string& entries);
+  // seal() and append() at once; returns the mark.
   Mark flush();
   [[nodiscard]] std::size_t size() const { return map_.size(); }
 
@@ -56,7 +66,7 @@ class FitnessCache {
   int genome_length_;
   std::unordered_map<std::string, EvaluationResult> map_;
   std::string pending_;  // encoded entries not yet written
-  Mark mark_;            // of what is on disk
+  Mark mark_;            // of what is sealed
   std::FILE* file_ = nullptr;
 };
 

@@ -34,8 +34,11 @@ struct GenerationTiming {
   double eval_seconds = 0;   // wall time the evaluator took
   double wall_seconds = 0;   // since the run (or its first start) began
   double breed_seconds = 0;  // selection, variation and cache look-ups before evaluating
-  double eval_cpu_seconds = 0;  // CPU time of the master process (all threads) while the evaluator ran
-  // (The rest of a generation's wall_seconds step is statistics, files and the checkpoint.)
+  double eval_cpu_seconds = 0;  // CPU time of the master process while the evaluator ran, but for
+                                // the thread writing the previous generation's files
+  // (The rest of a generation's wall_seconds step is statistics, handing the generation to the
+  // thread that writes its files, and waiting for the previous generation's when they take longer
+  // than an evaluation.)
 };
 
 struct RunState {

@@ -24,6 +24,7 @@ add_executable(bipedevo_tests
   master/status_server_test.cpp
   master/verifier_test.cpp
   master/worker_table_test.cpp
+  master/writer_thread_test.cpp
   tools/open_loop_test.cpp
   worker/request_validation_test.cpp)
 target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})

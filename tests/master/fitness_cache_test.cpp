@@ -74,6 +74,28 @@ TEST_F(FitnessCacheTest, ResumesAtTheCheckpointsMarkAndDropsWhatCameAfter) {
   EXPECT_EQ(again.find(genome(0.4))->fitness, 4);
 }
 
+TEST_F(FitnessCacheTest, SealedEntriesAppendedLaterResumeLikeFlushedOnes) {
+  FitnessCache::Mark mark;
+  {
+    FitnessCache cache(path_, 4);
+    cache.insert(genome(0.1), result(1));
+    const FitnessCache::Sealed first = cache.seal();
+    EXPECT_EQ(first.mark.entries, 1u);
+    // The cache goes on while the sealed entries wait for the writer.
+    cache.insert(genome(0.2), result(2));
+    EXPECT_EQ(cache.find(genome(0.1))->fitness, 1);
+    const FitnessCache::Sealed second = cache.seal();
+    EXPECT_EQ(second.mark.entries, 2u);
+    cache.append(first.entries);
+    cache.append(second.entries);
+    mark = second.mark;
+    EXPECT_TRUE(cache.seal().entries.empty());
+  }
+  FitnessCache resumed(path_, 4, mark);
+  EXPECT_EQ(resumed.size(), 2u);
+  EXPECT_EQ(resumed.find(genome(0.2))->fitness, 2);
+}
+
 TEST_F(FitnessCacheTest, RefusesACorruptTruncatedOrMissingFile) {
   FitnessCache::Mark mark;
   {
