@@ -276,6 +276,11 @@ void BipedWorld::step() {
       contact.surface.mu = c.friction_mu;
       contact.surface.soft_erp = c.contact_soft_erp;
       contact.surface.soft_cfm = c.contact_soft_cfm;
+      if (c.contact_bounce > 0) {
+        contact.surface.mode |= dContactBounce;
+        contact.surface.bounce = c.contact_bounce;
+        contact.surface.bounce_vel = c.contact_bounce_velocity_ul_s;
+      }
       dJointID joint = dJointCreateContact(world_.get(), contacts_.get(), &contact);
       dJointAttach(joint, dGeomGetBody(geom.get()), nullptr);
     }

@@ -112,6 +112,10 @@ struct ModelConfig {
   double joint_damping = 0.0;
   double contact_soft_erp = 0.2;
   double contact_soft_cfm = 1e-4;
+  // Ground contact restitution (ODE's dContactBounce: 0 none, the paper; 1 fully elastic) for
+  // approach speeds above contact_bounce_velocity_ul_s.
+  double contact_bounce = 0.0;
+  double contact_bounce_velocity_ul_s = 0.1;
   double contact_surface_layer_ul = 0.005;
   int max_contacts_per_geom = 4;
 

@@ -52,6 +52,10 @@ void visit_model_fields(Config& config, Visitor&& visit) {
         Range{0.0, 1e4});
   visit("contact_soft_erp", config.contact_soft_erp, "contact ERP", Range{0.0, 1.0});
   visit("contact_soft_cfm", config.contact_soft_cfm, "contact CFM", Range{0.0, 1.0});
+  visit("contact_bounce", config.contact_bounce, "beyond the paper: ground contact restitution (0 none, 1 elastic)",
+        Range{0.0, 1.0});
+  visit("contact_bounce_velocity_ul_s", config.contact_bounce_velocity_ul_s,
+        "beyond the paper: slowest approach that bounces, with contact_bounce", Range{0.0, 100.0});
   visit("contact_surface_layer_ul", config.contact_surface_layer_ul, "contact surface layer", Range{0.0, 1.0});
   visit("max_contacts_per_geom", config.max_contacts_per_geom, "contact points per geom and step", Range{1, 16});
   visit("initial_command_steps", config.initial_command_steps, "steps driven by the initial commands", Range{0, 100000});

@@ -185,5 +185,17 @@ TEST(Biped, DampingOptionsChangeTheMotionAndAreOffByDefault) {
   EXPECT_EQ(ModelConfig{}.joint_damping, 0.0);
 }
 
+TEST(Biped, ContactBounceChangesTheMotionAndIsOffByDefault) {
+  ModelConfig bouncy;
+  bouncy.contact_bounce = 1.0;
+  bouncy.contact_bounce_velocity_ul_s = 0.0;
+  const double plain_knee = knee_after(ModelConfig{}, 60);
+  EXPECT_NE(knee_after(bouncy, 60), plain_knee);
+  ModelConfig off = bouncy;
+  off.contact_bounce = 0.0;
+  EXPECT_EQ(knee_after(off, 60), plain_knee);  // bit for bit: no bounce, no change
+  EXPECT_EQ(ModelConfig{}.contact_bounce, 0.0);
+}
+
 }  // namespace
 }  // namespace bipedevo

@@ -1,0 +1,208 @@
+#!/usr/bin/python3
+"""Lasting walkers: the committed bests of the paper's protocol, the 5000-step departures and the
+studies beyond them, side by side at 5000 and at 20000 steps, under pushes and other frictions.
+
+Each best under docs/reproduction/<study>-seed<N>/ is re-run with the settings it records
+(evaluation noise off): 5000 steps and 20000 steps, each trace judged by tools/gait.py's
+criterion, and under bipedevo-robustness (5000 steps, a push halfway, frictions 0.5-1.5). Writes
+docs/reproduction/lasting.md (included in docs/REPRODUCTION.md by tools/experiment.py) and two
+figures in docs/reproduction/figures/.
+
+    /usr/bin/python3 tools/lasting.py [--docs docs/reproduction] [--jobs 2]
+"""
+import argparse
+import concurrent.futures
+import json
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import gait  # noqa: E402
+import figures  # noqa: E402
+
+WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
+ROBUSTNESS = os.path.join(TOP, "build", "tools", "bipedevo-robustness")
+TEST_STEPS, LONG_STEPS = 5000, 20000
+
+# (controller, study folder prefix, how it was evolved), in the report's column order.
+STUDIES = [
+    ("decoupled", "decoupled", "the paper's protocol"),
+    ("decoupled", "steps5000-decoupled", "`--steps 5000`"),
+    ("decoupled", "steps5000-noise0.25x3-decoupled",
+     "`--steps 5000 --evaluation-noise-force 0.25 --evaluation-noise-trials 3`"),
+    ("decoupled", "literal-damping0.01-decoupled", "the paper's protocol, `--linear-damping 0.01 --angular-damping 0.01`"),
+    ("global", "global", "the paper's protocol"),
+    ("global", "steps5000-gain0.1-mirrored-global", "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored`"),
+    ("global", "steps5000-noise0.25x3-mirrored-global",
+     "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored --evaluation-noise-force 0.25 "
+     "--evaluation-noise-trials 3`"),
+]
+
+
+def run_with_trace(genome, steps, scratch):
+    trace = os.path.join(scratch, f"{steps}.csv")
+    output = subprocess.run([WORKER, "--eval", genome, "--steps", str(steps), "--trace", trace] + gait.PAPER_TEST_FLAGS,
+                            check=True, capture_output=True, text=True).stdout
+    columns = gait.load(trace)
+    return json.loads(output), columns
+
+
+def measure(genome):
+    """Everything the report says of one best."""
+    with tempfile.TemporaryDirectory() as scratch:
+        test, test_columns = run_with_trace(genome, TEST_STEPS, scratch)
+        long, long_columns = run_with_trace(genome, LONG_STEPS, scratch)
+    robustness = json.loads(subprocess.run(
+        [ROBUSTNESS, "--eval", genome, "--steps", str(TEST_STEPS), "--push-step", str(TEST_STEPS // 2)],
+        check=True, capture_output=True, text=True).stdout)
+    return {"test": test, "test_gait": gait.analyse(test_columns, TEST_STEPS),
+            "long": long, "long_gait": gait.analyse(long_columns, LONG_STEPS),
+            "path": {"x": long_columns["waist_sagittal"][::20], "y": long_columns["waist_lateral"][::20]},
+            "lateral": robustness["lateral"]["largest_force_withstood"],
+            "frontal": robustness["frontal"]["largest_force_withstood"],
+            "frictions": [f["friction_mu"] for f in robustness["friction"] if f["withstood"]]}
+
+
+def seeds_of(docs, study):
+    found = []
+    for name in os.listdir(docs):
+        if name.startswith(study + "-seed") and name[len(study) + 5:].isdigit():
+            if os.path.exists(os.path.join(docs, name, "best.json")):
+                found.append(int(name[len(study) + 5:]))
+    return sorted(found)
+
+
+def median_text(values):
+    return "-" if not values else f"{statistics.median(values):g}"
+
+
+def veer(rows):
+    values = [abs(r["long_gait"]["veer_second_half"]) for r in rows if r["long_gait"]["veer_second_half"] is not None]
+    return "-" if not values else f"{statistics.mean(values):.3f}"
+
+
+def pushes_figure(table, path):
+    plt = figures.plt
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    labels = [f"{c}\n{s}" for c, s, _ in STUDIES if (c, s) in table]
+    for ax, key in zip(axes, ["lateral", "frontal"]):
+        for i, (controller, study, _) in enumerate([k for k in STUDIES if (k[0], k[1]) in table]):
+            rows = table[(controller, study)]
+            values = [r[key] for r in rows]
+            jitter = [i + 0.08 * (j - (len(values) - 1) / 2) for j in range(len(values))]
+            ax.scatter(jitter, [max(v, 1) for v in values], s=18, color="tab:blue" if controller == "decoupled" else "tab:orange")
+            ax.plot([i - 0.3, i + 0.3], [max(statistics.median(values), 1)] * 2, color="k", lw=1.5)
+        ax.set_yscale("log", base=2)
+        ax.set_yticks([1, 2, 5, 10, 20, 40, 80, 160])
+        ax.set_yticklabels(["none", "2", "5", "10", "20", "40", "80", "160"])
+        ax.set_xticks(range(len(labels)))
+        ax.set_xticklabels(labels, rotation=60, ha="right", fontsize=6)
+        ax.set_title(f"largest {key} push withstood (per run; bar: median)", fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("force, 10 steps (um ul/s^2)")
+    return figures._save(fig, path)
+
+
+def trajectories_figure(table, path):
+    plt = figures.plt
+    keys = [(c, s) for c, s, _ in STUDIES if (c, s) in table]
+    columns = 4
+    rows_n = (len(keys) + columns - 1) // columns
+    fig, axes = plt.subplots(rows_n, columns, figsize=(4 * columns, 3.2 * rows_n), squeeze=False)
+    for ax in axes.flat[len(keys):]:
+        ax.axis("off")
+    for ax, key in zip(axes.flat, keys):
+        for r in table[key]:
+            ax.plot(r["path"]["x"], r["path"]["y"], lw=0.8, label=f"seed {r['seed']}")
+            ax.plot(r["path"]["x"][-1], r["path"]["y"][-1], "k.", ms=3)
+        figures._top_down(ax, f"{key[0]}: {key[1]}")
+        ax.title.set_fontsize(8)
+        ax.legend(fontsize=5, ncol=2)
+    return figures._save(fig, path)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--docs", default=os.path.join(TOP, "docs", "reproduction"))
+    parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--out", help="markdown file (default: DOCS/lasting.md)")
+    args = parser.parse_args()
+    if args.jobs < 1:
+        parser.error(f"--jobs must be at least 1, got {args.jobs}")
+    out = args.out or os.path.join(args.docs, "lasting.md")
+    started = time.monotonic()
+
+    work = [(c, s, seed) for c, s, _ in STUDIES for seed in seeds_of(args.docs, s)]
+    if not work:
+        sys.exit(f"lasting.py: none of the studies' bests are under {args.docs}")
+    with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
+        futures = {key: pool.submit(measure, os.path.join(args.docs, f"{key[1]}-seed{key[2]}", "best.json"))
+                   for key in work}
+        table = {}
+        for (controller, study, seed), future in futures.items():
+            row = future.result()
+            row["seed"] = seed
+            table.setdefault((controller, study), []).append(row)
+    figure_dir = os.path.join(args.docs, "figures")
+    trajectories = trajectories_figure(table, os.path.join(figure_dir, "lasting-trajectories.png"))
+    pushes = pushes_figure(table, os.path.join(figure_dir, "lasting-pushes.png"))
+
+    present = [(c, s, how) for c, s, how in STUDIES if (c, s) in table]
+    header = "| | " + " | ".join(f"{c}: {s}" for c, s, _ in present) + " |"
+    lines = ["Generated by `/usr/bin/python3 tools/lasting.py` from the bests under docs/reproduction/ "
+             f"({len(work)} bests, {time.monotonic() - started:.0f} s with {args.jobs} jobs). Each best re-run with "
+             f"the settings it records, evaluation noise off, for {TEST_STEPS} and for {LONG_STEPS} steps, each trace "
+             "judged by `tools/gait.py` (docs/MODEL.md, \"Is it walking?\"); pushes and frictions by "
+             f"`bipedevo-robustness --steps {TEST_STEPS} --push-step {TEST_STEPS // 2}` (the Robustness section "
+             "above). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
+             "nothing longer or pushed.", "",
+             "How each study evolved (every run 300 generations of the paper's GA, population 200):", ""]
+    lines += [f"- {c}: {s}: {how}" for c, s, how in present]
+    lines += ["", header, "|---|" + "---|" * len(present)]
+
+    def row(label, cell):
+        lines.append(f"| {label} | " + " | ".join(cell(table[(c, s)]) for c, s, _ in present) + " |")
+
+    row("runs (seeds)", lambda rs: f"{len(rs)} ({min(r['seed'] for r in rs)}-{max(r['seed'] for r in rs)})")
+    row(f"walk stably, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_stably'] for r in rs)} of {len(rs)}")
+    row(f"complete {LONG_STEPS} steps", lambda rs: f"{sum(r['long']['stop'] == 'completed' for r in rs)} of {len(rs)}")
+    row(f"walk stably over {LONG_STEPS} steps", lambda rs: f"{sum(r['long_gait']['walks_stably'] for r in rs)} of {len(rs)}")
+    row("largest lateral push withstood (median, um ul/s^2)", lambda rs: median_text([r["lateral"] for r in rs]))
+    row("largest frontal push withstood (median)", lambda rs: median_text([r["frontal"] for r in rs]))
+    row("frictions withstood of 7 (median)", lambda rs: median_text([len(r["frictions"]) for r in rs]))
+    row(f"veer once settled ({LONG_STEPS}-step re-run, 2nd half, mean size)", veer)
+    row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
+        lambda rs: f"{statistics.mean(r['test']['fitness'] for r in rs):.2f} / "
+                   f"{statistics.mean(r['long']['fitness'] for r in rs):.2f}")
+    lines += ["", f"![Waist paths over {LONG_STEPS} steps]({os.path.relpath(trajectories, os.path.dirname(out))})",
+              f"*Waist paths of every best over {LONG_STEPS} steps, from above (a dot where each ends; each panel to its own scale).*", "",
+              f"![Pushes withstood per run]({os.path.relpath(pushes, os.path.dirname(out))})",
+              "*The largest lateral and frontal push each best withstands (a dot per run).*", "",
+              "Per run:", "",
+              f"| study | seed | {TEST_STEPS} steps | over {LONG_STEPS} steps | lateral | frontal | frictions withstood | veer |",
+              "|---|---|---|---|---|---|---|---|"]
+    for c, s, _ in present:
+        for r in sorted(table[(c, s)], key=lambda r: r["seed"]):
+            v = r["long_gait"]["veer_second_half"]
+            lines.append(
+                f"| {c}: {s} | {r['seed']} | {r['test']['stop']} at {r['test']['steps']}"
+                f"{', walks stably' if r['test_gait']['walks_stably'] else ''} | {r['long']['stop']} at {r['long']['steps']}"
+                f"{', walks stably' if r['long_gait']['walks_stably'] else ''} | {r['lateral']:g} | {r['frontal']:g} | "
+                f"{', '.join(f'{f:g}' for f in r['frictions']) or 'none'} | {'-' if v is None else f'{v:.3f}'} |")
+    with open(out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"[lasting] {len(work)} bests in {time.monotonic() - started:.0f} s; {out}", flush=True)
+
+
+if __name__ == "__main__":
+    try:
+        main()
+    except subprocess.CalledProcessError as error:
+        print(f"lasting.py: {' '.join(error.cmd)} failed with exit code {error.returncode}", file=sys.stderr)
+        sys.exit(1)
