@@ -37,8 +37,13 @@ STUDIES = [
     ("decoupled", "steps5000-noise0.25x3-decoupled",
      "`--steps 5000 --evaluation-noise-force 0.25 --evaluation-noise-trials 3`"),
     ("decoupled", "literal-damping0.01-decoupled", "the paper's protocol, `--linear-damping 0.01 --angular-damping 0.01`"),
+    ("decoupled", "steps5000-damping0.01-decoupled", "`--steps 5000 --linear-damping 0.01 --angular-damping 0.01`"),
     ("global", "global", "the paper's protocol"),
     ("global", "steps5000-gain0.1-mirrored-global", "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored`"),
+    ("global", "gain0.1-mirrored-damping0.01-global",
+     "`--global-position-gain 0.1 --heading-input mirrored --linear-damping 0.01 --angular-damping 0.01`"),
+    ("global", "steps5000-damping0.01-mirrored-global",
+     "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored --linear-damping 0.01 --angular-damping 0.01`"),
     ("global", "steps5000-noise0.25x3-mirrored-global",
      "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored --evaluation-noise-force 0.25 "
      "--evaluation-noise-trials 3`"),
