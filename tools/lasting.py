@@ -30,21 +30,24 @@ WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
 ROBUSTNESS = os.path.join(TOP, "build", "tools", "bipedevo-robustness")
 TEST_STEPS, LONG_STEPS = 5000, 20000
 
-# (controller, study folder prefix, how it was evolved), in the report's column order.
+# (controller, study folder prefix, column label, how it was evolved), in the report's column order.
 STUDIES = [
-    ("decoupled", "decoupled", "the paper's protocol"),
-    ("decoupled", "steps5000-decoupled", "`--steps 5000`"),
-    ("decoupled", "steps5000-noise0.25x3-decoupled",
+    ("decoupled", "decoupled", "paper's protocol", "the paper's protocol"),
+    ("decoupled", "steps5000-decoupled", "5000-step selection", "`--steps 5000`"),
+    ("decoupled", "steps5000-noise0.25x3-decoupled", "5000 steps + noise",
      "`--steps 5000 --evaluation-noise-force 0.25 --evaluation-noise-trials 3`"),
-    ("decoupled", "literal-damping0.01-decoupled", "the paper's protocol, `--linear-damping 0.01 --angular-damping 0.01`"),
-    ("decoupled", "steps5000-damping0.01-decoupled", "`--steps 5000 --linear-damping 0.01 --angular-damping 0.01`"),
-    ("global", "global", "the paper's protocol"),
-    ("global", "steps5000-gain0.1-mirrored-global", "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored`"),
-    ("global", "gain0.1-mirrored-damping0.01-global",
+    ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping",
+     "the paper's protocol, `--linear-damping 0.01 --angular-damping 0.01`"),
+    ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping",
+     "`--steps 5000 --linear-damping 0.01 --angular-damping 0.01`"),
+    ("global", "global", "paper's protocol", "the paper's protocol"),
+    ("global", "steps5000-gain0.1-mirrored-global", "5000 steps, steering inputs",
+     "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored`"),
+    ("global", "gain0.1-mirrored-damping0.01-global", "steering inputs + damping",
      "`--global-position-gain 0.1 --heading-input mirrored --linear-damping 0.01 --angular-damping 0.01`"),
-    ("global", "steps5000-damping0.01-mirrored-global",
+    ("global", "steps5000-damping0.01-mirrored-global", "5000 steps, steering + damping",
      "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored --linear-damping 0.01 --angular-damping 0.01`"),
-    ("global", "steps5000-noise0.25x3-mirrored-global",
+    ("global", "steps5000-noise0.25x3-mirrored-global", "5000 steps, steering + noise",
      "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored --evaluation-noise-force 0.25 "
      "--evaluation-noise-trials 3`"),
 ]
@@ -95,9 +98,9 @@ def veer(rows):
 def pushes_figure(table, path):
     plt = figures.plt
     fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
-    labels = [f"{c}\n{s}" for c, s, _ in STUDIES if (c, s) in table]
+    labels = [f"{c}: {label}" for c, s, label, _ in STUDIES if (c, s) in table]
     for ax, key in zip(axes, ["lateral", "frontal"]):
-        for i, (controller, study, _) in enumerate([k for k in STUDIES if (k[0], k[1]) in table]):
+        for i, (controller, study, _, _) in enumerate([k for k in STUDIES if (k[0], k[1]) in table]):
             rows = table[(controller, study)]
             values = [r[key] for r in rows]
             jitter = [i + 0.08 * (j - (len(values) - 1) / 2) for j in range(len(values))]
@@ -116,17 +119,17 @@ def pushes_figure(table, path):
 
 def trajectories_figure(table, path):
     plt = figures.plt
-    keys = [(c, s) for c, s, _ in STUDIES if (c, s) in table]
+    keys = [(c, s, label) for c, s, label, _ in STUDIES if (c, s) in table]
     columns = 4
     rows_n = (len(keys) + columns - 1) // columns
     fig, axes = plt.subplots(rows_n, columns, figsize=(4 * columns, 3.2 * rows_n), squeeze=False)
     for ax in axes.flat[len(keys):]:
         ax.axis("off")
-    for ax, key in zip(axes.flat, keys):
-        for r in table[key]:
+    for ax, (controller, study, label) in zip(axes.flat, keys):
+        for r in table[(controller, study)]:
             ax.plot(r["path"]["x"], r["path"]["y"], lw=0.8, label=f"seed {r['seed']}")
             ax.plot(r["path"]["x"][-1], r["path"]["y"][-1], "k.", ms=3)
-        figures._top_down(ax, f"{key[0]}: {key[1]}")
+        figures._top_down(ax, f"{controller}: {label}")
         ax.title.set_fontsize(8)
         ax.legend(fontsize=5, ncol=2)
     return figures._save(fig, path)
@@ -143,7 +146,7 @@ def main():
     out = args.out or os.path.join(args.docs, "lasting.md")
     started = time.monotonic()
 
-    work = [(c, s, seed) for c, s, _ in STUDIES for seed in seeds_of(args.docs, s)]
+    work = [(c, s, seed) for c, s, _, _ in STUDIES for seed in seeds_of(args.docs, s)]
     if not work:
         sys.exit(f"lasting.py: none of the studies' bests are under {args.docs}")
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
@@ -158,8 +161,8 @@ def main():
     trajectories = trajectories_figure(table, os.path.join(figure_dir, "lasting-trajectories.png"))
     pushes = pushes_figure(table, os.path.join(figure_dir, "lasting-pushes.png"))
 
-    present = [(c, s, how) for c, s, how in STUDIES if (c, s) in table]
-    header = "| | " + " | ".join(f"{c}: {s}" for c, s, _ in present) + " |"
+    present = [(c, s, label, how) for c, s, label, how in STUDIES if (c, s) in table]
+    header = "| | " + " | ".join(f"{c}: {label}" for c, _, label, _ in present) + " |"
     lines = ["Generated by `/usr/bin/python3 tools/lasting.py` from the bests under docs/reproduction/ "
              f"({len(work)} bests, {time.monotonic() - started:.0f} s with {args.jobs} jobs). Each best re-run with "
              f"the settings it records, evaluation noise off, for {TEST_STEPS} and for {LONG_STEPS} steps, each trace "
@@ -168,11 +171,11 @@ def main():
              "above). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
              "nothing longer or pushed.", "",
              "How each study evolved (every run 300 generations of the paper's GA, population 200):", ""]
-    lines += [f"- {c}: {s}: {how}" for c, s, how in present]
+    lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how}" for c, s, label, how in present]
     lines += ["", header, "|---|" + "---|" * len(present)]
 
     def row(label, cell):
-        lines.append(f"| {label} | " + " | ".join(cell(table[(c, s)]) for c, s, _ in present) + " |")
+        lines.append(f"| {label} | " + " | ".join(cell(table[(c, s)]) for c, s, _, _ in present) + " |")
 
     row("runs (seeds)", lambda rs: f"{len(rs)} ({min(r['seed'] for r in rs)}-{max(r['seed'] for r in rs)})")
     row(f"walk stably, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_stably'] for r in rs)} of {len(rs)}")
@@ -192,11 +195,11 @@ def main():
               "Per run:", "",
               f"| study | seed | {TEST_STEPS} steps | over {LONG_STEPS} steps | lateral | frontal | frictions withstood | veer |",
               "|---|---|---|---|---|---|---|---|"]
-    for c, s, _ in present:
+    for c, s, label, _ in present:
         for r in sorted(table[(c, s)], key=lambda r: r["seed"]):
             v = r["long_gait"]["veer_second_half"]
             lines.append(
-                f"| {c}: {s} | {r['seed']} | {r['test']['stop']} at {r['test']['steps']}"
+                f"| {c}: {label} | {r['seed']} | {r['test']['stop']} at {r['test']['steps']}"
                 f"{', walks stably' if r['test_gait']['walks_stably'] else ''} | {r['long']['stop']} at {r['long']['steps']}"
                 f"{', walks stably' if r['long_gait']['walks_stably'] else ''} | {r['lateral']:g} | {r['frontal']:g} | "
                 f"{', '.join(f'{f:g}' for f in r['frictions']) or 'none'} | {'-' if v is None else f'{v:.3f}'} |")
