@@ -8,6 +8,7 @@ its checkpoint).
     /usr/bin/python3 tools/experiment.py [--runs 6] [--controllers decoupled,global,contralateral,monolithic]
         [--out runs/experiment] [--docs docs/reproduction] [--report docs/REPRODUCTION.md]
         [--reeval-steps 5000] [--workers N] [-- bipedevo-master flags, e.g. --time-step-s 0.01]
+    /usr/bin/python3 tools/experiment.py --refresh-included   (re-include lasting.md and discussion.md)
 
 On a Slurm cluster, --slurm submits the same experiment and returns: each run is a job
 (deploy/slurm/submit.sh; --nodes, --workers-per-node, --threads, --partition, --time per run),
@@ -246,6 +247,38 @@ def initial_text(genome_path):
     return "[" + ", ".join(f"{c['gene']:.2f}" for c in commands) + "]"
 
 
+INCLUDED_HEADINGS = ("## Lasting walkers (beyond the paper)", "## Discussion")
+
+
+def included_sections(args):
+    """The report's closing sections, from files under --docs: tools/lasting.py's table and the
+    hand-written discussion."""
+    rel = lambda p: os.path.relpath(p, os.path.dirname(os.path.abspath(args.report)))  # noqa: E731
+    lines = []
+    lasting = os.path.join(args.docs, "lasting.md")
+    if os.path.exists(lasting):
+        with open(lasting) as f:  # its figure links are relative to the docs folder
+            text = f.read().replace("](figures/", f"]({rel(os.path.join(args.docs, 'figures'))}/")
+        lines += [INCLUDED_HEADINGS[0], "", text]
+    discussion = os.path.join(args.docs, "discussion.md")
+    if os.path.exists(discussion):
+        with open(discussion) as f:
+            lines += [INCLUDED_HEADINGS[1], "", f.read()]
+    return lines
+
+
+def refresh_included(args):
+    """Rewrites only the included sections of an existing report (after tools/lasting.py or an
+    edit of the discussion), keeping what the runs produced."""
+    with open(args.report) as f:
+        text = f.read()
+    cuts = [text.find("\n" + h + "\n") for h in INCLUDED_HEADINGS if text.find("\n" + h + "\n") >= 0]
+    if not cuts:
+        sys.exit(f"experiment.py: {args.report} has no included sections to refresh")
+    with open(args.report, "w") as f:
+        f.write(text[:min(cuts) + 1] + "\n".join(included_sections(args)) + "\n")
+
+
 def report(data, args, wall_seconds, master_flags):
     rel = lambda p: os.path.relpath(p, os.path.dirname(os.path.abspath(args.report)))  # noqa: E731
     lines = ["# Reproduction of Paul, *Bilateral Decoupling in the Neural Control of Biped Locomotion*", "",
@@ -341,15 +374,7 @@ def report(data, args, wall_seconds, master_flags):
             lines.append(f"![{caption}]({rel(d['figures'][key])})")
             lines.append(f"*{caption}*")
             lines.append("")
-    lasting = os.path.join(args.docs, "lasting.md")  # tools/lasting.py
-    if os.path.exists(lasting):
-        with open(lasting) as f:  # its figure links are relative to the docs folder
-            text = f.read().replace("](figures/", f"]({rel(os.path.join(args.docs, 'figures'))}/")
-        lines += ["## Lasting walkers (beyond the paper)", "", text]
-    discussion = os.path.join(args.docs, "discussion.md")
-    if os.path.exists(discussion):
-        with open(discussion) as f:
-            lines += ["## Discussion", "", f.read()]
+    lines += included_sections(args)
     os.makedirs(os.path.dirname(os.path.abspath(args.report)), exist_ok=True)
     with open(args.report, "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -371,6 +396,8 @@ def main():
     parser.add_argument("--partition", default="", help="with --slurm: the partition")
     parser.add_argument("--time", default="", help="with --slurm: each run's time limit (HH:MM:SS)")
     parser.add_argument("--port", type=int, default=5555, help="with --slurm: first master port (runs use the next ones)")
+    parser.add_argument("--refresh-included", action="store_true",
+                        help="only rewrite the report's included sections (lasting.md, discussion.md)")
     parser.add_argument("--analyse-only", action="store_true",
                         help="only re-evaluate, analyse and report (every run must be done)")
     argv = sys.argv[1:]
@@ -385,6 +412,9 @@ def main():
             parser.error(f"controller must be one of {', '.join(figures.LABELS)}, got {c!r}")
     if args.runs < 1:
         parser.error(f"--runs must be at least 1, got {args.runs}")
+    if args.refresh_included:
+        refresh_included(args)
+        return 0
     started = time.monotonic()
     if not args.analyse_only:
         subprocess.run(["bash", os.path.join(TOP, "tools", "build.sh")], check=True, stdout=subprocess.DEVNULL)
