@@ -155,10 +155,17 @@ pergen() {
     --out "$tmp/pg-$p" --log-level warn >/dev/null 2>&1
   kill "$wp"; wait "$wp" 2>/dev/null || true
   # generations 1-10: breed, evaluate, and the rest of each wall-clock step (stats, files, checkpoint)
-  awk -F, -v p="$p" -v ck="$(stat -c %s "$tmp/pg-$p/checkpoint.json")" \
-    'NR > 1 {if (NR > 2) {n++; br += $5; ev += $3; rest += ($4 - prev) - $5 - $3} prev = $4}
-     END {printf "| %d | %.2f | %.2f | %.2f | %.2f | %.1f MB |\n", p, 1000*br/n, 1000*ev/n, 1000*rest/n, 1000*(br+ev+rest)/n, ck/1e6}' \
-    "$tmp/pg-$p/timing.csv"
+  generation_means "$tmp/pg-$p/timing.csv" | {
+    read -r n br ev rest
+    awk -v p="$p" -v n="$n" -v br="$br" -v ev="$ev" -v rest="$rest" -v ck="$(stat -c %s "$tmp/pg-$p/checkpoint.json")" \
+      'BEGIN {printf "| %d | %.2f | %.2f | %.2f | %.2f | %.1f MB |\n", p, br, ev, rest, br + ev + rest, ck / 1e6}'
+  }
+}
+# generation_means TIMING_CSV: generations after the first, and their mean breeding, evaluation and
+# rest of the wall-clock step (statistics, files, checkpoint), in ms
+generation_means() {
+  awk -F, 'NR > 1 {if (NR > 2) {n++; br += $5; ev += $3; rest += ($4 - prev) - $5 - $3} prev = $4}
+           END {printf "%d %.6f %.6f %.6f\n", n, 1000 * br / n, 1000 * ev / n, 1000 * rest / n}' "$1"
 }
 echo "| population | selection + variation (ms) | dispatch, null evaluation (ms) | statistics, files, checkpoint (ms) | whole generation (ms) | checkpoint size |"
 echo "|---|---|---|---|---|---|"
@@ -173,8 +180,7 @@ for _ in 1 2; do "$worker" --connect "$ipc" --log-level warn & wp+=($!); pids+=(
 kill "${wp[@]}"; wait "${wp[@]}" 2>/dev/null || true
 echo "| population 200, real evaluation (2 worker processes) | selection + variation (ms) | evaluation (ms) | statistics, files, checkpoint (ms) |"
 echo "|---|---|---|---|"
-awk -F, 'NR > 1 {if (NR > 2) {n++; br += $5; ev += $3; rest += ($4 - prev) - $5 - $3} prev = $4}
-     END {printf "| generations 1-%d, mean | %.2f | %.1f | %.2f |\n", n, 1000*br/n, 1000*ev/n, 1000*rest/n}' "$tmp/pg-real/timing.csv"
+generation_means "$tmp/pg-real/timing.csv" | { read -r n br ev rest; printf "| generations 1-%d, mean | %.2f | %.1f | %.2f |\n" "$n" "$br" "$ev" "$rest"; }
 echo
 
 fi

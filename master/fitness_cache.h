@@ -41,7 +41,7 @@ class FitnessCache {
 
   // The result of this genome, if it was evaluated before in this run.
   [[nodiscard]] std::optional<EvaluationResult> find(std::span<const double> genes) const;
-  // Records a result (appended to the file at the next flush). Genes that are not exactly
+  // Records a result (sealed with the next seal, on disk once appended). Genes that are not exactly
   // round_gene() hundredths are not cached (they cannot be keyed exactly).
   void insert(std::span<const double> genes, const EvaluationResult& result);
   // The entries inserted since the last seal, encoded, and the mark that includes them (what the
@@ -65,7 +65,7 @@ class FitnessCache {
   std::filesystem::path path_;
   int genome_length_;
   std::unordered_map<std::string, EvaluationResult> map_;
-  std::string pending_;  // encoded entries not yet written
+  std::string pending_;  // encoded entries not yet sealed
   Mark mark_;            // of what is sealed
   std::FILE* file_ = nullptr;
 };

@@ -13,6 +13,7 @@ add_executable(bipedevo_tests
   common/sim/model_config_test.cpp
   common/sim/rhythm_generator_test.cpp
   common/util/digest_test.cpp
+  master/evolution_test.cpp
   master/fitness_cache_test.cpp
   master/ga_test.cpp
   master/lease_book_test.cpp

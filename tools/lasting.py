@@ -12,7 +12,6 @@ figures in docs/reproduction/figures/.
 """
 import argparse
 import concurrent.futures
-import json
 import os
 import statistics
 import subprocess
@@ -25,9 +24,8 @@ TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import gait  # noqa: E402
 import figures  # noqa: E402
+import rerun  # noqa: E402
 
-WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
-ROBUSTNESS = os.path.join(TOP, "build", "tools", "bipedevo-robustness")
 TEST_STEPS, LONG_STEPS = 5000, 20000
 
 # (controller, study folder prefix, column label, how it was evolved), in the report's column order.
@@ -55,10 +53,8 @@ STUDIES = [
 
 def run_with_trace(genome, steps, scratch):
     trace = os.path.join(scratch, f"{steps}.csv")
-    output = subprocess.run([WORKER, "--eval", genome, "--steps", str(steps), "--trace", trace] + gait.PAPER_TEST_FLAGS,
-                            check=True, capture_output=True, text=True).stdout
-    columns = gait.load(trace)
-    return json.loads(output), columns
+    result = rerun.paper_test(genome, steps, trace)
+    return result, gait.load(trace)
 
 
 def measure(genome):
@@ -66,9 +62,7 @@ def measure(genome):
     with tempfile.TemporaryDirectory() as scratch:
         test, test_columns = run_with_trace(genome, TEST_STEPS, scratch)
         long, long_columns = run_with_trace(genome, LONG_STEPS, scratch)
-    robustness = json.loads(subprocess.run(
-        [ROBUSTNESS, "--eval", genome, "--steps", str(TEST_STEPS), "--push-step", str(TEST_STEPS // 2)],
-        check=True, capture_output=True, text=True).stdout)
+    robustness = rerun.robustness(genome, TEST_STEPS)
     return {"test": test, "test_gait": gait.analyse(test_columns, TEST_STEPS),
             "long": long, "long_gait": gait.analyse(long_columns, LONG_STEPS),
             "path": {"x": long_columns["waist_sagittal"][::20], "y": long_columns["waist_lateral"][::20]},

@@ -11,7 +11,6 @@ import json
 import os
 import re
 import statistics
-import subprocess
 import sys
 import tempfile
 
@@ -19,24 +18,21 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import gait  # noqa: E402
+import rerun  # noqa: E402
 
-WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
 RUN = re.compile(r"^(?P<study>.+)-seed(?P<seed>\d+)$")
 
 
 def measure(genome, steps, scratch):
     """Re-runs a genome for `steps` steps; returns the worker's result and the trace's analysis."""
     trace = os.path.join(scratch, "trace.csv")
-    output = subprocess.run([WORKER, "--eval", genome, "--steps", str(steps), "--trace", trace] + gait.PAPER_TEST_FLAGS,
-                            check=True, capture_output=True, text=True).stdout
-    return json.loads(output), gait.analyse(gait.load(trace), steps)
+    result = rerun.paper_test(genome, steps, trace)
+    return result, gait.analyse(gait.load(trace), steps)
 
 
 def lasting(genome, steps):
     """How many of `steps` steps the genome walks (the paper's test, run longer)."""
-    output = subprocess.run([WORKER, "--eval", genome, "--steps", str(steps)] + gait.PAPER_TEST_FLAGS,
-                            check=True, capture_output=True, text=True).stdout
-    return json.loads(output)
+    return rerun.paper_test(genome, steps)
 
 
 def veer_text(rows):

@@ -1,0 +1,25 @@
+"""Re-running a genome file the way the reports do: the paper's test (bipedevo-worker --eval with
+evaluation noise off, its other recorded settings kept) and the robustness test
+(bipedevo-robustness, a push halfway). Shared by experiment.py, studies.py and lasting.py."""
+import json
+import os
+import subprocess
+
+import gait
+
+TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
+ROBUSTNESS = os.path.join(TOP, "build", "tools", "bipedevo-robustness")
+
+
+def paper_test(genome, steps, trace=None):
+    """The worker's result (fitness, steps, stop) of `steps` steps; the trace written to `trace` if given."""
+    command = [WORKER, "--eval", genome, "--steps", str(steps)] + (["--trace", trace] if trace else [])
+    return json.loads(subprocess.run(command + gait.PAPER_TEST_FLAGS, check=True, capture_output=True,
+                                     text=True).stdout)
+
+
+def robustness(genome, steps):
+    """bipedevo-robustness's report: pushes at half of `steps`, both directions, and frictions."""
+    return json.loads(subprocess.run([ROBUSTNESS, "--eval", genome, "--steps", str(steps), "--push-step",
+                                      str(steps // 2)], check=True, capture_output=True, text=True).stdout)
