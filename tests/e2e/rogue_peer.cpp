@@ -76,26 +76,39 @@ int attack_master(const std::string& endpoint, int flood) {
     }
   }
   {
-    // A worker that says hello, then lies: NaN fitness, impossible steps, unknown genomes.
+    // A worker that says hello, then lies: NaN fitness, impossible steps, unknown genomes. It
+    // heartbeats and lies about every lease it gets until the master drops it (its next heartbeat
+    // is then answered with a Reject): leases come only while a generation's queue is longer than
+    // the real workers' credit, so how many arrive in a given time is up to the schedule.
     auto s = dealer(context, endpoint);
     send(s, wire::encode(wire::Hello{.worker_id = "liar", .capacity = 4}));
     send(s, wire::encode(wire::Result{.genome_id = 987654321, .fitness = 1, .steps = 5, .stop = "fell"}));
     send(s, wire::encode(wire::Request{.genomes = {{3, {}}}}));  // a request, to a master
     int lies = 0;
-    for (const auto& m : drain(s, 500ms)) {
-      const auto* r = std::get_if<wire::Request>(&m);
-      if (r == nullptr) continue;
-      for (const wire::Genome& g : r->genomes) {
-        // NaN does not pass the codec; then a fitness with impossible steps; then an unknown stop.
-        std::string nan_result = wire::encode(wire::Result{.genome_id = g.genome_id, .fitness = 0.0 / 0.0,
-                                                           .steps = 5, .stop = "fell"});
-        send(s, nan_result);
-        send(s, wire::encode(wire::ResultBatch{{wire::Result{.genome_id = g.genome_id, .fitness = 1e6,
-                                                             .steps = 999999999, .stop = "completed"},
-                                                wire::Result{.genome_id = g.genome_id, .fitness = 1e6, .steps = 5,
-                                                             .stop = "flew"}}}));
-        lies += 3;
+    bool dropped = false;
+    const auto until = std::chrono::steady_clock::now() + 30s;
+    while (!dropped && std::chrono::steady_clock::now() < until) {
+      for (const auto& m : drain(s, 100ms)) {
+        dropped = dropped || std::holds_alternative<wire::Reject>(m);
+        const auto* r = std::get_if<wire::Request>(&m);
+        if (r == nullptr) continue;
+        for (const wire::Genome& g : r->genomes) {
+          // NaN does not pass the codec; then a fitness with impossible steps; then an unknown stop.
+          std::string nan_result = wire::encode(wire::Result{.genome_id = g.genome_id, .fitness = 0.0 / 0.0,
+                                                             .steps = 5, .stop = "fell"});
+          send(s, nan_result);
+          send(s, wire::encode(wire::ResultBatch{{wire::Result{.genome_id = g.genome_id, .fitness = 1e6,
+                                                               .steps = 999999999, .stop = "completed"},
+                                                  wire::Result{.genome_id = g.genome_id, .fitness = 1e6, .steps = 5,
+                                                               .stop = "flew"}}}));
+          lies += 3;
+        }
       }
+      send(s, wire::encode(wire::Heartbeat{"liar"}));
+    }
+    if (!dropped) {
+      std::cerr << "rogue: the lying worker was not dropped within 30 s (" << lies << " lies sent)\n";
+      return 1;
     }
     sent["lies_to_leases"] = lies;
     sent["unknown_genome"] = 1;
