@@ -22,19 +22,6 @@ namespace {
 
 using namespace bipedevo;
 
-// A constant force on the waist for `duration` steps from `from`.
-class Push final : public StepHook {
- public:
-  Push(int from, int duration, Vec3 force) : from_(from), until_(from + duration), force_(force) {}
-  void before_step(int step, BipedWorld& world) override {
-    if (step >= from_ && step < until_) world.push_waist(force_);
-  }
-
- private:
-  int from_, until_;
-  Vec3 force_;
-};
-
 EvaluationResult run(const GenomeFile& genome, const ModelConfig& model, int steps, StepHook* hook) {
   const BipedModel biped = BipedModel::build(model, decode_morphology(genome.genes, genome.controller, model));
   NetworkController controller(biped, genome.genes, genome.controller);
@@ -74,7 +61,7 @@ int main(int argc, char** argv) {
       for (double force : {2.0, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0}) {
         bool all = true;
         for (double sign : {1.0, -1.0}) {
-          Push push(start, push_steps, {sign * force * axis.x, sign * force * axis.y, 0});
+          WaistPush push(start, push_steps, {sign * force * axis.x, sign * force * axis.y, 0});
           const EvaluationResult r = run(genome, model, steps, &push);
           trials.push_back({{"force", sign * force}, {"impulse", sign * force * push_steps * model.time_step_s},
                             {"result", outcome(r)}, {"withstood", withstands(r)}});

@@ -140,7 +140,7 @@ nlohmann::json replay_about(const GenomeFile& genome, const EvaluationSettings& 
           {"steps", result.steps},
           {"stop", to_string(result.stop)},
           {"origin", genome.origin},
-          {"noise", settings.model.evaluation_noise_force > 0 ? "the first noisy trial is shown" : ""}};
+          {"noise", settings.model.noisy_evaluation() ? "the first noisy trial is shown" : ""}};
 }
 
 std::string record_replay(const GenomeFile& genome, const EvaluationSettings& settings) {

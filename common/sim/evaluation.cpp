@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string_view>
 
@@ -175,6 +176,29 @@ void WaistNoise::before_step(int /*step*/, BipedWorld& world) {
   world.push_waist({x, y, 0});
 }
 
+void WaistPush::before_step(int step, BipedWorld& world) {
+  if (step >= from_ && step < until_) world.push_waist(force_);
+}
+
+WaistPushes::WaistPushes(double force, int interval, int duration, std::uint64_t seed)
+    : force_(force), interval_(interval), duration_(duration), state_(seed) {}
+
+void WaistPushes::before_step(int step, BipedWorld& world) {
+  if (step % interval_ == 0) {
+    const int half = interval_ / 2;
+    const int start = step + half + static_cast<int>(unit_interval(splitmix64(state_)) * (interval_ - half));
+    const double angle = 2 * std::numbers::pi * unit_interval(splitmix64(state_));
+    const double size = force_ * unit_interval(splitmix64(state_));
+    push_ = WaistPush(start, duration_, {size * std::cos(angle), size * std::sin(angle), 0});
+  }
+  push_.before_step(step, world);
+}
+
+std::uint64_t push_seed(std::uint64_t noise_seed) {
+  std::uint64_t state = noise_seed ^ 0xd1b54a32d192ed03ULL;
+  return splitmix64(state);
+}
+
 std::uint64_t noise_seed(std::span<const double> genes, int trial) {
   std::uint64_t hash = kFnv1aOffset;
   for (double gene : genes) {
@@ -194,7 +218,7 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   config.validate();
   if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));
   const BipedModel model = BipedModel::build(config, decode_morphology(genes, controller, config));
-  if (config.evaluation_noise_force == 0) {
+  if (!config.noisy_evaluation()) {
     NetworkController controller_source(model, genes, controller);
     return simulate(model, controller_source, steps, trace);
   }
@@ -204,8 +228,14 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   double total = 0;
   for (int trial = 0; trial < config.evaluation_noise_trials; ++trial) {
     NetworkController controller_source(model, genes, controller);
-    WaistNoise noise(config.evaluation_noise_force, noise_seed(genes, trial));
-    const EvaluationResult r = simulate(model, controller_source, steps, trial == 0 ? trace : nullptr, &noise);
+    const std::uint64_t seed = noise_seed(genes, trial);
+    WaistNoise noise(config.evaluation_noise_force, seed);
+    WaistPushes pushes(config.evaluation_push_force, config.evaluation_push_interval_steps,
+                       config.evaluation_push_steps, push_seed(seed));
+    StepHooks hooks;
+    if (config.evaluation_noise_force > 0) hooks.add(&noise);
+    if (config.evaluation_push_force > 0) hooks.add(&pushes);
+    const EvaluationResult r = simulate(model, controller_source, steps, trial == 0 ? trace : nullptr, &hooks);
     total += r.fitness;
     if (trial == 0 || r.fitness < worst.fitness) worst = r;
   }

@@ -108,6 +108,18 @@ class StepHook {
   virtual void before_step(int step, BipedWorld& world) = 0;
 };
 
+// Several hooks, called in the order added.
+class StepHooks final : public StepHook {
+ public:
+  void add(StepHook* hook) { hooks_.push_back(hook); }
+  void before_step(int step, BipedWorld& world) override {
+    for (StepHook* hook : hooks_) hook->before_step(step, world);
+  }
+
+ private:
+  std::vector<StepHook*> hooks_;
+};
+
 // Evaluation noise (ModelConfig::evaluation_noise_force): each step a horizontal force on the
 // waist, each component uniform in [-force, force], from a splitmix64 sequence.
 class WaistNoise final : public StepHook {
@@ -120,9 +132,37 @@ class WaistNoise final : public StepHook {
   std::uint64_t state_;
 };
 
+// A constant horizontal force on the waist for `duration` steps from step `from`.
+class WaistPush final : public StepHook {
+ public:
+  WaistPush(int from, int duration, Vec3 force) : from_(from), until_(from + duration), force_(force) {}
+  void before_step(int step, BipedWorld& world) override;
+
+ private:
+  int from_, until_;
+  Vec3 force_;
+};
+
+// Evaluation pushes (ModelConfig::evaluation_push_force): in each interval of `interval` steps a
+// WaistPush of random direction and of size uniform in [0, force], starting at a random step of
+// the interval's second half, from a splitmix64 sequence.
+class WaistPushes final : public StepHook {
+ public:
+  WaistPushes(double force, int interval, int duration, std::uint64_t seed);
+  void before_step(int step, BipedWorld& world) override;
+
+ private:
+  double force_;
+  int interval_, duration_;
+  std::uint64_t state_;
+  WaistPush push_{0, 0, {}};
+};
+
 // The noise of one trial of a genome: from its genes' bytes and the trial's index only, so the
 // same genome meets the same noise on every worker.
 [[nodiscard]] std::uint64_t noise_seed(std::span<const double> genes, int trial);
+// The pushes' sequence of a trial: another stream from the same seed.
+[[nodiscard]] std::uint64_t push_seed(std::uint64_t noise_seed);
 
 // Runs `steps` steps of `source` on a fresh world of `model`, with the early stops.
 EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace = nullptr,

@@ -145,6 +145,16 @@ struct ModelConfig {
   // the same noise on any worker). 0: no noise, one walk, the paper's evaluation.
   double evaluation_noise_force = 0.0;
   int evaluation_noise_trials = 1;
+  // Beyond the paper: pushes in the noisy walks (docs/MODEL.md). In each interval of
+  // `interval_steps` steps, starting at a random step of its second half, a horizontal waist force
+  // of random direction and of size uniform in [0, force] um ul/s^2 for `push_steps` steps: the
+  // robustness test's push, at random. 0: no pushes.
+  double evaluation_push_force = 0.0;
+  int evaluation_push_interval_steps = 1000;
+  int evaluation_push_steps = 10;
+
+  // Whether an evaluation is noisy (waist noise or pushes): then it is `evaluation_noise_trials` walks.
+  [[nodiscard]] bool noisy_evaluation() const { return evaluation_noise_force > 0 || evaluation_push_force > 0; }
 
   // Leg and waist lengths implied by limb_reading.
   [[nodiscard]] double limb_length_ul() const;

@@ -75,6 +75,11 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("evaluation_noise_force", config.evaluation_noise_force,
         "beyond the paper: random waist force per step, each component up to this, um ul/s^2 (0: none)", Range{0.0, 1e4});
   visit("evaluation_noise_trials", config.evaluation_noise_trials, "noisy walks averaged into the fitness", Range{1, 64});
+  visit("evaluation_push_force", config.evaluation_push_force,
+        "beyond the paper: largest random waist push in noisy walks, one per interval, um ul/s^2 (0: none)", Range{0.0, 1e4});
+  visit("evaluation_push_interval_steps", config.evaluation_push_interval_steps,
+        "with pushes: one push in each interval of this many steps, in its second half", Range{2, 1000000});
+  visit("evaluation_push_steps", config.evaluation_push_steps, "with pushes: steps each push lasts", Range{1, 100000});
 }
 
 }  // namespace bipedevo

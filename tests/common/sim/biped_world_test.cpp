@@ -89,7 +89,7 @@ TEST(Biped, CompliantMotorWithALowGainTracksMoreSlowly) {
 TEST(Biped, ToppledBipedEndsWithFell) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
   FixedCommands neutral;
-  WaistPush shove(100, {12, 0, 0});  // a steady forward shove tips the straight-legged body over
+  SteadyWaistPush shove(100, {12, 0, 0});  // a steady forward shove tips the straight-legged body over
   Recorder trace;
   const EvaluationResult result = simulate(model, neutral, 2000, &trace, &shove);
   EXPECT_LT(trace.rows.back().state.waist.z, model.knee_height_ul);
@@ -100,7 +100,7 @@ TEST(Biped, ToppledBipedEndsWithFell) {
 TEST(Biped, SpunBipedEndsWithTwisted) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
   FixedCommands neutral;
-  WaistPush spin(20, {}, {0, 0, 150});
+  SteadyWaistPush spin(20, {}, {0, 0, 150});
   Recorder trace;
   const EvaluationResult result = simulate(model, neutral, 2000, &trace, &spin);
   EXPECT_EQ(result.stop, StopReason::kTwisted);
@@ -110,7 +110,7 @@ TEST(Biped, SpunBipedEndsWithTwisted) {
 TEST(Biped, LiftedBipedEndsWithRunning) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
   FixedCommands neutral;
-  WaistPush lift(50, {0, 0, 200});
+  SteadyWaistPush lift(50, {0, 0, 200});
   Recorder trace;
   const EvaluationResult result = simulate(model, neutral, 2000, &trace, &lift);
   EXPECT_EQ(result.stop, StopReason::kRunning);
@@ -125,7 +125,7 @@ TEST(Biped, LiftedBipedEndsWithRunning) {
 TEST(Biped, BlownUpSimulationIsUnstableNotACrash) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
   FixedCommands neutral;
-  WaistPush blast(5, {1e9, 0, 1e9});
+  SteadyWaistPush blast(5, {1e9, 0, 1e9});
   const EvaluationResult result = simulate(model, neutral, 2000, nullptr, &blast);
   EXPECT_EQ(result.stop, StopReason::kUnstable);
   EXPECT_EQ(result.fitness, 0.0);
@@ -153,7 +153,7 @@ using namespace testing_support;
 double slide_under_push(const ModelConfig& config, int steps, double force) {
   const BipedModel model = BipedModel::build(config, kMidMorphology);
   FixedCommands neutral;
-  WaistPush push(0, {0, force, 0});
+  SteadyWaistPush push(0, {0, force, 0});
   Recorder trace;
   simulate(model, neutral, steps, &trace, &push);
   return std::abs(trace.rows.back().state.waist.y);

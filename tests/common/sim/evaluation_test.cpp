@@ -208,6 +208,39 @@ TEST(Biped, EvaluationNoiseIsReproducibleAndEachTrialIsItsOwn) {
   EXPECT_EQ(traced.fitness, one.fitness);
 }
 
+// Evaluation pushes: off by default; on, a push lands in each interval's second half only (an
+// evaluation shorter than half an interval is the noiseless one, bit for bit), the same genome
+// meets the same pushes every time, and pushes alone make the evaluation noisy (its trials count).
+TEST(Biped, EvaluationPushesLandInEachIntervalsSecondHalfAndAreReproducible) {
+  const std::vector<double> genes = test_genome();
+  const auto evaluate = [&](const ModelConfig& model) {
+    return evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 400, .model = model});
+  };
+  const EvaluationResult plain = evaluate(ModelConfig{});
+  EXPECT_FALSE(ModelConfig{}.noisy_evaluation());
+  ModelConfig pushed;
+  pushed.evaluation_push_force = 40.0;
+  pushed.evaluation_push_interval_steps = 1000;
+  EXPECT_TRUE(pushed.noisy_evaluation());
+  const EvaluationResult early = evaluate(pushed);
+  EXPECT_EQ(std::memcmp(&early.fitness, &plain.fitness, sizeof(double)), 0);
+  EXPECT_EQ(early.steps, plain.steps);
+
+  pushed.evaluation_push_interval_steps = 100;
+  const EvaluationResult one = evaluate(pushed), again = evaluate(pushed);
+  EXPECT_EQ(std::memcmp(&one.fitness, &again.fitness, sizeof(double)), 0);
+  EXPECT_NE(one.fitness, plain.fitness);
+  pushed.evaluation_noise_trials = 2;
+  EXPECT_NE(evaluate(pushed).fitness, one.fitness);
+
+  // Pushes and waist noise together differ from either alone.
+  pushed.evaluation_noise_trials = 1;
+  ModelConfig both = pushed, noise_only;
+  both.evaluation_noise_force = noise_only.evaluation_noise_force = 2.0;
+  EXPECT_NE(evaluate(both).fitness, one.fitness);
+  EXPECT_NE(evaluate(both).fitness, evaluate(noise_only).fitness);
+}
+
 // The noise pushes the waist sideways and forwards, within [-force, force], with mean about 0.
 TEST(Biped, WaistNoiseStaysWithinItsForceAndAveragesOut) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);

@@ -30,8 +30,8 @@ struct Recorder final : TraceSink {
 };
 
 // Applies a force and torque to the waist from a given step on.
-struct WaistPush final : StepHook {
-  WaistPush(int from, Vec3 f, Vec3 t = {}) : from_step(from), force(f), torque(t) {}
+struct SteadyWaistPush final : StepHook {
+  SteadyWaistPush(int from, Vec3 f, Vec3 t = {}) : from_step(from), force(f), torque(t) {}
   int from_step = 0;
   Vec3 force, torque;
   void before_step(int step, BipedWorld& world) override {
