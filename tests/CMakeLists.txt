@@ -51,7 +51,7 @@ function(bipedevo_script_test name script label timeout)
 endfunction()
 
 # End to end: the service, bad input, a short experiment, CURVE, hostile peers, the evaluation
-# service's Python clients.
+# service's Python clients, a study run by tools/lasting.py --run.
 bipedevo_script_test(service_e2e e2e/service_test.sh e2e 600)
 bipedevo_script_test(cli_e2e e2e/cli_test.sh e2e 300)
 bipedevo_script_test(experiment_e2e e2e/experiment_test.sh e2e 600)
@@ -60,6 +60,7 @@ bipedevo_script_test(hostile_e2e e2e/hostile_test.sh e2e 300)
 bipedevo_script_test(throughput_e2e e2e/throughput_test.sh e2e 600)
 bipedevo_script_test(metrics_e2e e2e/metrics_test.sh e2e 300)
 bipedevo_script_test(client_service_e2e e2e/client_service_test.sh e2e 300)
+bipedevo_script_test(lasting_run_e2e e2e/lasting_run_test.sh e2e 300)
 
 # In a real browser (Debian's Chromium through playwright-core): the replay file and the video.
 bipedevo_script_test(replay_browser browser/replay_test.sh e2e 600)

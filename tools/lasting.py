@@ -9,10 +9,17 @@ docs/reproduction/lasting.md (included in docs/REPRODUCTION.md by tools/experime
 figures in docs/reproduction/figures/.
 
     /usr/bin/python3 tools/lasting.py [--docs docs/reproduction] [--jobs 2]
+
+With --run STUDY it evolves that study's runs instead (one after another, each on every core;
+interrupted, the same command resumes it) and copies their bests to docs/reproduction/:
+
+    /usr/bin/python3 tools/lasting.py --run steps5000-push40x2-decoupled [--seeds 1-6] [--runs lasting-runs]
 """
 import argparse
 import concurrent.futures
 import os
+import shutil
+import signal
 import statistics
 import subprocess
 import sys
@@ -28,27 +35,104 @@ import rerun  # noqa: E402
 
 TEST_STEPS, LONG_STEPS = 5000, 20000
 
-# (controller, study folder prefix, column label, how it was evolved), in the report's column order.
+# (controller, study folder prefix, column label, the master's flags beyond --controller and
+# --seed), in the report's column order.
+PAPER = ()
+STEPS5000 = ("--steps", "5000")
+DAMPING = ("--linear-damping", "0.01", "--angular-damping", "0.01")
+STEERING = ("--global-position-gain", "0.1", "--heading-input", "mirrored")
+NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
+PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
 STUDIES = [
-    ("decoupled", "decoupled", "paper's protocol", "the paper's protocol"),
-    ("decoupled", "steps5000-decoupled", "5000-step selection", "`--steps 5000`"),
-    ("decoupled", "steps5000-noise0.25x3-decoupled", "5000 steps + noise",
-     "`--steps 5000 --evaluation-noise-force 0.25 --evaluation-noise-trials 3`"),
-    ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping",
-     "the paper's protocol, `--linear-damping 0.01 --angular-damping 0.01`"),
-    ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping",
-     "`--steps 5000 --linear-damping 0.01 --angular-damping 0.01`"),
-    ("global", "global", "paper's protocol", "the paper's protocol"),
-    ("global", "steps5000-gain0.1-mirrored-global", "5000 steps, steering inputs",
-     "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored`"),
-    ("global", "gain0.1-mirrored-damping0.01-global", "steering inputs + damping",
-     "`--global-position-gain 0.1 --heading-input mirrored --linear-damping 0.01 --angular-damping 0.01`"),
-    ("global", "steps5000-damping0.01-mirrored-global", "5000 steps, steering + damping",
-     "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored --linear-damping 0.01 --angular-damping 0.01`"),
-    ("global", "steps5000-noise0.25x3-mirrored-global", "5000 steps, steering + noise",
-     "`--steps 5000 --global-position-gain 0.1 --heading-input mirrored --evaluation-noise-force 0.25 "
-     "--evaluation-noise-trials 3`"),
+    ("decoupled", "decoupled", "paper's protocol", PAPER),
+    ("decoupled", "steps5000-decoupled", "5000-step selection", STEPS5000),
+    ("decoupled", "steps5000-noise0.25x3-decoupled", "5000 steps + noise", STEPS5000 + NOISE),
+    ("decoupled", "steps5000-push40x2-decoupled", "5000 steps + pushes", STEPS5000 + PUSHES),
+    ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
+    ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
+    ("global", "global", "paper's protocol", PAPER),
+    ("global", "steps5000-gain0.1-mirrored-global", "5000 steps, steering inputs", STEPS5000 + STEERING),
+    ("global", "gain0.1-mirrored-damping0.01-global", "steering inputs + damping", STEERING + DAMPING),
+    ("global", "steps5000-damping0.01-mirrored-global", "5000 steps, steering + damping", STEPS5000 + STEERING + DAMPING),
+    ("global", "steps5000-noise0.25x3-mirrored-global", "5000 steps, steering + noise", STEPS5000 + STEERING + NOISE),
+    ("global", "steps5000-push40x2-mirrored-global", "5000 steps, steering + pushes", STEPS5000 + STEERING + PUSHES),
 ]
+
+
+def how_evolved(flags):
+    """The report's words for a study's flags."""
+    if not flags:
+        return "the paper's protocol"
+    text = f"`{' '.join(flags)}`"
+    return text if "--steps" in flags else f"the paper's protocol, {text}"
+
+
+def parse_seeds(text):
+    """"1-6" or "1,3,5": the seeds, in order; ValueError for anything else."""
+    seeds = []
+    for part in text.split(","):
+        low, _, high = part.partition("-")
+        first, last = int(low), int(high or low)
+        if first < 1 or last < first:
+            raise ValueError(f"bad seed range {part!r}")
+        seeds += range(first, last + 1)
+    return seeds
+
+
+def run_master(command):
+    """Runs a master to its end; interrupted (Ctrl-C or SIGTERM), lets it stop at its generation's
+    end (the checkpoint then holds every generation it finished) before passing the interrupt on."""
+    process = subprocess.Popen(command)
+    try:
+        code = process.wait()
+    except KeyboardInterrupt:
+        process.send_signal(signal.SIGINT)
+        process.wait()
+        raise
+    if code != 0:
+        raise subprocess.CalledProcessError(code, command)
+
+
+def run_study(args):
+    """Evolves a study's missing seeds one after another, each with every thread, resuming a run
+    that was interrupted; copies each finished run's best.json and stats.csv to DOCS/<study>-seedN/."""
+    study = next((s for s in STUDIES if s[1] == args.run), None)
+    if study is None:
+        sys.exit(f"lasting.py: no study {args.run!r}; the studies: {', '.join(s[1] for s in STUDIES)}")
+    try:
+        seeds = parse_seeds(args.seeds)
+    except ValueError as error:
+        sys.exit(f"lasting.py: --seeds {args.seeds!r}: {error} (give e.g. 1-6 or 1,3,5)")
+    if not os.access(args.master, os.X_OK):
+        sys.exit(f"lasting.py: no master at {args.master} (build first, or give --master)")
+    controller, prefix, _, flags = study
+    started = time.monotonic()
+    compute = 0.0
+    for seed in seeds:
+        name = f"{prefix}-seed{seed}"
+        out = os.path.join(args.runs, name)
+        if os.path.exists(os.path.join(out, "best.json")):
+            print(f"[lasting] {name}: finished earlier", flush=True)
+        else:
+            if os.path.exists(os.path.join(out, "checkpoint.json")):
+                command = [args.master, "--resume", out]
+                print(f"[lasting] {name}: resuming {out}", flush=True)
+            else:
+                generations = [] if args.generations is None else ["--generations", str(args.generations)]
+                command = [args.master, "--controller", controller, "--seed", str(seed), *flags, *generations,
+                           "--out", out]
+                print(f"[lasting] {name}: {' '.join(command[1:])}", flush=True)
+            command += ["--local-threads", str(args.threads), "--status-bind", args.status_bind, "--log-level", "warn"]
+            run_master(command)
+        with open(os.path.join(out, "timing.csv")) as f:
+            rows = f.read().split("\n")[1:]
+        compute += float([r for r in rows if r][-1].split(",")[3])  # wall_seconds: cumulative over resumes
+        keep = os.path.join(args.docs, name)
+        os.makedirs(keep, exist_ok=True)
+        for file in ("best.json", "stats.csv"):
+            shutil.copyfile(os.path.join(out, file), os.path.join(keep, file))
+    print(f"[lasting] {prefix}: {len(seeds)} runs, {compute / 60:.1f} min of run time in all "
+          f"({time.monotonic() - started:.0f} s this call); bests in {args.docs}/{prefix}-seedN/", flush=True)
 
 
 def run_with_trace(genome, steps, scratch):
@@ -134,7 +218,20 @@ def main():
     parser.add_argument("--docs", default=os.path.join(TOP, "docs", "reproduction"))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", help="markdown file (default: DOCS/lasting.md)")
+    parser.add_argument("--run", metavar="STUDY",
+                        help="instead of the report: evolve this study's runs (a folder prefix of STUDIES), "
+                             "resuming any interrupted one, and copy the bests to DOCS")
+    parser.add_argument("--seeds", default="1-6", help="with --run: which seeds (default 1-6)")
+    parser.add_argument("--runs", default="lasting-runs", help="with --run: the runs' folder (default lasting-runs)")
+    parser.add_argument("--master", default=os.path.join(TOP, "build", "master", "bipedevo-master"))
+    parser.add_argument("--threads", type=int, default=os.cpu_count() or 1, help="with --run: evaluation threads")
+    parser.add_argument("--generations", type=int, help="with --run: fewer generations than the paper's 300 (tests)")
+    parser.add_argument("--status-bind", default="", help="with --run: the master's status socket (default: none)")
     args = parser.parse_args()
+    if args.run:
+        if args.threads < 1:
+            parser.error(f"--threads must be at least 1, got {args.threads}")
+        return run_study(args)
     if args.jobs < 1:
         parser.error(f"--jobs must be at least 1, got {args.jobs}")
     out = args.out or os.path.join(args.docs, "lasting.md")
@@ -155,7 +252,7 @@ def main():
     trajectories = trajectories_figure(table, os.path.join(figure_dir, "lasting-trajectories.png"))
     pushes = pushes_figure(table, os.path.join(figure_dir, "lasting-pushes.png"))
 
-    present = [(c, s, label, how) for c, s, label, how in STUDIES if (c, s) in table]
+    present = [study for study in STUDIES if (study[0], study[1]) in table]
     header = "| | " + " | ".join(f"{c}: {label}" for c, _, label, _ in present) + " |"
     lines = ["Generated by `/usr/bin/python3 tools/lasting.py` from the bests under docs/reproduction/ "
              f"({len(work)} bests, {time.monotonic() - started:.0f} s with {args.jobs} jobs). Each best re-run with "
@@ -165,7 +262,7 @@ def main():
              "above). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
              "nothing longer or pushed.", "",
              "How each study evolved (every run 300 generations of the paper's GA, population 200):", ""]
-    lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how}" for c, s, label, how in present]
+    lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags)}" for c, s, label, flags in present]
     lines += ["", header, "|---|" + "---|" * len(present)]
 
     def row(label, cell):
@@ -202,9 +299,17 @@ def main():
     print(f"[lasting] {len(work)} bests in {time.monotonic() - started:.0f} s; {out}", flush=True)
 
 
+def interrupted(signum, frame):
+    raise KeyboardInterrupt
+
+
 if __name__ == "__main__":
+    signal.signal(signal.SIGTERM, interrupted)  # `kill` as Ctrl-C: the master ends its generation
     try:
         main()
     except subprocess.CalledProcessError as error:
         print(f"lasting.py: {' '.join(error.cmd)} failed with exit code {error.returncode}", file=sys.stderr)
         sys.exit(1)
+    except KeyboardInterrupt:
+        print("lasting.py: interrupted; the same command resumes", file=sys.stderr)
+        sys.exit(130)
