@@ -59,6 +59,12 @@ STUDIES = [
 ]
 
 
+# Each controller's noiseless 5000-step selection: the pushes it withstands are the yardstick of
+# "push-robust" (4x its median, laterally and frontally).
+REFERENCE = {"decoupled": "steps5000-decoupled", "global": "steps5000-gain0.1-mirrored-global"}
+PUSH_FACTOR = 4
+
+
 def how_evolved(flags):
     """The report's words for a study's flags."""
     if not flags:
@@ -265,8 +271,11 @@ def main():
     lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags)}" for c, s, label, flags in present]
     lines += ["", header, "|---|" + "---|" * len(present)]
 
+    def row_of_cells(label, cells):
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+
     def row(label, cell):
-        lines.append(f"| {label} | " + " | ".join(cell(table[(c, s)]) for c, s, _, _ in present) + " |")
+        row_of_cells(label, [cell(table[(c, s)]) for c, s, _, _ in present])
 
     row("runs (seeds)", lambda rs: f"{len(rs)} ({min(r['seed'] for r in rs)}-{max(r['seed'] for r in rs)})")
     row(f"walk stably, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_stably'] for r in rs)} of {len(rs)}")
@@ -276,6 +285,28 @@ def main():
     row("largest frontal push withstood (median)", lambda rs: median_text([r["frontal"] for r in rs]))
     row("frictions withstood of 7 (median)", lambda rs: median_text([len(r["frictions"]) for r in rs]))
     row(f"veer once settled ({LONG_STEPS}-step re-run, 2nd half, mean size)", veer)
+    bars = {}
+    for controller, reference in REFERENCE.items():
+        if (controller, reference) in table:
+            rows = table[(controller, reference)]
+            bars[controller] = {key: PUSH_FACTOR * statistics.median(r[key] for r in rows) for key in ("lateral", "frontal")}
+
+    def robust(r, controller):
+        bar = bars.get(controller)
+        return bar is not None and r["lateral"] >= bar["lateral"] and r["frontal"] >= bar["frontal"]
+
+    def count_cells(test):
+        cells = []
+        for c, s, _, _ in present:
+            rs = table[(c, s)]
+            cells.append("-" if c not in bars else f"{sum(test(r, c) for r in rs)} of {len(rs)}")
+        return cells
+
+    bar_text = "; ".join(f"{c} lateral >= {b['lateral']:g}, frontal >= {b['frontal']:g}" for c, b in bars.items())
+    row_of_cells(f"withstand {PUSH_FACTOR}x the noiseless 5000-step bests' median pushes ({bar_text})",
+                 count_cells(robust))
+    row_of_cells(f"walk stably over {LONG_STEPS} steps and withstand those pushes",
+                 count_cells(lambda r, c: r["long_gait"]["walks_stably"] and robust(r, c)))
     row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
         lambda rs: f"{statistics.mean(r['test']['fitness'] for r in rs):.2f} / "
                    f"{statistics.mean(r['long']['fitness'] for r in rs):.2f}")
