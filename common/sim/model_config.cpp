@@ -47,6 +47,11 @@ void ModelConfig::validate() const {
   require_ordered("knee_min_rad", knee_min_rad, "knee_max_rad", knee_max_rad);
   require_ordered("hip_pitch_min_rad", hip_pitch_min_rad, "hip_pitch_max_rad", hip_pitch_max_rad);
   require_ordered("hip_roll_min_rad", hip_roll_min_rad, "hip_roll_max_rad", hip_roll_max_rad);
+  if (evaluation_push_steps > evaluation_push_interval_steps / 2) {
+    throw std::invalid_argument("model setting evaluation_push_steps (" + std::to_string(evaluation_push_steps) +
+                                ") must be at most half of evaluation_push_interval_steps (" +
+                                std::to_string(evaluation_push_interval_steps) + "): a push ends within its interval");
+  }
 }
 
 void to_json(nlohmann::json& j, const ModelConfig& config) {

@@ -26,6 +26,16 @@ TEST(ModelConfig, ValidationQuotesTheValueAndTheRange) {
   EXPECT_THAT(error_of([&] { config.validate(); }), HasSubstr("time_step_s must be in [1e-05, 0.1], got 0.5"));
 }
 
+TEST(ModelConfig, APushMustEndWithinItsInterval) {
+  ModelConfig config;
+  config.evaluation_push_interval_steps = 100;
+  config.evaluation_push_steps = 50;
+  config.validate();
+  config.evaluation_push_steps = 51;
+  EXPECT_THAT(error_of([&] { config.validate(); }),
+              HasSubstr("evaluation_push_steps (51) must be at most half of evaluation_push_interval_steps (100)"));
+}
+
 TEST(ModelConfig, ActuatorRoundTripsThroughJsonAndNamesItsChoices) {
   ModelConfig config;
   config.actuator = Actuator::kCompliantMotor;
