@@ -4,7 +4,8 @@ studies beyond them, side by side at 5000 and at 20000 steps, under pushes and o
 
 Each best under docs/reproduction/<study>-seed<N>/ is re-run with the settings it records
 (evaluation noise off): 5000 steps and 20000 steps, each trace judged by tools/gait.py's
-criterion, and under bipedevo-robustness (5000 steps, a push halfway, frictions 0.5-1.5). Writes
+criterion, and under bipedevo-robustness (5000 steps, a push halfway, frictions 0.5-1.5, counted
+when the biped lasts 90% of its steps and covers half its distance). Writes
 docs/reproduction/lasting.md (included in docs/REPRODUCTION.md by tools/experiment.py) and two
 figures in docs/reproduction/figures/.
 
@@ -158,7 +159,7 @@ def measure(genome):
             "path": {"x": long_columns["waist_sagittal"][::20], "y": long_columns["waist_lateral"][::20]},
             "lateral": robustness["lateral"]["largest_force_withstood"],
             "frontal": robustness["frontal"]["largest_force_withstood"],
-            "frictions": [f["friction_mu"] for f in robustness["friction"] if f["withstood"]]}
+            "frictions": [f["friction_mu"] for f in robustness["friction"] if f["withstood_walking"]]}
 
 
 def seeds_of(docs, study):
@@ -265,7 +266,8 @@ def main():
              f"the settings it records, evaluation noise off, for {TEST_STEPS} and for {LONG_STEPS} steps, each trace "
              "judged by `tools/gait.py` (docs/MODEL.md, \"Is it walking?\"); pushes and frictions by "
              f"`bipedevo-robustness --steps {TEST_STEPS} --push-step {TEST_STEPS // 2}` (the Robustness section "
-             "above). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
+             "above; a friction counts here when the biped lasts 90% of its unchanged steps and also covers half "
+             "its unchanged distance: a biped treading on the spot lasts too). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
              "nothing longer or pushed.", "",
              "How each study evolved (every run 300 generations of the paper's GA, population 200):", ""]
     lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags)}" for c, s, label, flags in present]
@@ -283,7 +285,7 @@ def main():
     row(f"walk stably over {LONG_STEPS} steps", lambda rs: f"{sum(r['long_gait']['walks_stably'] for r in rs)} of {len(rs)}")
     row("largest lateral push withstood (median, um ul/s^2)", lambda rs: median_text([r["lateral"] for r in rs]))
     row("largest frontal push withstood (median)", lambda rs: median_text([r["frontal"] for r in rs]))
-    row("frictions withstood of 7 (median)", lambda rs: median_text([len(r["frictions"]) for r in rs]))
+    row("frictions withstood walking of 7 (median; 90% of the steps and half the distance)", lambda rs: median_text([len(r["frictions"]) for r in rs]))
     row(f"veer once settled ({LONG_STEPS}-step re-run, 2nd half, mean size)", veer)
     bars = {}
     for controller, reference in REFERENCE.items():
@@ -315,7 +317,7 @@ def main():
               f"![Pushes withstood per run]({os.path.relpath(pushes, os.path.dirname(out))})",
               "*The largest lateral and frontal push each best withstands (a dot per run).*", "",
               "Per run:", "",
-              f"| study | seed | {TEST_STEPS} steps | over {LONG_STEPS} steps | lateral | frontal | frictions withstood | veer |",
+              f"| study | seed | {TEST_STEPS} steps | over {LONG_STEPS} steps | lateral | frontal | frictions withstood walking | veer |",
               "|---|---|---|---|---|---|---|---|"]
     for c, s, label, _ in present:
         for r in sorted(table[(c, s)], key=lambda r: r["seed"]):

@@ -5,7 +5,8 @@
 //
 // A push is withstood when the biped is still going `--recovery-steps` after it (or as long as
 // it went without the push, if that is sooner); a friction when the biped lasts at least 90% of
-// its unchanged run. The push starts at --push-step, or halfway through the unpushed walk if
+// its unchanged run, and "withstood walking" when it also covers at least half its unchanged
+// distance (a biped treading on the spot lasts too). The push starts at --push-step, or halfway through the unpushed walk if
 // that ends sooner, so that it always lands on a walking biped.
 //   bipedevo-robustness --eval GENOME.json [--steps 5000] [--push-step 2500] [--push-steps 10]
 //                       [--recovery-steps 500]
@@ -21,6 +22,9 @@
 namespace {
 
 using namespace bipedevo;
+
+// Of its unchanged distance, what a biped on another friction must cover to count as walking.
+constexpr double kWalkingDistanceFraction = 0.5;
 
 EvaluationResult run(const GenomeFile& genome, const ModelConfig& model, int steps, StepHook* hook) {
   const BipedModel biped = BipedModel::build(model, decode_morphology(genome.genes, genome.controller, model));
@@ -79,8 +83,11 @@ int main(int argc, char** argv) {
       ModelConfig changed = model;
       changed.friction_mu = model.friction_mu * factor;
       const EvaluationResult r = run(genome, changed, steps, nullptr);
-      friction.push_back({{"friction_mu", changed.friction_mu}, {"result", outcome(r)},
-                          {"withstood", r.steps >= 0.9 * baseline.steps}});
+      const bool lasts = r.steps >= 0.9 * baseline.steps;
+      const double distance_fraction = baseline.fitness > 0 ? r.fitness / baseline.fitness : 0.0;
+      friction.push_back({{"friction_mu", changed.friction_mu}, {"result", outcome(r)}, {"withstood", lasts},
+                          {"distance_fraction", distance_fraction},
+                          {"withstood_walking", lasts && distance_fraction >= kWalkingDistanceFraction}});
     }
     out["friction"] = friction;
     std::cout << out.dump() << "\n";
