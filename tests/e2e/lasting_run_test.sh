@@ -46,4 +46,20 @@ expect_error "bad seed range '3-1'" --run "$STUDY" --seeds 3-1
 expect_error "no master at /nonexistent" --run "$STUDY" --master /nonexistent
 expect_error "threads must be at least 1" --run "$STUDY" --threads 0
 pass "bad input named"
+# The robustness test a study is judged by: a friction under which the biped lasts but treads on the
+# spot is not withstood walking (the noise-trained decoupled seed 1 at mu x0.5 covers 2% of its
+# distance); one under which it walks is.
+ROBUSTNESS="$(dirname "$MASTER")/../tools/bipedevo-robustness"
+"$ROBUSTNESS" --eval "$(dirname "$0")/../../docs/reproduction/steps5000-noise0.25x3-decoupled-seed1/best.json" \
+  >"$TMP/robustness.json" || fail "bipedevo-robustness"
+/usr/bin/python3 - "$TMP/robustness.json" <<'PY' || fail "frictions withstood walking"
+import json, sys
+frictions = {f["friction_mu"]: f for f in json.load(open(sys.argv[1]))["friction"]}
+treading, walking = frictions[0.5], frictions[1.1]
+assert treading["withstood"] and not treading["withstood_walking"] and treading["distance_fraction"] < 0.5, treading
+assert walking["withstood_walking"] and walking["distance_fraction"] >= 0.5, walking
+for f in frictions.values():
+    assert f["withstood_walking"] == (f["withstood"] and f["distance_fraction"] >= 0.5), f
+PY
+pass "robustness: treading on the spot is not a friction withstood walking"
 echo "lasting run e2e: all passed"
