@@ -233,8 +233,9 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
     WaistPushes pushes(config.evaluation_push_force, config.evaluation_push_interval_steps,
                        config.evaluation_push_steps, push_seed(seed));
     StepHooks hooks;
-    if (config.evaluation_noise_force > 0) hooks.add(&noise);
-    if (config.evaluation_push_force > 0) hooks.add(&pushes);
+    const bool clean = trial < config.evaluation_clean_trials;
+    if (!clean && config.evaluation_noise_force > 0) hooks.add(&noise);
+    if (!clean && config.evaluation_push_force > 0) hooks.add(&pushes);
     const EvaluationResult r = simulate(model, controller_source, steps, trial == 0 ? trace : nullptr, &hooks);
     total += r.fitness;
     if (trial == 0 || r.fitness < worst.fitness) worst = r;

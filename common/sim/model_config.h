@@ -152,6 +152,9 @@ struct ModelConfig {
   double evaluation_push_force = 0.0;
   int evaluation_push_interval_steps = 1000;
   int evaluation_push_steps = 10;
+  // Beyond the paper: of the noisy walks, the first this many go without waist noise or pushes
+  // (the paper's walk, in the mean with the noisy ones). 0: every walk noisy.
+  int evaluation_clean_trials = 0;
 
   // Whether an evaluation is noisy (waist noise or pushes): then it is `evaluation_noise_trials` walks.
   [[nodiscard]] bool noisy_evaluation() const { return evaluation_noise_force > 0 || evaluation_push_force > 0; }

@@ -80,6 +80,8 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("evaluation_push_interval_steps", config.evaluation_push_interval_steps,
         "with pushes: one push in each interval of this many steps, in its second half", Range{2, 1000000});
   visit("evaluation_push_steps", config.evaluation_push_steps, "with pushes: steps each push lasts", Range{1, 100000});
+  visit("evaluation_clean_trials", config.evaluation_clean_trials,
+        "beyond the paper: of the noisy walks, the first this many without noise or pushes", Range{0, 63});
 }
 
 }  // namespace bipedevo

@@ -6,11 +6,13 @@
 #include <sstream>
 #include <thread>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <ode/ode.h>
 
 #include "common/sim/evaluation.h"
 #include "common/sim/trace_csv.h"
+#include "tests/error_of.h"
 #include "tests/common/sim/sim_test_support.h"
 
 namespace bipedevo {
@@ -232,6 +234,16 @@ TEST(Biped, EvaluationPushesLandInEachIntervalsSecondHalfAndAreReproducible) {
   EXPECT_NE(one.fitness, plain.fitness);
   pushed.evaluation_noise_trials = 2;
   EXPECT_NE(evaluate(pushed).fitness, one.fitness);
+
+  // A clean first trial: the mean of the noiseless walk and trial 1's pushed one.
+  ModelConfig mixed = pushed;
+  mixed.evaluation_clean_trials = 1;
+  const EvaluationResult with_clean = evaluate(mixed);
+  EXPECT_NE(with_clean.fitness, evaluate(pushed).fitness);
+  EXPECT_NE(with_clean.fitness, plain.fitness);
+  mixed.evaluation_clean_trials = 2;
+  EXPECT_THAT(testing_support::error_of([&] { (void)evaluate(mixed); }),
+              ::testing::HasSubstr("evaluation_clean_trials (2) must be below evaluation_noise_trials (2)"));
 
   // Pushes and waist noise together differ from either alone.
   pushed.evaluation_noise_trials = 1;
