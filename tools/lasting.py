@@ -44,11 +44,14 @@ DAMPING = ("--linear-damping", "0.01", "--angular-damping", "0.01")
 STEERING = ("--global-position-gain", "0.1", "--heading-input", "mirrored")
 NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
 PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
+CLEAN = ("--evaluation-clean-trials", "1")
 STUDIES = [
     ("decoupled", "decoupled", "paper's protocol", PAPER),
     ("decoupled", "steps5000-decoupled", "5000-step selection", STEPS5000),
     ("decoupled", "steps5000-noise0.25x3-decoupled", "5000 steps + noise", STEPS5000 + NOISE),
     ("decoupled", "steps5000-push40x2-decoupled", "5000 steps + pushes", STEPS5000 + PUSHES),
+    ("decoupled", "steps5000-push40x2clean1-decoupled", "5000 steps, a clean and a pushed walk",
+     STEPS5000 + PUSHES + CLEAN),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
@@ -57,6 +60,8 @@ STUDIES = [
     ("global", "steps5000-damping0.01-mirrored-global", "5000 steps, steering + damping", STEPS5000 + STEERING + DAMPING),
     ("global", "steps5000-noise0.25x3-mirrored-global", "5000 steps, steering + noise", STEPS5000 + STEERING + NOISE),
     ("global", "steps5000-push40x2-mirrored-global", "5000 steps, steering + pushes", STEPS5000 + STEERING + PUSHES),
+    ("global", "steps5000-push40x2clean1-mirrored-global", "5000 steps, steering, a clean and a pushed walk",
+     STEPS5000 + STEERING + PUSHES + CLEAN),
 ]
 
 
