@@ -18,6 +18,7 @@ interrupted, the same command resumes it) and copies their bests to docs/reprodu
 """
 import argparse
 import concurrent.futures
+import csv
 import os
 import shutil
 import signal
@@ -136,9 +137,8 @@ def run_study(args):
                 print(f"[lasting] {name}: {' '.join(command[1:])}", flush=True)
             command += ["--local-threads", str(args.threads), "--status-bind", args.status_bind, "--log-level", "warn"]
             run_master(command)
-        with open(os.path.join(out, "timing.csv")) as f:
-            rows = f.read().split("\n")[1:]
-        compute += float([r for r in rows if r][-1].split(",")[3])  # wall_seconds: cumulative over resumes
+        with open(os.path.join(out, "timing.csv"), newline="") as f:
+            compute += float(list(csv.DictReader(f))[-1]["wall_seconds"])  # cumulative over resumes
         keep = os.path.join(args.docs, name)
         os.makedirs(keep, exist_ok=True)
         for file in ("best.json", "stats.csv"):

@@ -52,6 +52,10 @@ void ModelConfig::validate() const {
                                 ") must be at most half of evaluation_push_interval_steps (" +
                                 std::to_string(evaluation_push_interval_steps) + "): a push ends within its interval");
   }
+  if (!noisy_evaluation() && evaluation_clean_trials > 0) {
+    throw std::invalid_argument("model setting evaluation_clean_trials (" + std::to_string(evaluation_clean_trials) +
+                                ") needs evaluation_noise_force or evaluation_push_force: without them every walk is clean");
+  }
   if (noisy_evaluation() && evaluation_clean_trials >= evaluation_noise_trials) {
     throw std::invalid_argument("model setting evaluation_clean_trials (" + std::to_string(evaluation_clean_trials) +
                                 ") must be below evaluation_noise_trials (" + std::to_string(evaluation_noise_trials) +

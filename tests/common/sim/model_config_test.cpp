@@ -36,6 +36,16 @@ TEST(ModelConfig, APushMustEndWithinItsInterval) {
               HasSubstr("evaluation_push_steps (51) must be at most half of evaluation_push_interval_steps (100)"));
 }
 
+TEST(ModelConfig, CleanTrialsNeedNoiseOrPushes) {
+  ModelConfig config;
+  config.evaluation_clean_trials = 1;
+  EXPECT_THAT(error_of([&] { config.validate(); }),
+              HasSubstr("evaluation_clean_trials (1) needs evaluation_noise_force or evaluation_push_force"));
+  config.evaluation_push_force = 40;
+  config.evaluation_noise_trials = 2;
+  config.validate();
+}
+
 TEST(ModelConfig, ActuatorRoundTripsThroughJsonAndNamesItsChoices) {
   ModelConfig config;
   config.actuator = Actuator::kCompliantMotor;
