@@ -67,8 +67,9 @@ struct Interrupted : std::runtime_error {
 class Evaluator {
  public:
   virtual ~Evaluator() = default;
-  // Scores every task; results[i] belongs to tasks[i].
-  virtual std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) = 0;
+  // Scores every task under `settings`; results[i] belongs to tasks[i].
+  virtual std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks,
+                                                 const EvaluationSettings& settings) = 0;
   // Safe to call from any thread while evaluate() runs (the status and metrics threads do).
   [[nodiscard]] virtual EvaluatorCounters counters() const = 0;
   [[nodiscard]] virtual std::vector<WorkerRow> workers() const { return {}; }

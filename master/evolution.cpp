@@ -156,7 +156,7 @@ void Evolution::write_best(const std::filesystem::path& path, const Individual& 
                   .genes = best.genes,
                   .fitness = best.fitness(),
                   .origin = fmt::format("{} generation {} genome {} ({})", state_.run_id, generation, best.id, to_string(best.origin)),
-                  .settings = config_.evaluation.model,
+                  .settings = generation_settings(generation).model,
                   .evaluation_steps = config_.evaluation.steps};
   nlohmann::json j = to_json(file);
   j["generation"] = generation;
@@ -187,16 +187,25 @@ struct Evolution::Batch {
   int cache_hits = 0;
 };
 
+EvaluationSettings Evolution::generation_settings(int generation) const {
+  EvaluationSettings settings = config_.evaluation;
+  if (settings.model.resampled_evaluation()) settings.model.evaluation_noise_round = generation + 1;
+  return settings;
+}
+
 Evolution::Batch Evolution::plan_evaluations(std::vector<Individual>& next, int generation) const {
   // Survivors keep their fitness; exact copies of genomes scored earlier in the run take the
-  // cached result; twins within the generation share one evaluation.
+  // cached result; twins within the generation share one evaluation. Under resampled noise every
+  // genome is evaluated afresh, survivors too, and earlier results are not reused.
+  const bool resampled = config_.evaluation.model.resampled_evaluation();
   Batch batch;
   std::map<std::span<const double>, std::size_t, GenesLess> in_batch;
   for (std::size_t i = 0; i < next.size(); ++i) {
+    if (resampled) next[i].result.reset();
     if (next[i].result) continue;
     const std::span<const double> genes = next[i].genes;
     if (cache_) {
-      if (auto cached = cache_->find(genes)) {
+      if (auto cached = resampled ? std::nullopt : cache_->find(genes)) {
         next[i].result = *cached;
         ++batch.cache_hits;
         continue;
@@ -218,7 +227,7 @@ void Evolution::take_results(const Batch& batch, const std::vector<EvaluationRes
                              std::vector<Individual>& next) {
   for (std::size_t k = 0; k < batch.tasks.size(); ++k) {
     for (std::size_t i : batch.takers[k]) next[i].result = results[k];
-    if (cache_) cache_->insert(batch.tasks[k].genes, results[k]);
+    if (cache_ && !config_.evaluation.model.resampled_evaluation()) cache_->insert(batch.tasks[k].genes, results[k]);
   }
 }
 
@@ -284,7 +293,7 @@ void Evolution::run_generations(Evaluator& evaluator) {
     const Batch batch = plan_evaluations(next, generation);
     const auto started = std::chrono::steady_clock::now();
     const double cpu_started = process_cpu_seconds() - writer_.cpu_seconds();
-    const std::vector<EvaluationResult> results = evaluator.evaluate(batch.tasks);
+    const std::vector<EvaluationResult> results = evaluator.evaluate(batch.tasks, generation_settings(generation));
     const double eval_cpu_seconds = process_cpu_seconds() - writer_.cpu_seconds() - cpu_started;
     const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     take_results(batch, results, next);

@@ -64,6 +64,9 @@ class Evolution {
     std::string cache_entries;              // the fitness cache's entries sealed with it
     std::vector<EvaluationResult> results;  // its evaluations, for the progress board
   };
+  // The settings generation `generation` is evaluated under: the run's, with the noise's round
+  // under resampled noise.
+  [[nodiscard]] EvaluationSettings generation_settings(int generation) const;
   Batch plan_evaluations(std::vector<Individual>& next, int generation) const;
   void take_results(const Batch& batch, const std::vector<EvaluationResult>& results, std::vector<Individual>& next);
   // On the writer thread: stats.csv and timing.csv rows, the generation's best, the fitness

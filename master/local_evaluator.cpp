@@ -6,19 +6,19 @@
 
 namespace bipedevo {
 
-LocalEvaluator::LocalEvaluator(EvaluationSettings settings, int threads, const std::atomic<bool>* stop_requested)
-    : settings_(std::move(settings)), threads_(std::max(1, threads)), stop_requested_(stop_requested) {
-  settings_.model.validate();
-}
+LocalEvaluator::LocalEvaluator(int threads, const std::atomic<bool>* stop_requested)
+    : threads_(std::max(1, threads)), stop_requested_(stop_requested) {}
 
-std::vector<EvaluationResult> LocalEvaluator::evaluate(std::span<const EvaluationTask> tasks) {
+std::vector<EvaluationResult> LocalEvaluator::evaluate(std::span<const EvaluationTask> tasks,
+                                                       const EvaluationSettings& settings) {
+  settings.model.validate();
   std::vector<EvaluationResult> results(tasks.size());
   std::atomic<std::size_t> next{0};
   auto stopped = [&] { return stop_requested_ != nullptr && stop_requested_->load(); };
   auto work = [&] {
     for (std::size_t i = next++; i < tasks.size() && !stopped(); i = next++) {
       const auto started = std::chrono::steady_clock::now();
-      results[i] = evaluate_genome(tasks[i].genes, settings_);
+      results[i] = evaluate_genome(tasks[i].genes, settings);
       const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       {
         const std::lock_guard lock(times_mutex_);

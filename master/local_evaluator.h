@@ -12,12 +12,12 @@ namespace bipedevo {
 class LocalEvaluator final : public Evaluator {
  public:
   // Stops (throws Interrupted) soon after `stop_requested` becomes true, if given.
-  LocalEvaluator(EvaluationSettings settings, int threads, const std::atomic<bool>* stop_requested = nullptr);
-  std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) override;
+  explicit LocalEvaluator(int threads, const std::atomic<bool>* stop_requested = nullptr);
+  std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks,
+                                         const EvaluationSettings& settings) override;
   [[nodiscard]] EvaluatorCounters counters() const override;
 
  private:
-  EvaluationSettings settings_;
   int threads_;
   const std::atomic<bool>* stop_requested_;
   std::atomic<std::uint64_t> done_{0};

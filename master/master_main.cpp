@@ -94,7 +94,7 @@ struct Service {
                        clients.size());
     }
     if (config.local_threads > 0) {
-      evaluator = std::make_unique<LocalEvaluator>(config.evaluation, config.local_threads, &stop_requested);
+      evaluator = std::make_unique<LocalEvaluator>(config.local_threads, &stop_requested);
     } else {
       auto zmq_dispatcher = std::make_unique<ZmqDispatcher>(
           context,
@@ -105,7 +105,7 @@ struct Service {
                            .verify_fraction = config.verify_fraction,
                            .verify_salt = config.ga.seed,
                            .allow_null_workers = config.allow_null_workers},
-          config.evaluation, stop_requested);
+          stop_requested);
       dispatcher = zmq_dispatcher.get();
       evaluator = std::move(zmq_dispatcher);
     }

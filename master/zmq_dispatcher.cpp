@@ -26,10 +26,8 @@ constexpr int kMaxRefusedResults = 3;
 
 }  // namespace
 
-ZmqDispatcher::ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, EvaluationSettings settings,
-                             const std::atomic<bool>& stop_requested)
+ZmqDispatcher::ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, const std::atomic<bool>& stop_requested)
     : config_(std::move(config)),
-      settings_(std::move(settings)),
       stop_requested_(stop_requested),
       router_(context, zmq::socket_type::router),
       verifier_(config_.verify_fraction, config_.verify_salt) {
@@ -96,8 +94,9 @@ void ZmqDispatcher::publish(bool now) {
   published_workers_ = std::move(rows);
 }
 
-std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const EvaluationTask> tasks) {
-  const JobId job = submit(tasks, settings_);
+std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const EvaluationTask> tasks,
+                                                      const EvaluationSettings& settings) {
+  const JobId job = submit(tasks, settings);
   while (!finished(job)) {
     if (stop_requested_) throw Interrupted();
     step();

@@ -47,16 +47,16 @@ struct DispatcherConfig {
 class ZmqDispatcher final : public Evaluator {
  public:
   // Binds at once; throws std::runtime_error naming the endpoint if it cannot (e.g. in use).
-  ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, EvaluationSettings settings,
-                const std::atomic<bool>& stop_requested);
+  ZmqDispatcher(zmq::context_t& context, DispatcherConfig config, const std::atomic<bool>& stop_requested);
 
   // The bound endpoint, with the port the system chose for "tcp://127.0.0.1:*".
   [[nodiscard]] std::string endpoint() const;
   // Serves hellos (and the participants) until `count` workers are connected. Throws Interrupted.
   void wait_for_workers(std::size_t count);
 
-  // A GA generation under the dispatcher's settings: one job, served until it is done.
-  std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks) override;
+  // A GA generation: one job, served until it is done.
+  std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks,
+                                         const EvaluationSettings& settings) override;
 
   using JobId = std::uint64_t;
   // Queues `tasks` (their genes are copied) under `settings` for `owner`. Owners take turns, one
@@ -124,7 +124,6 @@ class ZmqDispatcher final : public Evaluator {
                                           bool with_settings) const;
 
   DispatcherConfig config_;
-  EvaluationSettings settings_;  // the GA's
   const std::atomic<bool>& stop_requested_;
   zmq::socket_t router_;
   WorkerTable workers_;

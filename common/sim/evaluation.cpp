@@ -199,13 +199,14 @@ std::uint64_t push_seed(std::uint64_t noise_seed) {
   return splitmix64(state);
 }
 
-std::uint64_t noise_seed(std::span<const double> genes, int trial) {
+std::uint64_t noise_seed(std::span<const double> genes, int trial, int round) {
   std::uint64_t hash = kFnv1aOffset;
   for (double gene : genes) {
     // By value: -0.0 (round_gene(-0.004)) is the gene 0.0, as for the networks and the fitness cache.
     const double value = gene == 0.0 ? 0.0 : gene;
     hash = fnv1a(hash, std::string_view(reinterpret_cast<const char*>(&value), sizeof value));
   }
+  if (round != 0) hash = fnv1a(hash, std::string_view(reinterpret_cast<const char*>(&round), sizeof round));
   std::uint64_t state = hash + static_cast<std::uint64_t>(trial);
   return splitmix64(state);
 }
@@ -228,7 +229,7 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   double total = 0;
   for (int trial = 0; trial < config.evaluation_noise_trials; ++trial) {
     NetworkController controller_source(model, genes, controller);
-    const std::uint64_t seed = noise_seed(genes, trial);
+    const std::uint64_t seed = noise_seed(genes, trial, config.evaluation_noise_round);
     WaistNoise noise(config.evaluation_noise_force, seed);
     WaistPushes pushes(config.evaluation_push_force, config.evaluation_push_interval_steps,
                        config.evaluation_push_steps, push_seed(seed));

@@ -158,9 +158,10 @@ class WaistPushes final : public StepHook {
   WaistPush push_{0, 0, {}};
 };
 
-// The noise of one trial of a genome: from its genes' bytes and the trial's index only, so the
-// same genome meets the same noise on every worker.
-[[nodiscard]] std::uint64_t noise_seed(std::span<const double> genes, int trial);
+// The noise of one trial of a genome: from its genes' bytes, the trial's index and the round
+// (ModelConfig::evaluation_noise_round; 0 leaves it out) only, so the same genome meets the same
+// noise on every worker.
+[[nodiscard]] std::uint64_t noise_seed(std::span<const double> genes, int trial, int round = 0);
 // The pushes' sequence of a trial: another stream from the same seed.
 [[nodiscard]] std::uint64_t push_seed(std::uint64_t noise_seed);
 

@@ -155,9 +155,17 @@ struct ModelConfig {
   // Beyond the paper: of the noisy walks, the first this many go without waist noise or pushes
   // (the paper's walk, in the mean with the noisy ones). 0: every walk noisy.
   int evaluation_clean_trials = 0;
+  // Beyond the paper: the noise afresh every generation (docs/MODEL.md). Under it the master
+  // re-evaluates the survivors with the children each generation, and draws generation g's noise
+  // with evaluation_noise_round = g + 1 (which it sets; the genome files record it). The round
+  // enters the noise seed with the genes; 0: the genes alone, the same noise every generation.
+  bool evaluation_noise_resample = false;
+  int evaluation_noise_round = 0;
 
   // Whether an evaluation is noisy (waist noise or pushes): then it is `evaluation_noise_trials` walks.
   [[nodiscard]] bool noisy_evaluation() const { return evaluation_noise_force > 0 || evaluation_push_force > 0; }
+  // Whether survivors are re-evaluated each generation under fresh noise.
+  [[nodiscard]] bool resampled_evaluation() const { return evaluation_noise_resample && noisy_evaluation(); }
 
   // Leg and waist lengths implied by limb_reading.
   [[nodiscard]] double limb_length_ul() const;

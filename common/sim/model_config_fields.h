@@ -82,6 +82,11 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("evaluation_push_steps", config.evaluation_push_steps, "with pushes: steps each push lasts", Range{1, 100000});
   visit("evaluation_clean_trials", config.evaluation_clean_trials,
         "beyond the paper: of the noisy walks, the first this many without noise or pushes", Range{0, 63});
+  visit("evaluation_noise_resample", config.evaluation_noise_resample,
+        "beyond the paper: draw the noise afresh each generation and re-evaluate the survivors with it", Unbounded{});
+  visit("evaluation_noise_round", config.evaluation_noise_round,
+        "the round mixed into the noise seed (set per generation by the master under resample; 0: genes alone)",
+        Range{0, 1000000000});
 }
 
 }  // namespace bipedevo

@@ -10,6 +10,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "common/sim/evaluation.h"
+#include "common/sim/genome.h"
 #include "master/local_evaluator.h"
 
 namespace bipedevo {
@@ -37,7 +39,7 @@ class EvolutionTest : public ::testing::Test {
 
 TEST_F(EvolutionTest, EveryGenerationReportedIsOnDisk) {
   Evolution evolution(config_, board_);
-  LocalEvaluator evaluator(config_.evaluation, 1);
+  LocalEvaluator evaluator(1);
   evolution.run(evaluator);
   const std::lock_guard lock(board_.mutex);
   ASSERT_EQ(board_.history.size(), 4u);
@@ -49,13 +51,54 @@ TEST_F(EvolutionTest, EveryGenerationReportedIsOnDisk) {
 TEST_F(EvolutionTest, AFailedWriteEndsTheRunNamingThePath) {
   Evolution evolution(config_, board_);
   std::filesystem::remove_all(out_ / "generations");  // generation 0's best cannot be written
-  LocalEvaluator evaluator(config_.evaluation, 1);
+  LocalEvaluator evaluator(1);
   EXPECT_THAT([&] { evolution.run(evaluator); },
               ::testing::ThrowsMessage<std::runtime_error>(
                   AllOf(HasSubstr("generations/0000.json.tmp"), HasSubstr("cannot create"))));
   const std::lock_guard lock(board_.mutex);
   EXPECT_TRUE(board_.history.empty());  // nothing reported that is not on disk
   EXPECT_FALSE(std::filesystem::exists(out_ / "checkpoint.json"));
+}
+
+TEST_F(EvolutionTest, ResampledNoiseReEvaluatesTheSurvivorsAndTheBestReproducesFromItsFile) {
+  ModelConfig& model = config_.evaluation.model;
+  model.evaluation_push_force = 40;
+  model.evaluation_push_interval_steps = 100;
+  model.evaluation_noise_trials = 2;
+  config_.evaluation.steps = 400;
+  config_.ga.proportion_to(16);
+  model.evaluation_noise_resample = true;
+  Evolution evolution(config_, board_);
+  LocalEvaluator evaluator(1);
+  evolution.run(evaluator);
+  const RunState& state = evolution.state();
+  // Every genome of every generation evaluated (twins share one evaluation), none from the cache.
+  for (const GenerationStats& stats : state.stats) EXPECT_EQ(stats.evaluations + stats.cache_hits, 16);
+  // The best, evaluated under the last generation's round, reproduces from its file alone.
+  const GenomeFile best = load_genome_file(out_ / "best.json");
+  ASSERT_TRUE(best.settings.has_value());
+  EXPECT_EQ(best.settings->evaluation_noise_round, config_.ga.generations);
+  const EvaluationResult again =
+      evaluate_genome(best.genes, {.controller = best.controller, .steps = 400, .model = *best.settings});
+  EXPECT_EQ(again.fitness, best.fitness);
+  // Another round is other noise: some genome of the last population scores differently.
+  EvaluationSettings other = config_.evaluation;
+  other.model.evaluation_noise_round = config_.ga.generations + 1;
+  int differ = 0;
+  for (const Individual& individual : state.population) {
+    differ += evaluate_genome(individual.genes, other).fitness != individual.fitness() ? 1 : 0;
+  }
+  EXPECT_GT(differ, 0);
+}
+
+TEST_F(EvolutionTest, WithoutResamplingSurvivorsKeepTheirFitness) {
+  config_.ga.proportion_to(16);
+  Evolution evolution(config_, board_);
+  LocalEvaluator evaluator(1);
+  evolution.run(evaluator);
+  for (const GenerationStats& stats : evolution.state().stats) {
+    EXPECT_EQ(stats.evaluations + stats.cache_hits, stats.generation == 0 ? 16 : 16 - config_.ga.survivors);
+  }
 }
 
 }  // namespace

@@ -15,9 +15,9 @@ TEST(LocalEvaluator, ScoresInTaskOrderWhateverTheThreadCount) {
   const auto population = random_population(16, 60, random, next_id);
   std::vector<EvaluationTask> tasks;
   for (const auto& individual : population) tasks.push_back({.genome_id = individual.id, .genes = individual.genes});
-  LocalEvaluator one(settings, 1), three(settings, 3);
-  const auto a = one.evaluate(tasks);
-  const auto b = three.evaluate(tasks);
+  LocalEvaluator one(1), three(3);
+  const auto a = one.evaluate(tasks, settings);
+  const auto b = three.evaluate(tasks, settings);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].fitness, b[i].fitness);

@@ -35,13 +35,13 @@ TEST(StatusServer, AnswersWhileTheEvaluatorIsBusyOnTheRunsThread) {
   const auto population = random_population(60, 60, random, next_id);
   std::vector<EvaluationTask> tasks;
   for (const auto& individual : population) tasks.push_back({.genome_id = individual.id, .genes = individual.genes});
-  LocalEvaluator evaluator(settings, 1);
+  LocalEvaluator evaluator(1);
   ProgressBoard board;
   board.run_id = "test-run";
   board.state = RunPhase::kEvaluating;
   zmq::context_t context;
   StatusServer server(context, "tcp://127.0.0.1:*", board, evaluator);
-  auto running = std::async(std::launch::async, [&] { return evaluator.evaluate(tasks); });
+  auto running = std::async(std::launch::async, [&] { return evaluator.evaluate(tasks, settings); });
   int answered_during = 0;
   while (running.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready) {
     const auto reply = ask(context, server.endpoint(), {});
@@ -54,8 +54,7 @@ TEST(StatusServer, AnswersWhileTheEvaluatorIsBusyOnTheRunsThread) {
 }
 
 TEST(StatusServer, HistoryFromAGenerationOnWithStopReasonsAndDiversity) {
-  const EvaluationSettings settings{};
-  LocalEvaluator evaluator(settings, 1);
+  LocalEvaluator evaluator(1);
   ProgressBoard board;
   for (int g = 0; g < 5; ++g) {
     GenerationRow row;

@@ -201,6 +201,12 @@ TEST(Biped, EvaluationNoiseIsReproducibleAndEachTrialIsItsOwn) {
   negative_zero[3] = round_gene(-0.004);
   ASSERT_TRUE(std::signbit(negative_zero[3]));
   EXPECT_EQ(noise_seed(zero, 0), noise_seed(negative_zero, 0));
+  // A round is other noise for the same genome; round 0 is the genes alone.
+  EXPECT_NE(noise_seed(genes, 0, 1), noise_seed(genes, 0));
+  EXPECT_NE(noise_seed(genes, 0, 1), noise_seed(genes, 0, 2));
+  ModelConfig round = noisy;
+  round.evaluation_noise_round = 1;
+  EXPECT_NE(evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 400, .model = round}).fitness, two.fitness);
 
   // The trace of a noisy evaluation is trial 0's walk.
   Recorder trace;
