@@ -46,6 +46,7 @@ STEERING = ("--global-position-gain", "0.1", "--heading-input", "mirrored")
 NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
 PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
 CLEAN = ("--evaluation-clean-trials", "1")
+RESAMPLED = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "1", "--evaluation-noise-resample", "true")
 STUDIES = [
     ("decoupled", "decoupled", "paper's protocol", PAPER),
     ("decoupled", "steps5000-decoupled", "5000-step selection", STEPS5000),
@@ -53,6 +54,8 @@ STUDIES = [
     ("decoupled", "steps5000-push40x2-decoupled", "5000 steps + pushes", STEPS5000 + PUSHES),
     ("decoupled", "steps5000-push40x2clean1-decoupled", "5000 steps, a clean and a pushed walk",
      STEPS5000 + PUSHES + CLEAN),
+    ("decoupled", "steps5000-push40x1resampled-decoupled", "5000 steps + pushes drawn afresh each generation",
+     STEPS5000 + RESAMPLED),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
@@ -63,6 +66,8 @@ STUDIES = [
     ("global", "steps5000-push40x2-mirrored-global", "5000 steps, steering + pushes", STEPS5000 + STEERING + PUSHES),
     ("global", "steps5000-push40x2clean1-mirrored-global", "5000 steps, steering, a clean and a pushed walk",
      STEPS5000 + STEERING + PUSHES + CLEAN),
+    ("global", "steps5000-push40x1resampled-mirrored-global", "5000 steps, steering + pushes drawn afresh each generation",
+     STEPS5000 + STEERING + RESAMPLED),
 ]
 
 
