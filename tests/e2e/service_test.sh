@@ -30,6 +30,21 @@ master "$TMP/local" "ipc://$TMP/local.ipc" --generations 5 --local-threads 2 >"$
 same_results "$TMP/one" "$TMP/local"
 pass "in-process threads give the same results as workers"
 
+# 2b. Noise drawn afresh each generation: workers (which get each generation's settings) and
+#     in-process threads agree byte for byte, and every genome of a generation is evaluated.
+RESAMPLED=(--generations 4 --steps 1000 --evaluation-push-force 40 --evaluation-noise-resample true)
+master "$TMP/rs-workers" "ipc://$TMP/three.ipc" "${RESAMPLED[@]}" >"$TMP/rs-workers.log" 2>&1 || fail "resampled run on workers"
+master "$TMP/rs-local" "ipc://$TMP/rs-local.ipc" "${RESAMPLED[@]}" --local-threads 2 >"$TMP/rs-local.log" 2>&1 ||
+  fail "resampled run in-process"
+same_results "$TMP/rs-workers" "$TMP/rs-local"
+awk -F, 'NR > 1 && $6 + $7 != 20 { bad = 1 } END { exit bad }' "$TMP/rs-workers/stats.csv" ||
+  fail "under resampled noise every generation should evaluate all 20 genomes: $(cat "$TMP/rs-workers/stats.csv")"
+fitness() { python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))'; }
+recorded=$(fitness < "$TMP/rs-workers/best.json")
+again=$("$WORKER" --eval "$TMP/rs-workers/best.json" | fitness)
+[ "$recorded" = "$again" ] || fail "the resampled best re-evaluates to $again, its file says $recorded"
+pass "resampled noise: workers and threads byte-identical, survivors re-evaluated each generation"
+
 # 3. Progress over the status socket, from a master waiting for its first worker (tcp, port
 #    chosen by the system and read back from the log).
 master_bg "$TMP/status" "tcp://127.0.0.1:*" "$TMP/status.log" --generations 5 --status-bind "tcp://127.0.0.1:*"
