@@ -108,6 +108,15 @@ void MasterConfig::validate() const {
   if (serve && local_threads > 0) throw std::invalid_argument("--serve needs workers, not --local-threads");
   if (serve && client_bind.empty()) throw std::invalid_argument("--serve needs --client-bind ENDPOINT");
   if (serve && resume) throw std::invalid_argument("--serve runs no GA: there is nothing to --resume");
+  const ModelConfig& model = evaluation.model;
+  if (!serve && model.evaluation_noise_resample && !model.noisy_evaluation()) {
+    throw std::invalid_argument("--evaluation-noise-resample needs noise to draw afresh: "
+                                "--evaluation-noise-force or --evaluation-push-force");
+  }
+  if (!serve && model.resampled_evaluation() && model.evaluation_noise_round != 0) {
+    throw std::invalid_argument("--evaluation-noise-round " + std::to_string(model.evaluation_noise_round) +
+                                " cannot be given with --evaluation-noise-resample: the master sets it each generation");
+  }
   if (!metrics_bind.empty()) {
     const auto colon = metrics_bind.rfind(':');
     const std::string port = colon == std::string::npos ? "" : metrics_bind.substr(colon + 1);

@@ -65,6 +65,13 @@ TEST(MasterConfig, ValidationQuotesTheFlagTheRangeAndTheValue) {
   c = MasterConfig{};
   c.heartbeat_timeout_ms = c.heartbeat_interval_ms;
   EXPECT_THAT(error_of(c), HasSubstr("at least twice the interval"));
+  c = MasterConfig{};
+  c.evaluation.model.evaluation_noise_resample = true;
+  EXPECT_THAT(error_of(c), HasSubstr("--evaluation-noise-resample needs noise"));
+  c.evaluation.model.evaluation_push_force = 40;
+  EXPECT_EQ(error_of(c), "no error");
+  c.evaluation.model.evaluation_noise_round = 3;
+  EXPECT_THAT(error_of(c), HasSubstr("the master sets it each generation"));
   EXPECT_EQ(error_of(MasterConfig{}), "no error");
 }
 
