@@ -62,17 +62,21 @@ FolderLock::~FolderLock() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-std::string stats_csv_header() {
+namespace {
+int stats_stop_columns(bool cutoff) { return cutoff ? kStopReasonCount : static_cast<int>(StopReason::kHopeless); }
+}  // namespace
+
+std::string stats_csv_header(bool cutoff) {
   std::string header = "generation,best,mean,median,worst,evaluations,cache_hits";
-  for (int i = 0; i < kStopReasonCount; ++i) header += "," + to_string(static_cast<StopReason>(i));
+  for (int i = 0; i < stats_stop_columns(cutoff); ++i) header += "," + to_string(static_cast<StopReason>(i));
   return header + ",best_id";
 }
 
-std::string stats_csv_row(const GenerationStats& s) {
+std::string stats_csv_row(const GenerationStats& s, bool cutoff) {
   std::string row =
       fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g},{},{}", s.generation, s.best, s.mean, s.median, s.worst,
                   s.evaluations, s.cache_hits);
-  for (int count : s.stops) row += fmt::format(",{}", count);
+  for (int i = 0; i < stats_stop_columns(cutoff); ++i) row += fmt::format(",{}", s.stops[static_cast<std::size_t>(i)]);
   return row + fmt::format(",{}", s.best_id);
 }
 
@@ -143,8 +147,9 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
 }
 
 void Evolution::rewrite_tables() const {
-  std::string stats = stats_csv_header() + "\n";
-  for (const GenerationStats& s : state_.stats) stats += stats_csv_row(s) + "\n";
+  const bool cutoff = config_.evaluation.model.evaluation_cutoff_factor > 0;
+  std::string stats = stats_csv_header(cutoff) + "\n";
+  for (const GenerationStats& s : state_.stats) stats += stats_csv_row(s, cutoff) + "\n";
   write_file_atomically(config_.out / "stats.csv", stats);
   std::string timing = timing_csv_header() + "\n";
   for (const GenerationTiming& t : state_.timing) timing += timing_csv_row(t) + "\n";
@@ -167,7 +172,8 @@ void Evolution::write_best(const std::filesystem::path& path, const Individual& 
 }
 
 void Evolution::write_generation(const GenerationFiles& files, const Evaluator& evaluator) {
-  append_line(config_.out / "stats.csv", stats_csv_row(files.stats));
+  append_line(config_.out / "stats.csv",
+              stats_csv_row(files.stats, config_.evaluation.model.evaluation_cutoff_factor > 0));
   append_line(config_.out / "timing.csv", timing_csv_row(files.timing));
   const auto best = std::find_if(files.state.population.begin(), files.state.population.end(),
                                  [&](const Individual& i) { return i.id == files.stats.best_id; });
@@ -190,6 +196,18 @@ struct Evolution::Batch {
 EvaluationSettings Evolution::generation_settings(int generation) const {
   EvaluationSettings settings = config_.evaluation;
   if (settings.model.resampled_evaluation()) settings.model.evaluation_noise_round = generation + 1;
+  return settings;
+}
+
+EvaluationSettings Evolution::settings_with_cutoff(const std::vector<Individual>& next, int generation) const {
+  EvaluationSettings settings = generation_settings(generation);
+  const double factor = settings.model.evaluation_cutoff_factor;
+  const auto survivors = static_cast<std::size_t>(config_.ga.survivors);
+  if (factor <= 0 || generation == 0 || next.size() < survivors) return settings;
+  const double best = next.front().fitness();
+  if (best <= 0) return settings;  // no speed to project with
+  settings.model.evaluation_cutoff_threshold_ul = next[survivors - 1].fitness();
+  settings.model.evaluation_cutoff_speed_ul_per_step = factor * best / settings.steps;
   return settings;
 }
 
@@ -293,7 +311,7 @@ void Evolution::run_generations(Evaluator& evaluator) {
     const Batch batch = plan_evaluations(next, generation);
     const auto started = std::chrono::steady_clock::now();
     const double cpu_started = process_cpu_seconds() - writer_.cpu_seconds();
-    const std::vector<EvaluationResult> results = evaluator.evaluate(batch.tasks, generation_settings(generation));
+    const std::vector<EvaluationResult> results = evaluator.evaluate(batch.tasks, settings_with_cutoff(next, generation));
     const double eval_cpu_seconds = process_cpu_seconds() - writer_.cpu_seconds() - cpu_started;
     const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     take_results(batch, results, next);

@@ -23,9 +23,10 @@
 
 namespace bipedevo {
 
-// stats.csv's header and one row (deterministic columns only).
-[[nodiscard]] std::string stats_csv_header();
-[[nodiscard]] std::string stats_csv_row(const GenerationStats& stats);
+// stats.csv's header and one row (deterministic columns only). The "hopeless" column only with
+// the cut-off (`cutoff`), so runs without it write the same file as before it existed.
+[[nodiscard]] std::string stats_csv_header(bool cutoff);
+[[nodiscard]] std::string stats_csv_row(const GenerationStats& stats, bool cutoff);
 
 // An exclusive lock on the output folder (flock on DIR/.lock), held while the run lives, so
 // that two masters never write one folder. Throws std::runtime_error if another holds it.
@@ -65,8 +66,12 @@ class Evolution {
     std::vector<EvaluationResult> results;  // its evaluations, for the progress board
   };
   // The settings generation `generation` is evaluated under: the run's, with the noise's round
-  // under resampled noise.
+  // under resampled noise. Genome files record these; the cut-off is left out, since it does not
+  // change the fitness of a walk it did not cut.
   [[nodiscard]] EvaluationSettings generation_settings(int generation) const;
+  // The same with the cut-off's threshold and speed from the generation's survivors (the first
+  // `survivors` of `next`, best first), when the cut-off is on and there are survivors.
+  [[nodiscard]] EvaluationSettings settings_with_cutoff(const std::vector<Individual>& next, int generation) const;
   Batch plan_evaluations(std::vector<Individual>& next, int generation) const;
   void take_results(const Batch& batch, const std::vector<EvaluationResult>& results, std::vector<Individual>& next);
   // On the writer thread: stats.csv and timing.csv rows, the generation's best, the fitness

@@ -1,5 +1,6 @@
 #include "master/master_config.h"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "common/cli/cli.h"
@@ -116,6 +117,25 @@ void MasterConfig::validate() const {
   if (!serve && model.resampled_evaluation() && model.evaluation_noise_round != 0) {
     throw std::invalid_argument("--evaluation-noise-round " + std::to_string(model.evaluation_noise_round) +
                                 " cannot be given with --evaluation-noise-resample: the master sets it each generation");
+  }
+  if (!serve && model.evaluation_cutoff_factor > 0) {
+    if (model.evaluation_cutoff_factor < 1) {
+      throw std::invalid_argument("--evaluation-cutoff-factor must be 0 (off) or at least 1, got " +
+                                  fmt::format("{}", model.evaluation_cutoff_factor) +
+                                  ": below 1 the best survivor's own walk would count as hopeless");
+    }
+    if (model.resampled_evaluation()) {
+      throw std::invalid_argument("--evaluation-cutoff-factor cannot be used with --evaluation-noise-resample: "
+                                  "the survivors are re-evaluated, so no threshold is known before a generation");
+    }
+    if (ga.copy_source == CopySource::kPopulation) {
+      throw std::invalid_argument("--evaluation-cutoff-factor cannot be used with --copy-source population: "
+                                  "the copies' tournaments read the fitness of genomes that did not survive");
+    }
+  }
+  if (!serve && (model.evaluation_cutoff_threshold_ul != 0 || model.evaluation_cutoff_speed_ul_per_step != 0)) {
+    throw std::invalid_argument("--evaluation-cutoff-threshold-ul and --evaluation-cutoff-speed-ul-per-step are "
+                                "set by the master each generation (--evaluation-cutoff-factor)");
   }
   if (!metrics_bind.empty()) {
     const auto colon = metrics_bind.rfind(':');

@@ -19,8 +19,32 @@ std::string checksum(const std::string& text) { return digest_hex(text); }
 
 }  // namespace
 
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(GenerationStats, generation, best, mean, median, worst, evaluations, cache_hits,
-                                   stops, best_id)
+// "stops" counts the reasons in StopReason's order; trailing zero counts past the first five are
+// left out (and read back as 0), so checkpoints of runs without the cut-off stay as they were.
+void to_json(nlohmann::json& j, const GenerationStats& s) {
+  std::size_t kept = s.stops.size();
+  while (kept > static_cast<std::size_t>(StopReason::kHopeless) && s.stops[kept - 1] == 0) --kept;
+  j = {{"generation", s.generation}, {"best", s.best},
+       {"mean", s.mean},             {"median", s.median},
+       {"worst", s.worst},           {"evaluations", s.evaluations},
+       {"cache_hits", s.cache_hits}, {"stops", std::vector<int>(s.stops.begin(), s.stops.begin() + kept)},
+       {"best_id", s.best_id}};
+}
+
+void from_json(const nlohmann::json& j, GenerationStats& s) {
+  j.at("generation").get_to(s.generation);
+  j.at("best").get_to(s.best);
+  j.at("mean").get_to(s.mean);
+  j.at("median").get_to(s.median);
+  j.at("worst").get_to(s.worst);
+  j.at("evaluations").get_to(s.evaluations);
+  j.at("cache_hits").get_to(s.cache_hits);
+  const auto stops = j.at("stops").get<std::vector<int>>();
+  if (stops.size() > s.stops.size()) throw std::invalid_argument("stats: more stop counts than stop reasons");
+  s.stops = {};
+  std::copy(stops.begin(), stops.end(), s.stops.begin());
+  j.at("best_id").get_to(s.best_id);
+}
 // With defaults: checkpoints written before eval_cpu_seconds existed still load.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE_WITH_DEFAULT(GenerationTiming, generation, evaluations, eval_seconds, wall_seconds,
                                                 breed_seconds, eval_cpu_seconds)

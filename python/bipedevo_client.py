@@ -57,7 +57,7 @@ class BatchRefused(BipedevoError):
 class Result:
     fitness: float  # sagittal distance walked, ul
     steps: int  # steps simulated before the evaluation ended
-    stop: str  # completed, fell, twisted, running or unstable
+    stop: str  # completed, fell, twisted, running, unstable or hopeless (model setting evaluation_cutoff_*)
 
 
 def check_genomes(genomes, controller):

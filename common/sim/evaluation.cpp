@@ -13,7 +13,7 @@
 namespace bipedevo {
 namespace {
 
-constexpr std::array<const char*, kStopReasonCount> kStopNames{"completed", "fell", "twisted", "running", "unstable"};
+constexpr std::array<const char*, kStopReasonCount> kStopNames{"completed", "fell", "twisted", "running", "unstable", "hopeless"};
 
 double sagittal_position(const BipedState& state, DistanceMeasure measure) {
   return measure == DistanceMeasure::kWaist ? state.waist.x : state.centre_of_mass.x;
@@ -118,7 +118,7 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
 }
 
 EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace,
-                          StepHook* hook) {
+                          StepHook* hook, const Cutoff* cutoff) {
   const ModelConfig& c = model.config;
   BipedWorld world(model);
   BipedState state = world.state();
@@ -144,7 +144,7 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
                              .targets = targets, .motor = motor,
                              .bodies = poses ? world.body_poses() : BodyPoses{}});
     }
-    // Early stops, in order: a broken simulation, a fall, a twist, running.
+    // Early stops, in order: a broken simulation, a fall, a twist, running, the cut-off.
     if (!state.finite || state.max_distance > c.unstable_distance_ul || state.max_speed > c.unstable_speed_ul_per_s) {
       result.stop = StopReason::kUnstable;
       result.fitness = 0;
@@ -161,6 +161,12 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
     }
     if (airborne >= c.airborne_steps_limit) {
       result.stop = StopReason::kRunning;
+      break;
+    }
+    if (cutoff != nullptr && result.steps < steps &&
+        sagittal_position(state, c.distance) - start + (steps - result.steps) * cutoff->speed_ul_per_step <=
+            cutoff->threshold_ul) {
+      result.stop = StopReason::kHopeless;
       break;
     }
   }
@@ -219,15 +225,20 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   config.validate();
   if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));
   const BipedModel model = BipedModel::build(config, decode_morphology(genes, controller, config));
+  const bool cut = config.evaluation_cutoff_speed_ul_per_step > 0;
   if (!config.noisy_evaluation()) {
     NetworkController controller_source(model, genes, controller);
-    return simulate(model, controller_source, steps, trace);
+    const Cutoff cutoff{config.evaluation_cutoff_threshold_ul, config.evaluation_cutoff_speed_ul_per_step};
+    return simulate(model, controller_source, steps, trace, nullptr, cut ? &cutoff : nullptr);
   }
   // Under noise: the mean fitness of the trials; steps and stop of the one that went least far.
-  // The trace, if asked for, is the first trial's.
+  // The trace, if asked for, is the first trial's. With the cut-off, a trial stops once the mean
+  // could no longer pass the threshold even if the trials left went at the cut-off speed; the
+  // trials after it are not run and the fitness is the distance so far over the trial count.
+  const int trials = config.evaluation_noise_trials;
   EvaluationResult worst;
   double total = 0;
-  for (int trial = 0; trial < config.evaluation_noise_trials; ++trial) {
+  for (int trial = 0; trial < trials; ++trial) {
     NetworkController controller_source(model, genes, controller);
     const std::uint64_t seed = noise_seed(genes, trial, config.evaluation_noise_round);
     WaistNoise noise(config.evaluation_noise_force, seed);
@@ -237,11 +248,20 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
     const bool clean = trial < config.evaluation_clean_trials;
     if (!clean && config.evaluation_noise_force > 0) hooks.add(&noise);
     if (!clean && config.evaluation_push_force > 0) hooks.add(&pushes);
-    const EvaluationResult r = simulate(model, controller_source, steps, trial == 0 ? trace : nullptr, &hooks);
+    const double speed = config.evaluation_cutoff_speed_ul_per_step;
+    const Cutoff cutoff{.threshold_ul = trials * config.evaluation_cutoff_threshold_ul - total -
+                                        static_cast<double>(trials - 1 - trial) * steps * speed,
+                        .speed_ul_per_step = speed};
+    const EvaluationResult r =
+        simulate(model, controller_source, steps, trial == 0 ? trace : nullptr, &hooks, cut ? &cutoff : nullptr);
     total += r.fitness;
     if (trial == 0 || r.fitness < worst.fitness) worst = r;
+    if (r.stop == StopReason::kHopeless) {
+      worst = r;
+      break;
+    }
   }
-  worst.fitness = total / config.evaluation_noise_trials;
+  worst.fitness = total / trials;
   return worst;
 }
 

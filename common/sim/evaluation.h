@@ -22,8 +22,9 @@ enum class StopReason {
   kTwisted,    // heading changed by more than twist_limit_rad
   kRunning,    // both feet off the ground for airborne_steps_limit consecutive steps
   kUnstable,   // the simulation produced NaN or bodies flew apart: fitness 0, not a crash
+  kHopeless,   // cut off: it could no longer pass the survivors at the cut-off speed (Cutoff)
 };
-inline constexpr int kStopReasonCount = 5;
+inline constexpr int kStopReasonCount = 6;
 
 [[nodiscard]] std::string to_string(StopReason stop);
 // Throws std::invalid_argument for an unknown name.
@@ -165,9 +166,18 @@ class WaistPushes final : public StepHook {
 // The pushes' sequence of a trial: another stream from the same seed.
 [[nodiscard]] std::uint64_t push_seed(std::uint64_t noise_seed);
 
-// Runs `steps` steps of `source` on a fresh world of `model`, with the early stops.
+// Beyond the paper, a heuristic (ModelConfig::evaluation_cutoff_factor, docs/MODEL.md): a walk
+// stops "hopeless" once its distance so far plus the steps left at `speed_ul_per_step` is at most
+// `threshold_ul`. The fitness is then the distance so far, so it is at most the threshold too.
+struct Cutoff {
+  double threshold_ul = 0;
+  double speed_ul_per_step = 0;
+};
+
+// Runs `steps` steps of `source` on a fresh world of `model`, with the early stops (and the
+// cut-off, if given).
 EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace = nullptr,
-                          StepHook* hook = nullptr);
+                          StepHook* hook = nullptr, const Cutoff* cutoff = nullptr);
 
 // Validates the genes, builds the biped from them and runs the networks (under noise, the mean
 // over the noisy trials; docs/MODEL.md).

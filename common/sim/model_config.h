@@ -161,6 +161,13 @@ struct ModelConfig {
   // enters the noise seed with the genes; 0: the genes alone, the same noise every generation.
   bool evaluation_noise_resample = false;
   int evaluation_noise_round = 0;
+  // Beyond the paper, a heuristic saving (docs/MODEL.md): with a factor k >= 1, the master sends
+  // each generation the worst survivor's fitness as the threshold and k x the best survivor's mean
+  // speed (its fitness over the steps) as the speed, and a walk that could no longer pass the
+  // threshold at that speed stops "hopeless" (Cutoff). 0: off, every walk runs out its steps.
+  double evaluation_cutoff_factor = 0.0;
+  double evaluation_cutoff_threshold_ul = 0.0;
+  double evaluation_cutoff_speed_ul_per_step = 0.0;  // 0: no cut-off
 
   // Whether an evaluation is noisy (waist noise or pushes): then it is `evaluation_noise_trials` walks.
   [[nodiscard]] bool noisy_evaluation() const { return evaluation_noise_force > 0 || evaluation_push_force > 0; }

@@ -87,6 +87,14 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("evaluation_noise_round", config.evaluation_noise_round,
         "the round mixed into the noise seed (set per generation by the master under resample; 0: genes alone)",
         Range{0, 1000000000});
+  visit("evaluation_cutoff_factor", config.evaluation_cutoff_factor,
+        "beyond the paper, a heuristic: cut a walk off once it cannot pass the worst survivor going this many times "
+        "the best survivor's mean speed (0: off; else at least 1)",
+        Range{0.0, 1e3});
+  visit("evaluation_cutoff_threshold_ul", config.evaluation_cutoff_threshold_ul,
+        "the cut-off's threshold, the worst survivor's fitness (set per generation by the master)", Range{-1e9, 1e9});
+  visit("evaluation_cutoff_speed_ul_per_step", config.evaluation_cutoff_speed_ul_per_step,
+        "the cut-off's speed (set per generation by the master; 0: no cut-off)", Range{0.0, 1e6});
 }
 
 }  // namespace bipedevo

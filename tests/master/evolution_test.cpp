@@ -13,6 +13,7 @@
 #include "common/sim/evaluation.h"
 #include "common/sim/genome.h"
 #include "master/local_evaluator.h"
+#include "tests/common/sim/sim_test_support.h"
 
 namespace bipedevo {
 namespace {
@@ -99,6 +100,52 @@ TEST_F(EvolutionTest, WithoutResamplingSurvivorsKeepTheirFitness) {
   for (const GenerationStats& stats : evolution.state().stats) {
     EXPECT_EQ(stats.evaluations + stats.cache_hits, stats.generation == 0 ? 16 : 16 - config_.ga.survivors);
   }
+}
+
+// The cut-off: walks that can no longer pass the worst survivor stop "hopeless", score at most
+// its fitness and so never survive; here (as in docs/studies/lasting-walkers.md's runs) it cuts
+// no walk that would have survived, so the run keeps the uncut run's bests; the best's file
+// carries no cut-off and reproduces its fitness; stats.csv gains the "hopeless" column.
+TEST_F(EvolutionTest, TheCutOffStopsWalksThatCannotSurviveAndKeepsTheRunsBests) {
+  config_.evaluation.steps = 600;
+  config_.ga.proportion_to(40);
+  config_.ga.generations = 8;
+  MasterConfig uncut_config = config_;
+  uncut_config.out = out_ / "uncut";
+  ProgressBoard uncut_board;
+  Evolution uncut(uncut_config, uncut_board);
+  LocalEvaluator one(1);
+  uncut.run(one);
+
+  config_.out = out_ / "cut";
+  config_.evaluation.model.evaluation_cutoff_factor = 2;
+  Evolution cut(config_, board_);
+  LocalEvaluator two(2);
+  cut.run(two);
+
+  const std::vector<GenerationStats>& a = uncut.state().stats;
+  const std::vector<GenerationStats>& b = cut.state().stats;
+  ASSERT_EQ(a.size(), b.size());
+  int hopeless = 0;
+  for (std::size_t g = 0; g < a.size(); ++g) {
+    EXPECT_EQ(b[g].best, a[g].best) << "generation " << g;
+    EXPECT_EQ(b[g].best_id, a[g].best_id) << "generation " << g;
+    EXPECT_EQ(a[g].stops[static_cast<std::size_t>(StopReason::kHopeless)], 0);
+    hopeless += b[g].stops[static_cast<std::size_t>(StopReason::kHopeless)];
+  }
+  EXPECT_GT(hopeless, 0) << "the cut-off cut nothing: the test shows nothing";
+  // The survivors (the best half of the last population) hold no cut walk.
+  std::vector<Individual> population = cut.state().population;
+  sort_by_fitness(population);
+  for (int i = 0; i < config_.ga.survivors; ++i) EXPECT_NE(population[static_cast<std::size_t>(i)].result->stop, StopReason::kHopeless);
+
+  const GenomeFile best = load_genome_file(config_.out / "best.json");
+  ASSERT_TRUE(best.settings.has_value());
+  EXPECT_EQ(best.settings->evaluation_cutoff_speed_ul_per_step, 0);
+  EXPECT_EQ(evaluate_genome(best.genes, {.controller = best.controller, .steps = 600, .model = *best.settings}).fitness,
+            best.fitness);
+  EXPECT_THAT(testing_support::read_file(config_.out / "stats.csv"), HasSubstr(",unstable,hopeless,best_id\n"));
+  EXPECT_THAT(testing_support::read_file(uncut_config.out / "stats.csv"), HasSubstr(",unstable,best_id\n"));
 }
 
 }  // namespace

@@ -72,6 +72,22 @@ TEST(MasterConfig, ValidationQuotesTheFlagTheRangeAndTheValue) {
   EXPECT_EQ(error_of(c), "no error");
   c.evaluation.model.evaluation_noise_round = 3;
   EXPECT_THAT(error_of(c), HasSubstr("the master sets it each generation"));
+  // The cut-off: 0 or at least 1, not with resampled noise, nor with copies from the population;
+  // its threshold and speed are the master's to set.
+  c = MasterConfig{};
+  c.evaluation.model.evaluation_cutoff_factor = 0.5;
+  EXPECT_THAT(error_of(c), HasSubstr("--evaluation-cutoff-factor must be 0 (off) or at least 1, got 0.5"));
+  c.evaluation.model.evaluation_cutoff_factor = 2;
+  EXPECT_EQ(error_of(c), "no error");
+  c.ga.copy_source = CopySource::kPopulation;
+  EXPECT_THAT(error_of(c), HasSubstr("--copy-source population"));
+  c.ga.copy_source = CopySource::kSurvivors;
+  c.evaluation.model.evaluation_push_force = 40;
+  c.evaluation.model.evaluation_noise_resample = true;
+  EXPECT_THAT(error_of(c), HasSubstr("cannot be used with --evaluation-noise-resample"));
+  c.evaluation.model.evaluation_noise_resample = false;
+  c.evaluation.model.evaluation_cutoff_speed_ul_per_step = 0.01;
+  EXPECT_THAT(error_of(c), HasSubstr("set by the master each generation"));
   EXPECT_EQ(error_of(MasterConfig{}), "no error");
 }
 

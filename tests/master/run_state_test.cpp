@@ -5,6 +5,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace bipedevo {
 namespace {
@@ -54,6 +55,24 @@ TEST_F(CheckpointTest, RoundTripsEverythingResumeNeeds) {
   }
   EXPECT_EQ(back.stats[0].best, state.stats[0].best);
   EXPECT_FALSE(std::filesystem::exists(dir_ / "checkpoint.json.tmp"));
+}
+
+// The stop counts of a run without the cut-off are written as before it existed (five), and
+// read back with "hopeless" at 0; a run with cut walks keeps their count.
+TEST_F(CheckpointTest, StopCountsWithoutTheCutOffKeepTheirFormerForm) {
+  RunState state = sample();
+  nlohmann::json j = state.stats[0];
+  EXPECT_EQ(j.at("stops").size(), 5u);
+  EXPECT_EQ(j.at("stops")[1], 6);  // six fell
+  GenerationStats back = j.get<GenerationStats>();
+  EXPECT_EQ(back.stops, state.stats[0].stops);
+  state.stats[0].stops[static_cast<std::size_t>(StopReason::kHopeless)] = 4;
+  j = state.stats[0];
+  EXPECT_EQ(j.at("stops").size(), 6u);
+  back = j.get<GenerationStats>();
+  EXPECT_EQ(back.stops[static_cast<std::size_t>(StopReason::kHopeless)], 4);
+  j["stops"].push_back(1);
+  EXPECT_THROW((void)j.get<GenerationStats>(), std::invalid_argument);
 }
 
 TEST_F(CheckpointTest, RefusesATruncatedCheckpoint) {

@@ -26,7 +26,7 @@ async function showReplay(generation) {
   app.querySelector('.stage').appendChild(back);
 }
 
-const STOP_COLOURS = { completed: '#2a7f3f', fell: '#c0504d', twisted: '#e0a030', running: '#4f81bd', unstable: '#777777' };
+const STOP_COLOURS = { completed: '#2a7f3f', fell: '#c0504d', twisted: '#e0a030', running: '#4f81bd', unstable: '#777777', hopeless: '#9467bd' };
 
 function makeChart(element, title, series, options = {}) {
   return new uPlot({

@@ -216,6 +216,65 @@ TEST(Biped, EvaluationNoiseIsReproducibleAndEachTrialIsItsOwn) {
   EXPECT_EQ(traced.fitness, one.fitness);
 }
 
+// The cut-off (a heuristic, docs/MODEL.md): a walk stops "hopeless" at the first step where its
+// distance so far plus the steps left at the cut-off speed is at most the threshold, with the
+// distance so far as its fitness; a threshold never reached changes nothing, bit for bit.
+TEST(Biped, TheCutOffEndsAWalkAtTheFirstStepItCanNoLongerPassTheThreshold) {
+  const std::vector<double> genes = test_genome();
+  const int steps = 600;
+  Recorder trace;
+  const EvaluationResult plain =
+      evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = steps, .model = ModelConfig{}}, &trace);
+  ASSERT_GT(plain.steps, 100) << "the test genome must walk a while for a cut to mean something";
+  const double start = trace.rows.back().state.centre_of_mass.x - plain.fitness;
+
+  ModelConfig cut;
+  cut.evaluation_cutoff_threshold_ul = -1e9;
+  cut.evaluation_cutoff_speed_ul_per_step = 1;
+  const EvaluationResult never = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = steps, .model = cut});
+  EXPECT_EQ(std::memcmp(&never.fitness, &plain.fitness, sizeof(double)), 0);
+  EXPECT_EQ(never.steps, plain.steps);
+  EXPECT_EQ(never.stop, plain.stop);
+
+  // A threshold above the walk's own fitness at a speed it cannot keep up: cut where the trace says.
+  cut.evaluation_cutoff_threshold_ul = plain.fitness + 0.05;
+  cut.evaluation_cutoff_speed_ul_per_step = 0.2 / steps;
+  int expected = plain.steps;
+  for (const TraceRow& row : trace.rows) {
+    const int done = row.step + 1;
+    if (done < steps && row.state.centre_of_mass.x - start + (steps - done) * cut.evaluation_cutoff_speed_ul_per_step <=
+                            cut.evaluation_cutoff_threshold_ul) {
+      expected = done;
+      break;
+    }
+  }
+  ASSERT_LT(expected, plain.steps);
+  const EvaluationResult hopeless = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = steps, .model = cut});
+  EXPECT_EQ(hopeless.stop, StopReason::kHopeless);
+  EXPECT_EQ(hopeless.steps, expected);
+  EXPECT_EQ(hopeless.fitness, trace.rows[static_cast<std::size_t>(expected - 1)].state.centre_of_mass.x - start);
+  EXPECT_LE(hopeless.fitness, cut.evaluation_cutoff_threshold_ul);
+  EXPECT_EQ(to_string(StopReason::kHopeless), "hopeless");
+  EXPECT_EQ(stop_reason_from_string("hopeless"), StopReason::kHopeless);
+
+  // Under noise the threshold is the mean's: the trials left count at the cut-off speed, and a
+  // cut trial ends the evaluation with its fitness at most the threshold.
+  ModelConfig noisy;
+  noisy.evaluation_noise_force = 2.0;
+  noisy.evaluation_noise_trials = 3;
+  const EvaluationResult mean = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = steps, .model = noisy});
+  noisy.evaluation_cutoff_threshold_ul = -1e9;
+  noisy.evaluation_cutoff_speed_ul_per_step = 1;
+  const EvaluationResult uncut = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = steps, .model = noisy});
+  EXPECT_EQ(std::memcmp(&uncut.fitness, &mean.fitness, sizeof(double)), 0);
+  EXPECT_EQ(uncut.steps, mean.steps);
+  noisy.evaluation_cutoff_threshold_ul = mean.fitness + 0.05;
+  noisy.evaluation_cutoff_speed_ul_per_step = 0.2 / steps;
+  const EvaluationResult noisy_cut = evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = steps, .model = noisy});
+  EXPECT_EQ(noisy_cut.stop, StopReason::kHopeless);
+  EXPECT_LE(noisy_cut.fitness, noisy.evaluation_cutoff_threshold_ul);
+}
+
 // Evaluation pushes: off by default; on, a push lands in each interval's second half only (an
 // evaluation shorter than half an interval is the noiseless one, bit for bit), the same genome
 // meets the same pushes every time, and pushes alone make the evaluation noisy (its trials count).
