@@ -192,7 +192,7 @@ def veer(rows):
 
 def pushes_figure(table, path):
     plt = figures.plt
-    fig, axes = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    fig, axes = plt.subplots(1, 2, figsize=(11, 6.5), sharey=True)
     labels = [f"{c}: {label}" for c, s, label, _ in STUDIES if (c, s) in table]
     for ax, key in zip(axes, ["lateral", "frontal"]):
         for i, (controller, study, _, _) in enumerate([k for k in STUDIES if (k[0], k[1]) in table]):
@@ -208,7 +208,7 @@ def pushes_figure(table, path):
         ax.set_xticklabels(labels, rotation=60, ha="right", fontsize=6)
         ax.set_title(f"largest {key} push withstood (per run; bar: median)", fontsize=9)
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel("force, 10 steps (um ul/s^2)")
+    axes[0].set_ylabel("10-step push (um ul/s^2)")
     return figures._save(fig, path)
 
 

@@ -45,6 +45,22 @@ again=$("$WORKER" --eval "$TMP/rs-workers/best.json" | fitness)
 [ "$recorded" = "$again" ] || fail "the resampled best re-evaluates to $again, its file says $recorded"
 pass "resampled noise: workers and threads byte-identical, survivors re-evaluated each generation"
 
+# 2c. The cut-off: each generation's threshold and speed reach the workers in its settings, so
+#     workers and in-process threads agree byte for byte, walks are cut ("hopeless" column), and
+#     the best's file (which leaves the cut-off out) reproduces its fitness.
+CUT=(--generations 6 --steps 1000 --evaluation-cutoff-factor 1.25)
+master "$TMP/cut-workers" "ipc://$TMP/three.ipc" "${CUT[@]}" >"$TMP/cut-workers.log" 2>&1 || fail "cut-off run on workers"
+master "$TMP/cut-local" "ipc://$TMP/cut-local.ipc" "${CUT[@]}" --local-threads 2 >"$TMP/cut-local.log" 2>&1 ||
+  fail "cut-off run in-process"
+same_results "$TMP/cut-workers" "$TMP/cut-local"
+cut=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "hopeless") c = i } NR > 1 { n += $c } END { print n + 0 }' \
+  "$TMP/cut-workers/stats.csv")
+[ "$cut" -gt 0 ] || fail "the cut-off should cut some walk: $(cat "$TMP/cut-workers/stats.csv")"
+recorded=$(fitness < "$TMP/cut-workers/best.json")
+again=$("$WORKER" --eval "$TMP/cut-workers/best.json" | fitness)
+[ "$recorded" = "$again" ] || fail "the cut-off run's best re-evaluates to $again, its file says $recorded"
+pass "cut-off: workers and threads byte-identical, walks cut: $cut, the best reproduces"
+
 # 3. Progress over the status socket, from a master waiting for its first worker (tcp, port
 #    chosen by the system and read back from the log).
 master_bg "$TMP/status" "tcp://127.0.0.1:*" "$TMP/status.log" --generations 5 --status-bind "tcp://127.0.0.1:*"
