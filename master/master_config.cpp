@@ -122,7 +122,7 @@ void MasterConfig::validate() const {
     if (model.evaluation_cutoff_factor < 1) {
       throw std::invalid_argument("--evaluation-cutoff-factor must be 0 (off) or at least 1, got " +
                                   fmt::format("{}", model.evaluation_cutoff_factor) +
-                                  ": below 1 the best survivor's own walk would count as hopeless");
+                                  ": below 1 it would project every walk slower than the best survivor walked");
     }
     if (model.resampled_evaluation()) {
       throw std::invalid_argument("--evaluation-cutoff-factor cannot be used with --evaluation-noise-resample: "
