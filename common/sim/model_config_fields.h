@@ -94,7 +94,7 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("evaluation_cutoff_threshold_ul", config.evaluation_cutoff_threshold_ul,
         "the cut-off's threshold, the worst survivor's fitness (set per generation by the master)", Range{-1e9, 1e9});
   visit("evaluation_cutoff_speed_ul_per_step", config.evaluation_cutoff_speed_ul_per_step,
-        "the cut-off's speed (set per generation by the master; 0: no cut-off)", Range{0.0, 1e6});
+        "the cut-off's speed (set per generation by the master; 0: no cut-off)", Range{0.0, 1e12});
 }
 
 }  // namespace bipedevo
