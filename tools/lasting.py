@@ -68,6 +68,8 @@ STUDIES = [
      STEPS5000 + STEERING + PUSHES + CLEAN),
     ("global", "steps5000-push40x1resampled-mirrored-global", "5000 steps, steering + pushes drawn afresh each generation",
      STEPS5000 + STEERING + RESAMPLED),
+    ("global", "steps10000-push40x1resampled-mirrored-global",
+     "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
 
 
