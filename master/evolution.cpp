@@ -64,6 +64,8 @@ FolderLock::~FolderLock() {
 
 namespace {
 int stats_stop_columns(bool cutoff) { return cutoff ? kStopReasonCount : static_cast<int>(StopReason::kHopeless); }
+// Whether the run cuts hopeless walks (its tables then count them).
+bool cuts_walks(const EvaluationSettings& settings) { return settings.model.evaluation_cutoff_factor > 0; }
 }  // namespace
 
 std::string stats_csv_header(bool cutoff) {
@@ -147,7 +149,7 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
 }
 
 void Evolution::rewrite_tables() const {
-  const bool cutoff = config_.evaluation.model.evaluation_cutoff_factor > 0;
+  const bool cutoff = cuts_walks(config_.evaluation);
   std::string stats = stats_csv_header(cutoff) + "\n";
   for (const GenerationStats& s : state_.stats) stats += stats_csv_row(s, cutoff) + "\n";
   write_file_atomically(config_.out / "stats.csv", stats);
@@ -173,7 +175,7 @@ void Evolution::write_best(const std::filesystem::path& path, const Individual& 
 
 void Evolution::write_generation(const GenerationFiles& files, const Evaluator& evaluator) {
   append_line(config_.out / "stats.csv",
-              stats_csv_row(files.stats, config_.evaluation.model.evaluation_cutoff_factor > 0));
+              stats_csv_row(files.stats, cuts_walks(config_.evaluation)));
   append_line(config_.out / "timing.csv", timing_csv_row(files.timing));
   const auto best = std::find_if(files.state.population.begin(), files.state.population.end(),
                                  [&](const Individual& i) { return i.id == files.stats.best_id; });
