@@ -43,6 +43,9 @@ PAPER = ()
 STEPS5000 = ("--steps", "5000")
 DAMPING = ("--linear-damping", "0.01", "--angular-damping", "0.01")
 STEERING = ("--global-position-gain", "0.1", "--heading-input", "mirrored")
+# Steering inputs whose positions repeat with the gait (waist from the feet, foot from the waist)
+# instead of growing with the distance walked; at the literal gain 1.
+BODY_STEERING = ("--heading-input", "mirrored", "--global-position-frame", "body")
 NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
 PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
 CLEAN = ("--evaluation-clean-trials", "1")
@@ -68,15 +71,28 @@ STUDIES = [
      STEPS5000 + STEERING + PUSHES + CLEAN),
     ("global", "steps5000-push40x1resampled-mirrored-global", "5000 steps, steering + pushes drawn afresh each generation",
      STEPS5000 + STEERING + RESAMPLED),
+    ("global", "body-mirrored-global", "paper's protocol, steering inputs from the body", BODY_STEERING),
+    ("global", "steps5000-body-mirrored-global", "5000 steps, steering inputs from the body",
+     STEPS5000 + BODY_STEERING),
+    ("global", "steps5000-push40x1resampled-body-mirrored-global",
+     "5000 steps, steering inputs from the body + pushes drawn afresh each generation",
+     STEPS5000 + BODY_STEERING + RESAMPLED),
     ("global", "steps10000-push40x1resampled-mirrored-global",
      "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
 
 
 # Each controller's noiseless 5000-step selection: the pushes it withstands are the yardstick of
-# "push-robust" (4x its median, laterally and frontally).
+# "push-robust" (4x its median, laterally and frontally); a study whose networks get other inputs
+# is measured against the noiseless selection with those inputs.
 REFERENCE = {"decoupled": "steps5000-decoupled", "global": "steps5000-gain0.1-mirrored-global"}
+REFERENCE_OF_STUDY = {"steps5000-body-mirrored-global": "steps5000-body-mirrored-global",
+                      "steps5000-push40x1resampled-body-mirrored-global": "steps5000-body-mirrored-global"}
 PUSH_FACTOR = 4
+
+
+def reference_of(controller, study):
+    return REFERENCE_OF_STUDY.get(study, REFERENCE[controller])
 
 
 def how_evolved(flags):
@@ -282,15 +298,22 @@ def main():
              "nothing longer or pushed.", "",
              "How each study evolved (every run 300 generations of the paper's GA, population 200):", ""]
     lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags)}" for c, s, label, flags in present]
-    bars = {}
-    for controller, reference in REFERENCE.items():
-        if (controller, reference) in table:
-            rows = table[(controller, reference)]
-            bars[controller] = {key: PUSH_FACTOR * statistics.median(r[key] for r in rows) for key in ("lateral", "frontal")}
+    bars = {}  # (controller, study): the pushes its bests must withstand
+    for controller, study, _, _ in present:
+        reference = (controller, reference_of(controller, study))
+        if reference in table:
+            bars[(controller, study)] = {key: PUSH_FACTOR * statistics.median(r[key] for r in table[reference])
+                                         for key in ("lateral", "frontal")}
 
-    def robust(r, controller):
-        bar = bars.get(controller)
-        return bar is not None and r["lateral"] >= bar["lateral"] and r["frontal"] >= bar["frontal"]
+    def robust(r, bar):
+        return r["lateral"] >= bar["lateral"] and r["frontal"] >= bar["frontal"]
+
+    def bar_cell(controller, study, count):
+        bar = bars.get((controller, study))
+        if bar is None:
+            return "-"
+        rows = table[(controller, study)]
+        return f"{sum(count(r, bar) for r in rows)} of {len(rows)} (>= {bar['lateral']:g} / {bar['frontal']:g})"
 
     # One table per controller, a column per study.
     for controller in dict.fromkeys(c for c, _, _, _ in present):
@@ -309,13 +332,11 @@ def main():
         row("largest frontal push withstood (median)", lambda rs: median_text([r["frontal"] for r in rs]))
         row("frictions withstood walking of 7 (median; 90% of the steps and half the distance)", lambda rs: median_text([len(r["frictions"]) for r in rs]))
         row(f"veer once settled ({LONG_STEPS}-step re-run, 2nd half, mean size)", veer)
-        if controller in bars:
-            bar = bars[controller]
-            row(f"withstand {PUSH_FACTOR}x the noiseless 5000-step bests' median pushes (lateral >= {bar['lateral']:g}, "
-                f"frontal >= {bar['frontal']:g})",
-                lambda rs: f"{sum(robust(r, controller) for r in rs)} of {len(rs)}")
-            row(f"walk stably over {LONG_STEPS} steps and withstand those pushes",
-                lambda rs: f"{sum(r['long_gait']['walks_stably'] and robust(r, controller) for r in rs)} of {len(rs)}")
+        if any((c, s) in bars for c, s, _, _ in group):
+            lines.append(f"| withstand {PUSH_FACTOR}x the median pushes of the noiseless 5000-step bests with the same "
+                         "inputs (lateral / frontal) | " + " | ".join(bar_cell(c, s, robust) for c, s, _, _ in group) + " |")
+            lines.append(f"| walk stably over {LONG_STEPS} steps and withstand those pushes | " + " | ".join(
+                bar_cell(c, s, lambda r, bar: r["long_gait"]["walks_stably"] and robust(r, bar)) for c, s, _, _ in group) + " |")
         row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
             lambda rs: f"{statistics.mean(r['test']['fitness'] for r in rs):.2f} / "
                        f"{statistics.mean(r['long']['fitness'] for r in rs):.2f}")
