@@ -26,6 +26,7 @@ import statistics
 import subprocess
 import sys
 import tempfile
+import textwrap
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -86,8 +87,8 @@ STUDIES = [
 # "push-robust" (4x its median, laterally and frontally); a study whose networks get other inputs
 # is measured against the noiseless selection with those inputs.
 REFERENCE = {"decoupled": "steps5000-decoupled", "global": "steps5000-gain0.1-mirrored-global"}
-REFERENCE_OF_STUDY = {"steps5000-body-mirrored-global": "steps5000-body-mirrored-global",
-                      "steps5000-push40x1resampled-body-mirrored-global": "steps5000-body-mirrored-global"}
+REFERENCE_OF_STUDY = {study: "steps5000-body-mirrored-global" for study in (
+    "body-mirrored-global", "steps5000-body-mirrored-global", "steps5000-push40x1resampled-body-mirrored-global")}
 PUSH_FACTOR = 4
 
 
@@ -242,7 +243,7 @@ def trajectories_figure(table, path):
         for r in table[(controller, study)]:
             ax.plot(r["path"]["x"], r["path"]["y"], lw=0.8, label=f"seed {r['seed']}")
             ax.plot(r["path"]["x"][-1], r["path"]["y"][-1], "k.", ms=3)
-        figures._top_down(ax, f"{controller}: {label}")
+        figures._top_down(ax, textwrap.fill(f"{controller}: {label}", 55))
         ax.title.set_fontsize(8)
         ax.legend(fontsize=5, ncol=2)
     return figures._save(fig, path)
