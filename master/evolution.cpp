@@ -205,7 +205,7 @@ EvaluationSettings Evolution::settings_with_cutoff(const std::vector<Individual>
   EvaluationSettings settings = generation_settings(generation);
   const double factor = settings.model.evaluation_cutoff_factor;
   const auto survivors = static_cast<std::size_t>(config_.ga.survivors);
-  if (factor <= 0 || generation == 0 || next.size() < survivors) return settings;
+  if (!cuts_walks(settings) || generation == 0 || next.size() < survivors) return settings;
   const double best = next.front().fitness();
   if (best <= 0) return settings;  // no speed to project with
   settings.model.evaluation_cutoff_threshold_ul = next[survivors - 1].fitness();

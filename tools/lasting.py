@@ -322,8 +322,11 @@ def main():
         lines += ["", f"**{controller}**", "", "| | " + " | ".join(label for _, _, label, _ in group) + " |",
                   "|---|" + "---|" * len(group)]
 
-        def row(label, cell):
-            lines.append(f"| {label} | " + " | ".join(cell(table[(c, s)]) for c, s, _, _ in group) + " |")
+        def study_row(label, cell):  # cell(controller, study)
+            lines.append(f"| {label} | " + " | ".join(cell(c, s) for c, s, _, _ in group) + " |")
+
+        def row(label, cell):  # cell(the study's rows)
+            study_row(label, lambda c, s: cell(table[(c, s)]))
 
         row("runs (seeds)", lambda rs: f"{len(rs)} ({min(r['seed'] for r in rs)}-{max(r['seed'] for r in rs)})")
         row(f"walk stably, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_stably'] for r in rs)} of {len(rs)}")
@@ -334,10 +337,10 @@ def main():
         row("frictions withstood walking of 7 (median; 90% of the steps and half the distance)", lambda rs: median_text([len(r["frictions"]) for r in rs]))
         row(f"veer once settled ({LONG_STEPS}-step re-run, 2nd half, mean size)", veer)
         if any((c, s) in bars for c, s, _, _ in group):
-            lines.append(f"| withstand {PUSH_FACTOR}x the median pushes of the noiseless 5000-step bests with the same "
-                         "inputs (lateral / frontal) | " + " | ".join(bar_cell(c, s, robust) for c, s, _, _ in group) + " |")
-            lines.append(f"| walk stably over {LONG_STEPS} steps and withstand those pushes | " + " | ".join(
-                bar_cell(c, s, lambda r, bar: r["long_gait"]["walks_stably"] and robust(r, bar)) for c, s, _, _ in group) + " |")
+            study_row(f"withstand {PUSH_FACTOR}x the median pushes of the noiseless 5000-step bests with the same "
+                      "inputs (lateral / frontal)", lambda c, s: bar_cell(c, s, robust))
+            study_row(f"walk stably over {LONG_STEPS} steps and withstand those pushes",
+                      lambda c, s: bar_cell(c, s, lambda r, bar: r["long_gait"]["walks_stably"] and robust(r, bar)))
         row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
             lambda rs: f"{statistics.mean(r['test']['fitness'] for r in rs):.2f} / "
                        f"{statistics.mean(r['long']['fitness'] for r in rs):.2f}")
