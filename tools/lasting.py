@@ -51,6 +51,9 @@ NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
 PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
 CLEAN = ("--evaluation-clean-trials", "1")
 RESAMPLED = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "1", "--evaluation-noise-resample", "true")
+# The same, pushes up to twice as strong: the robustness bar for body-frame steering is 60 / 30,
+# above the 40 the pushes above reach.
+RESAMPLED80 = ("--evaluation-push-force", "80") + RESAMPLED[2:]
 STUDIES = [
     ("decoupled", "decoupled", "paper's protocol", PAPER),
     ("decoupled", "steps5000-decoupled", "5000-step selection", STEPS5000),
@@ -78,6 +81,9 @@ STUDIES = [
     ("global", "steps5000-push40x1resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + pushes drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED),
+    ("global", "steps5000-push80x1resampled-body-mirrored-global",
+     "5000 steps, steering inputs from the body + pushes up to 80 drawn afresh each generation",
+     STEPS5000 + BODY_STEERING + RESAMPLED80),
     ("global", "steps10000-push40x1resampled-mirrored-global",
      "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
@@ -88,7 +94,8 @@ STUDIES = [
 # is measured against the noiseless selection with those inputs.
 REFERENCE = {"decoupled": "steps5000-decoupled", "global": "steps5000-gain0.1-mirrored-global"}
 REFERENCE_OF_STUDY = {study: "steps5000-body-mirrored-global" for study in (
-    "body-mirrored-global", "steps5000-body-mirrored-global", "steps5000-push40x1resampled-body-mirrored-global")}
+    "body-mirrored-global", "steps5000-body-mirrored-global", "steps5000-push40x1resampled-body-mirrored-global",
+    "steps5000-push80x1resampled-body-mirrored-global")}
 PUSH_FACTOR = 4
 
 
