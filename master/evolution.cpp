@@ -133,6 +133,7 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
   board_.run_id = state_.run_id;
   board_.controller = to_string(config.evaluation.controller);
   board_.out = config.out;
+  board_.stop_reasons = stats_stop_columns(cuts_walks(config.evaluation));
   board_.generation = state_.generations_done;
   board_.generations = config.ga.generations;
   board_.evaluations_before_session = state_.evaluations_total;

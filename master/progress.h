@@ -52,6 +52,7 @@ struct ProgressBoard {
   std::uint64_t evaluations_before_session = 0;  // done by earlier sessions (resume)
   RunPhase state = RunPhase::kStarting;
   std::filesystem::path out;                 // the run's folder (generations/NNNN.json)
+  int stop_reasons = kStopReasonCount;       // the first N of StopReason the run's walks can end by
   std::vector<GenerationRow> history;        // every completed generation
   std::array<std::uint64_t, kStopReasonCount> evaluations_by_stop{};  // this session's evaluations
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();

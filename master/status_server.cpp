@@ -52,7 +52,7 @@ wire::ProgressReply progress_reply(const ProgressBoard& board, const Evaluator& 
                             .evaluations_in_flight = counters.in_flight,
                             .evaluations_queued = counters.queued};
     if (request.include_history) {
-      for (int i = 0; i < kStopReasonCount; ++i) p.stop_reasons.push_back(to_string(static_cast<StopReason>(i)));
+      for (int i = 0; i < board.stop_reasons; ++i) p.stop_reasons.push_back(to_string(static_cast<StopReason>(i)));
       for (std::size_t g = request.history_from; g < board.history.size() && p.history.size() < wire::kMaxHistoryRows; ++g) {
         const GenerationRow& row = board.history[g];
         const GenerationStats& s = row.stats;

@@ -74,6 +74,11 @@ TEST(StatusServer, HistoryFromAGenerationOnWithStopReasonsAndDiversity) {
   EXPECT_EQ(reply.history[1].distinct, 6u);
   ASSERT_EQ(reply.stop_reasons.size(), static_cast<std::size_t>(kStopReasonCount));
   EXPECT_EQ(reply.stop_reasons[1], "fell");
+  // A run without the cut-off names only the reasons its walks can end by.
+  board.stop_reasons = static_cast<int>(StopReason::kHopeless);
+  const auto reasons = progress_reply(board, evaluator, {.include_history = true}).stop_reasons;
+  ASSERT_EQ(reasons.size(), static_cast<std::size_t>(StopReason::kHopeless));
+  EXPECT_EQ(reasons.back(), "unstable");
   EXPECT_TRUE(progress_reply(board, evaluator, {.include_history = true, .history_from = 9}).history.empty());
   EXPECT_TRUE(progress_reply(board, evaluator, {}).history.empty());
   // A generation not done has no genome file to give.
