@@ -54,6 +54,8 @@ RESAMPLED = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "1", 
 # The same, pushes up to twice as strong: the robustness bar for body-frame steering is 60 / 30,
 # above the 40 the pushes above reach.
 RESAMPLED80 = ("--evaluation-push-force", "80") + RESAMPLED[2:]
+# Or as strong as before and twice as often.
+EVERY500 = ("--evaluation-push-interval-steps", "500")
 STUDIES = [
     ("decoupled", "decoupled", "paper's protocol", PAPER),
     ("decoupled", "steps5000-decoupled", "5000-step selection", STEPS5000),
@@ -84,6 +86,9 @@ STUDIES = [
     ("global", "steps5000-push80x1resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + pushes up to 80 drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED80),
+    ("global", "steps5000-push40every500x1resampled-body-mirrored-global",
+     "5000 steps, steering inputs from the body + pushes every 500 steps drawn afresh each generation",
+     STEPS5000 + BODY_STEERING + RESAMPLED + EVERY500),
     ("global", "steps10000-push40x1resampled-mirrored-global",
      "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
@@ -93,9 +98,8 @@ STUDIES = [
 # "push-robust" (4x its median, laterally and frontally); a study whose networks get other inputs
 # is measured against the noiseless selection with those inputs.
 REFERENCE = {"decoupled": "steps5000-decoupled", "global": "steps5000-gain0.1-mirrored-global"}
-REFERENCE_OF_STUDY = {study: "steps5000-body-mirrored-global" for study in (
-    "body-mirrored-global", "steps5000-body-mirrored-global", "steps5000-push40x1resampled-body-mirrored-global",
-    "steps5000-push80x1resampled-body-mirrored-global")}
+REFERENCE_OF_STUDY = {study: "steps5000-body-mirrored-global" for _, study, _, flags in STUDIES
+                      if "--global-position-frame" in flags}
 PUSH_FACTOR = 4
 
 
