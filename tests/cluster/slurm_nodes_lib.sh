@@ -104,9 +104,14 @@ on_node() { local n=$1; shift; nsenter --net="/var/run/netns/$(_ns "n$n")" "$@";
 
 node_kill() {
   local pids
-  pids=$(ip netns pids "$(_ns "n$1")" 2>/dev/null || true)
-  # shellcheck disable=SC2086
-  [ -n "$pids" ] && kill -9 $pids 2>/dev/null || true
+  # Again until none is left: a process forked while the list was read escapes one pass.
+  for _ in $(seq 1 50); do
+    pids=$(ip netns pids "$(_ns "n$1")" 2>/dev/null || true)
+    [ -n "$pids" ] || return 0
+    # shellcheck disable=SC2086
+    kill -9 $pids 2>/dev/null || true
+    sleep 0.1
+  done
 }
 
 node_start() { _slurmd "$1" "${2:-}"; }  # node_start N [DIR]: see _slurmd
@@ -142,9 +147,15 @@ cluster_down() {
 
 # cluster_wait JOB SECONDS: until the job has left the queue
 cluster_wait() {
-  local job=$1 limit=$2
+  local job=$1 limit=$2 queue
   for _ in $(seq 1 $((limit * 5))); do
-    [ -z "$(in_login squeue -h -j "$job" 2>/dev/null)" ] && return 0
+    # Gone from the queue, or purged (MinJobAge); a squeue that fails otherwise (a timeout of a
+    # busy slurmctld) says nothing, so ask again.
+    if queue=$(in_login squeue -h -j "$job" 2>&1); then
+      [ -z "$queue" ] && return 0
+    else
+      case $queue in *"Invalid job id"*) return 0 ;; esac
+    fi
     sleep 0.2
   done
   return 1

@@ -89,7 +89,13 @@ down=$(stamp)
 in_login scontrol requeue "$job" || fail "scontrol requeue $job"
 in_login scontrol update JobId="$job" StartTime=now || fail "scontrol update $job StartTime=now"
 node_start "$m"
-wait_for grep -q "resuming the run" "$TMP/master-lost"/slurm-*.out || fail "job $job was not requeued and resumed"
+# The requeued job starts at the scheduler's next pass after its node is back: at once when the
+# node's return triggers one, else at the main loop's next period (60 s), so wait up to 3 minutes.
+resumed_in_time() {
+  for _ in 1 2 3; do wait_for grep -q "resuming the run" "$TMP/master-lost"/slurm-*.out && return 0; done
+  return 1
+}
+resumed_in_time || fail "job $job was not requeued and resumed: $(in_login squeue -h -j "$job" -o '%T %r' 2>&1); its output: $(tail -n 4 "$TMP/master-lost"/slurm-*.out); slurmctld: $(grep "JobId=$job\b" "$CLUSTER_DIR/log/slurmctld.log" | tail -n 8)"
 resumed=$(stamp)
 cluster_wait "$job" 300 || { in_login scancel "$job"; fail "requeued job $job did not finish"; }
 finished=$(stamp)
