@@ -35,6 +35,8 @@ gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # The Python tools: gait metrics on synthetic traces.
 add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_test.py)
 set_tests_properties(gait_metrics PROPERTIES LABELS unit)
+add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/lasting_test.py)
+set_tests_properties(lasting_tool PROPERTIES LABELS unit)
 
 # Helpers of the end-to-end tests: a hostile peer, and the fuzzer's seed corpus.
 add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)

@@ -119,12 +119,23 @@ def parse_seeds(text):
     """"1-6" or "1,3,5": the seeds, in order; ValueError for anything else."""
     seeds = []
     for part in text.split(","):
-        low, _, high = part.partition("-")
-        first, last = int(low), int(high or low)
+        low, dash, high = part.partition("-")
+        first, last = int(low), int(high if dash else low)
         if first < 1 or last < first:
             raise ValueError(f"bad seed range {part!r}")
         seeds += range(first, last + 1)
     return seeds
+
+
+def seeds_text(seeds):
+    """parse_seeds' inverse: [1, 2, 3, 5] -> "1-3,5"."""
+    spans = []
+    for seed in sorted(seeds):
+        if spans and seed == spans[-1][1] + 1:
+            spans[-1][1] = seed
+        else:
+            spans.append([seed, seed])
+    return ",".join(str(first) if first == last else f"{first}-{last}" for first, last in spans)
 
 
 def run_master(command):
@@ -339,7 +350,7 @@ def main():
         def row(label, cell):  # cell(the study's rows)
             study_row(label, lambda c, s: cell(table[(c, s)]))
 
-        row("runs (seeds)", lambda rs: f"{len(rs)} ({min(r['seed'] for r in rs)}-{max(r['seed'] for r in rs)})")
+        row("runs (seeds)", lambda rs: f"{len(rs)} ({seeds_text([r['seed'] for r in rs])})")
         row(f"walk stably, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_stably'] for r in rs)} of {len(rs)}")
         row(f"complete {LONG_STEPS} steps", lambda rs: f"{sum(r['long']['stop'] == 'completed' for r in rs)} of {len(rs)}")
         row(f"walk stably over {LONG_STEPS} steps", lambda rs: f"{sum(r['long_gait']['walks_stably'] for r in rs)} of {len(rs)}")

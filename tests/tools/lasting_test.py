@@ -1,0 +1,39 @@
+#!/usr/bin/python3
+"""tools/lasting.py's seed lists and push-bar yardsticks."""
+import os
+import sys
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import lasting  # noqa: E402
+
+
+class SeedsTest(unittest.TestCase):
+    def test_ranges_and_lists_read_in_order(self):
+        self.assertEqual(lasting.parse_seeds("1-3"), [1, 2, 3])
+        self.assertEqual(lasting.parse_seeds("1,4-5"), [1, 4, 5])
+
+    def test_bad_ranges_are_refused(self):
+        for text in ("0-2", "3-1", "a", "1-", ""):
+            with self.assertRaises(ValueError, msg=text):
+                lasting.parse_seeds(text)
+
+    def test_the_text_of_seeds_reads_back_as_them(self):
+        for seeds in ([1, 2, 3, 4, 5, 6], [1, 4], [5, 1, 4], [3], [1, 2, 3, 5, 7, 8, 12]):
+            text = lasting.seeds_text(seeds)
+            self.assertEqual(lasting.parse_seeds(text), sorted(seeds), text)
+        self.assertEqual(lasting.seeds_text([1, 4, 5]), "1,4-5")  # not "1-5": seeds 2 and 3 were not run
+
+
+class ReferenceTest(unittest.TestCase):
+    def test_each_study_is_measured_against_a_noiseless_study_with_its_inputs(self):
+        studies = {study: flags for _, study, _, flags in lasting.STUDIES}
+        for controller, study, _, flags in lasting.STUDIES:
+            reference = lasting.reference_of(controller, study)
+            self.assertIn(reference, studies, study)
+            position_frame = lambda f: f[f.index("--global-position-frame") + 1] if "--global-position-frame" in f else "world"
+            self.assertEqual(position_frame(studies[reference]), position_frame(flags), study)
+
+
+if __name__ == "__main__":
+    unittest.main()
