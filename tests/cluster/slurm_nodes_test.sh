@@ -89,8 +89,8 @@ down=$(stamp)
 in_login scontrol requeue "$job" || fail "scontrol requeue $job"
 in_login scontrol update JobId="$job" StartTime=now || fail "scontrol update $job StartTime=now"
 node_start "$m"
-# The requeued job starts at the scheduler's next pass after its node is back: at once when the
-# node's return triggers one, else at the main loop's next period (60 s), so wait up to 3 minutes.
+# The requeued job starts at a scheduling pass after its node is back, which may be the main
+# loop's periodic one (once a minute by default): wait up to 3 minutes.
 resumed_in_time() {
   for _ in 1 2 3; do wait_for grep -q "resuming the run" "$TMP/master-lost"/slurm-*.out && return 0; done
   return 1

@@ -25,13 +25,17 @@ class SeedsTest(unittest.TestCase):
         self.assertEqual(lasting.seeds_text([1, 4, 5]), "1,4-5")  # not "1-5": seeds 2 and 3 were not run
 
 
+def position_frame(flags):
+    """Where global sensing's position inputs are measured from, by a study's flags."""
+    return flags[flags.index("--global-position-frame") + 1] if "--global-position-frame" in flags else "world"
+
+
 class ReferenceTest(unittest.TestCase):
     def test_each_study_is_measured_against_a_noiseless_study_with_its_inputs(self):
         studies = {study: flags for _, study, _, flags in lasting.STUDIES}
         for controller, study, _, flags in lasting.STUDIES:
             reference = lasting.reference_of(controller, study)
             self.assertIn(reference, studies, study)
-            position_frame = lambda f: f[f.index("--global-position-frame") + 1] if "--global-position-frame" in f else "world"
             self.assertEqual(position_frame(studies[reference]), position_frame(flags), study)
 
 
