@@ -50,10 +50,14 @@ BODY_STEERING = ("--heading-input", "mirrored", "--global-position-frame", "body
 NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
 PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
 CLEAN = ("--evaluation-clean-trials", "1")
-RESAMPLED = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "1", "--evaluation-noise-resample", "true")
-# The same, pushes up to twice as strong: the robustness bar for body-frame steering is 60 / 30,
-# above the 40 the pushes above reach.
-RESAMPLED80 = ("--evaluation-push-force", "80") + RESAMPLED[2:]
+def resampled(force):
+    """One pushed walk per evaluation, pushes up to FORCE drawn afresh each generation."""
+    return ("--evaluation-push-force", str(force), "--evaluation-noise-trials", "1", "--evaluation-noise-resample", "true")
+
+
+RESAMPLED = resampled(40)
+# Pushes up to twice as strong: the robustness bar for body-frame steering is 60 / 30, above 40.
+RESAMPLED80 = resampled(80)
 # Or as strong as before and twice as often.
 EVERY500 = ("--evaluation-push-interval-steps", "500")
 STUDIES = [
