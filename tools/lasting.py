@@ -50,14 +50,17 @@ BODY_STEERING = ("--heading-input", "mirrored", "--global-position-frame", "body
 NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
 PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
 CLEAN = ("--evaluation-clean-trials", "1")
-def resampled(force):
-    """One pushed walk per evaluation, pushes up to FORCE drawn afresh each generation."""
-    return ("--evaluation-push-force", str(force), "--evaluation-noise-trials", "1", "--evaluation-noise-resample", "true")
+def resampled(force, walks=1):
+    """WALKS pushed walks per evaluation, pushes up to FORCE drawn afresh each generation."""
+    return ("--evaluation-push-force", str(force), "--evaluation-noise-trials", str(walks),
+            "--evaluation-noise-resample", "true")
 
 
 RESAMPLED = resampled(40)
 # Pushes up to twice as strong: the robustness bar for body-frame steering is 60 / 30, above 40.
 RESAMPLED80 = resampled(80)
+# Or the mean of two pushed walks, to halve the luck of a single draw at twice the cost.
+RESAMPLED2 = resampled(40, walks=2)
 # Or as strong as before and twice as often.
 EVERY500 = ("--evaluation-push-interval-steps", "500")
 STUDIES = [
@@ -69,6 +72,8 @@ STUDIES = [
      STEPS5000 + PUSHES + CLEAN),
     ("decoupled", "steps5000-push40x1resampled-decoupled", "5000 steps + pushes drawn afresh each generation",
      STEPS5000 + RESAMPLED),
+    ("decoupled", "steps5000-push40x2resampled-decoupled",
+     "5000 steps + two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
