@@ -37,6 +37,8 @@ add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(gait_metrics PROPERTIES LABELS unit)
 add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/lasting_test.py)
 set_tests_properties(lasting_tool PROPERTIES LABELS unit)
+add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/champion_test.py)
+set_tests_properties(champion_tool PROPERTIES LABELS unit)
 
 # Helpers of the end-to-end tests: a hostile peer, and the fuzzer's seed corpus.
 add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)

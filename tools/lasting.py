@@ -19,6 +19,7 @@ interrupted, the same command resumes it) and copies their bests to docs/reprodu
 import argparse
 import concurrent.futures
 import csv
+import json
 import os
 import shutil
 import signal
@@ -32,6 +33,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
+import champion  # noqa: E402
 import gait  # noqa: E402
 import figures  # noqa: E402
 import rerun  # noqa: E402
@@ -74,6 +76,8 @@ STUDIES = [
      STEPS5000 + RESAMPLED),
     ("decoupled", "steps5000-push40x2resampled-decoupled",
      "5000 steps + two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2),
+    ("decoupled", "steps5000-push40x2resampled-decoupled-champion",
+     "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks", STEPS5000 + RESAMPLED2),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
@@ -104,6 +108,11 @@ STUDIES = [
     ("global", "steps10000-push40x1resampled-mirrored-global",
      "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
+
+
+# Studies whose bests are their runs' champions (tools/champion.py: the last 50 generations' bests
+# re-ranked on 10 pushed walks of 20000 steps drawn afresh), by the study whose runs they rank.
+CHAMPION_OF = {"steps5000-push40x2resampled-decoupled-champion": "steps5000-push40x2resampled-decoupled"}
 
 
 # Each controller's noiseless 5000-step selection: the pushes it withstands are the yardstick of
@@ -166,7 +175,8 @@ def run_master(command):
 
 def run_study(args):
     """Evolves a study's missing seeds one after another, each with every thread, resuming a run
-    that was interrupted; copies each finished run's best.json and stats.csv to DOCS/<study>-seedN/."""
+    that was interrupted; copies each finished run's best.json and stats.csv to DOCS/<study>-seedN/
+    (for a champion study, the runs of the study it ranks and each one's champion as best.json)."""
     study = next((s for s in STUDIES if s[1] == args.run), None)
     if study is None:
         sys.exit(f"lasting.py: no study {args.run!r}; the studies: {', '.join(s[1] for s in STUDIES)}")
@@ -179,8 +189,9 @@ def run_study(args):
     controller, prefix, _, flags = study
     started = time.monotonic()
     compute = 0.0
+    source = CHAMPION_OF.get(prefix, prefix)
     for seed in seeds:
-        name = f"{prefix}-seed{seed}"
+        name = f"{source}-seed{seed}"
         out = os.path.join(args.runs, name)
         if os.path.exists(os.path.join(out, "best.json")):
             print(f"[lasting] {name}: finished earlier", flush=True)
@@ -197,10 +208,15 @@ def run_study(args):
             run_master(command)
         with open(os.path.join(out, "timing.csv"), newline="") as f:
             compute += float(list(csv.DictReader(f))[-1]["wall_seconds"])  # cumulative over resumes
-        keep = os.path.join(args.docs, name)
+        keep = os.path.join(args.docs, f"{prefix}-seed{seed}")
         os.makedirs(keep, exist_ok=True)
-        for file in ("best.json", "stats.csv"):
-            shutil.copyfile(os.path.join(out, file), os.path.join(keep, file))
+        shutil.copyfile(os.path.join(out, "stats.csv"), os.path.join(keep, "stats.csv"))
+        if source == prefix:
+            shutil.copyfile(os.path.join(out, "best.json"), os.path.join(keep, "best.json"))
+        else:
+            best, _ = champion.champion(out, last=50, walks=10, steps=LONG_STEPS)
+            with open(os.path.join(keep, "best.json"), "w") as f:
+                f.write(json.dumps(best, indent=2) + "\n")
     print(f"[lasting] {prefix}: {len(seeds)} runs, {compute / 60:.1f} min of run time in all "
           f"({time.monotonic() - started:.0f} s this call); bests in {args.docs}/{prefix}-seedN/", flush=True)
 
