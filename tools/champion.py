@@ -19,6 +19,10 @@ from concurrent.futures import ThreadPoolExecutor
 import rerun
 
 
+# The post-evaluation's defaults: the bests of the last LAST generations, WALKS pushed walks of STEPS steps.
+LAST, WALKS, STEPS = 50, 10, 20000
+
+
 def generation_bests(run, last):
     """The genome files of the last `last` generations, the latest file of each distinct genome."""
     folder = os.path.join(run, "generations")
@@ -78,12 +82,17 @@ def champion(run, last, walks, steps, draw_round=None, jobs=2):
     return best, sorted((g, f) for f, g, _, _ in scored)
 
 
+def write(best, path):
+    with open(path, "w") as f:
+        f.write(json.dumps(best, indent=2) + "\n")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("run", help="a bipedevo-master run's folder")
-    parser.add_argument("--last", type=int, default=50, help="how many of the last generations' bests compete")
-    parser.add_argument("--walks", type=int, default=10, help="noisy walks averaged for each")
-    parser.add_argument("--steps", type=int, default=20000, help="steps of each walk")
+    parser.add_argument("--last", type=int, default=LAST, help="how many of the last generations' bests compete")
+    parser.add_argument("--walks", type=int, default=WALKS, help="noisy walks averaged for each")
+    parser.add_argument("--steps", type=int, default=STEPS, help="steps of each walk")
     parser.add_argument("--round", type=int, help="the noise round drawn (default: the first the run did not draw)")
     parser.add_argument("--jobs", type=int, default=2, help="walks evaluated at once")
     parser.add_argument("--out", help="the champion's genome file (default RUN/champion.json)")
@@ -98,8 +107,7 @@ def main():
     for generation, fitness in scores:
         print(f"generation {generation}: {fitness:.4f}{'  <- champion' if generation == best['generation'] else ''}")
     out = args.out or os.path.join(args.run, "champion.json")
-    with open(out, "w") as f:
-        f.write(json.dumps(best, indent=2) + "\n")
+    write(best, out)
     print(f"champion: generation {best['generation']} genome {best['genome_id']}, {best['fitness']:.4f} ul "
           f"over {args.walks} walks of {args.steps} steps -> {out}")
 

@@ -19,7 +19,6 @@ interrupted, the same command resumes it) and copies their bests to docs/reprodu
 import argparse
 import concurrent.futures
 import csv
-import json
 import os
 import shutil
 import signal
@@ -214,9 +213,8 @@ def run_study(args):
         if source == prefix:
             shutil.copyfile(os.path.join(out, "best.json"), os.path.join(keep, "best.json"))
         else:
-            best, _ = champion.champion(out, last=50, walks=10, steps=LONG_STEPS)
-            with open(os.path.join(keep, "best.json"), "w") as f:
-                f.write(json.dumps(best, indent=2) + "\n")
+            best, _ = champion.champion(out, champion.LAST, champion.WALKS, champion.STEPS)
+            champion.write(best, os.path.join(keep, "best.json"))
     print(f"[lasting] {prefix}: {len(seeds)} runs, {compute / 60:.1f} min of run time in all "
           f"({time.monotonic() - started:.0f} s this call); bests in {args.docs}/{prefix}-seedN/", flush=True)
 
