@@ -6,7 +6,7 @@ of the run drew. A noisy run's best of its last generation is the genome one dra
 selection's, and its file re-evaluates to its recorded fitness bit for bit (`bipedevo-worker
 --eval CHAMPION`), its settings those of the post-evaluation.
 
-  /usr/bin/python3 tools/champion.py RUN [--last 50] [--walks 5] [--steps 20000] [--out RUN/champion.json]
+  /usr/bin/python3 tools/champion.py RUN [--last 50] [--walks 10] [--steps 20000] [--out RUN/champion.json]
 """
 import argparse
 import json
@@ -55,9 +55,10 @@ def evaluate(genome, scratch, index):
     path = os.path.join(scratch, f"{index}.json")
     with open(path, "w") as f:
         json.dump(genome, f)
-    result = json.loads(subprocess.run([rerun.WORKER, "--eval", path], check=True, capture_output=True,
-                                       text=True).stdout)
-    return result
+    done = subprocess.run([rerun.WORKER, "--eval", path], capture_output=True, text=True)
+    if done.returncode != 0:
+        raise ValueError(f"{rerun.WORKER} --eval failed on {genome['origin']}: {done.stderr.strip()}")
+    return json.loads(done.stdout)
 
 
 def champion(run, last, walks, steps, draw_round=None, jobs=2):
@@ -77,7 +78,7 @@ def champion(run, last, walks, steps, draw_round=None, jobs=2):
     fitness, _, best, result = max(scored, key=lambda s: (s[0], s[1]))  # ties: the later generation
     best = dict(best, fitness=fitness, steps=result["steps"], stop=result["stop"],
                 origin=f"{best['origin']}; champion of {len(candidates)} distinct bests of generations "
-                       f"{latest - last + 1}-{latest} by {walks} pushed walks of {steps} steps (round {draw_round})",
+                       f"{max(0, latest - last + 1)}-{latest} by {walks} pushed walks of {steps} steps (round {draw_round})",
                 run_best_fitness=best["fitness"])
     return best, sorted((g, f) for f, g, _, _ in scored)
 
@@ -102,7 +103,7 @@ def main():
             sys.exit(f"champion.py: --{name} must be at least 1, not {getattr(args, name)}")
     try:
         best, scores = champion(args.run, args.last, args.walks, args.steps, args.round, args.jobs)
-    except (ValueError, KeyError, OSError, subprocess.CalledProcessError) as error:
+    except (ValueError, KeyError, OSError) as error:
         sys.exit(f"champion.py: {error}")
     for generation, fitness in scores:
         print(f"generation {generation}: {fitness:.4f}{'  <- champion' if generation == best['generation'] else ''}")

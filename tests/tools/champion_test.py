@@ -76,6 +76,18 @@ class ChampionTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "no evaluation noise or pushes"):
             champion.champion(run, last=1, walks=1, steps=500)
 
+    def test_a_genome_the_worker_refuses_is_named(self):
+        run = os.path.join(self.scratch, "run")
+        make_run(run, [PUSHED[0]])
+        path = os.path.join(run, "generations", "0000.json")
+        with open(path) as f:
+            genome = json.load(f)
+        genome["genes"] = genome["genes"][:3]
+        with open(path, "w") as f:
+            json.dump(genome, f)
+        with self.assertRaisesRegex(ValueError, "--eval failed on decoupled-seed1"):
+            champion.champion(run, last=1, walks=1, steps=500)
+
     def test_a_folder_that_is_not_a_run_is_refused(self):
         with self.assertRaisesRegex(ValueError, "no generations/ folder"):
             champion.champion(self.scratch, last=1, walks=1, steps=500)
