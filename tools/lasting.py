@@ -95,6 +95,9 @@ STUDIES = [
     ("global", "steps5000-push40x1resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + pushes drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED),
+    ("global", "steps5000-push40x1resampled-body-mirrored-global-champion",
+     "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks",
+     STEPS5000 + BODY_STEERING + RESAMPLED),
     ("global", "steps5000-push40x2resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + two pushed walks drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED2),
@@ -111,7 +114,9 @@ STUDIES = [
 
 # Studies whose bests are their runs' champions (tools/champion.py: the last 50 generations' bests
 # re-ranked on 10 pushed walks of 20000 steps drawn afresh), by the study whose runs they rank.
-CHAMPION_OF = {"steps5000-push40x2resampled-decoupled-champion": "steps5000-push40x2resampled-decoupled"}
+CHAMPION_OF = {"steps5000-push40x2resampled-decoupled-champion": "steps5000-push40x2resampled-decoupled",
+               "steps5000-push40x1resampled-body-mirrored-global-champion":
+               "steps5000-push40x1resampled-body-mirrored-global"}
 
 
 # Each controller's noiseless 5000-step selection: the pushes it withstands are the yardstick of
