@@ -38,6 +38,14 @@ class ReferenceTest(unittest.TestCase):
             self.assertIn(reference, studies, study)
             self.assertEqual(position_frame(studies[reference]), position_frame(flags), study)
 
+    def test_a_champion_study_ranks_the_runs_of_a_study_with_its_controller_and_flags(self):
+        studies = {study: (controller, flags) for controller, study, _, flags in lasting.STUDIES}
+        for champion_study, source in lasting.CHAMPION_OF.items():
+            self.assertIn(champion_study, studies)
+            self.assertIn(source, studies, champion_study)
+            self.assertNotIn(source, lasting.CHAMPION_OF, champion_study)
+            self.assertEqual(studies[champion_study], studies[source], champion_study)
+
 
 if __name__ == "__main__":
     unittest.main()
