@@ -75,8 +75,6 @@ STUDIES = [
      STEPS5000 + RESAMPLED),
     ("decoupled", "steps5000-push40x2resampled-decoupled",
      "5000 steps + two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2),
-    ("decoupled", "steps5000-push40x2resampled-decoupled-champion",
-     "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks", STEPS5000 + RESAMPLED2),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
@@ -95,9 +93,6 @@ STUDIES = [
     ("global", "steps5000-push40x1resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + pushes drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED),
-    ("global", "steps5000-push40x1resampled-body-mirrored-global-champion",
-     "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks",
-     STEPS5000 + BODY_STEERING + RESAMPLED),
     ("global", "steps5000-push40x2resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + two pushed walks drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED2),
@@ -112,11 +107,24 @@ STUDIES = [
 ]
 
 
-# Studies whose bests are their runs' champions (tools/champion.py: the last 50 generations' bests
-# re-ranked on 10 pushed walks of 20000 steps drawn afresh), by the study whose runs they rank.
-CHAMPION_OF = {"steps5000-push40x2resampled-decoupled-champion": "steps5000-push40x2resampled-decoupled",
-               "steps5000-push40x1resampled-body-mirrored-global-champion":
-               "steps5000-push40x1resampled-body-mirrored-global"}
+# Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
+# each one's best replaced by its champion (tools/champion.py: the last generations' bests re-ranked
+# on pushed walks drawn afresh), with the runs' controller and flags.
+CHAMPIONED = ("steps5000-push40x2resampled-decoupled", "steps5000-push40x1resampled-body-mirrored-global")
+CHAMPION_LABEL = "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks"
+
+
+def with_champions(studies):
+    """Each study, and after each championed one its champion study."""
+    for controller, study, label, flags in studies:
+        yield controller, study, label, flags
+        if study in CHAMPIONED:
+            yield controller, f"{study}-champion", CHAMPION_LABEL, flags
+
+
+STUDIES = list(with_champions(STUDIES))
+# A champion study's folder prefix -> the study whose runs it ranks.
+CHAMPION_OF = {f"{study}-champion": study for study in CHAMPIONED}
 
 
 # Each controller's noiseless 5000-step selection: the pushes it withstands are the yardstick of
