@@ -112,7 +112,7 @@ void MasterConfig::validate() const {
   const ModelConfig& model = evaluation.model;
   if (!serve && model.evaluation_noise_resample && !model.noisy_evaluation()) {
     throw std::invalid_argument("--evaluation-noise-resample needs noise to draw afresh: "
-                                "--evaluation-noise-force or --evaluation-push-force");
+                                "--evaluation-noise-force, --evaluation-push-force or --evaluation-friction-spread");
   }
   if (!serve && model.resampled_evaluation() && model.evaluation_noise_round != 0) {
     throw std::invalid_argument("--evaluation-noise-round " + std::to_string(model.evaluation_noise_round) +

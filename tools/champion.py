@@ -41,10 +41,11 @@ def generation_bests(run, last):
 
 def post_settings(genome, walks, steps, draw_round):
     """The genome's file with the post-evaluation's settings: `walks` noisy walks of `steps` steps
-    drawn on `draw_round`, the run's noise (waist force, pushes) otherwise as it was."""
+    drawn on `draw_round`, the run's noise (waist force, pushes, friction changes) otherwise as it was."""
     settings = genome["settings"]
-    if settings.get("evaluation_noise_force", 0) <= 0 and settings.get("evaluation_push_force", 0) <= 0:
-        raise ValueError(f"{genome['origin']}: the run has no evaluation noise or pushes to draw afresh")
+    noises = ("evaluation_noise_force", "evaluation_push_force", "evaluation_friction_spread")
+    if all(settings.get(noise, 0) <= 0 for noise in noises):
+        raise ValueError(f"{genome['origin']}: the run has no evaluation noise, pushes or friction changes to draw afresh")
     post = dict(genome, evaluation_steps=steps)
     post["settings"] = dict(settings, evaluation_noise_trials=walks, evaluation_noise_resample=True,
                             evaluation_noise_round=draw_round, evaluation_clean_trials=0)

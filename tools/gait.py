@@ -23,8 +23,9 @@ MIN_PROGRESS_UL = 1.0          # forward waist progress over the second half
 MAX_CYCLE_SPREAD = 0.25        # mean joint-space distance (rad) between successive section returns
 TOGETHER_STEPS = 3             # two feet landing this close are one two-footed landing (a hop)
 # bipedevo-worker --eval flags of the paper's re-run test: a genome evolved under evaluation
-# noise or pushes walks without them (its other recorded settings stay).
-PAPER_TEST_FLAGS = ["--evaluation-noise-force", "0", "--evaluation-push-force", "0", "--evaluation-clean-trials", "0"]
+# noise, pushes or friction changes walks without them (its other recorded settings stay).
+PAPER_TEST_FLAGS = ["--evaluation-noise-force", "0", "--evaluation-push-force", "0", "--evaluation-friction-spread", "0",
+                    "--evaluation-clean-trials", "0"]
 
 
 def load(path):

@@ -64,6 +64,8 @@ RESAMPLED80 = resampled(80)
 RESAMPLED2 = resampled(40, walks=2)
 # Or as strong as before and twice as often.
 EVERY500 = ("--evaluation-push-interval-steps", "500")
+# And the ground friction changed every 1000 steps within the robustness test's 0.5-1.5 x mu.
+FRICTION = ("--evaluation-friction-spread", "0.5")
 STUDIES = [
     ("decoupled", "decoupled", "paper's protocol", PAPER),
     ("decoupled", "steps5000-decoupled", "5000-step selection", STEPS5000),
@@ -75,6 +77,8 @@ STUDIES = [
      STEPS5000 + RESAMPLED),
     ("decoupled", "steps5000-push40x2resampled-decoupled",
      "5000 steps + two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2),
+    ("decoupled", "steps5000-push40friction0.5x1resampled-decoupled",
+     "5000 steps + pushes and friction changes drawn afresh each generation", STEPS5000 + RESAMPLED + FRICTION),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),

@@ -273,7 +273,7 @@ void BipedWorld::step() {
       dContact& contact = contact_buffer_[static_cast<std::size_t>(i)];
       contact.surface.mode = dContactSoftERP | dContactSoftCFM;
       if (c.friction_model == FrictionModel::kApprox1) contact.surface.mode |= dContactApprox1;
-      contact.surface.mu = c.friction_mu;
+      contact.surface.mu = c.friction_mu * friction_scale_;
       contact.surface.soft_erp = c.contact_soft_erp;
       contact.surface.soft_cfm = c.contact_soft_cfm;
       if (c.contact_bounce > 0) {

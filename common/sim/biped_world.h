@@ -78,6 +78,9 @@ class BipedWorld {
   // The force pushes have added to the waist for the coming step.
   [[nodiscard]] Vec3 waist_force() const;
   void twist_waist(const Vec3& torque);
+  // The ground friction from the next step on: the model's friction_mu x `scale` (1 at the start).
+  void set_friction_scale(double scale) { friction_scale_ = scale; }
+  [[nodiscard]] double friction_scale() const { return friction_scale_; }
 
   [[nodiscard]] const BipedModel& model() const { return *model_; }
 
@@ -114,6 +117,7 @@ class BipedWorld {
   std::array<dBodyID, kBodyCount> bodies_{};  // BodyPoses order
   std::array<double, kBodyCount> body_mass_{};
   double total_mass_ = 0;
+  double friction_scale_ = 1.0;
   std::vector<dContact> contact_buffer_;
 };
 

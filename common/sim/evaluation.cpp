@@ -200,10 +200,26 @@ void WaistPushes::before_step(int step, BipedWorld& world) {
   push_.before_step(step, world);
 }
 
-std::uint64_t push_seed(std::uint64_t noise_seed) {
-  std::uint64_t state = noise_seed ^ 0xd1b54a32d192ed03ULL;
+FrictionChanges::FrictionChanges(double spread, int interval, std::uint64_t seed)
+    : spread_(spread), interval_(interval), state_(seed) {}
+
+void FrictionChanges::before_step(int step, BipedWorld& world) {
+  if (step % interval_ == 0) world.set_friction_scale(1 + spread_ * (2 * unit_interval(splitmix64(state_)) - 1));
+}
+
+namespace {
+
+// Another splitmix64 stream from a trial's noise seed, one per `salt`.
+std::uint64_t noise_stream(std::uint64_t noise_seed, std::uint64_t salt) {
+  std::uint64_t state = noise_seed ^ salt;
   return splitmix64(state);
 }
+
+}  // namespace
+
+std::uint64_t push_seed(std::uint64_t noise_seed) { return noise_stream(noise_seed, 0xd1b54a32d192ed03ULL); }
+
+std::uint64_t friction_seed(std::uint64_t noise_seed) { return noise_stream(noise_seed, 0x8bb84b93962eacc9ULL); }
 
 std::uint64_t noise_seed(std::span<const double> genes, int trial, int round) {
   std::uint64_t hash = kFnv1aOffset;
@@ -244,10 +260,13 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
     WaistNoise noise(config.evaluation_noise_force, seed);
     WaistPushes pushes(config.evaluation_push_force, config.evaluation_push_interval_steps,
                        config.evaluation_push_steps, push_seed(seed));
+    FrictionChanges friction(config.evaluation_friction_spread, config.evaluation_friction_interval_steps,
+                             friction_seed(seed));
     StepHooks hooks;
     const bool clean = trial < config.evaluation_clean_trials;
     if (!clean && config.evaluation_noise_force > 0) hooks.add(&noise);
     if (!clean && config.evaluation_push_force > 0) hooks.add(&pushes);
+    if (!clean && config.evaluation_friction_spread > 0) hooks.add(&friction);
     const double speed = config.evaluation_cutoff_speed_ul_per_step;
     const Cutoff cutoff{.threshold_ul = trials * config.evaluation_cutoff_threshold_ul - total -
                                         static_cast<double>(trials - 1 - trial) * steps * speed,

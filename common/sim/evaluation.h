@@ -159,12 +159,27 @@ class WaistPushes final : public StepHook {
   WaistPush push_{0, 0, {}};
 };
 
+// Evaluation friction changes (ModelConfig::evaluation_friction_spread): at step 0 and every
+// `interval` steps the ground friction becomes friction_mu x a factor uniform in
+// [1 - spread, 1 + spread], from a splitmix64 sequence.
+class FrictionChanges final : public StepHook {
+ public:
+  FrictionChanges(double spread, int interval, std::uint64_t seed);
+  void before_step(int step, BipedWorld& world) override;
+
+ private:
+  double spread_;
+  int interval_;
+  std::uint64_t state_;
+};
+
 // The noise of one trial of a genome: from its genes' bytes, the trial's index and the round
 // (ModelConfig::evaluation_noise_round; 0 leaves it out) only, so the same genome meets the same
 // noise on every worker.
 [[nodiscard]] std::uint64_t noise_seed(std::span<const double> genes, int trial, int round = 0);
-// The pushes' sequence of a trial: another stream from the same seed.
+// The pushes' and the friction changes' sequences of a trial: other streams from the same seed.
 [[nodiscard]] std::uint64_t push_seed(std::uint64_t noise_seed);
+[[nodiscard]] std::uint64_t friction_seed(std::uint64_t noise_seed);
 
 // Beyond the paper, a heuristic (ModelConfig::evaluation_cutoff_factor, docs/MODEL.md): a walk
 // stops "hopeless" once its distance so far plus the steps left at `speed_ul_per_step` is at most

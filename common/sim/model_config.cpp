@@ -54,7 +54,8 @@ void ModelConfig::validate() const {
   }
   if (!noisy_evaluation() && evaluation_clean_trials > 0) {
     throw std::invalid_argument("model setting evaluation_clean_trials (" + std::to_string(evaluation_clean_trials) +
-                                ") needs evaluation_noise_force or evaluation_push_force: without them every walk is clean");
+                                ") needs evaluation_noise_force, evaluation_push_force or evaluation_friction_spread: "
+                                "without them every walk is clean");
   }
   if (noisy_evaluation() && evaluation_clean_trials >= evaluation_noise_trials) {
     throw std::invalid_argument("model setting evaluation_clean_trials (" + std::to_string(evaluation_clean_trials) +

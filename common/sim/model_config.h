@@ -152,6 +152,12 @@ struct ModelConfig {
   double evaluation_push_force = 0.0;
   int evaluation_push_interval_steps = 1000;
   int evaluation_push_steps = 10;
+  // Beyond the paper: friction changes in the noisy walks (docs/MODEL.md). At the first step and
+  // every `interval_steps` steps after, the ground friction becomes friction_mu x a factor uniform
+  // in [1 - spread, 1 + spread]: the robustness test's frictions, at random, during the walk.
+  // 0: the friction stays friction_mu.
+  double evaluation_friction_spread = 0.0;
+  int evaluation_friction_interval_steps = 1000;
   // Beyond the paper: of the noisy walks, the first this many go without waist noise or pushes
   // (the paper's walk, in the mean with the noisy ones). 0: every walk noisy.
   int evaluation_clean_trials = 0;
@@ -169,8 +175,11 @@ struct ModelConfig {
   double evaluation_cutoff_threshold_ul = 0.0;
   double evaluation_cutoff_speed_ul_per_step = 0.0;  // 0: no cut-off
 
-  // Whether an evaluation is noisy (waist noise or pushes): then it is `evaluation_noise_trials` walks.
-  [[nodiscard]] bool noisy_evaluation() const { return evaluation_noise_force > 0 || evaluation_push_force > 0; }
+  // Whether an evaluation is noisy (waist noise, pushes or friction changes): then it is
+  // `evaluation_noise_trials` walks.
+  [[nodiscard]] bool noisy_evaluation() const {
+    return evaluation_noise_force > 0 || evaluation_push_force > 0 || evaluation_friction_spread > 0;
+  }
   // Whether survivors are re-evaluated each generation under fresh noise.
   [[nodiscard]] bool resampled_evaluation() const { return evaluation_noise_resample && noisy_evaluation(); }
 

@@ -80,6 +80,12 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("evaluation_push_interval_steps", config.evaluation_push_interval_steps,
         "with pushes: one push in each interval of this many steps, in its second half", Range{2, 1000000});
   visit("evaluation_push_steps", config.evaluation_push_steps, "with pushes: steps each push lasts", Range{1, 100000});
+  visit("evaluation_friction_spread", config.evaluation_friction_spread,
+        "beyond the paper: in noisy walks the ground friction becomes friction_mu x a factor uniform in "
+        "[1 - spread, 1 + spread], drawn afresh each interval (0: unchanged)",
+        Range{0.0, 0.95});
+  visit("evaluation_friction_interval_steps", config.evaluation_friction_interval_steps,
+        "with friction changes: a new friction at the first step and every this many steps", Range{1, 1000000});
   visit("evaluation_clean_trials", config.evaluation_clean_trials,
         "beyond the paper: of the noisy walks, the first this many without noise or pushes", Range{0, 63});
   visit("evaluation_noise_resample", config.evaluation_noise_resample,

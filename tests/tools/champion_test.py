@@ -73,7 +73,7 @@ class ChampionTest(unittest.TestCase):
     def test_a_run_without_noise_is_refused(self):
         run = os.path.join(self.scratch, "run")
         make_run(run, [NOISELESS])
-        with self.assertRaisesRegex(ValueError, "no evaluation noise or pushes"):
+        with self.assertRaisesRegex(ValueError, "no evaluation noise, pushes or friction changes"):
             champion.champion(run, last=1, walks=1, steps=500)
 
     def test_a_genome_the_worker_refuses_is_named(self):

@@ -1,4 +1,5 @@
 // The evaluation of a genome: symmetry, determinism, the controllers, the trace, evaluation noise.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -316,6 +317,59 @@ TEST(Biped, EvaluationPushesLandInEachIntervalsSecondHalfAndAreReproducible) {
   both.evaluation_noise_force = noise_only.evaluation_noise_force = 2.0;
   EXPECT_NE(evaluate(both).fitness, one.fitness);
   EXPECT_NE(evaluate(both).fitness, evaluate(noise_only).fitness);
+}
+
+// Evaluation friction changes: a new friction at step 0 and each interval's first step only,
+// within friction_mu x [1 - spread, 1 + spread]; the same genome meets the same frictions every
+// time, and they alone make the evaluation noisy and change the walk.
+TEST(Biped, EvaluationFrictionChangesStayInTheirSpreadAndAreReproducible) {
+  const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
+  BipedWorld world(model);
+  EXPECT_EQ(world.friction_scale(), 1.0);
+  FrictionChanges changes(0.5, 100, 777);
+  std::vector<double> drawn;
+  double previous = world.friction_scale();
+  for (int step = 0; step < 1000; ++step) {
+    changes.before_step(step, world);
+    if (step % 100 != 0) {
+      EXPECT_EQ(world.friction_scale(), previous) << "step " << step;
+    } else {
+      drawn.push_back(world.friction_scale());
+    }
+    previous = world.friction_scale();
+  }
+  ASSERT_EQ(drawn.size(), 10U);
+  for (double scale : drawn) {
+    EXPECT_GE(scale, 0.5);
+    EXPECT_LE(scale, 1.5);
+  }
+  EXPECT_GT(*std::max_element(drawn.begin(), drawn.end()) - *std::min_element(drawn.begin(), drawn.end()), 0.3);
+
+  const std::vector<double> genes = test_genome();
+  const auto evaluate = [&](const ModelConfig& settings) {
+    return evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 400, .model = settings});
+  };
+  const EvaluationResult plain = evaluate(ModelConfig{});
+  ModelConfig changed;
+  changed.evaluation_friction_spread = 0.5;
+  changed.evaluation_friction_interval_steps = 100;
+  EXPECT_TRUE(changed.noisy_evaluation());
+  const EvaluationResult one = evaluate(changed), again = evaluate(changed);
+  EXPECT_EQ(std::memcmp(&one.fitness, &again.fitness, sizeof(double)), 0);
+  EXPECT_NE(one.fitness, plain.fitness);
+  ModelConfig pushed = changed;
+  pushed.evaluation_push_force = 40.0;
+  pushed.evaluation_push_interval_steps = 100;
+  EXPECT_NE(evaluate(pushed).fitness, one.fitness);
+  // A clean first trial of two: the mean still meets the second trial's friction changes.
+  changed.evaluation_noise_trials = 2;
+  changed.evaluation_clean_trials = 1;
+  EXPECT_NE(evaluate(changed).fitness, plain.fitness);
+  changed.evaluation_noise_trials = 1;
+  changed.evaluation_clean_trials = 0;
+  changed.evaluation_friction_spread = 2.0;
+  EXPECT_THAT(testing_support::error_of([&] { (void)evaluate(changed); }),
+              ::testing::HasSubstr("evaluation_friction_spread"));
 }
 
 // The noise pushes the waist sideways and forwards, within [-force, force], with mean about 0.

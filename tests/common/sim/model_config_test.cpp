@@ -40,7 +40,7 @@ TEST(ModelConfig, CleanTrialsNeedNoiseOrPushes) {
   ModelConfig config;
   config.evaluation_clean_trials = 1;
   EXPECT_THAT(error_of([&] { config.validate(); }),
-              HasSubstr("evaluation_clean_trials (1) needs evaluation_noise_force or evaluation_push_force"));
+              HasSubstr("evaluation_clean_trials (1) needs evaluation_noise_force, evaluation_push_force or evaluation_friction_spread"));
   config.evaluation_push_force = 40;
   config.evaluation_noise_trials = 2;
   config.validate();
