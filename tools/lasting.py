@@ -114,7 +114,8 @@ STUDIES = [
 # Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
 # each one's best replaced by its champion (tools/champion.py: the last generations' bests re-ranked
 # on pushed walks drawn afresh), with the runs' controller and flags.
-CHAMPIONED = ("steps5000-push40x2resampled-decoupled", "steps5000-push40x1resampled-body-mirrored-global")
+CHAMPIONED = ("steps5000-push40x2resampled-decoupled", "steps5000-push40friction0.5x1resampled-decoupled",
+              "steps5000-push40x1resampled-body-mirrored-global")
 CHAMPION_LABEL = "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks"
 
 
