@@ -79,6 +79,8 @@ STUDIES = [
      "5000 steps + two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2),
     ("decoupled", "steps5000-push40friction0.5x1resampled-decoupled",
      "5000 steps + pushes and friction changes drawn afresh each generation", STEPS5000 + RESAMPLED + FRICTION),
+    ("decoupled", "steps5000-friction0.5x1resampled-decoupled", "5000 steps + friction changes drawn afresh each generation",
+     STEPS5000 + ("--evaluation-noise-trials", "1", "--evaluation-noise-resample", "true") + FRICTION),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
