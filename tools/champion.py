@@ -16,6 +16,7 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
+import gait
 import rerun
 
 
@@ -43,8 +44,7 @@ def post_settings(genome, walks, steps, draw_round):
     """The genome's file with the post-evaluation's settings: `walks` noisy walks of `steps` steps
     drawn on `draw_round`, the run's noise (waist force, pushes, friction changes) otherwise as it was."""
     settings = genome["settings"]
-    noises = ("evaluation_noise_force", "evaluation_push_force", "evaluation_friction_spread")
-    if all(settings.get(noise, 0) <= 0 for noise in noises):
+    if all(settings.get(noise, 0) <= 0 for noise in gait.NOISE_SETTINGS):
         raise ValueError(f"{genome['origin']}: the run has no evaluation noise, pushes or friction changes to draw afresh")
     post = dict(genome, evaluation_steps=steps)
     post["settings"] = dict(settings, evaluation_noise_trials=walks, evaluation_noise_resample=True,

@@ -22,10 +22,13 @@ MIN_FOOTFALLS_PER_FOOT = 10    # in the second half of the trace
 MIN_PROGRESS_UL = 1.0          # forward waist progress over the second half
 MAX_CYCLE_SPREAD = 0.25        # mean joint-space distance (rad) between successive section returns
 TOGETHER_STEPS = 3             # two feet landing this close are one two-footed landing (a hop)
-# bipedevo-worker --eval flags of the paper's re-run test: a genome evolved under evaluation
-# noise, pushes or friction changes walks without them (its other recorded settings stay).
-PAPER_TEST_FLAGS = ["--evaluation-noise-force", "0", "--evaluation-push-force", "0", "--evaluation-friction-spread", "0",
-                    "--evaluation-clean-trials", "0"]
+# The settings that make an evaluation noisy (ModelConfig::noisy_evaluation): waist noise,
+# pushes, friction changes.
+NOISE_SETTINGS = ("evaluation_noise_force", "evaluation_push_force", "evaluation_friction_spread")
+# bipedevo-worker --eval flags of the paper's re-run test: a genome evolved under any of them walks
+# without them (its other recorded settings stay).
+PAPER_TEST_FLAGS = [flag for setting in NOISE_SETTINGS for flag in ("--" + setting.replace("_", "-"), "0")] + [
+    "--evaluation-clean-trials", "0"]
 
 
 def load(path):

@@ -51,10 +51,14 @@ BODY_STEERING = ("--heading-input", "mirrored", "--global-position-frame", "body
 NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
 PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
 CLEAN = ("--evaluation-clean-trials", "1")
+def drawn_afresh(walks=1):
+    """WALKS noisy walks per evaluation, their noise drawn afresh each generation."""
+    return ("--evaluation-noise-trials", str(walks), "--evaluation-noise-resample", "true")
+
+
 def resampled(force, walks=1):
     """WALKS pushed walks per evaluation, pushes up to FORCE drawn afresh each generation."""
-    return ("--evaluation-push-force", str(force), "--evaluation-noise-trials", str(walks),
-            "--evaluation-noise-resample", "true")
+    return ("--evaluation-push-force", str(force)) + drawn_afresh(walks)
 
 
 RESAMPLED = resampled(40)
@@ -80,7 +84,7 @@ STUDIES = [
     ("decoupled", "steps5000-push40friction0.5x1resampled-decoupled",
      "5000 steps + pushes and friction changes drawn afresh each generation", STEPS5000 + RESAMPLED + FRICTION),
     ("decoupled", "steps5000-friction0.5x1resampled-decoupled", "5000 steps + friction changes drawn afresh each generation",
-     STEPS5000 + ("--evaluation-noise-trials", "1", "--evaluation-noise-resample", "true") + FRICTION),
+     STEPS5000 + drawn_afresh() + FRICTION),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
