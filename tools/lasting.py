@@ -70,6 +70,9 @@ RESAMPLED2 = resampled(40, walks=2)
 EVERY500 = ("--evaluation-push-interval-steps", "500")
 # And the ground friction changed every 1000 steps within the robustness test's 0.5-1.5 x mu.
 FRICTION = ("--evaluation-friction-spread", "0.5")
+# Or the worse of the walks as the fitness instead of their mean: a genome counts as far as its
+# shortest walk goes.
+WORST = ("--evaluation-trials-fitness", "worst")
 STUDIES = [
     ("decoupled", "decoupled", "paper's protocol", PAPER),
     ("decoupled", "steps5000-decoupled", "5000-step selection", STEPS5000),
@@ -106,6 +109,9 @@ STUDIES = [
     ("global", "steps5000-push40x2resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + two pushed walks drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED2),
+    ("global", "steps5000-push40worst2resampled-body-mirrored-global",
+     "5000 steps, steering inputs from the body + the worse of two pushed walks drawn afresh each generation",
+     STEPS5000 + BODY_STEERING + RESAMPLED2 + WORST),
     ("global", "steps5000-push80x1resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + pushes up to 80 drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED80),

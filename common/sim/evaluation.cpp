@@ -247,7 +247,8 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
     const Cutoff cutoff{config.evaluation_cutoff_threshold_ul, config.evaluation_cutoff_speed_ul_per_step};
     return simulate(model, controller_source, steps, trace, nullptr, cut ? &cutoff : nullptr);
   }
-  // Under noise: the mean fitness of the trials; steps and stop of the one that went least far.
+  // Under noise: the mean fitness of the trials, or under TrialsFitness::kWorst the least; steps
+  // and stop of the one that went least far.
   // The trace, if asked for, is the first trial's. With the cut-off, a trial stops once the mean
   // could no longer pass the threshold even if the trials left went at the cut-off speed; the
   // trials after it are not run and the fitness is the distance so far over the trial count.
@@ -280,7 +281,7 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
       break;
     }
   }
-  worst.fitness = total / trials;
+  if (config.evaluation_trials_fitness == TrialsFitness::kMean) worst.fitness = total / trials;
   return worst;
 }
 

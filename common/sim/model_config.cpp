@@ -57,6 +57,12 @@ void ModelConfig::validate() const {
                                 ") needs evaluation_noise_force, evaluation_push_force or evaluation_friction_spread: "
                                 "without them every walk is clean");
   }
+  if (evaluation_trials_fitness == TrialsFitness::kWorst &&
+      (evaluation_cutoff_factor > 0 || evaluation_cutoff_speed_ul_per_step > 0)) {
+    throw std::invalid_argument(
+        "model setting evaluation_trials_fitness worst cannot be used with the cut-off (evaluation_cutoff_factor, "
+        "evaluation_cutoff_speed_ul_per_step): its bound is on the walks' mean");
+  }
   if (noisy_evaluation() && evaluation_clean_trials >= evaluation_noise_trials) {
     throw std::invalid_argument("model setting evaluation_clean_trials (" + std::to_string(evaluation_clean_trials) +
                                 ") must be below evaluation_noise_trials (" + std::to_string(evaluation_noise_trials) +
@@ -117,6 +123,8 @@ constexpr Choices<HeadingInput> kHeadingInputs{
     "heading_input", {{{HeadingInput::kMagnitude, "magnitude"}, {HeadingInput::kMirrored, "mirrored"}}}};
 constexpr Choices<PositionFrame> kPositionFrames{
     "global_position_frame", {{{PositionFrame::kWorld, "world"}, {PositionFrame::kBody, "body"}}}};
+constexpr Choices<TrialsFitness> kTrialsFitnesses{
+    "evaluation_trials_fitness", {{{TrialsFitness::kMean, "mean"}, {TrialsFitness::kWorst, "worst"}}}};
 
 template <typename E>
 std::string name_of(const Choices<E>& choices, E value) {
@@ -148,6 +156,7 @@ std::string to_string(FrictionModel model) { return name_of(kFrictionModels, mod
 std::string to_string(Actuator actuator) { return name_of(kActuators, actuator); }
 std::string to_string(HeadingInput input) { return name_of(kHeadingInputs, input); }
 std::string to_string(PositionFrame frame) { return name_of(kPositionFrames, frame); }
+std::string to_string(TrialsFitness fitness) { return name_of(kTrialsFitnesses, fitness); }
 
 void from_string(const std::string& text, LimbReading& reading) { parse_choice(kLimbReadings, text, reading); }
 void from_string(const std::string& text, DistanceMeasure& measure) { parse_choice(kDistances, text, measure); }
@@ -156,5 +165,6 @@ void from_string(const std::string& text, FrictionModel& model) { parse_choice(k
 void from_string(const std::string& text, Actuator& actuator) { parse_choice(kActuators, text, actuator); }
 void from_string(const std::string& text, HeadingInput& input) { parse_choice(kHeadingInputs, text, input); }
 void from_string(const std::string& text, PositionFrame& frame) { parse_choice(kPositionFrames, text, frame); }
+void from_string(const std::string& text, TrialsFitness& fitness) { parse_choice(kTrialsFitnesses, text, fitness); }
 
 }  // namespace bipedevo

@@ -51,6 +51,12 @@ enum class HeadingInput {
   kMirrored,
 };
 
+// How a noisy evaluation's walks make its fitness (docs/MODEL.md).
+enum class TrialsFitness {
+  kMean,   // the mean distance of the walks: default
+  kWorst,  // the shortest walk's distance: a genome counts as far as its worst walk goes
+};
+
 // Where global sensing's waist (WP) and foot (FP) sagittal positions are measured from (Sec. 3.2).
 enum class PositionFrame {
   kWorld,  // from the start, as the text reads (they grow with the distance walked): default
@@ -141,10 +147,11 @@ struct ModelConfig {
   double unstable_speed_ul_per_s = 1e3;
   // Beyond the paper: evaluation under noise (docs/MODEL.md). Each step a random horizontal force,
   // each component uniform in [-force, force] um ul/s^2, pushes the waist; the fitness is the mean
-  // over `trials` such walks, each with its own noise drawn from the genes (the same genome gets
+  // over `trials` such walks (or the shortest of them, evaluation_trials_fitness), each with its own noise drawn from the genes (the same genome gets
   // the same noise on any worker). 0: no noise, one walk, the paper's evaluation.
   double evaluation_noise_force = 0.0;
   int evaluation_noise_trials = 1;
+  TrialsFitness evaluation_trials_fitness = TrialsFitness::kMean;
   // Beyond the paper: pushes in the noisy walks (docs/MODEL.md). In each interval of
   // `interval_steps` steps, starting at a random step of its second half, a horizontal waist force
   // of random direction and of size uniform in [0, force] um ul/s^2 for `push_steps` steps: the
@@ -208,6 +215,7 @@ void from_json(const nlohmann::json& j, ModelConfig& config);
 [[nodiscard]] std::string to_string(Actuator actuator);
 [[nodiscard]] std::string to_string(HeadingInput input);
 [[nodiscard]] std::string to_string(PositionFrame frame);
+[[nodiscard]] std::string to_string(TrialsFitness fitness);
 // Parse a setting's name back (throws std::invalid_argument naming the setting and its choices).
 void from_string(const std::string& text, LimbReading& reading);
 void from_string(const std::string& text, DistanceMeasure& measure);
@@ -216,5 +224,6 @@ void from_string(const std::string& text, FrictionModel& model);
 void from_string(const std::string& text, Actuator& actuator);
 void from_string(const std::string& text, HeadingInput& input);
 void from_string(const std::string& text, PositionFrame& frame);
+void from_string(const std::string& text, TrialsFitness& fitness);
 
 }  // namespace bipedevo

@@ -74,7 +74,9 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("unstable_speed_ul_per_s", config.unstable_speed_ul_per_s, "a body this fast: unstable", Range{1.0, 1e9});
   visit("evaluation_noise_force", config.evaluation_noise_force,
         "beyond the paper: random waist force per step, each component up to this, um ul/s^2 (0: none)", Range{0.0, 1e4});
-  visit("evaluation_noise_trials", config.evaluation_noise_trials, "noisy walks averaged into the fitness", Range{1, 64});
+  visit("evaluation_noise_trials", config.evaluation_noise_trials, "noisy walks making the fitness", Range{1, 64});
+  visit("evaluation_trials_fitness", config.evaluation_trials_fitness,
+        "beyond the paper: the noisy walks' fitness, their mean or the worst (shortest) walk's distance", Unbounded{});
   visit("evaluation_push_force", config.evaluation_push_force,
         "beyond the paper: largest random waist push in noisy walks, one per interval, um ul/s^2 (0: none)", Range{0.0, 1e4});
   visit("evaluation_push_interval_steps", config.evaluation_push_interval_steps,

@@ -372,6 +372,39 @@ TEST(Biped, EvaluationFrictionChangesStayInTheirSpreadAndAreReproducible) {
               ::testing::HasSubstr("evaluation_friction_spread"));
 }
 
+// Under the worst-walk fitness a noisy evaluation counts its shortest walk, where the mean counts
+// them all: the same walks, only their sum replaced by their least.
+TEST(Biped, TheWorstWalkFitnessIsTheShortestOfTheNoisyWalks) {
+  const std::vector<double> genes = test_genome();
+  const auto evaluate = [&](const ModelConfig& settings) {
+    return evaluate_genome(genes, {.controller = Controller::kDecoupled, .steps = 600, .model = settings});
+  };
+  ModelConfig pushed;
+  pushed.evaluation_push_force = 80.0;
+  pushed.evaluation_push_interval_steps = 100;
+  const EvaluationResult first = evaluate(pushed);  // one walk: trial 0 of any larger evaluation
+  ModelConfig worst = pushed;
+  worst.evaluation_trials_fitness = TrialsFitness::kWorst;
+  const EvaluationResult worst1 = evaluate(worst);
+  EXPECT_EQ(std::memcmp(&first.fitness, &worst1.fitness, sizeof(double)), 0);
+  pushed.evaluation_noise_trials = worst.evaluation_noise_trials = 2;
+  const EvaluationResult mean2 = evaluate(pushed), worst2 = evaluate(worst);
+  const double second = 2 * mean2.fitness - first.fitness;  // trial 1's distance
+  ASSERT_GT(std::abs(second - first.fitness), 1e-6) << "the two walks should differ";
+  EXPECT_NEAR(worst2.fitness, std::min(first.fitness, second), 1e-9);
+  EXPECT_LT(worst2.fitness, mean2.fitness);
+  EXPECT_EQ(worst2.steps, mean2.steps);  // steps and stop: the shortest walk's under either
+  EXPECT_EQ(worst2.stop, mean2.stop);
+  EXPECT_EQ(to_string(TrialsFitness::kWorst), "worst");
+  EXPECT_NE(settings_fingerprint(worst), settings_fingerprint(pushed));
+  worst.evaluation_cutoff_speed_ul_per_step = 0.01;
+  EXPECT_THAT(testing_support::error_of([&] { (void)evaluate(worst); }),
+              ::testing::HasSubstr("evaluation_trials_fitness"));
+  TrialsFitness parsed{};
+  EXPECT_THAT(testing_support::error_of([&] { from_string("least", parsed); }),
+              ::testing::HasSubstr("mean or worst"));
+}
+
 // The noise pushes the waist sideways and forwards, within [-force, force], with mean about 0.
 TEST(Biped, WaistNoiseStaysWithinItsForceAndAveragesOut) {
   const BipedModel model = BipedModel::build(ModelConfig{}, kMidMorphology);
