@@ -88,6 +88,8 @@ STUDIES = [
      "5000 steps + pushes and friction changes drawn afresh each generation", STEPS5000 + RESAMPLED + FRICTION),
     ("decoupled", "steps5000-friction0.5x1resampled-decoupled", "5000 steps + friction changes drawn afresh each generation",
      STEPS5000 + drawn_afresh() + FRICTION),
+    ("decoupled", "steps5000-push40worst2resampled-decoupled",
+     "5000 steps + the worse of two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2 + WORST),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
@@ -269,6 +271,42 @@ def measure(genome):
             "frictions": [f["friction_mu"] for f in robustness["friction"] if f["withstood_walking"]]}
 
 
+def parse_bar(text):
+    """'LATERAL/FRONTAL' -> the pushes (um ul/s^2) a walker must withstand."""
+    try:
+        lateral, frontal = (float(part) for part in text.split("/"))
+    except ValueError:
+        raise ValueError(f"--bar {text!r}: give LATERAL/FRONTAL, e.g. 40/30") from None
+    if lateral < 0 or frontal < 0:
+        raise ValueError(f"--bar {text!r}: pushes must be at least 0")
+    return {"lateral": lateral, "frontal": frontal}
+
+
+def measure_candidates(run, bar, jobs):
+    """Measures each distinct best of RUN's last generations (tools/champion.py's candidates) by the
+    report's tests and prints how many walk stably over LONG_STEPS steps and withstand BAR: the most
+    any choice among them could reach (it picks by the tests themselves, so it bounds every
+    post-selection rule from above and is no selection to count)."""
+    candidates = sorted(champion.generation_bests(run, champion.LAST), key=lambda c: c["generation"])
+    with tempfile.TemporaryDirectory() as scratch, concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+        paths = []
+        for k, candidate in enumerate(candidates):
+            paths.append(os.path.join(scratch, f"{k}.json"))
+            champion.write(candidate, paths[-1])
+        rows = list(pool.map(measure, paths))
+    passing = []
+    for candidate, r in zip(candidates, rows):
+        both = r["long_gait"]["walks_stably"] and all(r[key] >= bar[key] for key in bar)
+        if both:
+            passing.append(candidate["generation"])
+        print(f"generation {candidate['generation']}: {LONG_STEPS} steps {r['long']['stop']} at {r['long']['steps']}"
+              f"{', walks stably' if r['long_gait']['walks_stably'] else ''}; pushes {r['lateral']:g} / {r['frontal']:g}"
+              f"{'  <- both' if both else ''}", flush=True)
+    print(f"[lasting] {run}: {len(passing)} of {len(candidates)} candidates walk stably over {LONG_STEPS} steps and "
+          f"withstand {bar['lateral']:g} / {bar['frontal']:g}" + (f" (generations {seeds_text(passing)})" if passing else ""))
+    return passing
+
+
 def seeds_of(docs, study):
     found = []
     for name in os.listdir(docs):
@@ -341,13 +379,24 @@ def main():
     parser.add_argument("--threads", type=int, default=os.cpu_count() or 1, help="with --run: evaluation threads")
     parser.add_argument("--generations", type=int, help="with --run: fewer generations than the paper's 300 (tests)")
     parser.add_argument("--status-bind", default="", help="with --run: the master's status socket (default: none)")
+    parser.add_argument("--candidates", metavar="RUN",
+                        help="instead of the report: measure each distinct best of this run's last generations "
+                             "(tools/champion.py's candidates) against --bar")
+    parser.add_argument("--bar", default="40/30", help="with --candidates: the pushes to withstand, LATERAL/FRONTAL")
     args = parser.parse_args()
+    if args.jobs < 1:
+        parser.error(f"--jobs must be at least 1, got {args.jobs}")
+    if args.candidates:
+        try:
+            bar = parse_bar(args.bar)
+            measure_candidates(args.candidates, bar, args.jobs)
+        except (ValueError, OSError) as error:
+            sys.exit(f"lasting.py: {error}")
+        return None
     if args.run:
         if args.threads < 1:
             parser.error(f"--threads must be at least 1, got {args.threads}")
         return run_study(args)
-    if args.jobs < 1:
-        parser.error(f"--jobs must be at least 1, got {args.jobs}")
     out = args.out or os.path.join(args.docs, "lasting.md")
     started = time.monotonic()
 

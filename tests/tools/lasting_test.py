@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""tools/lasting.py's seed lists and push-bar yardsticks."""
+"""tools/lasting.py's seed lists, push bars and push-bar yardsticks."""
 import os
 import sys
 import unittest
@@ -23,6 +23,17 @@ class SeedsTest(unittest.TestCase):
             text = lasting.seeds_text(seeds)
             self.assertEqual(lasting.parse_seeds(text), sorted(seeds), text)
         self.assertEqual(lasting.seeds_text([1, 4, 5]), "1,4-5")  # not "1-5": seeds 2 and 3 were not run
+
+
+class BarTest(unittest.TestCase):
+    def test_a_bar_reads_lateral_then_frontal(self):
+        self.assertEqual(lasting.parse_bar("40/30"), {"lateral": 40.0, "frontal": 30.0})
+        self.assertEqual(lasting.parse_bar("60/7.5"), {"lateral": 60.0, "frontal": 7.5})
+
+    def test_bad_bars_are_refused_by_name(self):
+        for text in ("40", "40/30/20", "a/b", "-1/30", ""):
+            with self.assertRaisesRegex(ValueError, "--bar", msg=text):
+                lasting.parse_bar(text)
 
 
 def position_frame(flags):
