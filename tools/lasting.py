@@ -271,6 +271,11 @@ def measure(genome):
             "frictions": [f["friction_mu"] for f in robustness["friction"] if f["withstood_walking"]]}
 
 
+def withstands(row, bar):
+    """Whether a measured walker withstands the bar's lateral and frontal pushes."""
+    return row["lateral"] >= bar["lateral"] and row["frontal"] >= bar["frontal"]
+
+
 def parse_bar(text):
     """'LATERAL/FRONTAL' -> the pushes (um ul/s^2) a walker must withstand."""
     try:
@@ -296,7 +301,7 @@ def measure_candidates(run, bar, jobs):
         rows = list(pool.map(measure, paths))
     passing = []
     for candidate, r in zip(candidates, rows):
-        both = r["long_gait"]["walks_stably"] and all(r[key] >= bar[key] for key in bar)
+        both = r["long_gait"]["walks_stably"] and withstands(r, bar)
         if both:
             passing.append(candidate["generation"])
         print(f"generation {candidate['generation']}: {LONG_STEPS} steps {r['long']['stop']} at {r['long']['steps']}"
@@ -433,9 +438,6 @@ def main():
             bars[(controller, study)] = {key: PUSH_FACTOR * statistics.median(r[key] for r in table[reference])
                                          for key in ("lateral", "frontal")}
 
-    def robust(r, bar):
-        return r["lateral"] >= bar["lateral"] and r["frontal"] >= bar["frontal"]
-
     def bar_cell(controller, study, count):
         bar = bars.get((controller, study))
         if bar is None:
@@ -465,9 +467,9 @@ def main():
         row(f"veer once settled ({LONG_STEPS}-step re-run, 2nd half, mean size)", veer)
         if any((c, s) in bars for c, s, _, _ in group):
             study_row(f"withstand {PUSH_FACTOR}x the median pushes of the noiseless 5000-step bests with the same "
-                      "inputs (lateral / frontal)", lambda c, s: bar_cell(c, s, robust))
+                      "inputs (lateral / frontal)", lambda c, s: bar_cell(c, s, withstands))
             study_row(f"walk stably over {LONG_STEPS} steps and withstand those pushes",
-                      lambda c, s: bar_cell(c, s, lambda r, bar: r["long_gait"]["walks_stably"] and robust(r, bar)))
+                      lambda c, s: bar_cell(c, s, lambda r, bar: r["long_gait"]["walks_stably"] and withstands(r, bar)))
         row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
             lambda rs: f"{statistics.mean(r['test']['fitness'] for r in rs):.2f} / "
                        f"{statistics.mean(r['long']['fitness'] for r in rs):.2f}")

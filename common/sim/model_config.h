@@ -147,8 +147,9 @@ struct ModelConfig {
   double unstable_speed_ul_per_s = 1e3;
   // Beyond the paper: evaluation under noise (docs/MODEL.md). Each step a random horizontal force,
   // each component uniform in [-force, force] um ul/s^2, pushes the waist; the fitness is the mean
-  // over `trials` such walks (or the shortest of them, evaluation_trials_fitness), each with its own noise drawn from the genes (the same genome gets
-  // the same noise on any worker). 0: no noise, one walk, the paper's evaluation.
+  // over `trials` such walks (or the shortest, evaluation_trials_fitness), each with its own noise
+  // drawn from the genes (the same genome gets the same noise on any worker). 0: no noise, one
+  // walk, the paper's evaluation.
   double evaluation_noise_force = 0.0;
   int evaluation_noise_trials = 1;
   TrialsFitness evaluation_trials_fitness = TrialsFitness::kMean;

@@ -30,6 +30,12 @@ class BarTest(unittest.TestCase):
         self.assertEqual(lasting.parse_bar("40/30"), {"lateral": 40.0, "frontal": 30.0})
         self.assertEqual(lasting.parse_bar("60/7.5"), {"lateral": 60.0, "frontal": 7.5})
 
+    def test_a_walker_withstands_a_bar_only_both_ways(self):
+        bar = lasting.parse_bar("40/30")
+        self.assertTrue(lasting.withstands({"lateral": 40.0, "frontal": 40.0}, bar))
+        self.assertFalse(lasting.withstands({"lateral": 80.0, "frontal": 20.0}, bar))
+        self.assertFalse(lasting.withstands({"lateral": 20.0, "frontal": 80.0}, bar))
+
     def test_bad_bars_are_refused_by_name(self):
         for text in ("40", "40/30/20", "a/b", "-1/30", ""):
             with self.assertRaisesRegex(ValueError, "--bar", msg=text):
