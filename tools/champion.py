@@ -42,13 +42,15 @@ def generation_bests(run, last):
 
 def post_settings(genome, walks, steps, draw_round):
     """The genome's file with the post-evaluation's settings: `walks` noisy walks of `steps` steps
-    drawn on `draw_round`, the run's noise (waist force, pushes, friction changes) otherwise as it was."""
+    drawn on `draw_round` and scored by their mean (whatever the run's --evaluation-trials-fitness),
+    the run's noise (waist force, pushes, friction changes) otherwise as it was."""
     settings = genome["settings"]
     if all(settings.get(noise, 0) <= 0 for noise in gait.NOISE_SETTINGS):
         raise ValueError(f"{genome['origin']}: the run has no evaluation noise, pushes or friction changes to draw afresh")
     post = dict(genome, evaluation_steps=steps)
     post["settings"] = dict(settings, evaluation_noise_trials=walks, evaluation_noise_resample=True,
-                            evaluation_noise_round=draw_round, evaluation_clean_trials=0)
+                            evaluation_noise_round=draw_round, evaluation_clean_trials=0,
+                            evaluation_trials_fitness="mean")
     return post
 
 

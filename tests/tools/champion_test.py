@@ -70,6 +70,14 @@ class ChampionTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "round 2 is one the run drew"):
             champion.champion(run, last=2, walks=1, steps=500, draw_round=2)
 
+    def test_the_champion_is_ranked_by_the_mean_of_its_walks_even_from_a_worst_walk_run(self):
+        with open(PUSHED[0]) as f:
+            genome = json.load(f)
+        genome["settings"]["evaluation_trials_fitness"] = "worst"
+        post = champion.post_settings(genome, 3, 1000, 9)
+        self.assertEqual(post["settings"]["evaluation_trials_fitness"], "mean")
+        self.assertEqual(genome["settings"]["evaluation_trials_fitness"], "worst")
+
     def test_a_run_without_noise_is_refused(self):
         run = os.path.join(self.scratch, "run")
         make_run(run, [NOISELESS])
