@@ -279,6 +279,11 @@ def withstands(row, bar):
     return row["lateral"] >= bar["lateral"] and row["frontal"] >= bar["frontal"]
 
 
+def lasts_and_withstands(row, bar):
+    """Item 1's test of a measured walker: it walks stably over LONG_STEPS and withstands the bar."""
+    return row["long_gait"]["walks_stably"] and withstands(row, bar)
+
+
 def parse_bar(text):
     """'LATERAL/FRONTAL' -> the pushes (um ul/s^2) a walker must withstand."""
     try:
@@ -304,7 +309,7 @@ def measure_candidates(run, bar, jobs):
         rows = list(pool.map(measure, paths))
     passing = []
     for candidate, r in zip(candidates, rows):
-        both = r["long_gait"]["walks_stably"] and withstands(r, bar)
+        both = lasts_and_withstands(r, bar)
         if both:
             passing.append(candidate["generation"])
         print(f"generation {candidate['generation']}: {LONG_STEPS} steps {r['long']['stop']} at {r['long']['steps']}"
@@ -472,7 +477,7 @@ def main():
             study_row(f"withstand {PUSH_FACTOR}x the median pushes of the noiseless 5000-step bests with the same "
                       "inputs (lateral / frontal)", lambda c, s: bar_cell(c, s, withstands))
             study_row(f"walk stably over {LONG_STEPS} steps and withstand those pushes",
-                      lambda c, s: bar_cell(c, s, lambda r, bar: r["long_gait"]["walks_stably"] and withstands(r, bar)))
+                      lambda c, s: bar_cell(c, s, lasts_and_withstands))
         row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
             lambda rs: f"{statistics.mean(r['test']['fitness'] for r in rs):.2f} / "
                        f"{statistics.mean(r['long']['fitness'] for r in rs):.2f}")

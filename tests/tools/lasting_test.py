@@ -36,6 +36,14 @@ class BarTest(unittest.TestCase):
         self.assertFalse(lasting.withstands({"lateral": 80.0, "frontal": 20.0}, bar))
         self.assertFalse(lasting.withstands({"lateral": 20.0, "frontal": 80.0}, bar))
 
+    def test_item_1_asks_a_walker_to_last_and_withstand_the_bar(self):
+        bar = lasting.parse_bar("40/30")
+        strong = {"lateral": 80.0, "frontal": 40.0}
+        self.assertTrue(lasting.lasts_and_withstands(dict(strong, long_gait={"walks_stably": True}), bar))
+        self.assertFalse(lasting.lasts_and_withstands(dict(strong, long_gait={"walks_stably": False}), bar))
+        weak = {"lateral": 20.0, "frontal": 40.0, "long_gait": {"walks_stably": True}}
+        self.assertFalse(lasting.lasts_and_withstands(weak, bar))
+
     def test_bad_bars_are_refused_by_name(self):
         for text in ("40", "40/30/20", "a/b", "-1/30", ""):
             with self.assertRaisesRegex(ValueError, "--bar", msg=text):
