@@ -310,7 +310,8 @@ void Evolution::run_generations(Evaluator& evaluator) {
     Random random = state_.random;
     std::uint64_t next_id = state_.next_id;
     std::vector<Individual> next =
-        next_generation(state_.population, generation, config_.ga, genome_length, random, next_id);
+        next_generation(state_.population, generation, config_.ga, genome_length, random, next_id,
+                        config_.initial_genes);
     const Batch batch = plan_evaluations(next, generation);
     const auto started = std::chrono::steady_clock::now();
     const double cpu_started = process_cpu_seconds() - writer_.cpu_seconds();

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace bipedevo {
 
@@ -12,18 +14,19 @@ std::string to_string(Origin origin) {
     case Origin::kRandom: return "random";
     case Origin::kCrossover: return "crossover";
     case Origin::kMutation: return "mutation";
+    case Origin::kSeeded: return "seeded";
   }
   return "random";
 }
 
 void from_string(const std::string& text, Origin& origin) {
-  for (Origin o : {Origin::kRandom, Origin::kCrossover, Origin::kMutation}) {
+  for (Origin o : {Origin::kRandom, Origin::kCrossover, Origin::kMutation, Origin::kSeeded}) {
     if (text == to_string(o)) {
       origin = o;
       return;
     }
   }
-  throw std::invalid_argument("origin must be random, crossover or mutation, got \"" + text + "\"");
+  throw std::invalid_argument("origin must be random, crossover, mutation or seeded, got \"" + text + "\"");
 }
 
 CopySource copy_source_from_string(const std::string& text) {
@@ -110,6 +113,23 @@ std::vector<Individual> random_population(int size, int genome_length, Random& r
   return population;
 }
 
+std::vector<Individual> first_generation(int size, int genome_length, std::span<const std::vector<double>> initial,
+                                         Random& random, std::uint64_t& next_id) {
+  if (std::cmp_greater(initial.size(), size)) {
+    throw std::invalid_argument(std::to_string(initial.size()) + " initial genomes for a population of " +
+                                std::to_string(size));
+  }
+  std::vector<Individual> population;
+  population.reserve(static_cast<std::size_t>(size));
+  for (const std::vector<double>& genes : initial) {
+    population.push_back(Individual{.id = next_id++, .genes = genes, .origin = Origin::kSeeded, .result = {}});
+  }
+  std::vector<Individual> rest =
+      random_population(size - static_cast<int>(initial.size()), genome_length, random, next_id);
+  population.insert(population.end(), std::make_move_iterator(rest.begin()), std::make_move_iterator(rest.end()));
+  return population;
+}
+
 std::vector<Individual> breed(std::span<const Individual> sorted_population, const GaConfig& config, Random& random,
                               std::uint64_t& next_id) {
   const auto survivors = sorted_population.first(static_cast<std::size_t>(config.survivors));
@@ -143,8 +163,9 @@ std::vector<Individual> breed(std::span<const Individual> sorted_population, con
 }
 
 std::vector<Individual> next_generation(std::span<const Individual> population, int generation, const GaConfig& config,
-                                        int genome_length, Random& random, std::uint64_t& next_id) {
-  if (generation == 0) return random_population(config.population, genome_length, random, next_id);
+                                        int genome_length, Random& random, std::uint64_t& next_id,
+                                        std::span<const std::vector<double>> initial) {
+  if (generation == 0) return first_generation(config.population, genome_length, initial, random, next_id);
   std::vector<Individual> sorted(population.begin(), population.end());
   sort_by_fitness(sorted);
   std::vector<Individual> children = breed(sorted, config, random, next_id);

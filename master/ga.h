@@ -47,7 +47,7 @@ CopySource copy_source_from_string(const std::string& text);
 inline void from_string(const std::string& text, CopySource& source) { source = copy_source_from_string(text); }
 
 // How a genome came to be (Sec. 4).
-enum class Origin { kRandom, kCrossover, kMutation };
+enum class Origin { kRandom, kCrossover, kMutation, kSeeded };  // kSeeded: --initial-population
 [[nodiscard]] std::string to_string(Origin origin);
 void from_string(const std::string& text, Origin& origin);
 
@@ -90,9 +90,15 @@ std::vector<Individual> random_population(int size, int genome_length, Random& r
 std::vector<Individual> breed(std::span<const Individual> sorted_population, const GaConfig& config, Random& random,
                               std::uint64_t& next_id);
 
-// Sec. 4's generation step: generation 0 is random; after it, the best `survivors` of the
+// Generation 0: the `initial` genomes in their order (origin kSeeded), then random ones up to
+// `size`. With no initial genomes it is random_population, the paper's.
+std::vector<Individual> first_generation(int size, int genome_length, std::span<const std::vector<double>> initial,
+                                         Random& random, std::uint64_t& next_id);
+
+// Sec. 4's generation step: generation 0 is first_generation (random, or seeded); after it, the best `survivors` of the
 // evaluated population keep their place (and fitness), followed by their children (breed).
 std::vector<Individual> next_generation(std::span<const Individual> population, int generation, const GaConfig& config,
-                                        int genome_length, Random& random, std::uint64_t& next_id);
+                                        int genome_length, Random& random, std::uint64_t& next_id,
+                                        std::span<const std::vector<double>> initial = {});
 
 }  // namespace bipedevo

@@ -7,6 +7,7 @@
 #include "common/cli/model_options.h"
 #include "common/util/digest.h"
 #include "common/util/fields.h"
+#include "master/run_state.h"
 
 namespace bipedevo {
 namespace {
@@ -88,6 +89,12 @@ nlohmann::json results_json(const MasterConfig& c) {
   });
   j["model"] = c.evaluation.model;
   j["settings_fingerprint"] = settings_fingerprint(c.evaluation.model);
+  // Only when given: without it config.json and the fingerprint are the paper's run's as before.
+  if (!c.initial_population.empty()) {
+    j["initial_population"] = {{"from", c.initial_population.string()},
+                               {"genomes", c.initial_genes.size()},
+                               {"digest", digest_hex(nlohmann::json(c.initial_genes).dump())}};
+  }
   return j;
 }
 
@@ -109,6 +116,9 @@ void MasterConfig::validate() const {
   if (serve && local_threads > 0) throw std::invalid_argument("--serve needs workers, not --local-threads");
   if (serve && client_bind.empty()) throw std::invalid_argument("--serve needs --client-bind ENDPOINT");
   if (serve && resume) throw std::invalid_argument("--serve runs no GA: there is nothing to --resume");
+  if (serve && !initial_population.empty()) {
+    throw std::invalid_argument("--serve runs no GA: it has no generation 0 for --initial-population");
+  }
   const ModelConfig& model = evaluation.model;
   if (!serve && model.evaluation_noise_resample && !model.noisy_evaluation()) {
     throw std::invalid_argument("--evaluation-noise-resample needs noise to draw afresh: "
@@ -162,6 +172,10 @@ MasterOptions add_master_options(CLI::App& app, MasterConfig& c, std::string& re
     options.by_field[name] = add_field_option(app, name, field, help, range)->group(group);
   });
   app.add_option("--resume", resume_dir, "continue the run in this folder from its last checkpoint")->group("Run");
+  app.add_option("--initial-population", c.initial_population,
+                 "beyond the paper: generation 0 from another run's population (its folder or checkpoint.json), "
+                 "best first, re-evaluated under this run's settings; the rest random")
+      ->group("GA");
   add_model_options(app, c.evaluation.model);
   return options;
 }
@@ -191,6 +205,9 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
     MasterConfig c;
     if (!j.is_object()) throw std::invalid_argument("must be a JSON object");
     c.evaluation.model = j.at("model").get<ModelConfig>();
+    if (const auto it = j.find("initial_population"); it != j.end()) {
+      c.initial_population = it->at("from").get<std::string>();
+    }
     // Results and GA fields must be there; service fields missing from an older file keep their defaults.
     visit_master_fields(c, [&](const char* name, FieldSection section, const char*, auto& field, const char*,
                                const auto&) {
@@ -215,6 +232,12 @@ std::string results_fingerprint(const MasterConfig& config) {
   j["ga"].erase("generations");  // a run may be resumed with more generations
   j.erase("model");                // named by settings_fingerprint, which ignores defaulted additions
   return digest_hex(j.dump());
+}
+
+void read_initial_population(MasterConfig& config) {
+  if (config.initial_population.empty()) return;
+  config.initial_genes =
+      load_initial_population(config.initial_population, config.evaluation.controller, config.ga.population);
 }
 
 std::string run_id(const MasterConfig& config) {

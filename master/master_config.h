@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json_fwd.hpp>
@@ -26,6 +27,12 @@ struct MasterConfig {
   std::string client_bind = "tcp://127.0.0.1:5557";
   std::filesystem::path out = "bipedevo-run";
   bool resume = false;
+  // Generation 0 from another run's evaluated population (its checkpoint, or its folder), best
+  // first, re-evaluated under this run's settings, the rest random; empty: random (the paper).
+  // initial_genes holds its genomes once read (read_initial_population), and the results
+  // fingerprint names them, so a resume refuses a changed file.
+  std::filesystem::path initial_population;
+  std::vector<std::vector<double>> initial_genes;
   int heartbeat_interval_ms = wire::kHeartbeatIntervalMs;
   int heartbeat_timeout_ms = wire::kHeartbeatTimeoutMs;  // a worker silent this long is gone; its work is re-sent
   int local_threads = 0;            // > 0: evaluate in this process, no workers
@@ -74,5 +81,9 @@ MasterConfig master_config_from_json(const nlohmann::json& j);
 [[nodiscard]] std::string results_fingerprint(const MasterConfig& config);
 
 [[nodiscard]] std::string run_id(const MasterConfig& config);
+
+// Reads config.initial_population's genomes into config.initial_genes (nothing when empty).
+// Throws std::invalid_argument naming the file and the problem.
+void read_initial_population(MasterConfig& config);
 
 }  // namespace bipedevo

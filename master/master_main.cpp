@@ -66,6 +66,7 @@ std::variant<MasterConfig, int> parse_config(int argc, char** argv) {
       config.resume = true;
     }
     config.validate();
+    read_initial_population(config);
   } catch (const std::exception& error) {
     std::cerr << "bipedevo-master: " << error.what() << "\n";
     return 2;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -154,6 +155,36 @@ RunState load_checkpoint(const std::filesystem::path& path) {
   } catch (const std::invalid_argument& error) {
     throw fail(std::string("malformed content: ") + error.what());
   }
+}
+
+std::vector<std::vector<double>> load_initial_population(const std::filesystem::path& path, Controller controller,
+                                                         int population) {
+  const std::filesystem::path file = std::filesystem::is_directory(path) ? path / "checkpoint.json" : path;
+  auto fail = [&](const std::string& why) {
+    return std::invalid_argument("--initial-population " + path.string() + ": " + why);
+  };
+  RunState state;
+  try {
+    state = load_checkpoint(file);
+  } catch (const std::exception& error) {
+    throw fail(error.what());
+  }
+  if (std::cmp_greater(state.population.size(), population)) {
+    throw fail(std::to_string(state.population.size()) + " genomes, more than --population " +
+               std::to_string(population));
+  }
+  sort_by_fitness(state.population);
+  std::vector<std::vector<double>> genes;
+  genes.reserve(state.population.size());
+  for (Individual& individual : state.population) {
+    try {
+      validate_genes(individual.genes, controller);
+    } catch (const std::exception& error) {
+      throw fail("genome " + std::to_string(individual.id) + ": " + error.what());
+    }
+    genes.push_back(std::move(individual.genes));
+  }
+  return genes;
 }
 
 }  // namespace bipedevo

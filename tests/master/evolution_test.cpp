@@ -9,9 +9,11 @@
 #include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/sim/evaluation.h"
 #include "common/sim/genome.h"
+#include "common/util/json_file.h"
 #include "master/local_evaluator.h"
 #include "tests/common/sim/sim_test_support.h"
 
@@ -100,6 +102,60 @@ TEST_F(EvolutionTest, WithoutResamplingSurvivorsKeepTheirFitness) {
   for (const GenerationStats& stats : evolution.state().stats) {
     EXPECT_EQ(stats.evaluations + stats.cache_hits, stats.generation == 0 ? 16 : 16 - config_.ga.survivors);
   }
+}
+
+// --initial-population: generation 0 is the other run's last population, best first, scored
+// afresh under this run's settings (here the same, so the same fitnesses); config.json names its
+// genomes, and a resume after the file changed is refused.
+TEST_F(EvolutionTest, ASeededRunStartsFromTheOtherRunsPopulationAndRefusesAChangedOne) {
+  const std::filesystem::path first = out_ / "first";
+  MasterConfig seeding = config_;
+  seeding.out = first;
+  {
+    ProgressBoard board;
+    Evolution evolution(seeding, board);
+    LocalEvaluator evaluator(1);
+    evolution.run(evaluator);
+  }
+  std::vector<Individual> last = load_checkpoint(first / "checkpoint.json").population;
+  sort_by_fitness(last);
+
+  config_.out = out_ / "seeded";
+  config_.ga.generations = 1;
+  config_.initial_population = first;
+  read_initial_population(config_);
+  ASSERT_EQ(config_.initial_genes.size(), last.size());
+  {
+    ProgressBoard board;
+    Evolution evolution(config_, board);
+    LocalEvaluator evaluator(1);
+    evolution.run(evaluator);
+    const std::vector<Individual>& generation0 = evolution.state().population;
+    ASSERT_EQ(generation0.size(), last.size());
+    for (std::size_t i = 0; i < last.size(); ++i) {
+      EXPECT_EQ(generation0[i].genes, last[i].genes);
+      EXPECT_EQ(generation0[i].origin, Origin::kSeeded);
+      EXPECT_EQ(generation0[i].fitness(), last[i].fitness());
+    }
+  }
+  EXPECT_EQ(read_json_file(config_.out / "config.json").at("initial_population").at("genomes").get<int>(), 8);
+
+  // The seeding run goes on: its population, and so the seed, is another one.
+  seeding.resume = true;
+  seeding.ga.generations = 5;
+  {
+    ProgressBoard board;
+    Evolution evolution(seeding, board);
+    LocalEvaluator evaluator(1);
+    evolution.run(evaluator);
+  }
+  MasterConfig resumed = config_;
+  resumed.resume = true;
+  resumed.ga.generations = 2;
+  read_initial_population(resumed);
+  ProgressBoard board;
+  EXPECT_THAT([&] { Evolution evolution(resumed, board); },
+              ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("another configuration")));
 }
 
 // The cut-off: walks that can no longer pass the worst survivor stop "hopeless", score at most

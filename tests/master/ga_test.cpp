@@ -20,6 +20,32 @@ std::vector<Individual> ranked_population(int n, int length, Random& random) {
   return population;
 }
 
+// Generation 0 seeded: the given genomes first, in order, then random ones drawn as an unseeded
+// run draws its first; with none it is the paper's random generation.
+TEST(FirstGeneration, SeededGenomesComeFirstThenRandomOnes) {
+  Random unseeded(5), seeded(5);
+  std::uint64_t unseeded_id = 0, seeded_id = 0;
+  const auto random = random_population(6, 60, unseeded, unseeded_id);
+  const std::vector<std::vector<double>> initial = {std::vector<double>(60, 0.5), std::vector<double>(60, -0.25)};
+  const auto population = first_generation(8, 60, initial, seeded, seeded_id);
+  ASSERT_EQ(population.size(), 8u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(population[i].genes, initial[i]);
+    EXPECT_EQ(population[i].origin, Origin::kSeeded);
+  }
+  for (std::size_t i = 2; i < 8; ++i) {
+    EXPECT_EQ(population[i].genes, random[i - 2].genes);
+    EXPECT_EQ(population[i].origin, Origin::kRandom);
+  }
+  EXPECT_EQ(seeded_id, 8u);
+
+  Random again(5);
+  std::uint64_t again_id = 0;
+  const auto plain = first_generation(6, 60, {}, again, again_id);
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(plain[i].genes, random[i].genes);
+  EXPECT_THROW(first_generation(1, 60, initial, again, again_id), std::invalid_argument);
+}
+
 TEST(Selection, BreedsFiftyCrossoverChildrenAndFiftyMutatedCopies) {
   Random random(3);
   const GaConfig config;

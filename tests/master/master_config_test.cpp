@@ -10,6 +10,7 @@
 namespace bipedevo {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 
 std::string error_of(const MasterConfig& config) {
@@ -88,6 +89,10 @@ TEST(MasterConfig, ValidationQuotesTheFlagTheRangeAndTheValue) {
   c.evaluation.model.evaluation_noise_resample = false;
   c.evaluation.model.evaluation_cutoff_speed_ul_per_step = 0.01;
   EXPECT_THAT(error_of(c), HasSubstr("set by the master each generation"));
+  c = MasterConfig{};
+  c.serve = true;
+  c.initial_population = "elsewhere";
+  EXPECT_THAT(error_of(c), HasSubstr("no generation 0 for --initial-population"));
   EXPECT_EQ(error_of(MasterConfig{}), "no error");
 }
 
@@ -98,6 +103,22 @@ TEST(MasterConfig, ResultsFingerprintIgnoresTheServiceAndTheGenerationCount) {
   EXPECT_EQ(results_fingerprint(a), results_fingerprint(b));
   b.ga.seed = 2;
   EXPECT_NE(results_fingerprint(a), results_fingerprint(b));
+}
+
+// Named in config.json only when given; its file is read and checked against the controller.
+TEST(MasterConfig, AnInitialPopulationIsRecordedOnlyWhenGivenAndItsFileIsChecked) {
+  MasterConfig c;
+  EXPECT_FALSE(to_json(c).contains("initial_population"));
+  c.initial_population = "/nonexistent/run";
+  EXPECT_THAT(testing_support::error_of([&] { read_initial_population(c); }),
+              AllOf(HasSubstr("--initial-population /nonexistent/run"), HasSubstr("checkpoint refused")));
+  c.initial_genes = {std::vector<double>(60, 0.5)};
+  const nlohmann::json j = to_json(c);
+  EXPECT_EQ(j.at("initial_population").at("from"), "/nonexistent/run");
+  EXPECT_EQ(master_config_from_json(j).initial_population, c.initial_population);
+  MasterConfig other = c;
+  other.initial_genes = {std::vector<double>(60, 0.25)};
+  EXPECT_NE(results_fingerprint(c), results_fingerprint(other));
 }
 
 TEST(GaConfig, ProportionsFollowThePopulationAsInSectionFour) {
