@@ -123,9 +123,17 @@ STUDIES = [
     ("global", "steps5000-push40every500x1resampled-body-mirrored-global",
      "5000 steps, steering inputs from the body + pushes every 500 steps drawn afresh each generation",
      STEPS5000 + BODY_STEERING + RESAMPLED + EVERY500),
+    ("global", "then60-push60worst2resampled-body-mirrored-global",
+     "the pushed body-frame runs' last populations, 60 more generations under the worse of two walks pushed up to 60",
+     ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(60, walks=2) + WORST),
     ("global", "steps10000-push40x1resampled-mirrored-global",
      "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
+
+
+# Studies whose runs start from another study's runs (STUDY: BASE): seed N's generation 0 is the
+# last population of BASE's seed N (--initial-population), whose run must have finished.
+CONTINUED = {"then60-push60worst2resampled-body-mirrored-global": "steps5000-push40x1resampled-body-mirrored-global"}
 
 
 # Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
@@ -162,11 +170,13 @@ def reference_of(controller, study):
     return REFERENCE_OF_STUDY.get(study, REFERENCE[controller])
 
 
-def how_evolved(flags):
+def how_evolved(flags, study=None):
     """The report's words for a study's flags."""
     if not flags:
         return "the paper's protocol"
     text = f"`{' '.join(flags)}`"
+    if study in CONTINUED:
+        return f"{text}, generation 0 the last population of {CONTINUED[study]}-seedN (`--initial-population`)"
     return text if "--steps" in flags else f"the paper's protocol, {text}"
 
 
@@ -207,6 +217,18 @@ def run_master(command):
         raise subprocess.CalledProcessError(code, command)
 
 
+def initial_population(runs, study, seed):
+    """The master's flags seeding STUDY's seed SEED from its base run under RUNS (none if it has none);
+    exits naming the base run when it has not finished."""
+    if study not in CONTINUED:
+        return []
+    base = os.path.join(runs, f"{CONTINUED[study]}-seed{seed}")
+    if not os.path.exists(os.path.join(base, "best.json")):
+        sys.exit(f"lasting.py: {study}-seed{seed} starts from {base}, which has not finished "
+                 f"(run --run {CONTINUED[study]} --seeds {seed} first)")
+    return ["--initial-population", base]
+
+
 def run_study(args):
     """Evolves a study's missing seeds one after another, each with every thread, resuming a run
     that was interrupted; copies each finished run's best.json and stats.csv to DOCS/<study>-seedN/
@@ -236,7 +258,7 @@ def run_study(args):
             else:
                 generations = [] if args.generations is None else ["--generations", str(args.generations)]
                 command = [args.master, "--controller", controller, "--seed", str(seed), *flags, *generations,
-                           "--out", out]
+                           *initial_population(args.runs, prefix, seed), "--out", out]
                 print(f"[lasting] {name}: {' '.join(command[1:])}", flush=True)
             command += ["--local-threads", str(args.threads), "--status-bind", args.status_bind, "--log-level", "warn"]
             run_master(command)
@@ -438,7 +460,7 @@ def main():
              "its unchanged distance: a biped treading on the spot lasts too). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
              "nothing longer or pushed.", "",
              "How each study evolved (every run 300 generations of the paper's GA, population 200):", ""]
-    lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags)}" for c, s, label, flags in present]
+    lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags, s)}" for c, s, label, flags in present]
     bars = {}  # (controller, study): the pushes its bests must withstand
     for controller, study, _, _ in present:
         reference = (controller, reference_of(controller, study))

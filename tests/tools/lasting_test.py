@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""tools/lasting.py's seed lists, push bars and push-bar yardsticks."""
+"""tools/lasting.py's seed lists, push bars, push-bar yardsticks and continued studies."""
 import os
 import sys
+import tempfile
 import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
@@ -70,6 +71,29 @@ class ReferenceTest(unittest.TestCase):
             self.assertIn(source, studies, champion_study)
             self.assertNotIn(source, lasting.CHAMPION_OF, champion_study)
             self.assertEqual(studies[champion_study], studies[source], champion_study)
+
+
+class ContinuedTest(unittest.TestCase):
+    def test_a_continued_study_starts_from_its_base_run_with_its_controller_and_inputs(self):
+        studies = {study: (controller, flags) for controller, study, _, flags in lasting.STUDIES}
+        for study, base in lasting.CONTINUED.items():
+            self.assertIn(study, studies)
+            self.assertIn(base, studies, study)
+            self.assertEqual(studies[study][0], studies[base][0], study)
+            self.assertEqual(position_frame(studies[study][1]), position_frame(studies[base][1]), study)
+            self.assertIn("initial-population", lasting.how_evolved(studies[study][1], study))
+
+    def test_only_a_finished_base_run_seeds_one(self):
+        study, base = next(iter(lasting.CONTINUED.items()))
+        with tempfile.TemporaryDirectory() as runs:
+            with self.assertRaises(SystemExit) as refused:
+                lasting.initial_population(runs, study, 3)
+            self.assertIn(f"{base}-seed3, which has not finished", str(refused.exception.code))
+            os.makedirs(os.path.join(runs, f"{base}-seed3"))
+            open(os.path.join(runs, f"{base}-seed3", "best.json"), "w").close()
+            self.assertEqual(lasting.initial_population(runs, study, 3),
+                             ["--initial-population", os.path.join(runs, f"{base}-seed3")])
+        self.assertEqual(lasting.initial_population(runs, base, 3), [])
 
 
 if __name__ == "__main__":
