@@ -126,6 +126,9 @@ STUDIES = [
     ("global", "then60-push60worst2resampled-body-mirrored-global",
      "the pushed body-frame runs' last populations, 60 more generations under the worse of two walks pushed up to 60",
      ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(60, walks=2) + WORST),
+    ("global", "then60-push40worst2resampled-body-mirrored-global",
+     "the pushed body-frame runs' last populations, 60 more generations under the worse of two pushed walks",
+     ("--generations", "60") + STEPS5000 + BODY_STEERING + RESAMPLED2 + WORST),
     ("global", "steps10000-push40x1resampled-mirrored-global",
      "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
@@ -133,7 +136,8 @@ STUDIES = [
 
 # Studies whose runs start from another study's runs (STUDY: BASE): seed N's generation 0 is the
 # last population of BASE's seed N (--initial-population), whose run must have finished.
-CONTINUED = {"then60-push60worst2resampled-body-mirrored-global": "steps5000-push40x1resampled-body-mirrored-global"}
+CONTINUED = {f"then60-push{force}worst2resampled-body-mirrored-global": "steps5000-push40x1resampled-body-mirrored-global"
+             for force in (40, 60)}
 
 
 # Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
@@ -461,14 +465,21 @@ def main():
              "nothing longer or pushed.", "",
              "How each study evolved (every run 300 generations of the paper's GA, population 200):", ""]
     lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags, s)}" for c, s, label, flags in present]
-    bars = {}  # (controller, study): the pushes its bests must withstand
-    for controller, study, _, _ in present:
-        reference = (controller, reference_of(controller, study))
-        if reference in table:
-            bars[(controller, study)] = {key: PUSH_FACTOR * statistics.median(r[key] for r in table[reference])
-                                         for key in ("lateral", "frontal")}
+    def bars_against(reference_of_study):  # (controller, study): the pushes its bests must withstand
+        bars = {}
+        for controller, study, _, _ in present:
+            reference = (controller, reference_of_study(controller, study))
+            if reference in table:
+                bars[(controller, study)] = {key: PUSH_FACTOR * statistics.median(r[key] for r in table[reference])
+                                             for key in ("lateral", "frontal")}
+        return bars
 
-    def bar_cell(controller, study, count):
+    # Against the noiseless selection with the study's inputs, and against the one the issue names
+    # (REFERENCE: the reproduction's 5000-step departures), where the two differ.
+    bars = bars_against(reference_of)
+    issue_bars = bars_against(lambda controller, study: REFERENCE[controller])
+
+    def bar_cell(controller, study, count, bars=bars):
         bar = bars.get((controller, study))
         if bar is None:
             return "-"
@@ -500,6 +511,10 @@ def main():
                       "inputs (lateral / frontal)", lambda c, s: bar_cell(c, s, withstands))
             study_row(f"walk stably over {LONG_STEPS} steps and withstand those pushes",
                       lambda c, s: bar_cell(c, s, lasts_and_withstands))
+        if any(reference_of(c, s) != REFERENCE[c] and (c, s) in issue_bars for c, s, _, _ in group):
+            study_row(f"walk stably over {LONG_STEPS} steps and withstand {PUSH_FACTOR}x the median pushes of "
+                      f"the issue's noiseless 5000-step bests ({REFERENCE[controller]})",
+                      lambda c, s: bar_cell(c, s, lasts_and_withstands, issue_bars))
         row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
             lambda rs: f"{statistics.mean(r['test']['fitness'] for r in rs):.2f} / "
                        f"{statistics.mean(r['long']['fitness'] for r in rs):.2f}")
