@@ -95,8 +95,9 @@ std::vector<Individual> breed(std::span<const Individual> sorted_population, con
 std::vector<Individual> first_generation(int size, int genome_length, std::span<const std::vector<double>> initial,
                                          Random& random, std::uint64_t& next_id);
 
-// Sec. 4's generation step: generation 0 is first_generation (random, or seeded); after it, the best `survivors` of the
-// evaluated population keep their place (and fitness), followed by their children (breed).
+// Sec. 4's generation step: generation 0 is first_generation (random, or seeded); after it, the
+// best `survivors` of the evaluated population keep their place (and fitness), followed by their
+// children (breed).
 std::vector<Individual> next_generation(std::span<const Individual> population, int generation, const GaConfig& config,
                                         int genome_length, Random& random, std::uint64_t& next_id,
                                         std::span<const std::vector<double>> initial = {});

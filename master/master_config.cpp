@@ -89,7 +89,7 @@ nlohmann::json results_json(const MasterConfig& c) {
   });
   j["model"] = c.evaluation.model;
   j["settings_fingerprint"] = settings_fingerprint(c.evaluation.model);
-  // Only when given: without it config.json and the fingerprint are the paper's run's as before.
+  // Only when given: a run from random genomes records nothing of it.
   if (!c.initial_population.empty()) {
     j["initial_population"] = {{"from", c.initial_population.string()},
                                {"genomes", c.initial_genes.size()},
@@ -231,11 +231,13 @@ std::string results_fingerprint(const MasterConfig& config) {
   nlohmann::json j = results_json(config);
   j["ga"].erase("generations");  // a run may be resumed with more generations
   j.erase("model");                // named by settings_fingerprint, which ignores defaulted additions
+  if (j.contains("initial_population")) j["initial_population"].erase("from");  // its genomes' digest names it
   return digest_hex(j.dump());
 }
 
 void read_initial_population(MasterConfig& config) {
   if (config.initial_population.empty()) return;
+  config.initial_population = std::filesystem::absolute(config.initial_population);
   config.initial_genes =
       load_initial_population(config.initial_population, config.evaluation.controller, config.ga.population);
 }

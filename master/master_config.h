@@ -82,7 +82,8 @@ MasterConfig master_config_from_json(const nlohmann::json& j);
 
 [[nodiscard]] std::string run_id(const MasterConfig& config);
 
-// Reads config.initial_population's genomes into config.initial_genes (nothing when empty).
+// Reads config.initial_population's genomes into config.initial_genes and makes its path absolute,
+// as config.json records it (nothing when empty).
 // Throws std::invalid_argument naming the file and the problem.
 void read_initial_population(MasterConfig& config);
 

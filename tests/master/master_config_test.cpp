@@ -117,6 +117,8 @@ TEST(MasterConfig, AnInitialPopulationIsRecordedOnlyWhenGivenAndItsFileIsChecked
   EXPECT_EQ(j.at("initial_population").at("from"), "/nonexistent/run");
   EXPECT_EQ(master_config_from_json(j).initial_population, c.initial_population);
   MasterConfig other = c;
+  other.initial_population = "/moved/run";  // the genomes name the seed, not where they were read
+  EXPECT_EQ(results_fingerprint(c), results_fingerprint(other));
   other.initial_genes = {std::vector<double>(60, 0.25)};
   EXPECT_NE(results_fingerprint(c), results_fingerprint(other));
 }
