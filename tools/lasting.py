@@ -144,7 +144,7 @@ CONTINUED = {f"then60-push{force}worst2resampled-body-mirrored-global": "steps50
 # each one's best replaced by its champion (tools/champion.py: the last generations' bests re-ranked
 # on pushed walks drawn afresh), with the runs' controller and flags.
 CHAMPIONED = ("steps5000-push40x2resampled-decoupled", "steps5000-push40friction0.5x1resampled-decoupled",
-              "steps5000-push40x1resampled-body-mirrored-global")
+              "steps5000-push40x1resampled-body-mirrored-global", "steps5000-push40worst2resampled-body-mirrored-global")
 CHAMPION_LABEL = "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks"
 
 
