@@ -463,8 +463,10 @@ def main():
              "above; a friction counts here when the biped lasts 90% of its unchanged steps and also covers half "
              "its unchanged distance: a biped treading on the spot lasts too). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
              "nothing longer or pushed.", "",
-             "How each study evolved (every run 300 generations of the paper's GA, population 200):", ""]
+             "How each study evolved (every run 300 generations of the paper's GA, population 200, unless its flags "
+             "say otherwise):", ""]
     lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags, s)}" for c, s, label, flags in present]
+
     def bars_against(reference_of_study):  # (controller, study): the pushes its bests must withstand
         bars = {}
         for controller, study, _, _ in present:
