@@ -119,6 +119,30 @@ TEST_F(CheckpointTest, RefusesAMissingCheckpointNamingThePath) {
   }
 }
 
+// --initial-population reads a run folder's checkpoint, best first, and names what it refuses:
+// another controller's genomes, more genomes than the population.
+TEST_F(CheckpointTest, AnInitialPopulationIsTheCheckpointsBestFirstAndItsRefusalsAreNamed) {
+  const RunState state = sample();  // decoupled genomes, fitness rising with the id
+  save_checkpoint(dir_ / "checkpoint.json", state);
+  const auto genes = load_initial_population(dir_, Controller::kDecoupled, 6);
+  ASSERT_EQ(genes.size(), 6u);
+  EXPECT_EQ(genes.front(), state.population.back().genes);
+  EXPECT_EQ(genes.back(), state.population.front().genes);
+  try {
+    (void)load_initial_population(dir_, Controller::kGlobal, 6);
+    FAIL() << "another controller's genomes accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("--initial-population " + dir_.string() + ": genome 5: genome for "
+                                        "controller global must have 72 genes, got 60"));
+  }
+  try {
+    (void)load_initial_population(dir_ / "checkpoint.json", Controller::kDecoupled, 4);
+    FAIL() << "more genomes than the population accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("6 genomes, more than --population 4"));
+  }
+}
+
 TEST(Stats, ComputesBestMeanMedianWorstAndStopCounts) {
   std::vector<Individual> population(4);
   const double fitness[] = {1.0, 4.0, 2.0, 3.0};
