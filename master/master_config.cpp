@@ -174,7 +174,8 @@ MasterOptions add_master_options(CLI::App& app, MasterConfig& c, std::string& re
   app.add_option("--resume", resume_dir, "continue the run in this folder from its last checkpoint")->group("Run");
   app.add_option("--initial-population", c.initial_population,
                  "beyond the paper: generation 0 from another run's population (its folder or checkpoint.json), "
-                 "best first, re-evaluated under this run's settings; the rest random")
+                 "best first, or a genome file's one genome (e.g. a best.json), re-evaluated under this run's "
+                 "settings; the rest random")
       ->group("GA");
   add_model_options(app, c.evaluation.model);
   return options;

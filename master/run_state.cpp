@@ -163,6 +163,24 @@ std::vector<std::vector<double>> load_initial_population(const std::filesystem::
   auto fail = [&](const std::string& why) {
     return std::invalid_argument("--initial-population " + path.string() + ": " + why);
   };
+  bool genome_file = false;
+  try {
+    genome_file = std::filesystem::is_regular_file(file) && read_json_file(file).contains("genes");
+  } catch (const std::exception& error) {
+    throw fail(error.what());
+  }
+  if (genome_file) {
+    GenomeFile genome;
+    try {
+      genome = load_genome_file(file);
+    } catch (const std::exception& error) {
+      throw fail(error.what());
+    }
+    if (genome.controller != controller) {
+      throw fail("a " + to_string(genome.controller) + " genome, not a " + to_string(controller) + " one");
+    }
+    return {std::move(genome.genes)};
+  }
   RunState state;
   try {
     state = load_checkpoint(file);

@@ -76,8 +76,9 @@ void save_checkpoint(const std::filesystem::path& path, const RunState& state);
 RunState load_checkpoint(const std::filesystem::path& path);
 
 // --initial-population: the evaluated population of another run's checkpoint (PATH, or
-// PATH/checkpoint.json for a run folder), best first, as genomes for `controller`. Throws
-// std::invalid_argument naming the path and the problem: not a checkpoint, a genome that is not
+// PATH/checkpoint.json for a run folder), best first, or the one genome of a genome file (PATH
+// holding "genes", e.g. a best.json), as genomes for `controller`. Throws std::invalid_argument
+// naming the path and the problem: neither a checkpoint nor a genome file, a genome that is not
 // the controller's, more genomes than `population`.
 std::vector<std::vector<double>> load_initial_population(const std::filesystem::path& path, Controller controller,
                                                          int population);

@@ -129,6 +129,9 @@ STUDIES = [
     ("global", "then60-push40worst2resampled-body-mirrored-global",
      "the pushed body-frame runs' last populations, 60 more generations under the worse of two pushed walks",
      ("--generations", "60") + STEPS5000 + BODY_STEERING + RESAMPLED2 + WORST),
+    ("global", "then60-clean1push40worst3resampled-frombest-body-mirrored-global",
+     "the pushed body-frame runs' bests, 60 more generations under the worst of a clean and two pushed walks",
+     ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(40, walks=3) + CLEAN + WORST),
     ("global", "steps10000-push40x1resampled-mirrored-global",
      "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
@@ -138,6 +141,10 @@ STUDIES = [
 # last population of BASE's seed N (--initial-population), whose run must have finished.
 CONTINUED = {f"then60-push{force}worst2resampled-body-mirrored-global": "steps5000-push40x1resampled-body-mirrored-global"
              for force in (40, 60)}
+# Studies whose runs start from another study's committed bests (STUDY: BASE): seed N's generation 0
+# holds BASE's seed N best (DOCS/BASE-seedN/best.json, so no run folder is needed), the rest random.
+FROM_BEST = {"then60-clean1push40worst3resampled-frombest-body-mirrored-global":
+             "steps5000-push40x1resampled-body-mirrored-global"}
 
 
 # Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
@@ -181,6 +188,8 @@ def how_evolved(flags, study=None):
     text = f"`{' '.join(flags)}`"
     if study in CONTINUED:
         return f"{text}, generation 0 the last population of {CONTINUED[study]}-seedN (`--initial-population`)"
+    if study in FROM_BEST:
+        return f"{text}, generation 0 the best of {FROM_BEST[study]}-seedN and random genomes (`--initial-population`)"
     return text if "--steps" in flags else f"the paper's protocol, {text}"
 
 
@@ -221,9 +230,14 @@ def run_master(command):
         raise subprocess.CalledProcessError(code, command)
 
 
-def initial_population(runs, study, seed):
-    """The master's flags seeding STUDY's seed SEED from its base run under RUNS (none if it has none);
-    exits naming the base run when it has not finished."""
+def initial_population(runs, docs, study, seed):
+    """The master's flags seeding STUDY's seed SEED from its base run under RUNS or its base best
+    under DOCS (none if it has none); exits naming the base run when it has not finished."""
+    if study in FROM_BEST:
+        best = os.path.join(docs, f"{FROM_BEST[study]}-seed{seed}", "best.json")
+        if not os.path.exists(best):
+            sys.exit(f"lasting.py: {study}-seed{seed} starts from {best}, which does not exist")
+        return ["--initial-population", best]
     if study not in CONTINUED:
         return []
     base = os.path.join(runs, f"{CONTINUED[study]}-seed{seed}")
@@ -262,7 +276,7 @@ def run_study(args):
             else:
                 generations = [] if args.generations is None else ["--generations", str(args.generations)]
                 command = [args.master, "--controller", controller, "--seed", str(seed), *flags, *generations,
-                           *initial_population(args.runs, prefix, seed), "--out", out]
+                           *initial_population(args.runs, args.docs, prefix, seed), "--out", out]
                 print(f"[lasting] {name}: {' '.join(command[1:])}", flush=True)
             command += ["--local-threads", str(args.threads), "--status-bind", args.status_bind, "--log-level", "warn"]
             run_master(command)

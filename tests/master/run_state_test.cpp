@@ -143,6 +143,30 @@ TEST_F(CheckpointTest, AnInitialPopulationIsTheCheckpointsBestFirstAndItsRefusal
   }
 }
 
+// A genome file (a run's best.json) gives its one genome; another controller's genome file, or a
+// file that is neither a genome file nor a checkpoint, is refused by name.
+TEST_F(CheckpointTest, AnInitialPopulationFromAGenomeFileIsItsOneGenome) {
+  const RunState state = sample();
+  const GenomeFile best{.controller = Controller::kDecoupled, .genes = state.population[2].genes, .fitness = 1.5};
+  save_genome_file(dir_ / "best.json", best);
+  EXPECT_EQ(load_initial_population(dir_ / "best.json", Controller::kDecoupled, 6),
+            std::vector<std::vector<double>>{best.genes});
+  try {
+    (void)load_initial_population(dir_ / "best.json", Controller::kGlobal, 6);
+    FAIL() << "another controller's genome file accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("--initial-population " + (dir_ / "best.json").string() +
+                                        ": a decoupled genome, not a global one"));
+  }
+  std::ofstream(dir_ / "other.json") << R"({"generation": 3})";
+  try {
+    (void)load_initial_population(dir_ / "other.json", Controller::kDecoupled, 6);
+    FAIL() << "a file that is neither a genome file nor a checkpoint accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_THAT(error.what(), HasSubstr("not a bipedevo checkpoint"));
+  }
+}
+
 TEST(Stats, ComputesBestMeanMedianWorstAndStopCounts) {
   std::vector<Individual> population(4);
   const double fitness[] = {1.0, 4.0, 2.0, 3.0};

@@ -76,7 +76,7 @@ class ReferenceTest(unittest.TestCase):
 class ContinuedTest(unittest.TestCase):
     def test_a_continued_study_starts_from_its_base_run_with_its_controller_and_inputs(self):
         studies = {study: (controller, flags) for controller, study, _, flags in lasting.STUDIES}
-        for study, base in lasting.CONTINUED.items():
+        for study, base in {**lasting.CONTINUED, **lasting.FROM_BEST}.items():
             self.assertIn(study, studies)
             self.assertIn(base, studies, study)
             self.assertEqual(studies[study][0], studies[base][0], study)
@@ -87,13 +87,24 @@ class ContinuedTest(unittest.TestCase):
         study, base = next(iter(lasting.CONTINUED.items()))
         with tempfile.TemporaryDirectory() as runs:
             with self.assertRaises(SystemExit) as refused:
-                lasting.initial_population(runs, study, 3)
+                lasting.initial_population(runs, runs, study, 3)
             self.assertIn(f"{base}-seed3, which has not finished", str(refused.exception.code))
             os.makedirs(os.path.join(runs, f"{base}-seed3"))
             open(os.path.join(runs, f"{base}-seed3", "best.json"), "w").close()
-            self.assertEqual(lasting.initial_population(runs, study, 3),
+            self.assertEqual(lasting.initial_population(runs, runs, study, 3),
                              ["--initial-population", os.path.join(runs, f"{base}-seed3")])
-        self.assertEqual(lasting.initial_population(runs, base, 3), [])
+        self.assertEqual(lasting.initial_population(runs, runs, base, 3), [])
+
+    def test_a_study_from_bests_starts_from_the_committed_best(self):
+        study, base = next(iter(lasting.FROM_BEST.items()))
+        with tempfile.TemporaryDirectory() as docs:
+            with self.assertRaises(SystemExit) as refused:
+                lasting.initial_population(docs, docs, study, 2)
+            self.assertIn(f"{base}-seed2/best.json, which does not exist", str(refused.exception.code))
+            os.makedirs(os.path.join(docs, f"{base}-seed2"))
+            open(os.path.join(docs, f"{base}-seed2", "best.json"), "w").close()
+            self.assertEqual(lasting.initial_population("unused", docs, study, 2),
+                             ["--initial-population", os.path.join(docs, f"{base}-seed2", "best.json")])
 
 
 if __name__ == "__main__":
