@@ -132,6 +132,9 @@ STUDIES = [
     ("global", "then60-clean1push40worst3resampled-frombest-body-mirrored-global",
      "the pushed body-frame runs' bests, 60 more generations under the worst of a clean and two pushed walks",
      ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(40, walks=3) + CLEAN + WORST),
+    ("global", "then60-clean1push80worst3resampled-frombest-body-mirrored-global",
+     "the pushed body-frame runs' bests, 60 more generations under the worst of a clean and two walks pushed up to 80",
+     ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(80, walks=3) + CLEAN + WORST),
     ("global", "steps10000-push40x1resampled-mirrored-global",
      "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
 ]
@@ -143,8 +146,8 @@ CONTINUED = {f"then60-push{force}worst2resampled-body-mirrored-global": "steps50
              for force in (40, 60)}
 # Studies whose runs start from another study's committed bests (STUDY: BASE): seed N's generation 0
 # holds BASE's seed N best (DOCS/BASE-seedN/best.json, so no run folder is needed), the rest random.
-FROM_BEST = {"then60-clean1push40worst3resampled-frombest-body-mirrored-global":
-             "steps5000-push40x1resampled-body-mirrored-global"}
+FROM_BEST = {f"then60-clean1push{force}worst3resampled-frombest-body-mirrored-global":
+             "steps5000-push40x1resampled-body-mirrored-global" for force in (40, 80)}
 
 
 # Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
