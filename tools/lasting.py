@@ -132,6 +132,9 @@ STUDIES = [
     ("global", "then60-clean1push40worst3resampled-frombest-body-mirrored-global",
      "the pushed body-frame runs' bests, 60 more generations under the worst of a clean and two pushed walks",
      ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(40, walks=3) + CLEAN + WORST),
+    ("global", "then150-clean1push40worst3resampled-frombest-body-mirrored-global",
+     "the pushed body-frame runs' bests, 150 more generations under the worst of a clean and two pushed walks",
+     ("--generations", "150") + STEPS5000 + BODY_STEERING + resampled(40, walks=3) + CLEAN + WORST),
     ("global", "then60-clean1push80worst3resampled-frombest-body-mirrored-global",
      "the pushed body-frame runs' bests, 60 more generations under the worst of a clean and two walks pushed up to 80",
      ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(80, walks=3) + CLEAN + WORST),
@@ -146,15 +149,16 @@ CONTINUED = {f"then60-push{force}worst2resampled-body-mirrored-global": "steps50
              for force in (40, 60)}
 # Studies whose runs start from another study's committed bests (STUDY: BASE): seed N's generation 0
 # holds BASE's seed N best (DOCS/BASE-seedN/best.json, so no run folder is needed), the rest random.
-FROM_BEST = {f"then60-clean1push{force}worst3resampled-frombest-body-mirrored-global":
-             "steps5000-push40x1resampled-body-mirrored-global" for force in (40, 80)}
+FROM_BEST = {f"then{generations}-clean1push{force}worst3resampled-frombest-body-mirrored-global":
+             "steps5000-push40x1resampled-body-mirrored-global" for generations, force in ((60, 40), (150, 40), (60, 80))}
 
 
 # Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
 # each one's best replaced by its champion (tools/champion.py: the last generations' bests re-ranked
 # on pushed walks drawn afresh), with the runs' controller and flags.
 CHAMPIONED = ("steps5000-push40x2resampled-decoupled", "steps5000-push40friction0.5x1resampled-decoupled",
-              "steps5000-push40x1resampled-body-mirrored-global", "steps5000-push40worst2resampled-body-mirrored-global")
+              "steps5000-push40x1resampled-body-mirrored-global", "steps5000-push40worst2resampled-body-mirrored-global",
+              "then60-clean1push40worst3resampled-frombest-body-mirrored-global")
 CHAMPION_LABEL = "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks"
 
 
@@ -250,6 +254,16 @@ def initial_population(runs, docs, study, seed):
     return ["--initial-population", base]
 
 
+def generations_flags(flags, override=None):
+    """The --generations flag of a study's FLAGS (OVERRIDE instead when given), or none."""
+    if override is not None:
+        return ["--generations", str(override)]
+    if "--generations" in flags:
+        at = flags.index("--generations")
+        return list(flags[at:at + 2])
+    return []
+
+
 def run_study(args):
     """Evolves a study's missing seeds one after another, each with every thread, resuming a run
     that was interrupted; copies each finished run's best.json and stats.csv to DOCS/<study>-seedN/
@@ -274,7 +288,8 @@ def run_study(args):
             print(f"[lasting] {name}: finished earlier", flush=True)
         else:
             if os.path.exists(os.path.join(out, "checkpoint.json")):
-                command = [args.master, "--resume", out]
+                # The study's generations, so a copy of a shorter run of the same study goes on to them.
+                command = [args.master, "--resume", out, *generations_flags(flags, args.generations)]
                 print(f"[lasting] {name}: resuming {out}", flush=True)
             else:
                 generations = [] if args.generations is None else ["--generations", str(args.generations)]
@@ -382,24 +397,27 @@ def veer(rows):
 
 
 def pushes_figure(table, path):
+    """One row per study (its folder prefix, as in the report's tables), each run a dot, the median a bar."""
     plt = figures.plt
-    fig, axes = plt.subplots(1, 2, figsize=(11, 6.5), sharey=True)
-    labels = [f"{c}: {label}" for c, s, label, _ in STUDIES if (c, s) in table]
+    keys = [(c, s) for c, s, _, _ in STUDIES if (c, s) in table]
+    fig, axes = plt.subplots(1, 2, figsize=(13, 1.4 + 0.22 * len(keys)), sharey=True)
     for ax, key in zip(axes, ["lateral", "frontal"]):
-        for i, (controller, study, _, _) in enumerate([k for k in STUDIES if (k[0], k[1]) in table]):
-            rows = table[(controller, study)]
-            values = [r[key] for r in rows]
-            jitter = [i + 0.08 * (j - (len(values) - 1) / 2) for j in range(len(values))]
-            ax.scatter(jitter, [max(v, 1) for v in values], s=18, color="tab:blue" if controller == "decoupled" else "tab:orange")
-            ax.plot([i - 0.3, i + 0.3], [max(statistics.median(values), 1)] * 2, color="k", lw=1.5)
-        ax.set_yscale("log", base=2)
-        ax.set_yticks([1, 2, 5, 10, 20, 40, 80, 160])
-        ax.set_yticklabels(["none", "2", "5", "10", "20", "40", "80", "160"])
-        ax.set_xticks(range(len(labels)))
-        ax.set_xticklabels(labels, rotation=60, ha="right", fontsize=6)
-        ax.set_title(f"largest {key} push withstood (per run; bar: median)", fontsize=9)
+        for i, (controller, study) in enumerate(keys):
+            values = [r[key] for r in table[(controller, study)]]
+            jitter = [i + 0.1 * (j - (len(values) - 1) / 2) for j in range(len(values))]
+            ax.scatter([max(v, 1) for v in values], jitter, s=14,
+                       color="tab:blue" if controller == "decoupled" else "tab:orange")
+            ax.plot([max(statistics.median(values), 1)] * 2, [i - 0.4, i + 0.4], color="k", lw=1.5)
+        ax.set_xscale("log", base=2)
+        ax.set_xticks([1, 2, 5, 10, 20, 40, 80, 160])
+        ax.set_xticklabels(["none", "2", "5", "10", "20", "40", "80", "160"])
+        ax.set_xlabel("10-step push (um ul/s^2)")
+        ax.set_yticks(range(len(keys)))
+        ax.set_yticklabels([study for _, study in keys], fontsize=6.5)
+        ax.set_ylim(len(keys) - 0.5, -0.5)
+        ax.set_title(f"largest {key} push withstood", fontsize=9)
         ax.grid(alpha=0.3)
-    axes[0].set_ylabel("10-step push (um ul/s^2)")
+    fig.suptitle("each run a dot (blue decoupled, orange global sensing), each study's median a bar", fontsize=9)
     return figures._save(fig, path)
 
 

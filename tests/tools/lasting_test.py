@@ -107,5 +107,13 @@ class ContinuedTest(unittest.TestCase):
                              ["--initial-population", os.path.join(docs, f"{base}-seed2", "best.json")])
 
 
+class GenerationsTest(unittest.TestCase):
+    def test_a_resumed_run_goes_on_to_its_studys_generations(self):
+        self.assertEqual(lasting.generations_flags(("--steps", "5000", "--generations", "150")),
+                         ["--generations", "150"])
+        self.assertEqual(lasting.generations_flags(("--generations", "150"), 3), ["--generations", "3"])
+        self.assertEqual(lasting.generations_flags(("--steps", "5000")), [])
+
+
 if __name__ == "__main__":
     unittest.main()
