@@ -163,16 +163,16 @@ std::vector<std::vector<double>> load_initial_population(const std::filesystem::
   auto fail = [&](const std::string& why) {
     return std::invalid_argument("--initial-population " + path.string() + ": " + why);
   };
-  bool genome_file = false;
+  nlohmann::json content;
   try {
-    genome_file = std::filesystem::is_regular_file(file) && read_json_file(file).contains("genes");
+    if (std::filesystem::is_regular_file(file)) content = read_json_file(file);
   } catch (const std::exception& error) {
     throw fail(error.what());
   }
-  if (genome_file) {
+  if (content.is_object() && content.contains("genes")) {
     GenomeFile genome;
     try {
-      genome = load_genome_file(file);
+      genome = genome_file_from_json(content);
     } catch (const std::exception& error) {
       throw fail(error.what());
     }
