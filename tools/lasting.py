@@ -292,8 +292,8 @@ def run_study(args):
                 command = [args.master, "--resume", out, *generations_flags(flags, args.generations)]
                 print(f"[lasting] {name}: resuming {out}", flush=True)
             else:
-                generations = [] if args.generations is None else ["--generations", str(args.generations)]
-                command = [args.master, "--controller", controller, "--seed", str(seed), *flags, *generations,
+                command = [args.master, "--controller", controller, "--seed", str(seed), *flags,
+                           *generations_flags((), args.generations),
                            *initial_population(args.runs, args.docs, prefix, seed), "--out", out]
                 print(f"[lasting] {name}: {' '.join(command[1:])}", flush=True)
             command += ["--local-threads", str(args.threads), "--status-bind", args.status_bind, "--log-level", "warn"]
