@@ -39,6 +39,8 @@ add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(lasting_tool PROPERTIES LABELS unit)
 add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/champion_test.py)
 set_tests_properties(champion_tool PROPERTIES LABELS unit)
+# Every committed genome re-evaluated (needs the worker), and real walkers under criterion v2.
+add_test(NAME committed_genomes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/committed_genomes_test.py)
 
 # Helpers of the end-to-end tests: a hostile peer, and the fuzzer's seed corpus.
 add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)

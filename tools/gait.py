@@ -4,7 +4,8 @@
 Computes, from the trace alone: footfalls, left/right alternation, hip-pitch phase lag, step
 length and stance duration per foot, duty factor, lateral drift, heading change, path
 straightness, and the spread of successive returns to a Poincare section (a limit cycle has a
-small one). `walks_stably` applies the documented criterion (docs/MODEL.md, "Is it walking?").
+small one). `walks_stably` applies criterion v1 and `walks_v2` criterion v2, with the value of
+each of its tests and the posture beside it (docs/MODEL.md, "Is it walking?" and "... Criterion v2").
 
     /usr/bin/python3 tools/gait.py TRACE.csv [--steps N] [--json]
 """
@@ -22,6 +23,16 @@ MIN_FOOTFALLS_PER_FOOT = 10    # in the second half of the trace
 MIN_PROGRESS_UL = 1.0          # forward waist progress over the second half
 MAX_CYCLE_SPREAD = 0.25        # mean joint-space distance (rad) between successive section returns
 TOGETHER_STEPS = 3             # two feet landing this close are one two-footed landing (a hop)
+# Criterion v2 (docs/MODEL.md, "Is it walking? Criterion v2"); lengths in leg lengths L, times as
+# shares of a stride, so that any body and time step is judged alike.
+MIN_PHASE_S = 0.05             # shorter runs of (no) contact are flicker, not a swing (stance)
+MIN_SWING_SHARE = 0.2          # of the stride
+MIN_CLEARANCE_L = 0.02         # the swing foot's highest lowest point above the ground
+MIN_STRIDE_L = 0.1             # the foot's forward displacement from one step to its next
+MIN_PROGRESS_PER_STRIDE_L = 0.1
+ANTI_PHASE_DEG = (135.0, 225.0)
+MIN_DUTY_FACTOR = 0.5          # above it: walking, not running
+MAX_FLIGHT_ROWS = 1            # consecutive rows with both feet off
 # The settings that make an evaluation noisy (ModelConfig::noisy_evaluation): waist noise,
 # pushes, friction changes.
 NOISE_SETTINGS = ("evaluation_noise_force", "evaluation_push_force", "evaluation_friction_spread")
@@ -112,6 +123,136 @@ def alternation_of(events, first=0):
     return switches / (len(feet) - 1) if len(feet) > 1 else 0.0
 
 
+def debounced(contact, min_rows):
+    """Contact without flicker: runs of no contact shorter than MIN_ROWS join the stances around
+    them, then runs of contact shorter than MIN_ROWS join the swings around them."""
+    down = [c > 0 for c in contact]
+    for value in (False, True):
+        i = 0
+        while i < len(down):
+            j = i
+            while j < len(down) and down[j] == down[i]:
+                j += 1
+            # A short run of `value` between runs of the other value (or at the trace's end) joins them.
+            if down[i] == value and j - i < min_rows and 0 < i and j < len(down):
+                down[i:j] = [not value] * (j - i)
+            i = j
+    return down
+
+
+def runs_of(flags, value):
+    """(start, end) row ranges (end exclusive) of the runs where FLAGS equals VALUE."""
+    runs, start = [], None
+    for i, f in enumerate(list(flags) + [not value]):
+        if f == value and start is None:
+            start = i
+        elif f != value and start is not None:
+            runs.append((start, i))
+            start = None
+    return runs
+
+
+def median(values):
+    return float(np.median(values)) if len(values) else None
+
+
+def debounced_contact(columns, name):
+    """A foot's contact without flicker (criterion v2's MIN_PHASE_S)."""
+    time = columns["time"]
+    dt = time[1] - time[0] if len(time) > 1 else 0.0
+    return debounced(columns[f"{name}_contact"], max(1, round(MIN_PHASE_S / dt)) if dt > 0 else 1)
+
+
+def steps_of(down, first=0):
+    """The rows from FIRST on where the debounced contact DOWN goes from swing to stance."""
+    return [i for i in range(max(1, first), len(down)) if down[i] and not down[i - 1]]
+
+
+def foot_v2(columns, name, down, half, leg, dt):
+    """Criterion v2's per-foot measures over the second half, from the debounced contact DOWN."""
+    steps = steps_of(down, half)
+    strides = list(zip(steps, steps[1:]))
+    swings = [(a, b) for a, b in runs_of(down, False) if a >= half and b < len(down)]
+    clearance = columns[f"{name}_foot_clearance"]
+    x = columns[f"{name}_foot_x"]
+    swing_shares = [sum(min(b, e) - max(a, s) for a, b in swings if a < e and b > s) / (e - s) for s, e in strides]
+    return {
+        "steps": len(steps),
+        "stride_period_s": median([(e - s) * dt for s, e in strides]),
+        "swing_share": median(swing_shares),
+        "clearance_L": median([max(clearance[a:b]) / leg for a, b in swings]),
+        "stride_length_L": median([(x[e] - x[s]) / leg for s, e in strides]),
+        "duty_factor": sum(down[half:]) / max(1, len(down) - half),
+        "strides": len(strides),
+    }, steps
+
+
+def longest_flight(left, right, first):
+    """The longest run of rows from FIRST on with both feet off (raw contacts)."""
+    longest = length = 0
+    for lc, rc in zip(left[first:], right[first:]):
+        length = length + 1 if lc <= 0 and rc <= 0 else 0
+        longest = max(longest, length)
+    return longest
+
+
+def criterion_v2(columns, completed):
+    """Criterion v2 (docs/MODEL.md): each test's value and verdict, the verdict, and the posture."""
+    rows = len(columns["step"])
+    dt = columns["time"][1] - columns["time"][0] if rows > 1 else 0.0
+    half = rows // 2
+    leg = columns["waist_height"][0]
+    feet, steps = {}, {}
+    for name in ("left", "right"):
+        feet[name], steps[name] = foot_v2(columns, name, debounced_contact(columns, name), half, leg, dt)
+    events = sorted([(i, "L") for i in steps["left"]] + [(i, "R") for i in steps["right"]])
+    x = columns["waist_sagittal"]
+    strides = (feet["left"]["strides"] + feet["right"]["strides"]) / 2
+    lp, rp = columns["left_hip_pitch"][half:], columns["right_hip_pitch"][half:]
+    period = dominant_period(lp)
+    joints = [f"{s}_{j}" for s in ("left", "right") for j in ("hip_roll", "hip_pitch", "knee")]
+    returns = [[columns[j][i] for j in joints] for i in steps["left"]]
+    gaps = [math.dist(a, b) for a, b in zip(returns, returns[1:])]
+
+    def per_foot(key):
+        values = [feet[n][key] for n in ("left", "right")]
+        return None if None in values else min(values)
+
+    values = {
+        "steps_per_foot": min(feet["left"]["steps"], feet["right"]["steps"]),
+        "alternation": alternation_of(events),
+        "swing_share": per_foot("swing_share"),
+        "clearance_L": per_foot("clearance_L"),
+        "stride_length_L": per_foot("stride_length_L"),
+        "progress_per_stride_L": (x[-1] - x[half]) / strides / leg if strides else None,
+        "hip_pitch_phase_lag_deg": phase_lag_degrees(lp, rp, period) if period else None,
+        "duty_factor": per_foot("duty_factor"),
+        "flight_rows": longest_flight(columns["left_contact"], columns["right_contact"], half),
+        "cycle_spread_rad": sum(gaps) / len(gaps) if gaps else None,
+    }
+    bars = {
+        "steps_per_foot": lambda v: v >= MIN_FOOTFALLS_PER_FOOT,
+        "alternation": lambda v: v >= MIN_ALTERNATION,
+        "swing_share": lambda v: v >= MIN_SWING_SHARE,
+        "clearance_L": lambda v: v >= MIN_CLEARANCE_L,
+        "stride_length_L": lambda v: v >= MIN_STRIDE_L,
+        "progress_per_stride_L": lambda v: v >= MIN_PROGRESS_PER_STRIDE_L,
+        "hip_pitch_phase_lag_deg": lambda v: ANTI_PHASE_DEG[0] <= v <= ANTI_PHASE_DEG[1],
+        "duty_factor": lambda v: v > MIN_DUTY_FACTOR,
+        "flight_rows": lambda v: v <= MAX_FLIGHT_ROWS,
+        "cycle_spread_rad": lambda v: v <= MAX_CYCLE_SPREAD,
+    }
+    failed = [] if completed else ["completed"]
+    failed += [k for k, v in values.items() if v is None or not bars[k](v)]
+    knees = columns["left_knee"][half:] + columns["right_knee"][half:]
+    posture = {
+        "mean_knee_rad": sum(knees) / len(knees) if knees else None,
+        "waist_height_L": sum(columns["waist_height"][half:]) / max(1, rows - half) / leg,
+        "hip_pitch_swing_rad": min((max(p) - min(p)) / 2 for p in (lp, rp)) if lp else None,
+    }
+    return {"walks": not failed, "failed": failed, "values": values, "posture": posture, "feet": feet}
+
+
 def analyse(columns, requested_steps=None):
     rows = len(columns["step"])
     dt = columns["time"][1] - columns["time"][0] if rows > 1 else 0.0
@@ -175,6 +316,8 @@ def analyse(columns, requested_steps=None):
         and min(result["left"]["footfalls_second_half"], result["right"]["footfalls_second_half"]) >= MIN_FOOTFALLS_PER_FOOT
         and result["progress_second_half_ul"] >= MIN_PROGRESS_UL
         and spread is not None and spread <= MAX_CYCLE_SPREAD)
+    result["v2"] = criterion_v2(columns, result["completed"])
+    result["walks_v2"] = result["v2"]["walks"]
     return result
 
 

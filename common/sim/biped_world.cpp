@@ -52,7 +52,7 @@ Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
-BipedWorld::BipedWorld(const BipedModel& model) : model_(&model) {
+BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(constraint_softness(model.config)) {
   ensure_ode_ready_for_this_thread();
   const ModelConfig& c = model.config;
   threading_.reset(dThreadingAllocateSelfThreadedImplementation());
@@ -62,8 +62,8 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model) {
   contacts_.reset(dJointGroupCreate(0));
   ground_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
   dWorldSetGravity(world_.get(), 0, 0, -c.gravity_ul_per_s2);
-  dWorldSetERP(world_.get(), c.world_erp);
-  dWorldSetCFM(world_.get(), c.world_cfm);
+  dWorldSetERP(world_.get(), softness_.world_erp);
+  dWorldSetCFM(world_.get(), softness_.world_cfm);
   dWorldSetContactSurfaceLayer(world_.get(), c.contact_surface_layer_ul);
   dWorldSetQuickStepNumIterations(world_.get(), c.quickstep_iterations);
   if (c.linear_damping > 0) dWorldSetLinearDamping(world_.get(), c.linear_damping);
@@ -274,8 +274,8 @@ void BipedWorld::step() {
       contact.surface.mode = dContactSoftERP | dContactSoftCFM;
       if (c.friction_model == FrictionModel::kApprox1) contact.surface.mode |= dContactApprox1;
       contact.surface.mu = c.friction_mu * friction_scale_;
-      contact.surface.soft_erp = c.contact_soft_erp;
-      contact.surface.soft_cfm = c.contact_soft_cfm;
+      contact.surface.soft_erp = softness_.contact_erp;
+      contact.surface.soft_cfm = softness_.contact_cfm;
       if (c.contact_bounce > 0) {
         contact.surface.mode |= dContactBounce;
         contact.surface.bounce = c.contact_bounce;
@@ -356,6 +356,20 @@ std::vector<GeomShape> BipedWorld::shapes() const {
   return out;
 }
 
+namespace {
+
+// The lowest point of a cylinder geom (centre c, unit axis a = its local z, radius r, length l):
+// c_z - (l / 2) |a_z| - r sqrt(1 - a_z^2).
+double lowest_point_of_cylinder(dGeomID cylinder) {
+  dReal radius = 0, length = 0;
+  dGeomCylinderGetParams(cylinder, &radius, &length);
+  const dReal* r = dGeomGetRotation(cylinder);
+  const double axis_z = std::clamp(static_cast<double>(r[10]), -1.0, 1.0);
+  return dGeomGetPosition(cylinder)[2] - 0.5 * length * std::abs(axis_z) - radius * std::sqrt(1 - axis_z * axis_z);
+}
+
+}  // namespace
+
 BipedState BipedWorld::state() const {
   BipedState s;
   for (Side side : kSides) {
@@ -367,6 +381,7 @@ BipedState BipedWorld::state() const {
     }
     s.contact[i] = contact_[i];
     s.foot[i] = to_vec(dGeomGetPosition(leg.foot_geom));
+    s.foot_clearance[i] = lowest_point_of_cylinder(leg.foot_geom);
   }
   s.waist = to_vec(dBodyGetPosition(waist_));
   // Heading from the waist's lateral axis (the cylinder may spin about its own axis).

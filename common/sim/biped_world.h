@@ -25,6 +25,7 @@ struct BipedState {
   std::array<std::array<double, 3>, 2> velocity_rad_s{};
   std::array<bool, 2> contact{};                        // foot touches the ground, this step
   std::array<Vec3, 2> foot{};                           // foot centres
+  std::array<double, 2> foot_clearance{};               // the foot's lowest point above the ground
   Vec3 waist{};
   Vec3 centre_of_mass{};
   double heading_rad = 0;  // waist's turn about z from its initial heading, (-pi, pi]
@@ -106,6 +107,7 @@ class BipedWorld {
   [[nodiscard]] double joint_velocity(const Leg& leg, LegJoint joint) const;
 
   const BipedModel* model_;
+  ConstraintSoftness softness_;  // the world's and the contacts' ERP and CFM (constraint_defaults)
   ThreadingHandle threading_;  // outlives the world, which uses it
   WorldHandle world_;
   JointGroupHandle contacts_;

@@ -63,6 +63,18 @@ void ModelConfig::validate() const {
         "model setting evaluation_trials_fitness worst cannot be used with the cut-off (evaluation_cutoff_factor, "
         "evaluation_cutoff_speed_ul_per_step): its bound is on the walks' mean");
   }
+  if (constraint_defaults == ConstraintDefaults::kMathEngine) {
+    const ModelConfig defaults;
+    for (const auto& [name, value, fallback] : {std::tuple{"world_erp", world_erp, defaults.world_erp},
+                                                std::tuple{"world_cfm", world_cfm, defaults.world_cfm},
+                                                std::tuple{"contact_soft_erp", contact_soft_erp, defaults.contact_soft_erp},
+                                                std::tuple{"contact_soft_cfm", contact_soft_cfm, defaults.contact_soft_cfm}}) {
+      if (value != fallback) {
+        throw std::invalid_argument(std::string("model setting ") + name +
+                                    " cannot be set with constraint_defaults mathengine, which sets it");
+      }
+    }
+  }
   if (noisy_evaluation() && evaluation_clean_trials >= evaluation_noise_trials) {
     throw std::invalid_argument("model setting evaluation_clean_trials (" + std::to_string(evaluation_clean_trials) +
                                 ") must be below evaluation_noise_trials (" + std::to_string(evaluation_noise_trials) +
@@ -117,6 +129,8 @@ constexpr Choices<DistanceMeasure> kDistances{
 constexpr Choices<Solver> kSolvers{"solver", {{{Solver::kStep, "step"}, {Solver::kQuickStep, "quickstep"}}}};
 constexpr Choices<FrictionModel> kFrictionModels{
     "friction_model", {{{FrictionModel::kApprox1, "approx1"}, {FrictionModel::kPyramid, "pyramid"}}}};
+constexpr Choices<ConstraintDefaults> kConstraintDefaults{
+    "constraint_defaults", {{{ConstraintDefaults::kOde, "ode"}, {ConstraintDefaults::kMathEngine, "mathengine"}}}};
 constexpr Choices<Actuator> kActuators{
     "actuator", {{{Actuator::kVelocityMotor, "velocity_motor"}, {Actuator::kCompliantMotor, "compliant_motor"}}}};
 constexpr Choices<HeadingInput> kHeadingInputs{
@@ -153,6 +167,18 @@ std::string to_string(LimbReading reading) { return name_of(kLimbReadings, readi
 std::string to_string(DistanceMeasure measure) { return name_of(kDistances, measure); }
 std::string to_string(Solver solver) { return name_of(kSolvers, solver); }
 std::string to_string(FrictionModel model) { return name_of(kFrictionModels, model); }
+ConstraintSoftness constraint_softness(const ModelConfig& c) {
+  if (c.constraint_defaults == ConstraintDefaults::kOde) {
+    return {c.world_erp, c.world_cfm, c.contact_soft_erp, c.contact_soft_cfm};
+  }
+  // Kea adds epsilon (an inverse mass, hence its 1 / massScale) to the diagonal of J M^-1 J' in the
+  // system it solves for impulses; ODE adds CFM / h in the system it solves for forces, so CFM =
+  // epsilon x h (docs/MODEL.md, "The paper's simulator's defaults").
+  const double cfm = kMathEngineEpsilon / kMathEngineMassScaleUm * c.time_step_s;
+  return {kMathEngineGamma, cfm, kMathEngineGamma, cfm};
+}
+
+std::string to_string(ConstraintDefaults defaults) { return name_of(kConstraintDefaults, defaults); }
 std::string to_string(Actuator actuator) { return name_of(kActuators, actuator); }
 std::string to_string(HeadingInput input) { return name_of(kHeadingInputs, input); }
 std::string to_string(PositionFrame frame) { return name_of(kPositionFrames, frame); }
@@ -162,6 +188,9 @@ void from_string(const std::string& text, LimbReading& reading) { parse_choice(k
 void from_string(const std::string& text, DistanceMeasure& measure) { parse_choice(kDistances, text, measure); }
 void from_string(const std::string& text, Solver& solver) { parse_choice(kSolvers, text, solver); }
 void from_string(const std::string& text, FrictionModel& model) { parse_choice(kFrictionModels, text, model); }
+void from_string(const std::string& text, ConstraintDefaults& defaults) {
+  parse_choice(kConstraintDefaults, text, defaults);
+}
 void from_string(const std::string& text, Actuator& actuator) { parse_choice(kActuators, text, actuator); }
 void from_string(const std::string& text, HeadingInput& input) { parse_choice(kHeadingInputs, text, input); }
 void from_string(const std::string& text, PositionFrame& frame) { parse_choice(kPositionFrames, text, frame); }

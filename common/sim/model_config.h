@@ -27,6 +27,20 @@ enum class DistanceMeasure {
   kWaist,         // the waist's centre
 };
 
+// Where the constraints' softness and error reduction come from (docs/MODEL.md, "The paper's
+// simulator's defaults").
+enum class ConstraintDefaults {
+  kOde,         // world_erp / world_cfm and contact_soft_erp / contact_soft_cfm as set: default
+  // MathEngine's published defaults mapped to ODE: every row (joint, stop, motor, contact) gets
+  // CFM = epsilon x time step / mass scale and ERP = gamma (kMathEngine* below).
+  kMathEngine,
+};
+// MathEngine Dynamics Toolkit defaults (MdtDefaults.h, Karma 1.2, 2002): world epsilon, scaled by
+// 1 / massScale, and gamma; the mass scale is the model's mass unit (1 um, a socket).
+inline constexpr double kMathEngineEpsilon = 0.01;
+inline constexpr double kMathEngineGamma = 0.2;
+inline constexpr double kMathEngineMassScaleUm = 1.0;
+
 // Which ODE stepper advances the world.
 enum class Solver { kStep, kQuickStep };
 
@@ -108,6 +122,7 @@ struct ModelConfig {
   int quickstep_iterations = 20;
   double world_erp = 0.2;
   double world_cfm = 1e-5;
+  ConstraintDefaults constraint_defaults = ConstraintDefaults::kOde;
   double friction_mu = 1.0;
   FrictionModel friction_model = FrictionModel::kApprox1;
   // Velocity damping of every body (ODE's world damping, fraction per step; 0: none, the paper).
@@ -212,7 +227,14 @@ void from_json(const nlohmann::json& j, ModelConfig& config);
 [[nodiscard]] std::string to_string(LimbReading reading);
 [[nodiscard]] std::string to_string(DistanceMeasure measure);
 [[nodiscard]] std::string to_string(Solver solver);
+// The error reduction and constraint force mixing the world and the ground contacts get.
+struct ConstraintSoftness {
+  double world_erp, world_cfm, contact_erp, contact_cfm;
+};
+[[nodiscard]] ConstraintSoftness constraint_softness(const ModelConfig& config);
+
 [[nodiscard]] std::string to_string(FrictionModel model);
+[[nodiscard]] std::string to_string(ConstraintDefaults defaults);
 [[nodiscard]] std::string to_string(Actuator actuator);
 [[nodiscard]] std::string to_string(HeadingInput input);
 [[nodiscard]] std::string to_string(PositionFrame frame);
@@ -222,6 +244,7 @@ void from_string(const std::string& text, LimbReading& reading);
 void from_string(const std::string& text, DistanceMeasure& measure);
 void from_string(const std::string& text, Solver& solver);
 void from_string(const std::string& text, FrictionModel& model);
+void from_string(const std::string& text, ConstraintDefaults& defaults);
 void from_string(const std::string& text, Actuator& actuator);
 void from_string(const std::string& text, HeadingInput& input);
 void from_string(const std::string& text, PositionFrame& frame);

@@ -42,6 +42,9 @@ void visit_model_fields(Config& config, Visitor&& visit) {
   visit("quickstep_iterations", config.quickstep_iterations, "iterations of quickstep", Range{1, 1000});
   visit("world_erp", config.world_erp, "world error reduction parameter", Range{0.0, 1.0});
   visit("world_cfm", config.world_cfm, "world constraint force mixing", Range{0.0, 1.0});
+  visit("constraint_defaults", config.constraint_defaults,
+        "constraint softness: ode (world_/contact_ erp and cfm as set) or mathengine (the paper's simulator's "
+        "defaults, epsilon 0.01 x time step and gamma 0.2 on every row)", Unbounded{});
   visit("friction_mu", config.friction_mu, "friction: coefficient (approx1) or force bound (pyramid)", Range{0.0, 1e4});
   visit("friction_model", config.friction_model, "ground friction: approx1 (Coulomb, mu x load) or pyramid (bound mu)",
         Unbounded{});

@@ -31,6 +31,7 @@ std::string TraceCsvWriter::header() {
   for (const char* side : kSideNames) {
     for (const char* joint : kJointNames) h += fmt::format(",{}_{}_target", side, joint);
   }
+  h += ",left_foot_clearance,right_foot_clearance";
   return h;
 }
 
@@ -59,6 +60,7 @@ void TraceCsvWriter::record(const TraceRow& row) {
   for (int i = 0; i < 2; ++i) {
     for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", row.targets[i][k]);
   }
+  line += fmt::format(",{:.9g},{:.9g}", s.foot_clearance[0], s.foot_clearance[1]);
   out_ << line << '\n';
 }
 

@@ -15,7 +15,8 @@ class TraceCsvWriter final : public TraceSink {
   explicit TraceCsvWriter(const std::filesystem::path& path);
   void record(const TraceRow& row) override;
 
-  // The header line (without newline): step,time,waist_*, joints, *_vel, contacts, feet, motors.
+  // The header line (without newline): step,time,waist_*, joints, *_vel, contacts, feet, motors,
+  // targets, the feet's clearance.
   static std::string header();
 
  private:

@@ -11,10 +11,16 @@ import gait  # noqa: E402
 DT = 0.008
 
 
-def trace(n, left_contact, right_contact, x, y, heading=lambda i: 0.0, pitch=lambda i, side: 0.0):
-    """Columns of a synthetic trace: contact and path given as functions of the step."""
-    c = {k: [] for k in ["step", "time", "waist_sagittal", "waist_lateral", "waist_heading", "left_contact",
-                         "right_contact", "left_foot_x", "right_foot_x"]}
+LEG = 3.6  # the standing waist height of the default model (ul)
+
+
+def trace(n, left_contact, right_contact, x, y, heading=lambda i: 0.0, pitch=lambda i, side: 0.0, lift=0.2,
+          knee=lambda i: 0.0):
+    """Columns of a synthetic trace: contact and path given as functions of the step; a foot off the
+    ground clears it by LIFT."""
+    c = {k: [] for k in ["step", "time", "waist_sagittal", "waist_lateral", "waist_height", "waist_heading",
+                         "left_contact", "right_contact", "left_foot_x", "right_foot_x", "left_foot_clearance",
+                         "right_foot_clearance"]}
     for side in ("left", "right"):
         for joint in ("hip_roll", "hip_pitch", "knee"):
             c[f"{side}_{joint}"] = []
@@ -28,10 +34,13 @@ def trace(n, left_contact, right_contact, x, y, heading=lambda i: 0.0, pitch=lam
         c["right_contact"].append(right_contact(i))
         c["left_foot_x"].append(x(i))
         c["right_foot_x"].append(x(i))
+        c["waist_height"].append(LEG)
+        c["left_foot_clearance"].append(0.0 if left_contact(i) > 0 else lift)
+        c["right_foot_clearance"].append(0.0 if right_contact(i) > 0 else lift)
         for side in ("left", "right"):
             c[f"{side}_hip_roll"].append(0.0)
             c[f"{side}_hip_pitch"].append(pitch(i, side))
-            c[f"{side}_knee"].append(0.0)
+            c[f"{side}_knee"].append(knee(i))
     return c
 
 
@@ -123,6 +132,89 @@ class Gait(unittest.TestCase):
         r = gait.analyse(c, 2000)
         self.assertEqual(r["footfalls"], 0)
         self.assertFalse(r["walks_stably"])
+
+
+WALK_SPEED = 0.01  # ul per row: a stride of 0.5 ul (0.14 L) in a period of 50 rows
+
+
+def walker(n, left_contact=left_down, right_contact=right_down, pitch=swing, **kw):
+    """A synthetic walk that criterion v2 passes unless a test changes one of its parts."""
+    return trace(n, left_contact, right_contact, x=lambda i: WALK_SPEED * i, y=lambda i: 0.0, pitch=pitch, **kw)
+
+
+class CriterionV2(unittest.TestCase):
+    def failed(self, columns, steps=2000):
+        r = gait.analyse(columns, steps)
+        return r, r["v2"]["failed"]
+
+    def test_an_alternating_walk_with_swing_clearance_and_anti_phase_hips_walks(self):
+        r, failed = self.failed(walker(2000))
+        self.assertEqual(failed, [])
+        self.assertTrue(r["walks_v2"])
+        v = r["v2"]["values"]
+        self.assertAlmostEqual(v["swing_share"], 20 / PERIOD, places=6)
+        self.assertAlmostEqual(v["stride_length_L"], WALK_SPEED * PERIOD / LEG, places=6)
+        self.assertAlmostEqual(v["duty_factor"], 0.6, places=2)
+        self.assertAlmostEqual(v["hip_pitch_phase_lag_deg"], 180.0, delta=360 / PERIOD)
+        self.assertEqual(v["flight_rows"], 0)
+
+    def test_the_frozen_joint_shuffle_passes_v1_and_fails_v2(self):
+        # Joints frozen, both feet down but for alternating one-row lifts every 100 rows, the body
+        # creeping 1.1 ul over the second half (issue 33's counter-example to v1).
+        lifts = lambda offset: lambda i: -1.0 if i % 100 == offset else 1.0  # noqa: E731
+        c = trace(2000, lifts(0), lifts(50), x=lambda i: 2.2 * i / 2000, y=lambda i: 0.0, lift=0.006)
+        r, failed = self.failed(c)
+        self.assertTrue(r["walks_stably"])
+        self.assertFalse(r["walks_v2"])
+        for test in ("steps_per_foot", "hip_pitch_phase_lag_deg"):
+            self.assertIn(test, failed)
+
+    def test_a_staggered_hop_with_two_airborne_rows_fails_v2(self):
+        # Each foot off 25 of 50 rows, the right half a cycle minus two rows after the left: landings
+        # alternate, but both feet are off for two rows each half cycle.
+        left = lambda i: -1.0 if (i % PERIOD) >= 25 else 1.0  # noqa: E731
+        right = lambda i: -1.0 if ((i + 2) % PERIOD) < 25 else 1.0  # noqa: E731
+        r, failed = self.failed(walker(2000, left, right))
+        self.assertTrue(r["walks_stably"])
+        self.assertIn("flight_rows", failed)
+        self.assertEqual(r["v2"]["values"]["flight_rows"], 2)
+
+    def test_in_phase_hips_fail_v2(self):
+        r, failed = self.failed(walker(2000, pitch=lambda i, side: swing(i, "left")))
+        self.assertEqual(failed, ["hip_pitch_phase_lag_deg"])
+
+    def test_hips_36_degrees_apart_fail_v2(self):
+        apart = lambda i, side: 0.3 * math.sin(2 * math.pi * i / PERIOD + (0 if side == "left" else math.pi / 5))  # noqa: E731
+        r, failed = self.failed(walker(2000, pitch=apart))
+        self.assertTrue(r["walks_stably"])
+        self.assertEqual(failed, ["hip_pitch_phase_lag_deg"])
+
+    def test_a_one_legged_hop_fails_v2(self):
+        hop = lambda i: 1.0 if (i % PERIOD) < 30 else -1.0  # noqa: E731
+        r, failed = self.failed(walker(2000, hop, lambda i: -1.0))
+        for test in ("steps_per_foot", "alternation", "duty_factor"):
+            self.assertIn(test, failed)
+
+    def test_a_foot_that_scuffs_instead_of_lifting_fails_v2(self):
+        r, failed = self.failed(walker(2000, lift=0.01))
+        self.assertEqual(failed, ["clearance_L"])
+
+    def test_contact_flicker_in_stance_is_not_a_step(self):
+        # One-row flickers in the middle of each stance: the same walk.
+        flicker = lambda down: lambda i: -1.0 if (i % PERIOD) == 10 else down(i)  # noqa: E731
+        r, failed = self.failed(walker(2000, flicker(left_down), right_down))
+        self.assertEqual(failed, [])
+        self.assertEqual(r["v2"]["values"]["steps_per_foot"], r["v2"]["feet"]["right"]["steps"])
+
+    def test_posture_is_reported(self):
+        r, _ = self.failed(walker(2000, knee=lambda i: -1.1))
+        self.assertAlmostEqual(r["v2"]["posture"]["mean_knee_rad"], -1.1, places=6)
+        self.assertAlmostEqual(r["v2"]["posture"]["waist_height_L"], 1.0, places=6)
+        self.assertAlmostEqual(r["v2"]["posture"]["hip_pitch_swing_rad"], 0.3, places=2)
+
+    def test_a_walk_that_ended_early_fails_v2(self):
+        r, failed = self.failed(walker(1500))
+        self.assertIn("completed", failed)
 
 
 if __name__ == "__main__":

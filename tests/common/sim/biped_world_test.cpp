@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -36,6 +38,35 @@ TEST(Biped, StandsThroughTwoThousandStepsOnNeutralCommands) {
   EXPECT_NEAR(last.waist.z, model.waist_height_ul, 0.02);
   EXPECT_LT(std::hypot(last.waist.x, last.waist.y), 0.05);
   EXPECT_TRUE(last.contact[0] && last.contact[1]);
+  // Standing, each foot's lowest point is on the ground: ODE lets it sink by about the contact's surface layer.
+  for (double clearance : last.foot_clearance) EXPECT_NEAR(clearance, 0.0, 2 * ModelConfig{}.contact_surface_layer_ul);
+}
+
+// The paper's simulator's defaults (docs/MODEL.md): every row's CFM epsilon x h / mass scale, ERP
+// gamma; the settings they replace are refused beside them, naming the setting.
+TEST(Biped, MathEngineConstraintDefaultsMapEpsilonAndGammaAndStillStand) {
+  ModelConfig config;
+  config.constraint_defaults = ConstraintDefaults::kMathEngine;
+  const ConstraintSoftness soft = constraint_softness(config);
+  EXPECT_DOUBLE_EQ(soft.world_cfm, 0.01 * config.time_step_s);
+  EXPECT_DOUBLE_EQ(soft.contact_cfm, soft.world_cfm);
+  EXPECT_DOUBLE_EQ(soft.world_erp, 0.2);
+  EXPECT_DOUBLE_EQ(soft.contact_erp, 0.2);
+  const ConstraintSoftness plain = constraint_softness(ModelConfig{});
+  EXPECT_DOUBLE_EQ(plain.world_cfm, ModelConfig{}.world_cfm);
+  EXPECT_DOUBLE_EQ(plain.contact_cfm, ModelConfig{}.contact_soft_cfm);
+
+  const BipedModel model = BipedModel::build(config, kMidMorphology);
+  FixedCommands neutral;
+  EXPECT_EQ(simulate(model, neutral, 2000).stop, StopReason::kCompleted);
+
+  config.world_cfm = 1e-3;
+  try {
+    config.validate();
+    FAIL() << "world_cfm with constraint_defaults mathengine was accepted";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("world_cfm"), std::string::npos) << error.what();
+  }
 }
 
 TEST(Biped, JointsStayWithinTheirStopsWhenCommandedBeyondThem) {
@@ -119,6 +150,12 @@ TEST(Biped, LiftedBipedEndsWithRunning) {
   ASSERT_GE(rows.size(), 3u);
   for (std::size_t i = rows.size() - 3; i < rows.size(); ++i) {
     EXPECT_FALSE(rows[i].state.contact[0] || rows[i].state.contact[1]);
+  }
+  // Lifted, the feet clear the ground: their lowest points rise with the waist.
+  const BipedState& first = rows.front().state;
+  const BipedState& last = rows.back().state;
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GT(last.foot_clearance[i], first.foot_clearance[i] + 0.5 * (last.waist.z - first.waist.z));
   }
 }
 

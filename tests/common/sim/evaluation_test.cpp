@@ -170,7 +170,8 @@ TEST(Biped, TraceHasTheDocumentedColumns) {
   const std::string header = TraceCsvWriter::header();
   for (const char* column : {"step,time,waist_sagittal,waist_lateral,waist_height,waist_heading", "left_hip_roll",
                              "left_hip_pitch", "left_knee", "right_knee_vel", "left_contact,right_contact",
-                             "left_foot_x", "right_foot_y", "right_hip_pitch_motor"}) {
+                             "left_foot_x", "right_foot_y", "right_hip_pitch_motor",
+                             "left_foot_clearance,right_foot_clearance"}) {
     EXPECT_NE(header.find(column), std::string::npos) << column;
   }
 }
