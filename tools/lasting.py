@@ -44,6 +44,8 @@ TEST_STEPS, LONG_STEPS = 5000, 20000
 PAPER = ()
 STEPS5000 = ("--steps", "5000")
 DAMPING = ("--linear-damping", "0.01", "--angular-damping", "0.01")
+# The paper's simulator's defaults mapped to ODE (docs/MODEL.md).
+MATHENGINE = ("--constraint-defaults", "mathengine")
 STEERING = ("--global-position-gain", "0.1", "--heading-input", "mirrored")
 # Steering inputs whose positions repeat with the gait (waist from the feet, foot from the waist)
 # instead of growing with the distance walked; at the literal gain 1.
@@ -91,8 +93,10 @@ STUDIES = [
     ("decoupled", "steps5000-push40worst2resampled-decoupled",
      "5000 steps + the worse of two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2 + WORST),
     ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
+    ("decoupled", "mathengine-decoupled", "paper's protocol, MathEngine's constraint defaults", MATHENGINE),
     ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
     ("global", "global", "paper's protocol", PAPER),
+    ("global", "mathengine-global", "paper's protocol, MathEngine's constraint defaults", MATHENGINE),
     ("global", "steps5000-gain0.1-mirrored-global", "5000 steps, steering inputs", STEPS5000 + STEERING),
     ("global", "gain0.1-mirrored-damping0.01-global", "steering inputs + damping", STEERING + DAMPING),
     ("global", "steps5000-damping0.01-mirrored-global", "5000 steps, steering + damping", STEPS5000 + STEERING + DAMPING),
