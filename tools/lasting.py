@@ -36,6 +36,7 @@ import champion  # noqa: E402
 import gait  # noqa: E402
 import figures  # noqa: E402
 import rerun  # noqa: E402
+import robustness_curve  # noqa: E402
 
 TEST_STEPS, LONG_STEPS = 5000, 20000
 
@@ -179,6 +180,17 @@ STUDIES = list(with_champions(STUDIES))
 CHAMPION_OF = {f"{study}-champion": study for study in CHAMPIONED}
 
 
+# The studies whose bests are also pushed over the whole gait cycle (tools/robustness_curve.py):
+# the headline pipelines, their noiseless references and the paper's protocol.
+CURVED = ("decoupled", "global", "steps5000-decoupled", "steps5000-body-mirrored-global",
+          "steps5000-push40worst2resampled-decoupled", "steps5000-push40x1resampled-body-mirrored-global",
+          "then60-clean1push40worst3resampled-frombest-body-mirrored-global",
+          "then60-clean1push40worst3resampled-frombest-body-mirrored-global-champion",
+          "mathengine-decoupled", "mathengine-global")
+# The pre-registered bar (docs/studies/preregistration-heldout.md): criterion v2 over LONG_STEPS and
+# the curve's 90% level at least this push.
+CURVE_BAR = 20.0
+
 # Each controller's noiseless 5000-step selection: the pushes it withstands are the yardstick of
 # "push-robust" (4x its median, laterally and frontally); a study whose networks get other inputs
 # is measured against the noiseless selection with those inputs.
@@ -288,6 +300,11 @@ def run_study(args):
     for seed in seeds:
         name = f"{source}-seed{seed}"
         out = os.path.join(args.runs, name)
+        keep = os.path.join(args.docs, f"{prefix}-seed{seed}")
+        if not os.path.exists(out) and os.path.exists(os.path.join(keep, "best.json")):
+            # Committed by an earlier call whose run folder is gone (another machine, a new checkout).
+            print(f"[lasting] {prefix}-seed{seed}: committed earlier ({keep})", flush=True)
+            continue
         if os.path.exists(os.path.join(out, "best.json")):
             print(f"[lasting] {name}: finished earlier", flush=True)
         else:
@@ -304,7 +321,6 @@ def run_study(args):
             run_master(command)
         with open(os.path.join(out, "timing.csv"), newline="") as f:
             compute += float(list(csv.DictReader(f))[-1]["wall_seconds"])  # cumulative over resumes
-        keep = os.path.join(args.docs, f"{prefix}-seed{seed}")
         os.makedirs(keep, exist_ok=True)
         shutil.copyfile(os.path.join(out, "stats.csv"), os.path.join(keep, "stats.csv"))
         if source == prefix:
@@ -322,8 +338,8 @@ def run_with_trace(genome, steps, scratch):
     return result, gait.load(trace)
 
 
-def measure(genome):
-    """Everything the report says of one best."""
+def measure(genome, curve=False):
+    """Everything the report says of one best (with CURVE, its robustness over the gait cycle too)."""
     with tempfile.TemporaryDirectory() as scratch:
         test, test_columns = run_with_trace(genome, TEST_STEPS, scratch)
         long, long_columns = run_with_trace(genome, LONG_STEPS, scratch)
@@ -333,7 +349,13 @@ def measure(genome):
             "path": {"x": long_columns["waist_sagittal"][::20], "y": long_columns["waist_lateral"][::20]},
             "lateral": robustness["lateral"]["largest_force_withstood"],
             "frontal": robustness["frontal"]["largest_force_withstood"],
-            "frictions": [f["friction_mu"] for f in robustness["friction"] if f["withstood_walking"]]}
+            "frictions": [f["friction_mu"] for f in robustness["friction"] if f["withstood_walking"]],
+            "curve": robustness_curve.curve(genome, threads=1) if curve else None}
+
+
+def meets_preregistered_bar(row):
+    """The held-out runs' bar: criterion v2 over LONG_STEPS and the curve's 90% level >= CURVE_BAR."""
+    return row["long_gait"]["walks_v2"] and row["curve"] is not None and row["curve"]["level_90"] >= CURVE_BAR
 
 
 def withstands(row, bar):
@@ -393,6 +415,15 @@ def seeds_of(docs, study):
 
 def median_text(values):
     return "-" if not values else f"{statistics.median(values):g}"
+
+
+def posture(rows):
+    p = [r["long_gait"]["v2"]["posture"] for r in rows]
+    return f"{statistics.mean(x['mean_knee_rad'] for x in p):.2f} / {statistics.mean(x['waist_height_L'] for x in p):.2f}"
+
+
+def curve_level(rows):
+    return "-" if any(r["curve"] is None for r in rows) else median_text([r["curve"]["level_90"] for r in rows])
 
 
 def veer(rows):
@@ -482,8 +513,8 @@ def main():
     if not work:
         sys.exit(f"lasting.py: none of the studies' bests are under {args.docs}")
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        futures = {key: pool.submit(measure, os.path.join(args.docs, f"{key[1]}-seed{key[2]}", "best.json"))
-                   for key in work}
+        futures = {key: pool.submit(measure, os.path.join(args.docs, f"{key[1]}-seed{key[2]}", "best.json"),
+                                    key[1] in CURVED) for key in work}
         table = {}
         for (controller, study, seed), future in futures.items():
             row = future.result()
@@ -497,7 +528,10 @@ def main():
     lines = ["Generated by `/usr/bin/python3 tools/lasting.py` from the bests under docs/reproduction/ "
              f"({len(work)} bests, {time.monotonic() - started:.0f} s with {args.jobs} job{'s' if args.jobs != 1 else ''}). Each best re-run with "
              f"the settings it records, evaluation noise off, for {TEST_STEPS} and for {LONG_STEPS} steps, each trace "
-             "judged by `tools/gait.py` (docs/MODEL.md, \"Is it walking?\"); pushes and frictions by "
+             "judged by `tools/gait.py`'s criteria v1 and v2 (docs/MODEL.md, \"Is it walking?\" and \"... Criterion v2\"); "
+             "the bests of the headline pipelines, their references and the paper's protocol also pushed over the "
+             "whole gait cycle (`tools/robustness_curve.py`: 8 phases x 3 strides x 4 directions per magnitude; "
+             "docs/MODEL.md, \"Robustness over the gait cycle\"); pushes and frictions at one moment by "
              f"`bipedevo-robustness --steps {TEST_STEPS} --push-step {TEST_STEPS // 2}` (the Robustness section "
              "above; a friction counts here when the biped lasts 90% of its unchanged steps and also covers half "
              "its unchanged distance: a biped treading on the spot lasts too). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
@@ -543,6 +577,12 @@ def main():
         row(f"walk stably, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_stably'] for r in rs)} of {len(rs)}")
         row(f"complete {LONG_STEPS} steps", lambda rs: f"{sum(r['long']['stop'] == 'completed' for r in rs)} of {len(rs)}")
         row(f"walk stably over {LONG_STEPS} steps", lambda rs: f"{sum(r['long_gait']['walks_stably'] for r in rs)} of {len(rs)}")
+        row(f"walk by criterion v2, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_v2'] for r in rs)} of {len(rs)}")
+        row(f"walk by criterion v2 over {LONG_STEPS} steps", lambda rs: f"{sum(r['long_gait']['walks_v2'] for r in rs)} of {len(rs)}")
+        row(f"mean knee angle (rad) / waist height (leg lengths), {LONG_STEPS}-step re-run", posture)
+        row("push withstood at 90% of the gait cycle's moments and directions (median, um ul/s^2)", curve_level)
+        row(f"walk by v2 over {LONG_STEPS} steps and withstand {CURVE_BAR:g} at 90% (the pre-registered bar)",
+            lambda rs: "-" if any(r["curve"] is None for r in rs) else f"{sum(map(meets_preregistered_bar, rs))} of {len(rs)}")
         row("largest lateral push withstood (median, um ul/s^2)", lambda rs: median_text([r["lateral"] for r in rs]))
         row("largest frontal push withstood (median)", lambda rs: median_text([r["frontal"] for r in rs]))
         row("frictions withstood walking of 7 (median; 90% of the steps and half the distance)", lambda rs: median_text([len(r["frictions"]) for r in rs]))
@@ -564,15 +604,18 @@ def main():
               f"![Pushes withstood per run]({os.path.relpath(pushes, os.path.dirname(out))})",
               "*The largest lateral and frontal push each best withstands (a dot per run).*", "",
               "Per run:", "",
-              f"| study | seed | {TEST_STEPS} steps | over {LONG_STEPS} steps | lateral | frontal | frictions withstood walking | veer |",
-              "|---|---|---|---|---|---|---|---|"]
+              f"| study | seed | {TEST_STEPS} steps | over {LONG_STEPS} steps | v2 over {LONG_STEPS} steps | "
+              "knee (rad) / waist (L) | lateral | frontal | 90% level over the cycle | frictions withstood walking | veer |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     for c, s, label, _ in present:
         for r in sorted(table[(c, s)], key=lambda r: r["seed"]):
             v = r["long_gait"]["veer_second_half"]
             lines.append(
                 f"| {c}: {label} | {r['seed']} | {r['test']['stop']} at {r['test']['steps']}"
                 f"{', walks stably' if r['test_gait']['walks_stably'] else ''} | {r['long']['stop']} at {r['long']['steps']}"
-                f"{', walks stably' if r['long_gait']['walks_stably'] else ''} | {r['lateral']:g} | {r['frontal']:g} | "
+                f"{', walks stably' if r['long_gait']['walks_stably'] else ''} | "
+                f"{'walks' if r['long_gait']['walks_v2'] else 'no: ' + ', '.join(r['long_gait']['v2']['failed'])} | "
+                f"{posture([r])} | {r['lateral']:g} | {r['frontal']:g} | {curve_level([r])} | "
                 f"{', '.join(f'{f:g}' for f in r['frictions']) or 'none'} | {'-' if v is None else f'{v:.3f}'} |")
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")

@@ -107,6 +107,20 @@ class ContinuedTest(unittest.TestCase):
                              ["--initial-population", os.path.join(docs, f"{base}-seed2", "best.json")])
 
 
+class CommittedSeedsTest(unittest.TestCase):
+    def test_a_seed_committed_earlier_without_its_run_folder_is_not_run_again(self):
+        import argparse
+        with tempfile.TemporaryDirectory() as top:
+            docs, runs = os.path.join(top, "docs"), os.path.join(top, "runs")
+            os.makedirs(os.path.join(docs, "decoupled-seed7"))
+            open(os.path.join(docs, "decoupled-seed7", "best.json"), "w").close()
+            # /bin/false as the master: running it would fail the call.
+            args = argparse.Namespace(run="decoupled", seeds="7", runs=runs, docs=docs, master="/bin/false",
+                                      generations=None, threads=1, status_bind="")
+            lasting.run_study(args)
+            self.assertFalse(os.path.exists(runs))
+
+
 class GenerationsTest(unittest.TestCase):
     def test_a_resumed_run_goes_on_to_its_studys_generations(self):
         self.assertEqual(lasting.generations_flags(("--steps", "5000", "--generations", "150")),
