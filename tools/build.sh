@@ -1,13 +1,30 @@
 #!/usr/bin/env bash
-# Installs the dependencies (if missing) and builds bipedevo incrementally into build/.
+# Installs the dependencies (if missing) and builds bipedevo incrementally into build/, saying on
+# stderr what it does as it does it (tools/setup_steps.sh); quiet when everything is up to date.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
-bash "$top/tools/install-deps.sh"
+source "$top/tools/setup_steps.sh"
+export setup_started
+bash "$top/tools/install-deps.sh" || { echo "[setup] FAILED: the dependencies (tools/install-deps.sh)" >&2; exit 1; }
 # The viewer's packages (three.js, uPlot, esbuild, playwright-core), exactly as the lock file has
 # them; again only when the lock file changed.
 if ! cmp -s "$top/package-lock.json" "$top/node_modules/.package-lock.json.installed" 2>/dev/null; then
-  (cd "$top" && npm ci --no-audit --no-fund --loglevel=error)
-  cp "$top/package-lock.json" "$top/node_modules/.package-lock.json.installed"
+  step "npm ci (the viewer's packages, package-lock.json)" \
+    bash -c 'cd "$1" && npm ci --no-audit --no-fund --loglevel=error && cp package-lock.json node_modules/.package-lock.json.installed' _ "$top"
 fi
-cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$top/build" -j"$(nproc)"
+if [ ! -f "$top/build/CMakeCache.txt" ]; then
+  step "configure (cmake, build type RelWithDebInfo)" cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo
+else
+  cmake -S "$top" -B "$top/build" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+fi
+# make's own "[ 42%] Building ..." lines are the progress; the lines of targets already built are not.
+build() {
+  cmake --build "$top/build" -j"$(nproc)" |
+    { grep --line-buffered -v -E '^\[ *[0-9]+%\] Built target|^Consolidate compiler generated|^\[ *[0-9]+%\] Generating' || true; } >&2
+}
+if [ -n "$(cmake --build "$top/build" -- -n 2>/dev/null | grep -E -m1 '(c\+\+|g\+\+|/ld|ar qc|protoc|-o )' || true)" ]; then
+  step "build (cmake --build, $(nproc) jobs)" build
+else
+  build
+fi
+setup_done

@@ -31,13 +31,10 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if [ ${#missing[@]} -eq 0 ]; then
-  echo "install-deps: all ${#packages[@]} packages present"
-  exit 0
-fi
-echo "install-deps: installing ${missing[*]}"
+[ ${#missing[@]} -eq 0 ] && exit 0
+source "$(dirname "$0")/setup_steps.sh"
 sudo_cmd=()
 [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
 export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+step "apt: package lists" "${sudo_cmd[@]}" apt-get update -qq
+step "apt: ${#missing[@]} of ${#packages[@]} packages (${missing[*]})" apt_install "${missing[@]}"

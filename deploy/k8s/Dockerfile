@@ -9,7 +9,7 @@ FROM debian:bookworm AS build
 ARG NODE_EXTRA_CA_CERTS
 WORKDIR /src
 # Dependencies first, each its own layer: a change to the sources rebuilds only the last one.
-COPY tools/install-deps.sh tools/
+COPY tools/install-deps.sh tools/setup_steps.sh tools/
 RUN bash tools/install-deps.sh --image
 COPY package.json package-lock.json ./
 RUN npm ci --no-audit --no-fund --loglevel=error
