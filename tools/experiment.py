@@ -241,6 +241,7 @@ def initial_text(genome_path):
     return "[" + ", ".join(f"{c['gene']:.2f}" for c in commands) + "]"
 
 
+RESULTS_BEGIN, RESULTS_END = "<!-- results:begin (tools/results.py) -->", "<!-- results:end -->"
 INCLUDED_HEADINGS = ("## Lasting walkers (beyond the paper)", "## Discussion")
 
 
@@ -292,7 +293,9 @@ def report(data, args, wall_seconds, master_flags):
              f"(the paper: ~{PAPER_HOURS_PER_RUN} h per run). Evolution wall time per controller "
              f"({args.runs} runs each, from each run's timing.csv): "
              + ", ".join(f"{c} {sum(e['wall_seconds'] for e in d['entries']) / 60:.1f} min" for c, d in data.items())
-             + ".", ""]
+             + ".", "",
+             # The results page's summary, filled in by tools/results.py from every study's data.
+             RESULTS_BEGIN, "(`/usr/bin/python3 tools/results.py` writes the summary of every study here.)", RESULTS_END, ""]
     header = "| | " + " | ".join(f"paper: {c} | ours: {c}" for c in data) + " |"
     lines += ["## Side by side", "", header, "|---|" + "---|---|" * len(data)]
 
