@@ -24,12 +24,12 @@ TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(TOP, "python"))
 sys.path.insert(0, os.path.join(TOP, "tools"))
 import gait  # noqa: E402
+import rerun  # noqa: E402
 from bipedevo_client import Client  # noqa: E402
 from examples import deap_cmaes, deap_ga  # noqa: E402
 from examples.common import save_run  # noqa: E402
 
-MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
-WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
+MASTER, WORKER = rerun.MASTER, rerun.WORKER
 ALGORITHMS = ["paper-ga", "deap-cma-es", "deap-ga"]
 LABELS = {"paper-ga": "paper's GA (bipedevo-master)", "deap-cma-es": "DEAP CMA-ES", "deap-ga": "DEAP GA (mu + lambda)"}
 

@@ -220,10 +220,6 @@ def summarise(out, controllers, runs, reeval_steps, docs):
     return data
 
 
-def veer_text(entries):
-    veer = gait.mean_veer([e["gait"] for e in entries])
-    return "-" if veer is None else f"{veer:.3f}"
-
 
 def morphology_text(genome_path):
     m = figures.describe(genome_path)["morphology"]
@@ -319,7 +315,7 @@ def report(data, args, wall_seconds, master_flags):
     row("straightness (net / path length, mean)", "straightness",
         lambda d: f"{statistics.mean(e['gait']['straightness'] for e in d['entries']):.3f}")
     row("veer once settled (sideways per forward ul, 2nd half, mean)", "straightness",
-        lambda d: veer_text(d["entries"]))
+        lambda d: gait.veer_text([e["gait"] for e in d["entries"]]))
     row("best biped's radii (ul)", "radii",
         lambda d: morphology_text(top_genome(d)))
     row("best biped's initial commands (LK, LR, LP, RP, RR, RK)", "initial",

@@ -15,6 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import gait  # noqa: E402
+import rerun  # noqa: E402
 
 JOINTS = [("hip_roll", "hip roll"), ("hip_pitch", "hip pitch"), ("knee", "knee")]
 SIDES = [("left", "left"), ("right", "right")]
@@ -135,7 +136,7 @@ def motor_outputs(columns, title, path, start=1000, length=400):
     return _save(fig, path)
 
 
-WORKER = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "build", "worker", "bipedevo-worker")
+WORKER = rerun.WORKER
 
 
 @functools.lru_cache(maxsize=None)

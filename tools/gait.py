@@ -327,6 +327,12 @@ def mean_veer(results):
     return sum(veers) / len(veers) if veers else None
 
 
+def veer_text(results):
+    """mean_veer of several analyses for a table: "0.056", or "-" when none has one."""
+    veer = mean_veer(results)
+    return "-" if veer is None else f"{veer:.3f}"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("trace")

@@ -19,6 +19,7 @@ interrupted, the same command resumes it) and copies their bests to docs/reprodu
 import argparse
 import concurrent.futures
 import csv
+import json
 import os
 import shutil
 import signal
@@ -484,7 +485,7 @@ def main():
                              "resuming any interrupted one, and copy the bests to DOCS")
     parser.add_argument("--seeds", default="1-6", help="with --run: which seeds (default 1-6)")
     parser.add_argument("--runs", default="lasting-runs", help="with --run: the runs' folder (default lasting-runs)")
-    parser.add_argument("--master", default=os.path.join(TOP, "build", "master", "bipedevo-master"))
+    parser.add_argument("--master", default=rerun.MASTER)
     parser.add_argument("--threads", type=int, default=os.cpu_count() or 1, help="with --run: evaluation threads")
     parser.add_argument("--generations", type=int, help="with --run: fewer generations than the paper's 300 (tests)")
     parser.add_argument("--status-bind", default="", help="with --run: the master's status socket (default: none)")
@@ -619,7 +620,25 @@ def main():
                 f"{', '.join(f'{f:g}' for f in r['frictions']) or 'none'} | {'-' if v is None else f'{v:.3f}'} |")
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
+    write_json(table, os.path.join(os.path.dirname(out), "lasting.json"))
     print(f"[lasting] {len(work)} bests in {time.monotonic() - started:.0f} s; {out}", flush=True)
+
+
+def write_json(table, path):
+    """Every best's verdicts, one record each (tools/results.py reads them)."""
+    records = []
+    for (controller, study), rows in table.items():
+        for r in sorted(rows, key=lambda r: r["seed"]):
+            records.append({
+                "controller": controller, "study": study, "seed": r["seed"],
+                "test": r["test"], "test_v1": r["test_gait"]["walks_stably"], "test_v2": r["test_gait"]["walks_v2"],
+                "long": r["long"], "long_v1": r["long_gait"]["walks_stably"], "long_v2": r["long_gait"]["walks_v2"],
+                "long_v2_failed": r["long_gait"]["v2"]["failed"], "posture": r["long_gait"]["v2"]["posture"],
+                "lateral": r["lateral"], "frontal": r["frontal"], "frictions": r["frictions"],
+                "curve": None if r["curve"] is None else {k: r["curve"][k] for k in ("level_90", "pushes", "frictions")}})
+    with open(path, "w") as f:
+        json.dump(records, f, indent=1)
+        f.write("\n")
 
 
 def interrupted(signum, frame):

@@ -8,8 +8,11 @@ import subprocess
 import gait
 
 TOP = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
-ROBUSTNESS = os.path.join(TOP, "build", "tools", "bipedevo-robustness")
+# The build's programs, in one place for every tool.
+BUILD = os.path.join(TOP, "build")
+MASTER = os.path.join(BUILD, "master", "bipedevo-master")
+WORKER = os.path.join(BUILD, "worker", "bipedevo-worker")
+ROBUSTNESS = os.path.join(BUILD, "tools", "bipedevo-robustness")
 
 
 def paper_test(genome, steps, trace=None):

@@ -35,10 +35,6 @@ def lasting(genome, steps):
     return rerun.paper_test(genome, steps)
 
 
-def veer_text(rows):
-    veer = gait.mean_veer([row["gait"] for row in rows])
-    return "-" if veer is None else f"{veer:.3f}"
-
 
 def why_not(result, g):
     """The first criterion a run misses (docs/MODEL.md, "Is it walking?")."""
@@ -124,7 +120,7 @@ def main():
                 f"{statistics.mean(fitness):.2f} / {max(fitness):.2f} | "
                 f"{statistics.mean(g['straightness'] for g in gaits):.3f} | "
                 f"{statistics.mean(abs(g['heading_change_rad']) for g in gaits):.3f} | "
-                f"{statistics.mean(abs(g['lateral_drift_ul']) for g in gaits):.2f} | {veer_text(rows)} | "
+                f"{statistics.mean(abs(g['lateral_drift_ul']) for g in gaits):.2f} | {gait.veer_text([row['gait'] for row in rows])} | "
                 f"{sum(row['long']['stop'] == 'completed' for row in rows)} | "
                 f"{statistics.mean(g['v2']['posture']['mean_knee_rad'] for g in gaits):.2f} | "
                 f"{statistics.mean(g['v2']['posture']['waist_height_L'] for g in gaits):.2f} |")
