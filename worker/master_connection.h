@@ -12,7 +12,7 @@
 
 #include "common/net/wire_codec.h"
 #include "common/util/logging.h"
-#include "worker/worker_loop.h"
+#include "worker/worker_config.h"
 
 namespace bipedevo {
 

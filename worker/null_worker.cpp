@@ -9,6 +9,7 @@
 #include "common/util/logging.h"
 #include "worker/master_connection.h"
 #include "worker/request_validation.h"
+#include "worker/worker_loop.h"
 
 namespace bipedevo {
 

@@ -6,7 +6,7 @@
 
 #include <atomic>
 
-#include "worker/worker_loop.h"
+#include "worker/worker_config.h"
 
 namespace bipedevo {
 
