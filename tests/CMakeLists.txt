@@ -32,15 +32,15 @@ target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bipedevo_tests PRIVATE bipedevo::master bipedevo::worker bipedevo::replay bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# The Python tools: gait metrics on synthetic traces.
-add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/gait_test.py)
+# The Python study tools (studies/): gait metrics on synthetic traces, the study files, the champion.
+add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/gait_test.py)
 set_tests_properties(gait_metrics PROPERTIES LABELS unit)
-add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/lasting_test.py)
+add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/lasting_test.py)
 set_tests_properties(lasting_tool PROPERTIES LABELS unit)
-add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/champion_test.py)
+add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/champion_test.py)
 set_tests_properties(champion_tool PROPERTIES LABELS unit)
 # Every committed genome re-evaluated (needs the worker), and real walkers under criterion v2.
-add_test(NAME committed_genomes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/committed_genomes_test.py)
+add_test(NAME committed_genomes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/committed_genomes_test.py)
 
 # Helpers of the end-to-end tests: a hostile peer, and the fuzzer's seed corpus.
 add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)
@@ -57,7 +57,7 @@ function(bipedevo_script_test name script label timeout)
 endfunction()
 
 # End to end: the service, bad input, a short experiment, CURVE, hostile peers, the evaluation
-# service's Python clients, a study run by tools/lasting.py --run.
+# service's Python clients, a study run by studies/lasting.py --run.
 bipedevo_script_test(service_e2e e2e/service_test.sh e2e 600)
 bipedevo_script_test(cli_e2e e2e/cli_test.sh e2e 300)
 bipedevo_script_test(experiment_e2e e2e/experiment_test.sh e2e 600)

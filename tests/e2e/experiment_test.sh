@@ -3,7 +3,7 @@
 # figure and the report must come out, and the genomes it names must re-run.
 source "$(dirname "$0")/lib.sh"
 top=$(cd "$(dirname "$0")/../.." && pwd)
-/usr/bin/python3 "$top/tools/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
+/usr/bin/python3 "$top/studies/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
   --report "$TMP/REPRODUCTION.md" --reeval-steps 600 -- \
   --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
   >"$TMP/experiment.log" 2>&1 || { tail -20 "$TMP/experiment.log"; fail "experiment.py"; }
@@ -30,16 +30,16 @@ grep -q "## Robustness" "$TMP/REPRODUCTION.md" || fail "report has no robustness
   fail "report should list 8 runs"
 # Interrupted and run again, it resumes: nothing is redone, the report is the same.
 cp "$TMP/REPRODUCTION.md" "$TMP/first.md"
-/usr/bin/python3 "$top/tools/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
+/usr/bin/python3 "$top/studies/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
   --report "$TMP/REPRODUCTION.md" --reeval-steps 600 -- \
   --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
   >"$TMP/again.log" 2>&1 || fail "second experiment.py"
 grep -q "done already" "$TMP/again.log" || fail "finished runs were redone"
 diff <(grep '^| decoupled \|^| global ' "$TMP/first.md") <(grep '^| decoupled \|^| global ' "$TMP/REPRODUCTION.md") \
   || fail "the report changed on a second pass"
-# tools/studies.py re-measures every committed run: the same verdicts as the experiment's own.
+# studies/studies.py re-measures every committed run: the same verdicts as the experiment's own.
 cp "$TMP/docs/decoupled-seed1/gait.json" "$TMP/gait-experiment.json"
-/usr/bin/python3 "$top/tools/studies.py" --docs "$TMP/docs" --steps 600 --long-steps 900 >"$TMP/studies.log" 2>&1 ||
+/usr/bin/python3 "$top/studies/studies.py" --docs "$TMP/docs" --steps 600 --long-steps 900 >"$TMP/studies.log" 2>&1 ||
   { cat "$TMP/studies.log"; fail "studies.py"; }
 cmp -s "$TMP/gait-experiment.json" "$TMP/docs/decoupled-seed1/gait.json" ||
   fail "studies.py measured decoupled seed 1 differently from experiment.py"

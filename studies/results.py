@@ -1,0 +1,266 @@
+#!/usr/bin/python3
+"""The one results page: what reproduces and what does not, by criterion v2 and the robustness
+curve, with the denominators and the held-out seeds, and every study configuration tried, a line
+each. Writes docs/reproduction/results.md and puts its summary between the results markers of
+docs/REPRODUCTION.md and README.md, so that the three agree by construction.
+
+    /usr/bin/python3 studies/results.py            (write)
+    /usr/bin/python3 studies/results.py --check    (exit 1, naming the file, if any is not what it would write)
+
+Reads what the other tools wrote: each study's gait.json (studies/studies.py, 5000-step re-runs),
+docs/reproduction/lasting.json and docs/studies/heldout/lasting.json (studies/lasting.py); the
+flags of each study from studies/lasting.py's STUDIES, or else from the settings its genomes record.
+"""
+import argparse
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import experiment  # noqa: E402
+import lasting  # noqa: E402
+import rerun  # noqa: E402
+
+DOCS = os.path.join(TOP, "docs", "reproduction")
+HELDOUT = os.path.join(TOP, "docs", "studies", "heldout")
+PAGE = os.path.join(DOCS, "results.md")
+BEGIN, END = experiment.RESULTS_BEGIN, experiment.RESULTS_END
+TARGETS = (os.path.join(TOP, "docs", "REPRODUCTION.md"), os.path.join(TOP, "README.md"))
+RUN = re.compile(r"^(?P<study>.+)-seed(?P<seed>\d+)$")
+# The headline pipelines and the literal protocol (docs/studies/preregistration-heldout.md).
+D = "steps5000-push40worst2resampled-decoupled"
+G = "then60-clean1push40worst3resampled-frombest-body-mirrored-global-champion"
+OLD_BARS = {"decoupled": (40, 30), "global": (40, 20)}  # the earlier headlines' one-push bars
+PAPER = {"decoupled": "5 of 6", "global": "6 of 6"}
+IGNORED_SETTINGS = ("evaluation_noise_round",)  # set per generation, not a study's choice
+
+
+def default_settings():
+    """The model's defaults, as `bipedevo-worker --describe` gives them for a genome without settings."""
+    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
+        json.dump({"controller": "decoupled", "genes": [0.0] * 60}, f)
+    try:
+        out = subprocess.run([rerun.WORKER, "--describe", f.name], check=True, capture_output=True, text=True).stdout
+    finally:
+        os.unlink(f.name)
+    return json.loads(out)["settings"]
+
+
+def flags_of(study, genome, defaults):
+    """A study's flags: studies/lasting.py's, or the settings its genomes record that differ from the defaults."""
+    known = next((flags for _, s, _, flags in lasting.STUDIES if s == study), None)
+    if known is not None:
+        return " ".join(known) or "(the paper's protocol)"
+    flags = [] if genome.get("evaluation_steps", 2000) == 2000 else [f"--steps {genome['evaluation_steps']}"]
+    for key, value in sorted(genome.get("settings", {}).items()):
+        if key not in IGNORED_SETTINGS and defaults.get(key) != value:
+            flags.append(f"--{key.replace('_', '-')} {str(value).lower() if isinstance(value, bool) else value}")
+    return " ".join(flags) or "(the paper's protocol)"
+
+
+def committed_studies(docs):
+    """{study: [(seed, folder)]} of every <study>-seed<N>/ holding a best.json under DOCS."""
+    studies = {}
+    for name in sorted(os.listdir(docs)) if os.path.isdir(docs) else []:
+        match = RUN.match(name)
+        if match and os.path.exists(os.path.join(docs, name, "best.json")):
+            studies.setdefault(match["study"], []).append((int(match["seed"]), os.path.join(docs, name)))
+    return {s: sorted(runs) for s, runs in studies.items()}
+
+
+def load_json(path, default):
+    if not os.path.exists(path):
+        return default
+    with open(path) as f:
+        return json.load(f)
+
+
+def records_by_study(path):
+    by = {}
+    for r in load_json(path, []):
+        by.setdefault(r["study"], []).append(r)
+    return by
+
+
+def count(rows, test):
+    return f"{sum(1 for r in rows if test(r))} of {len(rows)}"
+
+
+def long_counts(rows, controller):
+    """v1 over 20000 steps with the old one-push bar; v2 over 20000 steps with the curve's 90% level."""
+    lateral, frontal = OLD_BARS[controller]
+    old = count(rows, lambda r: r["long_v1"] and r["lateral"] >= lateral and r["frontal"] >= frontal)
+    new = ("curve not measured" if any(r["curve"] is None for r in rows) else
+           count(rows, lambda r: r["long_v2"] and r["curve"]["level_90"] >= lasting.CURVE_BAR))
+    return old, new
+
+
+def posture(rows):
+    if not rows:
+        return "-"
+    knee = sum(r["posture"]["mean_knee_rad"] for r in rows) / len(rows)
+    waist = sum(r["posture"]["waist_height_L"] for r in rows) / len(rows)
+    return f"{knee:.2f} rad / {waist:.2f} L"
+
+
+def heldout_cell(rows, text, wanted=6):
+    if not rows:
+        return "not run yet"
+    return text(rows) + ("" if len(rows) >= wanted else f" (of the {len(rows)} of {wanted} seeds finished)")
+
+
+def literal_rows(selected, heldout):
+    lines = []
+    for controller in ("decoupled", "global"):
+        for prefix, label in ((controller, "literal protocol"), (f"mathengine-{controller}", "literal, MathEngine's defaults")):
+            sel, held = selected.get(prefix, []), heldout.get(prefix, [])
+            sel_text = (f"v1 {count(sel, lambda r: r['test_v1'])}, v2 {count(sel, lambda r: r['test_v2'])}"
+                        if sel else "not run")
+            lines.append(f"| {controller}, {label}: walks over 5000 steps | {PAPER[controller] if prefix == controller else '-'} | "
+                         f"{sel_text} | "
+                         + heldout_cell(held, lambda rs: f"v1 {count(rs, lambda r: r['test_v1'])}, "
+                                                         f"**v2 {count(rs, lambda r: r['test_v2'])}**")
+                         + f" | {posture(held or sel)} |")
+    return lines
+
+
+def headline_rows(selected, heldout):
+    lines = []
+    for controller, prefix in (("decoupled", D), ("global", G)):
+        sel, held = selected.get(prefix, []), heldout.get(prefix, [])
+        old, new = long_counts(sel, controller)
+        lateral, frontal = OLD_BARS[controller]
+        lines.append(
+            f"| {controller} headline pipeline ({prefix}): walks over 20000 steps and withstands pushes | not tested | "
+            f"v1 + one push {lateral} / {frontal}: {old}; v2 + curve >= {lasting.CURVE_BAR:g}: {new} | "
+            + heldout_cell(held, lambda rs: "pre-registered bar (v2 + curve >= "
+                                            f"{lasting.CURVE_BAR:g}): **{long_counts(rs, controller)[1]}**; "
+                                            f"v1 + one push: {long_counts(rs, controller)[0]}")
+            + f" | {posture(held or sel)} |")
+    return lines
+
+
+def denominators(studies):
+    evolved = [s for s in studies if not s.endswith("-champion")]
+    decoupled = sum(1 for c, s, _, _ in lasting.STUDIES if c == "decoupled" and not s.endswith("-champion"))
+    glob = sum(1 for c, s, _, _ in lasting.STUDIES if c == "global" and not s.endswith("-champion"))
+    seeds = sum(len(r) for r in studies.values())
+    return (f"Denominators: docs/reproduction/ holds {len(studies)} study configurations ({len(evolved)} evolved, "
+            f"{len(studies) - len(evolved)} champion re-rankings of evolved runs) in {seeds} seed folders, every one "
+            f"tried before the held-out runs; the decoupled headline was chosen among the {decoupled} decoupled and "
+            f"the global one among the {glob} global configurations that studies/lasting.py judges, after seeing "
+            "their results on seeds 1-6. Only the held-out column was judged by a bar fixed before its runs.")
+
+
+def summary(studies, selected, heldout):
+    """The first screen: the claims, the paper's figures, ours on the selected and the held-out seeds."""
+    return ["**What reproduces and what does not.** Criterion v2 (docs/MODEL.md, \"Is it walking? Criterion v2\") "
+            "was written down before it was applied; the robustness curve pushes every part of the stride "
+            "(\"Robustness over the gait cycle\"); the held-out seeds 101-106 and their bar were committed in "
+            "docs/studies/preregistration-heldout.md before their runs. v1 is the earlier criterion, beside it.", "",
+            "| claim | paper | ours, seeds 1-6 | ours, held-out seeds 101-106 | knee / waist height |",
+            "|---|---|---|---|---|"] + literal_rows(selected, heldout) + headline_rows(selected, heldout) + [
+            "", denominators(studies), "",
+            "No committed walker passes criterion v2: their feet clear the ground by 0.5-2% of a leg length at the "
+            "peak of a swing (v2 asks 2%); every other test of v2 is met by the headline walkers (anti-phase hips, "
+            "swing, stride, duty factor, no flight, a limit cycle). The per-study counts: "
+            "[results.md](reproduction/results.md), [studies.md](reproduction/studies.md), "
+            "[lasting.md](reproduction/lasting.md)."]
+
+
+def configuration_table(studies, by_study, defaults):
+    lines = ["| study | controller | flags | seeds | v1 / v2 at 5000 steps | v1 / v2 over 20000 steps | "
+             "curve 90% level (median) |", "|---|---|---|---|---|---|---|"]
+    for study, runs in sorted(studies.items()):
+        gaits = [load_json(os.path.join(folder, "gait.json"), {}).get("gait") for _, folder in runs]
+        genome = load_json(os.path.join(runs[0][1], "best.json"), {})
+        at5000 = (f"{sum(bool(g and g['walks_stably']) for g in gaits)} / {sum(bool(g and g.get('walks_v2')) for g in gaits)}")
+        rows = by_study.get(study, [])
+        long = f"{sum(r['long_v1'] for r in rows)} / {sum(r['long_v2'] for r in rows)}" if rows else "-"
+        levels = sorted(r["curve"]["level_90"] for r in rows if r["curve"] is not None)
+        level = f"{levels[len(levels) // 2]:g}" if levels else "-"
+        lines.append(f"| {study} | {genome.get('controller', '?')} | `{flags_of(study, genome, defaults)}` | "
+                     f"{lasting.seeds_text([seed for seed, _ in runs])} | {at5000} | {long} | {level} |")
+    return lines
+
+
+def render():
+    """{path: text} of the page and of each target with its block replaced."""
+    studies = committed_studies(DOCS)
+    selected = records_by_study(os.path.join(DOCS, "lasting.json"))
+    heldout = records_by_study(os.path.join(HELDOUT, "lasting.json"))
+    head = summary(studies, selected, heldout)
+    page = ["# Results, in one place", "", "Generated by `/usr/bin/python3 studies/results.py`; do not edit by hand.",
+            "", *[line.replace("](reproduction/", "](") for line in head], "",
+            "## Every study configuration tried", "",
+            f"{len(studies)} configurations, a line each: the flags beyond `--controller` and `--seed` (300 "
+            "generations of the paper's GA unless they say otherwise), the seeds committed, how many of their bests "
+            "walk by criterion v1 / v2 in the 5000-step re-run (studies/studies.py) and over 20000 steps "
+            "(studies/lasting.py), and the median 90% level of the robustness curve where measured. Held-out runs: "
+            "[docs/studies/heldout.md](../studies/heldout.md).", "",
+            *configuration_table(studies, selected, default_settings())]
+    out = {PAGE: "\n".join(page) + "\n"}
+    block = "\n".join([BEGIN, *head, END])
+    for target in TARGETS:
+        with open(target) as f:
+            text = f.read()
+        if BEGIN not in text or END not in text:
+            raise ValueError(f"{os.path.relpath(target, TOP)} has no results markers ({BEGIN} ... {END})")
+        start, end = text.index(BEGIN), text.index(END) + len(END)
+        out[target] = text[:start] + block.replace("](reproduction/", "](" + os.path.relpath(
+            DOCS, os.path.dirname(target)) + "/") + text[end:]
+    return out
+
+
+SEED_COUNT = re.compile(r"\b\d+ of (?:6|12)\b")
+
+
+def stray_counts():
+    """Seed counts ("4 of 6") written by hand in README.md or docs/MODEL.md, outside the generated
+    block: they must come from the results page instead, so that no two pages disagree."""
+    found = []
+    for path in (os.path.join(TOP, "README.md"), os.path.join(TOP, "docs", "MODEL.md")):
+        with open(path) as f:
+            text = f.read()
+        if BEGIN in text and END in text:
+            text = text[:text.index(BEGIN)] + text[text.index(END):]
+        found += [f"{os.path.relpath(path, TOP)}: \"{m.group(0)}\"" for m in SEED_COUNT.finditer(text)]
+    return found
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if a file differs")
+    args = parser.parse_args()
+    try:
+        files = render()
+    except (OSError, ValueError, subprocess.CalledProcessError) as error:
+        print(f"results.py: {error}", file=sys.stderr)
+        return 2
+    stale = []
+    for path, text in files.items():
+        current = open(path).read() if os.path.exists(path) else None
+        if current != text:
+            stale.append(os.path.relpath(path, TOP))
+            if not args.check:
+                with open(path, "w") as f:
+                    f.write(text)
+    strays = stray_counts()
+    if strays:
+        print(f"results.py: seed counts written by hand (give them through the results page): {'; '.join(strays)}",
+              file=sys.stderr)
+        return 1
+    if args.check and stale:
+        print(f"results.py: not what the data gives: {', '.join(stale)} (run /usr/bin/python3 studies/results.py)",
+              file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

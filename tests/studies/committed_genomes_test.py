@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""Every committed genome (docs/reproduction/, docs/studies/) re-evaluates to the fitness its file
+records, bit for bit (`bipedevo-worker --eval`, the file's own settings); and the committed walkers
+judged by criterion v2 (docs/MODEL.md) are measured as docs/REPRODUCTION.md says."""
+import glob
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+from concurrent.futures import ThreadPoolExecutor
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(os.path.dirname(HERE))
+sys.path.insert(0, os.path.join(TOP, "studies"))
+import gait  # noqa: E402
+import rerun  # noqa: E402
+
+GENOMES = sorted(glob.glob(os.path.join(TOP, "docs", "reproduction", "*", "best.json")) +
+                 glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "best.json")))
+
+
+def reevaluated(path):
+    out = subprocess.run([rerun.WORKER, "--eval", path], check=True, capture_output=True, text=True).stdout
+    return json.loads(out)["fitness"]
+
+
+class CommittedGenomes(unittest.TestCase):
+    def test_every_committed_genome_reevaluates_to_its_recorded_fitness_bit_for_bit(self):
+        self.assertGreater(len(GENOMES), 200)
+        with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+            fitnesses = list(pool.map(reevaluated, GENOMES))
+        for path, fitness in zip(GENOMES, fitnesses):
+            with open(path) as f:
+                recorded = json.load(f)["fitness"]
+            self.assertEqual(fitness.hex(), float(recorded).hex(), os.path.relpath(path, TOP))
+
+
+def judged(study, steps=5000):
+    with tempfile.TemporaryDirectory() as scratch:
+        trace = os.path.join(scratch, "trace.csv")
+        rerun.paper_test(os.path.join(TOP, "docs", "reproduction", study, "best.json"), steps, trace)
+        return gait.analyse(gait.load(trace), steps)
+
+
+class RealWalkersUnderCriterionV2(unittest.TestCase):
+    # The headline walkers of docs/REPRODUCTION.md: they walk by v1 and pass every test of v2 but
+    # the foot clearance, which none of the committed walkers reaches (their feet lift 0.005-0.019 L
+    # at the peak of a swing, against v2's 0.02 L).
+    WALKERS = ("steps5000-push40worst2resampled-decoupled-seed1",
+               "then60-clean1push40worst3resampled-frombest-body-mirrored-global-seed1")
+
+    def test_the_headline_walkers_fail_v2_only_by_their_foot_clearance(self):
+        for study in self.WALKERS:
+            r = judged(study)
+            self.assertTrue(r["walks_stably"], study)
+            self.assertEqual(r["v2"]["failed"], ["clearance_L"], study)
+            self.assertGreater(r["v2"]["values"]["clearance_L"], 0.005, study)
+            self.assertAlmostEqual(r["v2"]["values"]["hip_pitch_phase_lag_deg"], 180.0, delta=10, msg=study)
+
+    def test_a_walker_that_stops_running_fails_v2_as_v1(self):
+        r = judged("decoupled-seed1")
+        self.assertFalse(r["walks_stably"])
+        self.assertIn("completed", r["v2"]["failed"])
+
+
+if __name__ == "__main__":
+    unittest.main()
