@@ -160,7 +160,17 @@ def main():
         figure(args.out, runs, args.evaluations, args.figure)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
-    wall = time.monotonic() - started
+    write_summary(args, rows, time.monotonic() - started)
+
+
+def gait_cell(j):
+    spread = j["cycle_spread_rad"]
+    spread = "-" if spread is None or spread != spread else f"{spread:.3f}"
+    return f"{j['alternation']:.2f}, {j['footfalls_second_half'][0]}/{j['footfalls_second_half'][1]}, {spread}"
+
+
+def write_summary(args, rows, wall):
+    """OUT/summary.md (and standard output): each algorithm's bests and their gaits."""
     lines = [f"Produced by `/usr/bin/python3 studies/algorithms.py --evaluations {args.evaluations} --seeds "
              f"{' '.join(map(str, args.seeds))}` (this run: {wall / 60:.1f} min, including the runs it did not skip).",
              "", "| algorithm | best fitness per seed (mean) | walk stably at 2000 steps | at 5000 steps (paper's test) |",
@@ -178,12 +188,6 @@ def main():
               f"(at most {gait.MAX_CYCLE_SPREAD} rad)):", "",
               "| run | fitness | 2000 steps | alternation, footfalls L/R, spread | 5000 steps | alternation, footfalls L/R, spread |",
               "|---|---|---|---|---|---|"]
-
-    def gait_cell(j):
-        spread = j["cycle_spread_rad"]
-        spread = "-" if spread is None or spread != spread else f"{spread:.3f}"
-        return f"{j['alternation']:.2f}, {j['footfalls_second_half'][0]}/{j['footfalls_second_half'][1]}, {spread}"
-
     for algorithm, judged in rows:
         for seed, b, j in judged:
             cells = []

@@ -253,6 +253,32 @@ def criterion_v2(columns, completed):
     return {"walks": not failed, "failed": failed, "values": values, "posture": posture, "feet": feet}
 
 
+def foot_stats(columns, name, half, dt):
+    """Criterion v1's per-foot measures from the raw contact."""
+    contact = columns[f"{name}_contact"]
+    down = touchdowns(contact)
+    xs = [columns[f"{name}_foot_x"][i] for i in down]
+    strides = [b - a for a, b in zip(xs, xs[1:])]
+    runs = stance_runs(contact)
+    return {
+        "footfalls": len(down),
+        "footfalls_second_half": sum(1 for i in down if i >= half),
+        "stride_length_ul": sum(strides) / len(strides) if strides else 0.0,
+        "stance_duration_s": dt * sum(runs) / len(runs) if runs else 0.0,
+        "duty_factor": sum(1 for c in contact if c > 0) / len(contact),
+    }
+
+
+def walks_stably_v1(result):
+    """Criterion v1 (docs/MODEL.md, "Is it walking?") of an analysis."""
+    return bool(
+        result["completed"]
+        and result["alternation"] >= MIN_ALTERNATION
+        and min(result["left"]["footfalls_second_half"], result["right"]["footfalls_second_half"]) >= MIN_FOOTFALLS_PER_FOOT
+        and result["progress_second_half_ul"] >= MIN_PROGRESS_UL
+        and result["cycle_spread_rad"] is not None and result["cycle_spread_rad"] <= MAX_CYCLE_SPREAD)
+
+
 def analyse(columns, requested_steps=None):
     rows = len(columns["step"])
     dt = columns["time"][1] - columns["time"][0] if rows > 1 else 0.0
@@ -262,19 +288,6 @@ def analyse(columns, requested_steps=None):
     # Steady state: the second half, as for every other measure of the criterion. The paper's own
     # walkers settle "after a transient phase where the foot placement is irregular" (Sec. 5).
     alternation = alternation_of(events, first=half)
-
-    def foot_stats(name, contact):
-        down = touchdowns(contact)
-        xs = [columns[f"{name}_foot_x"][i] for i in down]
-        strides = [b - a for a, b in zip(xs, xs[1:])]
-        runs = stance_runs(contact)
-        return {
-            "footfalls": len(down),
-            "footfalls_second_half": sum(1 for i in down if i >= half),
-            "stride_length_ul": sum(strides) / len(strides) if strides else 0.0,
-            "stance_duration_s": dt * sum(runs) / len(runs) if runs else 0.0,
-            "duty_factor": sum(1 for c in contact if c > 0) / rows,
-        }
 
     x, y = columns["waist_sagittal"], columns["waist_lateral"]
     path = sum(math.hypot(x[i + 1] - x[i], y[i + 1] - y[i]) for i in range(rows - 1))
@@ -299,8 +312,8 @@ def analyse(columns, requested_steps=None):
         "alternation_whole_trace": alternation_of(events),
         "hip_pitch_period_s": period * dt if period else None,
         "hip_pitch_phase_lag_deg": lag,
-        "left": foot_stats("left", left),
-        "right": foot_stats("right", right),
+        "left": foot_stats(columns, "left", half, dt),
+        "right": foot_stats(columns, "right", half, dt),
         "distance_ul": x[-1] - x[0],
         "progress_second_half_ul": x[-1] - x[half],
         "lateral_drift_ul": y[-1] - y[0],
@@ -310,12 +323,7 @@ def analyse(columns, requested_steps=None):
         "veer_second_half": abs(y[-1] - y[half]) / (x[-1] - x[half]) if x[-1] > x[half] else None,
         "cycle_spread_rad": spread,
     }
-    result["walks_stably"] = bool(
-        result["completed"]
-        and alternation >= MIN_ALTERNATION
-        and min(result["left"]["footfalls_second_half"], result["right"]["footfalls_second_half"]) >= MIN_FOOTFALLS_PER_FOOT
-        and result["progress_second_half_ul"] >= MIN_PROGRESS_UL
-        and spread is not None and spread <= MAX_CYCLE_SPREAD)
+    result["walks_stably"] = walks_stably_v1(result)
     result["v2"] = criterion_v2(columns, result["completed"])
     result["walks_v2"] = result["v2"]["walks"]
     return result

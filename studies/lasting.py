@@ -38,166 +38,51 @@ import gait  # noqa: E402
 import figures  # noqa: E402
 import rerun  # noqa: E402
 import robustness_curve  # noqa: E402
+import study_files  # noqa: E402
 
 TEST_STEPS, LONG_STEPS = 5000, 20000
 
-# (controller, study folder prefix, column label, the master's flags beyond --controller and
-# --seed), in the report's column order.
-PAPER = ()
-STEPS5000 = ("--steps", "5000")
-DAMPING = ("--linear-damping", "0.01", "--angular-damping", "0.01")
-# The paper's simulator's defaults mapped to ODE (docs/MODEL.md).
-MATHENGINE = ("--constraint-defaults", "mathengine")
-STEERING = ("--global-position-gain", "0.1", "--heading-input", "mirrored")
-# Steering inputs whose positions repeat with the gait (waist from the feet, foot from the waist)
-# instead of growing with the distance walked; at the literal gain 1.
-BODY_STEERING = ("--heading-input", "mirrored", "--global-position-frame", "body")
-NOISE = ("--evaluation-noise-force", "0.25", "--evaluation-noise-trials", "3")
-PUSHES = ("--evaluation-push-force", "40", "--evaluation-noise-trials", "2")
-CLEAN = ("--evaluation-clean-trials", "1")
-def drawn_afresh(walks=1):
-    """WALKS noisy walks per evaluation, their noise drawn afresh each generation."""
-    return ("--evaluation-noise-trials", str(walks), "--evaluation-noise-resample", "true")
-
-
-def resampled(force, walks=1):
-    """WALKS pushed walks per evaluation, pushes up to FORCE drawn afresh each generation."""
-    return ("--evaluation-push-force", str(force)) + drawn_afresh(walks)
-
-
-RESAMPLED = resampled(40)
-# Pushes up to twice as strong: the robustness bar for body-frame steering is 60 / 30, above 40.
-RESAMPLED80 = resampled(80)
-# Or the mean of two pushed walks, to halve the luck of a single draw at twice the cost.
-RESAMPLED2 = resampled(40, walks=2)
-# Or as strong as before and twice as often.
-EVERY500 = ("--evaluation-push-interval-steps", "500")
-# And the ground friction changed every 1000 steps within the robustness test's 0.5-1.5 x mu.
-FRICTION = ("--evaluation-friction-spread", "0.5")
-# Or the worse of the walks as the fitness instead of their mean: a genome counts as far as its
-# shortest walk goes.
-WORST = ("--evaluation-trials-fitness", "worst")
-STUDIES = [
-    ("decoupled", "decoupled", "paper's protocol", PAPER),
-    ("decoupled", "steps5000-decoupled", "5000-step selection", STEPS5000),
-    ("decoupled", "steps5000-noise0.25x3-decoupled", "5000 steps + noise", STEPS5000 + NOISE),
-    ("decoupled", "steps5000-push40x2-decoupled", "5000 steps + pushes", STEPS5000 + PUSHES),
-    ("decoupled", "steps5000-push40x2clean1-decoupled", "5000 steps, a clean and a pushed walk",
-     STEPS5000 + PUSHES + CLEAN),
-    ("decoupled", "steps5000-push40x1resampled-decoupled", "5000 steps + pushes drawn afresh each generation",
-     STEPS5000 + RESAMPLED),
-    ("decoupled", "steps5000-push40x2resampled-decoupled",
-     "5000 steps + two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2),
-    ("decoupled", "steps5000-push40friction0.5x1resampled-decoupled",
-     "5000 steps + pushes and friction changes drawn afresh each generation", STEPS5000 + RESAMPLED + FRICTION),
-    ("decoupled", "steps5000-friction0.5x1resampled-decoupled", "5000 steps + friction changes drawn afresh each generation",
-     STEPS5000 + drawn_afresh() + FRICTION),
-    ("decoupled", "steps5000-push40worst2resampled-decoupled",
-     "5000 steps + the worse of two pushed walks drawn afresh each generation", STEPS5000 + RESAMPLED2 + WORST),
-    ("decoupled", "literal-damping0.01-decoupled", "paper's protocol + damping", DAMPING),
-    ("decoupled", "mathengine-decoupled", "paper's protocol, MathEngine's constraint defaults", MATHENGINE),
-    ("decoupled", "steps5000-damping0.01-decoupled", "5000 steps + damping", STEPS5000 + DAMPING),
-    ("global", "global", "paper's protocol", PAPER),
-    ("global", "mathengine-global", "paper's protocol, MathEngine's constraint defaults", MATHENGINE),
-    ("global", "steps5000-gain0.1-mirrored-global", "5000 steps, steering inputs", STEPS5000 + STEERING),
-    ("global", "gain0.1-mirrored-damping0.01-global", "steering inputs + damping", STEERING + DAMPING),
-    ("global", "steps5000-damping0.01-mirrored-global", "5000 steps, steering + damping", STEPS5000 + STEERING + DAMPING),
-    ("global", "steps5000-noise0.25x3-mirrored-global", "5000 steps, steering + noise", STEPS5000 + STEERING + NOISE),
-    ("global", "steps5000-push40x2-mirrored-global", "5000 steps, steering + pushes", STEPS5000 + STEERING + PUSHES),
-    ("global", "steps5000-push40x2clean1-mirrored-global", "5000 steps, steering, a clean and a pushed walk",
-     STEPS5000 + STEERING + PUSHES + CLEAN),
-    ("global", "steps5000-push40x1resampled-mirrored-global", "5000 steps, steering + pushes drawn afresh each generation",
-     STEPS5000 + STEERING + RESAMPLED),
-    ("global", "body-mirrored-global", "paper's protocol, steering inputs from the body", BODY_STEERING),
-    ("global", "steps5000-body-mirrored-global", "5000 steps, steering inputs from the body",
-     STEPS5000 + BODY_STEERING),
-    ("global", "steps5000-push40x1resampled-body-mirrored-global",
-     "5000 steps, steering inputs from the body + pushes drawn afresh each generation",
-     STEPS5000 + BODY_STEERING + RESAMPLED),
-    ("global", "steps5000-push40x2resampled-body-mirrored-global",
-     "5000 steps, steering inputs from the body + two pushed walks drawn afresh each generation",
-     STEPS5000 + BODY_STEERING + RESAMPLED2),
-    ("global", "steps5000-push40worst2resampled-body-mirrored-global",
-     "5000 steps, steering inputs from the body + the worse of two pushed walks drawn afresh each generation",
-     STEPS5000 + BODY_STEERING + RESAMPLED2 + WORST),
-    ("global", "steps5000-push60worst2resampled-body-mirrored-global",
-     "5000 steps, steering inputs from the body + the worse of two walks pushed up to 60 drawn afresh each generation",
-     STEPS5000 + BODY_STEERING + resampled(60, walks=2) + WORST),
-    ("global", "steps5000-push80x1resampled-body-mirrored-global",
-     "5000 steps, steering inputs from the body + pushes up to 80 drawn afresh each generation",
-     STEPS5000 + BODY_STEERING + RESAMPLED80),
-    ("global", "steps5000-push40every500x1resampled-body-mirrored-global",
-     "5000 steps, steering inputs from the body + pushes every 500 steps drawn afresh each generation",
-     STEPS5000 + BODY_STEERING + RESAMPLED + EVERY500),
-    ("global", "then60-push60worst2resampled-body-mirrored-global",
-     "the pushed body-frame runs' last populations, 60 more generations under the worse of two walks pushed up to 60",
-     ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(60, walks=2) + WORST),
-    ("global", "then60-push40worst2resampled-body-mirrored-global",
-     "the pushed body-frame runs' last populations, 60 more generations under the worse of two pushed walks",
-     ("--generations", "60") + STEPS5000 + BODY_STEERING + RESAMPLED2 + WORST),
-    ("global", "then60-clean1push40worst3resampled-frombest-body-mirrored-global",
-     "the pushed body-frame runs' bests, 60 more generations under the worst of a clean and two pushed walks",
-     ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(40, walks=3) + CLEAN + WORST),
-    ("global", "then150-clean1push40worst3resampled-frombest-body-mirrored-global",
-     "the pushed body-frame runs' bests, 150 more generations under the worst of a clean and two pushed walks",
-     ("--generations", "150") + STEPS5000 + BODY_STEERING + resampled(40, walks=3) + CLEAN + WORST),
-    ("global", "then60-clean1push80worst3resampled-frombest-body-mirrored-global",
-     "the pushed body-frame runs' bests, 60 more generations under the worst of a clean and two walks pushed up to 80",
-     ("--generations", "60") + STEPS5000 + BODY_STEERING + resampled(80, walks=3) + CLEAN + WORST),
-    ("global", "steps10000-push40x1resampled-mirrored-global",
-     "10000 steps, steering + pushes drawn afresh each generation", ("--steps", "10000") + STEERING + RESAMPLED),
-]
-
-
-# Studies whose runs start from another study's runs (STUDY: BASE): seed N's generation 0 is the
-# last population of BASE's seed N (--initial-population), whose run must have finished.
-CONTINUED = {f"then60-push{force}worst2resampled-body-mirrored-global": "steps5000-push40x1resampled-body-mirrored-global"
-             for force in (40, 60)}
-# Studies whose runs start from another study's committed bests (STUDY: BASE): seed N's generation 0
-# holds BASE's seed N best (DOCS/BASE-seedN/best.json, so no run folder is needed), the rest random.
-FROM_BEST = {f"then{generations}-clean1push{force}worst3resampled-frombest-body-mirrored-global":
-             "steps5000-push40x1resampled-body-mirrored-global" for generations, force in ((60, 40), (150, 40), (60, 80))}
-
-
-# Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
-# each one's best replaced by its champion (studies/champion.py: the last generations' bests re-ranked
-# on pushed walks drawn afresh), with the runs' controller and flags.
-CHAMPIONED = ("steps5000-push40x2resampled-decoupled", "steps5000-push40friction0.5x1resampled-decoupled",
-              "steps5000-push40x1resampled-body-mirrored-global", "steps5000-push40worst2resampled-body-mirrored-global",
-              "then60-clean1push40worst3resampled-frombest-body-mirrored-global")
+# The studies, from their files (studies/files/NAME.toml, studies/study_files.py): every study can
+# be run; those with `lasting = true` are judged by the report, in their `order`.
+STUDY_FILES = study_files.load_all()
+BY_NAME = {s.name: s for s in STUDY_FILES}
 CHAMPION_LABEL = "the same runs, each one's champion of its last bests on fresh pushed 20000-step walks"
 
 
 def with_champions(studies):
-    """Each study, and after each championed one its champion study."""
-    for controller, study, label, flags in studies:
-        yield controller, study, label, flags
-        if study in CHAMPIONED:
-            yield controller, f"{study}-champion", CHAMPION_LABEL, flags
+    """(controller, name, label, flags) of each study, and after each championed one its champion study."""
+    for s in studies:
+        yield s.controller, s.name, s.label, s.flags
+        if s.champion:
+            yield s.controller, f"{s.name}-champion", CHAMPION_LABEL, s.flags
 
 
-STUDIES = list(with_champions(STUDIES))
+# (controller, study folder prefix, column label, the master's flags beyond --controller and
+# --seed), in the report's column order.
+STUDIES = list(with_champions(s for s in STUDY_FILES if s.lasting))
+RUNNABLE = list(with_champions(STUDY_FILES))
+# Studies whose seed N starts from another study's seed N: its run's last population, whose run
+# must have finished (CONTINUED), or its committed best (FROM_BEST, so that no run folder is needed).
+CONTINUED = {s.name: s.start_study for s in STUDY_FILES if s.start_from == "last-population"}
+FROM_BEST = {s.name: s.start_study for s in STUDY_FILES if s.start_from == "best"}
+# Studies whose runs also give a champion study (STUDY-champion, listed after STUDY): the same runs,
+# each one's best replaced by its champion (studies/champion.py: the last generations' bests
+# re-ranked on pushed walks drawn afresh), with the runs' controller and flags.
+CHAMPIONED = tuple(s.name for s in STUDY_FILES if s.champion)
 # A champion study's folder prefix -> the study whose runs it ranks.
 CHAMPION_OF = {f"{study}-champion": study for study in CHAMPIONED}
-
-
-# The studies whose bests are also pushed over the whole gait cycle (studies/robustness_curve.py):
-# the headline pipelines, their noiseless references and the paper's protocol.
-CURVED = ("decoupled", "global", "steps5000-decoupled", "steps5000-body-mirrored-global",
-          "steps5000-push40worst2resampled-decoupled", "steps5000-push40x1resampled-body-mirrored-global",
-          "then60-clean1push40worst3resampled-frombest-body-mirrored-global",
-          "then60-clean1push40worst3resampled-frombest-body-mirrored-global-champion",
-          "mathengine-decoupled", "mathengine-global")
+# The studies whose bests are also pushed over the whole gait cycle (studies/robustness_curve.py).
+CURVED = tuple(n for s in STUDY_FILES for n, on in ((s.name, s.curve), (f"{s.name}-champion", s.champion_curve)) if on)
 # The pre-registered bar (docs/studies/preregistration-heldout.md): criterion v2 over LONG_STEPS and
 # the curve's 90% level at least this push.
 CURVE_BAR = 20.0
 
 # Each controller's noiseless 5000-step selection: the pushes it withstands are the yardstick of
-# "push-robust" (4x its median, laterally and frontally); a study whose networks get other inputs
-# is measured against the noiseless selection with those inputs.
+# "push-robust" (4x its median, laterally and frontally); a study names the noiseless selection with
+# its inputs as its `reference`.
 REFERENCE = {"decoupled": "steps5000-decoupled", "global": "steps5000-gain0.1-mirrored-global"}
-REFERENCE_OF_STUDY = {study: "steps5000-body-mirrored-global" for _, study, _, flags in STUDIES
-                      if "--global-position-frame" in flags}
+REFERENCE_OF_STUDY = {n: s.reference for s in STUDY_FILES if s.reference
+                      for n in (s.name, f"{s.name}-champion")}
 PUSH_FACTOR = 4
 
 
@@ -285,9 +170,9 @@ def run_study(args):
     """Evolves a study's missing seeds one after another, each with every thread, resuming a run
     that was interrupted; copies each finished run's best.json and stats.csv to DOCS/<study>-seedN/
     (for a champion study, the runs of the study it ranks and each one's champion as best.json)."""
-    study = next((s for s in STUDIES if s[1] == args.run), None)
+    study = next((s for s in RUNNABLE if s[1] == args.run), None)
     if study is None:
-        sys.exit(f"lasting.py: no study {args.run!r}; the studies: {', '.join(s[1] for s in STUDIES)}")
+        sys.exit(f"lasting.py: no study {args.run!r}; the studies: {', '.join(s[1] for s in RUNNABLE)}")
     try:
         seeds = parse_seeds(args.seeds)
     except ValueError as error:
@@ -475,13 +360,13 @@ def trajectories_figure(table, path):
     return figures._save(fig, path)
 
 
-def main():
+def parser_of():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--docs", default=os.path.join(TOP, "docs", "reproduction"))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--out", help="markdown file (default: DOCS/lasting.md)")
     parser.add_argument("--run", metavar="STUDY",
-                        help="instead of the report: evolve this study's runs (a folder prefix of STUDIES), "
+                        help="instead of the report: evolve this study's runs (a study file's name), "
                              "resuming any interrupted one, and copy the bests to DOCS")
     parser.add_argument("--seeds", default="1-6", help="with --run: which seeds (default 1-6)")
     parser.add_argument("--runs", default="lasting-runs", help="with --run: the runs' folder (default lasting-runs)")
@@ -493,13 +378,17 @@ def main():
                         help="instead of the report: measure each distinct best of this run's last generations "
                              "(studies/champion.py's candidates) against --bar")
     parser.add_argument("--bar", default="40/30", help="with --candidates: the pushes to withstand, LATERAL/FRONTAL")
+    return parser
+
+
+def main():
+    parser = parser_of()
     args = parser.parse_args()
     if args.jobs < 1:
         parser.error(f"--jobs must be at least 1, got {args.jobs}")
     if args.candidates:
         try:
-            bar = parse_bar(args.bar)
-            measure_candidates(args.candidates, bar, args.jobs)
+            measure_candidates(args.candidates, parse_bar(args.bar), args.jobs)
         except (ValueError, OSError) as error:
             sys.exit(f"lasting.py: {error}")
         return None
@@ -507,27 +396,56 @@ def main():
         if args.threads < 1:
             parser.error(f"--threads must be at least 1, got {args.threads}")
         return run_study(args)
-    out = args.out or os.path.join(args.docs, "lasting.md")
-    started = time.monotonic()
+    return report(args.docs, args.jobs, args.out or os.path.join(args.docs, "lasting.md"))
 
-    work = [(c, s, seed) for c, s, _, _ in STUDIES for seed in seeds_of(args.docs, s)]
-    if not work:
-        sys.exit(f"lasting.py: none of the studies' bests are under {args.docs}")
-    with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
-        futures = {key: pool.submit(measure, os.path.join(args.docs, f"{key[1]}-seed{key[2]}", "best.json"),
+
+def measure_all(docs, studies, jobs):
+    """{(controller, study): [row per committed seed]} of STUDIES' bests under DOCS, measured on JOBS threads."""
+    work = [(c, s, seed) for c, s, _, _ in studies for seed in seeds_of(docs, s)]
+    with concurrent.futures.ThreadPoolExecutor(jobs) as pool:
+        futures = {key: pool.submit(measure, os.path.join(docs, f"{key[1]}-seed{key[2]}", "best.json"),
                                     key[1] in CURVED) for key in work}
         table = {}
         for (controller, study, seed), future in futures.items():
             row = future.result()
             row["seed"] = seed
             table.setdefault((controller, study), []).append(row)
-    figure_dir = os.path.join(args.docs, "figures")
-    trajectories = trajectories_figure(table, os.path.join(figure_dir, "lasting-trajectories.png"))
-    pushes = pushes_figure(table, os.path.join(figure_dir, "lasting-pushes.png"))
+    return table
 
-    present = [study for study in STUDIES if (study[0], study[1]) in table]
-    lines = ["Generated by `/usr/bin/python3 studies/lasting.py` from the bests under docs/reproduction/ "
-             f"({len(work)} bests, {time.monotonic() - started:.0f} s with {args.jobs} job{'s' if args.jobs != 1 else ''}). Each best re-run with "
+
+def report(docs, jobs, out, studies=None):
+    """Measures the bests of STUDIES (default: every judged study) under DOCS and writes the report
+    to OUT ("-": standard output, without figures or JSON); returns the table."""
+    started = time.monotonic()
+    studies = STUDIES if studies is None else studies
+    table = measure_all(docs, studies, jobs)
+    if not table:
+        sys.exit(f"lasting.py: none of the studies' bests are under {docs}")
+    present = [study for study in studies if (study[0], study[1]) in table]
+    count = sum(len(rows) for rows in table.values())
+    lines = header_lines(docs, count, time.monotonic() - started, jobs, present)
+    lines += controller_tables(table, present)
+    if out != "-":
+        figure_dir = os.path.join(docs, "figures")
+        trajectories = trajectories_figure(table, os.path.join(figure_dir, "lasting-trajectories.png"))
+        pushes = pushes_figure(table, os.path.join(figure_dir, "lasting-pushes.png"))
+        lines += figure_lines(os.path.relpath(trajectories, os.path.dirname(out)),
+                              os.path.relpath(pushes, os.path.dirname(out)))
+    lines += per_run_lines(table, present)
+    if out == "-":
+        print("\n".join(lines))
+        return table
+    with open(out, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    write_json(table, os.path.join(os.path.dirname(out), "lasting.json"))
+    print(f"[lasting] {count} bests in {time.monotonic() - started:.0f} s; {out}", flush=True)
+    return table
+
+
+def header_lines(docs, count, seconds, jobs, present):
+    where = os.path.relpath(docs, TOP)
+    lines = [f"Generated by `/usr/bin/python3 studies/lasting.py` from the bests under {where}/ "
+             f"({count} bests, {seconds:.0f} s with {jobs} job{'s' if jobs != 1 else ''}). Each best re-run with "
              f"the settings it records, evaluation noise off, for {TEST_STEPS} and for {LONG_STEPS} steps, each trace "
              "judged by `studies/gait.py`'s criteria v1 and v2 (docs/MODEL.md, \"Is it walking?\" and \"... Criterion v2\"); "
              "the bests of the headline pipelines, their references and the paper's protocol also pushed over the "
@@ -538,31 +456,60 @@ def main():
              "its unchanged distance: a biped treading on the spot lasts too). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
              "nothing longer or pushed.", "",
              "How each study evolved (every run 300 generations of the paper's GA, population 200, unless its flags "
-             "say otherwise):", ""]
-    lines += [f"- {c}: {label} (docs/reproduction/{s}-seedN): {how_evolved(flags, s)}" for c, s, label, flags in present]
+             "say otherwise; each study's file: studies/files/NAME.toml):", ""]
+    return lines + [f"- {c}: {label} ({where}/{s}-seedN): {how_evolved(flags, s)}" for c, s, label, flags in present]
 
-    def bars_against(reference_of_study):  # (controller, study): the pushes its bests must withstand
-        bars = {}
-        for controller, study, _, _ in present:
-            reference = (controller, reference_of_study(controller, study))
-            if reference in table:
-                bars[(controller, study)] = {key: PUSH_FACTOR * statistics.median(r[key] for r in table[reference])
-                                             for key in ("lateral", "frontal")}
-        return bars
 
+def bars_against(table, present, reference_of_study):
+    """(controller, study): the pushes its bests must withstand, PUSH_FACTOR x its reference's medians."""
+    bars = {}
+    for controller, study, _, _ in present:
+        reference = (controller, reference_of_study(controller, study))
+        if reference in table:
+            bars[(controller, study)] = {key: PUSH_FACTOR * statistics.median(r[key] for r in table[reference])
+                                         for key in ("lateral", "frontal")}
+    return bars
+
+
+def bar_cell(table, bars, controller, study, count):
+    bar = bars.get((controller, study))
+    if bar is None:
+        return "-"
+    rows = table[(controller, study)]
+    return f"{sum(count(r, bar) for r in rows)} of {len(rows)} (>= {bar['lateral']:g} / {bar['frontal']:g})"
+
+
+def of(rows, test):
+    return f"{sum(1 for r in rows if test(r))} of {len(rows)}"
+
+
+# The rows of a controller's table: (label, cell(the study's rows)), before the push-bar rows.
+COUNT_ROWS = [
+    ("runs (seeds)", lambda rs: f"{len(rs)} ({seeds_text([r['seed'] for r in rs])})"),
+    (f"walk stably, {TEST_STEPS}-step re-run", lambda rs: of(rs, lambda r: r["test_gait"]["walks_stably"])),
+    (f"complete {LONG_STEPS} steps", lambda rs: of(rs, lambda r: r["long"]["stop"] == "completed")),
+    (f"walk stably over {LONG_STEPS} steps", lambda rs: of(rs, lambda r: r["long_gait"]["walks_stably"])),
+    (f"walk by criterion v2, {TEST_STEPS}-step re-run", lambda rs: of(rs, lambda r: r["test_gait"]["walks_v2"])),
+    (f"walk by criterion v2 over {LONG_STEPS} steps", lambda rs: of(rs, lambda r: r["long_gait"]["walks_v2"])),
+    (f"mean knee angle (rad) / waist height (leg lengths), {LONG_STEPS}-step re-run", lambda rs: posture(rs)),
+    ("push withstood at 90% of the gait cycle's moments and directions (median, um ul/s^2)", lambda rs: curve_level(rs)),
+    (f"walk by v2 over {LONG_STEPS} steps and withstand {CURVE_BAR:g} at 90% (the pre-registered bar)",
+     lambda rs: "-" if any(r["curve"] is None for r in rs) else of(rs, meets_preregistered_bar)),
+    ("largest lateral push withstood (median, um ul/s^2)", lambda rs: median_text([r["lateral"] for r in rs])),
+    ("largest frontal push withstood (median)", lambda rs: median_text([r["frontal"] for r in rs])),
+    ("frictions withstood walking of 7 (median; 90% of the steps and half the distance)",
+     lambda rs: median_text([len(r["frictions"]) for r in rs])),
+    (f"veer once settled ({LONG_STEPS}-step re-run, 2nd half, mean size)", lambda rs: veer(rs)),
+]
+
+
+def controller_tables(table, present):
+    """One table per controller, a column per study."""
     # Against the noiseless selection with the study's inputs, and against the one the issue names
     # (REFERENCE: the reproduction's 5000-step departures), where the two differ.
-    bars = bars_against(reference_of)
-    issue_bars = bars_against(lambda controller, study: REFERENCE[controller])
-
-    def bar_cell(controller, study, count, bars=bars):
-        bar = bars.get((controller, study))
-        if bar is None:
-            return "-"
-        rows = table[(controller, study)]
-        return f"{sum(count(r, bar) for r in rows)} of {len(rows)} (>= {bar['lateral']:g} / {bar['frontal']:g})"
-
-    # One table per controller, a column per study.
+    bars = bars_against(table, present, reference_of)
+    issue_bars = bars_against(table, present, lambda controller, study: REFERENCE[controller])
+    lines = []
     for controller in dict.fromkeys(c for c, _, _, _ in present):
         group = [study for study in present if study[0] == controller]
         lines += ["", f"**{controller}**", "", "| | " + " | ".join(label for _, _, label, _ in group) + " |",
@@ -571,43 +518,35 @@ def main():
         def study_row(label, cell):  # cell(controller, study)
             lines.append(f"| {label} | " + " | ".join(cell(c, s) for c, s, _, _ in group) + " |")
 
-        def row(label, cell):  # cell(the study's rows)
-            study_row(label, lambda c, s: cell(table[(c, s)]))
-
-        row("runs (seeds)", lambda rs: f"{len(rs)} ({seeds_text([r['seed'] for r in rs])})")
-        row(f"walk stably, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_stably'] for r in rs)} of {len(rs)}")
-        row(f"complete {LONG_STEPS} steps", lambda rs: f"{sum(r['long']['stop'] == 'completed' for r in rs)} of {len(rs)}")
-        row(f"walk stably over {LONG_STEPS} steps", lambda rs: f"{sum(r['long_gait']['walks_stably'] for r in rs)} of {len(rs)}")
-        row(f"walk by criterion v2, {TEST_STEPS}-step re-run", lambda rs: f"{sum(r['test_gait']['walks_v2'] for r in rs)} of {len(rs)}")
-        row(f"walk by criterion v2 over {LONG_STEPS} steps", lambda rs: f"{sum(r['long_gait']['walks_v2'] for r in rs)} of {len(rs)}")
-        row(f"mean knee angle (rad) / waist height (leg lengths), {LONG_STEPS}-step re-run", posture)
-        row("push withstood at 90% of the gait cycle's moments and directions (median, um ul/s^2)", curve_level)
-        row(f"walk by v2 over {LONG_STEPS} steps and withstand {CURVE_BAR:g} at 90% (the pre-registered bar)",
-            lambda rs: "-" if any(r["curve"] is None for r in rs) else f"{sum(map(meets_preregistered_bar, rs))} of {len(rs)}")
-        row("largest lateral push withstood (median, um ul/s^2)", lambda rs: median_text([r["lateral"] for r in rs]))
-        row("largest frontal push withstood (median)", lambda rs: median_text([r["frontal"] for r in rs]))
-        row("frictions withstood walking of 7 (median; 90% of the steps and half the distance)", lambda rs: median_text([len(r["frictions"]) for r in rs]))
-        row(f"veer once settled ({LONG_STEPS}-step re-run, 2nd half, mean size)", veer)
+        for label, cell in COUNT_ROWS:
+            study_row(label, lambda c, s, cell=cell: cell(table[(c, s)]))
         if any((c, s) in bars for c, s, _, _ in group):
             study_row(f"withstand {PUSH_FACTOR}x the median pushes of the noiseless 5000-step bests with the same "
-                      "inputs (lateral / frontal)", lambda c, s: bar_cell(c, s, withstands))
+                      "inputs (lateral / frontal)", lambda c, s: bar_cell(table, bars, c, s, withstands))
             study_row(f"walk stably over {LONG_STEPS} steps and withstand those pushes",
-                      lambda c, s: bar_cell(c, s, lasts_and_withstands))
+                      lambda c, s: bar_cell(table, bars, c, s, lasts_and_withstands))
         if any(reference_of(c, s) != REFERENCE[c] and (c, s) in issue_bars for c, s, _, _ in group):
             study_row(f"walk stably over {LONG_STEPS} steps and withstand {PUSH_FACTOR}x the median pushes of "
                       f"the issue's noiseless 5000-step bests ({REFERENCE[controller]})",
-                      lambda c, s: bar_cell(c, s, lasts_and_withstands, issue_bars))
-        row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
-            lambda rs: f"{statistics.mean(r['test']['fitness'] for r in rs):.2f} / "
-                       f"{statistics.mean(r['long']['fitness'] for r in rs):.2f}")
-    lines += ["", f"![Waist paths over {LONG_STEPS} steps]({os.path.relpath(trajectories, os.path.dirname(out))})",
-              f"*Waist paths of every best over {LONG_STEPS} steps, from above (a dot where each ends; each panel to its own scale).*", "",
-              f"![Pushes withstood per run]({os.path.relpath(pushes, os.path.dirname(out))})",
-              "*The largest lateral and frontal push each best withstands (a dot per run).*", "",
-              "Per run:", "",
-              f"| study | seed | {TEST_STEPS} steps | over {LONG_STEPS} steps | v2 over {LONG_STEPS} steps | "
-              "knee (rad) / waist (L) | lateral | frontal | 90% level over the cycle | frictions withstood walking | veer |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+                      lambda c, s: bar_cell(table, issue_bars, c, s, lasts_and_withstands))
+        study_row(f"mean fitness at {TEST_STEPS} / {LONG_STEPS} steps (ul)",
+                  lambda c, s: f"{statistics.mean(r['test']['fitness'] for r in table[(c, s)]):.2f} / "
+                               f"{statistics.mean(r['long']['fitness'] for r in table[(c, s)]):.2f}")
+    return lines
+
+
+def figure_lines(trajectories, pushes):
+    return ["", f"![Waist paths over {LONG_STEPS} steps]({trajectories})",
+            f"*Waist paths of every best over {LONG_STEPS} steps, from above (a dot where each ends; each panel to its own scale).*", "",
+            f"![Pushes withstood per run]({pushes})",
+            "*The largest lateral and frontal push each best withstands (a dot per run).*"]
+
+
+def per_run_lines(table, present):
+    lines = ["", "Per run:", "",
+             f"| study | seed | {TEST_STEPS} steps | over {LONG_STEPS} steps | v2 over {LONG_STEPS} steps | "
+             "knee (rad) / waist (L) | lateral | frontal | 90% level over the cycle | frictions withstood walking | veer |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for c, s, label, _ in present:
         for r in sorted(table[(c, s)], key=lambda r: r["seed"]):
             v = r["long_gait"]["veer_second_half"]
@@ -618,10 +557,7 @@ def main():
                 f"{'walks' if r['long_gait']['walks_v2'] else 'no: ' + ', '.join(r['long_gait']['v2']['failed'])} | "
                 f"{posture([r])} | {r['lateral']:g} | {r['frontal']:g} | {curve_level([r])} | "
                 f"{', '.join(f'{f:g}' for f in r['frictions']) or 'none'} | {'-' if v is None else f'{v:.3f}'} |")
-    with open(out, "w") as f:
-        f.write("\n".join(lines) + "\n")
-    write_json(table, os.path.join(os.path.dirname(out), "lasting.json"))
-    print(f"[lasting] {len(work)} bests in {time.monotonic() - started:.0f} s; {out}", flush=True)
+    return lines
 
 
 def write_json(table, path):

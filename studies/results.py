@@ -25,13 +25,13 @@ sys.path.insert(0, HERE)
 import experiment  # noqa: E402
 import lasting  # noqa: E402
 import rerun  # noqa: E402
+import studies as committed_runs  # noqa: E402
 
 DOCS = os.path.join(TOP, "docs", "reproduction")
 HELDOUT = os.path.join(TOP, "docs", "studies", "heldout")
 PAGE = os.path.join(DOCS, "results.md")
 BEGIN, END = experiment.RESULTS_BEGIN, experiment.RESULTS_END
 TARGETS = (os.path.join(TOP, "docs", "REPRODUCTION.md"), os.path.join(TOP, "README.md"))
-RUN = re.compile(r"^(?P<study>.+)-seed(?P<seed>\d+)$")
 # The headline pipelines and the literal protocol (docs/studies/preregistration-heldout.md).
 D = "steps5000-push40worst2resampled-decoupled"
 G = "then60-clean1push40worst3resampled-frombest-body-mirrored-global-champion"
@@ -61,16 +61,6 @@ def flags_of(study, genome, defaults):
         if key not in IGNORED_SETTINGS and defaults.get(key) != value:
             flags.append(f"--{key.replace('_', '-')} {str(value).lower() if isinstance(value, bool) else value}")
     return " ".join(flags) or "(the paper's protocol)"
-
-
-def committed_studies(docs):
-    """{study: [(seed, folder)]} of every <study>-seed<N>/ holding a best.json under DOCS."""
-    studies = {}
-    for name in sorted(os.listdir(docs)) if os.path.isdir(docs) else []:
-        match = RUN.match(name)
-        if match and os.path.exists(os.path.join(docs, name, "best.json")):
-            studies.setdefault(match["study"], []).append((int(match["seed"]), os.path.join(docs, name)))
-    return {s: sorted(runs) for s, runs in studies.items()}
 
 
 def load_json(path, default):
@@ -191,7 +181,7 @@ def configuration_table(studies, by_study, defaults):
 
 def render():
     """{path: text} of the page and of each target with its block replaced."""
-    studies = committed_studies(DOCS)
+    studies = committed_runs.committed(DOCS)
     selected = records_by_study(os.path.join(DOCS, "lasting.json"))
     heldout = records_by_study(os.path.join(HELDOUT, "lasting.json"))
     head = summary(studies, selected, heldout)
@@ -233,10 +223,8 @@ def stray_counts():
     return found
 
 
-def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if a file differs")
-    args = parser.parse_args()
+def write_all(check=False):
+    """Writes the page and the blocks (with CHECK, nothing: 1 if any differs); 2 on bad input."""
     try:
         files = render()
     except (OSError, ValueError, subprocess.CalledProcessError) as error:
@@ -247,7 +235,7 @@ def main():
         current = open(path).read() if os.path.exists(path) else None
         if current != text:
             stale.append(os.path.relpath(path, TOP))
-            if not args.check:
+            if not check:
                 with open(path, "w") as f:
                     f.write(text)
     strays = stray_counts()
@@ -255,11 +243,21 @@ def main():
         print(f"results.py: seed counts written by hand (give them through the results page): {'; '.join(strays)}",
               file=sys.stderr)
         return 1
-    if args.check and stale:
+    if check and stale:
         print(f"results.py: not what the data gives: {', '.join(stale)} (run /usr/bin/python3 studies/results.py)",
               file=sys.stderr)
         return 1
     return 0
+
+
+def main_write():
+    return write_all(check=False)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--check", action="store_true", help="write nothing; exit 1 if a file differs")
+    return write_all(parser.parse_args().check)
 
 
 if __name__ == "__main__":

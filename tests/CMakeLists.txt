@@ -37,6 +37,8 @@ add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(gait_metrics PROPERTIES LABELS unit)
 add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/lasting_test.py)
 set_tests_properties(lasting_tool PROPERTIES LABELS unit)
+add_test(NAME study_files COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/study_files_test.py)
+set_tests_properties(study_files PROPERTIES LABELS unit)
 add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/champion_test.py)
 set_tests_properties(champion_tool PROPERTIES LABELS unit)
 # Every committed genome re-evaluated (needs the worker), and real walkers under criterion v2.
