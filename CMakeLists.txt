@@ -27,11 +27,18 @@ add_library(bipedevo_warnings INTERFACE)
 target_compile_options(bipedevo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion -Wno-missing-field-initializers -Werror=return-type)
 
+# The page scripts (viewer/, dashboard/page/) are bundled by esbuild from node_modules/ (`npm ci`).
+set(BIPEDEVO_ESBUILD ${PROJECT_SOURCE_DIR}/node_modules/.bin/esbuild)
+if(NOT EXISTS ${BIPEDEVO_ESBUILD})
+  message(FATAL_ERROR "esbuild not found in node_modules/: run `npm ci` in ${PROJECT_SOURCE_DIR} (tools/build.sh does)")
+endif()
+
 add_subdirectory(proto)
 add_subdirectory(common)
 add_subdirectory(master)
 add_subdirectory(worker)
 add_subdirectory(tools)
+add_subdirectory(dashboard)
 
 if(BIPEDEVO_BUILD_TESTS)
   enable_testing()

@@ -7,7 +7,7 @@
 # Every ratio compares figures measured in this one run. BENCH_QUICK=1: fewer repetitions.
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-dashboard=$b/tools/bipedevo-dashboard
+dashboard=$b/dashboard/bipedevo-dashboard
 reps=$([ "$quick" = 1 ] && echo 1 || echo 5)
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2}'; }
 seconds() { local s; s=$(date +%s.%N); "$@" >/dev/null 2>&1; echo "$(date +%s.%N) - $s" | bc -l; }

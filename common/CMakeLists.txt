@@ -71,13 +71,9 @@ bipedevo_forbid_links(bipedevo_sim "zmq" "proto" "CLI11" "bipedevo_net" "bipedev
 
 # replay: the 3D replay's payload and its self-contained HTML page, with the viewer's scripts
 # (viewer/, bundled with three.js and uPlot by esbuild from node_modules/, `npm ci`) embedded.
-set(BIPEDEVO_ESBUILD ${PROJECT_SOURCE_DIR}/node_modules/.bin/esbuild)
-if(NOT EXISTS ${BIPEDEVO_ESBUILD})
-  message(FATAL_ERROR "esbuild not found in node_modules/: run `npm ci` in ${PROJECT_SOURCE_DIR} (tools/build.sh does)")
-endif()
 file(GLOB BIPEDEVO_VIEWER_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/viewer/src/*)
 set(viewer_out ${PROJECT_BINARY_DIR}/viewer)
-foreach(bundle replay dashboard)
+foreach(bundle replay)
   add_custom_command(OUTPUT ${viewer_out}/${bundle}.js
     COMMAND ${BIPEDEVO_ESBUILD} ${PROJECT_SOURCE_DIR}/viewer/src/${bundle}_main.js --bundle --minify --format=iife
       --loader:.css=text --log-level=warning --outfile=${viewer_out}/${bundle}.js
@@ -85,9 +81,9 @@ foreach(bundle replay dashboard)
     COMMENT "Bundling viewer/src/${bundle}_main.js")
 endforeach()
 add_custom_command(OUTPUT ${viewer_out}/viewer_assets.cpp
-  COMMAND ${CMAKE_COMMAND} -DOUT=${viewer_out}/viewer_assets.cpp "-DNAMES=kReplayScript\;kDashboardScript"
-    "-DFILES=${viewer_out}/replay.js\;${viewer_out}/dashboard.js" -P ${CMAKE_CURRENT_SOURCE_DIR}/replay/embed.cmake
-  DEPENDS ${viewer_out}/replay.js ${viewer_out}/dashboard.js ${CMAKE_CURRENT_SOURCE_DIR}/replay/embed.cmake)
+  COMMAND ${CMAKE_COMMAND} -DOUT=${viewer_out}/viewer_assets.cpp -DNAMES=kReplayScript -DFILES=${viewer_out}/replay.js
+    -DNAMESPACE=viewer_assets -P ${CMAKE_CURRENT_SOURCE_DIR}/replay/embed.cmake
+  DEPENDS ${viewer_out}/replay.js ${CMAKE_CURRENT_SOURCE_DIR}/replay/embed.cmake)
 add_library(bipedevo_replay STATIC replay/replay_file.cpp ${viewer_out}/viewer_assets.cpp)
 add_library(bipedevo::replay ALIAS bipedevo_replay)
 target_link_libraries(bipedevo_replay PUBLIC bipedevo::sim PRIVATE bipedevo_warnings)

@@ -20,8 +20,3 @@ target_link_libraries(bipedevo-robustness PRIVATE bipedevo::cli bipedevo_warning
 add_executable(bipedevo-keygen keygen_main.cpp)
 target_link_libraries(bipedevo-keygen PRIVATE bipedevo::net CLI11::CLI11 bipedevo_warnings)
 
-# The live dashboard: the status socket's client and an HTTP server (cpp-httplib) of its page.
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-add_executable(bipedevo-dashboard dashboard_main.cpp dashboard.cpp)
-target_link_libraries(bipedevo-dashboard PRIVATE bipedevo_progress_json bipedevo::replay bipedevo::cli PkgConfig::HTTPLIB
-  bipedevo_warnings)

@@ -17,7 +17,7 @@ mkdir -p "$out"
 for _ in 1 2; do "$b/worker/bipedevo-worker" --connect "ipc://$tmp/workers.ipc" --log-level warn & pids+=($!); done
 "$b/master/bipedevo-master" --seed 1 --generations 300 --bind "ipc://$tmp/workers.ipc" --status-bind "ipc://$tmp/status.ipc" \
   --out "$tmp/run" --log-level warn & pids+=($!)
-"$b/tools/bipedevo-dashboard" --connect "ipc://$tmp/status.ipc" --run "$tmp/run" --http-bind 127.0.0.1:0 \
+"$b/dashboard/bipedevo-dashboard" --connect "ipc://$tmp/status.ipc" --run "$tmp/run" --http-bind 127.0.0.1:0 \
   >"$tmp/dashboard.log" 2>&1 & pids+=($!)
 for _ in $(seq 1 100); do grep -q "dashboard of" "$tmp/dashboard.log" && break; sleep 0.1; done
 url=$(grep -o "http://127.0.0.1:[0-9]*/" "$tmp/dashboard.log")

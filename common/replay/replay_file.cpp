@@ -10,7 +10,6 @@
 namespace bipedevo {
 namespace viewer_assets {
 extern const char kReplayScript[];
-extern const char kDashboardScript[];
 }  // namespace viewer_assets
 
 namespace {
@@ -125,11 +124,6 @@ std::string replay_html(const std::string& payload, const std::string& title) {
 
 const std::string& replay_script() {
   static const std::string script = viewer_assets::kReplayScript;
-  return script;
-}
-
-const std::string& dashboard_script() {
-  static const std::string script = viewer_assets::kDashboardScript;
   return script;
 }
 

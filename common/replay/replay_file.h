@@ -44,7 +44,6 @@ class ReplayRecorder final : public TraceSink {
 
 // The viewer's script and the dashboard's (bundled by esbuild at build time, viewer/).
 [[nodiscard]] const std::string& replay_script();
-[[nodiscard]] const std::string& dashboard_script();
 
 // Standard base64 (RFC 4648, with padding).
 [[nodiscard]] std::string base64_encode(std::string_view bytes);

@@ -27,7 +27,7 @@ source "$top/deploy/launch.sh"
 endpoint="ipc://$out/workers.ipc"
 mkdir -p "$out"
 if [ "$dashboard" = 1 ]; then
-  "$top/build/tools/bipedevo-dashboard" --connect "ipc://$out/status.ipc" --http-bind "127.0.0.1:$dashboard_port" \
+  "$top/build/dashboard/bipedevo-dashboard" --connect "ipc://$out/status.ipc" --http-bind "127.0.0.1:$dashboard_port" \
     --log-level warn &
   dashboard_pid=$!
   trap 'kill "$dashboard_pid" 2>/dev/null || true' EXIT

@@ -3,7 +3,7 @@
 # answers to bad and hostile requests. bash dashboard_test.sh MASTER WORKER STATUS ROGUE
 source "$(dirname "$0")/../e2e/lib.sh"
 here=$(cd "$(dirname "$0")" && pwd)
-DASHBOARD=$(dirname "$MASTER")/../tools/bipedevo-dashboard
+DASHBOARD=$(dirname "$MASTER")/../dashboard/bipedevo-dashboard
 GA=(--seed 3 --generations 400 --local-threads 1 --log-level info)
 
 "$MASTER" "${GA[@]}" --out "$TMP/run" --status-bind "tcp://127.0.0.1:*" >"$TMP/master.log" 2>&1 &

@@ -34,7 +34,7 @@ grep -q "unknown CURVE key" "$TMP/master.log" || fail "the refused key was not l
 pass "unknown keys and plain clients are refused (workers and status), the admitted key is answered"
 
 # The dashboard over CURVE: live with the admitted key, unreachable with a stranger's.
-DASHBOARD=$(dirname "$MASTER")/../tools/bipedevo-dashboard
+DASHBOARD=$(dirname "$MASTER")/../dashboard/bipedevo-dashboard
 for key in good stranger; do  # a dashboard with each client key (not in $(...): PIDS must see it)
   "$DASHBOARD" --connect "$status" --http-bind 127.0.0.1:0 --poll-ms 100 --timeout-ms 500 \
     --curve-server-key "$TMP/keys/master.pub" --curve-secret-key "$TMP/keys/$key.key" >"$TMP/dashboard-$key.log" 2>&1 &

@@ -1,4 +1,4 @@
-#include "tools/dashboard.h"
+#include "dashboard/dashboard.h"
 
 #include <cmath>
 #include <fstream>
@@ -14,6 +14,11 @@
 
 // Last: it includes <resolv.h>, whose _res macro breaks Eigen's headers (included above).
 #include <httplib.h>
+
+namespace bipedevo::dashboard_assets {
+// The dashboard's page script (dashboard/page/, bundled by esbuild and embedded at build time).
+extern const char kDashboardScript[];
+}  // namespace bipedevo::dashboard_assets
 
 namespace bipedevo {
 namespace {
@@ -239,7 +244,7 @@ struct DashboardServer::Impl {
     http.Get("/", [](const httplib::Request&, httplib::Response& r) { r.set_content(page("bipedevo dashboard"), "text/html"); });
     http.Get("/replay", [](const httplib::Request&, httplib::Response& r) { r.set_content(page("bipedevo replay"), "text/html"); });
     http.Get("/dashboard.js", [](const httplib::Request&, httplib::Response& r) {
-      r.set_content(dashboard_script(), "text/javascript");
+      r.set_content(dashboard_assets::kDashboardScript, "text/javascript");
     });
     http.Get("/api/status", [this](const httplib::Request&, httplib::Response& r) {
       r.set_content(watch.status().dump(), "application/json");

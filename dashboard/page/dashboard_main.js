@@ -1,9 +1,9 @@
 // The dashboard page (served by bipedevo-dashboard): /replay?generation=N shows a generation's
 // best in the 3D replay; anything else is the live view of the run.
 import uPlot from 'uplot';
-import { createReplay } from './viewer.js';
-import { parsePayload } from './payload.js';
-import { injectStyles } from './styles.js';
+import { createReplay } from '../../viewer/src/viewer.js';
+import { parsePayload } from '../../viewer/src/payload.js';
+import { injectStyles } from '../../viewer/src/styles.js';
 
 injectStyles();
 const app = document.getElementById('app');

@@ -9,7 +9,7 @@
 #include "common/cli/cli.h"
 #include "common/net/curve.h"
 #include "common/util/logging.h"
-#include "tools/dashboard.h"
+#include "dashboard/dashboard.h"
 
 namespace {
 
