@@ -4,6 +4,7 @@ add_library(bipedevo_master STATIC
   evaluation_service.cpp
   metrics.cpp
   lease_book.cpp
+  owner_turns.cpp
   verifier.cpp
   worker_table.cpp
   writer_thread.cpp

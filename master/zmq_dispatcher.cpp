@@ -371,16 +371,16 @@ bool ZmqDispatcher::send_batch(const std::string& identity) {
   const std::size_t share = (queued() + 2 * workers_.size() - 1) / (2 * workers_.size());
   const std::size_t size = std::min({worker.free_credit(), wire::kMaxBatch, std::max<std::size_t>(share, 1)});
   // The owners in turn, starting after the one served last; an owner's jobs in order.
-  std::vector<Job*> order;
-  for (const auto& [id, job] : jobs_) order.push_back(job.get());
-  static constexpr int kAfter = 0, kBefore = 1, kLast = 2;
-  const auto turn = [&](const Job* job) {
-    return std::tie(job->owner > last_owner_ ? kAfter : job->owner < last_owner_ ? kBefore : kLast, job->owner);
-  };
-  std::stable_sort(order.begin(), order.end(), [&](const Job* a, const Job* b) { return turn(a) < turn(b); });
+  std::vector<Job*> open;
+  std::vector<std::string> owners;
+  for (const auto& [id, job] : jobs_) {
+    open.push_back(job.get());
+    owners.push_back(job->owner);
+  }
   std::vector<std::size_t> batch;
   Job* job = nullptr;
-  for (Job* candidate : order) {
+  for (std::size_t turn : turns_.order(owners)) {
+    Job* candidate = open[turn];
     while (batch.size() < size) {
       const std::optional<std::size_t> index = candidate->leases.next_for(identity);
       if (!index) break;
@@ -392,7 +392,7 @@ bool ZmqDispatcher::send_batch(const std::string& identity) {
     }
   }
   if (job == nullptr) return false;
-  last_owner_ = job->owner;
+  turns_.served(job->owner);
   const std::string payload = build_request(*job, batch, !worker.has_settings(job->settings_id));
   try {
     zmq::message_t frames[] = {zmq::message_t(identity), zmq::message_t(payload)};

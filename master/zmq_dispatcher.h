@@ -25,6 +25,7 @@
 #include "common/net/wire_codec.h"
 #include "master/evaluator.h"
 #include "master/lease_book.h"
+#include "master/owner_turns.h"
 #include "master/verifier.h"
 #include "master/worker_table.h"
 
@@ -130,7 +131,7 @@ class ZmqDispatcher final : public Evaluator {
   std::map<JobId, std::unique_ptr<Job>> jobs_;
   std::unordered_map<std::uint64_t, JobId> job_of_;  // genome id -> its open job
   JobId next_job_ = 1;
-  std::string last_owner_;             // whose job the last batch came from (owners take turns)
+  OwnerTurns turns_;                   // whose job the next batch comes from
   std::uint64_t done_in_closed_ = 0;   // evaluations done in jobs taken or cancelled
   Verifier verifier_;
   Clock::time_point last_heartbeat_ = Clock::now();

@@ -13,12 +13,15 @@ add_executable(bipedevo_tests
   common/sim/model_config_test.cpp
   common/sim/rhythm_generator_test.cpp
   common/util/digest_test.cpp
+  master/evaluation_service_test.cpp
   master/evolution_test.cpp
   master/fitness_cache_test.cpp
   master/ga_test.cpp
   master/lease_book_test.cpp
   master/local_evaluator_test.cpp
   master/master_config_test.cpp
+  master/owner_turns_test.cpp
+  master/zmq_dispatcher_test.cpp
   master/random_test.cpp
   master/result_validation_test.cpp
   master/run_state_test.cpp
