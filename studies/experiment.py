@@ -154,22 +154,6 @@ def robustness(folder, steps):
         return json.load(f)
 
 
-def run_figures(entries, controller, docs):
-    """Every run's own set of figures, beside its genome."""
-    for e in entries:
-        target = os.path.join(docs, f"{controller}-seed{e['seed']}")
-        figures.footprints(e["columns"], f"Footprints, {controller} seed {e['seed']}",
-                           os.path.join(target, "footprints.png"))
-        figures.contact_timeline(e["columns"], f"Foot contacts, {controller} seed {e['seed']}",
-                                 os.path.join(target, "contacts.png"))
-        figures.phase_plots(e["columns"], f"Phase plots, {controller} seed {e['seed']}",
-                            os.path.join(target, "phase.png"))
-        figures.motor_outputs(e["columns"], f"Motor outputs, {controller} seed {e['seed']}",
-                              os.path.join(target, "motor.png"))
-        figures.body(os.path.join(e["folder"], "best.json"), f"{controller} seed {e['seed']}",
-                     os.path.join(target, "body.png"))
-
-
 def summarise(out, controllers, runs, reeval_steps, docs):
     """Per-run figures and numbers; the per-controller figures; returns the report's data."""
     data = {}
@@ -217,7 +201,10 @@ def summarise(out, controllers, runs, reeval_steps, docs):
                                               os.path.join(figure_dir, f"{name}-motor.png"))
         figs["walker"] = figures.walker_gif(os.path.join(top["folder"], "best.json"), reeval_steps,
                                             os.path.join(figure_dir, f"{name}-walker.gif"))
-        run_figures(entries, controller, docs)
+        # Every run's own set, beside its genome.
+        for e in entries:
+            figures.run_set(e["columns"], os.path.join(e["folder"], "best.json"), f"{controller} seed {e['seed']}",
+                            os.path.join(docs, f"{controller}-seed{e['seed']}"))
         for e in entries:
             del e["columns"]
         data[controller] = {"entries": entries, "figures": figs, "top": top["seed"]}

@@ -1,7 +1,11 @@
 #!/usr/bin/python3
 """The paper's figures (Fig. 4-17) from bipedevo's outputs: stats.csv, genome files, traces.
 
-Used by studies/experiment.py; each function writes one PNG and returns its path.
+Used by studies/experiment.py; each function writes one PNG and returns its path. From the command
+line, one genome's own set (footprints, foot contacts, phase plots, motor outputs, body), made on
+demand rather than committed:
+
+    /usr/bin/python3 studies/figures.py GENOME.json [--steps 5000] [--out DIR]
 """
 import csv
 import functools
@@ -183,3 +187,40 @@ def body(genome_path, title, path):
     ax.set_ylabel("height (ul)")
     ax.set_title(f"{title}\nradii: lower leg {lower:.3f}, upper leg {upper:.3f}, waist {waist:.3f} ul", fontsize=9)
     return _save(fig, path)
+
+
+def run_set(columns, genome, title, folder):
+    """One run's own figures, into FOLDER: footprints, contacts, phase plots, motor outputs, body."""
+    os.makedirs(folder, exist_ok=True)
+    footprints(columns, f"Footprints, {title}", os.path.join(folder, "footprints.png"))
+    contact_timeline(columns, f"Foot contacts, {title}", os.path.join(folder, "contacts.png"))
+    phase_plots(columns, f"Phase plots, {title}", os.path.join(folder, "phase.png"))
+    motor_outputs(columns, f"Motor outputs, {title}", os.path.join(folder, "motor.png"))
+    body(genome, title, os.path.join(folder, "body.png"))
+
+
+def main():
+    import argparse
+    import sys
+    import tempfile
+    parser = argparse.ArgumentParser(description="One genome's own set of figures, made on demand")
+    parser.add_argument("genome")
+    parser.add_argument("--steps", type=int, default=5000)
+    parser.add_argument("--out", help="folder (default: the genome's folder)")
+    args = parser.parse_args()
+    try:
+        with tempfile.TemporaryDirectory() as scratch:
+            trace = os.path.join(scratch, "trace.csv")
+            rerun.paper_test(args.genome, args.steps, trace)
+            columns = gait.load(trace)
+        out = args.out or os.path.dirname(os.path.abspath(args.genome))
+        run_set(columns, args.genome, os.path.basename(out), out)
+    except (OSError, ValueError, subprocess.CalledProcessError) as error:
+        print(f"figures.py: {error}", file=sys.stderr)
+        return 2
+    print(f"figures in {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
