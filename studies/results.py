@@ -23,6 +23,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import experiment  # noqa: E402
+import gait  # noqa: E402
 import lasting  # noqa: E402
 import rerun  # noqa: E402
 import studies as committed_runs  # noqa: E402
@@ -137,8 +138,9 @@ def headline_rows(selected, heldout):
 
 def denominators(studies):
     evolved = [s for s in studies if not s.endswith("-champion")]
-    decoupled = sum(1 for c, s, _, _ in lasting.STUDIES if c == "decoupled" and not s.endswith("-champion"))
-    glob = sum(1 for c, s, _, _ in lasting.STUDIES if c == "global" and not s.endswith("-champion"))
+    judged = [(c, s) for c, s, _, _ in lasting.STUDIES if s in studies and not s.endswith("-champion")]
+    decoupled = sum(1 for c, _ in judged if c == "decoupled")
+    glob = sum(1 for c, _ in judged if c == "global")
     seeds = sum(len(r) for r in studies.values())
     return (f"Denominators: docs/reproduction/ holds {len(studies)} study configurations ({len(evolved)} evolved, "
             f"{len(studies) - len(evolved)} champion re-rankings of evolved runs) in {seeds} seed folders, every one "
@@ -155,12 +157,25 @@ def summary(studies, selected, heldout):
             "docs/studies/preregistration-heldout.md before their runs. v1 is the earlier criterion, beside it.", "",
             "| claim | paper | ours, seeds 1-6 | ours, held-out seeds 101-106 | knee / waist height |",
             "|---|---|---|---|---|"] + literal_rows(selected, heldout) + headline_rows(selected, heldout) + [
-            "", denominators(studies), "",
-            "No committed walker passes criterion v2: their feet clear the ground by 0.5-2% of a leg length at the "
-            "peak of a swing (v2 asks 2%); every other test of v2 is met by the headline walkers (anti-phase hips, "
-            "swing, stride, duty factor, no flight, a limit cycle). The per-study counts: "
+            "", denominators(studies), "", clearance_line(studies), "The per-study counts: "
             "[results.md](reproduction/results.md), [studies.md](reproduction/studies.md), "
             "[lasting.md](reproduction/lasting.md)."]
+
+
+def clearance_line(studies):
+    """How many committed bests pass v2 in their 5000-step re-run, and how high the v1 walkers lift their feet."""
+    gaits = [load_json(os.path.join(folder, "gait.json"), {}).get("gait") for runs in studies.values()
+             for _, folder in runs]
+    gaits = [g for g in gaits if g and "v2" in g]
+    walkers = [g for g in gaits if g["walks_stably"]]
+    only = sum(1 for g in walkers if g["v2"]["failed"] == ["clearance_L"])
+    lifts = sorted(g["v2"]["values"]["clearance_L"] for g in walkers if g["v2"]["values"]["clearance_L"] is not None)
+    text = (f"{sum(g['walks_v2'] for g in gaits)} of the {len(gaits)} committed bests walk by criterion v2 in their "
+            f"5000-step re-run; of the {len(walkers)} that walk by v1, {only} miss only v2's foot clearance")
+    if lifts:
+        text += (f": their feet rise {100 * lifts[0]:.1f}-{100 * lifts[-1]:.1f}% of a leg length at the peak of a "
+                 f"swing (median {100 * lifts[len(lifts) // 2]:.1f}%), where v2 asks {100 * gait.MIN_CLEARANCE_L:g}%")
+    return text + "."
 
 
 def configuration_table(studies, by_study, defaults):
@@ -174,7 +189,10 @@ def configuration_table(studies, by_study, defaults):
         long = f"{sum(r['long_v1'] for r in rows)} / {sum(r['long_v2'] for r in rows)}" if rows else "-"
         levels = sorted(r["curve"]["level_90"] for r in rows if r["curve"] is not None)
         level = f"{levels[len(levels) // 2]:g}" if levels else "-"
-        lines.append(f"| {study} | {genome.get('controller', '?')} | `{flags_of(study, genome, defaults)}` | "
+        base = lasting.CHAMPION_OF.get(study, study)
+        start = lasting.FROM_BEST.get(base) or lasting.CONTINUED.get(base)
+        start = f" (generation 0 from {start}-seedN)" if start else ""
+        lines.append(f"| {study} | {genome.get('controller', '?')} | `{flags_of(study, genome, defaults)}`{start} | "
                      f"{lasting.seeds_text([seed for seed, _ in runs])} | {at5000} | {long} | {level} |")
     return lines
 

@@ -44,6 +44,9 @@ add_test(NAME study_files COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/s
 set_tests_properties(study_files PROPERTIES LABELS unit)
 add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/champion_test.py)
 set_tests_properties(champion_tool PROPERTIES LABELS unit)
+# The results page, README and REPRODUCTION.md agree with the data (studies/results.py --check).
+add_test(NAME results_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/results.py --check)
+set_tests_properties(results_page PROPERTIES LABELS unit)
 # Every committed genome re-evaluated (needs the worker), and real walkers under criterion v2.
 add_test(NAME committed_genomes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/committed_genomes_test.py)
 
