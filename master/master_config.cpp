@@ -125,8 +125,8 @@ void MasterConfig::validate() const {
                                 "--evaluation-noise-force, --evaluation-push-force or --evaluation-friction-spread");
   }
   if (!serve && model.resampled_evaluation() && model.evaluation_noise_round != 0) {
-    throw std::invalid_argument("--evaluation-noise-round " + std::to_string(model.evaluation_noise_round) +
-                                " cannot be given with --evaluation-noise-resample: the master sets it each generation");
+    throw std::invalid_argument("the model's evaluation_noise_round (" + std::to_string(model.evaluation_noise_round) +
+                                ") cannot be set with --evaluation-noise-resample: the master sets it each generation");
   }
   if (!serve && model.evaluation_cutoff_factor > 0) {
     if (model.evaluation_cutoff_factor < 1) {
@@ -144,8 +144,8 @@ void MasterConfig::validate() const {
     }
   }
   if (!serve && (model.evaluation_cutoff_threshold_ul != 0 || model.evaluation_cutoff_speed_ul_per_step != 0)) {
-    throw std::invalid_argument("--evaluation-cutoff-threshold-ul and --evaluation-cutoff-speed-ul-per-step are "
-                                "set by the master each generation (--evaluation-cutoff-factor)");
+    throw std::invalid_argument("the model's evaluation_cutoff_threshold_ul and evaluation_cutoff_speed_ul_per_step "
+                                "are set by the master each generation (--evaluation-cutoff-factor)");
   }
   if (!metrics_bind.empty()) {
     const auto colon = metrics_bind.rfind(':');
@@ -177,7 +177,7 @@ MasterOptions add_master_options(CLI::App& app, MasterConfig& c, std::string& re
                  "best first, or a genome file's one genome (e.g. a best.json), re-evaluated under this run's "
                  "settings; the rest random")
       ->group("GA");
-  add_model_options(app, c.evaluation.model);
+  add_model_options(app, c.evaluation.model, /*selection_policy=*/true);
   return options;
 }
 

@@ -57,7 +57,7 @@ class TraceFanOut final : public TraceSink {
 // --eval: one genome file, under its recorded settings with the model flags given changing them.
 // --steps defaults to the steps the file records it was selected under (else 2000).
 int evaluate_file(const std::string& path, std::optional<int> steps_flag, const EvalOutputs& outputs,
-                  const ModelConfig& flags_model, const std::vector<CLI::Option*>& model_options) {
+                  const ModelConfig& flags_model, const ModelOptions& model_options) {
   const GenomeFile genome = load_genome_file(path);
   const int steps = steps_flag.value_or(genome.evaluation_steps.value_or(EvaluationSettings{}.steps));
   ModelConfig model = genome.settings ? with_given_options(*genome.settings, flags_model, model_options) : flags_model;
@@ -142,7 +142,7 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
   app.add_option("--video-fps", outputs.video_options.fps, "with --video: frames per second of simulated time")
       ->default_str(std::to_string(outputs.video_options.fps));
   add_serving_options(app, config);
-  const std::vector<CLI::Option*> model_options = add_model_options(app, model);
+  const ModelOptions model_options = add_model_options(app, model);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {

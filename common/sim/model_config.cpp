@@ -32,11 +32,11 @@ void require_ordered(const char* lo_name, double lo, const char* hi_name, double
 
 }  // namespace
 
-double ModelConfig::limb_length_ul() const {
+double BodyAndWorld::limb_length_ul() const {
   return limb_reading == LimbReading::kTable1 ? kLimbLengthTable1Ul : kLimbLengthSocketRadii * socket_radius_ul;
 }
 
-double ModelConfig::waist_width_ul() const { return limb_length_ul(); }
+double BodyAndWorld::waist_width_ul() const { return limb_length_ul(); }
 
 void ModelConfig::validate() const {
   visit_model_fields(*this, [](const char* name, const auto& value, const char*, const auto& range) {

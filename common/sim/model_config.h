@@ -80,7 +80,12 @@ enum class PositionFrame {
   kBody,
 };
 
-struct ModelConfig {
+// ModelConfig in four parts (docs/MODEL.md), each a type of its own; a genome file, config.json
+// and every message still carry them as one flat set of settings, so old files keep their meaning.
+//
+// The body, the world and the controller's wiring: what the paper (Table 1, Sec. 3) and the
+// simulator define.
+struct BodyAndWorld {
   // --- Body (Table 1); lengths in ul, masses in um. ---
   LimbReading limb_reading = LimbReading::kSocketRadii;
   double socket_radius_ul = 0.2;
@@ -160,6 +165,16 @@ struct ModelConfig {
   // Any body farther than this from the origin, or faster than the speed limit: "unstable".
   double unstable_distance_ul = 1e4;
   double unstable_speed_ul_per_s = 1e3;
+
+  // Leg and waist lengths implied by limb_reading.
+  [[nodiscard]] double limb_length_ul() const;
+  [[nodiscard]] double waist_width_ul() const;
+
+  friend bool operator==(const BodyAndWorld&, const BodyAndWorld&) = default;
+};
+
+// The evaluation protocol beyond the paper's one clean walk: noisy walks, pushes, friction changes.
+struct EvaluationProtocol {
   // Beyond the paper: evaluation under noise (docs/MODEL.md). Each step a random horizontal force,
   // each component uniform in [-force, force] um ul/s^2, pushes the waist; the fitness is the mean
   // over `trials` such walks (or the shortest, evaluation_trials_fitness), each with its own noise
@@ -184,31 +199,50 @@ struct ModelConfig {
   // Beyond the paper: of the noisy walks, the first this many go without waist noise or pushes
   // (the paper's walk, in the mean with the noisy ones). 0: every walk noisy.
   int evaluation_clean_trials = 0;
-  // Beyond the paper: the noise afresh every generation (docs/MODEL.md). Under it the master
-  // re-evaluates the survivors with the children each generation, and draws generation g's noise
-  // with evaluation_noise_round = g + 1 (which it sets; the genome files record it). The round
-  // enters the noise seed with the genes; 0: the genes alone, the same noise every generation.
-  bool evaluation_noise_resample = false;
-  int evaluation_noise_round = 0;
-  // Beyond the paper, a heuristic saving (docs/MODEL.md): with a factor k >= 1, the master sends
-  // each generation the worst survivor's fitness as the threshold and k x the best survivor's mean
-  // speed (its fitness over the steps) as the speed, and a walk that could no longer pass the
-  // threshold at that speed stops "hopeless" (Cutoff). 0: off, every walk runs out its steps.
-  double evaluation_cutoff_factor = 0.0;
-  double evaluation_cutoff_threshold_ul = 0.0;
-  double evaluation_cutoff_speed_ul_per_step = 0.0;  // 0: no cut-off
 
   // Whether an evaluation is noisy (waist noise, pushes or friction changes): then it is
   // `evaluation_noise_trials` walks.
   [[nodiscard]] bool noisy_evaluation() const {
     return evaluation_noise_force > 0 || evaluation_push_force > 0 || evaluation_friction_spread > 0;
   }
+
+  friend bool operator==(const EvaluationProtocol&, const EvaluationProtocol&) = default;
+};
+
+// The evaluation round the master sends with each batch (never a flag; the evaluation service's
+// clients send their own): the noise round and the cut-off's threshold and speed.
+struct EvaluationRound {
+  // The round enters the noise seed with the genes (docs/MODEL.md); under resampled noise the
+  // master evaluates generation g with round g + 1 (the genome files record it); 0: the genes
+  // alone, the same noise every generation.
+  int evaluation_noise_round = 0;
+  // The cut-off (Cutoff): a walk that could no longer pass the threshold at the speed stops
+  // "hopeless"; set each generation by the master from evaluation_cutoff_factor. 0: no cut-off.
+  double evaluation_cutoff_threshold_ul = 0.0;
+  double evaluation_cutoff_speed_ul_per_step = 0.0;
+
+  friend bool operator==(const EvaluationRound&, const EvaluationRound&) = default;
+};
+
+// The master's selection policy over the evaluations (flags of bipedevo-master only).
+struct SelectionPolicy {
+  // Beyond the paper: the noise afresh every generation (docs/MODEL.md). Under it the master
+  // re-evaluates the survivors with the children each generation, and draws generation g's noise
+  // with evaluation_noise_round = g + 1.
+  bool evaluation_noise_resample = false;
+  // Beyond the paper, a heuristic saving (docs/MODEL.md): with a factor k >= 1, the master sends
+  // each generation the worst survivor's fitness as the threshold and k x the best survivor's mean
+  // speed (its fitness over the steps) as the speed. 0: off, every walk runs out its steps.
+  double evaluation_cutoff_factor = 0.0;
+
+  friend bool operator==(const SelectionPolicy&, const SelectionPolicy&) = default;
+};
+
+// Every setting an evaluation depends on: the four parts together.
+struct ModelConfig : BodyAndWorld, EvaluationProtocol, EvaluationRound, SelectionPolicy {
+
   // Whether survivors are re-evaluated each generation under fresh noise.
   [[nodiscard]] bool resampled_evaluation() const { return evaluation_noise_resample && noisy_evaluation(); }
-
-  // Leg and waist lengths implied by limb_reading.
-  [[nodiscard]] double limb_length_ul() const;
-  [[nodiscard]] double waist_width_ul() const;
 
   // Throws std::invalid_argument naming the first bad field and its allowed range.
   void validate() const;
