@@ -447,11 +447,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except subprocess.CalledProcessError as error:
-        print(f"experiment.py: {' '.join(error.cmd)} failed with exit code {error.returncode}", file=sys.stderr)
-        sys.exit(1)
-    except KeyboardInterrupt:
-        print("experiment.py: interrupted; run the same command again to resume", file=sys.stderr)
-        sys.exit(130)
+    rerun.run_main(main, "experiment.py", "run the same command again to resume")

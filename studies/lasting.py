@@ -391,12 +391,14 @@ def main():
             measure_candidates(args.candidates, parse_bar(args.bar), args.jobs)
         except (ValueError, OSError) as error:
             sys.exit(f"lasting.py: {error}")
-        return None
+        return 0
     if args.run:
         if args.threads < 1:
             parser.error(f"--threads must be at least 1, got {args.threads}")
-        return run_study(args)
-    return report(args.docs, args.jobs, args.out or os.path.join(args.docs, "lasting.md"))
+        run_study(args)
+        return 0
+    report(args.docs, args.jobs, args.out or os.path.join(args.docs, "lasting.md"))
+    return 0
 
 
 def measure_all(docs, studies, jobs):
@@ -577,17 +579,5 @@ def write_json(table, path):
         f.write("\n")
 
 
-def interrupted(signum, frame):
-    raise KeyboardInterrupt
-
-
 if __name__ == "__main__":
-    signal.signal(signal.SIGTERM, interrupted)  # `kill` as Ctrl-C: the master ends its generation
-    try:
-        main()
-    except subprocess.CalledProcessError as error:
-        print(f"lasting.py: {' '.join(error.cmd)} failed with exit code {error.returncode}", file=sys.stderr)
-        sys.exit(1)
-    except KeyboardInterrupt:
-        print("lasting.py: interrupted; the same command resumes", file=sys.stderr)
-        sys.exit(130)
+    rerun.run_main(main, "lasting.py", "the same command resumes")

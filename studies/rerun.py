@@ -3,7 +3,9 @@ evaluation noise off, its other recorded settings kept) and the robustness test
 (bipedevo-robustness, a push halfway). Shared by experiment.py, studies.py and lasting.py."""
 import json
 import os
+import signal
 import subprocess
+import sys
 
 import gait
 
@@ -26,3 +28,21 @@ def robustness(genome, steps):
     """bipedevo-robustness's report: pushes at half of `steps`, both directions, and frictions."""
     return json.loads(subprocess.run([ROBUSTNESS, "--eval", genome, "--steps", str(steps), "--push-step",
                                       str(steps // 2)], check=True, capture_output=True, text=True).stdout)
+
+
+def _interrupted(signum, frame):
+    raise KeyboardInterrupt
+
+
+def run_main(main, name, resume_hint):
+    """Runs a study tool's MAIN and exits with its code: `kill` counts as Ctrl-C (a master then ends
+    its generation), a failed program is named, an interruption says RESUME_HINT."""
+    signal.signal(signal.SIGTERM, _interrupted)
+    try:
+        sys.exit(main())
+    except subprocess.CalledProcessError as error:
+        print(f"{name}: {' '.join(error.cmd)} failed with exit code {error.returncode}", file=sys.stderr)
+        sys.exit(1)
+    except KeyboardInterrupt:
+        print(f"{name}: interrupted; {resume_hint}", file=sys.stderr)
+        sys.exit(130)

@@ -64,9 +64,10 @@ def main():
     if args.command == "run":
         if args.threads < 1:
             parser.error(f"--threads must be at least 1, got {args.threads}")
-        return lasting.run_study(argparse.Namespace(run=args.name, seeds=args.seeds, runs=args.runs, docs=args.docs,
-                                                    master=args.master, threads=args.threads, generations=None,
-                                                    status_bind=""))
+        lasting.run_study(argparse.Namespace(run=args.name, seeds=args.seeds, runs=args.runs, docs=args.docs,
+                                             master=args.master, threads=args.threads, generations=None,
+                                             status_bind=""))
+        return 0
     if args.jobs < 1:
         parser.error(f"--jobs must be at least 1, got {args.jobs}")
     if args.name:
@@ -76,4 +77,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    lasting.rerun.run_main(main, "study.py", "the same command resumes")
