@@ -110,6 +110,40 @@ void EvaluationService::refuse(const std::string& identity, Client& client, std:
   send(identity, wire::ClientReply{.batch_id = batch_id, .error = why});
 }
 
+namespace {
+
+// Why a client's batch is refused ("" if it is not), its settings read into `settings`: the genome
+// count, the settings, the genes' count and each genome's genes.
+std::string refusal_of(const wire::ClientBatch& request, EvaluationSettings& settings) {
+  if (request.genome_count < 1 || request.genome_count > wire::kMaxClientGenomes) {
+    return "a batch holds 1 to " + std::to_string(wire::kMaxClientGenomes) + " genomes, got " +
+           std::to_string(request.genome_count) + " (split larger ones)";
+  }
+  try {
+    settings = evaluation_settings(request.controller, request.steps, parse_model_json(request.model_json));
+  } catch (const std::exception& error) {
+    return std::string("settings refused: ") + error.what();
+  }
+  const std::size_t length = static_cast<std::size_t>(layout_for(settings.controller).genes());
+  const std::size_t count = request.genome_count;
+  if (request.genes.size() != count * length) {
+    return std::to_string(request.genes.size()) + " genes for " + std::to_string(count) + " genomes: a " +
+           request.controller + " genome has " + std::to_string(length) + " genes, so " +
+           std::to_string(count * length) + " were expected";
+  }
+  const std::span<const double> genes(request.genes);
+  for (std::size_t k = 0; k < count; ++k) {
+    try {
+      validate_genes(genes.subspan(k * length, length), settings.controller);
+    } catch (const std::exception& error) {
+      return "genome " + std::to_string(k) + ": " + error.what();
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 void EvaluationService::on_batch(const std::string& identity, Client& client, wire::ClientBatch& request) {
   const std::uint64_t id = request.batch_id;
   if (client.batches.contains(id)) return refuse(identity, client, id, "batch " + std::to_string(id) + " is in flight already");
@@ -117,33 +151,11 @@ void EvaluationService::on_batch(const std::string& identity, Client& client, wi
     return refuse(identity, client, id,
                   "too many batches in flight (" + std::to_string(kMaxBatchesPerClient) + "): wait for replies");
   }
-  if (request.genome_count < 1 || request.genome_count > wire::kMaxClientGenomes) {
-    return refuse(identity, client, id,
-                  "a batch holds 1 to " + std::to_string(wire::kMaxClientGenomes) + " genomes, got " +
-                      std::to_string(request.genome_count) + " (split larger ones)");
-  }
   EvaluationSettings settings;
-  try {
-    settings = evaluation_settings(request.controller, request.steps, parse_model_json(request.model_json));
-  } catch (const std::exception& error) {
-    return refuse(identity, client, id, std::string("settings refused: ") + error.what());
-  }
+  if (const std::string why = refusal_of(request, settings); !why.empty()) return refuse(identity, client, id, why);
   const std::size_t length = static_cast<std::size_t>(layout_for(settings.controller).genes());
   const std::size_t count = request.genome_count;
-  if (request.genes.size() != count * length) {
-    return refuse(identity, client, id,
-                  std::to_string(request.genes.size()) + " genes for " + std::to_string(count) + " genomes: a " +
-                      request.controller + " genome has " + std::to_string(length) + " genes, so " +
-                      std::to_string(count * length) + " were expected");
-  }
   const std::span<const double> genes(request.genes);
-  for (std::size_t k = 0; k < count; ++k) {
-    try {
-      validate_genes(genes.subspan(k * length, length), settings.controller);
-    } catch (const std::exception& error) {
-      return refuse(identity, client, id, "genome " + std::to_string(k) + ": " + error.what());
-    }
-  }
 
   // The cache and repeats within the batch: each distinct genome is evaluated once.
   const std::string prefix = request.controller + ":" + std::to_string(settings.steps) + ":" +

@@ -137,6 +137,51 @@ std::vector<int> parse_rows(const std::string& text, int steps) {
   return rows;
 }
 
+// The single push at `push_step` (or halfway through a shorter walk), lateral and frontal, both
+// signs, forces doubling until one is not withstood; and the frictions.
+nlohmann::json one_push(const GenomeFile& genome, const std::string& path, const ModelConfig& model, int steps,
+                        int push_step, int push_steps, int recovery_steps) {
+  const EvaluationResult baseline = run(genome, model, steps, nullptr);
+  const int start = std::min(push_step, baseline.steps / 2);
+  const int must_reach = std::min(baseline.steps, start + push_steps + recovery_steps);
+  nlohmann::json out = {{"genome", path}, {"baseline", outcome(baseline)}, {"push_step", start},
+                        {"must_reach_step", must_reach}};
+  auto withstands = [&](const EvaluationResult& r) { return r.steps >= must_reach; };
+  // Forces in um ul/s^2 on the waist; the impulse is force x duration.
+  for (const auto& [name, axis] : {std::pair{"lateral", Vec3{0, 1, 0}}, std::pair{"frontal", Vec3{1, 0, 0}}}) {
+    nlohmann::json trials = nlohmann::json::array();
+    double largest = 0;
+    for (double force : {2.0, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0}) {
+      bool all = true;
+      for (double sign : {1.0, -1.0}) {
+        WaistPush push(start, push_steps, {sign * force * axis.x, sign * force * axis.y, 0});
+        const EvaluationResult r = run(genome, model, steps, &push);
+        trials.push_back({{"force", sign * force}, {"impulse", sign * force * push_steps * model.time_step_s},
+                          {"result", outcome(r)}, {"withstood", withstands(r)}});
+        all = all && withstands(r);
+      }
+      if (!all) break;
+      largest = force;
+    }
+    out[name] = {{"largest_force_withstood", largest},
+                 {"largest_impulse_withstood", largest * push_steps * model.time_step_s},
+                 {"trials", trials}};
+  }
+  nlohmann::json friction = nlohmann::json::array();
+  for (double factor : {0.5, 0.7, 0.8, 0.9, 1.1, 1.25, 1.5}) {
+    ModelConfig changed = model;
+    changed.friction_mu = model.friction_mu * factor;
+    const EvaluationResult r = run(genome, changed, steps, nullptr);
+    const bool lasts = r.steps >= 0.9 * baseline.steps;
+    const double distance_fraction = baseline.fitness > 0 ? r.fitness / baseline.fitness : 0.0;
+    friction.push_back({{"friction_mu", changed.friction_mu}, {"result", outcome(r)}, {"withstood", lasts},
+                        {"distance_fraction", distance_fraction},
+                        {"withstood_walking", lasts && distance_fraction >= kWalkingDistanceFraction}});
+  }
+  out["friction"] = friction;
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -160,45 +205,7 @@ int main(int argc, char** argv) {
       std::cout << curve(genome, model, steps, push_steps, parse_rows(curve_rows, steps), threads).dump() << "\n";
       return 0;
     }
-    const EvaluationResult baseline = run(genome, model, steps, nullptr);
-    const int start = std::min(push_step, baseline.steps / 2);
-    const int must_reach = std::min(baseline.steps, start + push_steps + recovery_steps);
-    nlohmann::json out = {{"genome", path}, {"baseline", outcome(baseline)}, {"push_step", start},
-                          {"must_reach_step", must_reach}};
-    auto withstands = [&](const EvaluationResult& r) { return r.steps >= must_reach; };
-    // Forces in um ul/s^2 on the waist; the impulse is force x duration.
-    for (const auto& [name, axis] : {std::pair{"lateral", Vec3{0, 1, 0}}, std::pair{"frontal", Vec3{1, 0, 0}}}) {
-      nlohmann::json trials = nlohmann::json::array();
-      double largest = 0;
-      for (double force : {2.0, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0}) {
-        bool all = true;
-        for (double sign : {1.0, -1.0}) {
-          WaistPush push(start, push_steps, {sign * force * axis.x, sign * force * axis.y, 0});
-          const EvaluationResult r = run(genome, model, steps, &push);
-          trials.push_back({{"force", sign * force}, {"impulse", sign * force * push_steps * model.time_step_s},
-                            {"result", outcome(r)}, {"withstood", withstands(r)}});
-          all = all && withstands(r);
-        }
-        if (!all) break;
-        largest = force;
-      }
-      out[name] = {{"largest_force_withstood", largest},
-                   {"largest_impulse_withstood", largest * push_steps * model.time_step_s},
-                   {"trials", trials}};
-    }
-    nlohmann::json friction = nlohmann::json::array();
-    for (double factor : {0.5, 0.7, 0.8, 0.9, 1.1, 1.25, 1.5}) {
-      ModelConfig changed = model;
-      changed.friction_mu = model.friction_mu * factor;
-      const EvaluationResult r = run(genome, changed, steps, nullptr);
-      const bool lasts = r.steps >= 0.9 * baseline.steps;
-      const double distance_fraction = baseline.fitness > 0 ? r.fitness / baseline.fitness : 0.0;
-      friction.push_back({{"friction_mu", changed.friction_mu}, {"result", outcome(r)}, {"withstood", lasts},
-                          {"distance_fraction", distance_fraction},
-                          {"withstood_walking", lasts && distance_fraction >= kWalkingDistanceFraction}});
-    }
-    out["friction"] = friction;
-    std::cout << out.dump() << "\n";
+    std::cout << one_push(genome, path, model, steps, push_step, push_steps, recovery_steps).dump() << "\n";
     return 0;
   } catch (const std::exception& error) {
     std::cerr << "bipedevo-robustness: " << error.what() << "\n";
