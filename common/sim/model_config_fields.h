@@ -12,17 +12,9 @@ namespace bipedevo {
 // The parts of ModelConfig (model_config.h), as the flags group them.
 enum class ModelPart { kBodyAndWorld, kProtocol, kRound, kPolicy };
 
-// Calls visit(part, name, field, help, range) for every field of `config` (const or not), part by
-// part; the range is the one ModelConfig::validate enforces.
-template <typename Config, typename Visitor>
-void visit_model_parts(Config& config, Visitor&& visit) {
-  const auto in = [&](ModelPart part) {
-    return [&visit, part](const char* name, auto& field, const char* help, const auto& range) {
-      visit(part, name, field, help, range);
-    };
-  };
-  const auto body = in(ModelPart::kBodyAndWorld), protocol = in(ModelPart::kProtocol);
-  const auto per_batch = in(ModelPart::kRound), policy = in(ModelPart::kPolicy);
+// BodyAndWorld, first third: the body, the joints and the actuators (Table 1, Eq. 1).
+template <typename Config, typename Field>
+void visit_body_fields(Config& config, Field&& body) {
   constexpr double kPi = std::numbers::pi;
   body("limb_reading", config.limb_reading, "legs/waist length: socket_radii (1.6 ul) or table1 (8 ul)", Unbounded{});
   body("socket_radius_ul", config.socket_radius_ul, "hip/knee socket radius", Range{1e-3, 10.0});
@@ -46,6 +38,11 @@ void visit_model_parts(Config& config, Visitor&& visit) {
   body("torque_max", config.torque_max, "Eq. (1) torque ceiling, um ul^2/s^2", Range{0.0, 1e7});
   body("actuator", config.actuator, "Eq. (1) as velocity_motor (ODE motor) or compliant_motor (finite gain I)", Unbounded{});
   body("actuator_feedback_gain", config.actuator_feedback_gain, "Eq. (1) feedback gain I of compliant_motor, um ul^2/s", Range{1e-3, 1e9});
+}
+
+// BodyAndWorld, second third: the world and the ground contacts (the simulator).
+template <typename Config, typename Field>
+void visit_world_fields(Config& config, Field&& body) {
   body("gravity_ul_per_s2", config.gravity_ul_per_s2, "gravity", Range{0.0, 1e3});
   body("time_step_s", config.time_step_s, "simulation time step", Range{1e-5, 0.1});
   body("solver", config.solver, "ODE stepper: step or quickstep", Unbounded{});
@@ -71,6 +68,12 @@ void visit_model_parts(Config& config, Visitor&& visit) {
         "beyond the paper: slowest approach that bounces, with contact_bounce", Range{0.0, 100.0});
   body("contact_surface_layer_ul", config.contact_surface_layer_ul, "contact surface layer", Range{0.0, 1.0});
   body("max_contacts_per_geom", config.max_contacts_per_geom, "contact points per geom and step", Range{1, 16});
+}
+
+// BodyAndWorld, last third: the controller's wiring, the early stops and the fitness.
+template <typename Config, typename Field>
+void visit_controller_fields(Config& config, Field&& body) {
+  constexpr double kPi = std::numbers::pi;
   body("initial_command_steps", config.initial_command_steps, "steps driven by the initial commands", Range{0, 100000});
   body("weight_scale", config.weight_scale, "network weight = gene x this", Range{0.0, 1e3});
   body("global_position_gain", config.global_position_gain,
@@ -85,6 +88,22 @@ void visit_model_parts(Config& config, Visitor&& visit) {
   body("distance", config.distance, "fitness point: com (whole body) or waist", Unbounded{});
   body("unstable_distance_ul", config.unstable_distance_ul, "a body this far away: unstable", Range{1.0, 1e9});
   body("unstable_speed_ul_per_s", config.unstable_speed_ul_per_s, "a body this fast: unstable", Range{1.0, 1e9});
+}
+
+// Calls visit(part, name, field, help, range) for every field of `config` (const or not), part by
+// part; the range is the one ModelConfig::validate enforces.
+template <typename Config, typename Visitor>
+void visit_model_parts(Config& config, Visitor&& visit) {
+  const auto in = [&](ModelPart part) {
+    return [&visit, part](const char* name, auto& field, const char* help, const auto& range) {
+      visit(part, name, field, help, range);
+    };
+  };
+  const auto body = in(ModelPart::kBodyAndWorld), protocol = in(ModelPart::kProtocol);
+  const auto per_batch = in(ModelPart::kRound), policy = in(ModelPart::kPolicy);
+  visit_body_fields(config, body);
+  visit_world_fields(config, body);
+  visit_controller_fields(config, body);
   protocol("evaluation_noise_force", config.evaluation_noise_force,
         "beyond the paper: random waist force per step, each component up to this, um ul/s^2 (0: none)", Range{0.0, 1e4});
   protocol("evaluation_noise_trials", config.evaluation_noise_trials, "noisy walks making the fitness", Range{1, 64});
