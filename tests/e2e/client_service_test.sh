@@ -33,8 +33,8 @@ grep -q "evaluation service stopping: [0-9]* batches served, [1-9][0-9]* refused
 no_errors "$TMP/master.log"
 pass "master log: the worker lost with leases re-queued, the silent client's batches cancelled, a clean stop"
 
-# The README's ten lines are python/examples/ten_lines.py, and they run.
-/usr/bin/python3 - "$top/README.md" "$top/python/examples/ten_lines.py" <<'PY' || fail "README's example differs from ten_lines.py"
+# docs/SERVICE.md's ten lines are python/examples/ten_lines.py, and they run.
+/usr/bin/python3 - "$top/docs/SERVICE.md" "$top/python/examples/ten_lines.py" <<'PY' || fail "docs/SERVICE.md's example differs from ten_lines.py"
 import sys
 readme, example = (open(p).read() for p in sys.argv[1:])
 assert example.count("\n") == 10 and "```python\n" + example + "```" in readme
@@ -50,4 +50,4 @@ start_worker t2 "ipc://$TMP/ten.ipc"
 grep -qE "^best fitness [0-9.-]+ after 1001 evaluations$" "$TMP/ten.out" || fail "ten-line example: $(cat "$TMP/ten.out")"
 kill -TERM "$ten"; wait "$ten" || fail "the verifying master did not stop cleanly"
 grep -qE "verified: [1-9][0-9]*, disagreements: 0" "$TMP/ten.log" || fail "no result was verified: $(grep incidents "$TMP/ten.log")"
-pass "the README's ten-line example is python/examples/ten_lines.py and runs, every result verified by a second worker: $(cat "$TMP/ten.out")"
+pass "docs/SERVICE.md's ten-line example is python/examples/ten_lines.py and runs, every result verified by a second worker: $(cat "$TMP/ten.out")"
