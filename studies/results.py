@@ -157,9 +157,21 @@ def summary(studies, selected, heldout):
             "docs/studies/preregistration-heldout.md before their runs. v1 is the earlier criterion, beside it.", "",
             "| claim | paper | ours, seeds 1-6 | ours, held-out seeds 101-106 | knee / waist height |",
             "|---|---|---|---|---|"] + literal_rows(selected, heldout) + headline_rows(selected, heldout) + [
-            "", denominators(studies), "", clearance_line(studies), "The per-study counts: "
+            "", denominators(studies), "", clearance_line(studies), long_v2_line(selected), "The per-study counts: "
             "[results.md](reproduction/results.md), [studies.md](reproduction/studies.md), "
             "[lasting.md](reproduction/lasting.md)."]
+
+
+def long_v2_line(selected):
+    """The bests that walk by v2 over LONG_STEPS, by study and seed, with their knee angle and curve level."""
+    rows = [r for rows in selected.values() for r in rows]
+    passing = [r for r in rows if r["long_v2"]]
+    if not passing:
+        return f"None of the {len(rows)} bests lasting.py judges walks by v2 over {lasting.LONG_STEPS} steps."
+    names = "; ".join(f"{r['study']} seed {r['seed']} (knee {r['posture']['mean_knee_rad']:.2f} rad"
+                      + (f", curve {r['curve']['level_90']:g}" if r["curve"] else "") + ")" for r in passing)
+    return (f"Over {lasting.LONG_STEPS} steps, judged on the longer walk's second half, {len(passing)} of the "
+            f"{len(rows)} bests lasting.py judges walk by v2: {names}.")
 
 
 def clearance_line(studies):

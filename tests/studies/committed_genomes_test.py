@@ -45,9 +45,9 @@ def judged(study, steps=5000):
 
 
 class RealWalkersUnderCriterionV2(unittest.TestCase):
-    # The headline walkers of docs/REPRODUCTION.md: they walk by v1 and pass every test of v2 but
-    # the foot clearance, which none of the committed walkers reaches (their feet lift 0.005-0.019 L
-    # at the peak of a swing, against v2's 0.02 L).
+    # Headline walkers of docs/REPRODUCTION.md: they walk by v1 and pass every test of v2 but the foot
+    # clearance, which no committed walker reaches in its 5000-step re-run (their feet lift 0.003-0.019
+    # L at the peak of a swing, against v2's 0.02 L).
     WALKERS = ("steps5000-push40worst2resampled-decoupled-seed1",
                "then60-clean1push40worst3resampled-frombest-body-mirrored-global-seed1")
 
