@@ -196,8 +196,9 @@ def longest_flight(left, right, first):
     return longest
 
 
-def criterion_v2(columns, completed):
-    """Criterion v2 (docs/MODEL.md): each test's value and verdict, the verdict, and the posture."""
+def criterion_v2(columns, completed, hip_lag_deg):
+    """Criterion v2 (docs/MODEL.md): each test's value and verdict, the verdict, and the posture.
+    HIP_LAG_DEG is the second half's hip pitch phase lag (analyse's, the same measure)."""
     rows = len(columns["step"])
     dt = columns["time"][1] - columns["time"][0] if rows > 1 else 0.0
     half = rows // 2
@@ -209,7 +210,6 @@ def criterion_v2(columns, completed):
     x = columns["waist_sagittal"]
     strides = (feet["left"]["strides"] + feet["right"]["strides"]) / 2
     lp, rp = columns["left_hip_pitch"][half:], columns["right_hip_pitch"][half:]
-    period = dominant_period(lp)
     joints = [f"{s}_{j}" for s in ("left", "right") for j in ("hip_roll", "hip_pitch", "knee")]
     returns = [[columns[j][i] for j in joints] for i in steps["left"]]
     gaps = [math.dist(a, b) for a, b in zip(returns, returns[1:])]
@@ -225,7 +225,7 @@ def criterion_v2(columns, completed):
         "clearance_L": per_foot("clearance_L"),
         "stride_length_L": per_foot("stride_length_L"),
         "progress_per_stride_L": (x[-1] - x[half]) / strides / leg if strides else None,
-        "hip_pitch_phase_lag_deg": phase_lag_degrees(lp, rp, period) if period else None,
+        "hip_pitch_phase_lag_deg": hip_lag_deg,
         "duty_factor": per_foot("duty_factor"),
         "flight_rows": longest_flight(columns["left_contact"], columns["right_contact"], half),
         "cycle_spread_rad": sum(gaps) / len(gaps) if gaps else None,
@@ -324,7 +324,7 @@ def analyse(columns, requested_steps=None):
         "cycle_spread_rad": spread,
     }
     result["walks_stably"] = walks_stably_v1(result)
-    result["v2"] = criterion_v2(columns, result["completed"])
+    result["v2"] = criterion_v2(columns, result["completed"], lag)
     result["walks_v2"] = result["v2"]["walks"]
     return result
 

@@ -40,7 +40,8 @@ import rerun  # noqa: E402
 import robustness_curve  # noqa: E402
 import study_files  # noqa: E402
 
-TEST_STEPS, LONG_STEPS = 5000, 20000
+# The paper's test (5000 steps), also the walk the robustness curve pushes; and the longer test.
+TEST_STEPS, LONG_STEPS = robustness_curve.STEPS, 20000
 
 # The studies, from their files (studies/files/NAME.toml, studies/study_files.py): every study can
 # be run; those with `lasting = true` are judged by the report, in their `order`.
@@ -236,7 +237,7 @@ def measure(genome, curve=False):
             "lateral": robustness["lateral"]["largest_force_withstood"],
             "frontal": robustness["frontal"]["largest_force_withstood"],
             "frictions": [f["friction_mu"] for f in robustness["friction"] if f["withstood_walking"]],
-            "curve": robustness_curve.curve(genome, threads=1) if curve else None}
+            "curve": robustness_curve.curve_of(genome, test, test_columns, threads=1) if curve else None}
 
 
 def meets_preregistered_bar(row):

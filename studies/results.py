@@ -8,16 +8,14 @@ docs/REPRODUCTION.md and README.md, so that the three agree by construction.
     /usr/bin/python3 studies/results.py --check    (exit 1, naming the file, if any is not what it would write)
 
 Reads what the other tools wrote: each study's gait.json (studies/studies.py, 5000-step re-runs),
-docs/reproduction/lasting.json and docs/studies/heldout/lasting.json (studies/lasting.py); the
-flags of each study from studies/lasting.py's STUDIES, or else from the settings its genomes record.
+docs/reproduction/lasting.json and docs/studies/heldout/lasting.json (studies/lasting.py); each
+study's controller, flags and start from its file (studies/files/NAME.toml).
 """
 import argparse
 import json
 import os
 import re
-import subprocess
 import sys
-import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
@@ -25,7 +23,6 @@ sys.path.insert(0, HERE)
 import experiment  # noqa: E402
 import gait  # noqa: E402
 import lasting  # noqa: E402
-import rerun  # noqa: E402
 import studies as committed_runs  # noqa: E402
 
 DOCS = os.path.join(TOP, "docs", "reproduction")
@@ -38,30 +35,16 @@ D = "steps5000-push40worst2resampled-decoupled"
 G = "then60-clean1push40worst3resampled-frombest-body-mirrored-global-champion"
 OLD_BARS = {"decoupled": (40, 30), "global": (40, 20)}  # the earlier headlines' one-push bars
 PAPER = {"decoupled": "5 of 6", "global": "6 of 6"}
-IGNORED_SETTINGS = ("evaluation_noise_round",)  # set per generation, not a study's choice
 
 
-def default_settings():
-    """The model's defaults, as `bipedevo-worker --describe` gives them for a genome without settings."""
-    with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
-        json.dump({"controller": "decoupled", "genes": [0.0] * 60}, f)
-    try:
-        out = subprocess.run([rerun.WORKER, "--describe", f.name], check=True, capture_output=True, text=True).stdout
-    finally:
-        os.unlink(f.name)
-    return json.loads(out)["settings"]
+def study_of(name):
+    """A study's file (studies/files/NAME.toml); a champion study's is the file of the study it ranks."""
+    return lasting.BY_NAME[lasting.CHAMPION_OF.get(name, name)]
 
 
-def flags_of(study, genome, defaults):
-    """A study's flags: studies/lasting.py's, or the settings its genomes record that differ from the defaults."""
-    known = next((flags for _, s, _, flags in lasting.STUDIES if s == study), None)
-    if known is not None:
-        return " ".join(known) or "(the paper's protocol)"
-    flags = [] if genome.get("evaluation_steps", 2000) == 2000 else [f"--steps {genome['evaluation_steps']}"]
-    for key, value in sorted(genome.get("settings", {}).items()):
-        if key not in IGNORED_SETTINGS and defaults.get(key) != value:
-            flags.append(f"--{key.replace('_', '-')} {str(value).lower() if isinstance(value, bool) else value}")
-    return " ".join(flags) or "(the paper's protocol)"
+def flags_of(name):
+    """A study's flags, as its file gives them."""
+    return " ".join(study_of(name).flags) or "(the paper's protocol)"
 
 
 def load_json(path, default):
@@ -190,21 +173,19 @@ def clearance_line(studies):
     return text + "."
 
 
-def configuration_table(studies, by_study, defaults):
+def configuration_table(studies, by_study):
     lines = ["| study | controller | flags | seeds | v1 / v2 at 5000 steps | v1 / v2 over 20000 steps | "
              "curve 90% level (median) |", "|---|---|---|---|---|---|---|"]
     for study, runs in sorted(studies.items()):
         gaits = [load_json(os.path.join(folder, "gait.json"), {}).get("gait") for _, folder in runs]
-        genome = load_json(os.path.join(runs[0][1], "best.json"), {})
         at5000 = (f"{sum(bool(g and g['walks_stably']) for g in gaits)} / {sum(bool(g and g.get('walks_v2')) for g in gaits)}")
         rows = by_study.get(study, [])
         long = f"{sum(r['long_v1'] for r in rows)} / {sum(r['long_v2'] for r in rows)}" if rows else "-"
         levels = sorted(r["curve"]["level_90"] for r in rows if r["curve"] is not None)
         level = f"{levels[len(levels) // 2]:g}" if levels else "-"
-        base = lasting.CHAMPION_OF.get(study, study)
-        start = lasting.FROM_BEST.get(base) or lasting.CONTINUED.get(base)
+        start = study_of(study).start_study
         start = f" (generation 0 from {start}-seedN)" if start else ""
-        lines.append(f"| {study} | {genome.get('controller', '?')} | `{flags_of(study, genome, defaults)}`{start} | "
+        lines.append(f"| {study} | {study_of(study).controller} | `{flags_of(study)}`{start} | "
                      f"{lasting.seeds_text([seed for seed, _ in runs])} | {at5000} | {long} | {level} |")
     return lines
 
@@ -223,7 +204,7 @@ def render():
             "walk by criterion v1 / v2 in the 5000-step re-run (studies/studies.py) and over 20000 steps "
             "(studies/lasting.py), and the median 90% level of the robustness curve where measured. Held-out runs: "
             "[docs/studies/heldout.md](../studies/heldout.md).", "",
-            *configuration_table(studies, selected, default_settings())]
+            *configuration_table(studies, selected)]
     out = {PAGE: "\n".join(page) + "\n"}
     block = "\n".join([BEGIN, *head, END])
     for target in TARGETS:
@@ -257,7 +238,7 @@ def write_all(check=False):
     """Writes the page and the blocks (with CHECK, nothing: 1 if any differs); 2 on bad input."""
     try:
         files = render()
-    except (OSError, ValueError, subprocess.CalledProcessError) as error:
+    except (OSError, ValueError) as error:
         print(f"results.py: {error}", file=sys.stderr)
         return 2
     stale = []

@@ -31,7 +31,7 @@ def push_rows(columns, first=FIRST_ROW, strides=STRIDES, phases=PHASES):
     return [s + round(k * (e - s) / phases) for s, e in zip(steps, steps[1:strides + 1]) for k in range(phases)]
 
 
-def summarise(walks, completed):
+def summarise(walks):
     """The share withstood per push magnitude (and per direction) and per friction factor, and the 90% level."""
     pushes, frictions = {}, {}
     for walk in walks:
@@ -43,7 +43,7 @@ def summarise(walks, completed):
     per_force = {f: share([w for d in by.values() for w in d]) for f, by in sorted(pushes.items())}
     level = 0.0
     for force, fraction in per_force.items():
-        if not completed or fraction < LEVEL:
+        if fraction < LEVEL:
             break
         level = force
     return {
@@ -54,20 +54,27 @@ def summarise(walks, completed):
     }
 
 
+def curve_of(genome, test, columns, threads=2):
+    """The curve of GENOME (a genome file) from its noiseless STEPS-step walk already run (TEST, the
+    worker's result, and COLUMNS, its trace): its push rows, every walk's share and the 90% level.
+    A walk that did not complete, or has no three strides to push, withstands nothing."""
+    completed = test["steps"] >= STEPS
+    rows = push_rows(columns) if completed else []
+    if not rows:
+        return {"rows": [], "completed": completed, "level_90": 0.0, "pushes": [], "frictions": []}
+    out = subprocess.run([rerun.ROBUSTNESS, "--eval", genome, "--steps", str(STEPS), "--curve-rows",
+                          ",".join(map(str, rows)), "--threads", str(threads)],
+                         check=True, capture_output=True, text=True).stdout
+    return {"rows": rows, "completed": True, **summarise(json.loads(out)["walks"])}
+
+
 def curve(genome, threads=2):
-    """The curve of GENOME (a genome file): its push rows, every walk's share and the 90% level."""
+    """curve_of GENOME, running its noiseless STEPS-step walk first."""
     with tempfile.TemporaryDirectory() as scratch:
         trace = os.path.join(scratch, "trace.csv")
         test = rerun.paper_test(genome, STEPS, trace)
         columns = gait.load(trace)
-    rows = push_rows(columns) if test["steps"] >= STEPS else []
-    if not rows:
-        return {"rows": [], "completed": test["steps"] >= STEPS, "level_90": 0.0, "pushes": [], "frictions": []}
-    out = subprocess.run([rerun.ROBUSTNESS, "--eval", genome, "--steps", str(STEPS), "--curve-rows",
-                          ",".join(map(str, rows)), "--threads", str(threads)],
-                         check=True, capture_output=True, text=True).stdout
-    result = summarise(json.loads(out)["walks"], True)
-    return {"rows": rows, "completed": True, **result}
+    return curve_of(genome, test, columns, threads)
 
 
 def main():

@@ -13,6 +13,11 @@ expect_failure() {
 }
 
 expect_failure "unknown flag" "--no-such-flag" "$MASTER" --no-such-flag
+# bipedevo-robustness's gait-cycle curve: a push row that is not a step of the walk is named.
+ROBUSTNESS="$(dirname "$MASTER")/../tools/bipedevo-robustness"
+GENOME="$(dirname "$0")/../../docs/reproduction/decoupled-seed1/best.json"
+expect_failure "bad curve row" "--curve-rows: 'abc' is not a step in \[0, 5000\)" "$ROBUSTNESS" --eval "$GENOME" --curve-rows 10,abc
+expect_failure "curve row past the walk" "--curve-rows: '5000' is not a step" "$ROBUSTNESS" --eval "$GENOME" --curve-rows 5000
 expect_failure "bad controller" "controller must be" "$MASTER" --controller cpg --out "$TMP/a"
 expect_failure "population split" "must equal the population" "$MASTER" --population 150 --survivors 100 --out "$TMP/a"
 expect_failure "out-of-range model value" "time_step_s must be in" "$MASTER" --time-step-s 5 --out "$TMP/a"
