@@ -11,6 +11,7 @@ add_library(bipedevo_master STATIC
   evolution.cpp
   fitness_cache.cpp
   ga.cpp
+  islands.cpp
   local_evaluator.cpp
   master_config.cpp
   master_main.cpp

@@ -66,10 +66,20 @@ struct Interrupted : std::runtime_error {
 
 class Evaluator {
  public:
+  using JobId = std::uint64_t;
   virtual ~Evaluator() = default;
   // Scores every task under `settings`; results[i] belongs to tasks[i].
   virtual std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks,
                                                  const EvaluationSettings& settings) = 0;
+  // Several batches at once (islands): submit() queues `tasks` (their genes are copied) under
+  // `settings` for `owner` and returns at once; genome ids must be unique among the open jobs
+  // (std::invalid_argument otherwise). wait_finished() blocks until at least one of `jobs` is
+  // finished and returns those that are, in the order given (throws Interrupted on a stop);
+  // take() returns a finished job's results in task order and forgets the job.
+  virtual JobId submit(std::span<const EvaluationTask> tasks, const EvaluationSettings& settings,
+                       const std::string& owner) = 0;
+  virtual std::vector<JobId> wait_finished(std::span<const JobId> jobs) = 0;
+  virtual std::vector<EvaluationResult> take(JobId job) = 0;
   // Safe to call from any thread while evaluate() runs (the status and metrics threads do).
   [[nodiscard]] virtual EvaluatorCounters counters() const = 0;
   [[nodiscard]] virtual std::vector<WorkerRow> workers() const { return {}; }

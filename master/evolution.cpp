@@ -82,8 +82,8 @@ std::string stats_csv_row(const GenerationStats& s, bool cutoff) {
   return row + fmt::format(",{}", s.best_id);
 }
 
-Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
-    : config_(config), board_(board), lock_(config.out) {
+Evolution::Evolution(const MasterConfig& config, ProgressBoard& board, std::string label)
+    : config_(config), board_(board), label_(std::move(label)), lock_(config.out) {
   const auto& out = config.out;
   std::error_code error;
   std::filesystem::create_directories(out / "generations", error);
@@ -111,7 +111,7 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board)
       cache_.emplace(cache_path(out), layout_for(config.evaluation.controller).genes(),
                      FitnessCache::Mark{state_.cache_entries, state_.cache_digest});
     }
-    log::get()->info("resuming {} after generation {} ({} evaluations so far)", out.string(),
+    log::get()->info("{}resuming {} after generation {} ({} evaluations so far)", label_, out.string(),
                      state_.generations_done - 1, state_.evaluations_total);
   } else {
     if (std::filesystem::exists(checkpoint_path(out))) {
@@ -189,13 +189,6 @@ void Evolution::write_generation(const GenerationFiles& files, const Evaluator& 
   show_progress(files, evaluator);
 }
 
-// The genomes of a generation that need evaluating, each distinct genome once.
-struct Evolution::Batch {
-  std::vector<EvaluationTask> tasks;
-  std::vector<std::vector<std::size_t>> takers;  // takers[k]: indices in the generation that get result k
-  int cache_hits = 0;
-};
-
 EvaluationSettings Evolution::generation_settings(int generation) const {
   EvaluationSettings settings = config_.evaluation;
   if (settings.model.resampled_evaluation()) settings.model.evaluation_noise_round = generation + 1;
@@ -272,21 +265,30 @@ void Evolution::show_progress(const GenerationFiles& files, const Evaluator& eva
     }
     figures = progress_figures(board_, counters);
   }
-  log::get()->info("generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals ({} cached)  {:.1f} evals/s  "
+  log::get()->info("{}generation {}/{}  best {:.3f}  mean {:.3f}  median {:.3f}  |  {} evals ({} cached)  {:.1f} evals/s  "
                    "{} workers  ETA {:.0f} s",
-                   stats.generation + 1, config_.ga.generations, stats.best, stats.mean, stats.median,
+                   label_, stats.generation + 1, config_.ga.generations, stats.best, stats.mean, stats.median,
                    figures.evaluations_done, stats.cache_hits, figures.evaluations_per_second,
                    counters.workers_connected, figures.remaining_seconds);
 }
 
 void Evolution::run(Evaluator& evaluator) {
   try {
-    run_generations(evaluator);
+    while (!done()) {
+      Generation generation = begin_generation();
+      const std::vector<EvaluationResult> results = evaluator.evaluate(generation.batch.tasks, generation.settings);
+      end_generation(std::move(generation), results, evaluator);
+    }
     writer_.wait();
   } catch (...) {
     writer_.wait();  // the last completed generation's checkpoint on disk (or its write's error) first
     throw;
   }
+  finish();
+}
+
+void Evolution::finish() {
+  writer_.wait();
   {
     const std::lock_guard lock(board_.mutex);
     board_.state = RunPhase::kFinished;
@@ -297,55 +299,70 @@ void Evolution::run(Evaluator& evaluator) {
   write_best(config_.out / "best.json", *best, state_.generations_done - 1);
 }
 
-void Evolution::run_generations(Evaluator& evaluator) {
+Evolution::Generation Evolution::begin_generation(std::span<const Individual> immigrants) const {
   const int genome_length = layout_for(config_.evaluation.controller).genes();
-  for (int generation = state_.generations_done; generation < config_.ga.generations; ++generation) {
-    {
-      const std::lock_guard lock(board_.mutex);
-      board_.generation = generation;
-      board_.state = RunPhase::kEvaluating;
-    }
-    const auto bred = std::chrono::steady_clock::now();
-    // Breed on copies: an interrupted generation leaves the state as the checkpoint has it.
-    Random random = state_.random;
-    std::uint64_t next_id = state_.next_id;
-    std::vector<Individual> next =
-        next_generation(state_.population, generation, config_.ga, genome_length, random, next_id,
-                        config_.initial_genes);
-    const Batch batch = plan_evaluations(next, generation);
-    const auto started = std::chrono::steady_clock::now();
-    const double cpu_started = process_cpu_seconds() - writer_.cpu_seconds();
-    const std::vector<EvaluationResult> results = evaluator.evaluate(batch.tasks, settings_with_cutoff(next, generation));
-    const double eval_cpu_seconds = process_cpu_seconds() - writer_.cpu_seconds() - cpu_started;
-    const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-    take_results(batch, results, next);
-
-    state_.population = std::move(next);
-    state_.random = random;
-    state_.next_id = next_id;
-    state_.generations_done = generation + 1;
-    state_.evaluations_total += batch.tasks.size();
-    const int evaluations = static_cast<int>(batch.tasks.size());
-    const GenerationStats stats = compute_stats(generation, state_.population, evaluations, batch.cache_hits);
-    const double wall = wall_before_session_ +
-                        std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start_).count();
-    const GenerationTiming timing{.generation = generation, .evaluations = evaluations,
-                                  .eval_seconds = eval_seconds, .wall_seconds = wall,
-                                  .breed_seconds = std::chrono::duration<double>(started - bred).count(),
-                                  .eval_cpu_seconds = eval_cpu_seconds};
-    state_.stats.push_back(stats);
-    state_.timing.push_back(timing);
-    GenerationFiles files{.stats = stats, .timing = timing, .results = results};
-    if (cache_) {
-      FitnessCache::Sealed sealed = cache_->seal();
-      state_.cache_entries = sealed.mark.entries;
-      state_.cache_digest = sealed.mark.digest;
-      files.cache_entries = std::move(sealed.entries);
-    }
-    files.state = state_;
-    // After the previous generation's files (run waits for them).
-    writer_.run([this, files = std::move(files), &evaluator] { write_generation(files, evaluator); });
+  Generation g{.generation = state_.generations_done, .random = state_.random, .next_id = state_.next_id};
+  {
+    const std::lock_guard lock(board_.mutex);
+    board_.generation = g.generation;
+    board_.state = RunPhase::kEvaluating;
   }
+  g.bred = std::chrono::steady_clock::now();
+  // Breed on copies: an interrupted generation leaves the state as the checkpoint has it.
+  if (immigrants.empty()) {
+    g.next = next_generation(state_.population, g.generation, config_.ga, genome_length, g.random, g.next_id,
+                             config_.initial_genes);
+  } else {
+    std::vector<Individual> population = state_.population;
+    sort_by_fitness(population);
+    population.resize(population.size() - std::min(population.size(), immigrants.size()));
+    for (const Individual& immigrant : immigrants) {
+      population.push_back(immigrant);
+      population.back().id = g.next_id++;
+      population.back().origin = Origin::kMigrant;
+    }
+    g.next = next_generation(population, g.generation, config_.ga, genome_length, g.random, g.next_id,
+                             config_.initial_genes);
+  }
+  g.batch = plan_evaluations(g.next, g.generation);
+  g.settings = settings_with_cutoff(g.next, g.generation);
+  g.started = std::chrono::steady_clock::now();
+  g.cpu_started = process_cpu_seconds() - writer_.cpu_seconds();
+  return g;
+}
+
+void Evolution::end_generation(Generation&& g, const std::vector<EvaluationResult>& results,
+                               const Evaluator& evaluator) {
+  const double eval_cpu_seconds = process_cpu_seconds() - writer_.cpu_seconds() - g.cpu_started;
+  const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - g.started).count();
+  take_results(g.batch, results, g.next);
+
+  const int generation = g.generation;
+  state_.population = std::move(g.next);
+  state_.random = g.random;
+  state_.next_id = g.next_id;
+  state_.generations_done = generation + 1;
+  state_.evaluations_total += g.batch.tasks.size();
+  const int evaluations = static_cast<int>(g.batch.tasks.size());
+  const GenerationStats stats = compute_stats(generation, state_.population, evaluations, g.batch.cache_hits);
+  const double wall = wall_before_session_ +
+                      std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start_).count();
+  const GenerationTiming timing{.generation = generation, .evaluations = evaluations,
+                                .eval_seconds = eval_seconds, .wall_seconds = wall,
+                                .breed_seconds = std::chrono::duration<double>(g.started - g.bred).count(),
+                                .eval_cpu_seconds = eval_cpu_seconds};
+  state_.stats.push_back(stats);
+  state_.timing.push_back(timing);
+  GenerationFiles files{.stats = stats, .timing = timing, .results = results};
+  if (cache_) {
+    FitnessCache::Sealed sealed = cache_->seal();
+    state_.cache_entries = sealed.mark.entries;
+    state_.cache_digest = sealed.mark.digest;
+    files.cache_entries = std::move(sealed.entries);
+  }
+  files.state = state_;
+  // After the previous generation's files (run waits for them).
+  writer_.run([this, files = std::move(files), &evaluator] { write_generation(files, evaluator); });
 }
 
 }  // namespace bipedevo

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -46,7 +47,8 @@ class Evolution {
   // Prepares the output folder: a fresh run refuses a folder that already holds a checkpoint;
   // config.resume loads it (and refuses one made under another configuration).
   // Throws std::runtime_error / std::invalid_argument with the reason.
-  Evolution(const MasterConfig& config, ProgressBoard& board);
+  // `label` begins its progress lines (an island's name).
+  Evolution(const MasterConfig& config, ProgressBoard& board, std::string label = {});
 
   // Runs to the last generation. Throws Interrupted (after the last complete generation's
   // checkpoint is safely on disk) when the evaluator is interrupted.
@@ -54,9 +56,38 @@ class Evolution {
 
   [[nodiscard]] const RunState& state() const { return state_; }
 
+  // The genomes of a generation that need evaluating, each distinct genome once.
+  struct Batch {
+    std::vector<EvaluationTask> tasks;
+    std::vector<std::vector<std::size_t>> takers;  // takers[k]: indices in the generation that get result k
+    int cache_hits = 0;
+  };
+  // A generation bred and planned, waiting for its evaluations.
+  struct Generation {
+    int generation = 0;
+    std::vector<Individual> next;
+    Random random{1};
+    std::uint64_t next_id = 0;
+    Batch batch;
+    EvaluationSettings settings;  // what its genomes are evaluated under
+    std::chrono::steady_clock::time_point bred, started;
+    double cpu_started = 0;
+  };
+  // run() one generation at a time, for a driver that evaluates several runs' generations at
+  // once (islands). begin_generation() breeds the next generation, the `immigrants` (evaluated,
+  // from another island) first replacing the worst of the population it is bred from, and says
+  // what to evaluate; end_generation() takes the results (in the batch's task order) and hands
+  // the generation's files to the writer thread; finish() writes best.json once done().
+  [[nodiscard]] bool done() const { return state_.generations_done >= config_.ga.generations; }
+  [[nodiscard]] Generation begin_generation(std::span<const Individual> immigrants = {}) const;
+  void end_generation(Generation&& generation, const std::vector<EvaluationResult>& results, const Evaluator& evaluator);
+  // Waits for the generation being written (rethrowing its error).
+  void wait_for_files() { writer_.wait(); }
+  void finish();
+  // The configuration the run was made with.
+  [[nodiscard]] const MasterConfig& config() const { return config_; }
+
  private:
-  struct Batch;
-  void run_generations(Evaluator& evaluator);
   // What the writer thread needs of a completed generation: copies, so the run can go on.
   struct GenerationFiles {
     GenerationStats stats;
@@ -83,6 +114,7 @@ class Evolution {
 
   const MasterConfig& config_;
   ProgressBoard& board_;
+  std::string label_;
   FolderLock lock_;
   RunState state_;
   std::optional<FitnessCache> cache_;  // when config.fitness_cache

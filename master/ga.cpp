@@ -15,18 +15,19 @@ std::string to_string(Origin origin) {
     case Origin::kCrossover: return "crossover";
     case Origin::kMutation: return "mutation";
     case Origin::kSeeded: return "seeded";
+    case Origin::kMigrant: return "migrant";
   }
   return "random";
 }
 
 void from_string(const std::string& text, Origin& origin) {
-  for (Origin o : {Origin::kRandom, Origin::kCrossover, Origin::kMutation, Origin::kSeeded}) {
+  for (Origin o : {Origin::kRandom, Origin::kCrossover, Origin::kMutation, Origin::kSeeded, Origin::kMigrant}) {
     if (text == to_string(o)) {
       origin = o;
       return;
     }
   }
-  throw std::invalid_argument("origin must be random, crossover, mutation or seeded, got \"" + text + "\"");
+  throw std::invalid_argument("origin must be random, crossover, mutation, seeded or migrant, got \"" + text + "\"");
 }
 
 CopySource copy_source_from_string(const std::string& text) {

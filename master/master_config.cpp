@@ -41,6 +41,16 @@ void visit_master_fields(Config& c, Visitor&& visit) {
   visit("copy_source", S::kGa, "GA", c.ga.copy_source, "mutated copies drawn from survivors or population",
         Unbounded{});
   visit("seed", S::kGa, "GA", c.ga.seed, "random seed: the run is a function of seed and configuration", Unbounded{});
+  visit("islands", S::kIslands, "Islands", c.islands.count,
+        "beyond the paper: N populations, island k the paper's GA on seed + k, exchanging migrants", Range{1, 1000});
+  visit("migration_interval", S::kIslands, "Islands", c.islands.migration_interval,
+        "with --islands: generations between migrations; 0: none, each island the single run of its seed",
+        Range{0, 1'000'000});
+  visit("migrants", S::kIslands, "Islands", c.islands.migrants,
+        "with --islands: the best N of an island replace the worst N of the island it sends to", Range{0, 500'000});
+  visit("topology", S::kIslands, "Islands", c.islands.topology,
+        "with --islands: ring (island k sends to k + 1) or random (a ring in an order drawn at each migration)",
+        Unbounded{});
   visit("bind", S::kService, "Service", c.bind, "endpoint workers connect to", Unbounded{});
   visit("status_bind", S::kService, "Service", c.status_bind, "endpoint answering progress requests, \"\" for none",
         Unbounded{});
@@ -74,6 +84,7 @@ nlohmann::json* section_of(nlohmann::json& j, FieldSection section) {
   switch (section) {
     case FieldSection::kResults: return &j;
     case FieldSection::kGa: return &j["ga"];
+    case FieldSection::kIslands: return &j["islands"];
     case FieldSection::kService: return &j["service"];
     case FieldSection::kSession: return nullptr;
   }
@@ -85,8 +96,12 @@ nlohmann::json results_json(const MasterConfig& c) {
   nlohmann::json j;
   visit_master_fields(c, [&](const char* name, FieldSection section, const char*, const auto& field, const char*,
                              const auto&) {
-    if (section == FieldSection::kResults || section == FieldSection::kGa) (*section_of(j, section))[name] = field_to_json(field);
+    if (section == FieldSection::kResults || section == FieldSection::kGa ||
+        (section == FieldSection::kIslands && c.islands.count > 1)) {
+      (*section_of(j, section))[name] = field_to_json(field);
+    }
   });
+  if (!c.island_of.empty()) j["island_of"] = c.island_of;
   j["model"] = c.evaluation.model;
   j["settings_fingerprint"] = settings_fingerprint(c.evaluation.model);
   // Only when given: a run from random genomes records nothing of it.
@@ -118,6 +133,22 @@ void MasterConfig::validate() const {
   if (serve && resume) throw std::invalid_argument("--serve runs no GA: there is nothing to --resume");
   if (serve && !initial_population.empty()) {
     throw std::invalid_argument("--serve runs no GA: it has no generation 0 for --initial-population");
+  }
+  if (!island_of.empty()) {
+    throw std::invalid_argument("this folder is " + island_of +
+                                ": its migrants come from the other islands, so it resumes only with them "
+                                "(bipedevo-master --resume the run's folder, two levels up)");
+  }
+  if (islands.count > 1) {
+    if (serve) throw std::invalid_argument("--serve runs no GA: it has no islands (--islands " + std::to_string(islands.count) + ")");
+    if (islands.migration_interval > 0 && islands.migrants == 0) {
+      throw std::invalid_argument("--migrants 0 with --migration-interval " + std::to_string(islands.migration_interval) +
+                                  " moves nothing; give --migration-interval 0 for independent islands");
+    }
+    if (islands.migration_interval > 0 && islands.migrants > ga.population / 2) {
+      throw std::invalid_argument("--migrants " + std::to_string(islands.migrants) + " is more than half of --population " +
+                                  std::to_string(ga.population) + ": migrants replace an island's worst genomes, not most of it");
+    }
   }
   const ModelConfig& model = evaluation.model;
   if (!serve && model.evaluation_noise_resample && !model.noisy_evaluation()) {
@@ -210,15 +241,18 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
       c.initial_population = it->at("from").get<std::string>();
     }
     // Results and GA fields must be there; service fields missing from an older file keep their defaults.
+    if (const auto it = j.find("island_of"); it != j.end()) c.island_of = it->get<std::string>();
+    static const nlohmann::json kNone = nlohmann::json::object();
     visit_master_fields(c, [&](const char* name, FieldSection section, const char*, auto& field, const char*,
                                const auto&) {
       if (section == FieldSection::kSession) return;
       const nlohmann::json& where = section == FieldSection::kResults ? j
                                     : section == FieldSection::kGa    ? j.at("ga")
+                                    : section == FieldSection::kIslands ? (j.contains("islands") ? j.at("islands") : kNone)
                                                                       : j.at("service");
       if (const auto it = where.find(name); it != where.end()) {
         field_from_json(*it, "", name, field);
-      } else if (section != FieldSection::kService) {
+      } else if (section != FieldSection::kService && section != FieldSection::kIslands) {
         throw std::invalid_argument(std::string("missing field ") + name);
       }
     });

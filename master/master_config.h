@@ -13,11 +13,16 @@
 #include "common/net/wire_codec.h"
 #include "master/evaluator.h"
 #include "master/ga.h"
+#include "master/island_config.h"
 
 namespace bipedevo {
 
 struct MasterConfig {
   GaConfig ga;
+  IslandConfig islands;  // count 1: the paper's one population
+  // Set on the configuration of an island of a run of islands with migration: which one (its
+  // results depend on the others', so it cannot be resumed alone). Empty otherwise.
+  std::string island_of;
   EvaluationSettings evaluation;
   std::string bind = "tcp://127.0.0.1:5555";         // workers connect here
   std::string status_bind = "tcp://127.0.0.1:5556";  // progress requests; "" for none
@@ -55,8 +60,9 @@ struct MasterConfig {
 };
 
 // Where a field of MasterConfig lives in config.json: at the top (and in the results
-// fingerprint), in "ga" (likewise), in "service", or nowhere (this session only).
-enum class FieldSection { kResults, kGa, kService, kSession };
+// fingerprint), in "ga" (likewise), in "islands" (likewise, and only for more than one island),
+// in "service", or nowhere (this session only).
+enum class FieldSection { kResults, kGa, kIslands, kService, kSession };
 
 // The flags add_master_options made, by field name, to tell which were given.
 struct MasterOptions {

@@ -16,6 +16,7 @@
 #include "common/util/logging.h"
 #include "master/evaluation_service.h"
 #include "master/evolution.h"
+#include "master/islands.h"
 #include "master/local_evaluator.h"
 #include "master/metrics.h"
 #include "master/status_server.h"
@@ -149,7 +150,13 @@ int master_main(int argc, char** argv) {
       log_ode_message_count();
       return 0;
     }
-    Evolution evolution(config, board);
+    std::unique_ptr<Evolution> evolution;
+    std::unique_ptr<IslandRun> islands;
+    if (config.islands.count > 1) {
+      islands = std::make_unique<IslandRun>(config, board);
+    } else {
+      evolution = std::make_unique<Evolution>(config, board);
+    }
     Service service(config, board, stop_requested);
     if (service.dispatcher != nullptr && config.min_workers > 0) {
       {
@@ -158,12 +165,16 @@ int master_main(int argc, char** argv) {
       }
       service.dispatcher->wait_for_workers(static_cast<std::size_t>(config.min_workers));
     }
-    evolution.run(*service.evaluator);
+    if (islands) {
+      islands->run(*service.evaluator);
+    } else {
+      evolution->run(*service.evaluator);
+    }
     if (service.dispatcher != nullptr) service.dispatcher->log_incidents();
     log_ode_message_count();
-    const auto& stats = evolution.state().stats.back();
-    log::get()->info("run finished: best fitness {:.3f} after {} generations; results in {}", stats.best,
-                     evolution.state().generations_done, config.out.string());
+    const double best = islands ? islands->last_stats().best : evolution->state().stats.back().best;
+    log::get()->info("run finished: best fitness {:.3f} after {} generations; results in {}", best,
+                     config.ga.generations, config.out.string());
     return 0;
   } catch (const Interrupted&) {
     log::get()->warn("stopped by signal; the checkpoint holds every completed generation. Resume with: "

@@ -97,11 +97,20 @@ void ZmqDispatcher::publish(bool now) {
 std::vector<EvaluationResult> ZmqDispatcher::evaluate(std::span<const EvaluationTask> tasks,
                                                       const EvaluationSettings& settings) {
   const JobId job = submit(tasks, settings);
-  while (!finished(job)) {
+  wait_finished(std::span(&job, 1));
+  return take(job);
+}
+
+std::vector<ZmqDispatcher::JobId> ZmqDispatcher::wait_finished(std::span<const JobId> jobs) {
+  for (;;) {
+    std::vector<JobId> done;
+    for (const JobId job : jobs) {
+      if (finished(job)) done.push_back(job);
+    }
+    if (!done.empty()) return done;
     if (stop_requested_) throw Interrupted();
     step();
   }
-  return take(job);
 }
 
 ZmqDispatcher::JobId ZmqDispatcher::submit(std::span<const EvaluationTask> tasks, const EvaluationSettings& settings,

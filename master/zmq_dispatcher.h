@@ -59,15 +59,16 @@ class ZmqDispatcher final : public Evaluator {
   std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks,
                                          const EvaluationSettings& settings) override;
 
-  using JobId = std::uint64_t;
   // Queues `tasks` (their genes are copied) under `settings` for `owner`. Owners take turns, one
   // batch to a worker each; one owner's jobs go in the order submitted. Genome ids must be unique
   // among the open jobs (std::invalid_argument otherwise).
   JobId submit(std::span<const EvaluationTask> tasks, const EvaluationSettings& settings,
-               const std::string& owner = "");
+               const std::string& owner = "") override;
+  // Serves the workers until one of `jobs` is finished (Evaluator::wait_finished).
+  std::vector<JobId> wait_finished(std::span<const JobId> jobs) override;
   [[nodiscard]] bool finished(JobId job) const;
   // The results of a finished job in task order; the job is gone afterwards.
-  std::vector<EvaluationResult> take(JobId job);
+  std::vector<EvaluationResult> take(JobId job) override;
   // Drops a job: its queued genomes are never sent, results for those in flight are ignored.
   void cancel(JobId job);
   // One turn: sends what workers may take, waits up to half a heartbeat interval for messages on

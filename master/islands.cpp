@@ -1,0 +1,267 @@
+#include "master/islands.h"
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/util/json_file.h"
+#include "common/util/logging.h"
+
+namespace bipedevo {
+
+std::string to_string(Topology topology) { return topology == Topology::kRandom ? "random" : "ring"; }
+
+void from_string(const std::string& text, Topology& topology) {
+  if (text == "ring") {
+    topology = Topology::kRing;
+  } else if (text == "random") {
+    topology = Topology::kRandom;
+  } else {
+    throw std::invalid_argument("topology must be ring or random, got \"" + text + "\"");
+  }
+}
+
+std::vector<int> migration_targets(const IslandConfig& islands, std::uint64_t seed, int generation) {
+  std::vector<int> order(static_cast<std::size_t>(islands.count));
+  std::iota(order.begin(), order.end(), 0);
+  if (islands.topology == Topology::kRandom) {
+    // Fisher-Yates with the master's own distributions, on a stream of the seed and the generation.
+    Random random(seed ^ (0x9E3779B97F4A7C15ULL * static_cast<std::uint64_t>(generation)));
+    for (std::size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[random.below(i + 1)]);
+  }
+  std::vector<int> targets(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) targets[static_cast<std::size_t>(order[i])] = order[(i + 1) % order.size()];
+  return targets;
+}
+
+std::filesystem::path island_folder(const std::filesystem::path& out, int island) {
+  return out / "islands" / fmt::format("{:03d}", island);
+}
+
+MasterConfig island_config(const MasterConfig& run, int island) {
+  MasterConfig c = run;
+  c.ga.seed = island_seed(run.ga.seed, island);
+  c.islands = IslandConfig{.count = 1};
+  c.out = island_folder(run.out, island);
+  if (run.islands.migration_interval > 0) {
+    c.island_of = fmt::format("island {} of {} of the run {}-seed{} (migration every {} generations, {} migrants, {})",
+                              island, run.islands.count, to_string(run.evaluation.controller), run.ga.seed,
+                              run.islands.migration_interval, run.islands.migrants, to_string(run.islands.topology));
+  }
+  return c;
+}
+
+IslandsStats combine_stats(const std::vector<const GenerationStats*>& islands) {
+  IslandsStats s{.generation = islands.front()->generation, .best = islands.front()->best,
+                 .worst = islands.front()->worst, .best_id = islands.front()->best_id};
+  double mean_sum = 0;
+  for (std::size_t k = 0; k < islands.size(); ++k) {
+    const GenerationStats& g = *islands[k];
+    if (g.best > s.best) {
+      s.best = g.best;
+      s.best_island = static_cast<int>(k);
+      s.best_id = g.best_id;
+    }
+    s.worst = std::min(s.worst, g.worst);
+    mean_sum += g.mean;
+    s.evaluations += g.evaluations;
+    s.cache_hits += g.cache_hits;
+  }
+  s.mean = mean_sum / static_cast<double>(islands.size());
+  return s;
+}
+
+std::string islands_stats_csv_header() {
+  return "generation,best,mean,worst,evaluations,cache_hits,best_island,best_id";
+}
+
+std::string islands_stats_csv_row(const IslandsStats& s) {
+  return fmt::format("{},{:.9g},{:.9g},{:.9g},{},{},{},{}", s.generation, s.best, s.mean, s.worst, s.evaluations,
+                     s.cache_hits, s.best_island, s.best_id);
+}
+
+namespace {
+
+std::filesystem::path migration_path(const std::filesystem::path& out, int generation) {
+  return out / "migrations" / fmt::format("{:04d}.json", generation);
+}
+
+}  // namespace
+
+IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
+    : config_(config), board_(board), lock_(config.out) {
+  const auto& out = config.out;
+  if (config.resume) {
+    const nlohmann::json recorded = read_json_file(out / "config.json");
+    if (recorded.value("results_fingerprint", "") != results_fingerprint(config)) {
+      throw std::invalid_argument("cannot resume " + out.string() +
+                                  ": it was made under another configuration; use the same seed, controller, steps, "
+                                  "GA, islands and model settings");
+    }
+  } else if (std::filesystem::exists(out / "islands") || std::filesystem::exists(out / "checkpoint.json")) {
+    throw std::invalid_argument("output folder " + out.string() + " already holds a run; use --resume or another --out");
+  }
+  std::filesystem::create_directories(out / "migrations");
+  write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
+  islands_.reserve(static_cast<std::size_t>(config.islands.count));
+  for (int k = 0; k < config.islands.count; ++k) {
+    MasterConfig& island = configs_.emplace_back(island_config(config, k));
+    // An island that never finished a generation starts afresh.
+    island.resume = config.resume && std::filesystem::exists(island.out / "checkpoint.json");
+    islands_.push_back(std::make_unique<Evolution>(island, boards_.emplace_back(), fmt::format("island {}: ", k)));
+  }
+  {
+    const std::lock_guard lock(board_.mutex);
+    board_.run_id = run_id(config);
+    board_.controller = to_string(config.evaluation.controller);
+    board_.out = out;
+    board_.generations = config.ga.generations;
+  }
+  update_stats();
+  if (!stats_.empty()) {
+    const std::lock_guard lock(board_.mutex);
+    board_.evaluations_before_session = 0;
+    for (const auto& island : islands_) board_.evaluations_before_session += island->state().evaluations_total;
+  }
+}
+
+std::vector<std::vector<Individual>> IslandRun::migrants_into(int generation) {
+  const auto path = migration_path(config_.out, generation);
+  const auto count = static_cast<std::size_t>(config_.islands.count);
+  std::vector<std::vector<Individual>> incoming(count);
+  if (std::filesystem::exists(path)) {
+    const nlohmann::json j = read_json_file(path);
+    try {
+      for (const nlohmann::json& move : j.at("moves")) {
+        const auto to = move.at("to").get<std::size_t>();
+        if (to >= count) throw std::invalid_argument("island " + std::to_string(to) + " does not exist");
+        incoming[to] = move.at("genomes").get<std::vector<Individual>>();
+      }
+    } catch (const std::exception& error) {
+      throw std::runtime_error(path.string() + ": " + error.what());
+    }
+    return incoming;
+  }
+  // Every island has finished generation - 1 and none has bred `generation`: choose them now.
+  const std::vector<int> targets = migration_targets(config_.islands, config_.ga.seed, generation);
+  nlohmann::json j{{"generation", generation}, {"topology", to_string(config_.islands.topology)},
+                   {"moves", nlohmann::json::array()}};
+  for (std::size_t k = 0; k < count; ++k) {
+    std::vector<Individual> best = islands_[k]->state().population;
+    sort_by_fitness(best);
+    best.resize(std::min(best.size(), static_cast<std::size_t>(config_.islands.migrants)));
+    const auto to = static_cast<std::size_t>(targets[k]);
+    j["moves"].push_back({{"from", k}, {"to", to}, {"genomes", best}});
+    incoming[to] = std::move(best);
+  }
+  write_file_atomically(path, j.dump() + "\n");
+  log::get()->info("migration into generation {}: the best {} of each island to the next ({})", generation,
+                   config_.islands.migrants, to_string(config_.islands.topology));
+  return incoming;
+}
+
+void IslandRun::update_stats() {
+  int complete = config_.ga.generations;
+  for (const auto& island : islands_) complete = std::min(complete, island->state().generations_done);
+  if (static_cast<int>(stats_.size()) >= complete && !stats_.empty()) return;
+  for (int g = static_cast<int>(stats_.size()); g < complete; ++g) {
+    std::vector<const GenerationStats*> rows;
+    for (const auto& island : islands_) rows.push_back(&island->state().stats[static_cast<std::size_t>(g)]);
+    stats_.push_back(combine_stats(rows));
+  }
+  std::string csv = islands_stats_csv_header() + "\n";
+  for (const IslandsStats& s : stats_) csv += islands_stats_csv_row(s) + "\n";
+  write_file_atomically(config_.out / "stats.csv", csv);
+  const std::lock_guard lock(board_.mutex);
+  board_.generation = complete;
+  if (!stats_.empty()) {
+    board_.best = stats_.back().best;
+    board_.mean = stats_.back().mean;
+  }
+}
+
+void IslandRun::write_best() const {
+  const IslandsStats& last = stats_.back();
+  // The best of every island's last population (its best.json): ties to the lower island.
+  int best_island = 0;
+  double best = 0;
+  for (int k = 0; k < islands(); ++k) {
+    const auto& population = island(k).state().population;
+    const double fitness =
+        std::max_element(population.begin(), population.end(), [](const Individual& a, const Individual& b) {
+          return a.fitness() < b.fitness();
+        })->fitness();
+    if (k == 0 || fitness > best) {
+      best = fitness;
+      best_island = k;
+    }
+  }
+  nlohmann::json j = read_json_file(island_folder(config_.out, best_island) / "best.json");
+  j["island"] = best_island;
+  write_file_atomically(config_.out / "best.json", j.dump(2) + "\n");
+  log::get()->info("islands finished: best fitness {:.3f} (island {}) after {} generations", best, best_island,
+                   last.generation + 1);
+}
+
+void IslandRun::run(Evaluator& evaluator) {
+  const auto count = static_cast<std::size_t>(islands());
+  std::vector<std::optional<Evolution::Generation>> pending(count);
+  std::map<Evaluator::JobId, std::size_t> open;  // job -> island
+  {
+    const std::lock_guard lock(board_.mutex);
+    board_.state = RunPhase::kEvaluating;
+  }
+  try {
+    for (;;) {
+      // Every island that can breed its next generation does.
+      for (std::size_t k = 0; k < count; ++k) {
+        Evolution& island = *islands_[k];
+        if (pending[k] || island.done()) continue;
+        const int generation = island.state().generations_done;
+        std::vector<Individual> immigrants;
+        if (config_.islands.migrates_into(generation, config_.ga.generations)) {
+          const bool all_there = std::all_of(islands_.begin(), islands_.end(), [&](const auto& other) {
+            return other->state().generations_done >= generation;
+          });
+          if (!all_there) continue;  // the migration waits for the slowest island
+          immigrants = migrants_into(generation)[k];
+        }
+        pending[k] = island.begin_generation(immigrants);
+        std::vector<EvaluationTask> tasks = pending[k]->batch.tasks;
+        for (EvaluationTask& task : tasks) task.genome_id = island_genome_id(static_cast<int>(k), task.genome_id);
+        open.emplace(evaluator.submit(tasks, pending[k]->settings, fmt::format("island-{:03d}", k)), k);
+      }
+      if (open.empty()) break;  // every island done
+      std::vector<Evaluator::JobId> jobs;
+      for (const auto& [job, k] : open) jobs.push_back(job);
+      for (const Evaluator::JobId job : evaluator.wait_finished(jobs)) {
+        const std::size_t k = open.at(job);
+        open.erase(job);
+        islands_[k]->end_generation(std::move(*pending[k]), evaluator.take(job), evaluator);
+        pending[k].reset();
+      }
+      update_stats();
+    }
+    for (const auto& island : islands_) island->wait_for_files();
+  } catch (...) {
+    // Every island's last completed generation on disk first (errors but the first dropped).
+    for (const auto& island : islands_) {
+      try {
+        island->wait_for_files();
+      } catch (const std::exception& error) {
+        log::get()->error("{}", error.what());
+      }
+    }
+    throw;
+  }
+  for (const auto& island : islands_) island->finish();
+  write_best();
+  const std::lock_guard lock(board_.mutex);
+  board_.state = RunPhase::kFinished;
+  board_.generation = config_.ga.generations;
+}
+
+}  // namespace bipedevo
