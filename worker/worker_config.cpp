@@ -16,6 +16,9 @@ void WorkerConfig::validate() const {
   if (connections > 1 && !null_evaluation) {
     throw std::invalid_argument("--connections > 1 is for --null-evaluation benchmarks; run --threads N instead");
   }
+  if (!sleep_costs.empty() && !null_evaluation) {
+    throw std::invalid_argument("--sleep-costs is for --null-evaluation benchmarks");
+  }
   if (heartbeat_interval_ms < 10 || heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
     throw std::invalid_argument("heartbeat interval must be >= 10 ms and the timeout at least twice it");
   }

@@ -23,6 +23,12 @@ struct WorkerConfig {
   // accepts such workers only with --allow-null-workers.
   bool null_evaluation = false;
   int connections = 1;
+  // With null_evaluation: each socket stands for one core that takes its genomes one at a time
+  // and answers each after the cost drawn for it (by a hash of its genes) from this file: one
+  // evaluation's cost in microseconds per line (bench/barrier.sh makes it from a real run),
+  // times time_dilation. Empty: answer at once.
+  std::string sleep_costs;
+  double time_dilation = 1;
   std::string log_level = "info";
   // CURVE: the master's public key file and this worker's secret key file (both or neither).
   std::string curve_server_key;
@@ -48,6 +54,11 @@ void visit_worker_fields(Config& c, Visitor&& visit) {
         Switch{});
   visit("connections", c.connections, "with --null-evaluation: connect this many worker sockets from this process",
         Range{1, 4096});
+  visit("sleep_costs", c.sleep_costs,
+        "with --null-evaluation: each socket a core answering its genomes one at a time after a cost drawn by their "
+        "genes from FILE (microseconds per line)",
+        Unbounded{});
+  visit("time_dilation", c.time_dilation, "with --sleep-costs: multiply every cost by this", Range{1e-3, 1e6});
   visit("log_level", c.log_level, "trace, debug, info, warn, error", Unbounded{});
   visit("curve_server_key", c.curve_server_key, "CURVE: the master's public key file", Unbounded{});
   visit("curve_secret_key", c.curve_secret_key, "CURVE: this worker's secret key file", Unbounded{});
