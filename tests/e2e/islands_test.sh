@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Runs of islands end to end: real master and worker processes. The same files whatever the
+# workers, after the master is killed and resumed and a worker lost, without migration each
+# island the single run of its seed; an island's best re-evaluates to its fitness.
+source "$(dirname "$0")/lib.sh"
+
+FLAGS=(--seed 5 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 "${SHORT_GA[@]}")
+ISLANDS=(--islands 3 --migration-interval 2 --migrants 2 --topology random)
+master() {  # master OUT ENDPOINT [flags...]: in the foreground, bounded by timeout
+  local out=$1 endpoint=$2; shift 2
+  timeout 120 "$MASTER" "${FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$out.log" 2>&1
+}
+# Every file of an island run that is a function of seed and configuration.
+same_islands() {
+  cmp "$1/stats.csv" "$2/stats.csv" || fail "stats.csv differ: $1 vs $2"
+  cmp "$1/best.json" "$2/best.json" || fail "best.json differ: $1 vs $2"
+  diff -r "$1/migrations" "$2/migrations" >/dev/null || fail "migrations/ differ: $1 vs $2"
+  for island in "$1"/islands/*; do same_results "$island" "$2/islands/$(basename "$island")"; done
+}
+
+# 1. One worker and three workers: the same files.
+start_worker w1 "ipc://$TMP/one.ipc"
+master "$TMP/one" "ipc://$TMP/one.ipc" "${ISLANDS[@]}" --generations 7 || fail "islands on 1 worker: $(tail -3 "$TMP/one.log")"
+for i in 1 2 3; do start_worker "w3$i" "ipc://$TMP/three.ipc"; done
+master "$TMP/three" "ipc://$TMP/three.ipc" "${ISLANDS[@]}" --generations 7 || fail "islands on 3 workers"
+same_islands "$TMP/one" "$TMP/three"
+no_errors "$TMP/one.log"; no_errors "$TMP/three.log"
+[ "$(ls "$TMP/one/migrations")" = "$(printf '0002.json\n0004.json\n0006.json')" ] ||
+  fail "expected migrations into generations 2, 4, 6: $(ls "$TMP/one/migrations")"
+[ "$(wc -l < "$TMP/one/stats.csv")" -eq 8 ] || fail "expected a header and 7 rows in the run's stats.csv"
+grep -q '"island":' "$TMP/one/best.json" || fail "best.json should name its island"
+pass "3 islands on 1 worker and on 3 workers: byte-identical files, migrations into generations 2, 4 and 6"
+
+# 2. The best re-evaluates to its recorded fitness (a worker needs nothing but the file).
+fitness() { python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))'; }
+[ "$(fitness < "$TMP/one/best.json")" = "$("$WORKER" --eval "$TMP/one/best.json" | fitness)" ] ||
+  fail "the islands' best does not re-evaluate to its fitness"
+pass "the best of the islands re-evaluates to its recorded fitness"
+
+# 3. Killed (SIGKILL) mid-run and resumed, a worker lost meanwhile: the same files as a run that
+#    never stopped.
+LONG=("${ISLANDS[@]}" --generations 24 --steps 2000)
+master "$TMP/whole" "ipc://$TMP/three.ipc" "${LONG[@]}" || fail "uninterrupted islands run"
+"$MASTER" "${FLAGS[@]}" "${LONG[@]}" --out "$TMP/killed" --bind "ipc://$TMP/three.ipc" >"$TMP/killed.log" 2>&1 &
+PIDS+=($!); victim=$!
+wait_for rows_at_least "$TMP/killed/stats.csv" 6 || fail "the run never reached generation 5"
+kill -9 "$LAST_PID"  # a worker, too
+kill -9 "$victim"; wait "$victim" 2>/dev/null || true
+[ ! -f "$TMP/killed/best.json" ] || fail "the run finished before it was killed: make it longer"
+start_worker w34 "ipc://$TMP/three.ipc"
+timeout 120 "$MASTER" --resume "$TMP/killed" >"$TMP/resumed.log" 2>&1 || fail "resume: $(tail -3 "$TMP/resumed.log")"
+same_islands "$TMP/whole" "$TMP/killed"
+pass "killed mid-run (and a worker lost), resumed: the same files as the run that never stopped"
+
+# 4. An island of a migrating run is not resumed alone.
+if "$MASTER" --resume "$TMP/one/islands/001" >"$TMP/alone.log" 2>&1; then fail "an island resumed alone"; fi
+grep -q "island 1 of 3 of the run decoupled-seed5" "$TMP/alone.log" || fail "no named refusal: $(cat "$TMP/alone.log")"
+pass "an island of a migrating run refuses to resume alone, naming its run"
+
+# 5. Without migration each island is the single run of its seed: a study's seeds in one run.
+master "$TMP/apart" "ipc://$TMP/three.ipc" --islands 3 --migration-interval 0 --generations 5 || fail "independent islands"
+[ -z "$(ls "$TMP/apart/migrations")" ] || fail "independent islands migrated"
+master "$TMP/seed6" "ipc://$TMP/three.ipc" --generations 5 --seed 6 || fail "single run of seed 6"
+same_results "$TMP/apart/islands/001" "$TMP/seed6"
+pass "--migration-interval 0: island 1 is the single run of seed 6, byte for byte"
