@@ -156,7 +156,8 @@ nlohmann::json MasterWatch::history(std::size_t from, std::size_t limit) const {
   nlohmann::json generation = nlohmann::json::array(), best = nlohmann::json::array(), mean = nlohmann::json::array(),
                  median = nlohmann::json::array(), worst = nlohmann::json::array(),
                  evaluations = nlohmann::json::array(), diversity = nlohmann::json::array(),
-                 distinct = nlohmann::json::array();
+                 distinct = nlohmann::json::array(), island_best = nlohmann::json::array(),
+                 migration = nlohmann::json::array();
   nlohmann::json stops = nlohmann::json::object();
   for (const std::string& reason : stop_reasons_) stops[reason] = nlohmann::json::array();
   for (std::size_t g = from; g < history_.size() && g < from + limit; ++g) {
@@ -169,13 +170,18 @@ nlohmann::json MasterWatch::history(std::size_t from, std::size_t limit) const {
     evaluations.push_back(row.evaluations);
     diversity.push_back(number_or_null(row.diversity));
     distinct.push_back(row.distinct == 0 ? nlohmann::json() : nlohmann::json(row.distinct));
+    nlohmann::json islands = nlohmann::json::array();
+    for (const double best_of_island : row.island_best) islands.push_back(number_or_null(best_of_island));
+    island_best.push_back(std::move(islands));
+    migration.push_back(row.migration);
     for (std::size_t k = 0; k < stop_reasons_.size(); ++k) {
       stops[stop_reasons_[k]].push_back(k < row.stops.size() ? row.stops[k] : 0);
     }
   }
   return {{"from", from},         {"generation", generation}, {"best", best},           {"mean", mean},
           {"median", median},     {"worst", worst},           {"evaluations", evaluations}, {"stops", stops},
-          {"diversity", diversity}, {"distinct", distinct},   {"length", history_.size()}};
+          {"diversity", diversity}, {"distinct", distinct},   {"island_best", island_best},
+          {"migration", migration}, {"length", history_.size()}};
 }
 
 struct DashboardServer::Impl {

@@ -1,5 +1,6 @@
 # Launch logic shared by deploy/local/run.sh and deploy/slurm/bipedevo.sbatch: start the workers,
-# start the master (resuming when the output folder holds a checkpoint), forward Ctrl-C /
+# start the master (resuming when the output folder holds a checkpoint, or a run of islands'
+# folders), forward Ctrl-C /
 # SIGTERM / SIGUSR1 to the master (it stops at once and leaves a resumable checkpoint), reap all.
 #
 # Source it, then:
@@ -16,7 +17,7 @@ launch_run() {
   shift 7  # the 6 arguments and "--"
   local worker_pids=() master_pid code flags=("$@")
   mkdir -p "$out"
-  if [ -f "$out/checkpoint.json" ]; then
+  if [ -f "$out/checkpoint.json" ] || [ -d "$out/islands" ]; then
     echo "launch: resuming the run in $out"
     flags=(--resume "$out" "$@")
   else

@@ -1,6 +1,7 @@
 #include "master/islands.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -66,6 +67,7 @@ IslandsStats combine_stats(const std::vector<const GenerationStats*>& islands) {
       s.best_id = g.best_id;
     }
     s.worst = std::min(s.worst, g.worst);
+    for (std::size_t i = 0; i < s.stops.size(); ++i) s.stops[i] += g.stops[i];
     mean_sum += g.mean;
     s.evaluations += g.evaluations;
     s.cache_hits += g.cache_hits;
@@ -105,6 +107,7 @@ IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
     throw std::invalid_argument("output folder " + out.string() + " already holds a run; use --resume or another --out");
   }
   std::filesystem::create_directories(out / "migrations");
+  std::filesystem::create_directories(out / "generations");
   write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
   islands_.reserve(static_cast<std::size_t>(config.islands.count));
   for (int k = 0; k < config.islands.count; ++k) {
@@ -119,10 +122,13 @@ IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
     board_.controller = to_string(config.evaluation.controller);
     board_.out = out;
     board_.generations = config.ga.generations;
+    const std::lock_guard island_lock(boards_.front().mutex);
+    board_.stop_reasons = boards_.front().stop_reasons;
   }
   update_stats();
-  if (!stats_.empty()) {
+  {
     const std::lock_guard lock(board_.mutex);
+    board_.generations_this_session = 0;  // those were done before this session
     board_.evaluations_before_session = 0;
     for (const auto& island : islands_) board_.evaluations_before_session += island->state().evaluations_total;
   }
@@ -166,21 +172,50 @@ std::vector<std::vector<Individual>> IslandRun::migrants_into(int generation) {
 void IslandRun::update_stats() {
   int complete = config_.ga.generations;
   for (const auto& island : islands_) complete = std::min(complete, island->state().generations_done);
-  if (static_cast<int>(stats_.size()) >= complete && !stats_.empty()) return;
-  for (int g = static_cast<int>(stats_.size()); g < complete; ++g) {
-    std::vector<const GenerationStats*> rows;
-    for (const auto& island : islands_) rows.push_back(&island->state().stats[static_cast<std::size_t>(g)]);
-    stats_.push_back(combine_stats(rows));
+  const auto before = stats_.size();
+  if (static_cast<int>(before) >= complete && before > 0) return;
+  std::vector<GenerationRow> rows;
+  std::vector<double> best_genes;
+  for (int g = static_cast<int>(before); g < complete; ++g) {
+    std::vector<const GenerationStats*> islands;
+    GenerationRow row{.migration = config_.islands.migrates_into(g, config_.ga.generations)};
+    for (const auto& island : islands_) {
+      islands.push_back(&island->state().stats[static_cast<std::size_t>(g)]);
+      row.island_best.push_back(islands.back()->best);
+    }
+    const IslandsStats& s = stats_.emplace_back(combine_stats(islands));
+    row.stats = GenerationStats{.generation = g, .best = s.best, .mean = s.mean,
+                                .median = std::numeric_limits<double>::quiet_NaN(), .worst = s.worst,
+                                .evaluations = s.evaluations, .cache_hits = s.cache_hits, .stops = s.stops,
+                                .best_id = s.best_id};
+    rows.push_back(std::move(row));
+    // The best island's genome file of the generation (on disk once its writer is done with it).
+    Evolution& best = *islands_[static_cast<std::size_t>(s.best_island)];
+    best.wait_for_files();
+    const std::string name = fmt::format("{:04d}.json", g);
+    nlohmann::json file = read_json_file(island_folder(config_.out, s.best_island) / "generations" / name);
+    file["island"] = s.best_island;
+    write_file_atomically(config_.out / "generations" / name, file.dump(2) + "\n");
+    best_genes = file.at("genes").get<std::vector<double>>();
   }
   std::string csv = islands_stats_csv_header() + "\n";
   for (const IslandsStats& s : stats_) csv += islands_stats_csv_row(s) + "\n";
   write_file_atomically(config_.out / "stats.csv", csv);
+  std::array<std::uint64_t, kStopReasonCount> by_stop{};
+  for (const ProgressBoard& island : boards_) {
+    const std::lock_guard lock(island.mutex);
+    for (std::size_t i = 0; i < by_stop.size(); ++i) by_stop[i] += island.evaluations_by_stop[i];
+  }
   const std::lock_guard lock(board_.mutex);
   board_.generation = complete;
+  board_.evaluations_by_stop = by_stop;
+  board_.generations_this_session += static_cast<int>(rows.size());
+  for (GenerationRow& row : rows) board_.history.push_back(std::move(row));
   if (!stats_.empty()) {
     board_.best = stats_.back().best;
     board_.mean = stats_.back().mean;
   }
+  if (!best_genes.empty()) board_.best_genes = std::move(best_genes);
 }
 
 void IslandRun::write_best() const {

@@ -9,10 +9,12 @@
 // failures or the order in which islands finish.
 //
 // Output folder: config.json (the run's), stats.csv (every island's generation g together, once
-// all have finished it), best.json (the best island's best, with "island"), islands/NNN/ (each an
-// ordinary run folder), migrations/.
+// all have finished it), generations/NNNN.json (the best island's best of generation NNNN, with
+// "island"), best.json (the best island's best, likewise), islands/NNN/ (each an ordinary run
+// folder), migrations/.
 #pragma once
 
+#include <array>
 #include <deque>
 #include <filesystem>
 #include <memory>
@@ -43,6 +45,7 @@ struct IslandsStats {
   int evaluations = 0, cache_hits = 0;
   int best_island = 0;
   std::uint64_t best_id = 0;  // in the best island
+  std::array<int, kStopReasonCount> stops{};  // over every island's population (not in stats.csv)
 };
 [[nodiscard]] IslandsStats combine_stats(const std::vector<const GenerationStats*>& islands);
 [[nodiscard]] std::string islands_stats_csv_header();
@@ -67,7 +70,8 @@ class IslandRun {
   // The migrants into generation `generation`, by receiving island: read from its file, or
   // (every island having finished the generation before) chosen and written to it.
   std::vector<std::vector<Individual>> migrants_into(int generation);
-  // Rows of stats.csv for the generations every island has finished; the board's figures.
+  // Rows of stats.csv for the generations every island has finished, the best island's genome
+  // file of each as generations/NNNN.json (the replay's), and the board's figures and history.
   void update_stats();
   void write_best() const;
 

@@ -1,5 +1,6 @@
 #include "master/metrics.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -52,6 +53,24 @@ class MetricsCollector final : public prometheus::Collectable {
       gauge("bipedevo_mean_fitness", "Mean fitness of the last completed generation (ul)", board_.history.empty() ? nan : board_.mean);
       gauge("bipedevo_finished", "1 once the run has completed its last generation",
             board_.state == RunPhase::kFinished ? 1 : 0);
+      // A run of islands: one series per island (at most --islands' 1,000), and its migrations.
+      if (!board_.history.empty() && !board_.history.back().island_best.empty()) {
+        const std::vector<double>& last = board_.history.back().island_best;
+        MetricFamily islands{"bipedevo_island_best_fitness",
+                             "A run of islands: each island's best fitness in the last generation every island completed (ul)",
+                             MetricType::Gauge, {}};
+        for (std::size_t k = 0; k < last.size(); ++k) {
+          ClientMetric m;
+          m.label = {{"island", std::to_string(k)}};
+          m.gauge.value = last[k];
+          islands.metric.push_back(m);
+        }
+        out.push_back(islands);
+        gauge("bipedevo_islands", "Islands of the run", static_cast<double>(last.size()));
+        counter("bipedevo_migrations_total", "Migrations among the generations every island completed",
+                static_cast<double>(std::count_if(board_.history.begin(), board_.history.end(),
+                                                  [](const GenerationRow& row) { return row.migration; })));
+      }
     }
     counter("bipedevo_evaluations_done_total", "Evaluations completed by the evaluator, live (within a generation too)",
             static_cast<double>(c.evaluations_done));

@@ -26,6 +26,8 @@ struct GenerationRow {
   GenerationStats stats;
   double diversity = std::numeric_limits<double>::quiet_NaN();  // NaN: unknown (before a resume)
   int distinct = 0;                                             // 0: unknown
+  std::vector<double> island_best;  // a run of islands: each island's best, by island
+  bool migration = false;           // a run of islands: migrants arrived in this generation's parents
 };
 
 // The population's spread: mean over all pairs of the RMS difference of their genes (pairs of

@@ -53,15 +53,19 @@ wire::ProgressReply progress_reply(const ProgressBoard& board, const Evaluator& 
                             .evaluations_queued = counters.queued};
     if (request.include_history) {
       for (int i = 0; i < board.stop_reasons; ++i) p.stop_reasons.push_back(to_string(static_cast<StopReason>(i)));
+      std::size_t island_values = 0;
       for (std::size_t g = request.history_from; g < board.history.size() && p.history.size() < wire::kMaxHistoryRows; ++g) {
         const GenerationRow& row = board.history[g];
+        island_values += row.island_best.size();
+        if (!p.history.empty() && island_values > wire::kMaxIslandValues) break;
         const GenerationStats& s = row.stats;
         p.history.push_back({.generation = static_cast<std::uint32_t>(s.generation), .best = s.best, .mean = s.mean,
                              .median = s.median, .worst = s.worst,
                              .evaluations = static_cast<std::uint32_t>(s.evaluations),
                              .cache_hits = static_cast<std::uint32_t>(s.cache_hits),
                              .stops = {s.stops.begin(), s.stops.end()}, .diversity = row.diversity,
-                             .distinct = static_cast<std::uint32_t>(row.distinct)});
+                             .distinct = static_cast<std::uint32_t>(row.distinct), .island_best = row.island_best,
+                             .migration = row.migration});
       }
     }
     out = board.out;

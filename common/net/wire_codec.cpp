@@ -97,6 +97,8 @@ struct Encoder {
       row->mutable_stops()->Add(g.stops.begin(), g.stops.end());
       row->set_diversity(g.diversity);
       row->set_distinct(g.distinct);
+      row->mutable_island_best()->Add(g.island_best.begin(), g.island_best.end());
+      row->set_migration(g.migration);
     }
     for (const WorkerSummary& w : m.workers) {
       auto* row = p->add_workers();
@@ -212,7 +214,8 @@ Decoded decode_progress_reply(const pb::ProgressReply& p) {
     reply.history.push_back({.generation = g.generation(), .best = g.best(), .mean = g.mean(), .median = g.median(),
                              .worst = g.worst(), .evaluations = g.evaluations(), .cache_hits = g.cache_hits(),
                              .stops = {g.stops().begin(), g.stops().end()}, .diversity = g.diversity(),
-                             .distinct = g.distinct()});
+                             .distinct = g.distinct(), .island_best = to_vector(g.island_best()),
+                             .migration = g.migration()});
   }
   for (const auto& w : p.workers()) {
     reply.workers.push_back({.worker_id = w.worker_id(), .threads = w.threads(), .capacity = w.capacity(),

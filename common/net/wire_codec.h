@@ -92,7 +92,11 @@ struct GenerationSummary {
   std::vector<std::uint32_t> stops;
   double diversity = 0;
   std::uint32_t distinct = 0;
+  std::vector<double> island_best;  // a run of islands: by island
+  bool migration = false;
 };
+// The most island_best values one reply carries over its history rows (at least one row goes).
+inline constexpr std::size_t kMaxIslandValues = 2048;
 
 struct WorkerSummary {
   std::string worker_id;

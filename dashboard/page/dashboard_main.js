@@ -26,6 +26,7 @@ async function showReplay(generation) {
   app.querySelector('.stage').appendChild(back);
 }
 
+const MAX_ISLAND_CURVES = 64;  // beyond it a chart is a blur, and its legend a page
 const STOP_COLOURS = { completed: '#2a7f3f', fell: '#c0504d', twisted: '#e0a030', running: '#4f81bd', unstable: '#777777', hopeless: '#9467bd' };
 
 function makeChart(element, title, series, options = {}) {
@@ -46,7 +47,8 @@ function showDashboard() {
         <span class="reachability"></span></header>
       <section class="figures"></section>
       <section class="charts">
-        <div class="chart fitness"></div><div class="chart stops"></div><div class="chart diversity"></div>
+        <div class="chart fitness"></div><div class="chart islands" hidden></div><div class="chart stops"></div>
+        <div class="chart diversity"></div>
       </section>
       <section class="tables">
         <div><h2>Workers</h2><table class="workers"><thead><tr><th>id</th><th>host</th><th>threads</th>
@@ -56,7 +58,7 @@ function showDashboard() {
           <tbody></tbody></table></div>
       </section>
     </div>`;
-  const history = { generation: [], best: [], mean: [], median: [], stops: {}, diversity: [], distinct: [] };
+  const history = { generation: [], best: [], mean: [], median: [], stops: {}, diversity: [], distinct: [], island_best: [], migration: [] };
   let stopNames = [];
   let drawn = -1;
   const openGeneration = (g) => { location.href = `/replay?generation=${g}`; };
@@ -66,6 +68,20 @@ function showDashboard() {
     hooks: { ready: [(u) => u.over.addEventListener('click', () => { if (u.cursor.idx != null) openGeneration(history.generation[u.cursor.idx]); })] },
   });
   let stops = null;
+  let islands = null;  // a run of islands: one curve per island, a dashed line at each migration
+  let shownIslands = 0;
+  const migrationLines = (u) => {
+    const { ctx, bbox } = u;
+    ctx.save();
+    ctx.strokeStyle = '#999';
+    ctx.setLineDash([4, 4]);
+    history.migration.forEach((migrated, i) => {
+      if (!migrated) return;
+      const x = Math.round(u.valToPos(history.generation[i], 'x', true));
+      ctx.beginPath(); ctx.moveTo(x, bbox.top); ctx.lineTo(x, bbox.top + bbox.height); ctx.stroke();
+    });
+    ctx.restore();
+  };
   const diversity = makeChart(app.querySelector('.diversity'), 'population diversity', [
     { label: 'mean pairwise RMS gene distance', stroke: '#c0504d', scale: 'y' },
     { label: 'distinct genomes', stroke: '#4f81bd', scale: 'n' },
@@ -82,6 +98,18 @@ function showDashboard() {
       const totals = x.map((_, i) => stopNames.reduce((sum, n) => sum + history.stops[n][i], 0) || 1);
       stops.setData([x, ...stopNames.map((n) => history.stops[n].map((v, i) => v / totals[i]))]);
     }
+    const count = history.island_best.reduce((n, row) => Math.max(n, row.length), 0);
+    if (islands === null && count > 0) {
+      const element = app.querySelector('.islands');
+      element.hidden = false;
+      app.querySelector('.diversity').hidden = true;  // not computed for a run of islands
+      shownIslands = Math.min(count, MAX_ISLAND_CURVES);
+      islands = makeChart(element, count > shownIslands ? `the first ${shownIslands} of ${count} islands' bests (dashed: migrations)`
+        : `${count} islands' bests (dashed: migrations)`,
+        Array.from({ length: shownIslands }, (_, k) => ({ label: `island ${k}`, stroke: `hsl(${(k * 137) % 360} 60% 42%)`, width: 1.2 })),
+        { hooks: { draw: [migrationLines] } });
+    }
+    if (islands) islands.setData([x, ...Array.from({ length: shownIslands }, (_, k) => history.island_best.map((row) => row[k] ?? null))]);
     diversity.setData([x, history.diversity, history.distinct]);
     const rows = [];
     for (let i = x.length - 1; i >= 0 && i >= x.length - 8; --i) {
@@ -125,6 +153,8 @@ function showDashboard() {
         if (!stopNames.length) { stopNames = Object.keys(part.stops); stopNames.forEach((n) => { history.stops[n] = []; }); }
         history.generation.push(...part.generation);
         for (const key of ['best', 'mean', 'median', 'diversity', 'distinct']) history[key].push(...part[key]);
+        history.island_best.push(...(part.island_best ?? part.generation.map(() => [])));
+        history.migration.push(...(part.migration ?? part.generation.map(() => false)));
         stopNames.forEach((n) => history.stops[n].push(...(part.stops[n] ?? part.generation.map(() => 0))));
       }
       if (status.history_length < history.generation.length) {  // another run: start again
@@ -143,7 +173,7 @@ function showDashboard() {
     const row = event.target.closest('tr[data-generation]');
     if (row && event.target.tagName !== 'A') openGeneration(row.dataset.generation);
   });
-  window.bipedevoDashboard = { history, refresh };
+  window.bipedevoDashboard = { history, refresh, islandChart: () => islands };
   refresh();
   setInterval(refresh, 1000);
 }

@@ -63,4 +63,16 @@ grep -q "HOST:PORT" "$TMP/err" || fail "bad --http-bind message: $(cat "$TMP/err
 "$DASHBOARD" --run "$TMP/nothing" >/dev/null 2>"$TMP/err" && fail "accepted a missing --run"
 grep -q "not a run folder" "$TMP/err" || fail "bad --run message"
 no_errors "$TMP/master.log"
+
+# A run of islands: one curve per island, migrations marked, the best island's generation replayed.
+"$MASTER" --seed 4 --generations 400 --local-threads 1 --islands 3 --migration-interval 3 --migrants 2 \
+  --out "$TMP/islands" --status-bind "tcp://127.0.0.1:*" >"$TMP/islands.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "progress requests answered on" "$TMP/islands.log" || fail "islands master did not start"
+status=$(grep -o "progress requests answered on tcp://[0-9.:]*" "$TMP/islands.log" | awk '{print $5}')
+"$DASHBOARD" --connect "$status" --http-bind 127.0.0.1:0 --poll-ms 300 --timeout-ms 800 >"$TMP/islands-dashboard.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "dashboard of" "$TMP/islands-dashboard.log" || fail "islands dashboard did not start"
+node "$here/dashboard_islands_test.mjs" "$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/islands-dashboard.log")" 3 \
+  "${DASHBOARD_SCREENSHOTS:-}"
 echo "dashboard: all passed"

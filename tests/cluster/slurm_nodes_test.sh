@@ -8,7 +8,9 @@
 #  3. the master's node killed mid-run: Slurm requeues the job, which resumes from the
 #     checkpoint when the node is back: identical;
 #  4. bad input: more workers than CPUs, the port in use on the first node, a node that cannot
-#     reach the master, an output folder one node does not see: each named, none hangs.
+#     reach the master, an output folder one node does not see: each named, none hangs;
+#  5. the experiment as one submission;
+#  6. a run of islands across the 3 nodes, a worker node killed mid-run: identical to a local one.
 # Recovery times are printed. Only addresses inside the namespaces it creates are used.
 source "$(dirname "$0")/../e2e/lib.sh"
 source "$(dirname "$0")/slurm_lib.sh"
@@ -174,5 +176,25 @@ timeout 300 "$MASTER" --controller global --seed 2 --population 20 --survivors 1
   --generations 40 --steps 300 --local-threads 2 --out "$TMP/exp-local" >/dev/null 2>&1 || fail "local global seed 2"
 same_results "$TMP/exp-local" "$TMP/exp/runs/global-seed2"
 pass "the experiment as one submission (4 run jobs + a report job afterok), one run cancelled and the command run again: 3 kept, 1 resumed (identical to an uninterrupted run), report made, in $(( $(date +%s) - exp_started )) s"
+
+# 6. A run of islands across the 3 nodes, a worker node killed mid-run: the same files as a local
+#    run of the same islands.
+IGA=(--population 40 --survivors 20 --crossover-pairs 5 --mutated-copies 10 --steps 2000 --seed 13
+     --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 --generations 16 --islands 3 --migration-interval 4
+     --migrants 3)
+timeout 300 "$MASTER" "${IGA[@]}" --local-threads 2 --out "$TMP/islands-local" >"$TMP/islands-local.log" 2>&1 ||
+  fail "local run of islands"
+port=$((port + 40))
+job=$(in_login timeout 30 bash "$top/deploy/slurm/submit.sh" --out "$TMP/islands-lost" --nodes 3 --workers-per-node 1 \
+  --port "$port" -- "${IGA[@]}") || fail "sbatch islands"
+wait_for rows_at_least "$TMP/islands-lost/stats.csv" 4 || fail "no progress in islands job $job"
+m=$(master_node "$TMP/islands-lost")
+victim=$(( m % 3 + 1 ))
+node_kill "$victim"
+wait_for grep -q "$(node_name "$victim"):.* lost" "$TMP/islands-lost"/slurm-*.out || fail "the master did not notice"
+cluster_wait "$job" 300 || { in_login scancel "$job"; fail "islands job $job did not finish after losing a worker node"; }
+node_start "$victim"
+same_islands "$TMP/islands-local" "$TMP/islands-lost"
+pass "3 islands across the 3 nodes, worker node $(node_name "$victim") killed mid-run: job $job completed, every file identical to the local run of islands"
 
 echo "slurm nodes test: all passed in $(( $(date +%s) - started )) s"

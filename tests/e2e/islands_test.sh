@@ -10,13 +10,6 @@ master() {  # master OUT ENDPOINT [flags...]: in the foreground, bounded by time
   local out=$1 endpoint=$2; shift 2
   timeout 120 "$MASTER" "${FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$out.log" 2>&1
 }
-# Every file of an island run that is a function of seed and configuration.
-same_islands() {
-  cmp "$1/stats.csv" "$2/stats.csv" || fail "stats.csv differ: $1 vs $2"
-  cmp "$1/best.json" "$2/best.json" || fail "best.json differ: $1 vs $2"
-  diff -r "$1/migrations" "$2/migrations" >/dev/null || fail "migrations/ differ: $1 vs $2"
-  for island in "$1"/islands/*; do same_results "$island" "$2/islands/$(basename "$island")"; done
-}
 
 # 1. One worker and three workers: the same files.
 start_worker w1 "ipc://$TMP/one.ipc"
@@ -63,3 +56,20 @@ master "$TMP/apart" "ipc://$TMP/three.ipc" --islands 3 --migration-interval 0 --
 master "$TMP/seed6" "ipc://$TMP/three.ipc" --generations 5 --seed 6 || fail "single run of seed 6"
 same_results "$TMP/apart/islands/001" "$TMP/seed6"
 pass "--migration-interval 0: island 1 is the single run of seed 6, byte for byte"
+
+# 6. Seeing it: the metrics name each island (a bounded label) and count the migrations.
+port=$(free_port)
+"$MASTER" "${FLAGS[@]}" --islands 3 --migration-interval 2 --migrants 2 --generations 400 --local-threads 1 \
+  --out "$TMP/seen" --metrics-bind "127.0.0.1:$port" >"$TMP/seen.log" 2>&1 &
+PIDS+=($!); seen=$!
+wait_for rows_at_least "$TMP/seen/stats.csv" 4 || fail "the watched run made no progress"
+metrics=$(curl -s "http://127.0.0.1:$port/metrics")
+kill "$seen"; wait "$seen" 2>/dev/null || true
+for island in 0 1 2; do
+  echo "$metrics" | grep -q "^bipedevo_island_best_fitness{island=\"$island\"} " || fail "no metric for island $island"
+done
+echo "$metrics" | grep -q "^bipedevo_islands 3" || fail "bipedevo_islands should be 3"
+echo "$metrics" | grep -qE "^bipedevo_migrations_total [1-9]" || fail "no migration counted: $(echo "$metrics" | grep migr)"
+[ -f "$TMP/seen/generations/0000.json" ] && grep -q '"island":' "$TMP/seen/generations/0000.json" ||
+  fail "the run of islands should keep each generation's best (the best island's) for the replay"
+pass "metrics: each island's best under a bounded island label, the islands and the migrations counted; generations/ for the replay"

@@ -53,6 +53,14 @@ same_results() {
   diff -r "$1/generations" "$2/generations" >/dev/null || fail "generations/ differ: $1 vs $2"
 }
 
+# same_islands A B: every file of two runs of islands that is a function of seed and configuration.
+same_islands() {
+  cmp "$1/stats.csv" "$2/stats.csv" || fail "stats.csv differ: $1 vs $2"
+  cmp "$1/best.json" "$2/best.json" || fail "best.json differ: $1 vs $2"
+  diff -r "$1/migrations" "$2/migrations" >/dev/null || fail "migrations/ differ: $1 vs $2"
+  for island in "$1"/islands/*; do same_results "$island" "$2/islands/$(basename "$island")"; done
+}
+
 # free_port: a TCP port on 127.0.0.1 that nothing listens on now.
 free_port() {
   local port

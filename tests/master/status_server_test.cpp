@@ -53,6 +53,28 @@ TEST(StatusServer, AnswersWhileTheEvaluatorIsBusyOnTheRunsThread) {
   EXPECT_EQ(running.get().size(), tasks.size());
 }
 
+TEST(StatusServer, IslandsBestsTravelInPagesThatFitAMessage) {
+  LocalEvaluator evaluator(1);
+  ProgressBoard board;
+  for (int g = 0; g < 3; ++g) {
+    GenerationRow row{.island_best = std::vector<double>(1000, 0.25 * g), .migration = g == 2};
+    row.stats.generation = g;
+    board.history.push_back(row);
+  }
+  // 1,000 islands: two rows fit the page (2,000 values), the third waits for the next request.
+  const wire::ProgressReply first = progress_reply(board, evaluator, {.include_history = true});
+  ASSERT_EQ(first.history.size(), 2u);
+  EXPECT_LT(wire::encode(first).size(), wire::kMaxMessageBytes);
+  const auto decoded = wire::decode(wire::encode(first));
+  const auto& back = std::get<wire::ProgressReply>(*decoded.value);
+  ASSERT_EQ(back.history[1].island_best.size(), 1000u);
+  EXPECT_EQ(back.history[1].island_best[999], 0.25);
+  const wire::ProgressReply rest = progress_reply(board, evaluator, {.include_history = true, .history_from = 2});
+  ASSERT_EQ(rest.history.size(), 1u);
+  EXPECT_TRUE(rest.history[0].migration);
+  EXPECT_FALSE(first.history[0].migration);
+}
+
 TEST(StatusServer, HistoryFromAGenerationOnWithStopReasonsAndDiversity) {
   LocalEvaluator evaluator(1);
   ProgressBoard board;
