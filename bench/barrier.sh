@@ -9,6 +9,8 @@
 # cluster's would be at 1/D of the speed). Prints, per configuration: evaluations per second
 # (in emulated time: x D), worker utilization (the sockets' busy time / (W x the run's wall time
 # from the last worker's hello to the end)), and the master's CPU per evaluation.
+# Arguments: the W to run (e.g. `bash bench/barrier.sh 1000`); none: 16 64 256 1000.
+# BARRIER_ONLY=REGEX: only the rows whose name matches (e.g. 'islands128').
 # BENCH_QUICK=1: W = 16 and 64 only, fewer generations (a smoke run, not for the record).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
@@ -39,6 +41,7 @@ PY
 # one NAME LABEL W D GA_FLAGS...: a master with W sleeping sockets (in processes of at most 250)
 one() {
   local name=$1 label=$2 w=$3 d=$4; shift 4
+  [[ $name =~ ${BARRIER_ONLY:-.} ]] || return 0
   local ipc="ipc://$tmp/$name.ipc" wp=() left=$w
   while [ "$left" -gt 0 ]; do
     local n=$(( left > 250 ? 250 : left ))
@@ -53,7 +56,7 @@ one() {
 }
 
 # Population P: P/2 new genomes per generation; the rest of the flags in the paper's proportions.
-ws=$([ "$quick" = 1 ] && echo "16 64" || echo "16 64 256 1000")
+ws=${*:-$([ "$quick" = 1 ] && echo "16 64" || echo "16 64 256 1000")}
 gens() { [ "$quick" = 1 ] && echo 3 || echo "$1"; }
 for w in $ws; do
   # D: at least 10 (a poll's millisecond of lateness is then under 2% of a mean evaluation), and
@@ -70,6 +73,12 @@ for w in $ws; do
         --migration-interval 10 --migrants 5 --generations "$(gens 30)"
     done
     if [ "$w" = 1000 ]; then
+      for k in 64 128; do
+        one "islands$k-w$w" "$k islands of 200, migration every 10" "$w" "$d" --population 200 --islands "$k" \
+          --migration-interval 10 --migrants 5 --generations 10
+        one "islands${k}g30-w$w" "$k islands of 200, migration every 10, 30 generations" "$w" "$d" --population 200 \
+          --islands "$k" --migration-interval 10 --migrants 5 --generations 30
+      done
       for m in 1 5 30; do
         one "islands16m$m-w$w" "16 islands of 200, migration every $m" "$w" "$d" --population 200 --islands 16 \
           --migration-interval "$m" --migrants 5 --generations 30

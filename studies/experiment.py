@@ -7,7 +7,7 @@ its checkpoint).
 
     /usr/bin/python3 studies/experiment.py [--runs 6] [--controllers decoupled,global,contralateral,monolithic]
         [--out runs/experiment] [--docs docs/reproduction] [--report docs/REPRODUCTION.md]
-        [--reeval-steps 5000] [--workers N] [-- bipedevo-master flags, e.g. --time-step-s 0.01]
+        [--reeval-steps 5000] [--workers N] [--as-islands] [-- bipedevo-master flags, e.g. --time-step-s 0.01]
     /usr/bin/python3 studies/experiment.py --refresh-included   (re-include lasting.md and discussion.md)
 
 On a Slurm cluster, --slurm submits the same experiment and returns: each run is a job
@@ -17,6 +17,10 @@ and the re-evaluation, analysis, figures and report are one more job that depend
 the same command again after an interruption (a job cancelled, a node lost): finished runs are
 kept, the others are submitted again and resume from their checkpoints, and a new report job
 replaces the old one. OUT/slurm-jobs.json records the jobs.
+
+--as-islands runs each controller's seeds as one master run of islands without migration
+(OUT/<controller>-islands, one job under --slurm): island k is, byte for byte, the run of seed
+k + 1, and OUT/<controller>-seedN links to its folder.
 """
 import argparse
 import csv
@@ -60,6 +64,46 @@ def run_folder(out, controller, seed):
     return os.path.join(out, f"{controller}-seed{seed}")
 
 
+def islands_folder(out, controller):
+    return os.path.join(out, f"{controller}-islands")
+
+
+def link_islands(out, controller, runs):
+    """--as-islands: OUT/<controller>-seedN is island N-1 of the controller's one run of islands
+    (bipedevo-master --islands RUNS --migration-interval 0 --seed 1: island k is, byte for byte,
+    the single run of seed k + 1), a symbolic link, so that everything after evolving reads the
+    runs where it always does."""
+    os.makedirs(out, exist_ok=True)
+    for seed in range(1, runs + 1):
+        link = run_folder(out, controller, seed)
+        target = os.path.join(f"{controller}-islands", "islands", f"{seed - 1:03d}")
+        if os.path.islink(link) and os.readlink(link) == target:
+            continue
+        if os.path.lexists(link):
+            sys.exit(f"experiment.py: --as-islands: {link} exists and is not a link to {target} "
+                     f"(a run made without --as-islands: give another --out)")
+        os.symlink(target, link)
+
+
+def islands_flags(runs):
+    return ["--islands", str(runs), "--migration-interval", "0"]
+
+
+def evolve_islands(out, controller, runs, workers, master_flags):
+    """--as-islands: the controller's seeds 1..RUNS as one run of islands (resumed if stopped)."""
+    link_islands(out, controller, runs)
+    folder = islands_folder(out, controller)
+    if os.path.exists(os.path.join(folder, "best.json")):
+        say(f"{controller} seeds 1-{runs} (islands): done already")
+        return
+    say(f"{controller} seeds 1-{runs}: evolving as one run of {runs} islands")
+    command = ["bash", os.path.join(TOP, "deploy", "local", "run.sh"), "--controller", controller, "--seed", "1",
+               "--out", folder]
+    if workers:
+        command += ["--workers", str(workers)]
+    subprocess.run(command + ["--", *islands_flags(runs)] + master_flags, check=True)
+
+
 def evolve(out, controller, seed, workers, master_flags):
     """One GA run through deploy/local/run.sh (which resumes a stopped run)."""
     folder = run_folder(out, controller, seed)
@@ -90,6 +134,30 @@ def slurm_submit(args, master_flags):
         say(f"cancelled the previous report job {record['report']} (a new one follows)")
     runs = []
     for controller in args.controllers:
+        if args.as_islands:
+            link_islands(args.out, controller, args.runs)
+            folder = islands_folder(args.out, controller)
+            name = f"{controller}-islands"
+            if os.path.exists(os.path.join(folder, "best.json")):
+                say(f"{name}: done already")
+                continue
+            if record["runs"].get(name) in queued:
+                say(f"{name}: job {record['runs'][name]} is still queued or running")
+                runs.append(record["runs"][name])
+                continue
+            command = ["bash", os.path.join(TOP, "deploy", "slurm", "submit.sh"), "--out", folder,
+                       "--nodes", str(args.nodes), "--workers-per-node", str(args.workers_per_node),
+                       "--threads", str(args.threads), "--port", str(args.port + 2 * args.controllers.index(controller))]
+            if args.partition:
+                command += ["--partition", args.partition]
+            if args.time:
+                command += ["--time", args.time]
+            command += ["--", "--controller", controller, "--seed", "1", *islands_flags(args.runs)] + master_flags
+            job = subprocess.run(command, check=True, capture_output=True, text=True).stdout.strip().split(";")[0]
+            record["runs"][name] = job
+            runs.append(job)
+            say(f"{name}: job {job}{' (resumes)' if os.path.isdir(os.path.join(folder, 'islands')) else ''}")
+            continue
         for seed in range(1, args.runs + 1):
             folder = run_folder(args.out, controller, seed)
             name = f"{controller}-seed{seed}"
@@ -404,6 +472,9 @@ def main():
     parser.add_argument("--port", type=int, default=5555, help="with --slurm: first master port (runs use the next ones)")
     parser.add_argument("--refresh-included", action="store_true",
                         help="only rewrite the report's included sections (lasting.md, discussion.md)")
+    parser.add_argument("--as-islands", action="store_true",
+                        help="each controller's seeds 1..RUNS as one master run of islands without migration "
+                             "(byte for byte the separate runs; one master and one worker pool per controller)")
     parser.add_argument("--analyse-only", action="store_true",
                         help="only re-evaluate, analyse and report (every run must be done)")
     argv = sys.argv[1:]
@@ -427,6 +498,9 @@ def main():
     if args.slurm:
         return slurm_submit(args, master_flags)
     for controller in args.controllers:
+        if args.as_islands and not args.analyse_only:
+            evolve_islands(args.out, controller, args.runs, args.workers, master_flags)
+            continue
         for seed in range(1, args.runs + 1):
             if args.analyse_only:
                 if not os.path.exists(os.path.join(run_folder(args.out, controller, seed), "best.json")):

@@ -48,3 +48,16 @@ for controller in decoupled global contralateral monolithic; do
 done
 [ "$(grep -c '^### ' "$TMP/docs/studies.md")" -eq 4 ] || fail "studies.md should detail 4 studies"
 pass "short experiment: every figure, the report, re-runnable genomes, resumable; studies.py agrees"
+
+# --as-islands: each controller's seeds as one master run of islands, byte for byte the separate runs.
+/usr/bin/python3 "$top/studies/experiment.py" --runs 2 --controllers decoupled,global --as-islands --out "$TMP/isl-runs" \
+  --docs "$TMP/isl-docs" --report "$TMP/ISLANDS.md" --reeval-steps 600 -- \
+  --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
+  >"$TMP/islands.log" 2>&1 || { tail -20 "$TMP/islands.log"; fail "experiment.py --as-islands"; }
+for controller in decoupled global; do
+  [ -d "$TMP/isl-runs/$controller-islands/islands/001" ] || fail "no run of islands for $controller"
+  for seed in 1 2; do same_results "$TMP/runs/$controller-seed$seed" "$TMP/isl-runs/$controller-seed$seed"; done
+done
+diff <(grep '^| decoupled \|^| global ' "$TMP/first.md") <(grep '^| decoupled \|^| global ' "$TMP/ISLANDS.md") \
+  || fail "the report of the islands differs from the separate runs'"
+pass "--as-islands: each controller's 2 seeds as one run of islands, the same runs and report rows as 2 separate runs"
