@@ -79,6 +79,8 @@ for w in $ws; do
         one "islands${k}g30-w$w" "$k islands of 200, migration every 10, 30 generations" "$w" "$d" --population 200 \
           --islands "$k" --migration-interval 10 --migrants 5 --generations 30
       done
+      one "islands128m0-w$w" "128 islands of 200, no migration, 30 generations" "$w" "$d" --population 200 \
+        --islands 128 --migration-interval 0 --generations 30
       for m in 1 5 30; do
         one "islands16m$m-w$w" "16 islands of 200, migration every $m" "$w" "$d" --population 200 --islands 16 \
           --migration-interval "$m" --migrants 5 --generations 30

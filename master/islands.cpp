@@ -87,8 +87,8 @@ std::string islands_stats_csv_row(const IslandsStats& s) {
 
 namespace {
 
-std::filesystem::path migration_path(const std::filesystem::path& out, int generation) {
-  return out / "migrations" / fmt::format("{:04d}.json", generation);
+std::filesystem::path emigrants_path(const std::filesystem::path& out, int generation, int from) {
+  return out / "migrations" / fmt::format("{:04d}-from-{:03d}.json", generation, from);
 }
 
 }  // namespace
@@ -125,6 +125,9 @@ IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
     const std::lock_guard island_lock(boards_.front().mutex);
     board_.stop_reasons = boards_.front().stop_reasons;
   }
+  // A run stopped after an island's generation and before its emigrants' file: written now, from
+  // the population the checkpoint holds (the one they would have left).
+  for (int k = 0; k < islands(); ++k) write_emigrants(k);
   update_stats();
   {
     const std::lock_guard lock(board_.mutex);
@@ -134,39 +137,38 @@ IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
   }
 }
 
-std::vector<std::vector<Individual>> IslandRun::migrants_into(int generation) {
-  const auto path = migration_path(config_.out, generation);
-  const auto count = static_cast<std::size_t>(config_.islands.count);
-  std::vector<std::vector<Individual>> incoming(count);
-  if (std::filesystem::exists(path)) {
-    const nlohmann::json j = read_json_file(path);
-    try {
-      for (const nlohmann::json& move : j.at("moves")) {
-        const auto to = move.at("to").get<std::size_t>();
-        if (to >= count) throw std::invalid_argument("island " + std::to_string(to) + " does not exist");
-        incoming[to] = move.at("genomes").get<std::vector<Individual>>();
-      }
-    } catch (const std::exception& error) {
-      throw std::runtime_error(path.string() + ": " + error.what());
-    }
-    return incoming;
-  }
-  // Every island has finished generation - 1 and none has bred `generation`: choose them now.
-  const std::vector<int> targets = migration_targets(config_.islands, config_.ga.seed, generation);
-  nlohmann::json j{{"generation", generation}, {"topology", to_string(config_.islands.topology)},
-                   {"moves", nlohmann::json::array()}};
-  for (std::size_t k = 0; k < count; ++k) {
-    std::vector<Individual> best = islands_[k]->state().population;
-    sort_by_fitness(best);
-    best.resize(std::min(best.size(), static_cast<std::size_t>(config_.islands.migrants)));
-    const auto to = static_cast<std::size_t>(targets[k]);
-    j["moves"].push_back({{"from", k}, {"to", to}, {"genomes", best}});
-    incoming[to] = std::move(best);
-  }
+void IslandRun::write_emigrants(int from) {
+  const Evolution& island = *islands_[static_cast<std::size_t>(from)];
+  const int generation = island.state().generations_done;
+  if (!config_.islands.migrates_into(generation, config_.ga.generations)) return;
+  const auto path = emigrants_path(config_.out, generation, from);
+  if (std::filesystem::exists(path)) return;
+  std::vector<Individual> best = island.state().population;
+  sort_by_fitness(best);
+  best.resize(std::min(best.size(), static_cast<std::size_t>(config_.islands.migrants)));
+  const int to = migration_targets(config_.islands, config_.ga.seed, generation)[static_cast<std::size_t>(from)];
+  const nlohmann::json j{{"generation", generation}, {"from", from}, {"to", to},
+                         {"topology", to_string(config_.islands.topology)}, {"genomes", best}};
   write_file_atomically(path, j.dump() + "\n");
-  log::get()->info("migration into generation {}: the best {} of each island to the next ({})", generation,
-                   config_.islands.migrants, to_string(config_.islands.topology));
-  return incoming;
+  log::get()->debug("island {}: its best {} leave for island {} (generation {})", from, best.size(), to, generation);
+}
+
+std::optional<std::vector<Individual>> IslandRun::immigrants(int to, int generation) const {
+  const std::vector<int> targets = migration_targets(config_.islands, config_.ga.seed, generation);
+  const auto from = static_cast<int>(std::find(targets.begin(), targets.end(), to) - targets.begin());
+  const auto path = emigrants_path(config_.out, generation, from);
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  try {
+    const nlohmann::json j = read_json_file(path);
+    if (j.at("to").get<int>() != to || j.at("generation").get<int>() != generation) {
+      throw std::invalid_argument("it sends to island " + j.at("to").dump() + " at generation " +
+                                  j.at("generation").dump() + ", not to island " + std::to_string(to) +
+                                  " at generation " + std::to_string(generation));
+    }
+    return j.at("genomes").get<std::vector<Individual>>();
+  } catch (const std::exception& error) {
+    throw std::runtime_error(path.string() + ": " + error.what());
+  }
 }
 
 void IslandRun::update_stats() {
@@ -256,15 +258,14 @@ void IslandRun::run(Evaluator& evaluator) {
         Evolution& island = *islands_[k];
         if (pending[k] || island.done()) continue;
         const int generation = island.state().generations_done;
-        std::vector<Individual> immigrants;
+        std::vector<Individual> arrived;
         if (config_.islands.migrates_into(generation, config_.ga.generations)) {
-          const bool all_there = std::all_of(islands_.begin(), islands_.end(), [&](const auto& other) {
-            return other->state().generations_done >= generation;
-          });
-          if (!all_there) continue;  // the migration waits for the slowest island
-          immigrants = migrants_into(generation)[k];
+          // Waits for the island that sends to this one (not for every island).
+          auto sent = immigrants(static_cast<int>(k), generation);
+          if (!sent) continue;
+          arrived = std::move(*sent);
         }
-        pending[k] = island.begin_generation(immigrants);
+        pending[k] = island.begin_generation(arrived);
         std::vector<EvaluationTask> tasks = pending[k]->batch.tasks;
         for (EvaluationTask& task : tasks) task.genome_id = island_genome_id(static_cast<int>(k), task.genome_id);
         open.emplace(evaluator.submit(tasks, pending[k]->settings, fmt::format("island-{:03d}", k)), k);
@@ -277,6 +278,7 @@ void IslandRun::run(Evaluator& evaluator) {
         open.erase(job);
         islands_[k]->end_generation(std::move(*pending[k]), evaluator.take(job), evaluator);
         pending[k].reset();
+        write_emigrants(static_cast<int>(k));  // before the island breeds from the population they leave
       }
       update_stats();
     }

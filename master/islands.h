@@ -1,10 +1,11 @@
 // A run of islands (--islands K): K runs of the paper's GA, island k on seed + k, in folders
 // of their own under OUT/islands/, all evaluated by one evaluator at once. Each island's
 // generation is one job; an island breeds its next generation as soon as its last one is back,
-// so one island's slow genomes are covered by the others' work, and the islands meet only at a
-// migration: every M generations the best N genomes of each island replace the worst N of the
-// island it sends to (IslandConfig). The migrants of each migration are written to
-// OUT/migrations/NNNN.json before any island breeds from them, so a resumed run takes the same
+// so one island's slow genomes are covered by the others' work. Every M generations the best N
+// genomes of each island replace the worst N of the island it sends to (IslandConfig): an island
+// writes its emigrants to OUT/migrations/NNNN-from-KKK.json as soon as it has finished generation
+// NNNN - 1, and the island they go to breeds generation NNNN once they are there: it waits for
+// the one island that sends to it, never for all of them, and a resumed run takes the same
 // migrants. Results are a function of the seed and the configuration: not of the workers, their
 // failures or the order in which islands finish.
 //
@@ -18,6 +19,7 @@
 #include <deque>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -67,9 +69,12 @@ class IslandRun {
   [[nodiscard]] const IslandsStats& last_stats() const { return stats_.back(); }
 
  private:
-  // The migrants into generation `generation`, by receiving island: read from its file, or
-  // (every island having finished the generation before) chosen and written to it.
-  std::vector<std::vector<Individual>> migrants_into(int generation);
+  // When island `from` has finished the generation before a migration: its best N, written to
+  // migrations/NNNN-from-KKK.json (NNNN the generation they join) before it breeds again.
+  void write_emigrants(int from);
+  // The migrants island `to` breeds generation `generation` from, once the island that sends to
+  // it has written them; nothing before.
+  [[nodiscard]] std::optional<std::vector<Individual>> immigrants(int to, int generation) const;
   // Rows of stats.csv for the generations every island has finished, the best island's genome
   // file of each as generations/NNNN.json (the replay's), and the board's figures and history.
   void update_stats();

@@ -18,8 +18,8 @@ for i in 1 2 3; do start_worker "w3$i" "ipc://$TMP/three.ipc"; done
 master "$TMP/three" "ipc://$TMP/three.ipc" "${ISLANDS[@]}" --generations 7 || fail "islands on 3 workers"
 same_islands "$TMP/one" "$TMP/three"
 no_errors "$TMP/one.log"; no_errors "$TMP/three.log"
-[ "$(ls "$TMP/one/migrations")" = "$(printf '0002.json\n0004.json\n0006.json')" ] ||
-  fail "expected migrations into generations 2, 4, 6: $(ls "$TMP/one/migrations")"
+[ "$(ls "$TMP/one/migrations" | cut -c1-4 | uniq -c | awk '{print $1 "x" $2}' | tr '\n' ' ')" = "3x0002 3x0004 3x0006 " ] ||
+  fail "expected each island's emigrants into generations 2, 4, 6: $(ls "$TMP/one/migrations")"
 [ "$(wc -l < "$TMP/one/stats.csv")" -eq 8 ] || fail "expected a header and 7 rows in the run's stats.csv"
 grep -q '"island":' "$TMP/one/best.json" || fail "best.json should name its island"
 pass "3 islands on 1 worker and on 3 workers: byte-identical files, migrations into generations 2, 4 and 6"

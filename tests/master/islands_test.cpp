@@ -121,12 +121,13 @@ TEST_F(IslandsTest, MigrantsArriveAndTheRunDoesNotDependOnTheThreads) {
   const auto one = run("one", 1, config_);
   const auto three = run("three", 3, config_);
   EXPECT_EQ(results_of(one), results_of(three));
-  // Migrations into generations 2 and 4, each island's best 2 to the next.
-  const nlohmann::json into2 = read_json_file(one / "migrations" / "0002.json");
-  ASSERT_EQ(into2.at("moves").size(), 3u);
-  EXPECT_EQ(into2.at("moves")[0].at("to"), 1);
-  EXPECT_EQ(into2.at("moves")[0].at("genomes").size(), 2u);
-  EXPECT_TRUE(std::filesystem::exists(one / "migrations" / "0004.json"));
+  // Migrations into generations 2 and 4, each island's best 2 to the next: one file per island.
+  const nlohmann::json from0 = read_json_file(one / "migrations" / "0002-from-000.json");
+  EXPECT_EQ(from0.at("to"), 1);
+  EXPECT_EQ(from0.at("genomes").size(), 2u);
+  EXPECT_EQ(read_json_file(one / "migrations" / "0002-from-002.json").at("to"), 0);
+  EXPECT_TRUE(std::filesystem::exists(one / "migrations" / "0004-from-001.json"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(one / "migrations"), {}), 6);
   // The run's table: one row per generation, every island's evaluations counted.
   const std::string stats = read_file(one / "stats.csv");
   EXPECT_EQ(std::count(stats.begin(), stats.end(), '\n'), 6);
