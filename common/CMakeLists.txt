@@ -13,6 +13,7 @@ add_library(bipedevo_sim STATIC
   sim/biped_model.cpp
   sim/biped_world.cpp
   sim/evaluation.cpp
+  sim/gait_descriptors.cpp
   sim/genome.cpp
   sim/genome_description.cpp
   sim/model_config.cpp

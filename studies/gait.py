@@ -329,6 +329,35 @@ def analyse(columns, requested_steps=None):
     return result
 
 
+# The gait descriptors, in the order bipedevo's results carry them (common/sim/gait_descriptors.h).
+DESCRIPTORS = ("phase_lag", "step_frequency", "stride_length", "duty_factor", "knee_angle", "waist_height", "veer")
+
+
+def descriptors(columns, result=None):
+    """The gait descriptors of a trace (docs/MODEL.md, "Gait descriptors"): what bipedevo-worker
+    --eval prints as "descriptors" for the same walk, None where the walk does not define one.
+    RESULT is the trace's analysis, if already made."""
+    result = result or analyse(columns)
+    feet = result["v2"]["feet"]
+    rows = len(columns["step"])
+    dt = columns["time"][1] - columns["time"][0] if rows > 1 else 0.0
+    tail = rows - rows // 2
+
+    def both(key):
+        values = [feet[n][key] for n in ("left", "right")]
+        return None if None in values else (values[0] + values[1]) / 2
+
+    return {
+        "phase_lag": result["hip_pitch_phase_lag_deg"],
+        "step_frequency": (feet["left"]["steps"] + feet["right"]["steps"]) / (tail * dt) if dt > 0 else None,
+        "stride_length": both("stride_length_L"),
+        "duty_factor": both("duty_factor"),
+        "knee_angle": result["v2"]["posture"]["mean_knee_rad"],
+        "waist_height": result["v2"]["posture"]["waist_height_L"],
+        "veer": result["veer_second_half"],
+    }
+
+
 def mean_veer(results):
     """Mean steady-state veer of several analyses (those that have one), or None."""
     veers = [r["veer_second_half"] for r in results if r["veer_second_half"] is not None]

@@ -9,6 +9,7 @@ add_executable(bipedevo_tests
   common/sim/biped_world_test.cpp
   common/sim/evaluation_test.cpp
   common/sim/genome_description_test.cpp
+  common/sim/gait_descriptors_test.cpp
   common/sim/genome_test.cpp
   common/sim/model_config_test.cpp
   common/sim/rhythm_generator_test.cpp

@@ -64,6 +64,7 @@ void EvaluationPool::run() {
       result.fitness = r.fitness;
       result.steps = static_cast<std::uint32_t>(r.steps);
       result.stop = to_string(r.stop);
+      if (r.descriptors) result.descriptors.assign(r.descriptors->begin(), r.descriptors->end());
     } catch (const std::exception& error) {
       result.error = error.what();
     }

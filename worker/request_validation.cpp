@@ -46,8 +46,9 @@ ValidatedRequest RequestValidator::validate(const wire::Request& request, const 
   };
   std::shared_ptr<const EvaluationSettings> shared;
   try {
-    shared = std::make_shared<const EvaluationSettings>(
-        evaluation_settings(request.controller, request.steps, *settings(request)));
+    EvaluationSettings evaluation = evaluation_settings(request.controller, request.steps, *settings(request));
+    evaluation.descriptors = request.descriptors;
+    shared = std::make_shared<const EvaluationSettings>(std::move(evaluation));
   } catch (const std::exception& error) {
     refuse_all(error.what());
     return out;

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -15,6 +16,7 @@
 
 #include "common/cli/cli.h"
 #include "common/sim/evaluation.h"
+#include "common/sim/gait_descriptors.h"
 #include "common/sim/genome_description.h"
 #include "common/util/json_file.h"
 #include "common/util/logging.h"
@@ -33,25 +35,6 @@ struct EvalOutputs {
   std::string replay;  // self-contained HTML replay
   std::string video;   // .mp4 or .gif, rendered headless from the replay
   VideoOptions video_options;
-};
-
-// Every sink of one evaluation: the CSV trace and the replay recorder, when asked for.
-class TraceFanOut final : public TraceSink {
- public:
-  void add(TraceSink& sink) { sinks_.push_back(&sink); }
-  [[nodiscard]] bool empty() const { return sinks_.empty(); }
-  void begin(const BipedWorld& world) override {
-    for (TraceSink* sink : sinks_) sink->begin(world);
-  }
-  void record(const TraceRow& row) override {
-    for (TraceSink* sink : sinks_) sink->record(row);
-  }
-  [[nodiscard]] bool want_poses() const override {
-    return std::any_of(sinks_.begin(), sinks_.end(), [](const TraceSink* sink) { return sink->want_poses(); });
-  }
-
- private:
-  std::vector<TraceSink*> sinks_;
 };
 
 // --eval: one genome file, under its recorded settings with the model flags given changing them.
@@ -74,7 +57,7 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   if (!outputs.trace.empty()) sinks.add(trace.emplace(outputs.trace));
   std::optional<ReplayRecorder> replay;
   if (!outputs.replay.empty() || !outputs.video.empty()) sinks.add(replay.emplace(model.time_step_s));
-  const EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model};
+  const EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model, .descriptors = true};
   const EvaluationResult result = evaluate_genome(genome.genes, settings, sinks.empty() ? nullptr : &sinks);
   if (replay) {
     const std::string html = replay_html(replay->payload(replay_about(genome, settings, result)),
@@ -88,6 +71,12 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
                         {"controller", to_string(genome.controller)},
                         {"settings_fingerprint", settings_fingerprint(model)},
                         {"settings_match", settings_match}};
+  nlohmann::json descriptors = nlohmann::json::object();  // null where the walk does not define one
+  for (int i = 0; i < kGaitDescriptorCount; ++i) {
+    const double value = (*result.descriptors)[static_cast<std::size_t>(i)];
+    descriptors[std::string(to_string(static_cast<GaitDescriptor>(i)))] = std::isnan(value) ? nlohmann::json() : nlohmann::json(value);
+  }
+  out["descriptors"] = std::move(descriptors);
   std::cout << out.dump() << std::endl;
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "common/net/wire_codec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -37,6 +38,7 @@ struct Encoder {
     r->set_steps(m.steps);
     r->set_model_json(m.model_json);
     r->set_settings_id(m.settings_id);
+    r->set_descriptors(m.descriptors);
     for (const Genome& genome : m.genomes) {
       auto* g = r->add_genomes();
       g->set_genome_id(genome.genome_id);
@@ -56,6 +58,7 @@ struct Encoder {
     r->set_worker_id(m.worker_id);
     r->set_eval_seconds(m.eval_seconds);
     r->set_error(m.error);
+    r->mutable_descriptors()->Add(m.descriptors.begin(), m.descriptors.end());
   }
   void operator()(const Heartbeat& m) const { envelope.mutable_heartbeat()->set_worker_id(m.worker_id); }
   void operator()(const ProgressRequest& m) const {
@@ -147,8 +150,17 @@ Checked<Result> read_result(const pb::EvaluationResult& r) {
   if (r.stop().size() > 32 || r.worker_id().size() > 256 || r.error().size() > 4096) {
     return Checked<Result>::refused("result: a text field is too long");
   }
-  return Checked<Result>::ok(
-      Result{r.genome_id(), r.fitness(), r.steps(), r.stop(), r.worker_id(), r.eval_seconds(), r.error()});
+  if (static_cast<std::size_t>(r.descriptors_size()) > kMaxDescriptors) {
+    return Checked<Result>::refused("result for genome " + std::to_string(r.genome_id()) + ": " +
+                                    std::to_string(r.descriptors_size()) + " descriptors, at most " +
+                                    std::to_string(kMaxDescriptors));
+  }
+  if (std::any_of(r.descriptors().begin(), r.descriptors().end(), [](double d) { return std::isinf(d); })) {
+    return Checked<Result>::refused("result for genome " + std::to_string(r.genome_id()) +
+                                    ": a descriptor is infinite (NaN means undefined)");
+  }
+  return Checked<Result>::ok(Result{r.genome_id(), r.fitness(), r.steps(), r.stop(), r.worker_id(), r.eval_seconds(),
+                                    r.error(), to_vector(r.descriptors())});
 }
 
 Decoded decode_hello(const pb::WorkerHello& h) {
@@ -165,7 +177,8 @@ Decoded decode_request(const pb::EvaluationRequest& r) {
                   std::to_string(kMaxBatch));
   }
   if (r.settings_id().size() > 64) return refuse("request: settings_id too long");
-  Request request{r.run_id(), r.generation(), r.controller(), r.steps(), r.model_json(), r.settings_id(), {}};
+  Request request{r.run_id(), r.generation(), r.controller(), r.steps(), r.model_json(), r.settings_id(), {},
+                  r.descriptors()};
   request.genomes.reserve(static_cast<std::size_t>(r.genomes_size()));
   for (const auto& g : r.genomes()) {
     if (static_cast<std::size_t>(g.genes_size()) > kMaxGenes) return refuse("request: too many genes");

@@ -50,7 +50,11 @@ struct Request {
   std::string model_json;   // empty when settings_id names settings sent earlier on the connection
   std::string settings_id;  // digest_hex(model_json)
   std::vector<Genome> genomes;
+  bool descriptors = false;  // results carry the gait descriptors
 };
+
+// More than a result could carry: room for descriptors later versions add.
+inline constexpr std::size_t kMaxDescriptors = 64;
 
 struct Result {
   std::uint64_t genome_id = 0;
@@ -60,6 +64,8 @@ struct Result {
   std::string worker_id;
   double eval_seconds = 0;
   std::string error;  // non-empty: the worker could not evaluate the request
+  // Empty, or kGaitDescriptorCount values (common/sim/evaluation.h), each finite or NaN.
+  std::vector<double> descriptors;
 };
 
 struct ResultBatch {

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/sim/gait_descriptors.h"
 #include "common/util/digest.h"
 
 namespace bipedevo {
@@ -233,6 +234,14 @@ std::uint64_t noise_seed(std::span<const double> genes, int trial, int round) {
   return splitmix64(state);
 }
 
+namespace {
+
+// The evaluation of evaluate_genome on a built biped: one walk, or the noisy trials.
+EvaluationResult simulate_trials(const BipedModel& model, std::span<const double> genes,
+                                 const EvaluationSettings& settings, TraceSink* trace);
+
+}  // namespace
+
 EvaluationResult evaluate_genome(std::span<const double> genes, const EvaluationSettings& settings, TraceSink* trace) {
   const Controller controller = settings.controller;
   const ModelConfig& config = settings.model;
@@ -241,6 +250,26 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   config.validate();
   if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));
   const BipedModel model = BipedModel::build(config, decode_morphology(genes, controller, config));
+  // The first trial's rows go to the trace and, if asked for, to the descriptors' recorder.
+  std::optional<GaitRecorder> gait;
+  TraceFanOut sinks;
+  if (settings.descriptors) {
+    sinks.add(gait.emplace());
+    if (trace != nullptr) sinks.add(*trace);
+    trace = &sinks;
+  }
+  EvaluationResult result = simulate_trials(model, genes, settings, trace);
+  if (gait) result.descriptors = gait->descriptors();
+  return result;
+}
+
+namespace {
+
+EvaluationResult simulate_trials(const BipedModel& model, std::span<const double> genes,
+                                 const EvaluationSettings& settings, TraceSink* trace) {
+  const Controller controller = settings.controller;
+  const ModelConfig& config = settings.model;
+  const int steps = settings.steps;
   const bool cut = config.evaluation_cutoff_speed_ul_per_step > 0;
   if (!config.noisy_evaluation()) {
     NetworkController controller_source(model, genes, controller);
@@ -284,6 +313,8 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   if (config.evaluation_trials_fitness == TrialsFitness::kMean) worst.fitness = total / trials;
   return worst;
 }
+
+}  // namespace
 
 EvaluationSettings evaluation_settings(const std::string& controller, std::int64_t steps, ModelConfig model) {
   EvaluationSettings settings{.controller = controller_from_string(controller), .model = std::move(model)};

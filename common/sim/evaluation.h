@@ -35,6 +35,8 @@ struct EvaluationSettings {
   Controller controller = Controller::kDecoupled;
   int steps = 2000;
   ModelConfig model;
+  // Whether results carry the walk's gait descriptors (gait_descriptors.h); no effect on fitness.
+  bool descriptors = false;
 };
 
 // The settings a peer names, validated: a controller by name, a horizon in [1, kMaxSteps] and a
@@ -45,10 +47,16 @@ EvaluationSettings evaluation_settings(const std::string& controller, std::int64
 // value out of its range).
 ModelConfig parse_model_json(const std::string& text);
 
+// In GaitDescriptor's order (gait_descriptors.h); NaN where a walk does not define one.
+inline constexpr int kGaitDescriptorCount = 7;
+using GaitDescriptors = std::array<double, kGaitDescriptorCount>;
+
 struct EvaluationResult {
   double fitness = 0;  // ul, + is forward
   int steps = 0;       // steps simulated
   StopReason stop = StopReason::kCompleted;
+  // With EvaluationSettings::descriptors: the first trial's (the clean one, if any).
+  std::optional<GaitDescriptors> descriptors;
 };
 
 // Motor neuron outputs in [-1, 1], [side][LegJoint] (the initial commands during the first steps).
@@ -195,7 +203,7 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
                           StepHook* hook = nullptr, const Cutoff* cutoff = nullptr);
 
 // Validates the genes, builds the biped from them and runs the networks (under noise, the mean
-// over the noisy trials; docs/MODEL.md).
+// over the noisy trials; docs/MODEL.md), with the gait descriptors if the settings ask for them.
 // Throws std::invalid_argument for a bad genome or settings.
 EvaluationResult evaluate_genome(std::span<const double> genes, const EvaluationSettings& settings,
                                  TraceSink* trace = nullptr);

@@ -45,7 +45,7 @@ for why in "malformed message" "wrong protocol version" "oversized message" "mus
            "time_step_s must be in"; do
   grep -q "$why" "$TMP/victim.log" || fail "the worker did not log: $why"
 done
-pass "worker: every bad request refused with an error result, the good one answered: $(cat "$TMP/rogue-worker.json")"
+pass "worker: every bad request refused with an error result, the good ones answered (gait descriptors where asked): $(cat "$TMP/rogue-worker.json")"
 # Result validation: with --verify-fraction 1 every result is checked on a second worker; a
 # worker that lies about fitness is caught, excluded, and its results redone; results unchanged.
 "$MASTER" "${GA[@]}" --generations 15 --verify-fraction 1 --out "$TMP/verified" --bind "ipc://$TMP/v.ipc" \

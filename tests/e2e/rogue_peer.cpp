@@ -2,7 +2,7 @@
 // garbage, oversized, wrong-version, bodiless, multi-frame, out-of-order, unknown-genome and
 // NaN-fitness messages, answers leased work with lies, and floods; against a worker
 // (--worker-bind ENDPOINT) it plays a master sending malformed and invalid requests, then one
-// valid request that must still be answered. Prints a JSON summary; exits 1 if a check fails.
+// valid request that must still be answered (with the gait descriptors it asks for). Prints a JSON summary; exits 1 if a check fails.
 #include <chrono>
 #include <iostream>
 #include <thread>
@@ -13,6 +13,7 @@
 #include <zmq_addon.hpp>
 
 #include "common/util/digest.h"
+#include "common/sim/evaluation.h"
 #include "common/sim/model_config.h"
 #include "common/net/wire_codec.h"
 
@@ -215,8 +216,11 @@ int attack_worker(const std::string& endpoint) {
   // A batch of a bad genome and a good one: only the bad one is refused.
   to_worker(wire::encode(wire::Request{.controller = "decoupled", .steps = 100, .model_json = model,
                                        .settings_id = digest_hex(model), .genomes = {{11, nan_gene}, {101, good}}})), ++bad;
-  to_worker(request(100, good));                                       // and a good one
+  // And a good one that asks for the gait descriptors (101 did not).
+  to_worker(wire::encode(wire::Request{.controller = "decoupled", .steps = 100, .model_json = model,
+                                       .settings_id = digest_hex(model), .genomes = {{100, good}}, .descriptors = true}));
   int errors = 0, answered_good = 0;
+  std::size_t descriptors_asked = 0, descriptors_unasked = 0;
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (std::chrono::steady_clock::now() < deadline && (errors < bad || answered_good < 2)) {
     std::vector<zmq::message_t> frames;
@@ -231,6 +235,7 @@ int attack_worker(const std::string& endpoint) {
           for (const wire::Result& r : results) {
             if (!r.error.empty()) ++errors;
             if ((r.genome_id == 100 || r.genome_id == 101) && r.error.empty() && r.steps > 0) ++answered_good;
+            (r.genome_id == 100 ? descriptors_asked : descriptors_unasked) += r.descriptors.size();
           }
         }
       }
@@ -238,9 +243,11 @@ int attack_worker(const std::string& endpoint) {
     }
   }
   std::cout << nlohmann::json{{"bad_requests", bad}, {"error_results", errors}, {"good_answered", answered_good},
-                              {"dropped_unparsable", 4}}.dump()
+                              {"dropped_unparsable", 4}, {"descriptors_asked", descriptors_asked},
+                              {"descriptors_unasked", descriptors_unasked}}.dump()
             << "\n";
-  return errors == bad && answered_good == 2 ? 0 : 1;
+  const bool descriptors = descriptors_asked == kGaitDescriptorCount && descriptors_unasked == 0;
+  return errors == bad && answered_good == 2 && descriptors ? 0 : 1;
 }
 
 }  // namespace

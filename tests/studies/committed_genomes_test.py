@@ -65,5 +65,34 @@ class RealWalkersUnderCriterionV2(unittest.TestCase):
         self.assertIn("completed", r["v2"]["failed"])
 
 
+class DescriptorsAgreeWithGaitPy(unittest.TestCase):
+    # Literal bests that stop before 5000 steps, and lasting walkers of both controllers.
+    GENOMES = ("docs/reproduction/decoupled-seed1", "docs/reproduction/global-seed2",
+               "docs/studies/heldout/decoupled-seed101",
+               "docs/reproduction/steps5000-push40worst2resampled-decoupled-seed1",
+               "docs/reproduction/then60-clean1push40worst3resampled-frombest-body-mirrored-global-seed1")
+
+    def test_the_workers_descriptors_are_gait_pys_of_the_same_trace(self):
+        stops = set()
+        for folder in self.GENOMES:
+            with tempfile.TemporaryDirectory() as scratch:
+                trace = os.path.join(scratch, "trace.csv")
+                out = subprocess.run([rerun.WORKER, "--eval", os.path.join(TOP, folder, "best.json"), "--steps", "5000",
+                                      "--trace", trace], check=True, capture_output=True, text=True).stdout
+                result = json.loads(out)
+                expected = gait.descriptors(gait.load(trace))
+            stops.add(result["stop"])
+            got = result["descriptors"]
+            self.assertEqual(sorted(got), sorted(gait.DESCRIPTORS), folder)
+            for name in gait.DESCRIPTORS:
+                if expected[name] is None:
+                    self.assertIsNone(got[name], f"{folder}: {name}")
+                else:
+                    # The trace holds 9 significant digits; counts and lags agree exactly.
+                    self.assertAlmostEqual(got[name], expected[name], delta=1e-7 * max(1.0, abs(expected[name])),
+                                           msg=f"{folder}: {name}")
+        self.assertGreater(len(stops), 1, "walks that stop early and walks that complete")
+
+
 if __name__ == "__main__":
     unittest.main()

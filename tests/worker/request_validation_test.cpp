@@ -27,6 +27,14 @@ TEST(RequestValidation, AcceptsGoodGenomesWithTheRequestsSettings) {
   EXPECT_EQ(v.tasks[0].settings->controller, Controller::kDecoupled);
 }
 
+TEST(RequestValidation, TheRequestSaysWhetherResultsCarryGaitDescriptors) {
+  RequestValidator validator;
+  wire::Request request = request_with({{1, std::vector<double>(60, 0.1)}});
+  EXPECT_FALSE(validator.validate(request, "w").tasks.at(0).settings->descriptors);
+  request.descriptors = true;
+  EXPECT_TRUE(validator.validate(request, "w").tasks.at(0).settings->descriptors);
+}
+
 TEST(RequestValidation, ABadGenomeRefusesOnlyItself) {
   RequestValidator validator;
   const ValidatedRequest v =

@@ -51,6 +51,27 @@ TEST(WireCodec, RoundTripsAResultBatchAndRefusesOneBadResultInIt) {
   EXPECT_THAT(decode(encode(batch)).error, HasSubstr("result batch: result for genome 3: fitness is not finite"));
 }
 
+TEST(WireCodec, GaitDescriptorsTravelWithTheRequestAndTheResultNaNIncluded) {
+  Request request{.controller = "decoupled", .genomes = {{1, {0.5}}}, .descriptors = true};
+  const Decoded asked = decode(encode(request));
+  ASSERT_TRUE(asked.value.has_value()) << asked.error;
+  EXPECT_TRUE(std::get<Request>(*asked.value).descriptors);
+  request.descriptors = false;
+  EXPECT_FALSE(std::get<Request>(*decode(encode(request)).value).descriptors);
+
+  Result result{.genome_id = 4, .fitness = 1.5, .steps = 9, .stop = "fell", .descriptors = {180.0, std::nan(""), -0.3}};
+  const Decoded back = decode(encode(ResultBatch{{result}}));
+  ASSERT_TRUE(back.value.has_value()) << back.error;
+  const std::vector<double>& d = std::get<ResultBatch>(*back.value).results.at(0).descriptors;
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d[0], 180.0);
+  EXPECT_TRUE(std::isnan(d[1]));
+  result.descriptors[2] = INFINITY;
+  EXPECT_THAT(decode(encode(result)).error, HasSubstr("result for genome 4: a descriptor is infinite"));
+  result.descriptors.assign(kMaxDescriptors + 1, 0.0);
+  EXPECT_THAT(decode(encode(result)).error, HasSubstr("65 descriptors, at most 64"));
+}
+
 TEST(WireCodec, RefusesGarbageNamingWhy) {
   EXPECT_THAT(decode("\xff\xff\xff garbage").error, HasSubstr("malformed message"));
   EXPECT_THAT(decode("").error, HasSubstr("wrong protocol version 0"));
