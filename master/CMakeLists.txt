@@ -11,7 +11,10 @@ add_library(bipedevo_master STATIC
   evolution.cpp
   fitness_cache.cpp
   ga.cpp
+  archive.cpp
   islands.cpp
+  map_elites.cpp
+  map_elites_config.cpp
   local_evaluator.cpp
   master_config.cpp
   master_main.cpp

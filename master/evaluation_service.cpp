@@ -1,5 +1,6 @@
 #include "master/evaluation_service.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -121,6 +122,7 @@ std::string refusal_of(const wire::ClientBatch& request, EvaluationSettings& set
   }
   try {
     settings = evaluation_settings(request.controller, request.steps, parse_model_json(request.model_json));
+    settings.descriptors = request.descriptors;
   } catch (const std::exception& error) {
     return std::string("settings refused: ") + error.what();
   }
@@ -142,6 +144,16 @@ std::string refusal_of(const wire::ClientBatch& request, EvaluationSettings& set
   return "";
 }
 
+// The K-th genome's answer in REPLY (its descriptors too, when the reply has room for them).
+void set_reply(wire::ClientReply& reply, std::size_t k, const EvaluationResult& r) {
+  reply.fitness[k] = r.fitness;
+  reply.steps[k] = static_cast<std::uint32_t>(r.steps);
+  reply.stop[k] = to_string(r.stop);
+  if (!reply.descriptors.empty() && r.descriptors) {
+    std::copy(r.descriptors->begin(), r.descriptors->end(), reply.descriptors.begin() + static_cast<std::ptrdiff_t>(k * kGaitDescriptorCount));
+  }
+}
+
 }  // namespace
 
 void EvaluationService::on_batch(const std::string& identity, Client& client, wire::ClientBatch& request) {
@@ -158,11 +170,13 @@ void EvaluationService::on_batch(const std::string& identity, Client& client, wi
   const std::span<const double> genes(request.genes);
 
   // The cache and repeats within the batch: each distinct genome is evaluated once.
+  // (A result without descriptors does not answer a batch that asks for them.)
   const std::string prefix = request.controller + ":" + std::to_string(settings.steps) + ":" +
-                             digest_hex(nlohmann::json(settings.model).dump()) + ":";
+                             digest_hex(nlohmann::json(settings.model).dump()) + (settings.descriptors ? ":d:" : ":");
   Batch batch;
   batch.reply = wire::ClientReply{.batch_id = id, .fitness = std::vector<double>(count),
-                                  .steps = std::vector<std::uint32_t>(count), .stop = std::vector<std::string>(count)};
+                                  .steps = std::vector<std::uint32_t>(count), .stop = std::vector<std::string>(count),
+                                  .descriptors = std::vector<double>(settings.descriptors ? count * kGaitDescriptorCount : 0)};
   batch.job_slot.assign(count, SIZE_MAX);
   std::vector<EvaluationTask> tasks;
   std::unordered_map<std::string, std::size_t> task_of;
@@ -172,9 +186,7 @@ void EvaluationService::on_batch(const std::string& identity, Client& client, wi
     key.append(reinterpret_cast<const char*>(g.data()), g.size_bytes());
     if (config_.cache) {
       if (const auto hit = cache_.find(key); hit != cache_.end()) {
-        batch.reply.fitness[k] = hit->second.fitness;
-        batch.reply.steps[k] = static_cast<std::uint32_t>(hit->second.steps);
-        batch.reply.stop[k] = to_string(hit->second.stop);
+        set_reply(batch.reply, k, hit->second);
         ++batch.reply.cache_hits;
         continue;
       }
@@ -205,10 +217,7 @@ void EvaluationService::reply_finished() {
         for (std::size_t t = 0; t < results.size(); ++t) remember(batch.keys[t], results[t]);
         for (std::size_t k = 0; k < batch.job_slot.size(); ++k) {
           if (batch.job_slot[k] == SIZE_MAX) continue;
-          const EvaluationResult& r = results[batch.job_slot[k]];
-          batch.reply.fitness[k] = r.fitness;
-          batch.reply.steps[k] = static_cast<std::uint32_t>(r.steps);
-          batch.reply.stop[k] = to_string(r.stop);
+          set_reply(batch.reply, k, results[batch.job_slot[k]]);
         }
       }
       send(identity, batch.reply);

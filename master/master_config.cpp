@@ -51,6 +51,22 @@ void visit_master_fields(Config& c, Visitor&& visit) {
   visit("topology", S::kIslands, "Islands", c.islands.topology,
         "with --islands: ring (island k sends to k + 1) or random (a ring in an order drawn at each migration)",
         Unbounded{});
+  visit("algorithm", S::kMapElites, "MAP-Elites", c.map_elites.algorithm,
+        "ga (the paper's) or map-elites: an archive of the best genome for each kind of gait", Unbounded{});
+  visit("map_descriptors", S::kMapElites, "MAP-Elites", c.map_elites.descriptors,
+        "with map-elites: 1-3 gait descriptors the grid is over, comma-separated (phase_lag, step_frequency, "
+        "stride_length, duty_factor, knee_angle, waist_height, veer)",
+        Unbounded{});
+  visit("map_ranges", S::kMapElites, "MAP-Elites", c.map_elites.ranges,
+        "with map-elites: MIN:MAX per descriptor, comma-separated; \"\" for each one's default range", Unbounded{});
+  visit("map_cells", S::kMapElites, "MAP-Elites", c.map_elites.cells, "with map-elites: cells per descriptor",
+        Range{1, 1'000'000});
+  visit("map_initial_batch", S::kMapElites, "MAP-Elites", c.map_elites.initial_batch,
+        "with map-elites: random genomes first", Range{1, 1'000'000});
+  visit("map_batch_size", S::kMapElites, "MAP-Elites", c.map_elites.batch_size,
+        "with map-elites: mutated copies of uniformly drawn elites per batch", Range{1, 1'000'000});
+  visit("map_batches", S::kMapElites, "MAP-Elites", c.map_elites.batches,
+        "with map-elites: batches after the initial one", Range{0, 10'000'000});
   visit("bind", S::kService, "Service", c.bind, "endpoint workers connect to", Unbounded{});
   visit("status_bind", S::kService, "Service", c.status_bind, "endpoint answering progress requests, \"\" for none",
         Unbounded{});
@@ -85,6 +101,7 @@ nlohmann::json* section_of(nlohmann::json& j, FieldSection section) {
     case FieldSection::kResults: return &j;
     case FieldSection::kGa: return &j["ga"];
     case FieldSection::kIslands: return &j["islands"];
+    case FieldSection::kMapElites: return &j["map_elites"];
     case FieldSection::kService: return &j["service"];
     case FieldSection::kSession: return nullptr;
   }
@@ -97,7 +114,8 @@ nlohmann::json results_json(const MasterConfig& c) {
   visit_master_fields(c, [&](const char* name, FieldSection section, const char*, const auto& field, const char*,
                              const auto&) {
     if (section == FieldSection::kResults || section == FieldSection::kGa ||
-        (section == FieldSection::kIslands && c.islands.count > 1)) {
+        (section == FieldSection::kIslands && c.islands.count > 1) ||
+        (section == FieldSection::kMapElites && c.map_elites.algorithm == Algorithm::kMapElites)) {
       (*section_of(j, section))[name] = field_to_json(field);
     }
   });
@@ -148,6 +166,18 @@ void MasterConfig::validate() const {
     if (islands.migration_interval > 0 && islands.migrants > ga.population / 2) {
       throw std::invalid_argument("--migrants " + std::to_string(islands.migrants) + " is more than half of --population " +
                                   std::to_string(ga.population) + ": migrants replace an island's worst genomes, not most of it");
+    }
+  }
+  if (map_elites.algorithm == Algorithm::kMapElites) {
+    (void)archive_shape(map_elites);  // names a bad descriptor, range or size
+    auto refuse = [](const std::string& what) {
+      throw std::invalid_argument("--algorithm map-elites cannot be used with " + what);
+    };
+    if (serve) refuse("--serve (it runs no search)");
+    if (islands.count > 1) refuse("--islands (islands are copies of the paper's GA)");
+    if (!initial_population.empty()) refuse("--initial-population (its first batch is random)");
+    if (evaluation.model.evaluation_cutoff_factor > 0) {
+      refuse("--evaluation-cutoff-factor (the cut-off needs the GA's survivors, and would end the walks it measures)");
     }
   }
   const ModelConfig& model = evaluation.model;
@@ -249,10 +279,13 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
       const nlohmann::json& where = section == FieldSection::kResults ? j
                                     : section == FieldSection::kGa    ? j.at("ga")
                                     : section == FieldSection::kIslands ? (j.contains("islands") ? j.at("islands") : kNone)
-                                                                      : j.at("service");
+                                    : section == FieldSection::kMapElites
+                                        ? (j.contains("map_elites") ? j.at("map_elites") : kNone)
+                                        : j.at("service");
       if (const auto it = where.find(name); it != where.end()) {
         field_from_json(*it, "", name, field);
-      } else if (section != FieldSection::kService && section != FieldSection::kIslands) {
+      } else if (section != FieldSection::kService && section != FieldSection::kIslands &&
+                 section != FieldSection::kMapElites) {
         throw std::invalid_argument(std::string("missing field ") + name);
       }
     });
@@ -265,6 +298,7 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
 std::string results_fingerprint(const MasterConfig& config) {
   nlohmann::json j = results_json(config);
   j["ga"].erase("generations");  // a run may be resumed with more generations
+  if (j.contains("map_elites")) j["map_elites"].erase("map_batches");  // or more batches
   j.erase("model");                // named by settings_fingerprint, which ignores defaulted additions
   if (j.contains("initial_population")) j["initial_population"].erase("from");  // its genomes' digest names it
   return digest_hex(j.dump());

@@ -14,12 +14,14 @@
 #include "master/evaluator.h"
 #include "master/ga.h"
 #include "master/island_config.h"
+#include "master/map_elites_config.h"
 
 namespace bipedevo {
 
 struct MasterConfig {
   GaConfig ga;
   IslandConfig islands;  // count 1: the paper's one population
+  MapElitesConfig map_elites;  // algorithm ga: the paper's GA, none of the rest used
   // Set on the configuration of an island of a run of islands with migration: which one (its
   // results depend on the others', so it cannot be resumed alone). Empty otherwise.
   std::string island_of;
@@ -61,8 +63,9 @@ struct MasterConfig {
 
 // Where a field of MasterConfig lives in config.json: at the top (and in the results
 // fingerprint), in "ga" (likewise), in "islands" (likewise, and only for more than one island),
-// in "service", or nowhere (this session only).
-enum class FieldSection { kResults, kGa, kIslands, kService, kSession };
+// in "map_elites" (likewise, and only with --algorithm map-elites), in "service", or nowhere
+// (this session only).
+enum class FieldSection { kResults, kGa, kIslands, kMapElites, kService, kSession };
 
 // The flags add_master_options made, by field name, to tell which were given.
 struct MasterOptions {

@@ -18,6 +18,7 @@
 #include "master/evolution.h"
 #include "master/islands.h"
 #include "master/local_evaluator.h"
+#include "master/map_elites.h"
 #include "master/metrics.h"
 #include "master/status_server.h"
 #include "master/zmq_dispatcher.h"
@@ -152,7 +153,10 @@ int master_main(int argc, char** argv) {
     }
     std::unique_ptr<Evolution> evolution;
     std::unique_ptr<IslandRun> islands;
-    if (config.islands.count > 1) {
+    std::unique_ptr<MapElitesRun> map;
+    if (config.map_elites.algorithm == Algorithm::kMapElites) {
+      map = std::make_unique<MapElitesRun>(config, board);
+    } else if (config.islands.count > 1) {
       islands = std::make_unique<IslandRun>(config, board);
     } else {
       evolution = std::make_unique<Evolution>(config, board);
@@ -164,6 +168,14 @@ int master_main(int argc, char** argv) {
         board.state = RunPhase::kWaitingForWorkers;
       }
       service.dispatcher->wait_for_workers(static_cast<std::size_t>(config.min_workers));
+    }
+    if (map) {
+      map->run(*service.evaluator);
+      if (service.dispatcher != nullptr) service.dispatcher->log_incidents();
+      const BatchStats& last = map->rows().back();
+      log::get()->info("run finished: {} elites ({:.1f}% of the cells), QD-score {:.2f}, best {:.3f}; archive in {}",
+                       last.elites, 100 * last.coverage, last.qd_score, last.best, config.out.string());
+      return 0;
     }
     if (islands) {
       islands->run(*service.evaluator);

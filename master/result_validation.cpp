@@ -1,10 +1,11 @@
 #include "master/result_validation.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace bipedevo {
 
-Checked<EvaluationResult> validate_result(const wire::Result& result, int max_steps) {
+Checked<EvaluationResult> validate_result(const wire::Result& result, int max_steps, bool descriptors) {
   if (!result.error.empty()) {
     return Checked<EvaluationResult>::refused("the worker could not evaluate it: " + result.error);
   }
@@ -20,6 +21,14 @@ Checked<EvaluationResult> validate_result(const wire::Result& result, int max_st
   }
   if (!std::isfinite(result.fitness)) {
     return Checked<EvaluationResult>::refused("fitness is not finite");
+  }
+  if (descriptors) {
+    if (result.descriptors.size() != kGaitDescriptorCount) {
+      return Checked<EvaluationResult>::refused(std::to_string(result.descriptors.size()) + " gait descriptors, asked for " +
+                                                std::to_string(kGaitDescriptorCount) + " (a worker older than them?)");
+    }
+    value.descriptors.emplace();
+    std::copy(result.descriptors.begin(), result.descriptors.end(), value.descriptors->begin());
   }
   value.steps = static_cast<int>(result.steps);
   value.fitness = result.fitness;

@@ -10,7 +10,8 @@
 namespace bipedevo {
 
 // The result as the GA sees it, or why not: a worker error, an unknown stop reason, a step
-// count outside [1, max_steps], a non-finite fitness.
-Checked<EvaluationResult> validate_result(const wire::Result& result, int max_steps);
+// count outside [1, max_steps], a non-finite fitness, or (when DESCRIPTORS were asked for) not
+// kGaitDescriptorCount gait descriptors. Descriptors not asked for are dropped.
+Checked<EvaluationResult> validate_result(const wire::Result& result, int max_steps, bool descriptors = false);
 
 }  // namespace bipedevo

@@ -288,7 +288,8 @@ void ZmqDispatcher::on_result(const std::string& identity, const wire::Result& r
     return;
   }
   LeaseBook& leases = lease->job->leases;
-  const Checked<EvaluationResult> value = validate_result(result, lease->job->settings.steps);
+  const Checked<EvaluationResult> value =
+      validate_result(result, lease->job->settings.steps, lease->job->settings.descriptors);
   if (!value) return on_refused_result(identity, *worker, *lease, result, value.error);
   ++worker->results;
   times_.add(result.eval_seconds);
@@ -353,7 +354,8 @@ std::string ZmqDispatcher::build_request(const Job& job, std::span<const std::si
                         .controller = to_string(job.settings.controller),
                         .steps = static_cast<std::uint32_t>(job.settings.steps),
                         .model_json = with_settings ? job.model_json : std::string(),
-                        .settings_id = job.settings_id};
+                        .settings_id = job.settings_id,
+                        .descriptors = job.settings.descriptors};
   request.genomes.reserve(indices.size());
   for (std::size_t index : indices) {
     const EvaluationTask& task = job.leases.task(index);

@@ -53,11 +53,28 @@ class BatchRefused(BipedevoError):
     """The master refused a batch; the message says why (settings, genes, limits)."""
 
 
+# The gait descriptors a result carries when asked for, in the order of the wire (docs/MODEL.md,
+# "Gait descriptors").
+DESCRIPTORS = ("phase_lag", "step_frequency", "stride_length", "duty_factor", "knee_angle", "waist_height", "veer")
+
+
 @dataclass(frozen=True)
 class Result:
     fitness: float  # sagittal distance walked, ul
     steps: int  # steps simulated before the evaluation ended
     stop: str  # completed, fell, twisted, running, unstable or hopeless (model setting evaluation_cutoff_*)
+    # With descriptors=True: {name: value, or None where the walk defines none}; else None.
+    descriptors: dict = None
+
+
+def _descriptors_of(reply, k):
+    """The K-th genome's gait descriptors in a ClientReply, by name (None where undefined)."""
+    n = len(DESCRIPTORS)
+    values = reply.descriptors[k * n:(k + 1) * n]
+    if len(values) != n:
+        raise BipedevoError(f"the master sent {len(reply.descriptors)} descriptors for {len(reply.fitness)} genomes "
+                            f"(expected {n} each: is it older than them?)")
+    return {name: None if math.isnan(v) else v for name, v in zip(DESCRIPTORS, values)}
 
 
 def check_genomes(genomes, controller):
@@ -139,8 +156,9 @@ class Client:
         """The fitness of each genome, in order."""
         return [r.fitness for r in self.evaluate_results(genomes, controller, steps, **model)]
 
-    def evaluate_results(self, genomes, controller="decoupled", steps=2000, **model):
-        """A Result (fitness, steps, stop) for each genome, in order."""
+    def evaluate_results(self, genomes, controller="decoupled", steps=2000, descriptors=False, **model):
+        """A Result (fitness, steps, stop; with DESCRIPTORS, the walk's gait descriptors) for each
+        genome, in order."""
         genomes = check_genomes(genomes, controller)
         if not genomes:
             return []
@@ -163,6 +181,7 @@ class Client:
                     batch.steps = int(steps)
                     batch.model_json = model_json
                     batch.genome_count = len(chunks[sent])
+                    batch.descriptors = bool(descriptors)
                     for genome in chunks[sent]:
                         batch.genes.extend(genome)
                     self._send(envelope)
@@ -176,7 +195,8 @@ class Client:
                     continue  # a reply to a batch given up earlier
                 if reply.error:
                     raise BatchRefused(reply.error)
-                results[index] = [Result(f, s, stop) for f, s, stop in zip(reply.fitness, reply.steps, reply.stop)]
+                results[index] = [Result(f, s, stop, _descriptors_of(reply, k) if descriptors else None)
+                                  for k, (f, s, stop) in enumerate(zip(reply.fitness, reply.steps, reply.stop))]
                 self.cache_hits += reply.cache_hits
         except BaseException:
             # Whatever stopped us (a refusal, Ctrl-C): the master need not finish the rest.

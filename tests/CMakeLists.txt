@@ -19,6 +19,7 @@ add_executable(bipedevo_tests
   master/fitness_cache_test.cpp
   master/ga_test.cpp
   master/islands_test.cpp
+  master/map_elites_test.cpp
   master/lease_book_test.cpp
   master/local_evaluator_test.cpp
   master/master_config_test.cpp

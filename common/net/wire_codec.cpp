@@ -125,6 +125,7 @@ struct Encoder {
     b->set_model_json(m.model_json);
     b->set_genome_count(m.genome_count);
     b->mutable_genes()->Add(m.genes.begin(), m.genes.end());
+    b->set_descriptors(m.descriptors);
   }
   void operator()(const ClientReply& m) const {
     auto* r = envelope.mutable_client_reply();
@@ -134,6 +135,7 @@ struct Encoder {
     r->mutable_steps()->Add(m.steps.begin(), m.steps.end());
     for (const std::string& stop : m.stop) r->add_stop(stop);
     r->set_cache_hits(m.cache_hits);
+    r->mutable_descriptors()->Add(m.descriptors.begin(), m.descriptors.end());
   }
   void operator()(const ClientCancel& m) const {
     envelope.mutable_client_cancel()->mutable_batch_ids()->Add(m.batch_ids.begin(), m.batch_ids.end());
@@ -205,7 +207,8 @@ Decoded decode_result_batch(const pb::ResultBatch& b) {
 Decoded decode_client_batch(const pb::ClientBatch& b) {
   if (b.controller().size() > 64) return refuse("client batch: controller name too long");
   if (b.model_json().size() > kMaxMessageBytes) return refuse("client batch: model_json too long");
-  return {ClientBatch{b.batch_id(), b.controller(), b.steps(), b.model_json(), b.genome_count(), to_vector(b.genes())},
+  return {ClientBatch{b.batch_id(), b.controller(), b.steps(), b.model_json(), b.genome_count(), to_vector(b.genes()),
+                      b.descriptors()},
           {}};
 }
 
@@ -213,8 +216,14 @@ Decoded decode_client_reply(const pb::ClientReply& r) {
   if (r.fitness_size() != r.steps_size() || r.fitness_size() != r.stop_size()) {
     return refuse("client reply: fitness, steps and stop differ in length");
   }
+  if (r.descriptors_size() > 0 &&
+      (r.fitness_size() == 0 || r.descriptors_size() % r.fitness_size() != 0 ||
+       static_cast<std::size_t>(r.descriptors_size() / r.fitness_size()) > kMaxDescriptors)) {
+    return refuse("client reply: " + std::to_string(r.descriptors_size()) + " descriptors for " +
+                  std::to_string(r.fitness_size()) + " genomes");
+  }
   return {ClientReply{r.batch_id(), r.error(), to_vector(r.fitness()), {r.steps().begin(), r.steps().end()},
-                      {r.stop().begin(), r.stop().end()}, r.cache_hits()},
+                      {r.stop().begin(), r.stop().end()}, r.cache_hits(), to_vector(r.descriptors())},
           {}};
 }
 

@@ -153,6 +153,7 @@ struct ClientBatch {
   std::string model_json;
   std::uint32_t genome_count = 0;
   std::vector<double> genes;  // genome after genome
+  bool descriptors = false;   // the reply carries each genome's gait descriptors
 };
 
 struct ClientReply {
@@ -162,6 +163,7 @@ struct ClientReply {
   std::vector<std::uint32_t> steps;
   std::vector<std::string> stop;
   std::uint32_t cache_hits = 0;
+  std::vector<double> descriptors;  // genome after genome, when asked for
 };
 
 struct ClientCancel {

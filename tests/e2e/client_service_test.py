@@ -254,3 +254,27 @@ with Client(cached_endpoint, timeout=20) as c:
 assert first == second == done["big"][:40] + done["big"][:10]
 ok("cache: 50 genomes (10 repeated within the batch) evaluated once, all 50 answered from the cache the second "
    "time with the same results; another horizon is not a hit")
+
+# 7. Gait descriptors (docs/MODEL.md): asked for, each result carries the walk's, the same numbers
+#    as --eval prints for it; the cache keeps them apart from results that did not ask.
+sys.path.insert(0, os.path.join(TOP, "studies"))
+import gait  # noqa: E402
+
+assert gait.DESCRIPTORS == __import__("bipedevo_client").DESCRIPTORS
+pair = [WALKER, big[0]]
+with Client(cached_endpoint, timeout=20) as c:
+    plain = c.evaluate_results(pair, "decoupled", 1500)
+    hits = c.cache_hits
+    described = c.evaluate_results(pair, "decoupled", 1500, descriptors=True)
+    assert c.cache_hits == hits, "a result without descriptors answered a batch that asks for them"
+    again = c.evaluate_results(pair, "decoupled", 1500, descriptors=True)
+    assert c.cache_hits == hits + 2, c.cache_hits
+assert all(r.descriptors is None for r in plain)
+assert described == again
+for genes, r, p in zip(pair, described, plain):
+    assert (r.fitness, r.steps, r.stop) == (p.fitness, p.steps, p.stop)
+    ref = eval_file(genes, "decoupled", 1500, {})
+    assert r.descriptors == ref["descriptors"], (r.descriptors, ref["descriptors"])
+assert described[0].descriptors["phase_lag"] is not None
+ok(f"descriptors: the walker's {described[0].descriptors} equal --eval's, bit for bit, as do a mutant's; "
+   "fitness unchanged; cached apart from results without them")

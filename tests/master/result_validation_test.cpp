@@ -41,5 +41,20 @@ TEST(ResultValidation, RefusesEachKindOfBadResultNamingIt) {
   EXPECT_EQ(validate_result(r, 2000).error, "fitness is not finite");
 }
 
+TEST(ResultValidation, GaitDescriptorsAreKeptWhenAskedForAndRequiredThen) {
+  wire::Result r = good();
+  r.descriptors = {180, 2.8, 0.18, 0.53, -0.19, 0.99, std::nan("")};
+  const Checked<EvaluationResult> asked = validate_result(r, 2000, true);
+  ASSERT_TRUE(asked) << asked.error;
+  ASSERT_TRUE(asked->descriptors.has_value());
+  EXPECT_EQ((*asked->descriptors)[0], 180);
+  EXPECT_TRUE(std::isnan((*asked->descriptors)[6]));
+  EXPECT_FALSE(validate_result(r, 2000)->descriptors.has_value());
+  r.descriptors.pop_back();
+  EXPECT_EQ(validate_result(r, 2000, true).error, "6 gait descriptors, asked for 7 (a worker older than them?)");
+  r.descriptors.clear();
+  EXPECT_THAT(validate_result(r, 2000, true).error, HasSubstr("0 gait descriptors"));
+}
+
 }  // namespace
 }  // namespace bipedevo

@@ -72,6 +72,20 @@ TEST(WireCodec, GaitDescriptorsTravelWithTheRequestAndTheResultNaNIncluded) {
   EXPECT_THAT(decode(encode(result)).error, HasSubstr("65 descriptors, at most 64"));
 }
 
+TEST(WireCodec, AClientAsksForGaitDescriptorsAndTheReplyHoldsThemGenomeAfterGenome) {
+  const Decoded batch = decode(encode(ClientBatch{.batch_id = 1, .controller = "decoupled", .steps = 10,
+                                                  .genome_count = 1, .genes = {0.5}, .descriptors = true}));
+  ASSERT_TRUE(batch.value.has_value()) << batch.error;
+  EXPECT_TRUE(std::get<ClientBatch>(*batch.value).descriptors);
+  ClientReply reply{.batch_id = 1, .fitness = {1, 2}, .steps = {5, 5}, .stop = {"fell", "fell"},
+                    .descriptors = std::vector<double>(14, 0.25)};
+  const Decoded back = decode(encode(reply));
+  ASSERT_TRUE(back.value.has_value()) << back.error;
+  EXPECT_EQ(std::get<ClientReply>(*back.value).descriptors, reply.descriptors);
+  reply.descriptors.pop_back();
+  EXPECT_THAT(decode(encode(reply)).error, HasSubstr("client reply: 13 descriptors for 2 genomes"));
+}
+
 TEST(WireCodec, RefusesGarbageNamingWhy) {
   EXPECT_THAT(decode("\xff\xff\xff garbage").error, HasSubstr("malformed message"));
   EXPECT_THAT(decode("").error, HasSubstr("wrong protocol version 0"));

@@ -1,0 +1,231 @@
+#include "master/map_elites.h"
+
+#include <chrono>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "common/util/digest.h"
+#include "common/util/json_file.h"
+#include "common/util/logging.h"
+
+namespace bipedevo {
+namespace {
+
+std::filesystem::path checkpoint_of(const std::filesystem::path& out) { return out / "checkpoint.json"; }
+
+nlohmann::json shape_json(const ArchiveShape& shape) {
+  nlohmann::json j = {{"cells", shape.cells}, {"descriptors", nlohmann::json::array()}};
+  for (std::size_t i = 0; i < shape.descriptors.size(); ++i) {
+    j["descriptors"].push_back(
+        {{"name", to_string(shape.descriptors[i])}, {"min", shape.ranges[i].first}, {"max", shape.ranges[i].second}});
+  }
+  return j;
+}
+
+nlohmann::json row_json(const BatchStats& s) {
+  return {{"batch", s.batch},       {"evaluations", s.evaluations}, {"elites", s.elites}, {"coverage", s.coverage},
+          {"qd_score", s.qd_score}, {"best", s.best},               {"best_cell", s.best_cell},
+          {"inserted", s.inserted}};
+}
+
+BatchStats row_from_json(const nlohmann::json& j) {
+  return {.batch = j.at("batch").get<int>(), .evaluations = j.at("evaluations").get<std::uint64_t>(),
+          .elites = j.at("elites").get<std::size_t>(), .coverage = j.at("coverage").get<double>(),
+          .qd_score = j.at("qd_score").get<double>(), .best = j.at("best").get<double>(),
+          .best_cell = j.at("best_cell").get<std::size_t>(), .inserted = j.at("inserted").get<int>()};
+}
+
+}  // namespace
+
+std::string qd_csv_header() { return "batch,evaluations,elites,coverage,qd_score,best,best_cell,inserted"; }
+
+std::string qd_csv_row(const BatchStats& s) {
+  return fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{},{}", s.batch, s.evaluations, s.elites, s.coverage, s.qd_score,
+                     s.best, s.best_cell, s.inserted);
+}
+
+MapElitesRun::MapElitesRun(const MasterConfig& config, ProgressBoard& board)
+    : config_(config),
+      board_(board),
+      lock_(config.out),
+      fingerprint_(results_fingerprint(config)),
+      archive_(archive_shape(config.map_elites)),
+      random_(config.ga.seed) {
+  const std::filesystem::path& out = config.out;
+  if (config.resume) {
+    const nlohmann::json file = read_json_file(checkpoint_of(out));
+    try {
+      const nlohmann::json& state = file.at("state");
+      if (file.at("digest").get<std::string>() != digest_hex(state.dump())) {
+        throw std::runtime_error(checkpoint_of(out).string() + " is corrupt (its digest does not match its content)");
+      }
+      if (state.at("fingerprint").get<std::string>() != fingerprint_) {
+        throw std::invalid_argument("cannot resume " + out.string() +
+                                    ": its checkpoint was made under another configuration or archive shape "
+                                    "(fingerprint " + state.at("fingerprint").get<std::string>() + ", now " +
+                                    fingerprint_ + ")");
+      }
+      batches_done_ = state.at("batches_done").get<int>();
+      if (batches_done_ > total_batches()) {
+        throw std::invalid_argument("cannot resume " + out.string() + ": it has " + std::to_string(batches_done_) +
+                                    " batches, more than 1 + --map-batches " + std::to_string(config.map_elites.batches));
+      }
+      random_ = Random::from_state(state.at("random").get<std::string>());
+      next_id_ = state.at("next_id").get<std::uint64_t>();
+      for (const nlohmann::json& row : state.at("rows")) rows_.push_back(row_from_json(row));
+      archive_ = GridArchive::from_json(archive_.shape(), state.at("archive"));
+    } catch (const nlohmann::json::exception& error) {
+      throw std::runtime_error(checkpoint_of(out).string() + ": " + error.what());
+    }
+    log::get()->info("resuming {} after batch {} ({} elites)", out.string(), batches_done_ - 1, archive_.elites().size());
+  } else if (std::filesystem::exists(checkpoint_of(out))) {
+    throw std::invalid_argument("output folder " + out.string() +
+                                " already holds a run (checkpoint.json); use --resume or another --out");
+  }
+  write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
+  std::string table = qd_csv_header() + "\n";
+  for (const BatchStats& row : rows_) table += qd_csv_row(row) + "\n";
+  write_file_atomically(out / "qd.csv", table);
+  const std::lock_guard lock(board_.mutex);
+  board_.run_id = run_id(config);
+  board_.controller = to_string(config.evaluation.controller);
+  board_.generations = total_batches();
+  board_.generation = batches_done_;
+  board_.out = out;
+  for (const BatchStats& row : rows_) {
+    board_.evaluations_before_session = row.evaluations;
+    board_.history.push_back(GenerationRow{.stats = {.generation = row.batch, .best = row.best, .evaluations = row.inserted}});
+  }
+}
+
+EvaluationSettings MapElitesRun::batch_settings(int batch) const {
+  EvaluationSettings settings = config_.evaluation;
+  if (settings.model.resampled_evaluation()) settings.model.evaluation_noise_round = batch + 1;
+  settings.descriptors = true;
+  return settings;
+}
+
+std::vector<Elite> MapElitesRun::breed(int batch, Random& random, std::uint64_t& next_id) const {
+  const int length = layout_for(config_.evaluation.controller).genes();
+  std::vector<Elite> genomes;
+  // The first batch, and any batch while the archive is empty (no walk defined the descriptors):
+  // random genomes.
+  if (batch == 0 || archive_.elites().empty()) {
+    const int count = batch == 0 ? config_.map_elites.initial_batch : config_.map_elites.batch_size;
+    for (int k = 0; k < count; ++k) {
+      Elite e{.id = next_id++, .genes = std::vector<double>(static_cast<std::size_t>(length))};
+      for (double& gene : e.genes) gene = random.gene();
+      genomes.push_back(std::move(e));
+    }
+    return genomes;
+  }
+  // Elites by cell, so that a draw names the same elite whatever the map's layout in memory.
+  std::vector<const Elite*> elites;
+  for (const auto& [cell, elite] : archive_.elites()) elites.push_back(&elite);
+  for (int k = 0; k < config_.map_elites.batch_size; ++k) {
+    const Elite& parent = *elites[random.below(elites.size())];
+    Elite child{.id = next_id++, .genes = parent.genes};
+    mutate(child.genes, config_.ga.mutations_per_genome, random);
+    genomes.push_back(std::move(child));
+  }
+  return genomes;
+}
+
+void MapElitesRun::run(Evaluator& evaluator) {
+  while (batches_done_ < total_batches()) {
+    const int batch = batches_done_;
+    {
+      const std::lock_guard lock(board_.mutex);
+      board_.generation = batch;
+      board_.state = RunPhase::kEvaluating;
+    }
+    Random random = random_;
+    std::uint64_t next_id = next_id_;
+    std::vector<Elite> genomes = breed(batch, random, next_id);
+    std::vector<EvaluationTask> tasks;
+    tasks.reserve(genomes.size());
+    for (const Elite& g : genomes) tasks.push_back({.genome_id = g.id, .generation = static_cast<std::uint32_t>(batch), .genes = g.genes});
+    const std::vector<EvaluationResult> results = evaluator.evaluate(tasks, batch_settings(batch));
+    // In task order: the archive is the same whatever order the results arrived in.
+    int inserted = 0;
+    for (std::size_t k = 0; k < genomes.size(); ++k) {
+      genomes[k].result = results[k];
+      if (archive_.insert(genomes[k])) ++inserted;
+    }
+    random_ = random;
+    next_id_ = next_id;
+    batches_done_ = batch + 1;
+    const Elite* best = archive_.best();
+    BatchStats stats{.batch = batch,
+                     .evaluations = (rows_.empty() ? 0 : rows_.back().evaluations) + genomes.size(),
+                     .elites = archive_.elites().size(),
+                     .coverage = archive_.coverage(),
+                     .qd_score = archive_.qd_score(),
+                     .best = best != nullptr ? best->result.fitness : 0.0,
+                     .best_cell = best != nullptr ? *archive_.cell_of(*best->result.descriptors) : 0,
+                     .inserted = inserted};
+    rows_.push_back(stats);
+    nlohmann::json archive = {{"shape", shape_json(archive_.shape())}, {"batch", batch}, {"elites", archive_.to_json()}};
+    write_file_atomically(config_.out / "archive.json", archive.dump() + "\n");
+    std::ofstream(config_.out / "qd.csv", std::ios::app) << qd_csv_row(stats) << "\n";
+    save(checkpoint_of(config_.out));  // last: a crash before it leaves the previous batch's, which resume rewrites from
+    show(stats, results);
+  }
+  write_elites();
+  const std::lock_guard lock(board_.mutex);
+  board_.state = RunPhase::kFinished;
+  board_.generation = total_batches();
+}
+
+void MapElitesRun::save(const std::filesystem::path& checkpoint) const {
+  nlohmann::json rows = nlohmann::json::array();
+  for (const BatchStats& row : rows_) rows.push_back(row_json(row));
+  const nlohmann::json state = {{"fingerprint", fingerprint_}, {"batches_done", batches_done_},
+                                {"random", random_.state()},   {"next_id", next_id_},
+                                {"rows", std::move(rows)},     {"archive", archive_.to_json()}};
+  write_file_atomically(checkpoint, nlohmann::json{{"digest", digest_hex(state.dump())}, {"state", state}}.dump() + "\n");
+}
+
+void MapElitesRun::write_elites() const {
+  const std::filesystem::path folder = config_.out / "elites";
+  std::filesystem::create_directories(folder);
+  auto genome_file = [&](std::size_t cell, const Elite& elite) {
+    GenomeFile file{.controller = config_.evaluation.controller,
+                    .genes = elite.genes,
+                    .fitness = elite.result.fitness,
+                    .origin = fmt::format("{} map-elites cell {} genome {}", run_id(config_), cell, elite.id),
+                    .settings = config_.evaluation.model,
+                    .evaluation_steps = config_.evaluation.steps};
+    nlohmann::json j = to_json(file);
+    j["cell"] = cell;
+    j["coordinates"] = archive_.coordinates(cell);
+    j["genome_id"] = elite.id;
+    j["steps"] = elite.result.steps;
+    j["stop"] = to_string(elite.result.stop);
+    return j.dump(2) + "\n";
+  };
+  for (const auto& [cell, elite] : archive_.elites()) {
+    write_file_atomically(folder / fmt::format("{:06d}.json", cell), genome_file(cell, elite));
+  }
+  if (const Elite* best = archive_.best()) {
+    write_file_atomically(config_.out / "best.json", genome_file(*archive_.cell_of(*best->result.descriptors), *best));
+  }
+}
+
+void MapElitesRun::show(const BatchStats& stats, const std::vector<EvaluationResult>& results) {
+  {
+    const std::lock_guard lock(board_.mutex);
+    board_.best = stats.best;
+    board_.generations_this_session += 1;
+    for (const EvaluationResult& r : results) ++board_.evaluations_by_stop[static_cast<std::size_t>(r.stop)];
+    board_.history.push_back(GenerationRow{.stats = {.generation = stats.batch, .best = stats.best, .evaluations = static_cast<int>(results.size())}});
+  }
+  log::get()->info("batch {}/{}: {} evaluations, {} elites ({:.1f}% of {} cells), QD-score {:.2f}, best {:.3f} (cell {}), "
+                   "{} new elites",
+                   stats.batch, total_batches() - 1, stats.evaluations, stats.elites, 100 * stats.coverage,
+                   archive_.shape().size(), stats.qd_score, stats.best, stats.best_cell, stats.inserted);
+}
+
+}  // namespace bipedevo

@@ -1,0 +1,69 @@
+// A MAP-Elites run (--algorithm map-elites): a batch of random genomes, then batches of mutated
+// copies of elites drawn uniformly from the archive, every genome evaluated with its gait
+// descriptors and put in its cell if it beats the cell's elite. The archive and everything else
+// depend only on the seed and the configuration, whatever the workers; checkpointed after every
+// batch, resumed byte for byte.
+//
+// Output folder: config.json; qd.csv (one row per batch: batch, evaluations so far, elites,
+// coverage, qd_score, best, best_cell, inserted); archive.json (the shape and every elite, after
+// every batch); checkpoint.json; at the end best.json and elites/CELL.json, one genome file per
+// elite (bipedevo-worker --eval and --replay take them).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "master/archive.h"
+#include "master/evaluator.h"
+#include "master/evolution.h"
+#include "master/master_config.h"
+#include "master/progress.h"
+#include "master/random.h"
+
+namespace bipedevo {
+
+// One row of qd.csv.
+struct BatchStats {
+  int batch = 0;
+  std::uint64_t evaluations = 0;  // so far, this batch's included
+  std::size_t elites = 0;
+  double coverage = 0, qd_score = 0, best = 0;
+  std::size_t best_cell = 0;
+  int inserted = 0;  // genomes of this batch that became elites
+};
+[[nodiscard]] std::string qd_csv_header();
+[[nodiscard]] std::string qd_csv_row(const BatchStats& stats);
+
+class MapElitesRun {
+ public:
+  // Prepares the folder as Evolution does (a fresh run refuses one with a checkpoint; a resume
+  // loads it and refuses another configuration or archive shape). Throws with the reason.
+  MapElitesRun(const MasterConfig& config, ProgressBoard& board);
+  // Runs the batches left. Throws Interrupted after the last complete batch is on disk.
+  void run(Evaluator& evaluator);
+
+  [[nodiscard]] const GridArchive& archive() const { return archive_; }
+  [[nodiscard]] const std::vector<BatchStats>& rows() const { return rows_; }
+
+ private:
+  [[nodiscard]] int total_batches() const { return 1 + config_.map_elites.batches; }
+  [[nodiscard]] EvaluationSettings batch_settings(int batch) const;
+  // The next batch's genomes, drawn with `random` (a copy: the state moves on only once it is done).
+  [[nodiscard]] std::vector<Elite> breed(int batch, Random& random, std::uint64_t& next_id) const;
+  void save(const std::filesystem::path& checkpoint) const;
+  void write_elites() const;
+  void show(const BatchStats& stats, const std::vector<EvaluationResult>& results);
+
+  const MasterConfig& config_;
+  ProgressBoard& board_;
+  FolderLock lock_;
+  std::string fingerprint_;
+  GridArchive archive_;
+  Random random_;
+  std::uint64_t next_id_ = 0;
+  int batches_done_ = 0;
+  std::vector<BatchStats> rows_;
+};
+
+}  // namespace bipedevo
