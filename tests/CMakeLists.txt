@@ -38,7 +38,8 @@ target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(bipedevo_tests PRIVATE bipedevo::master bipedevo::worker bipedevo::replay bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# The Python study tools (studies/): gait metrics on synthetic traces, the study files, the champion.
+# The Python study tools (studies/): gait metrics on synthetic traces, the study files, the champion,
+# the MAP-Elites archive's table.
 add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/gait_test.py)
 set_tests_properties(gait_metrics PROPERTIES LABELS unit)
 add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/lasting_test.py)
@@ -47,6 +48,8 @@ add_test(NAME study_files COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/s
 set_tests_properties(study_files PROPERTIES LABELS unit)
 add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/champion_test.py)
 set_tests_properties(champion_tool PROPERTIES LABELS unit)
+add_test(NAME archive_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/archive_test.py)
+set_tests_properties(archive_tool PROPERTIES LABELS unit)
 # The results page, README and REPRODUCTION.md agree with the data (studies/results.py --check).
 add_test(NAME results_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/results.py --check)
 set_tests_properties(results_page PROPERTIES LABELS unit)

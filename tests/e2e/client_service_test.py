@@ -8,7 +8,8 @@ the second, on CACHED_ENDPOINT, with the cache)
 Checks, each printed as "ok: ..." (any failure raises and exits non-zero):
   two clients at once with different settings, served fairly and bit-identical to --eval;
   a worker SIGKILLed mid-batch changes no result; a client SIGKILLed mid-batch has its leases
-  cancelled while another client is served; hostile messages are refused with a reason.
+  cancelled while another client is served; hostile messages are refused with a reason; the
+  cache; gait descriptors; MAP-Elites from Python building the master's archive.
 """
 
 import json
@@ -278,3 +279,27 @@ for genes, r, p in zip(pair, described, plain):
 assert described[0].descriptors["phase_lag"] is not None
 ok(f"descriptors: the walker's {described[0].descriptors} equal --eval's, bit for bit, as do a mutant's; "
    "fitness unchanged; cached apart from results without them")
+
+# 8. MAP-Elites from Python (python/examples/map_elites.py) builds, through the service, the same
+#    archive as bipedevo-master --algorithm map-elites for the same seed and settings.
+sys.path.insert(0, os.path.join(TOP, "python", "examples"))
+import map_elites  # noqa: E402
+
+master_binary = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(worker_binary))), "master",
+                             "bipedevo-master")
+run = os.path.join(tmp, "map-elites")
+subprocess.run([master_binary, "--algorithm", "map-elites", "--map-descriptors", "duty_factor,knee_angle",
+                "--map-ranges", "0:1,-1.6:0", "--map-cells", "8", "--map-initial-batch", "60", "--map-batch-size", "30",
+                "--map-batches", "6", "--steps", "600", "--seed", "4", "--local-threads", "1", "--status-bind", "",
+                "--out", run, "--log-level", "warn"], check=True)
+with open(os.path.join(run, "archive.json")) as f:
+    master_archive = json.load(f)
+with Client(cached_endpoint, timeout=20) as c:
+    ours = map_elites.map_elites(c, 4, ["duty_factor", "knee_angle"], [(0.0, 1.0), (-1.6, 0.0)], 8, 60, 30, 6, steps=600)
+assert len(ours) > 5, ours
+assert map_elites.differences(ours, master_archive) == [], map_elites.differences(ours, master_archive)
+with Client(cached_endpoint, timeout=20) as c:
+    other = map_elites.map_elites(c, 5, ["duty_factor", "knee_angle"], [(0.0, 1.0), (-1.6, 0.0)], 8, 60, 30, 6, steps=600)
+assert map_elites.differences(other, master_archive), "another seed gave the same archive"
+ok(f"MAP-Elites in Python through the service: the master's archive ({len(ours)} elites of 64 cells) cell for "
+   "cell and gene for gene; another seed differs")
