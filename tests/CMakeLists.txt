@@ -74,6 +74,7 @@ endfunction()
 # service's Python clients, a study run by studies/lasting.py --run.
 bipedevo_script_test(service_e2e e2e/service_test.sh e2e 600)
 bipedevo_script_test(islands_e2e e2e/islands_test.sh e2e 300)
+bipedevo_script_test(map_elites_e2e e2e/map_elites_test.sh e2e 300)
 bipedevo_script_test(cli_e2e e2e/cli_test.sh e2e 300)
 bipedevo_script_test(experiment_e2e e2e/experiment_test.sh e2e 600)
 bipedevo_script_test(curve_e2e e2e/curve_test.sh e2e 300)

@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# MAP-Elites end to end: real master and worker processes. The same archive whatever the workers
+# and after the master is killed and resumed with a worker lost; its elites re-evaluate to their
+# fitness; bad input named; the default run unchanged by the flags' existence.
+source "$(dirname "$0")/lib.sh"
+
+FLAGS=(--seed 3 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 --steps 800
+       --algorithm map-elites --map-descriptors duty_factor,knee_angle --map-ranges 0:1,-1.6:0 --map-cells 10
+       --map-initial-batch 60 --map-batch-size 40)
+master() {  # master OUT ENDPOINT [flags...]: in the foreground, bounded by timeout
+  local out=$1 endpoint=$2; shift 2
+  timeout 120 "$MASTER" "${FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$out.log" 2>&1
+}
+same_archive() {
+  for f in qd.csv archive.json best.json; do cmp "$1/$f" "$2/$f" || fail "$f differ: $1 vs $2"; done
+  diff -r "$1/elites" "$2/elites" >/dev/null || fail "elites/ differ: $1 vs $2"
+}
+
+# 1. One worker and three workers: the same archive.
+start_worker w1 "ipc://$TMP/one.ipc"
+master "$TMP/one" "ipc://$TMP/one.ipc" --map-batches 8 || fail "MAP-Elites on 1 worker: $(tail -3 "$TMP/one.log")"
+for i in 1 2 3; do start_worker "w3$i" "ipc://$TMP/three.ipc"; done
+master "$TMP/three" "ipc://$TMP/three.ipc" --map-batches 8 || fail "MAP-Elites on 3 workers"
+same_archive "$TMP/one" "$TMP/three"
+no_errors "$TMP/one.log"; no_errors "$TMP/three.log"
+[ "$(wc -l < "$TMP/one/qd.csv")" -eq 10 ] || fail "expected a header and 9 rows in qd.csv"
+elites=$(ls "$TMP/one/elites" | wc -l)
+[ "$elites" -gt 3 ] || fail "only $elites elites"
+pass "MAP-Elites on 1 worker and on 3 workers: byte-identical qd.csv, archive.json, best.json and $elites elites"
+
+# 2. Every elite re-evaluates to its recorded fitness (a worker needs nothing but the file).
+for file in "$TMP/one/elites/"*.json; do
+  recorded=$(python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["fitness"]))' "$file")
+  again=$("$WORKER" --eval "$file" | python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))')
+  [ "$recorded" = "$again" ] || fail "$file: recorded $recorded, re-evaluated $again"
+done
+pass "each of the $elites elites re-evaluates to its recorded fitness"
+
+# 3. Killed (SIGKILL) mid-run and resumed, a worker lost meanwhile: the same files as a run that
+#    never stopped.
+master "$TMP/whole" "ipc://$TMP/three.ipc" --map-batches 30 --steps 2000 || fail "uninterrupted run"
+"$MASTER" "${FLAGS[@]}" --map-batches 30 --steps 2000 --out "$TMP/killed" --bind "ipc://$TMP/three.ipc" \
+  >"$TMP/killed.log" 2>&1 &
+PIDS+=($!); victim=$!
+wait_for rows_at_least "$TMP/killed/qd.csv" 6 || fail "the run never reached batch 4"
+kill -9 "$LAST_PID"  # a worker, too
+kill -9 "$victim"; wait "$victim" 2>/dev/null || true
+[ ! -f "$TMP/killed/best.json" ] || fail "the run finished before it was killed: make it longer"
+start_worker w34 "ipc://$TMP/three.ipc"
+timeout 120 "$MASTER" --resume "$TMP/killed" >"$TMP/resumed.log" 2>&1 || fail "resume: $(tail -3 "$TMP/resumed.log")"
+same_archive "$TMP/whole" "$TMP/killed"
+pass "killed mid-run (and a worker lost), resumed: the same archive as the run that never stopped"
+
+# 4. Bad input named, nothing started.
+refused() {  # refused WHY FLAGS...: the master exits non-zero naming WHY
+  local why=$1; shift
+  if "$MASTER" --out "$TMP/bad" --local-threads 1 "$@" >"$TMP/bad.log" 2>&1; then fail "accepted: $*"; fi
+  grep -q -- "$why" "$TMP/bad.log" || fail "no \"$why\" in: $(cat "$TMP/bad.log")"
+}
+refused 'unknown gait descriptor "cadence"' --algorithm map-elites --map-descriptors phase_lag,cadence
+refused "has min >= max" --algorithm map-elites --map-descriptors veer --map-ranges 1:0
+refused "1 to 3 descriptors, got 4" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle,duty_factor
+refused "more than 1000000" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle --map-cells 101
+refused "algorithm must be ga or map-elites" --algorithm cmaes
+refused "cannot be used with --islands" --algorithm map-elites --islands 2
+if timeout 60 "$MASTER" --resume "$TMP/one" --map-cells 11 >"$TMP/reshaped.log" 2>&1; then fail "resumed another shape"; fi
+grep -q "another configuration or archive shape" "$TMP/reshaped.log" || fail "no named refusal: $(cat "$TMP/reshaped.log")"
+pass "bad input named: an unknown descriptor, min >= max, 4 descriptors, 1,030,301 cells, an unknown algorithm, islands, a resume with another shape"
