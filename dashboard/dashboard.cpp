@@ -9,6 +9,7 @@
 #include "common/net/curve.h"
 #include "common/replay/replay_file.h"
 #include "common/sim/genome.h"
+#include "common/util/json_file.h"
 #include "common/util/logging.h"
 #include "tools/progress_json.h"
 
@@ -189,37 +190,48 @@ struct DashboardServer::Impl {
   DashboardConfig config;
   httplib::Server http;
   std::mutex replay_mutex;
-  std::map<std::size_t, std::string> replays;  // generation -> payload (a few, most recent)
+  std::map<std::string, std::string> replays;  // "generation N" or "cell N" -> payload (a few, most recent)
+
+  static std::string file_text(const std::filesystem::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return in ? text.str() : "";
+  }
 
   // The genome file of generation `g`: from the run folder when given, else from the master.
   std::string genome_text(std::size_t g) {
-    if (!config.run.empty()) {
-      std::ifstream in(config.run / "generations" / fmt::format("{:04d}.json", g), std::ios::binary);
-      std::ostringstream text;
-      text << in.rdbuf();
-      return in ? text.str() : "";
-    }
+    if (!config.run.empty()) return file_text(config.run / "generations" / fmt::format("{:04d}.json", g));
     const auto reply = watch.ask({.include_generation_best = true, .generation_best = static_cast<std::uint32_t>(g)});
     if (!reply) throw std::runtime_error("master unreachable");
     return reply->generation_best_json;
   }
 
   void replay(const httplib::Request& request, httplib::Response& response) {
-    const auto generation = size_parameter(request, "generation");
-    if (!generation) return send_error(response, 400, "give ?generation=N (a generation number)");
+    // A generation's best, or (a MAP-Elites run, from the run folder) a cell's elite.
+    const bool of_cell = request.has_param("cell");
+    const auto number = size_parameter(request, of_cell ? "cell" : "generation");
+    if (!number) return send_error(response, 400, "give ?generation=N (a generation number) or ?cell=N (an archive's cell)");
+    const std::string what = fmt::format("{} {}", of_cell ? "cell" : "generation", *number);
     {
       const std::lock_guard lock(replay_mutex);
-      if (auto it = replays.find(*generation); it != replays.end()) {
+      if (auto it = replays.find(what); it != replays.end()) {
         return response.set_content(it->second, "application/octet-stream");
       }
     }
     std::string text;
-    try {
-      text = genome_text(*generation);
-    } catch (const std::exception& error) {
-      return send_error(response, 503, error.what());
+    if (of_cell) {
+      if (config.run.empty()) return send_error(response, 404, "a cell's elite is read from the run's folder: start the dashboard with --run DIR");
+      text = file_text(config.run / "elites" / fmt::format("{:06d}.json", *number));
+      if (text.empty()) return send_error(response, 404, what + " holds no elite");
+    } else {
+      try {
+        text = genome_text(*number);
+      } catch (const std::exception& error) {
+        return send_error(response, 503, error.what());
+      }
+      if (text.empty()) return send_error(response, 404, what + " is not done (or not kept)");
     }
-    if (text.empty()) return send_error(response, 404, fmt::format("generation {} is not done (or not kept)", *generation));
     std::string payload;
     try {
       const GenomeFile genome = genome_file_from_json(nlohmann::json::parse(text));
@@ -228,14 +240,52 @@ struct DashboardServer::Impl {
                                         .model = genome.settings.value_or(ModelConfig{})};
       payload = record_replay(genome, settings);
     } catch (const std::exception& error) {
-      return send_error(response, 422, fmt::format("generation {}'s genome cannot be replayed: {}", *generation, error.what()));
+      return send_error(response, 422, fmt::format("{}'s genome cannot be replayed: {}", what, error.what()));
     }
     {
       const std::lock_guard lock(replay_mutex);
       if (replays.size() >= 8) replays.erase(replays.begin());
-      replays[*generation] = payload;
+      replays[what] = payload;
     }
     response.set_content(payload, "application/octet-stream");
+  }
+
+  // A MAP-Elites run's archive for the heat map, from the run folder: its grid, each elite
+  // without its genes, and qd.csv's columns. 404 with "map_elites": false when there is none to
+  // wait for (no --run, or not a MAP-Elites run), true while its first batch is being evaluated.
+  void archive(httplib::Response& response) {
+    auto missing = [&](const std::string& why, bool coming) {
+      response.status = 404;
+      response.set_content(nlohmann::json{{"error", why}, {"map_elites", coming}}.dump(), "application/json");
+    };
+    if (config.run.empty()) return missing("the archive is read from the run's folder: start the dashboard with --run DIR", false);
+    try {
+      if (!read_json_file(config.run / "config.json").contains("map_elites")) return missing("not a MAP-Elites run", false);
+      if (!std::filesystem::exists(config.run / "archive.json")) return missing("no batch is done yet", true);
+      nlohmann::json archive = read_json_file(config.run / "archive.json");
+      for (nlohmann::json& elite : archive.at("elites")) elite.erase("genes");
+      nlohmann::json qd = {{"batch", nlohmann::json::array()}, {"evaluations", nlohmann::json::array()},
+                           {"coverage", nlohmann::json::array()}, {"qd_score", nlohmann::json::array()},
+                           {"best", nlohmann::json::array()}};
+      std::ifstream table(config.run / "qd.csv");
+      std::string line;
+      std::getline(table, line);  // the header: batch,evaluations,elites,coverage,qd_score,best,...
+      while (std::getline(table, line)) {
+        std::vector<double> v;
+        std::istringstream fields(line);
+        for (std::string field; std::getline(fields, field, ',');) v.push_back(std::stod(field));
+        if (v.size() < 6) continue;  // a row being written
+        qd["batch"].push_back(v[0]);
+        qd["evaluations"].push_back(v[1]);
+        qd["coverage"].push_back(v[3]);
+        qd["qd_score"].push_back(v[4]);
+        qd["best"].push_back(v[5]);
+      }
+      archive["qd"] = std::move(qd);
+      response.set_content(archive.dump(), "application/json");
+    } catch (const std::exception& error) {
+      send_error(response, 500, std::string("cannot read the archive: ") + error.what());
+    }
   }
 
   void routes() {
@@ -261,6 +311,7 @@ struct DashboardServer::Impl {
       r.set_content(watch.history(*from, 2000).dump(), "application/json");
     });
     http.Get("/api/replay", [this](const httplib::Request& request, httplib::Response& r) { replay(request, r); });
+    http.Get("/api/archive", [this](const httplib::Request&, httplib::Response& r) { archive(r); });
     // Read-only: nothing but GET (and HEAD) is served.
     const auto refuse = [](const httplib::Request&, httplib::Response& r) {
       send_error(r, 405, "the dashboard is read-only: only GET is served");

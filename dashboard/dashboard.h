@@ -63,7 +63,8 @@ class MasterWatch {
 struct DashboardConfig {
   std::string host = "127.0.0.1";
   int port = 8080;
-  std::filesystem::path run;  // the run's folder, if given: replays read generations/ there
+  std::filesystem::path run;  // the run's folder, if given: replays read generations/ there, and
+                              // a MAP-Elites run's archive.json, qd.csv and elites/
 };
 
 // Serves the dashboard until stop() (from another thread); throws std::runtime_error if it

@@ -37,7 +37,8 @@ int main(int argc, char** argv) {
   int poll_ms = 500, timeout_ms = 2000;
   app.add_option("--connect", watch.endpoint, "the master's --status-bind endpoint")->default_str(watch.endpoint);
   app.add_option("--http-bind", bind, "HOST:PORT to serve the page on (port 0: any free one)")->default_str(bind);
-  app.add_option("--run", run, "the run's output folder: replays read its generations/ (else they ask the master)");
+  app.add_option("--run", run, "the run's output folder: replays read its generations/ (else they ask the master); "
+                              "a MAP-Elites run's archive and elites are read there");
   app.add_option("--poll-ms", poll_ms, "ask the master this often")->default_str("500")->check(CLI::Range(50, 60000));
   app.add_option("--timeout-ms", timeout_ms, "the master is unreachable after this long without an answer")
       ->default_str("2000")
@@ -52,8 +53,9 @@ int main(int argc, char** argv) {
     bipedevo::log::init("dashboard", bipedevo::log::level_from_string(log_level));
     config = parse_bind(bind);
     config.run = run;
-    if (!run.empty() && !std::filesystem::is_directory(std::filesystem::path(run) / "generations")) {
-      throw std::invalid_argument("--run " + run + " is not a run folder (it has no generations/)");
+    if (!run.empty() && !std::filesystem::is_directory(std::filesystem::path(run) / "generations") &&
+        !std::filesystem::exists(std::filesystem::path(run) / "config.json")) {
+      throw std::invalid_argument("--run " + run + " is not a run folder (it has no generations/ nor config.json)");
     }
     if (server_key.empty() != secret_key.empty()) {
       throw std::invalid_argument("CURVE needs both --curve-server-key and --curve-secret-key");

@@ -1,7 +1,9 @@
 #include "master/map_elites.h"
 
 #include <chrono>
+#include <cmath>
 #include <fstream>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -94,9 +96,11 @@ MapElitesRun::MapElitesRun(const MasterConfig& config, ProgressBoard& board)
   board_.generations = total_batches();
   board_.generation = batches_done_;
   board_.out = out;
-  for (const BatchStats& row : rows_) {
+  for (const BatchStats& row : rows_) {  // what the checkpoint keeps of the batches before this session
+    board_.history.push_back(GenerationRow{.stats = {.generation = row.batch, .best = row.best, .mean = std::nan(""),
+                                                     .median = std::nan(""), .worst = std::nan(""),
+                                                     .evaluations = static_cast<int>(row.evaluations - board_.evaluations_before_session)}});
     board_.evaluations_before_session = row.evaluations;
-    board_.history.push_back(GenerationRow{.stats = {.generation = row.batch, .best = row.best, .evaluations = row.inserted}});
   }
 }
 
@@ -150,9 +154,13 @@ void MapElitesRun::run(Evaluator& evaluator) {
     const std::vector<EvaluationResult> results = evaluator.evaluate(tasks, batch_settings(batch));
     // In task order: the archive is the same whatever order the results arrived in.
     int inserted = 0;
+    std::set<std::size_t> changed;
     for (std::size_t k = 0; k < genomes.size(); ++k) {
       genomes[k].result = results[k];
-      if (archive_.insert(genomes[k])) ++inserted;
+      if (archive_.insert(genomes[k])) {
+        ++inserted;
+        changed.insert(*archive_.cell_of(*genomes[k].result.descriptors));
+      }
     }
     random_ = random;
     next_id_ = next_id;
@@ -169,11 +177,14 @@ void MapElitesRun::run(Evaluator& evaluator) {
     rows_.push_back(stats);
     nlohmann::json archive = {{"shape", shape_json(archive_.shape())}, {"batch", batch}, {"elites", archive_.to_json()}};
     write_file_atomically(config_.out / "archive.json", archive.dump() + "\n");
+    for (std::size_t cell : changed) write_elite(cell, archive_.elites().at(cell));
     std::ofstream(config_.out / "qd.csv", std::ios::app) << qd_csv_row(stats) << "\n";
     save(checkpoint_of(config_.out));  // last: a crash before it leaves the previous batch's, which resume rewrites from
     show(stats, results);
   }
-  write_elites();
+  if (const Elite* best = archive_.best()) {
+    write_file_atomically(config_.out / "best.json", elite_file(*archive_.cell_of(*best->result.descriptors), *best));
+  }
   const std::lock_guard lock(board_.mutex);
   board_.state = RunPhase::kFinished;
   board_.generation = total_batches();
@@ -188,30 +199,25 @@ void MapElitesRun::save(const std::filesystem::path& checkpoint) const {
   write_file_atomically(checkpoint, nlohmann::json{{"digest", digest_hex(state.dump())}, {"state", state}}.dump() + "\n");
 }
 
-void MapElitesRun::write_elites() const {
-  const std::filesystem::path folder = config_.out / "elites";
-  std::filesystem::create_directories(folder);
-  auto genome_file = [&](std::size_t cell, const Elite& elite) {
-    GenomeFile file{.controller = config_.evaluation.controller,
-                    .genes = elite.genes,
-                    .fitness = elite.result.fitness,
-                    .origin = fmt::format("{} map-elites cell {} genome {}", run_id(config_), cell, elite.id),
-                    .settings = config_.evaluation.model,
-                    .evaluation_steps = config_.evaluation.steps};
-    nlohmann::json j = to_json(file);
-    j["cell"] = cell;
-    j["coordinates"] = archive_.coordinates(cell);
-    j["genome_id"] = elite.id;
-    j["steps"] = elite.result.steps;
-    j["stop"] = to_string(elite.result.stop);
-    return j.dump(2) + "\n";
-  };
-  for (const auto& [cell, elite] : archive_.elites()) {
-    write_file_atomically(folder / fmt::format("{:06d}.json", cell), genome_file(cell, elite));
-  }
-  if (const Elite* best = archive_.best()) {
-    write_file_atomically(config_.out / "best.json", genome_file(*archive_.cell_of(*best->result.descriptors), *best));
-  }
+std::string MapElitesRun::elite_file(std::size_t cell, const Elite& elite) const {
+  GenomeFile file{.controller = config_.evaluation.controller,
+                  .genes = elite.genes,
+                  .fitness = elite.result.fitness,
+                  .origin = fmt::format("{} map-elites cell {} genome {}", run_id(config_), cell, elite.id),
+                  .settings = config_.evaluation.model,
+                  .evaluation_steps = config_.evaluation.steps};
+  nlohmann::json j = to_json(file);
+  j["cell"] = cell;
+  j["coordinates"] = archive_.coordinates(cell);
+  j["genome_id"] = elite.id;
+  j["steps"] = elite.result.steps;
+  j["stop"] = to_string(elite.result.stop);
+  return j.dump(2) + "\n";
+}
+
+void MapElitesRun::write_elite(std::size_t cell, const Elite& elite) const {
+  std::filesystem::create_directories(config_.out / "elites");
+  write_file_atomically(config_.out / "elites" / fmt::format("{:06d}.json", cell), elite_file(cell, elite));
 }
 
 void MapElitesRun::show(const BatchStats& stats, const std::vector<EvaluationResult>& results) {
@@ -219,8 +225,17 @@ void MapElitesRun::show(const BatchStats& stats, const std::vector<EvaluationRes
     const std::lock_guard lock(board_.mutex);
     board_.best = stats.best;
     board_.generations_this_session += 1;
-    for (const EvaluationResult& r : results) ++board_.evaluations_by_stop[static_cast<std::size_t>(r.stop)];
-    board_.history.push_back(GenerationRow{.stats = {.generation = stats.batch, .best = stats.best, .evaluations = static_cast<int>(results.size())}});
+    // A history row per batch: the archive's best, the batch's mean, its walks' stops.
+    GenerationStats row{.generation = stats.batch, .best = stats.best, .median = std::nan(""),
+                        .worst = std::nan(""), .evaluations = static_cast<int>(results.size())};
+    double total = 0;
+    for (const EvaluationResult& r : results) {
+      ++board_.evaluations_by_stop[static_cast<std::size_t>(r.stop)];
+      ++row.stops[static_cast<std::size_t>(r.stop)];
+      total += r.fitness;
+    }
+    row.mean = results.empty() ? std::nan("") : total / static_cast<double>(results.size());
+    board_.history.push_back(GenerationRow{.stats = row});
   }
   log::get()->info("batch {}/{}: {} evaluations, {} elites ({:.1f}% of {} cells), QD-score {:.2f}, best {:.3f} (cell {}), "
                    "{} new elites",

@@ -6,8 +6,8 @@
 //
 // Output folder: config.json; qd.csv (one row per batch: batch, evaluations so far, elites,
 // coverage, qd_score, best, best_cell, inserted); archive.json (the shape and every elite, after
-// every batch); checkpoint.json; at the end best.json and elites/CELL.json, one genome file per
-// elite (bipedevo-worker --eval and --replay take them).
+// every batch); elites/CCCCCC.json, each cell's elite as a genome file, rewritten in the batch
+// it changes (bipedevo-worker --eval and --replay take them); checkpoint.json; at the end best.json.
 #pragma once
 
 #include <filesystem>
@@ -52,7 +52,9 @@ class MapElitesRun {
   // The next batch's genomes, drawn with `random` (a copy: the state moves on only once it is done).
   [[nodiscard]] std::vector<Elite> breed(int batch, Random& random, std::uint64_t& next_id) const;
   void save(const std::filesystem::path& checkpoint) const;
-  void write_elites() const;
+  // The genome file of CELL's elite (bipedevo-worker --eval takes it), and writing it to elites/.
+  [[nodiscard]] std::string elite_file(std::size_t cell, const Elite& elite) const;
+  void write_elite(std::size_t cell, const Elite& elite) const;
   void show(const BatchStats& stats, const std::vector<EvaluationResult>& results);
 
   const MasterConfig& config_;

@@ -1,5 +1,6 @@
 // The dashboard page (served by bipedevo-dashboard): /replay?generation=N shows a generation's
-// best in the 3D replay; anything else is the live view of the run.
+// best in the 3D replay (/replay?cell=N a MAP-Elites cell's elite); anything else is the live
+// view of the run.
 import uPlot from 'uplot';
 import { createReplay } from '../../viewer/src/viewer.js';
 import { parsePayload } from '../../viewer/src/payload.js';
@@ -8,13 +9,13 @@ import { injectStyles } from '../../viewer/src/styles.js';
 injectStyles();
 const app = document.getElementById('app');
 
-async function showReplay(generation) {
-  document.title = `bipedevo replay: generation ${generation}`;
-  const response = await fetch(`/api/replay?generation=${encodeURIComponent(generation)}`);
+async function showReplay(kind, number) {
+  document.title = `bipedevo replay: ${kind} ${number}`;
+  const response = await fetch(`/api/replay?${kind}=${encodeURIComponent(number)}`);
   if (!response.ok) {
     const body = await response.json().catch(() => ({ error: response.statusText }));
     app.innerHTML = '<p class="problem"></p><p><a href="/">back to the dashboard</a></p>';
-    app.querySelector('.problem').textContent = `cannot replay generation ${generation}: ${body.error}`;
+    app.querySelector('.problem').textContent = `cannot replay ${kind} ${number}: ${body.error}`;
     return;
   }
   const replay = parsePayload(await response.arrayBuffer());
@@ -30,12 +31,13 @@ const MAX_ISLAND_CURVES = 64;  // beyond it a chart is a blur, and its legend a 
 const STOP_COLOURS = { completed: '#2a7f3f', fell: '#c0504d', twisted: '#e0a030', running: '#4f81bd', unstable: '#777777', hopeless: '#9467bd' };
 
 function makeChart(element, title, series, options = {}) {
+  const x = options.xLabel ?? 'generation';
   return new uPlot({
     title, width: element.clientWidth || 560, height: 220,
     scales: { x: { time: false }, ...(options.scales ?? {}) },
-    axes: [{ label: 'generation' }, { label: options.yLabel ?? '' }, ...(options.extraAxes ?? [])],
+    axes: [{ label: x }, { label: options.yLabel ?? '' }, ...(options.extraAxes ?? [])],
     cursor: { drag: { x: true, y: false } },
-    series: [{ label: 'generation' }, ...series],
+    series: [{ label: x }, ...series],
     hooks: options.hooks ?? {},
   }, [[], ...series.map(() => [])], element);
 }
@@ -49,6 +51,9 @@ function showDashboard() {
       <section class="charts">
         <div class="chart fitness"></div><div class="chart islands" hidden></div><div class="chart stops"></div>
         <div class="chart diversity"></div>
+        <div class="chart map" hidden><div class="map-title"></div><canvas width="560" height="400" style="max-width: 100%; height: auto"></canvas>
+          <p class="hint">fitness per cell (brighter: farther); click a cell to replay its elite</p></div>
+        <div class="chart qd" hidden></div>
       </section>
       <section class="tables">
         <div><h2>Workers</h2><table class="workers"><thead><tr><th>id</th><th>host</th><th>threads</th>
@@ -61,7 +66,8 @@ function showDashboard() {
   const history = { generation: [], best: [], mean: [], median: [], stops: {}, diversity: [], distinct: [], island_best: [], migration: [] };
   let stopNames = [];
   let drawn = -1;
-  const openGeneration = (g) => { location.href = `/replay?generation=${g}`; };
+  const openGeneration = (g) => { if (!mapShown()) location.href = `/replay?generation=${g}`; };  // MAP-Elites keeps cells, not generations
+  const mapShown = () => !app.querySelector('.map').hidden;
   const fitness = makeChart(app.querySelector('.fitness'), 'fitness (ul)', [
     { label: 'best', stroke: '#2a7f3f', width: 2 }, { label: 'mean', stroke: '#4f81bd' }, { label: 'median', stroke: '#8064a2', dash: [5, 3] },
   ], {
@@ -173,9 +179,90 @@ function showDashboard() {
     const row = event.target.closest('tr[data-generation]');
     if (row && event.target.tagName !== 'A') openGeneration(row.dataset.generation);
   });
-  window.bipedevoDashboard = { history, refresh, islandChart: () => islands };
-  refresh();
-  setInterval(refresh, 1000);
+  const map = { wanted: true, archive: null, drawnAt: -1, grid: null, qd: null };
+  async function loadArchive() {
+    const response = await fetch('/api/archive');
+    if (!response.ok) {
+      const body = await response.json().catch(() => ({}));
+      if (!body.map_elites) map.wanted = false;  // not a MAP-Elites run (or no --run): stop asking
+      return;
+    }
+    map.archive = await response.json();
+    drawArchive();
+  }
+  // The archive as a heat map over its first two descriptors (over a third: the fittest).
+  function drawArchive() {
+    const a = map.archive;
+    const d = a.shape.descriptors;
+    const cells = a.shape.cells;
+    const rows = d.length >= 2 ? cells : 1;
+    const grid = Array.from({ length: rows }, () => Array(cells).fill(null));
+    for (const e of a.elites) {
+      const [x, y = 0] = e.coordinates;
+      if (grid[y][x] === null || e.fitness > grid[y][x].fitness) grid[y][x] = e;
+    }
+    map.grid = grid;
+    const element = app.querySelector('.map');
+    element.hidden = false;
+    app.querySelector('.diversity').hidden = true;  // MAP-Elites has no population
+    app.querySelector('.generations').parentElement.hidden = true;  // nor generations' bests: its cells are replayed
+    const fits = a.elites.map((e) => e.fitness);
+    const lo = Math.min(0, ...fits);
+    const hi = Math.max(lo + 1e-9, ...fits);
+    const canvas = element.querySelector('canvas');
+    const ctx = canvas.getContext('2d');
+    const pad = { left: 50, bottom: 36, top: 8, right: 8 };
+    const w = (canvas.width - pad.left - pad.right) / cells;
+    const h = (canvas.height - pad.top - pad.bottom) / rows;
+    map.cellBox = (x, y) => ({ left: pad.left + x * w, top: pad.top + (rows - 1 - y) * h, width: w, height: h });
+    ctx.fillStyle = '#fff';
+    ctx.fillRect(0, 0, canvas.width, canvas.height);
+    ctx.fillStyle = '#eee';
+    ctx.fillRect(pad.left, pad.top, cells * w, rows * h);
+    grid.forEach((row, y) => row.forEach((e, x) => {
+      if (!e) return;
+      const t = (e.fitness - lo) / (hi - lo);
+      ctx.fillStyle = `hsl(${260 - 200 * t} 70% ${25 + 45 * t}%)`;
+      const b = map.cellBox(x, y);
+      ctx.fillRect(b.left, b.top, Math.ceil(b.width), Math.ceil(b.height));
+    }));
+    ctx.fillStyle = '#333';
+    ctx.font = '12px sans-serif';
+    ctx.fillText(`${d[0].name}: ${d[0].min} .. ${d[0].max}`, pad.left, canvas.height - 12);
+    if (d.length >= 2) {
+      ctx.save(); ctx.translate(14, canvas.height - pad.bottom); ctx.rotate(-Math.PI / 2);
+      ctx.fillText(`${d[1].name}: ${d[1].min} .. ${d[1].max}`, 0, 0); ctx.restore();
+    }
+    const size = cells ** d.length;
+    element.querySelector('.map-title').textContent = `archive after batch ${a.batch}: ${a.elites.length} of ${size} cells ` +
+      `(${(100 * a.elites.length / size).toFixed(1)}%), fitness ${lo.toFixed(2)} .. ${hi.toFixed(2)} ul` +
+      (d.length > 2 ? ` (the fittest over ${d[2].name})` : '');
+    if (map.qd === null) {
+      const qdElement = app.querySelector('.qd');
+      qdElement.hidden = false;
+      map.qd = makeChart(qdElement, 'coverage and QD-score', [
+        { label: 'coverage', stroke: '#2a7f3f', scale: 'c' }, { label: 'QD-score', stroke: '#4f81bd', scale: 'y' },
+      ], { xLabel: 'evaluations', scales: { c: { range: [0, 1] } }, extraAxes: [{ scale: 'c', side: 1, grid: { show: false } }] });
+    }
+    map.qd.setData([a.qd.evaluations, a.qd.coverage, a.qd.qd_score]);
+  }
+  app.querySelector('.map canvas').addEventListener('click', (event) => {
+    if (!map.grid) return;
+    const canvas = event.currentTarget;
+    const px = (event.offsetX * canvas.width) / canvas.clientWidth;
+    const py = (event.offsetY * canvas.height) / canvas.clientHeight;
+    map.grid.forEach((row, y) => row.forEach((e, x) => {
+      const b = map.cellBox(x, y);
+      if (e && px >= b.left && px < b.left + b.width && py >= b.top && py < b.top + b.height) location.href = `/replay?cell=${e.cell}`;
+    }));
+  });
+  const refreshAll = async () => {
+    await refresh();
+    if (map.wanted && drawn !== map.drawnAt) { map.drawnAt = drawn; await loadArchive().catch(() => {}); }
+  };
+  window.bipedevoDashboard = { history, refresh: refreshAll, islandChart: () => islands, map };
+  refreshAll();
+  setInterval(refreshAll, 1000);
 }
 
 function escape(text) {
@@ -183,4 +270,8 @@ function escape(text) {
 }
 
 const params = new URLSearchParams(location.search);
-if (location.pathname === '/replay') showReplay(params.get('generation') ?? ''); else showDashboard();
+if (location.pathname === '/replay') {
+  if (params.has('cell')) showReplay('cell', params.get('cell')); else showReplay('generation', params.get('generation') ?? '');
+} else {
+  showDashboard();
+}

@@ -75,4 +75,20 @@ PIDS+=($!)
 wait_for grep -q "dashboard of" "$TMP/islands-dashboard.log" || fail "islands dashboard did not start"
 node "$here/dashboard_islands_test.mjs" "$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/islands-dashboard.log")" 3 \
   "${DASHBOARD_SCREENSHOTS:-}"
+# A MAP-Elites run (the dashboard reads its archive from --run): the heat map and a cell's replay.
+"$MASTER" --seed 2 --algorithm map-elites --map-descriptors duty_factor,knee_angle --map-ranges 0:1,-1.6:0 \
+  --map-cells 12 --map-initial-batch 60 --map-batch-size 30 --map-batches 100000 --steps 1500 --local-threads 1 \
+  --out "$TMP/map" --status-bind "tcp://127.0.0.1:*" >"$TMP/map.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "progress requests answered on" "$TMP/map.log" || fail "MAP-Elites master did not start"
+status=$(grep -o "progress requests answered on tcp://[0-9.:]*" "$TMP/map.log" | awk '{print $5}')
+"$DASHBOARD" --connect "$status" --run "$TMP/map" --http-bind 127.0.0.1:0 --poll-ms 300 --timeout-ms 800 \
+  >"$TMP/map-dashboard.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "dashboard of" "$TMP/map-dashboard.log" || fail "MAP-Elites dashboard did not start"
+map_url=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/map-dashboard.log")
+node "$here/dashboard_map_test.mjs" "$map_url" "${DASHBOARD_SCREENSHOTS:-}"
+[ "$(code "${map_url}api/replay?cell=99999")" = 404 ] && grep -q "holds no elite" "$TMP/body" || fail "empty cell: $(cat "$TMP/body")"
+[ "$(code "${url}api/archive")" = 404 ] && grep -q '"map_elites":false' "$TMP/body" || fail "archive without --run: $(cat "$TMP/body")"
+pass "an empty cell's replay 404 naming it; the archive without --run 404 saying it needs one"
 echo "dashboard: all passed"
