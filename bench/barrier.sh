@@ -58,6 +58,9 @@ one() {
 # Population P: P/2 new genomes per generation; the rest of the flags in the paper's proportions.
 ws=${*:-$([ "$quick" = 1 ] && echo "16 64" || echo "16 64 256 1000")}
 gens() { [ "$quick" = 1 ] && echo 3 || echo "$1"; }
+# A migration interval M over G generations: M, or 0 when no migration would come within them (the
+# master refuses an interval that never migrates; the run is the same without it).
+every() { [ "$1" -lt "$2" ] && echo "$1" || echo 0; }
 for w in $ws; do
   # D: at least 10 (a poll's millisecond of lateness is then under 2% of a mean evaluation), and
   # at most ~4,000 evaluations per second of real time on these 2 cores.
@@ -70,12 +73,12 @@ for w in $ws; do
     fi
     for k in 4 8 16; do
       one "islands$k-w$w" "$k islands of 200, migration every 10" "$w" "$d" --population 200 --islands "$k" \
-        --migration-interval 10 --migrants 5 --generations "$(gens 30)"
+        --migration-interval "$(every 10 "$(gens 30)")" --migrants 5 --generations "$(gens 30)"
     done
     if [ "$w" = 1000 ]; then
       for k in 64 128; do
-        one "islands$k-w$w" "$k islands of 200, migration every 10" "$w" "$d" --population 200 --islands "$k" \
-          --migration-interval 10 --migrants 5 --generations 10
+        one "islands$k-w$w" "$k islands of 200, 10 generations (no migration within them)" "$w" "$d" --population 200 \
+          --islands "$k" --migration-interval 0 --generations 10
         one "islands${k}g30-w$w" "$k islands of 200, migration every 10, 30 generations" "$w" "$d" --population 200 \
           --islands "$k" --migration-interval 10 --migrants 5 --generations 30
       done
@@ -83,7 +86,7 @@ for w in $ws; do
         --islands 128 --migration-interval 0 --generations 30
       for m in 1 5 30; do
         one "islands16m$m-w$w" "16 islands of 200, migration every $m" "$w" "$d" --population 200 --islands 16 \
-          --migration-interval "$m" --migrants 5 --generations 30
+          --migration-interval "$(every "$m" 30)" --migrants 5 --generations 30
       done
     fi
   } >>"$tmp/rows.txt"

@@ -17,6 +17,9 @@ enum class Topology {
 [[nodiscard]] std::string to_string(Topology topology);
 void from_string(const std::string& text, Topology& topology);
 
+// The most genomes all islands together may hold (their populations live in memory).
+inline constexpr int kMaxIslandGenomes = 10'000'000;
+
 struct IslandConfig {
   int count = 1;                // islands; 1: the paper's single population
   int migration_interval = 10;  // generations between migrations; 0: none (independent runs)

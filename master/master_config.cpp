@@ -163,6 +163,19 @@ void MasterConfig::validate() const {
       throw std::invalid_argument("--migrants 0 with --migration-interval " + std::to_string(islands.migration_interval) +
                                   " moves nothing; give --migration-interval 0 for independent islands");
     }
+    const double genomes = static_cast<double>(islands.count) * ga.population;
+    if (genomes > kMaxIslandGenomes) {
+      throw std::invalid_argument(fmt::format("--islands {} of --population {} is {:.0f} genomes held in memory, more than {} "
+                                              "(about 6 GB of decoupled genomes)",
+                                              islands.count, ga.population, genomes, kMaxIslandGenomes));
+    }
+    if (islands.migration_interval > 0 && islands.migration_interval >= ga.generations) {
+      throw std::invalid_argument("--migration-interval " + std::to_string(islands.migration_interval) +
+                                  " with --generations " + std::to_string(ga.generations) +
+                                  ": no migration would happen (the first is into generation " +
+                                  std::to_string(islands.migration_interval) +
+                                  "); give --migration-interval 0 for independent islands");
+    }
     if (islands.migration_interval > 0 && islands.migrants > ga.population / 2) {
       throw std::invalid_argument("--migrants " + std::to_string(islands.migrants) + " is more than half of --population " +
                                   std::to_string(ga.population) + ": migrants replace an island's worst genomes, not most of it");

@@ -175,6 +175,16 @@ TEST(IslandConfig, RefusalsNameTheProblem) {
   c.islands.migrants = 101;
   EXPECT_THAT(testing_support::error_of([&] { c.validate(); }), HasSubstr("more than half of --population 200"));
   c.islands.migrants = 5;
+  c.ga.generations = 5;
+  EXPECT_THAT(testing_support::error_of([&] { c.validate(); }),
+              HasSubstr("--migration-interval 5 with --generations 5: no migration would happen"));
+  c.ga.generations = 300;
+  c.islands.count = 1000;
+  c.ga.proportion_to(20'000);
+  EXPECT_THAT(testing_support::error_of([&] { c.validate(); }),
+              HasSubstr("--islands 1000 of --population 20000 is 20000000 genomes held in memory, more than 10000000"));
+  c.islands.count = 4;
+  c.ga.proportion_to(200);
   c.serve = true;
   c.local_threads = 0;
   EXPECT_THAT(testing_support::error_of([&] { c.validate(); }), HasSubstr("--serve runs no GA: it has no islands"));
