@@ -73,7 +73,8 @@ def figure(archives, path):
     grids = [np.array(grid_of(a)) for a in archives]
     values = np.concatenate([g[~np.isnan(g)] for g in grids]) if grids else np.array([])
     top = float(values.max()) if values.size else 1.0
-    fig, axes = plt.subplots(1, len(archives), figsize=(4.2 * len(archives) + 0.8, 4), squeeze=False)
+    fig, axes = plt.subplots(1, len(archives), figsize=(3.6 * len(archives) + 1.2, 3.8), squeeze=False,
+                             constrained_layout=True)
     for ax, a, g in zip(axes[0], archives, grids):
         d = a["descriptors"]
         extent = [d[0]["min"], d[0]["max"], d[1]["min"] if len(d) > 1 else 0, d[1]["max"] if len(d) > 1 else 1]
@@ -83,7 +84,7 @@ def figure(archives, path):
         s = summary(a)
         ax.set_title(f"{os.path.basename(os.path.normpath(a['run']))}\n{s['elites']} elites, "
                      f"QD {s['qd_score']:.0f}", fontsize=9)
-    fig.colorbar(image, ax=axes[0].tolist(), label="fitness (ul)")
+    fig.colorbar(image, ax=axes[0].tolist(), label="fitness (ul)", shrink=0.9)
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
 

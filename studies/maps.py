@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+"""The maps of gaits: MAP-Elites (bipedevo-master --algorithm map-elites) for each controller at one
+evaluation budget, and what the maps show (docs/studies/maps.md).
+
+    /usr/bin/python3 studies/maps.py run [--controllers decoupled,global,contralateral,monolithic]
+        [--seeds 1-3] [--evaluations 100000] [--runs runs/maps] [--docs docs/studies/maps] [--threads N]
+    /usr/bin/python3 studies/maps.py report [--docs docs/studies/maps] [--figure maps.png]
+
+run: each controller's seeds one after another (a run that was stopped resumes from its
+checkpoint; a seed whose archive is under --docs is not run again), the settings below fixed,
+each finished run's archive.json, qd.csv, config.json and best.json copied to
+DOCS/<controller>-seed<N>/. report: per run, its coverage, QD-score, best and its straight-legged
+walks (STRAIGHT below); per controller, the cells only it reached.
+"""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import archive  # noqa: E402
+
+MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
+CONTROLLERS = ("decoupled", "global", "contralateral", "monolithic")
+# The grid: hip phase lag (hops, walks, gallops) by mean knee angle (straight to crouched), over the
+# paper's 2000-step evaluation.
+GRID = ["--map-descriptors", "phase_lag,knee_angle", "--map-ranges", "0:360,-1.5707963267948966:0",
+        "--map-cells", "20", "--map-initial-batch", "1000", "--map-batch-size", "200", "--steps", "2000"]
+INITIAL, BATCH = 1000, 200
+# A straight-legged walk: the walk completed its 2000 steps, the hips swing in anti-phase (criterion
+# v2's window, 135-225 degrees) and the mean knee angle is within 0.2 rad (11 degrees) of straight.
+STRAIGHT = {"anti_phase_deg": (135.0, 225.0), "min_knee_rad": -0.2}
+KEPT = ("archive.json", "qd.csv", "config.json", "best.json")
+
+
+def parse_seeds(text):
+    seeds = []
+    for part in text.split(","):
+        low, _, high = part.partition("-")
+        seeds += list(range(int(low), int(high or low) + 1))
+    return seeds
+
+
+def run(args):
+    if not os.access(args.master, os.X_OK):
+        sys.exit(f"maps.py: no master at {args.master} (build first, or give --master)")
+    if args.evaluations < INITIAL + BATCH or (args.evaluations - INITIAL) % BATCH:
+        sys.exit(f"maps.py: --evaluations must be {INITIAL} + a multiple of {BATCH}, got {args.evaluations}")
+    batches = (args.evaluations - INITIAL) // BATCH
+    for controller in args.controllers.split(","):
+        if controller not in CONTROLLERS:
+            sys.exit(f"maps.py: no controller {controller!r} (known: {', '.join(CONTROLLERS)})")
+        for seed in parse_seeds(args.seeds):
+            name = f"{controller}-seed{seed}"
+            out, keep = os.path.join(args.runs, name), os.path.join(args.docs, name)
+            if os.path.exists(os.path.join(keep, "archive.json")):
+                print(f"[maps] {name}: committed earlier ({keep})", flush=True)
+                continue
+            if os.path.exists(os.path.join(out, "checkpoint.json")):
+                command = [args.master, "--resume", out, "--map-batches", str(batches)]
+            else:
+                command = [args.master, "--algorithm", "map-elites", "--controller", controller, "--seed", str(seed),
+                           *GRID, "--map-batches", str(batches), "--out", out]
+            command += ["--local-threads", str(args.threads), "--status-bind", "", "--log-level", "warn"]
+            print(f"[maps] {name}: {' '.join(command[1:])}", flush=True)
+            subprocess.run(command, check=True)
+            os.makedirs(keep, exist_ok=True)
+            for f in KEPT:
+                shutil.copyfile(os.path.join(out, f), os.path.join(keep, f))
+
+
+def straight_walks(a):
+    low, high = STRAIGHT["anti_phase_deg"]
+    return [e for e in a["elites"] if e["stop"] == "completed" and e["descriptors"]["phase_lag"] is not None
+            and low <= e["descriptors"]["phase_lag"] <= high and e["descriptors"]["knee_angle"] >= STRAIGHT["min_knee_rad"]]
+
+
+def report(args):
+    runs = sorted(d for d in os.listdir(args.docs) if os.path.exists(os.path.join(args.docs, d, "archive.json")))
+    if not runs:
+        sys.exit(f"maps.py: no archives under {args.docs}")
+    archives = {d: archive.load(os.path.join(args.docs, d)) for d in runs}
+    lines = ["| run | evaluations | elites | coverage | QD-score | best (ul) | straight-legged walks (best, ul) |",
+             "|---|---|---|---|---|---|---|"]
+    cells = {}
+    for d, a in archives.items():
+        s = archive.summary(a)
+        with open(os.path.join(args.docs, d, "qd.csv")) as f:
+            evaluations = f.read().strip().splitlines()[-1].split(",")[1]
+        walks = straight_walks(a)
+        best_walk = max((e["fitness"] for e in walks), default=None)
+        lines.append(f"| {d} | {evaluations} | {s['elites']} | {100 * s['coverage']:.1f}% | {s['qd_score']:.1f} | "
+                     f"{s['best']['fitness']:.2f} | {len(walks)}" + ("" if best_walk is None else f" ({best_walk:.2f})") + " |")
+        cells.setdefault(d.rsplit("-seed", 1)[0], set()).update(e["cell"] for e in a["elites"])
+    lines += ["", "| controller | cells reached (all seeds) | reached by no other controller |", "|---|---|---|"]
+    for c, reached in cells.items():
+        others = set().union(*(v for k, v in cells.items() if k != c))
+        lines.append(f"| {c} | {len(reached)} | {len(reached - others)} |")
+    print("\n".join(lines))
+    if args.figure:
+        archive.figure(list(archives.values()), args.figure)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run")
+    r.add_argument("--controllers", default=",".join(CONTROLLERS))
+    r.add_argument("--seeds", default="1-3")
+    r.add_argument("--evaluations", type=int, default=100_000)
+    r.add_argument("--runs", default=os.path.join(TOP, "runs", "maps"))
+    r.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"))
+    r.add_argument("--threads", type=int, default=os.cpu_count() or 1)
+    r.add_argument("--master", default=MASTER)
+    p = sub.add_parser("report")
+    p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"))
+    p.add_argument("--figure")
+    args = parser.parse_args()
+    if args.command == "run":
+        try:
+            parse_seeds(args.seeds)
+        except ValueError:
+            parser.error(f"--seeds {args.seeds!r}: give e.g. 1-3 or 1,2")
+        run(args)
+    else:
+        report(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
