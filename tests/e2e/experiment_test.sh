@@ -58,6 +58,7 @@ for controller in decoupled global; do
   [ -d "$TMP/isl-runs/$controller-islands/islands/001" ] || fail "no run of islands for $controller"
   for seed in 1 2; do same_results "$TMP/runs/$controller-seed$seed" "$TMP/isl-runs/$controller-seed$seed"; done
 done
-rows() { grep '^| decoupled \|^| global ' "$1" | sed 's/([^)]*best\.json)//'; }  # without the links to each docs folder
+# The report's rows without the links to each docs folder and without wall time (which differs by run).
+rows() { grep '^| decoupled \|^| global ' "$1" | sed -e 's/([^)]*best\.json)//' -e 's/| [0-9.]* |$/|/'; }
 diff <(rows "$TMP/first.md") <(rows "$TMP/ISLANDS.md") || fail "the report of the islands differs from the separate runs'"
 pass "--as-islands: each controller's 2 seeds as one run of islands, the same runs and report rows as 2 separate runs"
