@@ -256,9 +256,18 @@ function showDashboard() {
       if (e && px >= b.left && px < b.left + b.width && py >= b.top && py < b.top + b.height) location.href = `/replay?cell=${e.cell}`;
     }));
   });
+  // One refresh at a time: two overlapping ones (a slow answer, a busy machine) would both append
+  // the same new rows, and the page would take the doubled history for another run's.
+  let refreshing = false;
   const refreshAll = async () => {
-    await refresh();
-    if (map.wanted && drawn !== map.drawnAt) { map.drawnAt = drawn; await loadArchive().catch(() => {}); }
+    if (refreshing) return;
+    refreshing = true;
+    try {
+      await refresh();
+      if (map.wanted && drawn !== map.drawnAt) { map.drawnAt = drawn; await loadArchive().catch(() => {}); }
+    } finally {
+      refreshing = false;
+    }
   };
   window.bipedevoDashboard = { history, refresh: refreshAll, islandChart: () => islands, map };
   refreshAll();
