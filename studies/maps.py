@@ -3,7 +3,7 @@
 evaluation budget, and what the maps show (docs/studies/maps.md).
 
     /usr/bin/python3 studies/maps.py run [--controllers decoupled,global,contralateral,monolithic]
-        [--seeds 1-3] [--evaluations 100000] [--runs runs/maps] [--docs docs/studies/maps] [--threads N]
+        [--seeds 1-3] [--evaluations 50000] [--runs runs/maps] [--docs docs/studies/maps] [--threads N]
     /usr/bin/python3 studies/maps.py report [--docs docs/studies/maps] [--figure maps.png]
 
 run: each controller's seeds one after another (a run that was stopped resumes from its
@@ -23,6 +23,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import archive  # noqa: E402
+import rerun  # noqa: E402
 
 MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
 CONTROLLERS = ("decoupled", "global", "contralateral", "monolithic")
@@ -111,7 +112,10 @@ def main():
     r = sub.add_parser("run")
     r.add_argument("--controllers", default=",".join(CONTROLLERS))
     r.add_argument("--seeds", default="1-3")
-    r.add_argument("--evaluations", type=int, default=100_000)
+    # 50,000 (250 evaluations per cell of the 20 x 20 grid), fixed before any run finished: 100,000 x 3
+    # seeds x 4 controllers measured ~4 h of both cores here. A run is extended by resuming it with a
+    # larger --evaluations (the same archive as a longer run from the start).
+    r.add_argument("--evaluations", type=int, default=50_000)
     r.add_argument("--runs", default=os.path.join(TOP, "runs", "maps"))
     r.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"))
     r.add_argument("--threads", type=int, default=os.cpu_count() or 1)
@@ -131,4 +135,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    rerun.run_main(main, "maps.py", "the same command resumes")
