@@ -14,6 +14,7 @@ option(BIPEDEVO_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom tinyxml)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(cppzmq REQUIRED)
 find_package(Protobuf REQUIRED)

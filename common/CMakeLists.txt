@@ -12,6 +12,7 @@ target_link_libraries(bipedevo_util PUBLIC spdlog::spdlog nlohmann_json::nlohman
 add_library(bipedevo_sim STATIC
   sim/biped_model.cpp
   sim/biped_world.cpp
+  sim/body_plan.cpp
   sim/evaluation.cpp
   sim/gait_descriptors.cpp
   sim/genome.cpp
@@ -19,9 +20,10 @@ add_library(bipedevo_sim STATIC
   sim/model_config.cpp
   sim/ode_handle.cpp
   sim/rhythm_generator.cpp
-  sim/trace_csv.cpp)
+  sim/trace_csv.cpp
+  sim/urdf_body.cpp)
 add_library(bipedevo::sim ALIAS bipedevo_sim)
-target_link_libraries(bipedevo_sim PUBLIC bipedevo::util PkgConfig::ODE Eigen3::Eigen Threads::Threads
+target_link_libraries(bipedevo_sim PUBLIC bipedevo::util PkgConfig::ODE PkgConfig::URDFDOM Eigen3::Eigen Threads::Threads
   PRIVATE bipedevo_warnings)
 
 # net: the one codec of the wire contract, CURVE, polling.

@@ -19,7 +19,6 @@
 namespace bipedevo {
 namespace {
 
-std::filesystem::path checkpoint_path(const std::filesystem::path& out) { return out / "checkpoint.json"; }
 std::filesystem::path cache_path(const std::filesystem::path& out) { return out / "fitness-cache.bin"; }
 
 void append_line(const std::filesystem::path& path, const std::string& line) {
@@ -166,12 +165,8 @@ void Evolution::write_best(const std::filesystem::path& path, const Individual& 
                   .origin = fmt::format("{} generation {} genome {} ({})", state_.run_id, generation, best.id, to_string(best.origin)),
                   .settings = generation_settings(generation).model,
                   .evaluation_steps = config_.evaluation.steps};
-  nlohmann::json j = to_json(file);
-  j["generation"] = generation;
-  j["genome_id"] = best.id;
-  j["steps"] = best.result ? best.result->steps : 0;
-  j["stop"] = best.result ? to_string(best.result->stop) : "";
-  write_file_atomically(path, j.dump(2) + "\n");
+  write_file_atomically(path, run_genome_text(file, best.id, best.result ? &*best.result : nullptr,
+                                              {{"generation", generation}}));
 }
 
 void Evolution::write_generation(const GenerationFiles& files, const Evaluator& evaluator) {

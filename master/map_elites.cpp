@@ -15,7 +15,6 @@
 namespace bipedevo {
 namespace {
 
-std::filesystem::path checkpoint_of(const std::filesystem::path& out) { return out / "checkpoint.json"; }
 
 nlohmann::json shape_json(const ArchiveShape& shape) {
   nlohmann::json j = {{"cells", shape.cells}, {"descriptors", nlohmann::json::array()}};
@@ -57,11 +56,11 @@ MapElitesRun::MapElitesRun(const MasterConfig& config, ProgressBoard& board)
       random_(config.ga.seed) {
   const std::filesystem::path& out = config.out;
   if (config.resume) {
-    const nlohmann::json file = read_json_file(checkpoint_of(out));
+    const nlohmann::json file = read_json_file(checkpoint_path(out));
     try {
       const nlohmann::json& state = file.at("state");
       if (file.at("digest").get<std::string>() != digest_hex(state.dump())) {
-        throw std::runtime_error(checkpoint_of(out).string() + " is corrupt (its digest does not match its content)");
+        throw std::runtime_error(checkpoint_path(out).string() + " is corrupt (its digest does not match its content)");
       }
       if (state.at("fingerprint").get<std::string>() != fingerprint_) {
         throw std::invalid_argument("cannot resume " + out.string() +
@@ -79,10 +78,10 @@ MapElitesRun::MapElitesRun(const MasterConfig& config, ProgressBoard& board)
       for (const nlohmann::json& row : state.at("rows")) rows_.push_back(row_from_json(row));
       archive_ = GridArchive::from_json(archive_.shape(), state.at("archive"));
     } catch (const nlohmann::json::exception& error) {
-      throw std::runtime_error(checkpoint_of(out).string() + ": " + error.what());
+      throw std::runtime_error(checkpoint_path(out).string() + ": " + error.what());
     }
     log::get()->info("resuming {} after batch {} ({} elites)", out.string(), batches_done_ - 1, archive_.elites().size());
-  } else if (std::filesystem::exists(checkpoint_of(out))) {
+  } else if (std::filesystem::exists(checkpoint_path(out))) {
     throw std::invalid_argument("output folder " + out.string() +
                                 " already holds a run (checkpoint.json); use --resume or another --out");
   }
@@ -179,7 +178,7 @@ void MapElitesRun::run(Evaluator& evaluator) {
     write_file_atomically(config_.out / "archive.json", archive.dump() + "\n");
     for (std::size_t cell : changed) write_elite(cell, archive_.elites().at(cell));
     std::ofstream(config_.out / "qd.csv", std::ios::app) << qd_csv_row(stats) << "\n";
-    save(checkpoint_of(config_.out));  // last: a crash before it leaves the previous batch's, which resume rewrites from
+    save(checkpoint_path(config_.out));  // last: a crash before it leaves the previous batch's, which resume rewrites from
     show(stats, results);
   }
   if (const Elite* best = archive_.best()) {
@@ -206,13 +205,7 @@ std::string MapElitesRun::elite_file(std::size_t cell, const Elite& elite) const
                   .origin = fmt::format("{} map-elites cell {} genome {}", run_id(config_), cell, elite.id),
                   .settings = config_.evaluation.model,
                   .evaluation_steps = config_.evaluation.steps};
-  nlohmann::json j = to_json(file);
-  j["cell"] = cell;
-  j["coordinates"] = archive_.coordinates(cell);
-  j["genome_id"] = elite.id;
-  j["steps"] = elite.result.steps;
-  j["stop"] = to_string(elite.result.stop);
-  return j.dump(2) + "\n";
+  return run_genome_text(file, elite.id, &elite.result, {{"cell", cell}, {"coordinates", archive_.coordinates(cell)}});
 }
 
 void MapElitesRun::write_elite(std::size_t cell, const Elite& elite) const {

@@ -205,4 +205,14 @@ std::vector<std::vector<double>> load_initial_population(const std::filesystem::
   return genes;
 }
 
+std::string run_genome_text(const GenomeFile& file, std::uint64_t genome_id, const EvaluationResult* result,
+                            const nlohmann::json& extra) {
+  nlohmann::json j = to_json(file);
+  j.update(extra);
+  j["genome_id"] = genome_id;
+  j["steps"] = result != nullptr ? result->steps : 0;
+  j["stop"] = result != nullptr ? to_string(result->stop) : "";
+  return j.dump(2) + "\n";
+}
+
 }  // namespace bipedevo

@@ -69,6 +69,17 @@ void from_json(const nlohmann::json& j, Individual& individual);
 void to_json(nlohmann::json& j, const RunState& state);
 void from_json(const nlohmann::json& j, RunState& state);
 
+// A run folder's checkpoint file.
+[[nodiscard]] inline std::filesystem::path checkpoint_path(const std::filesystem::path& out) {
+  return out / "checkpoint.json";
+}
+
+// A genome of a run's output (best.json, generations/NNNN.json, elites/CCCCCC.json) as text: its
+// genome file and what its evaluation was (the genome's id in the run, the steps walked, the stop;
+// 0 and "" for a genome never evaluated), with the fields of the object `extra` beside them.
+[[nodiscard]] std::string run_genome_text(const GenomeFile& file, std::uint64_t genome_id,
+                                          const EvaluationResult* result, const nlohmann::json& extra);
+
 // Checkpoint file: JSON with a checksum over its content. save is atomic (write, fsync, rename).
 void save_checkpoint(const std::filesystem::path& path, const RunState& state);
 // Throws std::runtime_error naming the path and the problem: missing, truncated, corrupt

@@ -13,6 +13,7 @@ add_executable(bipedevo_tests
   common/sim/genome_test.cpp
   common/sim/model_config_test.cpp
   common/sim/rhythm_generator_test.cpp
+  common/sim/urdf_body_test.cpp
   common/util/digest_test.cpp
   master/evaluation_service_test.cpp
   master/evolution_test.cpp

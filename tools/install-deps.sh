@@ -6,13 +6,13 @@
 set -euo pipefail
 
 # The design card's libraries, the build tools, and the few extras named in README.md:
-# CLI11 (flags + config file), nlohmann-json (JSON files), matplotlib (figures), clang and its
+# CLI11 (flags + config file), nlohmann-json (JSON files), liburdfdom (bodies from URDF files), matplotlib (figures), clang and its
 # libFuzzer runtime (the fuzz test); ZeroMQ, protobuf and DEAP for Python (the evaluation service's client
 # and its examples); Chromium, ffmpeg and Prometheus for the replay's video and
 # the browser and metrics tests; prometheus-cpp (the master's /metrics) and cpp-httplib (the dashboard).
 packages=(
   build-essential cmake pkg-config
-  libode-dev libeigen3-dev cppzmq-dev libzmq3-dev
+  libode-dev liburdfdom-dev libeigen3-dev cppzmq-dev libzmq3-dev
   libprotobuf-dev protobuf-compiler libspdlog-dev libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   clang libclang-rt-14-dev
@@ -20,7 +20,7 @@ packages=(
   chromium ffmpeg prometheus prometheus-cpp-dev libcpp-httplib-dev
 )
 if [ "${1:-}" = --image ]; then
-  packages=(build-essential cmake pkg-config libode-dev libeigen3-dev cppzmq-dev libzmq3-dev libprotobuf-dev
+  packages=(build-essential cmake pkg-config libode-dev liburdfdom-dev libeigen3-dev cppzmq-dev libzmq3-dev libprotobuf-dev
             protobuf-compiler libspdlog-dev libcli11-dev nlohmann-json3-dev prometheus-cpp-dev libcpp-httplib-dev)
 fi
 # Node.js and npm build the viewer (viewer/, npm ci from package-lock.json); the machine's own

@@ -23,6 +23,7 @@
 #include "common/cli/model_options.h"
 #include "common/sim/trace_csv.h"
 #include "common/replay/replay_file.h"
+#include "common/sim/urdf_body.h"
 #include "worker/video.h"
 #include "worker/worker_config.h"
 
@@ -35,6 +36,7 @@ struct EvalOutputs {
   std::string replay;  // self-contained HTML replay
   std::string video;   // .mp4 or .gif, rendered headless from the replay
   VideoOptions video_options;
+  std::string body;    // a URDF file to evaluate the genome's controller on
 };
 
 // --eval: one genome file, under its recorded settings with the model flags given changing them.
@@ -57,7 +59,8 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   if (!outputs.trace.empty()) sinks.add(trace.emplace(outputs.trace));
   std::optional<ReplayRecorder> replay;
   if (!outputs.replay.empty() || !outputs.video.empty()) sinks.add(replay.emplace(model.time_step_s));
-  const EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model, .descriptors = true};
+  EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model, .descriptors = true};
+  if (!outputs.body.empty()) settings.body = std::make_shared<const BodyPlan>(load_urdf_body(outputs.body));
   const EvaluationResult result = evaluate_genome(genome.genes, settings, sinks.empty() ? nullptr : &sinks);
   if (replay) {
     const std::string html = replay_html(replay->payload(replay_about(genome, settings, result)),
@@ -70,7 +73,8 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
                         {"stop", to_string(result.stop)},
                         {"controller", to_string(genome.controller)},
                         {"settings_fingerprint", settings_fingerprint(model)},
-                        {"settings_match", settings_match}};
+                        {"settings_match", settings_match},
+                        {"body", settings.body ? settings.body->name : "paper-biped (built in)"}};
   nlohmann::json descriptors = nlohmann::json::object();  // null where the walk does not define one
   for (int i = 0; i < kGaitDescriptorCount; ++i) {
     const double value = (*result.descriptors)[static_cast<std::size_t>(i)];
@@ -121,6 +125,14 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
                                   "print what this genome file means (gene layout, body, initial commands, settings) "
                                   "as JSON, without evaluating");
   describe->excludes(connect)->excludes(eval);
+  std::string export_path;
+  auto* export_urdf = app.add_option("--export-urdf", export_path,
+                                     "print the body of this genome file (its morphology decoded) as URDF, which "
+                                     "--body reads back");
+  export_urdf->excludes(connect)->excludes(eval)->excludes(describe);
+  app.add_option("--body", outputs.body, "with --eval: evaluate the genome's controller on the body of this URDF "
+                                         "file (the paper's topology; its morphology genes are then not used)")
+      ->needs(eval);
   auto* steps_option = app.add_option("--steps", steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
   app.add_option("--trace", outputs.trace, "with --eval: write a per-step CSV trace here");
   app.add_option("--replay", outputs.replay, "with --eval: write a self-contained HTML 3D replay here (opens offline)");
@@ -143,6 +155,13 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
       const GenomeFile genome = load_genome_file(describe_path);
       const ModelConfig settings = genome.settings ? with_given_options(*genome.settings, model, model_options) : model;
       std::cout << describe_genome(genome, settings).dump(2) << std::endl;
+      return 0;
+    }
+    if (!export_path.empty()) {
+      const GenomeFile genome = load_genome_file(export_path);
+      const ModelConfig settings = genome.settings ? with_given_options(*genome.settings, model, model_options) : model;
+      settings.validate();
+      std::cout << to_urdf(BipedModel::build(settings, decode_morphology(genome.genes, genome.controller, settings)).body);
       return 0;
     }
     if (!eval_path.empty()) {

@@ -50,9 +50,13 @@ std::string ReplayRecorder::payload(const nlohmann::json& about) const {
   nlohmann::json shapes = nlohmann::json::array();
   for (const GeomShape& s : shapes_) {
     nlohmann::json j = pose_json(s.offset);
-    j["kind"] = s.kind == GeomShape::Kind::kCylinder ? "cylinder" : "sphere";
+    j["kind"] = s.kind == GeomShape::Kind::kCylinder ? "cylinder" : s.kind == GeomShape::Kind::kBox ? "box" : "sphere";
     j["body"] = s.body;
-    j["radius"] = s.radius;
+    if (s.kind == GeomShape::Kind::kBox) {
+      j["sides"] = {s.sides.x, s.sides.y, s.sides.z};
+    } else {
+      j["radius"] = s.radius;
+    }
     if (s.kind == GeomShape::Kind::kCylinder) j["length"] = s.length;
     j["foot"] = s.foot;
     j["side"] = s.side;

@@ -7,6 +7,7 @@
 
 #include <array>
 
+#include "common/sim/body_plan.h"
 #include "common/sim/genome.h"
 #include "common/sim/model_config.h"
 
@@ -19,15 +20,6 @@ enum class LegJoint { kHipRoll = 0, kHipPitch = 1, kKnee = 2 };
 inline constexpr std::array<Side, 2> kSides{Side::kLeft, Side::kRight};
 inline constexpr std::array<LegJoint, 3> kLegJoints{LegJoint::kHipRoll, LegJoint::kHipPitch, LegJoint::kKnee};
 
-struct JointRange {
-  double min_rad = 0;
-  double max_rad = 0;
-  // Network output / initial-command gene in [-1, 1] -> desired angle in the range.
-  [[nodiscard]] double from_unit(double unit) const;
-  // Angle -> proprioceptive sensor value in [-1, 1] (clamped: stops are soft).
-  [[nodiscard]] double to_unit(double angle) const;
-};
-
 struct BipedModel {
   ModelConfig config;
   Morphology morphology;
@@ -37,12 +29,17 @@ struct BipedModel {
   double waist_height_ul = 0;
   double knee_height_ul = 0;
   std::array<JointRange, 3> joint_ranges;  // indexed by LegJoint
+  BodyPlan body;  // what the world is built from
 
   [[nodiscard]] const JointRange& range(LegJoint joint) const { return joint_ranges[static_cast<int>(joint)]; }
   // +1 for the left leg, -1 for the right (its lateral offset sign).
   [[nodiscard]] static double lateral_sign(Side side) { return side == Side::kLeft ? 1.0 : -1.0; }
 
+  // The paper's biped of Table 1 with the genome's morphology.
   static BipedModel build(const ModelConfig& config, const Morphology& morphology);
+  // A body given as data (a URDF file): its joint ranges (the same on both legs) and its knee
+  // height come from it; the morphology genes are not used. Throws std::invalid_argument.
+  static BipedModel from_plan(const ModelConfig& config, BodyPlan body);
 };
 
 }  // namespace bipedevo

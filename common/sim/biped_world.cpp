@@ -4,49 +4,13 @@
 #include <cmath>
 #include <mutex>
 #include <numbers>
+#include <string>
 #include <stdexcept>
+
+#include <urdf_model/pose.h>
 
 namespace bipedevo {
 namespace {
-
-// A body's mass from parts given relative to a reference point, re-centred on the parts'
-// common centre of mass (ODE needs the body origin at the centre of mass).
-struct Part {
-  dMass mass;
-  Vec3 offset;  // from the reference point
-};
-
-// Returns the centre of mass relative to the reference point; `out` is about that centre.
-Vec3 combine(std::initializer_list<Part> parts, dMass& out) {
-  double total = 0;
-  Vec3 c;
-  for (const Part& p : parts) {
-    total += p.mass.mass;
-    c.x += p.mass.mass * p.offset.x;
-    c.y += p.mass.mass * p.offset.y;
-    c.z += p.mass.mass * p.offset.z;
-  }
-  c = {c.x / total, c.y / total, c.z / total};
-  dMassSetZero(&out);
-  for (Part p : parts) {
-    dMassTranslate(&p.mass, p.offset.x - c.x, p.offset.y - c.y, p.offset.z - c.z);
-    dMassAdd(&out, &p.mass);
-  }
-  out.c[0] = out.c[1] = out.c[2] = 0;
-  return c;
-}
-
-dMass cylinder_mass(double mass, int direction, double radius, double length) {
-  dMass m;
-  dMassSetCylinderTotal(&m, mass, direction, radius, length);
-  return m;
-}
-
-dMass sphere_mass(double mass, double radius) {
-  dMass m;
-  dMassSetSphereTotal(&m, mass, radius);
-  return m;
-}
 
 Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 
@@ -71,10 +35,24 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
   // Bodies never sleep: a standing biped must stay simulated.
   dWorldSetAutoDisableFlag(world_.get(), 0);
 
-  waist_ = make_waist();
-  for (Side side : kSides) legs_[static_cast<int>(side)] = make_leg(side, waist_);
+  const BodyPlan& plan = model.body;
+  if (plan.bodies.size() != kBodyCount) {
+    throw std::invalid_argument("body '" + plan.name + "': the paper's topology has " + std::to_string(kBodyCount) +
+                                " bodies, this one " + std::to_string(plan.bodies.size()));
+  }
+  for (std::size_t b = 0; b < plan.bodies.size(); ++b) bodies_[b] = make_body(plan.bodies[b]);
+  std::vector<dJointID> joints;
+  for (const PlanJoint& joint : plan.joints) joints.push_back(make_joint(joint));
+  waist_ = bodies_[0];
+  for (std::size_t side = 0; side < legs_.size(); ++side) {
+    const PlanLeg& leg = plan.legs[side];
+    legs_[side] = {.upper = bodies_[static_cast<std::size_t>(leg.upper)],
+                   .lower = bodies_[static_cast<std::size_t>(leg.lower)],
+                   .hip = joints[static_cast<std::size_t>(leg.hip)],
+                   .knee = joints[static_cast<std::size_t>(leg.knee)],
+                   .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)]};
+  }
   contact_buffer_.resize(static_cast<std::size_t>(c.max_contacts_per_geom));
-  bodies_ = {waist_, legs_[0].upper, legs_[0].lower, legs_[1].upper, legs_[1].lower};
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     dMass mass;
     dBodyGetMass(bodies_[b], &mass);
@@ -91,136 +69,82 @@ dGeomID BipedWorld::attach_geom(GeomHandle geom, dBodyID body, const Vec3& offse
   return geoms_.back().get();
 }
 
-dBodyID BipedWorld::make_waist() {
-  const BipedModel& m = *model_;
-  const ModelConfig& c = m.config;
-  const double half = m.waist_width_ul / 2;
-  // The waist cylinder runs laterally with a hip socket at each end.
+dBodyID BipedWorld::make_body(const PlanBody& plan) {
+  const std::array<double, 6>& i = plan.mass.inertia;
   dMass mass;
-  combine({{cylinder_mass(m.morphology.waist_mass_um, 2, m.morphology.waist_radius_ul, m.waist_width_ul), {}},
-           {sphere_mass(c.socket_mass_um, c.socket_radius_ul), {0, half, 0}},
-           {sphere_mass(c.socket_mass_um, c.socket_radius_ul), {0, -half, 0}}},
-          mass);
+  dMassSetParameters(&mass, plan.mass.mass, 0, 0, 0, i[0], i[1], i[2], i[3], i[4], i[5]);
   dBodyID body = dBodyCreate(world_.get());
   dBodySetMass(body, &mass);
-  dBodySetPosition(body, 0, 0, m.waist_height_ul);
-  dMatrix3 lateral;
-  dRFromAxisAndAngle(lateral, 1, 0, 0, std::numbers::pi / 2);
-  attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.waist_radius_ul, m.waist_width_ul)), body, {}, &lateral);
-  attach_geom(GeomHandle(dCreateSphere(nullptr, c.socket_radius_ul)), body, {0, half, 0}, nullptr);
-  attach_geom(GeomHandle(dCreateSphere(nullptr, c.socket_radius_ul)), body, {0, -half, 0}, nullptr);
+  const Vec3 position = plan.position();
+  dBodySetPosition(body, position.x, position.y, position.z);
+  std::vector<dGeomID>& geoms = body_geoms_.emplace_back();
+  for (const PlanShape& shape : plan.shapes) {
+    GeomHandle geom;
+    switch (shape.kind) {
+      case PlanShape::Kind::kSphere: geom.reset(dCreateSphere(nullptr, shape.radius)); break;
+      case PlanShape::Kind::kCylinder: geom.reset(dCreateCylinder(nullptr, shape.radius, shape.length)); break;
+      case PlanShape::Kind::kBox: geom.reset(dCreateBox(nullptr, shape.sides.x, shape.sides.y, shape.sides.z)); break;
+    }
+    dMatrix3 rotation;
+    if (shape.rpy) {
+      // URDF's own conversion (urdfdom's), then ODE's.
+      urdf::Rotation r;
+      r.setFromRPY(shape.rpy->x, shape.rpy->y, shape.rpy->z);
+      const dQuaternion q{r.w, r.x, r.y, r.z};
+      dRfromQ(rotation, q);
+    }
+    geoms.push_back(attach_geom(std::move(geom), body, plan.offset(shape), shape.rpy ? &rotation : nullptr));
+  }
   return body;
 }
 
-BipedWorld::Leg BipedWorld::make_leg(Side side, dBodyID waist) {
-  const BipedModel& m = *model_;
-  const double s = BipedModel::lateral_sign(side);
-  const double y = s * m.waist_width_ul / 2;
-  const Vec3 hip{0, y, m.waist_height_ul};
-  const Vec3 knee{0, y, m.knee_height_ul};
-  Leg leg;
-  leg.upper = make_upper_leg(hip);
-  leg.lower = make_lower_leg(knee, leg.foot_geom);
-  join_leg(leg, s, waist, hip, knee);
-  set_stops_and_motors(leg);
-  return leg;
-}
-
-dBodyID BipedWorld::make_upper_leg(const Vec3& hip) {
-  // A vertical cylinder from the hip down to the knee socket it carries.
-  const BipedModel& m = *model_;
-  const ModelConfig& c = m.config;
-  const double length = m.limb_length_ul;
-  dBodyID upper = nullptr;
-  {
-    dMass mass;
-    const Vec3 com = combine(
-        {{cylinder_mass(m.morphology.upper_leg_mass_um, 3, m.morphology.upper_leg_radius_ul, length), {0, 0, -length / 2}},
-         {sphere_mass(c.socket_mass_um, c.socket_radius_ul), {0, 0, -length}}},
-        mass);
-    upper = dBodyCreate(world_.get());
-    dBodySetMass(upper, &mass);
-    dBodySetPosition(upper, hip.x, hip.y, hip.z + com.z);
-    attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.upper_leg_radius_ul, length)), upper,
-                {0, 0, -length / 2 - com.z}, nullptr);
-    attach_geom(GeomHandle(dCreateSphere(nullptr, c.socket_radius_ul)), upper, {0, 0, -length - com.z}, nullptr);
+dJointID BipedWorld::make_joint(const PlanJoint& plan) {
+  // Joint stops with restitution; Eq. (1)'s torque ceiling. With the compliant motor ODE solves
+  // the motor row as J v_next = v_target - CFM x torque: torque = I (v_target - v_next),
+  // implicit, so stable even on the waist's tiny pitch inertia.
+  const ModelConfig& c = model_->config;
+  const double torque = model_->body.torque_max;
+  const bool compliant = c.actuator == Actuator::kCompliantMotor;
+  const double cfm = 1.0 / c.actuator_feedback_gain;
+  dBodyID parent = bodies_[static_cast<std::size_t>(plan.parent)];
+  dBodyID child = bodies_[static_cast<std::size_t>(plan.child)];
+  const Vec3 anchor = model_->body.body(plan.child).frame;
+  dJointID joint = nullptr;
+  if (plan.kind == PlanJoint::Kind::kUniversal) {
+    joint = dJointCreateUniversal(world_.get(), nullptr);
+    dJointAttach(joint, parent, child);
+    dJointSetUniversalAnchor(joint, anchor.x, anchor.y, anchor.z);
+    // Axis 2 first, then 1, then 2 again: avoids ODE's "zero length vector in dRFrom2Axes".
+    dJointSetUniversalAxis2(joint, plan.axis2.x, plan.axis2.y, plan.axis2.z);
+    dJointSetUniversalAxis1(joint, plan.axis1.x, plan.axis1.y, plan.axis1.z);
+    dJointSetUniversalAxis2(joint, plan.axis2.x, plan.axis2.y, plan.axis2.z);
+    dJointSetUniversalParam(joint, dParamLoStop, plan.range1.min_rad);
+    dJointSetUniversalParam(joint, dParamHiStop, plan.range1.max_rad);
+    dJointSetUniversalParam(joint, dParamLoStop2, plan.range2.min_rad);
+    dJointSetUniversalParam(joint, dParamHiStop2, plan.range2.max_rad);
+    dJointSetUniversalParam(joint, dParamBounce, c.stop_bounce);
+    dJointSetUniversalParam(joint, dParamBounce2, c.stop_bounce);
+    dJointSetUniversalParam(joint, dParamFudgeFactor, c.stop_fudge_factor);
+    dJointSetUniversalParam(joint, dParamFudgeFactor2, c.stop_fudge_factor);
+    dJointSetUniversalParam(joint, dParamFMax, torque);
+    dJointSetUniversalParam(joint, dParamFMax2, torque);
+    if (compliant) {
+      dJointSetUniversalParam(joint, dParamCFM, cfm);
+      dJointSetUniversalParam(joint, dParamCFM2, cfm);
+    }
+  } else {
+    joint = dJointCreateHinge(world_.get(), nullptr);
+    dJointAttach(joint, parent, child);
+    dJointSetHingeAnchor(joint, anchor.x, anchor.y, anchor.z);
+    dJointSetHingeAxis(joint, plan.axis1.x, plan.axis1.y, plan.axis1.z);
+    dJointSetHingeParam(joint, dParamLoStop, plan.range1.min_rad);
+    dJointSetHingeParam(joint, dParamHiStop, plan.range1.max_rad);
+    dJointSetHingeParam(joint, dParamBounce, c.stop_bounce);
+    dJointSetHingeParam(joint, dParamFudgeFactor, c.stop_fudge_factor);
+    dJointSetHingeParam(joint, dParamFMax, torque);
+    if (compliant) dJointSetHingeParam(joint, dParamCFM, cfm);
   }
-  return upper;
-}
-
-dBodyID BipedWorld::make_lower_leg(const Vec3& knee, dGeomID& foot_geom) {
-  // A vertical cylinder from the knee down to the foot, whose axis runs sagittally.
-  const BipedModel& m = *model_;
-  const ModelConfig& c = m.config;
-  const double length = m.limb_length_ul;
-  dBodyID lower = nullptr;
-  {
-    dMass mass;
-    const Vec3 com = combine(
-        {{cylinder_mass(m.morphology.lower_leg_mass_um, 3, m.morphology.lower_leg_radius_ul, length), {0, 0, -length / 2}},
-         {cylinder_mass(c.foot_mass_um, 1, c.foot_radius_ul, c.foot_width_ul), {0, 0, -length}}},
-        mass);
-    lower = dBodyCreate(world_.get());
-    dBodySetMass(lower, &mass);
-    dBodySetPosition(lower, knee.x, knee.y, knee.z + com.z);
-    attach_geom(GeomHandle(dCreateCylinder(nullptr, m.morphology.lower_leg_radius_ul, length)), lower,
-                {0, 0, -length / 2 - com.z}, nullptr);
-    dMatrix3 sagittal;
-    dRFromAxisAndAngle(sagittal, 0, 1, 0, std::numbers::pi / 2);
-    foot_geom = attach_geom(GeomHandle(dCreateCylinder(nullptr, c.foot_radius_ul, c.foot_width_ul)), lower,
-                            {0, 0, -length - com.z}, &sagittal);
-  }
-  return lower;
-}
-
-void BipedWorld::join_leg(Leg& leg, double s, dBodyID waist, const Vec3& hip, const Vec3& knee) {
-  // Hip: universal joint, axis 1 (on the waist) roll, axis 2 (on the upper leg) pitch. The
-  // roll axis is mirrored on the right so that positive roll is abduction on both sides, and
-  // the pitch axis points to -y so that positive pitch swings the leg forward (docs/MODEL.md).
-  leg.hip = dJointCreateUniversal(world_.get(), nullptr);
-  dJointAttach(leg.hip, waist, leg.upper);
-  dJointSetUniversalAnchor(leg.hip, hip.x, hip.y, hip.z);
-  // Axis 2 first, then 1, then 2 again: avoids ODE's "zero length vector in dRFrom2Axes".
-  dJointSetUniversalAxis2(leg.hip, 0, -1, 0);
-  dJointSetUniversalAxis1(leg.hip, -s, 0, 0);
-  dJointSetUniversalAxis2(leg.hip, 0, -1, 0);
-  // Knee: hinge about -y: flexion (the foot swinging back) is negative.
-  leg.knee = dJointCreateHinge(world_.get(), nullptr);
-  dJointAttach(leg.knee, leg.upper, leg.lower);
-  dJointSetHingeAnchor(leg.knee, knee.x, knee.y, knee.z);
-  dJointSetHingeAxis(leg.knee, 0, -1, 0);
-}
-
-void BipedWorld::set_stops_and_motors(const Leg& leg) {
-  // Joint stops at the ranges of Table 1, with restitution; Eq. (1)'s torque ceiling.
-  const BipedModel& m = *model_;
-  const ModelConfig& c = m.config;
-  const JointRange& roll = m.range(LegJoint::kHipRoll);
-  const JointRange& pitch = m.range(LegJoint::kHipPitch);
-  const JointRange& knee_range = m.range(LegJoint::kKnee);
-  dJointSetUniversalParam(leg.hip, dParamLoStop, roll.min_rad);
-  dJointSetUniversalParam(leg.hip, dParamHiStop, roll.max_rad);
-  dJointSetUniversalParam(leg.hip, dParamLoStop2, pitch.min_rad);
-  dJointSetUniversalParam(leg.hip, dParamHiStop2, pitch.max_rad);
-  dJointSetUniversalParam(leg.hip, dParamBounce, c.stop_bounce);
-  dJointSetUniversalParam(leg.hip, dParamBounce2, c.stop_bounce);
-  dJointSetHingeParam(leg.knee, dParamLoStop, knee_range.min_rad);
-  dJointSetHingeParam(leg.knee, dParamHiStop, knee_range.max_rad);
-  dJointSetHingeParam(leg.knee, dParamBounce, c.stop_bounce);
-  dJointSetHingeParam(leg.knee, dParamFudgeFactor, c.stop_fudge_factor);
-  dJointSetUniversalParam(leg.hip, dParamFudgeFactor, c.stop_fudge_factor);
-  dJointSetUniversalParam(leg.hip, dParamFudgeFactor2, c.stop_fudge_factor);
-  dJointSetUniversalParam(leg.hip, dParamFMax, c.torque_max);
-  dJointSetUniversalParam(leg.hip, dParamFMax2, c.torque_max);
-  dJointSetHingeParam(leg.knee, dParamFMax, c.torque_max);
-  if (c.actuator == Actuator::kCompliantMotor) {
-    // ODE then solves the motor row as J v_next = v_target - CFM x torque: torque = I (v_target -
-    // v_next), implicit, so stable even on the waist's tiny pitch inertia.
-    const double cfm = 1.0 / c.actuator_feedback_gain;
-    dJointSetUniversalParam(leg.hip, dParamCFM, cfm);
-    dJointSetUniversalParam(leg.hip, dParamCFM2, cfm);
-    dJointSetHingeParam(leg.knee, dParamCFM, cfm);
-  }
+  return joint;
 }
 
 double BipedWorld::joint_angle(const Leg& leg, LegJoint joint) const {
@@ -337,6 +261,11 @@ std::vector<GeomShape> BipedWorld::shapes() const {
       shape.kind = GeomShape::Kind::kCylinder;
       shape.radius = radius;
       shape.length = length;
+    } else if (dGeomGetClass(geom) == dBoxClass) {
+      dVector3 sides;
+      dGeomBoxGetLengths(geom, sides);
+      shape.kind = GeomShape::Kind::kBox;
+      shape.sides = to_vec(sides);
     } else {
       shape.kind = GeomShape::Kind::kSphere;
       shape.radius = dGeomSphereGetRadius(geom);
@@ -358,14 +287,26 @@ std::vector<GeomShape> BipedWorld::shapes() const {
 
 namespace {
 
-// The lowest point of a cylinder geom (centre c, unit axis a = its local z, radius r, length l):
-// c_z - (l / 2) |a_z| - r sqrt(1 - a_z^2).
-double lowest_point_of_cylinder(dGeomID cylinder) {
-  dReal radius = 0, length = 0;
-  dGeomCylinderGetParams(cylinder, &radius, &length);
-  const dReal* r = dGeomGetRotation(cylinder);
-  const double axis_z = std::clamp(static_cast<double>(r[10]), -1.0, 1.0);
-  return dGeomGetPosition(cylinder)[2] - 0.5 * length * std::abs(axis_z) - radius * std::sqrt(1 - axis_z * axis_z);
+// The lowest point of a geom. A cylinder (centre c, unit axis a = its local z, radius r, length l):
+// c_z - (l / 2) |a_z| - r sqrt(1 - a_z^2); a box: c_z minus its half sides times how far each of
+// its axes points down; a sphere: c_z - r.
+double lowest_point(dGeomID geom) {
+  const dReal* r = dGeomGetRotation(geom);
+  const double z = dGeomGetPosition(geom)[2];
+  switch (dGeomGetClass(geom)) {
+    case dCylinderClass: {
+      dReal radius = 0, length = 0;
+      dGeomCylinderGetParams(geom, &radius, &length);
+      const double axis_z = std::clamp(static_cast<double>(r[10]), -1.0, 1.0);
+      return z - 0.5 * length * std::abs(axis_z) - radius * std::sqrt(1 - axis_z * axis_z);
+    }
+    case dBoxClass: {
+      dVector3 sides;
+      dGeomBoxGetLengths(geom, sides);
+      return z - 0.5 * (sides[0] * std::abs(r[8]) + sides[1] * std::abs(r[9]) + sides[2] * std::abs(r[10]));
+    }
+    default: return z - dGeomSphereGetRadius(geom);
+  }
 }
 
 }  // namespace
@@ -381,7 +322,7 @@ BipedState BipedWorld::state() const {
     }
     s.contact[i] = contact_[i];
     s.foot[i] = to_vec(dGeomGetPosition(leg.foot_geom));
-    s.foot_clearance[i] = lowest_point_of_cylinder(leg.foot_geom);
+    s.foot_clearance[i] = lowest_point(leg.foot_geom);
   }
   s.waist = to_vec(dBodyGetPosition(waist_));
   // Heading from the waist's lateral axis (the cylinder may spin about its own axis).

@@ -12,10 +12,6 @@
 
 namespace bipedevo {
 
-struct Vec3 {
-  double x = 0, y = 0, z = 0;
-};
-
 // Desired angles, [side][LegJoint], radians.
 using JointTargets = std::array<std::array<double, 3>, 2>;
 
@@ -42,14 +38,15 @@ struct BodyPose {
 inline constexpr int kBodyCount = 5;  // waist, left upper, left lower, right upper, right lower
 using BodyPoses = std::array<BodyPose, kBodyCount>;
 
-// One collision shape as ODE has it: a sphere or a capped-less cylinder (axis its local z),
+// One collision shape as ODE has it: a sphere, a capped-less cylinder (axis its local z) or a box,
 // fixed to body `body` (index as in BodyPoses) at `offset` from the body's pose.
 struct GeomShape {
-  enum class Kind { kSphere, kCylinder };
+  enum class Kind { kSphere, kCylinder, kBox };
   Kind kind = Kind::kSphere;
   int body = 0;
   double radius = 0;
   double length = 0;  // cylinders only
+  Vec3 sides{};       // boxes only
   BodyPose offset;
   bool foot = false;  // a foot geom (contact with the ground is what the sensors read)
   int side = -1;      // for feet: 0 left, 1 right
@@ -95,13 +92,8 @@ class BipedWorld {
   };
   unsigned long quickstep_random_ = 0;  // this world's state of ODE's generator (--solver quickstep)
 
-  dBodyID make_waist();
-  Leg make_leg(Side side, dBodyID waist);
-  dBodyID make_upper_leg(const Vec3& hip);
-  dBodyID make_lower_leg(const Vec3& knee, dGeomID& foot_geom);
-  // The hip (universal) and knee (hinge) joints; `s` is the side's lateral sign.
-  void join_leg(Leg& leg, double s, dBodyID waist, const Vec3& hip, const Vec3& knee);
-  void set_stops_and_motors(const Leg& leg);
+  dBodyID make_body(const PlanBody& plan);
+  dJointID make_joint(const PlanJoint& plan);
   dGeomID attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation);
   [[nodiscard]] double joint_angle(const Leg& leg, LegJoint joint) const;
   [[nodiscard]] double joint_velocity(const Leg& leg, LegJoint joint) const;
@@ -112,7 +104,8 @@ class BipedWorld {
   WorldHandle world_;
   JointGroupHandle contacts_;
   GeomHandle ground_;
-  std::vector<GeomHandle> geoms_;
+  std::vector<GeomHandle> geoms_;               // every body's shapes, in the plan's order
+  std::vector<std::vector<dGeomID>> body_geoms_;  // [body][shape]
   dBodyID waist_ = nullptr;
   std::array<Leg, 2> legs_{};
   std::array<bool, 2> contact_{};

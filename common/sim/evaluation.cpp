@@ -249,7 +249,8 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   validate_genes(genes, controller);
   config.validate();
   if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));
-  const BipedModel model = BipedModel::build(config, decode_morphology(genes, controller, config));
+  const BipedModel model = settings.body ? BipedModel::from_plan(config, *settings.body)
+                                         : BipedModel::build(config, decode_morphology(genes, controller, config));
   // The first trial's rows go to the trace and, if asked for, to the descriptors' recorder.
   std::optional<GaitRecorder> gait;
   TraceFanOut sinks;

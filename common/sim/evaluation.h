@@ -37,6 +37,9 @@ struct EvaluationSettings {
   ModelConfig model;
   // Whether results carry the walk's gait descriptors (gait_descriptors.h); no effect on fitness.
   bool descriptors = false;
+  // A body given as data (a URDF file, urdf_body.h) instead of the paper's biped built from the
+  // genome's morphology genes (which it then ignores).
+  std::shared_ptr<const BodyPlan> body;
 };
 
 // The settings a peer names, validated: a controller by name, a horizon in [1, kMaxSteps] and a

@@ -22,6 +22,7 @@ RUN cmake -S . -B /build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBIPEDEVO_BUILD_TEST
 FROM debian:bookworm-slim
 RUN apt-get update \
  && apt-get install -y --no-install-recommends libode8 libzmq5 libprotobuf32 libspdlog1.10 libfmt9 \
+      liburdfdom-model3.0 liburdfdom-world3.0 liburdfdom-sensor3.0 liburdfdom-model-state3.0 libconsole-bridge1.0 libtinyxml2.6.2v5 \
       libprometheus-cpp-core1.0 libprometheus-cpp-pull1.0 \
  && rm -rf /var/lib/apt/lists/* \
  && useradd --system --uid 10001 bipedevo

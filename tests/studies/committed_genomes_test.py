@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Every committed genome (docs/reproduction/, docs/studies/) re-evaluates to the fitness its file
-records, bit for bit (`bipedevo-worker --eval`, the file's own settings); and the committed walkers
+records, bit for bit (`bipedevo-worker --eval`, the file's own settings), on the built-in body and on
+its body exported to URDF and read back (`--export-urdf`, `--body`); and the committed walkers
 judged by criterion v2 (docs/MODEL.md) are measured as docs/REPRODUCTION.md says."""
 import glob
 import json
@@ -26,15 +27,37 @@ def reevaluated(path):
     return json.loads(out)["fitness"]
 
 
+def assert_recorded(test, evaluate):
+    """Every committed genome, evaluated by EVALUATE(path), walks the fitness its file records."""
+    with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
+        fitnesses = list(pool.map(evaluate, GENOMES))
+    for path, fitness in zip(GENOMES, fitnesses):
+        with open(path) as f:
+            recorded = json.load(f)["fitness"]
+        test.assertEqual(fitness.hex(), float(recorded).hex(), os.path.relpath(path, TOP))
+
+
 class CommittedGenomes(unittest.TestCase):
     def test_every_committed_genome_reevaluates_to_its_recorded_fitness_bit_for_bit(self):
         self.assertGreater(len(GENOMES), 200)
-        with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
-            fitnesses = list(pool.map(reevaluated, GENOMES))
-        for path, fitness in zip(GENOMES, fitnesses):
-            with open(path) as f:
-                recorded = json.load(f)["fitness"]
-            self.assertEqual(fitness.hex(), float(recorded).hex(), os.path.relpath(path, TOP))
+        assert_recorded(self, reevaluated)
+
+
+def reevaluated_from_urdf(path):
+    """The genome exported as URDF (--export-urdf) and evaluated on that body (--body)."""
+    with tempfile.TemporaryDirectory() as scratch:
+        body = os.path.join(scratch, "body.urdf")
+        with open(body, "w") as f:
+            subprocess.run([rerun.WORKER, "--export-urdf", path], check=True, stdout=f, text=True)
+        out = subprocess.run([rerun.WORKER, "--eval", path, "--body", body], check=True, capture_output=True, text=True).stdout
+    result = json.loads(out)
+    assert result["body"] == "paper-biped", result
+    return result["fitness"]
+
+
+class CommittedGenomesFromTheirUrdf(unittest.TestCase):
+    def test_every_committed_genome_on_its_body_read_from_urdf_walks_its_recorded_fitness_bit_for_bit(self):
+        assert_recorded(self, reevaluated_from_urdf)
 
 
 def judged(study, steps=5000):

@@ -41,6 +41,8 @@ function makeShapeMesh(shape) {
   if (shape.kind === 'cylinder') {
     geometry = new THREE.CylinderGeometry(shape.radius, shape.radius, shape.length, 24);
     geometry.rotateX(Math.PI / 2);  // three's cylinders run along y, ODE's along z
+  } else if (shape.kind === 'box') {
+    geometry = new THREE.BoxGeometry(...shape.sides);
   } else {
     geometry = new THREE.SphereGeometry(shape.radius, 20, 14);
   }

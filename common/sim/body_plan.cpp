@@ -1,0 +1,71 @@
+#include "common/sim/body_plan.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace bipedevo {
+
+double JointRange::from_unit(double unit) const { return min_rad + (unit + 1.0) * 0.5 * (max_rad - min_rad); }
+
+double JointRange::to_unit(double angle) const {
+  return std::clamp(2.0 * (angle - min_rad) / (max_rad - min_rad) - 1.0, -1.0, 1.0);
+}
+
+namespace {
+
+void check(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument(what);
+}
+
+bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+}  // namespace
+
+void BodyPlan::validate() const {
+  const int body_count = static_cast<int>(bodies.size());
+  const int joint_count = static_cast<int>(joints.size());
+  const std::string where = "body '" + name + "'";
+  check(body_count > 0, where + ": no links");
+  check(std::isfinite(torque_max) && torque_max > 0, where + ": the motors' torque (the joints' effort) must be positive");
+  for (const PlanBody& b : bodies) {
+    const std::string link = where + ", link '" + b.name + "': ";
+    check(std::isfinite(b.mass.mass) && b.mass.mass > 0, link + "its mass must be positive");
+    const auto& i = b.mass.inertia;
+    check(std::all_of(i.begin(), i.end(), [](double v) { return std::isfinite(v); }) && i[0] > 0 && i[1] > 0 && i[2] > 0,
+          link + "its inertia's diagonal (ixx, iyy, izz) must be positive");
+    check(finite(b.frame) && finite(b.centre_of_mass), link + "its frame or inertial origin is not finite");
+    for (const PlanShape& s : b.shapes) {
+      const bool sized = s.kind == PlanShape::Kind::kBox
+                             ? s.sides.x > 0 && s.sides.y > 0 && s.sides.z > 0
+                             : s.radius > 0 && (s.kind == PlanShape::Kind::kSphere || s.length > 0);
+      check(sized && finite(s.origin) && finite(s.link_offset), link + "a collision shape (on link '" + s.link +
+                                                                    "') without a positive, finite size and origin");
+    }
+  }
+  for (const PlanJoint& j : joints) {
+    const std::string joint = where + ", joint '" + j.name + "': ";
+    check(j.parent >= 0 && j.parent < body_count && j.child >= 0 && j.child < body_count && j.parent != j.child,
+          joint + "does not join two of the links");
+    check(finite(j.origin) && finite(j.axis1) && finite(j.axis2), joint + "its origin or axes are not finite");
+    check(body(j.parent).frame + j.origin == body(j.child).frame,
+          joint + "the child's frame is not the parent's plus the joint's origin");
+    check(j.range1.min_rad <= j.range1.max_rad && j.range2.min_rad <= j.range2.max_rad,
+          joint + "a limit's lower bound is above its upper bound");
+  }
+  for (int side = 0; side < 2; ++side) {
+    const PlanLeg& leg = legs[static_cast<std::size_t>(side)];
+    const std::string limb = where + ", " + (side == 0 ? "left" : "right") + " leg: ";
+    check(leg.upper > 0 && leg.upper < body_count && leg.lower > 0 && leg.lower < body_count && leg.hip >= 0 &&
+              leg.hip < joint_count && leg.knee >= 0 && leg.knee < joint_count,
+          limb + "names links or joints that are not there");
+    check(hip(side).kind == PlanJoint::Kind::kUniversal && hip(side).parent == 0 && hip(side).child == leg.upper,
+          limb + "its hip must be two revolute joints (roll, then pitch) from the trunk to the upper leg");
+    check(knee(side).kind == PlanJoint::Kind::kHinge && knee(side).parent == leg.upper && knee(side).child == leg.lower,
+          limb + "its knee must be a revolute joint from the upper to the lower leg");
+    check(leg.foot_shape >= 0 && leg.foot_shape < static_cast<int>(body(leg.lower).shapes.size()),
+          limb + "its foot is not a shape of its lower leg");
+  }
+}
+
+}  // namespace bipedevo

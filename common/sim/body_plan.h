@@ -1,0 +1,114 @@
+// A body as data, shaped as URDF has it: rigid bodies (a link and the links fixed to it) with
+// their masses, collision shapes and frames, and the joints between them, in the order a
+// BipedWorld creates them in ODE. Made from the paper's biped (BipedModel::build) or read from a
+// URDF file (urdf_body.h); the world derives every ODE number from it by the same sums, so a body
+// written to URDF and read back is the same body, bit for bit.
+//
+// The topology is the paper's: a trunk and two legs, each a hip (universal: roll, then pitch)
+// and a knee (hinge) ending in a foot shape. Other bodies (one rhythm generator per limb of any
+// robot) are not built yet.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace bipedevo {
+
+struct Vec3 {
+  double x = 0, y = 0, z = 0;
+  friend bool operator==(const Vec3&, const Vec3&) = default;
+};
+[[nodiscard]] inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+[[nodiscard]] inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+
+struct JointRange {
+  double min_rad = 0;
+  double max_rad = 0;
+  friend bool operator==(const JointRange&, const JointRange&) = default;
+  // Network output / initial-command gene in [-1, 1] -> desired angle in the range.
+  [[nodiscard]] double from_unit(double unit) const;
+  // Angle -> proprioceptive sensor value in [-1, 1] (clamped: stops are soft).
+  [[nodiscard]] double to_unit(double angle) const;
+};
+
+// A rigid body's mass about its centre of mass, as ODE's dMass keeps it.
+struct PlanMass {
+  double mass = 0;
+  // I11, I22, I33, I12, I13, I23 (URDF: ixx, iyy, izz, ixy, ixz, iyz), body axes.
+  std::array<double, 6> inertia{};
+  friend bool operator==(const PlanMass&, const PlanMass&) = default;
+};
+
+// One collision shape: a sphere, a cylinder (axis its local z) or a box, on a link of its body.
+struct PlanShape {
+  enum class Kind { kSphere, kCylinder, kBox };
+  Kind kind = Kind::kSphere;
+  double radius = 0;  // spheres and cylinders
+  double length = 0;  // cylinders
+  Vec3 sides{};       // boxes
+  std::string link;   // the URDF link it is on: the body's own, or one fixed to it
+  Vec3 link_offset{}; // that link's frame from the body's frame (the fixed joints' origins)
+  Vec3 origin{};      // in that link's frame
+  // Orientation in that link's frame: URDF's roll, pitch, yaw (about the fixed x, y, z axes),
+  // radians; none: the link's own axes.
+  std::optional<Vec3> rpy;
+  friend bool operator==(const PlanShape&, const PlanShape&) = default;
+};
+
+struct PlanBody {
+  std::string name;        // its URDF link
+  Vec3 frame{};            // the link's frame at the start, world (bodies start unrotated)
+  Vec3 centre_of_mass{};   // from the frame (URDF: the inertial origin)
+  PlanMass mass;
+  std::vector<PlanShape> shapes;
+  friend bool operator==(const PlanBody&, const PlanBody&) = default;
+
+  // Where ODE puts the body, and a shape from the body's centre of mass.
+  [[nodiscard]] Vec3 position() const { return frame + centre_of_mass; }
+  [[nodiscard]] Vec3 offset(const PlanShape& shape) const { return (shape.link_offset + shape.origin) - centre_of_mass; }
+};
+
+// A knee (kHinge: axis 1) or a hip (kUniversal: axis 1 on the parent, axis 2 on the child; in
+// URDF two revolute joints with a link between them that has no mass and no shape).
+struct PlanJoint {
+  enum class Kind { kUniversal, kHinge };
+  Kind kind = Kind::kHinge;
+  std::string name;     // the (first) URDF joint
+  std::string name2;    // universal: the second URDF joint
+  std::string between;  // universal: the link between them
+  int parent = 0, child = 0;  // indices into BodyPlan::bodies
+  Vec3 origin{};              // the child's frame from the parent's (the anchor is the child's frame)
+  Vec3 axis1{}, axis2{};      // world frame, at the start
+  JointRange range1, range2;  // the stops about axis 1 and axis 2
+  friend bool operator==(const PlanJoint&, const PlanJoint&) = default;
+};
+
+// One leg: its bodies, its joints and its foot (a shape of the lower body).
+struct PlanLeg {
+  int upper = 0, lower = 0;  // body indices
+  int hip = 0, knee = 0;     // joint indices
+  int foot_shape = 0;        // index into the lower body's shapes
+  friend bool operator==(const PlanLeg&, const PlanLeg&) = default;
+};
+
+struct BodyPlan {
+  std::string name;
+  std::vector<PlanBody> bodies;  // bodies[0] is the trunk (the waist), its frame where it starts
+  std::vector<PlanJoint> joints;
+  std::array<PlanLeg, 2> legs{};  // left, right
+  double torque_max = 0;          // every motor's torque ceiling (URDF: the joints' effort)
+  friend bool operator==(const BodyPlan&, const BodyPlan&) = default;
+
+  [[nodiscard]] const PlanJoint& hip(int side) const { return joints[static_cast<std::size_t>(legs[side].hip)]; }
+  [[nodiscard]] const PlanJoint& knee(int side) const { return joints[static_cast<std::size_t>(legs[side].knee)]; }
+  [[nodiscard]] const PlanBody& body(int index) const { return bodies[static_cast<std::size_t>(index)]; }
+  // Throws std::invalid_argument naming what is wrong: a joint or leg naming bodies that are not
+  // there, a body without positive mass and inertia, a shape without size, a child's frame that is
+  // not its parent's plus the joint's origin, a leg whose joints do not join its bodies, a limit
+  // whose lower bound is above its upper bound.
+  void validate() const;
+};
+
+}  // namespace bipedevo

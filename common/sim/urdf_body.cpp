@@ -1,0 +1,366 @@
+#include "common/sim/urdf_body.h"
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <console_bridge/console.h>
+#include <fmt/format.h>
+#include <tinyxml.h>
+#include <urdf_parser/urdf_parser.h>
+
+namespace bipedevo {
+namespace {
+
+std::string number(double v) { return fmt::format("{:.17g}", v); }
+std::string triple(const Vec3& v) { return number(v.x) + " " + number(v.y) + " " + number(v.z); }
+
+// -------------------------------------------------------------------------------------------
+// Writing
+
+void write_shape(std::ostringstream& out, const PlanShape& s) {
+  out << "    <collision>\n      <origin xyz=\"" << triple(s.origin) << "\"";
+  if (s.rpy) out << " rpy=\"" << triple(*s.rpy) << "\"";
+  out << "/>\n      <geometry>";
+  switch (s.kind) {
+    case PlanShape::Kind::kSphere: out << "<sphere radius=\"" << number(s.radius) << "\"/>"; break;
+    case PlanShape::Kind::kCylinder:
+      out << "<cylinder radius=\"" << number(s.radius) << "\" length=\"" << number(s.length) << "\"/>";
+      break;
+    case PlanShape::Kind::kBox: out << "<box size=\"" << triple(s.sides) << "\"/>"; break;
+  }
+  out << "</geometry>\n    </collision>\n";
+}
+
+void write_revolute(std::ostringstream& out, const BodyPlan& plan, const std::string& name, const std::string& parent,
+                    const std::string& child, const Vec3& origin, const Vec3& axis, const JointRange& range) {
+  // velocity 0: the paper's motor (Eq. 1) has no speed limit, and none is read.
+  out << "  <joint name=\"" << name << "\" type=\"revolute\">\n    <parent link=\"" << parent << "\"/>\n    <child link=\""
+      << child << "\"/>\n    <origin xyz=\"" << triple(origin) << "\"/>\n    <axis xyz=\"" << triple(axis)
+      << "\"/>\n    <limit lower=\"" << number(range.min_rad) << "\" upper=\"" << number(range.max_rad) << "\" effort=\""
+      << number(plan.torque_max) << "\" velocity=\"0\"/>\n  </joint>\n";
+}
+
+void write_body(std::ostringstream& out, const PlanBody& b) {
+  const auto& i = b.mass.inertia;
+  out << "  <link name=\"" << b.name << "\">\n    <inertial>\n      <origin xyz=\"" << triple(b.centre_of_mass)
+      << "\"/>\n      <mass value=\"" << number(b.mass.mass) << "\"/>\n      <inertia ixx=\"" << number(i[0])
+      << "\" iyy=\"" << number(i[1]) << "\" izz=\"" << number(i[2]) << "\" ixy=\"" << number(i[3]) << "\" ixz=\""
+      << number(i[4]) << "\" iyz=\"" << number(i[5]) << "\"/>\n    </inertial>\n";
+  std::size_t k = 0;
+  for (; k < b.shapes.size() && b.shapes[k].link == b.name; ++k) write_shape(out, b.shapes[k]);
+  out << "  </link>\n";
+  // The links fixed to this one, each with its shapes (contiguous, after the body's own).
+  std::set<std::string> written;
+  while (k < b.shapes.size()) {
+    const PlanShape& first = b.shapes[k];
+    if (first.link == b.name || written.contains(first.link)) {
+      throw std::invalid_argument("body link '" + b.name + "': its shapes must come link by link, its own first");
+    }
+    written.insert(first.link);
+    out << "  <joint name=\"" << first.link << "_fixed\" type=\"fixed\">\n    <parent link=\"" << b.name
+        << "\"/>\n    <child link=\"" << first.link << "\"/>\n    <origin xyz=\"" << triple(first.link_offset)
+        << "\"/>\n  </joint>\n  <link name=\"" << first.link << "\">\n";
+    for (; k < b.shapes.size() && b.shapes[k].link == first.link; ++k) {
+      if (!(b.shapes[k].link_offset == first.link_offset)) {
+        throw std::invalid_argument("link '" + first.link + "': its shapes disagree on where the link is");
+      }
+      write_shape(out, b.shapes[k]);
+    }
+    out << "  </link>\n";
+  }
+}
+
+// -------------------------------------------------------------------------------------------
+// Reading
+
+// liburdfdom reports through console_bridge: its messages are kept for the error.
+class Messages final : public console_bridge::OutputHandler {
+ public:
+  Messages() { console_bridge::useOutputHandler(this); }
+  ~Messages() override { console_bridge::restorePreviousOutputHandler(); }
+  Messages(const Messages&) = delete;
+  Messages& operator=(const Messages&) = delete;
+  void log(const std::string& text, console_bridge::LogLevel level, const char* /*file*/, int /*line*/) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) text_ += (text_.empty() ? "" : "; ") + text;
+  }
+  [[nodiscard]] const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+Vec3 vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+bool unrotated(const urdf::Rotation& r) { return r.x == 0 && r.y == 0 && r.z == 0 && r.w == 1; }
+
+class Reader {
+ public:
+  Reader(const std::string& text, std::string source) : source_(std::move(source)) {
+    // The document as XML first: its errors with their line, and the <bipedevo> element and the
+    // collisions' rpy text, which liburdfdom does not keep (it keeps a normalised quaternion).
+    xml_.Parse(text.c_str());
+    if (xml_.Error()) {
+      fail(fmt::format("not XML: {} (line {}, column {})", xml_.ErrorDesc(), xml_.ErrorRow(), xml_.ErrorCol()));
+    }
+    const Messages messages;
+    try {
+      model_ = urdf::parseURDF(text);
+    } catch (const std::exception& error) {
+      fail(std::string("not a URDF robot: ") + error.what());
+    }
+    if (!model_) fail("not a URDF robot: " + (messages.text().empty() ? "liburdfdom refused it" : messages.text()));
+  }
+
+  BodyPlan read() {
+    BodyPlan plan{.name = model_->getName()};
+    const TiXmlElement* section = xml_.RootElement()->FirstChildElement("bipedevo");
+    if (section == nullptr) fail("no <bipedevo> element naming its feet and where it starts");
+    const TiXmlElement* start = section->FirstChildElement("start");
+    if (start == nullptr || start->Attribute("xyz") == nullptr) fail("<bipedevo> has no <start xyz=\"...\"/>");
+    const Vec3 trunk_frame = parse_vector(start->Attribute("xyz"), "<bipedevo><start xyz>");
+    std::map<std::string, std::string> feet;  // side -> link
+    for (const TiXmlElement* f = section->FirstChildElement("foot"); f != nullptr; f = f->NextSiblingElement("foot")) {
+      const char* side = f->Attribute("side");
+      const char* link = f->Attribute("link");
+      if (side == nullptr || link == nullptr || (std::string(side) != "left" && std::string(side) != "right")) {
+        fail("a <bipedevo><foot> needs side=\"left\" or \"right\" and link=\"...\"");
+      }
+      if (!model_->getLink(link)) fail(std::string("the ") + side + " foot names a link that is not there: '" + link + "'");
+      if (!feet.emplace(side, link).second) fail(std::string("two ") + side + " feet");
+    }
+    if (feet.size() != 2) fail("<bipedevo> must name a left and a right foot (<foot side=... link=.../>)");
+
+    // liburdfdom keeps the last of a link's parent joints: a loop is found here.
+    std::map<std::string, std::string> parent_joint;
+    for (const auto& [name, joint] : model_->joints_) {
+      const auto [seen, first] = parent_joint.emplace(joint->child_link_name, name);
+      if (!first) {
+        fail("link '" + joint->child_link_name + "' is the child of two joints ('" + seen->second + "', '" + name +
+             "'): a loop in the kinematic tree");
+      }
+    }
+    const urdf::LinkConstSharedPtr root = model_->getRoot();
+    add_body(plan, root, trunk_frame);
+    const std::vector<urdf::JointConstSharedPtr> hips = moving_children(root);
+    for (const char* side : {"left", "right"}) {
+      PlanLeg& leg = plan.legs[std::string(side) == "left" ? 0 : 1];
+      // From the foot up to the trunk.
+      const urdf::LinkConstSharedPtr foot = model_->getLink(feet.at(side));
+      urdf::LinkConstSharedPtr lower = foot;
+      while (lower->parent_joint && lower->parent_joint->type == urdf::Joint::FIXED) lower = lower->getParent();
+      const urdf::JointConstSharedPtr knee = revolute(lower->parent_joint, "the knee above the foot");
+      const urdf::LinkConstSharedPtr upper = lower->getParent();
+      const urdf::JointConstSharedPtr pitch = revolute(upper->parent_joint, "the hip pitch above the knee");
+      const urdf::LinkConstSharedPtr between = upper->getParent();
+      const urdf::JointConstSharedPtr roll = revolute(between->parent_joint, "the hip roll above the hip pitch");
+      if (between->getParent() != root) fail(std::string("the ") + side + " leg's hip roll '" + roll->name + "' is not on the trunk");
+      if ((between->inertial && between->inertial->mass != 0) || !between->collision_array.empty() ||
+          between->child_joints.size() != 1) {
+        fail("link '" + between->name + "' between the hip's two joints must have no mass, no shape and no other child");
+      }
+      if (!(vec(pitch->parent_to_joint_origin_transform.position) == Vec3{})) {
+        fail("joint '" + pitch->name + "': the hip's two joints must share their origin (one universal joint)");
+      }
+      if (moving_children(upper).size() != 1) fail("link '" + upper->name + "' must have one moving child (the knee)");
+      if (!moving_children(lower).empty()) fail("link '" + lower->name + "' below the knee must have no moving children");
+
+      const Vec3 hip_frame = plan.bodies[0].frame + origin(roll);
+      leg.upper = add_body(plan, upper, hip_frame + origin(pitch));
+      leg.lower = add_body(plan, lower, plan.bodies.back().frame + origin(knee));
+      leg.hip = static_cast<int>(plan.joints.size());
+      plan.joints.push_back({.kind = PlanJoint::Kind::kUniversal, .name = roll->name, .name2 = pitch->name,
+                             .between = between->name, .parent = 0, .child = leg.upper, .origin = origin(roll),
+                             .axis1 = vec(roll->axis), .axis2 = vec(pitch->axis), .range1 = range(roll),
+                             .range2 = range(pitch)});
+      leg.knee = static_cast<int>(plan.joints.size());
+      plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = knee->name, .parent = leg.upper,
+                             .child = leg.lower, .origin = origin(knee), .axis1 = vec(knee->axis),
+                             .range1 = range(knee)});
+      if (foot->collision_array.size() != 1) fail("the " + std::string(side) + " foot '" + foot->name + "' must have one collision shape");
+      const auto& shapes = plan.bodies.back().shapes;
+      for (std::size_t k = 0; k < shapes.size(); ++k) {
+        if (shapes[k].link == foot->name) leg.foot_shape = static_cast<int>(k);
+      }
+      used_links_.insert(between->name);
+    }
+    if (hips.size() != 2) fail("the trunk '" + root->name + "' must have two moving children (the hips)");
+    std::vector<urdf::LinkSharedPtr> links;
+    model_->getLinks(links);
+    for (const auto& link : links) {
+      if (!used_links_.contains(link->name)) fail("link '" + link->name + "' is not part of the paper's topology (a trunk and two legs)");
+    }
+    plan.torque_max = *efforts_.begin();
+    if (efforts_.size() != 1) fail("the revolute joints' efforts differ (one torque ceiling for every motor)");
+    try {
+      plan.validate();
+    } catch (const std::invalid_argument& error) {
+      fail(error.what());
+    }
+    return plan;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const { throw std::invalid_argument(source_ + ": " + what); }
+
+  Vec3 parse_vector(const char* text, const std::string& what) const {
+    urdf::Vector3 v;
+    try {
+      v.init(text);
+    } catch (const std::exception& error) {
+      fail(what + ": " + error.what());
+    }
+    return vec(v);
+  }
+
+  Vec3 origin(const urdf::JointConstSharedPtr& joint) const {
+    if (!unrotated(joint->parent_to_joint_origin_transform.rotation)) {
+      fail("joint '" + joint->name + "': a rotated joint origin (rpy) is not supported");
+    }
+    return vec(joint->parent_to_joint_origin_transform.position);
+  }
+
+  std::vector<urdf::JointConstSharedPtr> moving_children(const urdf::LinkConstSharedPtr& link) const {
+    std::vector<urdf::JointConstSharedPtr> out;
+    for (const auto& j : link->child_joints) {
+      if (j->type != urdf::Joint::FIXED) out.push_back(j);
+    }
+    return out;
+  }
+
+  urdf::JointConstSharedPtr revolute(const urdf::JointConstSharedPtr& joint, const std::string& what) {
+    if (!joint) fail("no joint for " + what);
+    switch (joint->type) {
+      case urdf::Joint::REVOLUTE: break;
+      case urdf::Joint::CONTINUOUS:
+        fail("joint '" + joint->name + "': a continuous joint has no limits, and the networks map onto the limits");
+      default: fail("joint '" + joint->name + "': its type is not supported (revolute and fixed joints are)");
+    }
+    if (!joint->limits) fail("joint '" + joint->name + "': no <limit>");
+    efforts_.insert(joint->limits->effort);
+    return joint;
+  }
+
+  static JointRange range(const urdf::JointConstSharedPtr& joint) {
+    return {.min_rad = joint->limits->lower, .max_rad = joint->limits->upper};
+  }
+
+  // The collisions' rpy attributes of a link, in document order.
+  std::vector<const char*> collision_rpy(const std::string& link) const {
+    std::vector<const char*> out;
+    for (const TiXmlElement* l = xml_.RootElement()->FirstChildElement("link"); l != nullptr;
+         l = l->NextSiblingElement("link")) {
+      if (l->Attribute("name") == nullptr || link != l->Attribute("name")) continue;
+      for (const TiXmlElement* c = l->FirstChildElement("collision"); c != nullptr; c = c->NextSiblingElement("collision")) {
+        const TiXmlElement* o = c->FirstChildElement("origin");
+        out.push_back(o != nullptr ? o->Attribute("rpy") : nullptr);
+      }
+    }
+    return out;
+  }
+
+  void add_shapes(PlanBody& body, const urdf::LinkConstSharedPtr& link, const Vec3& link_offset) {
+    const std::vector<const char*> rpy = collision_rpy(link->name);
+    if (rpy.size() != link->collision_array.size()) fail("link '" + link->name + "': its collisions could not be read");
+    for (std::size_t k = 0; k < rpy.size(); ++k) {
+      const urdf::Collision& c = *link->collision_array[k];
+      PlanShape shape{.link = link->name, .link_offset = link_offset, .origin = vec(c.origin.position)};
+      if (rpy[k] != nullptr) {
+        const Vec3 r = parse_vector(rpy[k], "link '" + link->name + "' collision rpy");
+        if (!(r == Vec3{})) shape.rpy = r;
+      }
+      if (!c.geometry) fail("link '" + link->name + "': a collision without geometry");
+      switch (c.geometry->type) {
+        case urdf::Geometry::SPHERE:
+          shape.kind = PlanShape::Kind::kSphere;
+          shape.radius = static_cast<const urdf::Sphere&>(*c.geometry).radius;
+          break;
+        case urdf::Geometry::CYLINDER: {
+          const auto& g = static_cast<const urdf::Cylinder&>(*c.geometry);
+          shape.kind = PlanShape::Kind::kCylinder;
+          shape.radius = g.radius;
+          shape.length = g.length;
+          break;
+        }
+        case urdf::Geometry::BOX:
+          shape.kind = PlanShape::Kind::kBox;
+          shape.sides = vec(static_cast<const urdf::Box&>(*c.geometry).dim);
+          break;
+        default: fail("link '" + link->name + "': a mesh collision is not supported (sphere, cylinder, box are)");
+      }
+      body.shapes.push_back(shape);
+    }
+    // Links fixed to this one join the body: their shapes, no mass.
+    for (const auto& j : link->child_joints) {
+      if (j->type != urdf::Joint::FIXED) continue;
+      const urdf::LinkConstSharedPtr child = model_->getLink(j->child_link_name);
+      if (child->inertial && child->inertial->mass != 0) {
+        fail("link '" + child->name + "' is fixed to '" + link->name + "' and has mass (a fixed link's mass is not merged)");
+      }
+      used_links_.insert(child->name);
+      add_shapes(body, child, link_offset + origin(j));
+    }
+  }
+
+  int add_body(BodyPlan& plan, const urdf::LinkConstSharedPtr& link, const Vec3& frame) {
+    if (!link->inertial || !(link->inertial->mass > 0)) fail("link '" + link->name + "' needs an <inertial> with a mass");
+    const urdf::Inertial& i = *link->inertial;
+    if (!unrotated(i.origin.rotation)) fail("link '" + link->name + "': a rotated inertial origin (rpy) is not supported");
+    PlanBody body{.name = link->name, .frame = frame, .centre_of_mass = vec(i.origin.position),
+                  .mass = {.mass = i.mass, .inertia = {i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz}}};
+    used_links_.insert(link->name);
+    add_shapes(body, link, {});
+    plan.bodies.push_back(std::move(body));
+    return static_cast<int>(plan.bodies.size()) - 1;
+  }
+
+  std::string source_;
+  TiXmlDocument xml_;
+  urdf::ModelInterfaceSharedPtr model_;
+  std::set<std::string> used_links_;
+  std::set<double> efforts_;
+};
+
+}  // namespace
+
+std::string to_urdf(const BodyPlan& plan) {
+  plan.validate();
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\"?>\n<!-- Written by bipedevo (bipedevo-worker --export-urdf); read with --body. -->\n"
+      << "<robot name=\"" << plan.name << "\">\n  <bipedevo>\n    <start xyz=\"" << triple(plan.bodies[0].frame)
+      << "\"/>\n";
+  for (int side = 0; side < 2; ++side) {
+    const PlanLeg& leg = plan.legs[static_cast<std::size_t>(side)];
+    out << "    <foot side=\"" << (side == 0 ? "left" : "right") << "\" link=\""
+        << plan.body(leg.lower).shapes[static_cast<std::size_t>(leg.foot_shape)].link << "\"/>\n";
+  }
+  out << "  </bipedevo>\n";
+  for (const PlanBody& b : plan.bodies) write_body(out, b);
+  for (const PlanJoint& j : plan.joints) {
+    const std::string& parent = plan.body(j.parent).name;
+    const std::string& child = plan.body(j.child).name;
+    if (j.kind == PlanJoint::Kind::kUniversal) {
+      out << "  <link name=\"" << j.between << "\"/>\n";
+      write_revolute(out, plan, j.name, parent, j.between, j.origin, j.axis1, j.range1);
+      write_revolute(out, plan, j.name2, j.between, child, {}, j.axis2, j.range2);
+    } else {
+      write_revolute(out, plan, j.name, parent, child, j.origin, j.axis1, j.range1);
+    }
+  }
+  out << "</robot>\n";
+  return out.str();
+}
+
+BodyPlan body_from_urdf(const std::string& text, const std::string& source) { return Reader(text, source).read(); }
+
+BodyPlan load_urdf_body(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot be read");
+  std::stringstream text;
+  text << in.rdbuf();
+  return body_from_urdf(text.str(), path);
+}
+
+}  // namespace bipedevo

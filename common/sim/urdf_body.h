@@ -1,0 +1,36 @@
+// Bodies as URDF files (liburdfdom): the paper's biped written out, and a body of the paper's
+// topology read in. A URDF file names its feet and where its trunk starts in a <bipedevo>
+// element (URDF readers ignore it):
+//
+//   <robot name="...">
+//     <bipedevo><start xyz="0 0 3.6"/><foot side="left" link="left_foot"/><foot side="right" .../></bipedevo>
+//     <link>s and <joint>s
+//   </robot>
+//
+// Read as: the root link is the trunk; each leg is, from the trunk to its foot link, two revolute
+// joints joined by a link without mass or shape (one ODE universal joint: roll, then pitch, with
+// the same origin), then a link with mass (the upper leg), a revolute joint (the knee), a link with
+// mass (the lower leg), and links fixed to it (their shapes join the lower leg; they carry no
+// mass). Joint origins are translations (no rpy); collision shapes are spheres, cylinders or
+// boxes; each revolute joint's limit gives its stops and its effort the motors' torque.
+#pragma once
+
+#include <string>
+
+#include "common/sim/body_plan.h"
+
+namespace bipedevo {
+
+// The body as URDF text, every number with 17 significant digits so that reading it back gives
+// the same plan, bit for bit.
+[[nodiscard]] std::string to_urdf(const BodyPlan& body);
+
+// Reads a URDF document. `source` names it in errors. Throws std::invalid_argument naming the
+// problem: liburdfdom's own message for a file that does not parse, or what is not supported (a
+// joint type, a link without inertia where one is needed, no foot named, a topology other than
+// the paper's).
+[[nodiscard]] BodyPlan body_from_urdf(const std::string& text, const std::string& source);
+// The same for a file.
+[[nodiscard]] BodyPlan load_urdf_body(const std::string& path);
+
+}  // namespace bipedevo
