@@ -65,7 +65,8 @@ def grid_of(a):
     return grid
 
 
-def figure(archives, path):
+def figure(archives, path, columns=None):
+    """The archives' heat maps side by side, COLUMNS to a row (default: all in one row)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -73,9 +74,13 @@ def figure(archives, path):
     grids = [np.array(grid_of(a)) for a in archives]
     values = np.concatenate([g[~np.isnan(g)] for g in grids]) if grids else np.array([])
     top = float(values.max()) if values.size else 1.0
-    fig, axes = plt.subplots(1, len(archives), figsize=(3.6 * len(archives) + 1.2, 3.8), squeeze=False,
+    columns = columns or max(len(archives), 1)
+    rows = -(-len(archives) // columns)
+    fig, axes = plt.subplots(rows, columns, figsize=(3.6 * columns + 1.2, 3.4 * rows + 0.4), squeeze=False,
                              constrained_layout=True)
-    for ax, a, g in zip(axes[0], archives, grids):
+    for ax in axes.flat[len(archives):]:
+        ax.set_visible(False)
+    for ax, a, g in zip(axes.flat, archives, grids):
         d = a["descriptors"]
         extent = [d[0]["min"], d[0]["max"], d[1]["min"] if len(d) > 1 else 0, d[1]["max"] if len(d) > 1 else 1]
         image = ax.imshow(g, origin="lower", extent=extent, aspect="auto", cmap="viridis", vmin=0, vmax=top)
@@ -84,7 +89,7 @@ def figure(archives, path):
         s = summary(a)
         ax.set_title(f"{os.path.basename(os.path.normpath(a['run']))}\n{s['elites']} elites, "
                      f"QD {s['qd_score']:.0f}", fontsize=9)
-    fig.colorbar(image, ax=axes[0].tolist(), label="fitness (ul)", shrink=0.9)
+    fig.colorbar(image, ax=axes.ravel().tolist(), label="fitness (ul)", shrink=0.9)
     fig.savefig(path, dpi=110)
     print(f"wrote {path}")
 

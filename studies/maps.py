@@ -2,7 +2,7 @@
 """The maps of gaits: MAP-Elites (bipedevo-master --algorithm map-elites) for each controller at one
 evaluation budget, and what the maps show (docs/studies/maps.md).
 
-    /usr/bin/python3 studies/maps.py run [--controllers decoupled,global,contralateral,monolithic]
+    /usr/bin/python3 studies/maps.py run [--grid knee|frequency] [--controllers decoupled,global,contralateral,monolithic]
         [--seeds 1-3] [--evaluations 50000] [--runs runs/maps] [--docs docs/studies/maps] [--threads N]
     /usr/bin/python3 studies/maps.py report [--docs docs/studies/maps] [--figure maps.png]
 
@@ -27,10 +27,14 @@ import rerun  # noqa: E402
 
 MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
 CONTROLLERS = ("decoupled", "global", "contralateral", "monolithic")
-# The grid: hip phase lag (hops, walks, gallops) by mean knee angle (straight to crouched), over the
-# paper's 2000-step evaluation.
-GRID = ["--map-descriptors", "phase_lag,knee_angle", "--map-ranges", "0:360,-1.5707963267948966:0",
-        "--map-cells", "20", "--map-initial-batch", "1000", "--map-batch-size", "200", "--steps", "2000"]
+# The grids, over the paper's 2000-step evaluation: hip phase lag (hops, walks, gallops) by mean knee
+# angle (straight to crouched), and by step frequency (both feet's steps per second: a still stance,
+# slow strides, quick shuffles; 0.4 Hz a cell, faster clipped into the last).
+BATCHING = ["--map-cells", "20", "--map-initial-batch", "1000", "--map-batch-size", "200", "--steps", "2000"]
+GRIDS = {
+    "knee": ["--map-descriptors", "phase_lag,knee_angle", "--map-ranges", "0:360,-1.5707963267948966:0", *BATCHING],
+    "frequency": ["--map-descriptors", "phase_lag,step_frequency", "--map-ranges", "0:360,0:8", *BATCHING],
+}
 INITIAL, BATCH = 1000, 200
 # A straight-legged walk: the walk completed its 2000 steps, the hips swing in anti-phase (criterion
 # v2's window, 135-225 degrees) and the mean knee angle is within 0.2 rad (11 degrees) of straight.
@@ -65,7 +69,7 @@ def run(args):
                 command = [args.master, "--resume", out, "--map-batches", str(batches)]
             else:
                 command = [args.master, "--algorithm", "map-elites", "--controller", controller, "--seed", str(seed),
-                           *GRID, "--map-batches", str(batches), "--out", out]
+                           *GRIDS[args.grid], "--map-batches", str(batches), "--out", out]
             command += ["--local-threads", str(args.threads), "--status-bind", "", "--log-level", "warn"]
             print(f"[maps] {name}: {' '.join(command[1:])}", flush=True)
             subprocess.run(command, check=True)
@@ -103,7 +107,7 @@ def report(args):
         lines.append(f"| {c} | {len(reached)} | {len(reached - others)} |")
     print("\n".join(lines))
     if args.figure:
-        archive.figure(list(archives.values()), args.figure)
+        archive.figure(list(archives.values()), args.figure, columns=len(archives) // len(cells))
 
 
 def main():
@@ -116,15 +120,22 @@ def main():
     # seeds x 4 controllers measured ~4 h of both cores here. A run is extended by resuming it with a
     # larger --evaluations (the same archive as a longer run from the start).
     r.add_argument("--evaluations", type=int, default=50_000)
-    r.add_argument("--runs", default=os.path.join(TOP, "runs", "maps"))
-    r.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"))
+    r.add_argument("--grid", choices=sorted(GRIDS), default="knee",
+                   help="knee: phase_lag x knee_angle (runs/maps, docs/studies/maps); frequency: phase_lag x "
+                        "step_frequency (runs/maps-frequency, docs/studies/maps-frequency)")
+    r.add_argument("--runs")
+    r.add_argument("--docs")
     r.add_argument("--threads", type=int, default=os.cpu_count() or 1)
     r.add_argument("--master", default=MASTER)
     p = sub.add_parser("report")
-    p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"))
+    p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"),
+                   help="the committed archives (docs/studies/maps-frequency for the frequency grid)")
     p.add_argument("--figure")
     args = parser.parse_args()
     if args.command == "run":
+        folder = "maps" if args.grid == "knee" else f"maps-{args.grid}"
+        args.runs = args.runs or os.path.join(TOP, "runs", folder)
+        args.docs = args.docs or os.path.join(TOP, "docs", "studies", folder)
         try:
             parse_seeds(args.seeds)
         except ValueError:
