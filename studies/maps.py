@@ -5,12 +5,14 @@ evaluation budget, and what the maps show (docs/studies/maps.md).
     /usr/bin/python3 studies/maps.py run [--grid knee|frequency] [--controllers decoupled,global,contralateral,monolithic]
         [--seeds 1-3] [--evaluations 50000] [--runs runs/maps] [--docs docs/studies/maps] [--threads N]
     /usr/bin/python3 studies/maps.py report [--docs docs/studies/maps] [--figure maps.png]
+    /usr/bin/python3 studies/maps.py judge [--docs docs/studies/maps] [--steps 5000]
 
 run: each controller's seeds one after another (a run that was stopped resumes from its
 checkpoint; a seed whose archive is under --docs is not run again), the settings below fixed,
 each finished run's archive.json, qd.csv, config.json and best.json copied to
 DOCS/<controller>-seed<N>/. report: per run, its coverage, QD-score, best and its straight-legged
-walks (STRAIGHT below); per controller, the cells only it reached.
+walks (STRAIGHT below); per controller, the cells only it reached. judge: each straight-legged
+walk re-run in the paper's 5000-step test and judged by gait criteria v1 and v2.
 """
 import argparse
 import json
@@ -18,11 +20,13 @@ import os
 import shutil
 import subprocess
 import sys
+import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import archive  # noqa: E402
+import gait  # noqa: E402
 import rerun  # noqa: E402
 
 MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
@@ -110,6 +114,37 @@ def report(args):
         archive.figure(list(archives.values()), args.figure, columns=len(archives) // len(cells))
 
 
+def judge(args):
+    """Every straight-legged walk of the committed maps in the paper's 5000-step test, judged by
+    criteria v1 and v2 from its trace (studies/gait.py): a map's walk is a 2000-step walk."""
+    runs = sorted(d for d in os.listdir(args.docs) if os.path.exists(os.path.join(args.docs, d, "archive.json")))
+    lines = [f"| run | cell | lag (deg) | knee (rad) | 2000 steps (ul) | {args.steps} steps (ul, stop) | v1 | v2 (tests failed) |",
+             "|---|---|---|---|---|---|---|---|"]
+    counts = {"walks": 0, "completed": 0, "v1": 0, "v2": 0}
+    with tempfile.TemporaryDirectory() as scratch:
+        for d in runs:
+            a = archive.load(os.path.join(args.docs, d))
+            with open(os.path.join(args.docs, d, "config.json")) as f:
+                config = json.load(f)
+            for e in sorted(straight_walks(a), key=lambda e: e["cell"]):
+                genome, trace = os.path.join(scratch, "genome.json"), os.path.join(scratch, "trace.csv")
+                with open(genome, "w") as f:
+                    json.dump({"controller": config["controller"], "genes": e["genes"], "settings": config["model"]}, f)
+                r = rerun.paper_test(genome, args.steps, trace)
+                g = gait.analyse(gait.load(trace), args.steps)
+                failed = g["v2"]["failed"]
+                counts["walks"] += 1
+                counts["completed"] += r["stop"] == "completed"
+                counts["v1"] += bool(g["walks_stably"])
+                counts["v2"] += not failed
+                lines.append(f"| {d} | {e['cell']} | {e['descriptors']['phase_lag']:.0f} | {e['descriptors']['knee_angle']:.3f} | "
+                             f"{e['fitness']:.2f} | {r['fitness']:.2f} ({r['stop']}) | {'yes' if g['walks_stably'] else 'no'} | "
+                             f"{'passes' if not failed else ', '.join(failed)} |")
+    print("\n".join(lines))
+    print(f"\n{counts['walks']} straight-legged walks: {counts['completed']} complete {args.steps} steps, "
+          f"{counts['v1']} walk by v1, {counts['v2']} by v2")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -131,6 +166,9 @@ def main():
     p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"),
                    help="the committed archives (docs/studies/maps-frequency for the frequency grid)")
     p.add_argument("--figure")
+    j = sub.add_parser("judge")
+    j.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"))
+    j.add_argument("--steps", type=int, default=5000)
     args = parser.parse_args()
     if args.command == "run":
         folder = "maps" if args.grid == "knee" else f"maps-{args.grid}"
@@ -141,6 +179,8 @@ def main():
         except ValueError:
             parser.error(f"--seeds {args.seeds!r}: give e.g. 1-3 or 1,2")
         run(args)
+    elif args.command == "judge":
+        judge(args)
     else:
         report(args)
 

@@ -19,7 +19,8 @@ import gait  # noqa: E402
 import rerun  # noqa: E402
 
 GENOMES = sorted(glob.glob(os.path.join(TOP, "docs", "reproduction", "*", "best.json")) +
-                 glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "best.json")))
+                 glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "best.json")) +
+                 glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "elites", "*.json")))
 
 
 def reevaluated(path):
