@@ -121,8 +121,10 @@ std::string refusal_of(const wire::ClientBatch& request, EvaluationSettings& set
            std::to_string(request.genome_count) + " (split larger ones)";
   }
   try {
-    settings = evaluation_settings(request.controller, request.steps, parse_model_json(request.model_json));
+    SentSettings sent = parse_settings_json(request.model_json);
+    settings = evaluation_settings(request.controller, request.steps, std::move(sent.model));
     settings.descriptors = request.descriptors;
+    settings.body = std::move(sent.body);
   } catch (const std::exception& error) {
     return std::string("settings refused: ") + error.what();
   }

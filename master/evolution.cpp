@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "common/sim/urdf_body.h"
 #include "common/util/json_file.h"
 #include "common/util/logging.h"
 
@@ -98,7 +99,7 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board, std::stri
       throw std::invalid_argument("cannot resume " + out.string() +
                                   ": its checkpoint was made under another configuration (fingerprint " +
                                   state_.config_fingerprint + ", now " + fingerprint +
-                                  "); use the same seed, controller, steps, GA and model settings");
+                                  "); use the same seed, controller, steps, GA and model settings and body");
     }
     if (state_.generations_done > config.ga.generations) {
       throw std::invalid_argument("cannot resume " + out.string() + ": it has " +
@@ -164,7 +165,8 @@ void Evolution::write_best(const std::filesystem::path& path, const Individual& 
                   .fitness = best.fitness(),
                   .origin = fmt::format("{} generation {} genome {} ({})", state_.run_id, generation, best.id, to_string(best.origin)),
                   .settings = generation_settings(generation).model,
-                  .evaluation_steps = config_.evaluation.steps};
+                  .evaluation_steps = config_.evaluation.steps,
+                  .body = body_reference(config_.evaluation.body.get())};
   write_file_atomically(path, run_genome_text(file, best.id, best.result ? &*best.result : nullptr,
                                               {{"generation", generation}}));
 }

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/util/digest.h"
+#include "common/sim/urdf_body.h"
 #include "common/util/json_file.h"
 #include "common/util/logging.h"
 
@@ -204,7 +205,8 @@ std::string MapElitesRun::elite_file(std::size_t cell, const Elite& elite) const
                   .fitness = elite.result.fitness,
                   .origin = fmt::format("{} map-elites cell {} genome {}", run_id(config_), cell, elite.id),
                   .settings = config_.evaluation.model,
-                  .evaluation_steps = config_.evaluation.steps};
+                  .evaluation_steps = config_.evaluation.steps,
+                  .body = body_reference(config_.evaluation.body.get())};
   return run_genome_text(file, elite.id, &elite.result, {{"cell", cell}, {"coordinates", archive_.coordinates(cell)}});
 }
 

@@ -5,6 +5,7 @@
 
 #include "common/cli/cli.h"
 #include "common/cli/model_options.h"
+#include "common/sim/urdf_body.h"
 #include "common/util/digest.h"
 #include "common/util/fields.h"
 #include "master/run_state.h"
@@ -122,7 +123,12 @@ nlohmann::json results_json(const MasterConfig& c) {
   if (!c.island_of.empty()) j["island_of"] = c.island_of;
   j["model"] = c.evaluation.model;
   j["settings_fingerprint"] = settings_fingerprint(c.evaluation.model);
-  // Only when given: a run from random genomes records nothing of it.
+  // Only when given: a run on the paper's biped, or from random genomes, records nothing of them.
+  if (c.evaluation.body) {
+    j["body"] = {{"name", c.evaluation.body->name},
+                 {"digest", body_digest(*c.evaluation.body)},
+                 {"urdf", to_urdf(*c.evaluation.body)}};
+  }
   if (!c.initial_population.empty()) {
     j["initial_population"] = {{"from", c.initial_population.string()},
                                {"genomes", c.initial_genes.size()},
@@ -149,6 +155,9 @@ void MasterConfig::validate() const {
   if (serve && local_threads > 0) throw std::invalid_argument("--serve needs workers, not --local-threads");
   if (serve && client_bind.empty()) throw std::invalid_argument("--serve needs --client-bind ENDPOINT");
   if (serve && resume) throw std::invalid_argument("--serve runs no GA: there is nothing to --resume");
+  if (serve && !body_file.empty()) {
+    throw std::invalid_argument("--serve runs no GA: its clients name their own settings (--body is for a run)");
+  }
   if (serve && !initial_population.empty()) {
     throw std::invalid_argument("--serve runs no GA: it has no generation 0 for --initial-population");
   }
@@ -251,6 +260,11 @@ MasterOptions add_master_options(CLI::App& app, MasterConfig& c, std::string& re
                  "best first, or a genome file's one genome (e.g. a best.json), re-evaluated under this run's "
                  "settings; the rest random")
       ->group("GA");
+  app.add_option("--body", c.body_file,
+                 "beyond the paper: evolve on the robot of this URDF file (the paper's topology; "
+                 "bipedevo-worker --export-urdf writes one) instead of the paper's biped built from each genome's "
+                 "morphology genes")
+      ->group("Model: body, world and controller (the paper's Table 1, the simulator)");
   add_model_options(app, c.evaluation.model, /*selection_policy=*/true);
   return options;
 }
@@ -283,6 +297,13 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
     if (const auto it = j.find("initial_population"); it != j.end()) {
       c.initial_population = it->at("from").get<std::string>();
     }
+    if (const auto it = j.find("body"); it != j.end()) {
+      auto body = std::make_shared<const BodyPlan>(body_from_urdf(it->at("urdf").get<std::string>(), "its body"));
+      if (body_digest(*body) != it->at("digest").get<std::string>()) {
+        throw std::invalid_argument("its body's text does not match its digest (the file was edited)");
+      }
+      c.evaluation.body = std::move(body);
+    }
     // Results and GA fields must be there; service fields missing from an older file keep their defaults.
     if (const auto it = j.find("island_of"); it != j.end()) c.island_of = it->get<std::string>();
     static const nlohmann::json kNone = nlohmann::json::object();
@@ -314,7 +335,13 @@ std::string results_fingerprint(const MasterConfig& config) {
   if (j.contains("map_elites")) j["map_elites"].erase("map_batches");  // or more batches
   j.erase("model");                // named by settings_fingerprint, which ignores defaulted additions
   if (j.contains("initial_population")) j["initial_population"].erase("from");  // its genomes' digest names it
+  if (j.contains("body")) j["body"].erase("urdf");                              // and the body's digest names it
   return digest_hex(j.dump());
+}
+
+void read_body(MasterConfig& config) {
+  if (config.body_file.empty()) return;
+  config.evaluation.body = std::make_shared<const BodyPlan>(load_urdf_body(config.body_file));
 }
 
 void read_initial_population(MasterConfig& config) {

@@ -40,6 +40,9 @@ struct MasterConfig {
   // fingerprint names them, so a resume refuses a changed file.
   std::filesystem::path initial_population;
   std::vector<std::vector<double>> initial_genes;
+  // --body: the robot as a URDF file instead of the paper's biped (read into evaluation.body by
+  // read_body); config.json keeps its text, so a resume needs no file and refuses another body.
+  std::filesystem::path body_file;
   int heartbeat_interval_ms = wire::kHeartbeatIntervalMs;
   int heartbeat_timeout_ms = wire::kHeartbeatTimeoutMs;  // a worker silent this long is gone; its work is re-sent
   int local_threads = 0;            // > 0: evaluate in this process, no workers
@@ -95,5 +98,7 @@ MasterConfig master_config_from_json(const nlohmann::json& j);
 // as config.json records it (nothing when empty).
 // Throws std::invalid_argument naming the file and the problem.
 void read_initial_population(MasterConfig& config);
+// Reads config.body_file (if given) into config.evaluation.body. Throws std::invalid_argument.
+void read_body(MasterConfig& config);
 
 }  // namespace bipedevo

@@ -69,6 +69,7 @@ std::variant<MasterConfig, int> parse_config(int argc, char** argv) {
     }
     config.validate();
     read_initial_population(config);
+    read_body(config);
   } catch (const std::exception& error) {
     std::cerr << "bipedevo-master: " << error.what() << "\n";
     return 2;

@@ -123,7 +123,7 @@ ZmqDispatcher::JobId ZmqDispatcher::submit(std::span<const EvaluationTask> tasks
   auto job = std::make_unique<Job>();
   job->owner = owner;
   job->settings = settings;
-  job->model_json = nlohmann::json(settings.model).dump();
+  job->model_json = settings_json(settings.model, settings.body.get());
   job->settings_id = digest_hex(job->model_json);
   std::size_t genes = 0;
   for (const EvaluationTask& task : tasks) genes += task.genes.size();

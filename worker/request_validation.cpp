@@ -6,7 +6,7 @@
 #include "common/util/digest.h"
 
 namespace bipedevo {
-std::shared_ptr<const ModelConfig> RequestValidator::settings(const wire::Request& request) {
+std::shared_ptr<const SentSettings> RequestValidator::settings(const wire::Request& request) {
   if (request.model_json.empty()) {
     const auto known = settings_.find(request.settings_id);
     if (known == settings_.end()) {
@@ -26,7 +26,7 @@ std::shared_ptr<const ModelConfig> RequestValidator::settings(const wire::Reques
     order_.push_back(digest);
     return known->second;
   }
-  auto model = std::make_shared<ModelConfig>(parse_model_json(request.model_json));
+  auto model = std::make_shared<const SentSettings>(parse_settings_json(request.model_json));
   settings_[digest] = model;
   order_.push_back(digest);
   if (order_.size() > wire::kSettingsKept) {
@@ -46,8 +46,10 @@ ValidatedRequest RequestValidator::validate(const wire::Request& request, const 
   };
   std::shared_ptr<const EvaluationSettings> shared;
   try {
-    EvaluationSettings evaluation = evaluation_settings(request.controller, request.steps, *settings(request));
+    const std::shared_ptr<const SentSettings> sent = settings(request);
+    EvaluationSettings evaluation = evaluation_settings(request.controller, request.steps, sent->model);
     evaluation.descriptors = request.descriptors;
+    evaluation.body = sent->body;
     shared = std::make_shared<const EvaluationSettings>(std::move(evaluation));
   } catch (const std::exception& error) {
     refuse_all(error.what());

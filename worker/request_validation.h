@@ -25,9 +25,10 @@ class RequestValidator {
   ValidatedRequest validate(const wire::Request& request, const std::string& worker_id);
 
  private:
-  // The settings texts received, by digest, newest last (a few: a master sends one per run).
-  std::shared_ptr<const ModelConfig> settings(const wire::Request& request);
-  std::map<std::string, std::shared_ptr<const ModelConfig>> settings_;
+  // The settings texts received (the model, and the body if any), by digest, newest last (a few:
+  // a master sends one per run).
+  std::shared_ptr<const SentSettings> settings(const wire::Request& request);
+  std::map<std::string, std::shared_ptr<const SentSettings>> settings_;
   std::deque<std::string> order_;
 };
 

@@ -61,6 +61,13 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   if (!outputs.replay.empty() || !outputs.video.empty()) sinks.add(replay.emplace(model.time_step_s));
   EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model, .descriptors = true};
   if (!outputs.body.empty()) settings.body = std::make_shared<const BodyPlan>(load_urdf_body(outputs.body));
+  if (genome.body && body_reference(settings.body.get()) != genome.body) {
+    throw std::invalid_argument(path + " was evolved on the body '" + genome.body->name + "' (digest " +
+                                genome.body->digest + "): give its URDF file with --body" +
+                                (settings.body ? " (" + outputs.body + " is another body, digest " +
+                                                     body_digest(*settings.body) + ")"
+                                               : std::string()));
+  }
   const EvaluationResult result = evaluate_genome(genome.genes, settings, sinks.empty() ? nullptr : &sinks);
   if (replay) {
     const std::string html = replay_html(replay->payload(replay_about(genome, settings, result)),

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/sim/gait_descriptors.h"
+#include "common/sim/urdf_body.h"
 #include "common/util/digest.h"
 
 namespace bipedevo {
@@ -327,17 +328,43 @@ EvaluationSettings evaluation_settings(const std::string& controller, std::int64
   return settings;
 }
 
-ModelConfig parse_model_json(const std::string& text) {
-  nlohmann::json j;
+namespace {
+
+nlohmann::json settings_object(const std::string& text) {
   try {
-    j = text.empty() ? nlohmann::json::object() : nlohmann::json::parse(text);
+    return text.empty() ? nlohmann::json::object() : nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& error) {
     throw std::invalid_argument(std::string("model settings are not valid JSON: ") + error.what());
   }
+}
+
+ModelConfig model_of(const nlohmann::json& j) {
   ModelConfig model;
   from_json(j, model);
   model.validate();
   return model;
+}
+
+}  // namespace
+
+ModelConfig parse_model_json(const std::string& text) { return model_of(settings_object(text)); }
+
+std::string settings_json(const ModelConfig& model, const BodyPlan* body) {
+  nlohmann::json j = model;
+  if (body != nullptr) j["body_urdf"] = to_urdf(*body);
+  return j.dump();
+}
+
+SentSettings parse_settings_json(const std::string& text) {
+  nlohmann::json j = settings_object(text);
+  SentSettings out;
+  if (j.is_object() && j.contains("body_urdf")) {
+    if (!j["body_urdf"].is_string()) throw std::invalid_argument("\"body_urdf\" must be a URDF document as a string");
+    out.body = std::make_shared<const BodyPlan>(body_from_urdf(j["body_urdf"].get<std::string>(), "the sent body"));
+    j.erase("body_urdf");
+  }
+  out.model = model_of(j);
+  return out;
 }
 
 }  // namespace bipedevo

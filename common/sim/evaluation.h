@@ -50,6 +50,17 @@ EvaluationSettings evaluation_settings(const std::string& controller, std::int64
 // value out of its range).
 ModelConfig parse_model_json(const std::string& text);
 
+// The settings a master sends its workers as one JSON text (EvaluationRequest.model_json): the
+// model, and under "body_urdf" the body's URDF text when it is not the paper's biped (a worker
+// that predates bodies refuses the unknown key rather than walk the wrong body).
+[[nodiscard]] std::string settings_json(const ModelConfig& model, const BodyPlan* body);
+struct SentSettings {
+  ModelConfig model;
+  std::shared_ptr<const BodyPlan> body;  // none: the paper's biped
+};
+// Reads settings_json's text, validated. Throws std::invalid_argument naming what is wrong.
+SentSettings parse_settings_json(const std::string& text);
+
 // In GaitDescriptor's order (gait_descriptors.h); NaN where a walk does not define one.
 inline constexpr int kGaitDescriptorCount = 7;
 using GaitDescriptors = std::array<double, kGaitDescriptorCount>;

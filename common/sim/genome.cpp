@@ -103,6 +103,13 @@ GenomeFile genome_file_from_json(const nlohmann::json& j) {
     }
     file.evaluation_steps = steps->get<int>();
   }
+  if (auto body = j.find("body"); body != j.end()) {
+    if (!body->is_object() || !body->contains("name") || !body->contains("digest") || !(*body)["name"].is_string() ||
+        !(*body)["digest"].is_string()) {
+      throw std::invalid_argument("\"body\" must be {\"name\": ..., \"digest\": ...}");
+    }
+    file.body = BodyReference{(*body)["name"].get<std::string>(), (*body)["digest"].get<std::string>()};
+  }
   return file;
 }
 
@@ -115,6 +122,7 @@ nlohmann::json to_json(const GenomeFile& file) {
     j["settings_fingerprint"] = settings_fingerprint(*file.settings);
   }
   if (file.evaluation_steps) j["evaluation_steps"] = *file.evaluation_steps;
+  if (file.body) j["body"] = {{"name", file.body->name}, {"digest", file.body->digest}};
   return j;
 }
 

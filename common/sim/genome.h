@@ -95,7 +95,15 @@ struct Morphology {
 // gene i not finite or outside [-1, 1].
 void validate_genes(std::span<const double> genes, Controller controller);
 
-// A genome file: {"controller": ..., "genes": [...]} plus optional fitness, origin, settings.
+// The body a genome was evolved on when it is not the paper's biped: the URDF file's robot name
+// and the digest of its canonical text (urdf_body.h, body_digest).
+struct BodyReference {
+  std::string name;
+  std::string digest;
+  friend bool operator==(const BodyReference&, const BodyReference&) = default;
+};
+
+// A genome file: {"controller": ..., "genes": [...]} plus optional fitness, origin, settings, body.
 struct GenomeFile {
   Controller controller = Controller::kDecoupled;
   std::vector<double> genes;
@@ -105,6 +113,8 @@ struct GenomeFile {
   std::optional<ModelConfig> settings;
   // The steps per evaluation it was selected under, when the file records them.
   std::optional<int> evaluation_steps;
+  // The body it was evolved on, when it is not the paper's biped built from its genes.
+  std::optional<BodyReference> body;
 };
 
 // Parses and validates; throws std::invalid_argument (bad content) naming the field.

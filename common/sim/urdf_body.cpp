@@ -11,6 +11,8 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "common/util/digest.h"
+
 namespace bipedevo {
 namespace {
 
@@ -351,6 +353,13 @@ std::string to_urdf(const BodyPlan& plan) {
   }
   out << "</robot>\n";
   return out.str();
+}
+
+std::string body_digest(const BodyPlan& body) { return digest_hex(to_urdf(body)); }
+
+std::optional<BodyReference> body_reference(const BodyPlan* body) {
+  if (body == nullptr) return std::nullopt;
+  return BodyReference{body->name, body_digest(*body)};
 }
 
 BodyPlan body_from_urdf(const std::string& text, const std::string& source) { return Reader(text, source).read(); }

@@ -15,15 +15,23 @@
 // boxes; each revolute joint's limit gives its stops and its effort the motors' torque.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "common/sim/body_plan.h"
+#include "common/sim/genome.h"
 
 namespace bipedevo {
 
 // The body as URDF text, every number with 17 significant digits so that reading it back gives
 // the same plan, bit for bit.
 [[nodiscard]] std::string to_urdf(const BodyPlan& body);
+
+// What names a body: the digest (16 hex digits, common/util/digest.h) of its to_urdf text, so two
+// files that differ only in layout or number format are one body.
+[[nodiscard]] std::string body_digest(const BodyPlan& body);
+// What a genome file records of the body it was evaluated on (none for the paper's biped).
+[[nodiscard]] std::optional<BodyReference> body_reference(const BodyPlan* body);
 
 // Reads a URDF document. `source` names it in errors. Throws std::invalid_argument naming the
 // problem: liburdfdom's own message for a file that does not parse, or what is not supported (a

@@ -3,6 +3,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "common/sim/evaluation.h"
 #include "common/sim/urdf_body.h"
@@ -77,6 +78,22 @@ TEST(UrdfBody, ABoxShapedFootIsABodyToo) {
   Recorder trace;
   simulate(model, stand, 200, &trace);
   EXPECT_GT(trace.rows.back().state.waist.z, model.knee_height_ul);
+}
+
+TEST(UrdfBody, TravelsInTheSettingsTextAndOnlyWhenGiven) {
+  const ModelConfig model;
+  const BodyPlan body = body_from_urdf(edited("<robot name=\"paper-biped\">", "<robot name=\"other\">"), "other.urdf");
+  EXPECT_EQ(settings_json(model, nullptr), nlohmann::json(model).dump());  // the paper's biped: as before bodies
+  const SentSettings sent = parse_settings_json(settings_json(model, &body));
+  ASSERT_TRUE(sent.body);
+  EXPECT_TRUE(*sent.body == body);
+  EXPECT_TRUE(sent.model == model);
+  EXPECT_FALSE(parse_settings_json(settings_json(model, nullptr)).body);
+  EXPECT_EQ(body_digest(body), body_digest(*sent.body));
+  EXPECT_NE(body_digest(body), body_digest(BipedModel::build(ModelConfig{}, kMidMorphology).body));
+  EXPECT_EQ(error_of([] { (void)parse_settings_json("{\"body_urdf\": 3}"); }),
+            "\"body_urdf\" must be a URDF document as a string");
+  EXPECT_EQ(error_of([] { (void)parse_settings_json("{\"body_urdf\": \"<robot\"}"); }).rfind("the sent body: not XML", 0), 0u);
 }
 
 TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {

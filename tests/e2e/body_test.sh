@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# A body from a URDF file travels with the work: a master evolving on it (--body) sends it to real
+# workers, whose results equal in-process evaluation's; config.json and the genome files record the
+# body; a resume needs no file and refuses another body; --eval refuses a genome whose body it is
+# not given; bad --body files are named.
+source "$(dirname "$0")/lib.sh"
+
+TOP=$(cd "$(dirname "$0")/../.." && pwd)
+GENOME="$TOP/docs/reproduction/steps5000-push40worst2resampled-decoupled-seed1/best.json"
+# The paper's biped with heavier, box-shaped feet: another body of the same topology.
+"$WORKER" --export-urdf "$GENOME" > "$TMP/biped.urdf"
+python3 - "$TMP/biped.urdf" "$TMP/boxfeet.urdf" <<'EOF'
+import sys
+text = open(sys.argv[1]).read()
+foot = '<geometry><cylinder radius="0.40000000000000002" length="0.80000000000000004"/>'
+assert text.count(foot) == 2, "the exported biped's feet are not where this test expects them"
+text = text.replace(foot, '<geometry><box size="0.8 0.8 1.2"/>').replace('<robot name="paper-biped">', '<robot name="box-feet">')
+open(sys.argv[2], "w").write(text)
+EOF
+
+FLAGS=(--seed 5 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 "${SHORT_GA[@]}"
+       --body "$TMP/boxfeet.urdf")
+
+# 1. Two real workers and in-process threads: the same run on the body.
+start_worker w1 "ipc://$TMP/body.ipc"
+start_worker w2 "ipc://$TMP/body.ipc"
+timeout 120 "$MASTER" "${FLAGS[@]}" --generations 3 --out "$TMP/workers" --bind "ipc://$TMP/body.ipc" \
+  >"$TMP/workers.log" 2>&1 || fail "a run on the body with workers: $(tail -3 "$TMP/workers.log")"
+timeout 120 "$MASTER" "${FLAGS[@]}" --generations 3 --out "$TMP/local" --local-threads 2 \
+  >"$TMP/local.log" 2>&1 || fail "a run on the body in-process: $(tail -3 "$TMP/local.log")"
+same_results "$TMP/workers" "$TMP/local"
+no_errors "$TMP/workers.log"
+timeout 120 "$MASTER" --seed 5 --status-bind "" "${SHORT_GA[@]}" --generations 3 --out "$TMP/biped" --local-threads 2 \
+  >"$TMP/biped.log" 2>&1 || fail "the same run on the paper's biped"
+cmp -s "$TMP/workers/stats.csv" "$TMP/biped/stats.csv" && fail "the body changed nothing: the run walked the paper's biped"
+pass "a run on a URDF body: 2 workers and 2 threads byte-identical, and not the paper's biped's run"
+
+# 2. What the run records: config.json the body (name, digest, text), each genome file its name and digest.
+python3 - "$TMP/workers" <<'EOF' || fail "the run does not record its body"
+import json, sys
+config = json.load(open(sys.argv[1] + "/config.json"))
+best = json.load(open(sys.argv[1] + "/best.json"))
+assert config["body"]["name"] == "box-feet" and len(config["body"]["digest"]) == 16, config["body"]
+assert "<box size=" in config["body"]["urdf"]
+assert best["body"] == {"name": "box-feet", "digest": config["body"]["digest"]}, best.get("body")
+EOF
+grep -q '"body"' "$TMP/biped/config.json" && fail "a run on the paper's biped records a body"
+pass "config.json records the body's name, digest and text; best.json its name and digest; a biped run none"
+
+# 3. --eval: refused without the body, or with another, naming it; with it, the recorded fitness.
+out=$("$WORKER" --eval "$TMP/workers/best.json" 2>&1) && fail "--eval without the body: $out"
+grep -q "was evolved on the body 'box-feet' (digest [0-9a-f]*): give its URDF file with --body" <<<"$out" \
+  || fail "--eval without the body says: $out"
+out=$("$WORKER" --eval "$TMP/workers/best.json" --body "$TMP/biped.urdf" 2>&1) && fail "--eval on another body: $out"
+grep -q "is another body, digest" <<<"$out" || fail "--eval on another body says: $out"
+recorded=$(python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["fitness"]))' "$TMP/workers/best.json")
+again=$("$WORKER" --eval "$TMP/workers/best.json" --body "$TMP/boxfeet.urdf" | python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))')
+[ "$recorded" = "$again" ] || fail "best.json on its body: recorded $recorded, re-evaluated $again"
+pass "--eval refuses a genome without its body or on another, naming it; on its body, its recorded fitness"
+
+# 4. Resumed with no file (config.json holds the body): the run of an uninterrupted one; another body refused.
+timeout 120 "$MASTER" "${FLAGS[@]}" --generations 5 --out "$TMP/whole" --local-threads 2 >"$TMP/whole.log" 2>&1 \
+  || fail "an uninterrupted 5-generation run: $(tail -3 "$TMP/whole.log")"
+mv "$TMP/boxfeet.urdf" "$TMP/boxfeet-moved.urdf"
+timeout 120 "$MASTER" --resume "$TMP/local" --generations 5 --local-threads 2 >"$TMP/resumed.log" 2>&1 \
+  || fail "resume of a body run: $(tail -3 "$TMP/resumed.log")"
+same_results "$TMP/local" "$TMP/whole"
+out=$(timeout 60 "$MASTER" --resume "$TMP/local" --generations 6 --local-threads 2 --body "$TMP/biped.urdf" 2>&1) \
+  && fail "a resume on another body ran"
+grep -q "its checkpoint was made under another configuration.*and body" <<<"$out" || fail "a resume on another body says: $out"
+pass "resumed with no URDF file: the uninterrupted run's files; resumed on another body: refused"
+
+# 5. Bad input named at the flag.
+echo "<robot name=\"x\"><link name=\"a\">" > "$TMP/broken.urdf"
+out=$("$MASTER" --body "$TMP/broken.urdf" --local-threads 1 --out "$TMP/broken" 2>&1) && fail "a broken URDF ran"
+grep -q "broken.urdf: not XML" <<<"$out" || fail "a broken URDF says: $out"
+out=$("$MASTER" --body "$TMP/none.urdf" --local-threads 1 --out "$TMP/none" 2>&1) && fail "a missing URDF ran"
+grep -q "none.urdf: cannot be read" <<<"$out" || fail "a missing URDF says: $out"
+pass "a broken or missing --body file refused, named"
