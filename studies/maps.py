@@ -5,7 +5,7 @@ evaluation budget, and what the maps show (docs/studies/maps.md).
     /usr/bin/python3 studies/maps.py run [--grid knee|frequency] [--controllers decoupled,global,contralateral,monolithic]
         [--seeds 1-3] [--evaluations 50000] [--runs runs/maps] [--docs docs/studies/maps] [--threads N]
     /usr/bin/python3 studies/maps.py report [--docs docs/studies/maps] [--figure maps.png]
-    /usr/bin/python3 studies/maps.py judge [--docs docs/studies/maps] [--steps 5000]
+    /usr/bin/python3 studies/maps.py judge [--docs docs/studies/maps] [--steps 5000] [--lasting]
 
 run: each controller's seeds one after another (a run that was stopped resumes from its
 checkpoint; a seed whose archive is under --docs is not run again), the settings below fixed,
@@ -114,16 +114,26 @@ def report(args):
         archive.figure(list(archives.values()), args.figure, columns=len(archives) // len(cells))
 
 
+LASTING_STEPS, LASTING_LEVEL = 20000, 20.0  # the held-out headline bar (docs/studies/preregistration-heldout.md)
+
+
 def judge(args):
     """Every straight-legged walk of the committed maps in the paper's 5000-step test, judged by
-    criteria v1 and v2 from its trace (studies/gait.py): a map's walk is a 2000-step walk."""
+    criteria v1 and v2 from its trace (studies/gait.py): a map's walk is a 2000-step walk. With
+    --lasting, each that passes v2 is also judged by the held-out headline bar: v2 over a 20000-step
+    walk and a robustness curve 90% level of at least 20 (docs/studies/preregistration-maps.md)."""
+    import robustness_curve
     runs = sorted(d for d in os.listdir(args.docs) if os.path.exists(os.path.join(args.docs, d, "archive.json")))
-    lines = [f"| run | cell | lag (deg) | knee (rad) | 2000 steps (ul) | {args.steps} steps (ul, stop) | v1 | v2 (tests failed) |",
-             "|---|---|---|---|---|---|---|---|"]
-    counts = {"walks": 0, "completed": 0, "v1": 0, "v2": 0}
+    lines = [f"| run | cell | lag (deg) | knee (rad) | 2000 steps (ul) | {args.steps} steps (ul, stop) | v1 | v2 (tests failed) |"
+             + (" 20000 steps v2 | curve 90% level |" if args.lasting else ""),
+             "|---|---|---|---|---|---|---|---|" + ("---|---|" if args.lasting else "")]
+    counts = {"elites": 0, "walks": 0, "completed": 0, "v1": 0, "v2": 0, "lasting": 0}
+    maps_counted = {}
     with tempfile.TemporaryDirectory() as scratch:
         for d in runs:
             a = archive.load(os.path.join(args.docs, d))
+            counts["elites"] += len(a["elites"])
+            maps_counted.setdefault(d.rsplit("-seed", 1)[0], set())
             with open(os.path.join(args.docs, d, "config.json")) as f:
                 config = json.load(f)
             for e in sorted(straight_walks(a), key=lambda e: e["cell"]):
@@ -137,12 +147,30 @@ def judge(args):
                 counts["completed"] += r["stop"] == "completed"
                 counts["v1"] += bool(g["walks_stably"])
                 counts["v2"] += not failed
-                lines.append(f"| {d} | {e['cell']} | {e['descriptors']['phase_lag']:.0f} | {e['descriptors']['knee_angle']:.3f} | "
-                             f"{e['fitness']:.2f} | {r['fitness']:.2f} ({r['stop']}) | {'yes' if g['walks_stably'] else 'no'} | "
-                             f"{'passes' if not failed else ', '.join(failed)} |")
+                line = (f"| {d} | {e['cell']} | {e['descriptors']['phase_lag']:.0f} | {e['descriptors']['knee_angle']:.3f} | "
+                        f"{e['fitness']:.2f} | {r['fitness']:.2f} ({r['stop']}) | {'yes' if g['walks_stably'] else 'no'} | "
+                        f"{'passes' if not failed else ', '.join(failed)} |")
+                if args.lasting:
+                    if failed:
+                        line += " - | - |"
+                    else:
+                        r20 = rerun.paper_test(genome, LASTING_STEPS, trace)
+                        long_failed = gait.analyse(gait.load(trace), LASTING_STEPS)["v2"]["failed"]
+                        level = robustness_curve.curve(genome, threads=args.threads)["level_90"]
+                        lasting = not long_failed and level >= LASTING_LEVEL
+                        counts["lasting"] += lasting
+                        if lasting:
+                            maps_counted[d.rsplit("-seed", 1)[0]].add(d)
+                        line += (f" {'passes' if not long_failed else ', '.join(long_failed)} ({r20['fitness']:.2f} ul) |"
+                                 f" {level:g}{' **meets the bar**' if lasting else ''} |")
+                lines.append(line)
     print("\n".join(lines))
-    print(f"\n{counts['walks']} straight-legged walks: {counts['completed']} complete {args.steps} steps, "
-          f"{counts['v1']} walk by v1, {counts['v2']} by v2")
+    print(f"\n{counts['elites']} elites, {counts['walks']} straight-legged walks: {counts['completed']} complete "
+          f"{args.steps} steps, {counts['v1']} walk by v1, {counts['v2']} by v2")
+    if args.lasting:
+        print(f"{counts['lasting']} meet the bar (v2 over {LASTING_STEPS} steps and curve >= {LASTING_LEVEL:g}); maps that "
+              "count: " + ", ".join(f"{c} {len(m)} of {sum(1 for d in runs if d.rsplit('-seed', 1)[0] == c)}"
+                                    for c, m in sorted(maps_counted.items())))
 
 
 def main():
@@ -169,6 +197,9 @@ def main():
     j = sub.add_parser("judge")
     j.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"))
     j.add_argument("--steps", type=int, default=5000)
+    j.add_argument("--lasting", action="store_true",
+                   help="also judge each v2 walk by v2 over 20000 steps and its robustness curve (>= 20)")
+    j.add_argument("--threads", type=int, default=os.cpu_count() or 1, help="for the robustness curves")
     args = parser.parse_args()
     if args.command == "run":
         folder = "maps" if args.grid == "knee" else f"maps-{args.grid}"
