@@ -56,6 +56,8 @@ add_test(NAME results_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studie
 set_tests_properties(results_page PROPERTIES LABELS unit)
 # Every committed genome re-evaluated (needs the worker), and real walkers under criterion v2.
 add_test(NAME committed_genomes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/committed_genomes_test.py)
+# Every elite of every committed map of gaits re-evaluated.
+add_test(NAME committed_maps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/maps_test.py)
 
 # Helpers of the end-to-end tests: a hostile peer, and the fuzzer's seed corpus.
 add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)
