@@ -14,7 +14,7 @@ if [ ! -x "$out/wire_fuzz" ] || [ -n "$(find "${sources[@]}" -newer "$out/wire_f
   echo "fuzz: building (clang, -fsanitize=fuzzer,address,undefined)"
   clang++ -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
     -I"$top" -I"$top/build/proto" -I/usr/include/eigen3 -DSPDLOG_FMT_EXTERNAL \
-    "${sources[@]}" -o "$out/wire_fuzz" -lode -lprotobuf -lspdlog -lfmt -lzmq -lpthread
+    "${sources[@]}" -o "$out/wire_fuzz" -lode $(pkg-config --libs urdfdom tinyxml) -lprotobuf -lspdlog -lfmt -lzmq -lpthread
 fi
 # Seeds: one valid message of each kind the sides receive.
 "$top/build/tests/bipedevo-fuzz-seeds" "$out/corpus"
