@@ -39,13 +39,19 @@ struct EvalOutputs {
   std::string body;    // a URDF file to evaluate the genome's controller on
 };
 
+// The settings a genome file is evaluated, described or exported under: those it records, changed
+// where model flags are given (the flags alone for a file that records none).
+ModelConfig settings_of(const GenomeFile& genome, const ModelConfig& flags_model, const ModelOptions& model_options) {
+  return genome.settings ? with_given_options(*genome.settings, flags_model, model_options) : flags_model;
+}
+
 // --eval: one genome file, under its recorded settings with the model flags given changing them.
 // --steps defaults to the steps the file records it was selected under (else 2000).
 int evaluate_file(const std::string& path, std::optional<int> steps_flag, const EvalOutputs& outputs,
                   const ModelConfig& flags_model, const ModelOptions& model_options) {
   const GenomeFile genome = load_genome_file(path);
   const int steps = steps_flag.value_or(genome.evaluation_steps.value_or(EvaluationSettings{}.steps));
-  ModelConfig model = genome.settings ? with_given_options(*genome.settings, flags_model, model_options) : flags_model;
+  ModelConfig model = settings_of(genome, flags_model, model_options);
   model.validate();
   if (!outputs.video.empty()) outputs.video_options.validate(outputs.video);
   const bool settings_match = !genome.settings || *genome.settings == model;
@@ -160,13 +166,13 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
     log::init("worker", log::level_from_string(config.log_level));
     if (!describe_path.empty()) {
       const GenomeFile genome = load_genome_file(describe_path);
-      const ModelConfig settings = genome.settings ? with_given_options(*genome.settings, model, model_options) : model;
+      const ModelConfig settings = settings_of(genome, model, model_options);
       std::cout << describe_genome(genome, settings).dump(2) << std::endl;
       return 0;
     }
     if (!export_path.empty()) {
       const GenomeFile genome = load_genome_file(export_path);
-      const ModelConfig settings = genome.settings ? with_given_options(*genome.settings, model, model_options) : model;
+      const ModelConfig settings = settings_of(genome, model, model_options);
       settings.validate();
       std::cout << to_urdf(BipedModel::build(settings, decode_morphology(genome.genes, genome.controller, settings)).body);
       return 0;

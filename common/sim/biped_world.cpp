@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
-#include <numbers>
 #include <string>
 #include <stdexcept>
 
@@ -46,9 +45,7 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
   waist_ = bodies_[0];
   for (std::size_t side = 0; side < legs_.size(); ++side) {
     const PlanLeg& leg = plan.legs[side];
-    legs_[side] = {.upper = bodies_[static_cast<std::size_t>(leg.upper)],
-                   .lower = bodies_[static_cast<std::size_t>(leg.lower)],
-                   .hip = joints[static_cast<std::size_t>(leg.hip)],
+    legs_[side] = {.hip = joints[static_cast<std::size_t>(leg.hip)],
                    .knee = joints[static_cast<std::size_t>(leg.knee)],
                    .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)]};
   }

@@ -84,8 +84,6 @@ class BipedWorld {
 
  private:
   struct Leg {
-    dBodyID upper = nullptr;
-    dBodyID lower = nullptr;
     dJointID hip = nullptr;   // universal: axis 1 roll, axis 2 pitch
     dJointID knee = nullptr;  // hinge
     dGeomID foot_geom = nullptr;

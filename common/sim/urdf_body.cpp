@@ -194,8 +194,8 @@ class Reader {
     for (const auto& link : links) {
       if (!used_links_.contains(link->name)) fail("link '" + link->name + "' is not part of the paper's topology (a trunk and two legs)");
     }
-    plan.torque_max = *efforts_.begin();
     if (efforts_.size() != 1) fail("the revolute joints' efforts differ (one torque ceiling for every motor)");
+    plan.torque_max = *efforts_.begin();
     try {
       plan.validate();
     } catch (const std::invalid_argument& error) {
