@@ -128,7 +128,7 @@ std::string refusal_of(const wire::ClientBatch& request, EvaluationSettings& set
   } catch (const std::exception& error) {
     return std::string("settings refused: ") + error.what();
   }
-  const std::size_t length = static_cast<std::size_t>(layout_for(settings.controller).genes());
+  const std::size_t length = static_cast<std::size_t>(genome_layout(settings).genes());
   const std::size_t count = request.genome_count;
   if (request.genes.size() != count * length) {
     return std::to_string(request.genes.size()) + " genes for " + std::to_string(count) + " genomes: a " +
@@ -138,7 +138,7 @@ std::string refusal_of(const wire::ClientBatch& request, EvaluationSettings& set
   const std::span<const double> genes(request.genes);
   for (std::size_t k = 0; k < count; ++k) {
     try {
-      validate_genes(genes.subspan(k * length, length), settings.controller);
+      validate_genes(genes.subspan(k * length, length), settings.controller, genome_layout(settings).pairs);
     } catch (const std::exception& error) {
       return "genome " + std::to_string(k) + ": " + error.what();
     }
@@ -167,7 +167,7 @@ void EvaluationService::on_batch(const std::string& identity, Client& client, wi
   }
   EvaluationSettings settings;
   if (const std::string why = refusal_of(request, settings); !why.empty()) return refuse(identity, client, id, why);
-  const std::size_t length = static_cast<std::size_t>(layout_for(settings.controller).genes());
+  const std::size_t length = static_cast<std::size_t>(genome_layout(settings).genes());
   const std::size_t count = request.genome_count;
   const std::span<const double> genes(request.genes);
 

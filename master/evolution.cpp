@@ -108,7 +108,7 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board, std::stri
     }
     if (!state_.timing.empty()) wall_before_session_ = state_.timing.back().wall_seconds;
     if (config.fitness_cache) {
-      cache_.emplace(cache_path(out), layout_for(config.evaluation.controller).genes(),
+      cache_.emplace(cache_path(out), genome_layout(config.evaluation).genes(),
                      FitnessCache::Mark{state_.cache_entries, state_.cache_digest});
     }
     log::get()->info("{}resuming {} after generation {} ({} evaluations so far)", label_, out.string(),
@@ -122,7 +122,7 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board, std::stri
     state_.config_fingerprint = fingerprint;
     state_.random = Random(config.ga.seed);
     if (config.fitness_cache) {
-      cache_.emplace(cache_path(out), layout_for(config.evaluation.controller).genes());
+      cache_.emplace(cache_path(out), genome_layout(config.evaluation).genes());
       state_.cache_digest = cache_->flush().digest;
     }
   }
@@ -297,7 +297,7 @@ void Evolution::finish() {
 }
 
 Evolution::Generation Evolution::begin_generation(std::span<const Individual> immigrants) const {
-  const int genome_length = layout_for(config_.evaluation.controller).genes();
+  const int genome_length = genome_layout(config_.evaluation).genes();
   Generation g{.generation = state_.generations_done, .random = state_.random, .next_id = state_.next_id};
   {
     const std::lock_guard lock(board_.mutex);

@@ -112,7 +112,7 @@ EvaluationSettings MapElitesRun::batch_settings(int batch) const {
 }
 
 std::vector<Elite> MapElitesRun::breed(int batch, Random& random, std::uint64_t& next_id) const {
-  const int length = layout_for(config_.evaluation.controller).genes();
+  const int length = genome_layout(config_.evaluation).genes();
   std::vector<Elite> genomes;
   // The first batch, and any batch while the archive is empty (no walk defined the descriptors):
   // random genomes.

@@ -143,7 +143,7 @@ void MasterConfig::validate() const {
   visit_master_fields(*this, [](const char* name, FieldSection, const char*, const auto& field, const char*,
                                 const auto& range) { require_in("", flag_name(name).c_str(), field, range); });
   evaluation.model.validate();
-  ga.validate(layout_for(evaluation.controller).genes());
+  ga.validate(genome_layout(evaluation).genes());
   if (bind.empty()) throw std::invalid_argument("--bind must name an endpoint, e.g. tcp://127.0.0.1:5555");
   if (heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
     throw std::invalid_argument("heartbeat timeout (" + std::to_string(heartbeat_timeout_ms) +
@@ -348,7 +348,8 @@ void read_initial_population(MasterConfig& config) {
   if (config.initial_population.empty()) return;
   config.initial_population = std::filesystem::absolute(config.initial_population);
   config.initial_genes =
-      load_initial_population(config.initial_population, config.evaluation.controller, config.ga.population);
+      load_initial_population(config.initial_population, config.evaluation.controller,
+                              genome_layout(config.evaluation).pairs, config.ga.population);
 }
 
 std::string run_id(const MasterConfig& config) {

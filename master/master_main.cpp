@@ -67,9 +67,9 @@ std::variant<MasterConfig, int> parse_config(int argc, char** argv) {
       config.out = resume_dir;
       config.resume = true;
     }
+    read_body(config);
     config.validate();
     read_initial_population(config);
-    read_body(config);
   } catch (const std::exception& error) {
     std::cerr << "bipedevo-master: " << error.what() << "\n";
     return 2;

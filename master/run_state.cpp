@@ -158,7 +158,7 @@ RunState load_checkpoint(const std::filesystem::path& path) {
 }
 
 std::vector<std::vector<double>> load_initial_population(const std::filesystem::path& path, Controller controller,
-                                                         int population) {
+                                                         int pairs, int population) {
   const std::filesystem::path file = std::filesystem::is_directory(path) ? path / "checkpoint.json" : path;
   auto fail = [&](const std::string& why) {
     return std::invalid_argument("--initial-population " + path.string() + ": " + why);
@@ -179,6 +179,11 @@ std::vector<std::vector<double>> load_initial_population(const std::filesystem::
     if (genome.controller != controller) {
       throw fail("a " + to_string(genome.controller) + " genome, not a " + to_string(controller) + " one");
     }
+    try {
+      validate_genes(genome.genes, controller, pairs);
+    } catch (const std::exception& error) {
+      throw fail(error.what());
+    }
     return {std::move(genome.genes)};
   }
   RunState state;
@@ -196,7 +201,7 @@ std::vector<std::vector<double>> load_initial_population(const std::filesystem::
   genes.reserve(state.population.size());
   for (Individual& individual : state.population) {
     try {
-      validate_genes(individual.genes, controller);
+      validate_genes(individual.genes, controller, pairs);
     } catch (const std::exception& error) {
       throw fail("genome " + std::to_string(individual.id) + ": " + error.what());
     }

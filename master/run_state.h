@@ -90,8 +90,8 @@ RunState load_checkpoint(const std::filesystem::path& path);
 // PATH/checkpoint.json for a run folder), best first, or the one genome of a genome file (PATH
 // holding "genes", e.g. a best.json), as genomes for `controller`. Throws std::invalid_argument
 // naming the path and the problem: neither a checkpoint nor a genome file, a genome that is not
-// the controller's, more genomes than `population`.
+// the controller's (on a body with `pairs` pairs of legs), more genomes than `population`.
 std::vector<std::vector<double>> load_initial_population(const std::filesystem::path& path, Controller controller,
-                                                         int population);
+                                                         int pairs, int population);
 
 }  // namespace bipedevo

@@ -57,7 +57,7 @@ ValidatedRequest RequestValidator::validate(const wire::Request& request, const 
   }
   for (const wire::Genome& genome : request.genomes) {
     try {
-      validate_genes(genome.genes, shared->controller);
+      validate_genes(genome.genes, shared->controller, genome_layout(*shared).pairs);
     } catch (const std::exception& error) {
       out.refused.push_back(wire::Result{.genome_id = genome.genome_id, .worker_id = worker_id,
                                          .error = std::string("bad request: ") + error.what()});

@@ -65,8 +65,10 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   if (!outputs.trace.empty()) sinks.add(trace.emplace(outputs.trace));
   std::optional<ReplayRecorder> replay;
   if (!outputs.replay.empty() || !outputs.video.empty()) sinks.add(replay.emplace(model.time_step_s));
-  EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model, .descriptors = true};
+  EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model};
   if (!outputs.body.empty()) settings.body = std::make_shared<const BodyPlan>(load_urdf_body(outputs.body));
+  // The gait descriptors are a biped's.
+  settings.descriptors = !settings.body || settings.body->leg_count() == 2;
   if (genome.body && body_reference(settings.body.get()) != genome.body) {
     throw std::invalid_argument(path + " was evolved on the body '" + genome.body->name + "' (digest " +
                                 genome.body->digest + "): give its URDF file with --body" +
@@ -88,12 +90,14 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
                         {"settings_fingerprint", settings_fingerprint(model)},
                         {"settings_match", settings_match},
                         {"body", settings.body ? settings.body->name : "paper-biped (built in)"}};
-  nlohmann::json descriptors = nlohmann::json::object();  // null where the walk does not define one
-  for (int i = 0; i < kGaitDescriptorCount; ++i) {
-    const double value = (*result.descriptors)[static_cast<std::size_t>(i)];
-    descriptors[std::string(to_string(static_cast<GaitDescriptor>(i)))] = std::isnan(value) ? nlohmann::json() : nlohmann::json(value);
+  if (result.descriptors) {
+    nlohmann::json descriptors = nlohmann::json::object();  // null where the walk does not define one
+    for (int i = 0; i < kGaitDescriptorCount; ++i) {
+      const double value = (*result.descriptors)[static_cast<std::size_t>(i)];
+      descriptors[std::string(to_string(static_cast<GaitDescriptor>(i)))] = std::isnan(value) ? nlohmann::json() : nlohmann::json(value);
+    }
+    out["descriptors"] = std::move(descriptors);
   }
-  out["descriptors"] = std::move(descriptors);
   std::cout << out.dump() << std::endl;
   return 0;
 }
@@ -143,9 +147,9 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
                                      "print the body of this genome file (its morphology decoded) as URDF, which "
                                      "--body reads back");
   export_urdf->excludes(connect)->excludes(eval)->excludes(describe);
-  app.add_option("--body", outputs.body, "with --eval: evaluate the genome's controller on the body of this URDF "
-                                         "file (the paper's topology; its morphology genes are then not used)")
-      ->needs(eval);
+  auto* body_option = app.add_option("--body", outputs.body,
+                                     "with --eval or --describe: the genome's controller on the body of this URDF "
+                                     "file (a trunk and pairs of legs; the morphology genes are then not used)");
   auto* steps_option = app.add_option("--steps", steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
   app.add_option("--trace", outputs.trace, "with --eval: write a per-step CSV trace here");
   app.add_option("--replay", outputs.replay, "with --eval: write a self-contained HTML 3D replay here (opens offline)");
@@ -164,10 +168,19 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
   }
   try {
     log::init("worker", log::level_from_string(config.log_level));
+    if (body_option->count() > 0 && eval_path.empty() && describe_path.empty()) {
+      throw std::invalid_argument("--body goes with --eval or --describe");
+    }
     if (!describe_path.empty()) {
       const GenomeFile genome = load_genome_file(describe_path);
       const ModelConfig settings = settings_of(genome, model, model_options);
-      std::cout << describe_genome(genome, settings).dump(2) << std::endl;
+      std::optional<BodyPlan> body;
+      if (!outputs.body.empty()) body = load_urdf_body(outputs.body);
+      if (genome.body && body_reference(body ? &*body : nullptr) != genome.body) {
+        throw std::invalid_argument(describe_path + " was evolved on the body '" + genome.body->name + "' (digest " +
+                                    genome.body->digest + "): give its URDF file with --body");
+      }
+      std::cout << describe_genome(genome, settings, body ? &*body : nullptr).dump(2) << std::endl;
       return 0;
     }
     if (!export_path.empty()) {

@@ -1,5 +1,6 @@
 #include "common/replay/replay_file.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -26,6 +27,10 @@ constexpr std::array<const char*, 3> kJointNames{"hip roll", "hip pitch", "knee"
 
 void ReplayRecorder::begin(const BipedWorld& world) {
   shapes_ = world.shapes();
+  bodies_ = static_cast<int>(world.model().body.bodies.size());
+  legs_ = world.model().legs();
+  leg_names_.clear();
+  for (const PlanLeg& leg : world.model().body.legs) leg_names_.push_back(leg.name());
   waist_height_ = world.state().waist.z;
   data_.clear();
 }
@@ -39,12 +44,12 @@ void ReplayRecorder::record(const TraceRow& row) {
     put(pose.position.z);
     for (double q : pose.quaternion) put(q);
   }
-  for (bool contact : row.state.contact) put(contact ? 1 : 0);
-  for (const auto& side : row.state.angle_rad) for (double a : side) put(a);
-  for (const auto& side : row.motor) for (double m : side) put(m);
+  for (int i = 0; i < legs_; ++i) put(row.state.contact[i] ? 1 : 0);
+  for (int i = 0; i < legs_; ++i) for (double a : row.state.angle_rad[i]) put(a);
+  for (int i = 0; i < legs_; ++i) for (double m : row.motor[i]) put(m);
 }
 
-std::size_t ReplayRecorder::frames() const { return data_.size() / kStride; }
+std::size_t ReplayRecorder::frames() const { return stride() > 0 ? data_.size() / stride() : 0; }
 
 std::string ReplayRecorder::payload(const nlohmann::json& about) const {
   nlohmann::json shapes = nlohmann::json::array();
@@ -63,19 +68,25 @@ std::string ReplayRecorder::payload(const nlohmann::json& about) const {
     shapes.push_back(std::move(j));
   }
   nlohmann::json joint_names = nlohmann::json::array();
-  for (Side side : kSides) {
+  nlohmann::json leg_names = nlohmann::json::array();
+  for (const std::string& leg : leg_names_) {
+    leg_names.push_back(leg);
     for (LegJoint joint : kLegJoints) {
-      joint_names.push_back(fmt::format("{} {}", side == Side::kLeft ? "left" : "right", kJointNames[static_cast<std::size_t>(joint)]));
+      std::string name = leg;
+      std::replace(name.begin(), name.end(), '_', ' ');
+      joint_names.push_back(fmt::format("{} {}", name, kJointNames[static_cast<std::size_t>(joint)]));
     }
   }
+  const int contact = 1 + 7 * bodies_;
   const nlohmann::json header = {
       {"format", "bipedevo-replay-1"},
-      {"stride", kStride},
-      {"bodies", kBodyCount},
+      {"stride", stride()},
+      {"bodies", bodies_},
+      {"legs", leg_names},
       {"time_step_s", time_step_s_},
       {"waist_height", waist_height_},
-      {"offsets", {{"time", 0}, {"bodies", 1}, {"contact", 1 + kBodyCount * 7}, {"angle", 3 + kBodyCount * 7},
-                   {"motor", 9 + kBodyCount * 7}}},
+      {"offsets", {{"time", 0}, {"bodies", 1}, {"contact", contact}, {"angle", contact + legs_},
+                   {"motor", contact + 4 * legs_}}},
       {"joint_names", joint_names},
       {"shapes", shapes},
       {"about", about}};

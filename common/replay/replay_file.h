@@ -4,8 +4,9 @@
 // inside it: it opens from disk with no network at all. The dashboard serves the same payload.
 //
 // Payload: u32 little-endian length L, L bytes of JSON header, zero padding to a multiple of 4,
-// then frames of header.stride float32 values: time, 5 x (position xyz, quaternion wxyz),
-// contact left/right (1/0), 6 joint angles, 6 motor outputs (left roll, pitch, knee, right ...).
+// then frames of header.stride float32 values: time, per body (position xyz, quaternion wxyz),
+// per leg its contact (1/0), per leg 3 joint angles, per leg 3 motor outputs (roll, pitch, knee);
+// the biped's: 5 bodies, legs left and right, stride 50.
 #pragma once
 
 #include <filesystem>
@@ -30,10 +31,14 @@ class ReplayRecorder final : public TraceSink {
   // the header as "about".
   [[nodiscard]] std::string payload(const nlohmann::json& about) const;
 
-  static constexpr int kStride = 1 + kBodyCount * 7 + 2 + 6 + 6;
+  // Floats per frame: 1 + 7 per body + 7 per leg.
+  [[nodiscard]] int stride() const { return 1 + 7 * bodies_ + 7 * legs_; }
 
  private:
   double time_step_s_;
+  int bodies_ = 0;
+  int legs_ = 0;
+  std::vector<std::string> leg_names_;
   std::vector<GeomShape> shapes_;
   double waist_height_ = 0;
   std::vector<float> data_;

@@ -116,7 +116,8 @@ BodyPlan paper_biped(const BipedModel& m) {
     const double y = s * m.waist_width_ul / 2;
     const Vec3 hip{0, y, m.waist_height_ul};
     const Vec3 knee{0, y, m.knee_height_ul};
-    PlanLeg& leg = plan.legs[static_cast<std::size_t>(side)];
+    PlanLeg& leg = plan.legs.emplace_back();
+    leg.side = static_cast<int>(side);
     leg.upper = static_cast<int>(plan.bodies.size());
     plan.bodies.push_back(upper_leg(m, name, hip));
     leg.lower = static_cast<int>(plan.bodies.size());
@@ -164,10 +165,12 @@ BipedModel BipedModel::build(const ModelConfig& config, const Morphology& morpho
 
 BipedModel BipedModel::from_plan(const ModelConfig& config, BodyPlan body) {
   body.validate();
-  if (body.hip(0).range1 != body.hip(1).range1 || body.hip(0).range2 != body.hip(1).range2 ||
-      body.knee(0).range1 != body.knee(1).range1) {
-    throw std::invalid_argument("body '" + body.name +
-                                "': the legs' joint limits differ (the networks map both legs onto the same ranges)");
+  for (int leg = 1; leg < body.leg_count(); ++leg) {
+    if (body.hip(0).range1 != body.hip(leg).range1 || body.hip(0).range2 != body.hip(leg).range2 ||
+        body.knee(0).range1 != body.knee(leg).range1) {
+      throw std::invalid_argument("body '" + body.name +
+                                  "': the legs' joint limits differ (the networks map every leg onto the same ranges)");
+    }
   }
   BipedModel model{.config = config};
   const Vec3 left_hip = body.body(body.legs[0].upper).frame;

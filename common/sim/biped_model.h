@@ -31,14 +31,17 @@ struct BipedModel {
   std::array<JointRange, 3> joint_ranges;  // indexed by LegJoint
   BodyPlan body;  // what the world is built from
 
+  [[nodiscard]] int legs() const { return body.leg_count(); }
   [[nodiscard]] const JointRange& range(LegJoint joint) const { return joint_ranges[static_cast<int>(joint)]; }
   // +1 for the left leg, -1 for the right (its lateral offset sign).
   [[nodiscard]] static double lateral_sign(Side side) { return side == Side::kLeft ? 1.0 : -1.0; }
+  // The same for leg `leg` of the body (pair by pair, left then right).
+  [[nodiscard]] double lateral_sign(int leg) const { return body.legs[static_cast<std::size_t>(leg)].side == 0 ? 1.0 : -1.0; }
 
   // The paper's biped of Table 1 with the genome's morphology.
   static BipedModel build(const ModelConfig& config, const Morphology& morphology);
-  // A body given as data (a URDF file): its joint ranges (the same on both legs) and its knee
-  // height come from it; the morphology genes are not used. Throws std::invalid_argument.
+  // A body given as data (a URDF file): its joint ranges (the same on every leg) and its knee
+  // height (the first leg's) come from it; the morphology genes are not used. Throws std::invalid_argument.
   static BipedModel from_plan(const ModelConfig& config, BodyPlan body);
 };
 

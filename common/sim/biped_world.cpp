@@ -35,25 +35,20 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
   dWorldSetAutoDisableFlag(world_.get(), 0);
 
   const BodyPlan& plan = model.body;
-  if (plan.bodies.size() != kBodyCount) {
-    throw std::invalid_argument("body '" + plan.name + "': the paper's topology has " + std::to_string(kBodyCount) +
-                                " bodies, this one " + std::to_string(plan.bodies.size()));
-  }
-  for (std::size_t b = 0; b < plan.bodies.size(); ++b) bodies_[b] = make_body(plan.bodies[b]);
+  for (const PlanBody& body : plan.bodies) bodies_.push_back(make_body(body));
   std::vector<dJointID> joints;
   for (const PlanJoint& joint : plan.joints) joints.push_back(make_joint(joint));
   waist_ = bodies_[0];
-  for (std::size_t side = 0; side < legs_.size(); ++side) {
-    const PlanLeg& leg = plan.legs[side];
-    legs_[side] = {.hip = joints[static_cast<std::size_t>(leg.hip)],
+  for (const PlanLeg& leg : plan.legs) {
+    legs_.push_back({.hip = joints[static_cast<std::size_t>(leg.hip)],
                    .knee = joints[static_cast<std::size_t>(leg.knee)],
-                   .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)]};
+                   .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)]});
   }
   contact_buffer_.resize(static_cast<std::size_t>(c.max_contacts_per_geom));
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     dMass mass;
     dBodyGetMass(bodies_[b], &mass);
-    body_mass_[b] = mass.mass;
+    body_mass_.push_back(mass.mass);
     total_mass_ += mass.mass;
   }
 }
@@ -164,18 +159,18 @@ double BipedWorld::joint_velocity(const Leg& leg, LegJoint joint) const {
 
 void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
   const double k = model_->config.motor_gain_per_s;
-  for (Side side : kSides) {
-    const Leg& leg = legs_[static_cast<int>(side)];
-    const auto& t = targets[static_cast<int>(side)];
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
+    const Leg& leg = legs_[i];
+    const auto& t = targets[i];
     // Eq. (1): velocity proportional to the angle error; ODE caps the torque at FMax (and, for
     // the compliant motor, makes it I times the velocity error).
-    const auto& angle = now.angle_rad[static_cast<int>(side)];
+    const auto& angle = now.angle_rad[i];
     auto velocity = [&](LegJoint j) { return k * (t[static_cast<int>(j)] - angle[static_cast<int>(j)]); };
     dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
     dJointSetUniversalParam(leg.hip, dParamVel2, velocity(LegJoint::kHipPitch));
     dJointSetHingeParam(leg.knee, dParamVel, velocity(LegJoint::kKnee));
     if (const double c = model_->config.joint_damping; c > 0) {
-      const auto& spin = now.velocity_rad_s[static_cast<int>(side)];
+      const auto& spin = now.velocity_rad_s[i];
       dJointAddUniversalTorques(leg.hip, -c * spin[static_cast<int>(LegJoint::kHipRoll)],
                                 -c * spin[static_cast<int>(LegJoint::kHipPitch)]);
       dJointAddHingeTorque(leg.knee, -c * spin[static_cast<int>(LegJoint::kKnee)]);
@@ -185,7 +180,7 @@ void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
 
 void BipedWorld::step() {
   const ModelConfig& c = model_->config;
-  contact_ = {false, false};
+  contact_ = {};
   // Every geom collides with the ground; the parts do not collide with each other.
   for (const GeomHandle& geom : geoms_) {
     const int n = dCollide(geom.get(), ground_.get(), c.max_contacts_per_geom, &contact_buffer_[0].geom,
@@ -206,8 +201,8 @@ void BipedWorld::step() {
       dJointAttach(joint, dGeomGetBody(geom.get()), nullptr);
     }
     if (n > 0) {
-      for (Side side : kSides) {
-        if (geom.get() == legs_[static_cast<int>(side)].foot_geom) contact_[static_cast<int>(side)] = true;
+      for (std::size_t i = 0; i < legs_.size(); ++i) {
+        if (geom.get() == legs_[i].foot_geom) contact_[i] = true;
       }
     }
   }
@@ -236,7 +231,7 @@ Vec3 BipedWorld::waist_force() const {
 void BipedWorld::twist_waist(const Vec3& torque) { dBodyAddTorque(waist_, torque.x, torque.y, torque.z); }
 
 BodyPoses BipedWorld::body_poses() const {
-  BodyPoses poses;
+  BodyPoses poses(bodies_.size());
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     poses[b].position = to_vec(dBodyGetPosition(bodies_[b]));
     const dReal* q = dBodyGetQuaternion(bodies_[b]);
@@ -271,10 +266,10 @@ std::vector<GeomShape> BipedWorld::shapes() const {
     dQuaternion q;
     dGeomGetOffsetQuaternion(geom, q);
     shape.offset.quaternion = {q[0], q[1], q[2], q[3]};
-    for (int side = 0; side < 2; ++side) {
-      if (legs_[static_cast<std::size_t>(side)].foot_geom == geom) {
+    for (std::size_t side = 0; side < legs_.size(); ++side) {
+      if (legs_[side].foot_geom == geom) {
         shape.foot = true;
-        shape.side = side;
+        shape.side = static_cast<int>(side);
       }
     }
     out.push_back(shape);
@@ -310,8 +305,8 @@ double lowest_point(dGeomID geom) {
 
 BipedState BipedWorld::state() const {
   BipedState s;
-  for (Side side : kSides) {
-    const int i = static_cast<int>(side);
+  s.legs = static_cast<int>(legs_.size());
+  for (std::size_t i = 0; i < legs_.size(); ++i) {
     const Leg& leg = legs_[i];
     for (LegJoint joint : kLegJoints) {
       s.angle_rad[i][static_cast<int>(joint)] = joint_angle(leg, joint);

@@ -12,16 +12,21 @@
 
 namespace bipedevo {
 
-// Desired angles, [side][LegJoint], radians.
-using JointTargets = std::array<std::array<double, 3>, 2>;
+// Per leg, in the body's leg order (the biped: [0] left, [1] right); the first legs() are used.
+template <typename T>
+using PerLeg = std::array<T, kMaxLegs>;
+
+// Desired angles, [leg][LegJoint], radians.
+using JointTargets = PerLeg<std::array<double, 3>>;
 
 // What the sensors and the evaluation read after a step.
 struct BipedState {
-  std::array<std::array<double, 3>, 2> angle_rad{};     // [side][LegJoint]
-  std::array<std::array<double, 3>, 2> velocity_rad_s{};
-  std::array<bool, 2> contact{};                        // foot touches the ground, this step
-  std::array<Vec3, 2> foot{};                           // foot centres
-  std::array<double, 2> foot_clearance{};               // the foot's lowest point above the ground
+  int legs = 2;                                 // how many of the per-leg entries are the body's
+  PerLeg<std::array<double, 3>> angle_rad{};    // [leg][LegJoint]
+  PerLeg<std::array<double, 3>> velocity_rad_s{};
+  PerLeg<bool> contact{};                       // foot touches the ground, this step
+  PerLeg<Vec3> foot{};                          // foot centres
+  PerLeg<double> foot_clearance{};              // the foot's lowest point above the ground
   Vec3 waist{};
   Vec3 centre_of_mass{};
   double heading_rad = 0;  // waist's turn about z from its initial heading, (-pi, pi]
@@ -35,8 +40,8 @@ struct BodyPose {
   Vec3 position{};
   std::array<double, 4> quaternion{1, 0, 0, 0};
 };
-inline constexpr int kBodyCount = 5;  // waist, left upper, left lower, right upper, right lower
-using BodyPoses = std::array<BodyPose, kBodyCount>;
+// In the body plan's order (the biped: waist, left upper, left lower, right upper, right lower).
+using BodyPoses = std::vector<BodyPose>;
 
 // One collision shape as ODE has it: a sphere, a capped-less cylinder (axis its local z) or a box,
 // fixed to body `body` (index as in BodyPoses) at `offset` from the body's pose.
@@ -49,7 +54,7 @@ struct GeomShape {
   Vec3 sides{};       // boxes only
   BodyPose offset;
   bool foot = false;  // a foot geom (contact with the ground is what the sensors read)
-  int side = -1;      // for feet: 0 left, 1 right
+  int side = -1;      // for feet: the leg (the biped: 0 left, 1 right)
 };
 
 class BipedWorld {
@@ -105,10 +110,10 @@ class BipedWorld {
   std::vector<GeomHandle> geoms_;               // every body's shapes, in the plan's order
   std::vector<std::vector<dGeomID>> body_geoms_;  // [body][shape]
   dBodyID waist_ = nullptr;
-  std::array<Leg, 2> legs_{};
-  std::array<bool, 2> contact_{};
-  std::array<dBodyID, kBodyCount> bodies_{};  // BodyPoses order
-  std::array<double, kBodyCount> body_mass_{};
+  std::vector<Leg> legs_;
+  PerLeg<bool> contact_{};
+  std::vector<dBodyID> bodies_;  // BodyPoses order
+  std::vector<double> body_mass_;
   double total_mass_ = 0;
   double friction_scale_ = 1.0;
   std::vector<dContact> contact_buffer_;

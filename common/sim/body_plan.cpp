@@ -6,6 +6,11 @@
 
 namespace bipedevo {
 
+std::string PlanLeg::name() const {
+  const std::string s = side == 0 ? "left" : "right";
+  return pair.empty() ? s : pair + "_" + s;
+}
+
 double JointRange::from_unit(double unit) const { return min_rad + (unit + 1.0) * 0.5 * (max_rad - min_rad); }
 
 double JointRange::to_unit(double angle) const {
@@ -53,9 +58,16 @@ void BodyPlan::validate() const {
     check(j.range1.min_rad <= j.range1.max_rad && j.range2.min_rad <= j.range2.max_rad,
           joint + "a limit's lower bound is above its upper bound");
   }
-  for (int side = 0; side < 2; ++side) {
+  check(leg_count() >= 2 && leg_count() <= kMaxLegs && leg_count() % 2 == 0,
+        where + ": it needs pairs of legs, 2 to " + std::to_string(kMaxLegs) + " legs, not " + std::to_string(leg_count()));
+  for (int side = 0; side < leg_count(); ++side) {
     const PlanLeg& leg = legs[static_cast<std::size_t>(side)];
-    const std::string limb = where + ", " + (side == 0 ? "left" : "right") + " leg: ";
+    const std::string limb = where + ", " + leg.name() + " leg: ";
+    check(leg.side == side % 2 && leg.pair == legs[static_cast<std::size_t>(side - side % 2)].pair,
+          limb + "legs must come pair by pair, left then right");
+    for (int other = 0; other < side - side % 2; other += 2) {
+      check(legs[static_cast<std::size_t>(other)].pair != leg.pair, limb + "two pairs named '" + leg.pair + "'");
+    }
     check(leg.upper > 0 && leg.upper < body_count && leg.lower > 0 && leg.lower < body_count && leg.hip >= 0 &&
               leg.hip < joint_count && leg.knee >= 0 && leg.knee < joint_count,
           limb + "names links or joints that are not there");

@@ -4,9 +4,9 @@
 // URDF file (urdf_body.h); the world derives every ODE number from it by the same sums, so a body
 // written to URDF and read back is the same body, bit for bit.
 //
-// The topology is the paper's: a trunk and two legs, each a hip (universal: roll, then pitch)
-// and a knee (hinge) ending in a foot shape. Other bodies (one rhythm generator per limb of any
-// robot) are not built yet.
+// The topology: a trunk and pairs of legs (one pair for the paper's biped, two for a quadruped, up
+// to kMaxLegs legs), each leg a hip (universal: roll, then pitch) and a knee (hinge) ending in a
+// foot shape, every leg on the trunk.
 #pragma once
 
 #include <array>
@@ -85,29 +85,38 @@ struct PlanJoint {
   friend bool operator==(const PlanJoint&, const PlanJoint&) = default;
 };
 
+inline constexpr int kMaxLegs = 6;
+
 // One leg: its bodies, its joints and its foot (a shape of the lower body).
 struct PlanLeg {
   int upper = 0, lower = 0;  // body indices
   int hip = 0, knee = 0;     // joint indices
   int foot_shape = 0;        // index into the lower body's shapes
+  int side = 0;              // 0 left, 1 right
+  std::string pair;          // the pair of mirrored legs it belongs to ("" for the paper's biped)
   friend bool operator==(const PlanLeg&, const PlanLeg&) = default;
+  // "left", "right", or the pair's name and the side ("front_left").
+  [[nodiscard]] std::string name() const;
 };
 
 struct BodyPlan {
   std::string name;
   std::vector<PlanBody> bodies;  // bodies[0] is the trunk (the waist), its frame where it starts
   std::vector<PlanJoint> joints;
-  std::array<PlanLeg, 2> legs{};  // left, right
+  // Pair by pair, left then right: leg i is pair i / 2, side i % 2 (the biped: left, right).
+  std::vector<PlanLeg> legs;
   double torque_max = 0;          // every motor's torque ceiling (URDF: the joints' effort)
   friend bool operator==(const BodyPlan&, const BodyPlan&) = default;
 
-  [[nodiscard]] const PlanJoint& hip(int side) const { return joints[static_cast<std::size_t>(legs[side].hip)]; }
-  [[nodiscard]] const PlanJoint& knee(int side) const { return joints[static_cast<std::size_t>(legs[side].knee)]; }
+  [[nodiscard]] const PlanJoint& hip(int leg) const { return joints[static_cast<std::size_t>(legs[static_cast<std::size_t>(leg)].hip)]; }
+  [[nodiscard]] const PlanJoint& knee(int leg) const { return joints[static_cast<std::size_t>(legs[static_cast<std::size_t>(leg)].knee)]; }
+  [[nodiscard]] int leg_count() const { return static_cast<int>(legs.size()); }
+  [[nodiscard]] int pairs() const { return leg_count() / 2; }
   [[nodiscard]] const PlanBody& body(int index) const { return bodies[static_cast<std::size_t>(index)]; }
   // Throws std::invalid_argument naming what is wrong: a joint or leg naming bodies that are not
   // there, a body without positive mass and inertia, a shape without size, a child's frame that is
   // not its parent's plus the joint's origin, a leg whose joints do not join its bodies, a limit
-  // whose lower bound is above its upper bound.
+  // whose lower bound is above its upper bound, legs not in pairs (left, right) or more than kMaxLegs.
   void validate() const;
 };
 

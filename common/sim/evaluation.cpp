@@ -35,30 +35,37 @@ StopReason stop_reason_from_string(const std::string& text) {
 NetworkController::NetworkController(const BipedModel& model, std::span<const double> genes, Controller controller)
     : model_(&model), controller_(controller) {
   const double scale = model.config.weight_scale;
-  if (layout_for(controller).networks == 1) {
-    body_weights_.emplace(MonolithicWeights::decode(genes, controller, scale));
+  const int legs = model.legs();
+  const GenomeLayout layout = layout_for(controller, legs / 2);
+  if (layout.networks == 1) {
+    body_weights_.emplace(MonolithicWeights::decode(genes, layout, 0, scale));
     body_.emplace(*body_weights_);
   } else {
-    leg_weights_.emplace(RhythmGeneratorWeights::decode(genes, controller, scale));
-    legs_.emplace(std::array<RhythmGenerator, 2>{RhythmGenerator(*leg_weights_), RhythmGenerator(*leg_weights_)});
+    // One weight block per pair of legs; every leg runs its own network of its pair's weights.
+    for (int set = 0; set < layout.weight_sets(); ++set) {
+      leg_weights_.push_back(RhythmGeneratorWeights::decode(genes, layout, set, scale));
+    }
+    for (int leg = 0; leg < legs; ++leg) legs_.emplace_back(leg_weights_[static_cast<std::size_t>(leg / 2)]);
   }
-  const int offset = layout_for(controller).initial_commands_offset();
-  auto gene = [&](InitialCommand c) { return genes[offset + static_cast<int>(c)]; };
-  auto set = [&](Side side, LegJoint joint, InitialCommand c) {
-    initial_[static_cast<int>(side)][static_cast<int>(joint)] = gene(c);
-  };
-  set(Side::kLeft, LegJoint::kKnee, InitialCommand::kLeftKnee);
-  set(Side::kLeft, LegJoint::kHipRoll, InitialCommand::kLeftHipRoll);
-  set(Side::kLeft, LegJoint::kHipPitch, InitialCommand::kLeftHipPitch);
-  set(Side::kRight, LegJoint::kHipPitch, InitialCommand::kRightHipPitch);
-  set(Side::kRight, LegJoint::kHipRoll, InitialCommand::kRightHipRoll);
-  set(Side::kRight, LegJoint::kKnee, InitialCommand::kRightKnee);
+  // The initial commands, leg by leg: a left leg's knee, hip roll, hip pitch; a right leg's hip
+  // pitch, hip roll, knee (the paper's order for the biped).
+  const int offset = layout.initial_commands_offset();
+  constexpr std::array<LegJoint, 3> kLeftOrder{LegJoint::kKnee, LegJoint::kHipRoll, LegJoint::kHipPitch};
+  constexpr std::array<LegJoint, 3> kRightOrder{LegJoint::kHipPitch, LegJoint::kHipRoll, LegJoint::kKnee};
+  for (int leg = 0; leg < legs; ++leg) {
+    const auto& order = model.lateral_sign(leg) > 0 ? kLeftOrder : kRightOrder;
+    for (int k = 0; k < 3; ++k) {
+      initial_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] =
+          genes[static_cast<std::size_t>(offset + 3 * leg + k)];
+    }
+  }
 }
 
 JointTargets NetworkController::commands(int step, const BipedState& state, MotorOutputs& outputs) {
-  auto unit_angle = [&](int side, LegJoint joint) {
-    return model_->range(joint).to_unit(state.angle_rad[side][static_cast<int>(joint)]);
+  auto unit_angle = [&](int leg, LegJoint joint) {
+    return model_->range(joint).to_unit(state.angle_rad[leg][static_cast<int>(joint)]);
   };
+  const int legs = state.legs;
   if (step < model_->config.initial_command_steps) {
     outputs = initial_;
   } else if (body_) {
@@ -74,11 +81,26 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
       for (int k = 0; k < 3; ++k) outputs[i][k] = o[3 * i + k];
     }
   } else {
-    // The other leg's hidden outputs of the previous step (read only by contralateral networks).
-    const std::array<RhythmGenerator::Hidden, 2> previous{(*legs_)[0].hidden(), (*legs_)[1].hidden()};
+    // The other legs' hidden outputs of the previous step, their mean (read only by contralateral
+    // networks; for the biped, the other leg's).
     const bool contralateral = controller_ == Controller::kContralateral;
-    for (Side side : kSides) {
-      const int i = static_cast<int>(side);
+    PerLeg<RhythmGenerator::Hidden> others;
+    if (contralateral) {
+      for (int i = 0; i < legs; ++i) {
+        int count = 0;
+        for (int j = 0; j < legs; ++j) {
+          if (j == i) continue;
+          others[i] = count == 0 ? legs_[j].hidden() : RhythmGenerator::Hidden(others[i] + legs_[j].hidden());
+          ++count;
+        }
+        if (count > 1) others[i] *= 1.0 / count;
+      }
+    }
+    // The feet's mean sagittal position (global sensing in the body frame).
+    double feet_x = state.foot[0].x;
+    for (int i = 1; i < legs; ++i) feet_x += state.foot[i].x;
+    feet_x *= 1.0 / legs;
+    for (int i = 0; i < legs; ++i) {
       // Inputs: hip roll, hip pitch, knee (scaled to [-1, 1]), foot contact (+1 / -1), and
       // with global sensing: waist orientation (heading_input), waist and own foot sagittal position.
       std::array<double, 7> in{};
@@ -88,14 +110,14 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
       if (controller_ == Controller::kGlobal) {
         const double limit = model_->config.twist_limit_rad;
         if (model_->config.heading_input == HeadingInput::kMirrored) {
-          const double towards_own_side = BipedModel::lateral_sign(side) * state.heading_rad;  // + = left turn
+          const double towards_own_side = model_->lateral_sign(i) * state.heading_rad;  // + = left turn
           in[4] = std::clamp(towards_own_side, -limit, limit);
         } else {
           in[4] = std::min(std::abs(state.heading_rad), limit);
         }
         const double gain = model_->config.global_position_gain;
         if (model_->config.global_position_frame == PositionFrame::kBody) {
-          in[5] = gain * (state.waist.x - 0.5 * (state.foot[0].x + state.foot[1].x));
+          in[5] = gain * (state.waist.x - feet_x);
           in[6] = gain * (state.foot[i].x - state.waist.x);
         } else {
           in[5] = gain * state.waist.x;
@@ -103,15 +125,14 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
         }
         n = 7;
       }
-      const RhythmGenerator::Outputs o = (*legs_)[i].step(std::span<const double>(in.data(), n),
-                                                          contralateral ? &previous[1 - i] : nullptr);
+      const RhythmGenerator::Outputs o = legs_[static_cast<std::size_t>(i)].step(
+          std::span<const double>(in.data(), n), contralateral ? &others[i] : nullptr);
       for (int k = 0; k < 3; ++k) outputs[i][k] = o[k];
     }
   }
   JointTargets targets{};
-  for (Side side : kSides) {
+  for (int i = 0; i < legs; ++i) {
     for (LegJoint joint : kLegJoints) {
-      const int i = static_cast<int>(side);
       const int k = static_cast<int>(joint);
       targets[i][k] = model_->range(joint).from_unit(outputs[i][k]);
     }
@@ -124,8 +145,8 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
   const ModelConfig& c = model.config;
   BipedWorld world(model);
   BipedState state = world.state();
-  // Sec. 3.3: at the start both haptic sensors read 1 (the feet rest on the ground).
-  state.contact = {true, true};
+  // Sec. 3.3: at the start the haptic sensors read 1 (the feet rest on the ground).
+  for (int i = 0; i < state.legs; ++i) state.contact[i] = true;
   const double start = sagittal_position(state, c.distance);
   const double fall_height = c.fall_height_fraction * model.knee_height_ul;
 
@@ -152,7 +173,9 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
       result.fitness = 0;
       return result;
     }
-    airborne = (state.contact[0] || state.contact[1]) ? 0 : airborne + 1;
+    airborne = std::any_of(state.contact.begin(), state.contact.begin() + state.legs, [](bool c) { return c; })
+                   ? 0
+                   : airborne + 1;
     if (state.waist.z < fall_height) {
       result.stop = StopReason::kFell;
       break;
@@ -247,8 +270,12 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   const Controller controller = settings.controller;
   const ModelConfig& config = settings.model;
   const int steps = settings.steps;
-  validate_genes(genes, controller);
+  validate_genes(genes, controller, settings.body ? settings.body->pairs() : 1);
   config.validate();
+  if (settings.descriptors && settings.body && settings.body->leg_count() != 2) {
+    throw std::invalid_argument("the gait descriptors are a biped's; body '" + settings.body->name + "' has " +
+                                std::to_string(settings.body->leg_count()) + " legs");
+  }
   if (steps < 1) throw std::invalid_argument("steps must be at least 1, got " + std::to_string(steps));
   const BipedModel model = settings.body ? BipedModel::from_plan(config, *settings.body)
                                          : BipedModel::build(config, decode_morphology(genes, controller, config));
@@ -317,6 +344,10 @@ EvaluationResult simulate_trials(const BipedModel& model, std::span<const double
 }
 
 }  // namespace
+
+GenomeLayout genome_layout(const EvaluationSettings& settings) {
+  return layout_for(settings.controller, settings.body ? settings.body->pairs() : 1);
+}
 
 EvaluationSettings evaluation_settings(const std::string& controller, std::int64_t steps, ModelConfig model) {
   EvaluationSettings settings{.controller = controller_from_string(controller), .model = std::move(model)};

@@ -42,6 +42,9 @@ struct EvaluationSettings {
   std::shared_ptr<const BodyPlan> body;
 };
 
+// The genome layout of the settings' controller on their body.
+[[nodiscard]] GenomeLayout genome_layout(const EvaluationSettings& settings);
+
 // The settings a peer names, validated: a controller by name, a horizon in [1, kMaxSteps] and a
 // model. Throws std::invalid_argument naming what is wrong.
 EvaluationSettings evaluation_settings(const std::string& controller, std::int64_t steps, ModelConfig model);
@@ -73,8 +76,8 @@ struct EvaluationResult {
   std::optional<GaitDescriptors> descriptors;
 };
 
-// Motor neuron outputs in [-1, 1], [side][LegJoint] (the initial commands during the first steps).
-using MotorOutputs = std::array<std::array<double, 3>, 2>;
+// Motor neuron outputs in [-1, 1], [leg][LegJoint] (the initial commands during the first steps).
+using MotorOutputs = PerLeg<std::array<double, 3>>;
 
 // What drives the joints each step: the genome's networks, or an open-loop pattern in tests.
 class CommandSource {
@@ -84,8 +87,9 @@ class CommandSource {
   virtual JointTargets commands(int step, const BipedState& state, MotorOutputs& outputs) = 0;
 };
 
-// Sec. 3: the initial commands for the first steps, then one rhythm generator per leg, both
-// with the same weights; the global variant adds waist orientation, waist and foot position.
+// Sec. 3: the initial commands for the first steps, then one rhythm generator per leg, both legs
+// of a pair with the same weights; the global variant adds waist orientation, waist and foot
+// position; the contralateral one feeds each leg's hidden layer the other legs' (their mean).
 class NetworkController final : public CommandSource {
  public:
   NetworkController(const BipedModel& model, std::span<const double> genes, Controller controller);
@@ -96,12 +100,13 @@ class NetworkController final : public CommandSource {
  private:
   const BipedModel* model_;
   Controller controller_;
-  // One rhythm generator per leg (decoupled, global, contralateral) or one monolithic network.
-  std::optional<RhythmGeneratorWeights> leg_weights_;
-  std::optional<std::array<RhythmGenerator, 2>> legs_;
+  // One rhythm generator per leg (decoupled, global, contralateral), the weights one per pair, or
+  // one monolithic network.
+  std::vector<RhythmGeneratorWeights> leg_weights_;  // not resized once the legs point at it
+  std::vector<RhythmGenerator> legs_;
   std::optional<MonolithicWeights> body_weights_;
   std::optional<MonolithicNetwork> body_;
-  MotorOutputs initial_{};  // initial commands as unit values, [side][LegJoint]
+  MotorOutputs initial_{};  // initial commands as unit values, [leg][LegJoint]
 };
 
 // One row per simulated step: everything the paper's figures 7-10 need.

@@ -125,7 +125,7 @@ void GaitRecorder::record(const TraceRow& row) {
                       .hip_pitch = {s.angle_rad[0][1], s.angle_rad[1][1]},
                       .knee = {s.angle_rad[0][2], s.angle_rad[1][2]},
                       .foot_x = {s.foot[0].x, s.foot[1].x},
-                      .contact = s.contact});
+                      .contact = {s.contact[0], s.contact[1]}});
 }
 
 GaitDescriptors GaitRecorder::descriptors() const {

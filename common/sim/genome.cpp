@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/sim/body_plan.h"
 #include "common/util/json_file.h"
 
 namespace bipedevo {
@@ -26,11 +27,19 @@ Controller controller_from_string(const std::string& text) {
       "controller must be \"decoupled\", \"global\", \"contralateral\" or \"monolithic\", got \"" + text + "\"");
 }
 
-GenomeLayout layout_for(Controller controller) {
+GenomeLayout layout_for(Controller controller, int pairs) {
+  if (pairs < 1 || pairs > kMaxLegs / 2) {
+    throw std::invalid_argument("a body has 1 to " + std::to_string(kMaxLegs / 2) + " pairs of legs, not " +
+                                std::to_string(pairs));
+  }
+  if (controller == Controller::kMonolithic && pairs != 1) {
+    throw std::invalid_argument("the monolithic controller drives the paper's biped only (one pair of legs), not " +
+                                std::to_string(pairs) + " pairs");
+  }
   switch (controller) {
-    case Controller::kDecoupled: return GenomeLayout{.inputs = 4};
-    case Controller::kGlobal: return GenomeLayout{.inputs = 7};
-    case Controller::kContralateral: return GenomeLayout{.inputs = 4, .contralateral = true};
+    case Controller::kDecoupled: return GenomeLayout{.inputs = 4, .pairs = pairs};
+    case Controller::kGlobal: return GenomeLayout{.inputs = 7, .pairs = pairs};
+    case Controller::kContralateral: return GenomeLayout{.inputs = 4, .contralateral = true, .pairs = pairs};
     case Controller::kMonolithic: return GenomeLayout{.inputs = 8, .hidden = 3, .outputs = 6, .networks = 1};
   }
   throw std::logic_error("unknown controller");
@@ -52,12 +61,17 @@ Morphology decode_morphology(std::span<const double> genes, Controller controlle
 
 double round_gene(double value) { return std::round(value * 100.0) / 100.0; }
 
-void validate_genes(std::span<const double> genes, Controller controller) {
-  const int expected = layout_for(controller).genes();
+void validate_genes(std::span<const double> genes, Controller controller, int pairs) {
+  const int expected = layout_for(controller, pairs).genes();
   if (static_cast<int>(genes.size()) != expected) {
-    throw std::invalid_argument("genome for controller " + to_string(controller) + " must have " +
+    const std::string body = pairs == 1 ? "" : " on a body with " + std::to_string(pairs) + " pairs of legs";
+    throw std::invalid_argument("genome for controller " + to_string(controller) + body + " must have " +
                                 std::to_string(expected) + " genes, got " + std::to_string(genes.size()));
   }
+  validate_gene_values(genes);
+}
+
+void validate_gene_values(std::span<const double> genes) {
   for (std::size_t i = 0; i < genes.size(); ++i) {
     if (!std::isfinite(genes[i])) {
       throw std::invalid_argument("gene " + std::to_string(i) + " is not a finite number");
@@ -85,7 +99,12 @@ GenomeFile genome_file_from_json(const nlohmann::json& j) {
     if (!g.is_number()) throw std::invalid_argument("gene " + std::to_string(i) + " is not a number: " + g.dump());
     file.genes.push_back(g.get<double>());
   }
-  validate_genes(file.genes, file.controller);
+  // A genome of a body from a file has that body's length, checked when it is evaluated on it.
+  if (j.contains("body")) {
+    validate_gene_values(file.genes);
+  } else {
+    validate_genes(file.genes, file.controller);
+  }
   if (auto fitness = j.find("fitness"); fitness != j.end() && !fitness->is_null()) {
     if (!fitness->is_number()) throw std::invalid_argument("\"fitness\" must be a number");
     file.fitness = fitness->get<double>();

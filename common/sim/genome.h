@@ -13,6 +13,14 @@
 // contralateral: n 4 + the other leg's hidden (W 67, 76 genes); monolithic: one network,
 // n 8 (left roll, pitch, knee, right roll, pitch, knee, left contact, right contact), h 3,
 // o 6 (left roll, pitch, knee, right roll, pitch, knee) (W 60, 69 genes).
+//
+// A body with P pairs of legs (a URDF file, body_plan.h) and a per-limb controller: one network
+// per pair (both legs of a pair share it: bilateral symmetry), so P weight blocks one after the
+// other, pair by pair, each as above (the contralateral block then reads the mean of every other
+// leg's hidden layer); the 3 morphology genes (not used: the body is the file's); and 3 initial
+// commands per leg, leg by leg, a left leg's as knee, hip roll, hip pitch and a right leg's as
+// hip pitch, hip roll, knee (for P = 1 the paper's order). A quadruped, decoupled: 2 x 51 + 3 +
+// 12 = 117 genes. The monolithic network is the paper's biped's only.
 #pragma once
 
 #include <array>
@@ -46,27 +54,35 @@ inline void from_string(const std::string& text, Controller& controller) { contr
 // Sizes of one network and of the genome that encodes it.
 struct GenomeLayout {
   static constexpr int kMorphology = 3;
-  static constexpr int kInitialCommands = 6;
 
   int inputs = 0;              // sensory inputs per network
   int hidden = 4;              // hidden neurons per network
   int outputs = 3;             // motor outputs per network
   bool contralateral = false;  // hidden layer also fed by the other leg's hidden layer
-  int networks = 2;            // 2: one per leg, the same weights; 1: one for the whole body
+  int networks = 2;            // 2: one per leg, a pair's legs the same weights; 1: one for the whole body
+  int pairs = 1;               // pairs of legs; per-limb controllers: one weight block per pair
+
+  [[nodiscard]] int legs() const { return 2 * pairs; }
+  [[nodiscard]] int weight_sets() const { return networks == 1 ? 1 : pairs; }
 
   [[nodiscard]] int input_weights() const { return hidden * (inputs + 1); }
   [[nodiscard]] int recurrent_weights() const { return hidden * hidden; }
   [[nodiscard]] int contralateral_weights() const { return contralateral ? hidden * hidden : 0; }
   [[nodiscard]] int output_weights() const { return outputs * (hidden + 1); }
-  [[nodiscard]] int weights() const {
+  // One network's weights (one weight block).
+  [[nodiscard]] int network_weights() const {
     return input_weights() + recurrent_weights() + contralateral_weights() + output_weights();
   }
+  [[nodiscard]] int weights() const { return weight_sets() * network_weights(); }
   [[nodiscard]] int morphology_offset() const { return weights(); }
   [[nodiscard]] int initial_commands_offset() const { return weights() + kMorphology; }
-  [[nodiscard]] int genes() const { return initial_commands_offset() + kInitialCommands; }
+  [[nodiscard]] int initial_commands() const { return 3 * legs(); }
+  [[nodiscard]] int genes() const { return initial_commands_offset() + initial_commands(); }
 };
 
-[[nodiscard]] GenomeLayout layout_for(Controller controller);
+// The paper's biped (pairs 1) or a body with `pairs` pairs of legs. Throws std::invalid_argument
+// for the monolithic controller on a body other than a biped, or pairs outside [1, kMaxLegs / 2].
+[[nodiscard]] GenomeLayout layout_for(Controller controller, int pairs = 1);
 
 // Indices into the initial commands block, in the paper's order.
 enum class InitialCommand { kLeftKnee, kLeftHipRoll, kLeftHipPitch, kRightHipPitch, kRightHipRoll, kRightKnee };
@@ -91,9 +107,11 @@ struct Morphology {
 // Rounds to two decimals, as every gene is (Sec. 4).
 [[nodiscard]] double round_gene(double value);
 
-// Throws std::invalid_argument naming the first problem: wrong length for the controller, or
-// gene i not finite or outside [-1, 1].
-void validate_genes(std::span<const double> genes, Controller controller);
+// Throws std::invalid_argument naming the first problem: wrong length for the controller (on a
+// body with `pairs` pairs of legs), or gene i not finite or outside [-1, 1].
+void validate_genes(std::span<const double> genes, Controller controller, int pairs = 1);
+// The values only (a genome file of a body from a file: its length is checked against the body).
+void validate_gene_values(std::span<const double> genes);
 
 // The body a genome was evolved on when it is not the paper's biped: the URDF file's robot name
 // and the digest of its canonical text (urdf_body.h, body_digest).

@@ -8,14 +8,15 @@ namespace bipedevo {
 double neuron_output(double activation) { return 2.0 / (1.0 + std::exp(-activation)) - 1.0; }
 
 template <int H, int O>
-NetworkWeights<H, O> NetworkWeights<H, O>::decode(std::span<const double> genes, Controller controller, double scale) {
-  const GenomeLayout layout = layout_for(controller);
-  if (layout.hidden != H || layout.outputs != O) {
-    throw std::logic_error("controller " + to_string(controller) + " does not use this network size");
+NetworkWeights<H, O> NetworkWeights<H, O>::decode(std::span<const double> genes, const GenomeLayout& layout, int set,
+                                                  double scale) {
+  if (layout.hidden != H || layout.outputs != O || set < 0 || set >= layout.weight_sets()) {
+    throw std::logic_error("a genome layout that does not use this network size or weight block");
   }
   NetworkWeights w;
   w.input.resize(H, layout.inputs + 1);
-  std::size_t g = 0;
+  const std::size_t first = static_cast<std::size_t>(set * layout.network_weights());
+  std::size_t g = first;
   // Row j of each block is neuron j's incoming weights, in the documented order.
   for (int j = 0; j < H; ++j) {
     for (int i = 0; i <= layout.inputs; ++i) w.input(j, i) = scale * genes[g++];
@@ -32,7 +33,7 @@ NetworkWeights<H, O> NetworkWeights<H, O>::decode(std::span<const double> genes,
   for (int k = 0; k < O; ++k) {
     for (int i = 0; i <= H; ++i) w.output(k, i) = scale * genes[g++];
   }
-  if (static_cast<int>(g) != layout.weights()) throw std::logic_error("network weight count mismatch");
+  if (static_cast<int>(g - first) != layout.network_weights()) throw std::logic_error("network weight count mismatch");
   return w;
 }
 
@@ -46,7 +47,7 @@ typename RecurrentNetwork<H, O>::Outputs RecurrentNetwork<H, O>::step(std::span<
   const auto n = input_with_bias_.size() - 1;
   if (static_cast<Eigen::Index>(inputs.size()) != n) throw std::invalid_argument("network input size mismatch");
   if ((other != nullptr) != weights_->has_contralateral) {
-    throw std::invalid_argument("the other leg's hidden layer is given exactly to contralateral networks");
+    throw std::invalid_argument("the other legs' hidden layer is given exactly to contralateral networks");
   }
   for (Eigen::Index i = 0; i < n; ++i) input_with_bias_[i] = inputs[static_cast<std::size_t>(i)];
   input_with_bias_[n] = 1.0;  // bias B1

@@ -23,9 +23,9 @@ struct NetworkWeights {
   bool has_contralateral = false;
   Eigen::Matrix<double, O, H + 1> output;  // last column B2
 
-  // Reads the weight block of a validated genome (see genome.h for the order), times scale.
-  // Throws std::logic_error if the controller's network is not H x O.
-  static NetworkWeights decode(std::span<const double> genes, Controller controller, double scale);
+  // Reads weight block `set` (0 for the paper's biped) of a validated genome of `layout` (see
+  // genome.h for the order), times scale. Throws std::logic_error if the layout's network is not H x O.
+  static NetworkWeights decode(std::span<const double> genes, const GenomeLayout& layout, int set, double scale);
 };
 
 // Eq. (3): O = 2 / (1 + exp(-a)) - 1.

@@ -10,34 +10,39 @@
 namespace bipedevo {
 namespace {
 
-constexpr std::array<const char*, 2> kSideNames{"left", "right"};
 constexpr std::array<const char*, 3> kJointNames{"hip_roll", "hip_pitch", "knee"};
 
 }  // namespace
 
-std::string TraceCsvWriter::header() {
+std::string TraceCsvWriter::header(const std::vector<std::string>& legs) {
   std::string h = "step,time,waist_sagittal,waist_lateral,waist_height,waist_heading,com_sagittal,com_lateral,com_height";
-  for (const char* side : kSideNames) {
-    for (const char* joint : kJointNames) h += fmt::format(",{}_{}", side, joint);
+  for (const std::string& leg : legs) {
+    for (const char* joint : kJointNames) h += fmt::format(",{}_{}", leg, joint);
   }
-  for (const char* side : kSideNames) {
-    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_vel", side, joint);
+  for (const std::string& leg : legs) {
+    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_vel", leg, joint);
   }
-  h += ",left_contact,right_contact";
-  for (const char* side : kSideNames) h += fmt::format(",{0}_foot_x,{0}_foot_y,{0}_foot_z", side);
-  for (const char* side : kSideNames) {
-    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_motor", side, joint);
+  for (const std::string& leg : legs) h += fmt::format(",{}_contact", leg);
+  for (const std::string& leg : legs) h += fmt::format(",{0}_foot_x,{0}_foot_y,{0}_foot_z", leg);
+  for (const std::string& leg : legs) {
+    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_motor", leg, joint);
   }
-  for (const char* side : kSideNames) {
-    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_target", side, joint);
+  for (const std::string& leg : legs) {
+    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_target", leg, joint);
   }
-  h += ",left_foot_clearance,right_foot_clearance";
+  for (const std::string& leg : legs) h += fmt::format(",{}_foot_clearance", leg);
   return h;
 }
 
 TraceCsvWriter::TraceCsvWriter(const std::filesystem::path& path) : out_(path) {
   if (!out_) throw std::runtime_error(path.string() + ": cannot create trace file: " + std::strerror(errno));
-  out_ << header() << '\n';
+}
+
+void TraceCsvWriter::begin(const BipedWorld& world) {
+  std::vector<std::string> legs;
+  for (const PlanLeg& leg : world.model().body.legs) legs.push_back(leg.name());
+  legs_ = static_cast<int>(legs.size());
+  out_ << header(legs) << '\n';
 }
 
 void TraceCsvWriter::record(const TraceRow& row) {
@@ -46,21 +51,22 @@ void TraceCsvWriter::record(const TraceRow& row) {
   std::string line = fmt::format("{},{:.6f},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g}", row.step, row.time_s,
                                  s.waist.x, s.waist.y, s.waist.z, s.heading_rad, s.centre_of_mass.x,
                                  s.centre_of_mass.y, s.centre_of_mass.z);
-  for (int i = 0; i < 2; ++i) {
+  const int n = legs_;
+  for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", s.angle_rad[i][k]);
   }
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", s.velocity_rad_s[i][k]);
   }
-  line += fmt::format(",{},{}", s.contact[0] ? 1 : -1, s.contact[1] ? 1 : -1);
-  for (int i = 0; i < 2; ++i) line += fmt::format(",{:.9g},{:.9g},{:.9g}", s.foot[i].x, s.foot[i].y, s.foot[i].z);
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n; ++i) line += s.contact[i] ? ",1" : ",-1";
+  for (int i = 0; i < n; ++i) line += fmt::format(",{:.9g},{:.9g},{:.9g}", s.foot[i].x, s.foot[i].y, s.foot[i].z);
+  for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", row.motor[i][k]);
   }
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", row.targets[i][k]);
   }
-  line += fmt::format(",{:.9g},{:.9g}", s.foot_clearance[0], s.foot_clearance[1]);
+  for (int i = 0; i < n; ++i) line += fmt::format(",{:.9g}", s.foot_clearance[i]);
   out_ << line << '\n';
 }
 

@@ -1,5 +1,6 @@
 #include "common/sim/urdf_body.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -123,18 +124,40 @@ class Reader {
     const TiXmlElement* start = section->FirstChildElement("start");
     if (start == nullptr || start->Attribute("xyz") == nullptr) fail("<bipedevo> has no <start xyz=\"...\"/>");
     const Vec3 trunk_frame = parse_vector(start->Attribute("xyz"), "<bipedevo><start xyz>");
-    std::map<std::string, std::string> feet;  // side -> link
+    // The feet, grouped into pairs (in the order the pairs first appear), each pair left then right.
+    struct Foot {
+      std::string pair;
+      int side = 0;
+      std::string link;
+    };
+    std::vector<std::string> pairs;
+    std::map<std::pair<std::string, int>, std::string> feet;  // (pair, side) -> link
     for (const TiXmlElement* f = section->FirstChildElement("foot"); f != nullptr; f = f->NextSiblingElement("foot")) {
       const char* side = f->Attribute("side");
       const char* link = f->Attribute("link");
+      const char* pair_attribute = f->Attribute("pair");
+      const std::string pair = pair_attribute != nullptr ? pair_attribute : "";
       if (side == nullptr || link == nullptr || (std::string(side) != "left" && std::string(side) != "right")) {
-        fail("a <bipedevo><foot> needs side=\"left\" or \"right\" and link=\"...\"");
+        fail("a <bipedevo><foot> needs side=\"left\" or \"right\" and link=\"...\" (and pair=\"...\" beyond one pair)");
       }
-      if (!model_->getLink(link)) fail(std::string("the ") + side + " foot names a link that is not there: '" + link + "'");
-      if (!feet.emplace(side, link).second) fail(std::string("two ") + side + " feet");
+      const std::string named = (pair.empty() ? "" : pair + " ") + side;
+      if (!model_->getLink(link)) fail("the " + named + " foot names a link that is not there: '" + link + "'");
+      if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
+      if (!feet.emplace(std::pair{pair, std::string(side) == "left" ? 0 : 1}, link).second) fail("two " + named + " feet");
     }
-    if (feet.size() != 2) fail("<bipedevo> must name a left and a right foot (<foot side=... link=.../>)");
-
+    if (feet.empty()) fail("<bipedevo> names no feet (<foot side=... link=.../>)");
+    if (static_cast<int>(feet.size()) > kMaxLegs) fail("more than " + std::to_string(kMaxLegs) + " feet");
+    std::vector<Foot> order;
+    for (const std::string& pair : pairs) {
+      for (int side = 0; side < 2; ++side) {
+        const auto foot = feet.find({pair, side});
+        if (foot == feet.end()) {
+          fail("<bipedevo> must name a left and a right foot" + (pair.empty() ? std::string() : " of pair '" + pair + "'") +
+               " (<foot side=... link=.../>)");
+        }
+        order.push_back({pair, side, foot->second});
+      }
+    }
     // liburdfdom keeps the last of a link's parent joints: a loop is found here.
     std::map<std::string, std::string> parent_joint;
     for (const auto& [name, joint] : model_->joints_) {
@@ -147,10 +170,13 @@ class Reader {
     const urdf::LinkConstSharedPtr root = model_->getRoot();
     add_body(plan, root, trunk_frame);
     const std::vector<urdf::JointConstSharedPtr> hips = moving_children(root);
-    for (const char* side : {"left", "right"}) {
-      PlanLeg& leg = plan.legs[std::string(side) == "left" ? 0 : 1];
+    for (const Foot& limb : order) {
+      PlanLeg& leg = plan.legs.emplace_back();
+      leg.side = limb.side;
+      leg.pair = limb.pair;
+      const std::string side = leg.name();
       // From the foot up to the trunk.
-      const urdf::LinkConstSharedPtr foot = model_->getLink(feet.at(side));
+      const urdf::LinkConstSharedPtr foot = model_->getLink(limb.link);
       urdf::LinkConstSharedPtr lower = foot;
       while (lower->parent_joint && lower->parent_joint->type == urdf::Joint::FIXED) lower = lower->getParent();
       const urdf::JointConstSharedPtr knee = revolute(lower->parent_joint, "the knee above the foot");
@@ -158,7 +184,7 @@ class Reader {
       const urdf::JointConstSharedPtr pitch = revolute(upper->parent_joint, "the hip pitch above the knee");
       const urdf::LinkConstSharedPtr between = upper->getParent();
       const urdf::JointConstSharedPtr roll = revolute(between->parent_joint, "the hip roll above the hip pitch");
-      if (between->getParent() != root) fail(std::string("the ") + side + " leg's hip roll '" + roll->name + "' is not on the trunk");
+      if (between->getParent() != root) fail("the " + side + " leg's hip roll '" + roll->name + "' is not on the trunk");
       if ((between->inertial && between->inertial->mass != 0) || !between->collision_array.empty() ||
           between->child_joints.size() != 1) {
         fail("link '" + between->name + "' between the hip's two joints must have no mass, no shape and no other child");
@@ -181,18 +207,21 @@ class Reader {
       plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = knee->name, .parent = leg.upper,
                              .child = leg.lower, .origin = origin(knee), .axis1 = vec(knee->axis),
                              .range1 = range(knee)});
-      if (foot->collision_array.size() != 1) fail("the " + std::string(side) + " foot '" + foot->name + "' must have one collision shape");
+      if (foot->collision_array.size() != 1) fail("the " + side + " foot '" + foot->name + "' must have one collision shape");
       const auto& shapes = plan.bodies.back().shapes;
       for (std::size_t k = 0; k < shapes.size(); ++k) {
         if (shapes[k].link == foot->name) leg.foot_shape = static_cast<int>(k);
       }
       used_links_.insert(between->name);
     }
-    if (hips.size() != 2) fail("the trunk '" + root->name + "' must have two moving children (the hips)");
+    if (hips.size() != plan.legs.size()) {
+      fail("the trunk '" + root->name + "' must have one moving child (a hip) per foot named, " +
+           std::to_string(plan.legs.size()) + ", not " + std::to_string(hips.size()));
+    }
     std::vector<urdf::LinkSharedPtr> links;
     model_->getLinks(links);
     for (const auto& link : links) {
-      if (!used_links_.contains(link->name)) fail("link '" + link->name + "' is not part of the paper's topology (a trunk and two legs)");
+      if (!used_links_.contains(link->name)) fail("link '" + link->name + "' is not part of the topology (a trunk and the legs of the feet named)");
     }
     if (efforts_.size() != 1) fail("the revolute joints' efforts differ (one torque ceiling for every motor)");
     plan.torque_max = *efforts_.begin();
@@ -333,10 +362,11 @@ std::string to_urdf(const BodyPlan& plan) {
   out << "<?xml version=\"1.0\"?>\n<!-- Written by bipedevo (bipedevo-worker --export-urdf); read with --body. -->\n"
       << "<robot name=\"" << plan.name << "\">\n  <bipedevo>\n    <start xyz=\"" << triple(plan.bodies[0].frame)
       << "\"/>\n";
-  for (int side = 0; side < 2; ++side) {
-    const PlanLeg& leg = plan.legs[static_cast<std::size_t>(side)];
-    out << "    <foot side=\"" << (side == 0 ? "left" : "right") << "\" link=\""
-        << plan.body(leg.lower).shapes[static_cast<std::size_t>(leg.foot_shape)].link << "\"/>\n";
+  for (const PlanLeg& leg : plan.legs) {
+    out << "    <foot side=\"" << (leg.side == 0 ? "left" : "right") << "\" link=\""
+        << plan.body(leg.lower).shapes[static_cast<std::size_t>(leg.foot_shape)].link << "\"";
+    if (!leg.pair.empty()) out << " pair=\"" << leg.pair << "\"";
+    out << "/>\n";
   }
   out << "  </bipedevo>\n";
   for (const PlanBody& b : plan.bodies) write_body(out, b);

@@ -46,12 +46,15 @@ class ReplayTest : public ::testing::Test {
   EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 300, .model = ModelConfig{}};
 };
 
+// time, 5 bodies x 7, 2 contacts, 6 angles, 6 motor outputs.
+constexpr int kBipedStride = 1 + 5 * 7 + 2 + 6 + 6;
+
 TEST_F(ReplayTest, OneFramePerStepWithEveryBodyPoseAndTheEvaluationsResult) {
   ReplayRecorder recorder(settings.model.time_step_s);
   const EvaluationResult result = evaluate_genome(genome.genes, settings, &recorder);
   const Parsed p = parse(recorder.payload(replay_about(genome, settings, result)));
-  ASSERT_EQ(p.header["stride"], ReplayRecorder::kStride);
-  EXPECT_EQ(p.frames.size(), static_cast<std::size_t>(result.steps) * ReplayRecorder::kStride);
+  ASSERT_EQ(p.header["stride"], kBipedStride);
+  EXPECT_EQ(p.frames.size(), static_cast<std::size_t>(result.steps) * kBipedStride);
   EXPECT_EQ(recorder.frames(), static_cast<std::size_t>(result.steps));
   EXPECT_EQ(p.header["about"]["fitness"], result.fitness);
   EXPECT_EQ(p.header["about"]["stop"], to_string(result.stop));
@@ -63,7 +66,7 @@ TEST_F(ReplayTest, OneFramePerStepWithEveryBodyPoseAndTheEvaluationsResult) {
   EXPECT_EQ(feet, 2);
   // Frame 0: time of step 1, unit quaternions, the waist at about its initial height.
   EXPECT_FLOAT_EQ(p.frames[0], static_cast<float>(settings.model.time_step_s));
-  for (int b = 0; b < kBodyCount; ++b) {
+  for (int b = 0; b < 5; ++b) {
     const float* q = &p.frames[static_cast<std::size_t>(1 + b * 7 + 3)];
     EXPECT_NEAR(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3], 1.0, 1e-5);
   }

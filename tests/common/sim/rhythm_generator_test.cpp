@@ -60,7 +60,7 @@ TEST(RhythmGenerator, MatchesAHandComputedTwoStepUpdate) {
   genes[36 + 0 * 5 + 0] = 1.0;
   genes[36 + 0 * 5 + 4] = 0.25;
   genes[36 + 2 * 5 + 1] = -0.7;
-  const auto weights = RhythmGeneratorWeights::decode(genes, Controller::kDecoupled, 1.0);
+  const auto weights = RhythmGeneratorWeights::decode(genes, layout_for(Controller::kDecoupled), 0, 1.0);
   RhythmGenerator net(weights);
 
   const std::array<double, 4> in{0.4, -0.2, 0.9, 1.0};
@@ -83,7 +83,7 @@ TEST(RhythmGenerator, WeightScaleMultipliesEveryWeight) {
   std::vector<double> genes(72);
   std::iota(genes.begin(), genes.end(), 0.0);
   for (double& g : genes) g = g / 100.0;
-  const auto w = RhythmGeneratorWeights::decode(genes, Controller::kGlobal, 2.0);
+  const auto w = RhythmGeneratorWeights::decode(genes, layout_for(Controller::kGlobal), 0, 2.0);
   EXPECT_DOUBLE_EQ(w.input(0, 0), 0.0);
   EXPECT_DOUBLE_EQ(w.input(0, 7), 2.0 * 0.07);  // bias B1 of hidden 0 is gene 7 with 7 inputs
   EXPECT_DOUBLE_EQ(w.input(1, 0), 2.0 * 0.08);
@@ -98,7 +98,7 @@ TEST(RhythmGenerator, ContralateralWeightsFeedTheOtherLegsPreviousHiddenLayer) {
   genes[0 * 5 + 3] = 0.6;             // hidden 0 <- foot contact
   genes[20 + 16 + 1 * 4 + 0] = -0.8;  // hidden 1 <- the other leg's hidden 0
   genes[52 + 1 * 5 + 1] = 1.0;        // output 1 (hip pitch) <- hidden 1
-  const auto weights = RhythmGeneratorWeights::decode(genes, Controller::kContralateral, 1.0);
+  const auto weights = RhythmGeneratorWeights::decode(genes, layout_for(Controller::kContralateral), 0, 1.0);
   RhythmGenerator left(weights), right(weights);
   auto f = neuron_output;
   const std::array<double, 4> touching{0, 0, 0, 1.0}, lifted{0, 0, 0, -1.0};
@@ -118,7 +118,7 @@ TEST(RhythmGenerator, ContralateralWeightsFeedTheOtherLegsPreviousHiddenLayer) {
   EXPECT_DOUBLE_EQ(out[1], f(left.hidden()[1]));
   // A decoupled network must not be given the other leg, a contralateral one must.
   EXPECT_THROW(left.step(touching), std::invalid_argument);
-  const auto decoupled = RhythmGeneratorWeights::decode(std::vector<double>(60, 0.0), Controller::kDecoupled, 1.0);
+  const auto decoupled = RhythmGeneratorWeights::decode(std::vector<double>(60, 0.0), layout_for(Controller::kDecoupled), 0, 1.0);
   RhythmGenerator alone(decoupled);
   EXPECT_THROW(alone.step(touching, &r1), std::invalid_argument);
 }
@@ -129,7 +129,7 @@ TEST(MonolithicNetwork, MapsEightSensorsThroughThreeHiddenToSixOutputs) {
   genes[2 * 9 + 8] = 0.1;       // hidden 2 bias B1
   genes[36 + 5 * 4 + 2] = 1.0;  // output 5 (right knee) <- hidden 2
   genes[36 + 0 * 4 + 3] = 0.3;  // output 0 (left hip roll) bias B2
-  const auto weights = MonolithicWeights::decode(genes, Controller::kMonolithic, 1.0);
+  const auto weights = MonolithicWeights::decode(genes, layout_for(Controller::kMonolithic), 0, 1.0);
   MonolithicNetwork net(weights);
   const std::array<double, 8> in{0.1, 0.2, 0.3, 0.4, 0.5, 0.6, -1.0, 1.0};
   const auto out = net.step(in);
@@ -137,7 +137,7 @@ TEST(MonolithicNetwork, MapsEightSensorsThroughThreeHiddenToSixOutputs) {
   EXPECT_DOUBLE_EQ(out[5], f(f(0.5 + 0.1)));
   EXPECT_DOUBLE_EQ(out[0], f(0.3));
   EXPECT_DOUBLE_EQ(out[3], 0.0);
-  EXPECT_THROW(RhythmGeneratorWeights::decode(genes, Controller::kMonolithic, 1.0), std::logic_error);
+  EXPECT_THROW(RhythmGeneratorWeights::decode(genes, layout_for(Controller::kMonolithic), 0, 1.0), std::logic_error);
 }
 
 }  // namespace

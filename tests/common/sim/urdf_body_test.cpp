@@ -123,7 +123,7 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
             "robot.urdf: link 'tail' is fixed to 'waist' and has mass (a fixed link's mass is not merged)");
   EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"arm\" type=\"revolute\"><parent link=\"waist\"/><child link=\"arm\"/>"
                                        "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"0\"/></joint>\n  <link name=\"arm\"/>\n</robot>")),
-            "robot.urdf: the trunk 'waist' must have two moving children (the hips)");
+            "robot.urdf: the trunk 'waist' must have one moving child (a hip) per foot named, 2, not 3");
   EXPECT_EQ(refusal(edited("<origin xyz=\"0 0 0\"/>\n    <axis xyz=\"0 -1 0\"/>", "<origin xyz=\"0 0 0.1\"/>\n    <axis xyz=\"0 -1 0\"/>")),
             "robot.urdf: joint 'left_hip_pitch': the hip's two joints must share their origin (one universal joint)");
   EXPECT_EQ(refusal(edited("effort=\"150\"", "effort=\"151\"")),

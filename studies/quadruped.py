@@ -1,0 +1,185 @@
+#!/usr/bin/python3
+"""A second robot: does per-limb decoupling walk a quadruped (docs/bodies/quadruped.urdf), and with
+which gait? (docs/studies/quadruped.md)
+
+    /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral] [--seeds 1-6]
+        [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2]
+    /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
+
+run: each controller's seeds one after another on the service: a master (--body, the paper's GA
+settings: population 200, 300 generations, 2000 steps) and --workers real bipedevo-worker processes
+over ZeroMQ on loopback (a stopped run resumes from its checkpoint; a seed whose best is under
+--docs is not run again); each finished run's config.json, stats.csv and best.json are copied to
+DOCS/<controller>-seed<N>/. report: each best walked 2000 steps and judged by the gait analysis
+over N feet (gait.py limbs): which feet are down, each foot's steps, the phase of each foot's
+footfalls against the first foot's, the gait it is nearest (trot, pace, bound, pronk, the two
+four-beat walks) and whether every foot walks.
+"""
+import argparse
+import json
+import os
+import shutil
+import socket
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+TOP = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import gait  # noqa: E402
+
+MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
+WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
+BODY = os.path.join(TOP, "docs", "bodies", "quadruped.urdf")
+CONTROLLERS = ("decoupled", "contralateral")
+# The paper's GA (Sec. 4) and evaluation, on the quadruped.
+SETTINGS = ["--population", "200", "--generations", "300", "--steps", "2000"]
+KEPT = ("config.json", "stats.csv", "best.json")
+
+
+def parse_seeds(text):
+    seeds = []
+    for part in text.split(","):
+        low, _, high = part.partition("-")
+        seeds += list(range(int(low), int(high or low) + 1))
+    return seeds
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def run_on_service(command, workers):
+    """The master's COMMAND with WORKERS worker processes connected to it; the workers are stopped
+    (by pid) once the master ends, whatever its outcome."""
+    endpoint = f"tcp://127.0.0.1:{free_port()}"
+    pool = []
+    try:
+        master = subprocess.Popen(command + ["--bind", endpoint])
+        pool = [subprocess.Popen([WORKER, "--connect", endpoint, "--log-level", "warn"]) for _ in range(workers)]
+        code = master.wait()
+    except BaseException:
+        master.terminate()
+        master.wait()
+        raise
+    finally:
+        for w in pool:
+            w.terminate()
+        for w in pool:
+            w.wait()
+    if code != 0:
+        sys.exit(f"quadruped.py: the master stopped with {code}: {' '.join(command)}")
+
+
+def run(args):
+    for program in (MASTER, WORKER):
+        if not os.access(program, os.X_OK):
+            sys.exit(f"quadruped.py: no {program} (build first)")
+    for controller in args.controllers.split(","):
+        if controller not in CONTROLLERS:
+            sys.exit(f"quadruped.py: no controller {controller!r} here (known: {', '.join(CONTROLLERS)})")
+        for seed in parse_seeds(args.seeds):
+            name = f"{controller}-seed{seed}"
+            out, keep = os.path.join(args.runs, name), os.path.join(args.docs, name)
+            if os.path.exists(os.path.join(keep, "best.json")):
+                print(f"[quadruped] {name}: committed earlier ({keep})", flush=True)
+                continue
+            if os.path.exists(os.path.join(out, "checkpoint.json")):
+                command = [MASTER, "--resume", out]
+            else:
+                command = [MASTER, "--controller", controller, "--seed", str(seed), "--body", BODY, *SETTINGS,
+                           "--out", out]
+            command += ["--status-bind", "", "--log-level", "warn"]
+            print(f"[quadruped] {name}: {' '.join(command[1:])} + {args.workers} workers", flush=True)
+            run_on_service(command, args.workers)
+            os.makedirs(keep, exist_ok=True)
+            for f in KEPT:
+                shutil.copyfile(os.path.join(out, f), os.path.join(keep, f))
+
+
+def walk(best, steps=2000):
+    """The best walked again with a trace: its result and the N-feet gait analysis."""
+    with tempfile.TemporaryDirectory() as tmp:
+        trace = os.path.join(tmp, "trace.csv")
+        out = subprocess.run([WORKER, "--eval", best, "--body", BODY, "--steps", str(steps), "--trace", trace],
+                             check=True, capture_output=True, text=True).stdout
+        result = json.loads(out)
+        columns = gait.load(trace)
+    return result, gait.limbs(columns, completed=result["stop"] == "completed"), columns
+
+
+def report(args):
+    runs = sorted(d for d in os.listdir(args.docs) if os.path.exists(os.path.join(args.docs, d, "best.json")))
+    if not runs:
+        sys.exit(f"quadruped.py: no runs under {args.docs}")
+    lines = ["| run | fitness (ul) | stop | gait (nearest, distance) | footfall phases FR, HL, HR (cycles) | "
+             "duty factor | steps per foot | every foot walks | walks |", "|---|---|---|---|---|---|---|---|---|"]
+    walks = {}
+    for d in runs:
+        best = os.path.join(args.docs, d, "best.json")
+        recorded = json.load(open(best))["fitness"]
+        result, limbs, columns = walk(best)
+        if result["fitness"] != recorded:
+            sys.exit(f"quadruped.py: {best} walks {result['fitness']!r}, not its recorded {recorded!r}")
+        phases = ", ".join("-" if p is None else f"{p:.2f}" for p in limbs["phases"][1:])
+        lines.append(f"| {d} | {result['fitness']:.2f} | {result['stop']} | {limbs['gait']}"
+                     + ("" if limbs["gait_distance"] is None else f" ({limbs['gait_distance']:.2f})")
+                     + f" | {phases} | {limbs['duty_factor']:.2f} | "
+                     + " ".join(str(f["steps"]) for f in limbs["feet"].values())
+                     + f" | {'yes' if limbs['every_foot_steps'] else 'no'} | {'yes' if limbs['walks'] else 'no'} |")
+        walks[d] = (result, limbs, columns)
+    print("\n".join(lines))
+    if args.figure:
+        figure(walks, args.figure)
+
+
+def figure(walks, path):
+    """The footfall diagram (which feet are down) of each controller's best, its last 3 s."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    best = {}
+    for d, (result, limbs, columns) in walks.items():
+        controller = d.rsplit("-seed", 1)[0]
+        if controller not in best or result["fitness"] > best[controller][1]["fitness"]:
+            best[controller] = (d, result, limbs, columns)
+    fig, axes = plt.subplots(len(best), 1, figsize=(9, 1.6 + 1.1 * len(best)), squeeze=False)
+    for ax, (controller, (d, result, limbs, columns)) in zip(axes[:, 0], sorted(best.items())):
+        time = columns["time"]
+        first = max(0, len(time) - round(3.0 / (time[1] - time[0])))
+        for row, (name, down) in enumerate(limbs["down"].items()):
+            spans = [(time[a], time[min(b, len(time) - 1)] - time[a]) for a, b in gait.runs_of(down[first:], True)
+                     for a, b in [(a + first, b + first)]]
+            ax.broken_barh(spans, (row - 0.4, 0.8), color="0.25")
+        ax.set_yticks(range(len(limbs["down"])), [n.replace("_", " ") for n in limbs["down"]])
+        ax.invert_yaxis()
+        ax.set_xlim(time[first], time[-1])
+        ax.set_title(f"{d}: {result['fitness']:.2f} ul, nearest gait {limbs['gait']}, duty factor "
+                     f"{limbs['duty_factor']:.2f} (stance in black)", fontsize=9)
+    axes[-1, 0].set_xlabel("time (s)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"[quadruped] figure: {path}")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    commands = parser.add_subparsers(dest="command", required=True)
+    r = commands.add_parser("run")
+    r.add_argument("--controllers", default=",".join(CONTROLLERS))
+    r.add_argument("--seeds", default="1-6")
+    r.add_argument("--runs", default=os.path.join(TOP, "runs", "quadruped"))
+    r.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
+    r.add_argument("--workers", type=int, default=2)
+    p = commands.add_parser("report")
+    p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
+    p.add_argument("--figure", default="")
+    args = parser.parse_args()
+    return run(args) if args.command == "run" else report(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
