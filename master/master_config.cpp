@@ -144,6 +144,10 @@ void MasterConfig::validate() const {
                                 const auto& range) { require_in("", flag_name(name).c_str(), field, range); });
   evaluation.model.validate();
   ga.validate(genome_layout(evaluation).genes());
+  if (map_elites.algorithm == Algorithm::kMapElites && evaluation.body && evaluation.body->leg_count() != 2) {
+    throw std::invalid_argument("--algorithm map-elites: the gait descriptors are a biped's; body '" +
+                                evaluation.body->name + "' has " + std::to_string(evaluation.body->leg_count()) + " legs");
+  }
   if (bind.empty()) throw std::invalid_argument("--bind must name an endpoint, e.g. tcp://127.0.0.1:5555");
   if (heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
     throw std::invalid_argument("heartbeat timeout (" + std::to_string(heartbeat_timeout_ms) +

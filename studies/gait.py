@@ -329,6 +329,96 @@ def analyse(columns, requested_steps=None):
     return result
 
 
+# Gaits of four legs (front left, front right, hind left, hind right, a body's leg order): the
+# phase of each foot's footfalls after the front left's, in cycles, for front right, hind left, hind
+# right (Hildebrand's gait diagrams; a four-beat walk's feet fall a quarter cycle apart).
+QUADRUPED_GAITS = {
+    "trot": (0.5, 0.5, 0.0),         # diagonal pairs together
+    "pace": (0.5, 0.0, 0.5),         # lateral pairs together
+    "bound": (0.0, 0.5, 0.5),        # front pair, then hind pair
+    "pronk": (0.0, 0.0, 0.0),        # all four together
+    "lateral-sequence walk": (0.5, 0.75, 0.25),   # LH, LF, RH, RF
+    "diagonal-sequence walk": (0.5, 0.25, 0.75),  # LH, RF, RH, LF
+}
+MAX_GAIT_DISTANCE = 0.125  # cycles: a foot further than this from every template's phase is no named gait
+
+
+def leg_names(columns):
+    """The legs of a trace, in the body's order (the columns NAME_contact)."""
+    return [k[:-len("_contact")] for k in columns if k.endswith("_contact")]
+
+
+def circular_distance(a, b):
+    d = abs(a - b) % 1.0
+    return min(d, 1.0 - d)
+
+
+def footfall_phase(reference, steps, period):
+    """The mean phase (cycles, [0, 1)) of the footfalls STEPS after the last footfall of REFERENCE
+    before each, over a stride of PERIOD rows: a circular mean, None without footfalls to compare."""
+    angles = []
+    for t in steps:
+        before = [r for r in reference if r <= t]
+        if before:
+            angles.append(2 * math.pi * ((t - before[-1]) / period % 1.0))
+    if not angles:
+        return None
+    phase = math.atan2(sum(map(math.sin, angles)), sum(map(math.cos, angles))) / (2 * math.pi)
+    return phase % 1.0
+
+
+def limbs(columns, completed):
+    """The gait analysis over N feet (docs/MODEL.md, "Bodies beyond the biped"), second half of the
+    trace: per foot criterion v2's measures (steps, swing share, clearance, stride length, duty
+    factor); the phase of each foot's footfalls after the first foot's; for four legs the nearest
+    gait of QUADRUPED_GAITS; and whether it walks: completed, every foot passes v2's per-foot bars,
+    progress per stride, no flight (every foot off) longer than MAX_FLIGHT_ROWS."""
+    names = leg_names(columns)
+    rows = len(columns["step"])
+    dt = columns["time"][1] - columns["time"][0] if rows > 1 else 0.0
+    half = rows // 2
+    leg = columns["waist_height"][0]
+    feet, steps, down = {}, {}, {}
+    for name in names:
+        down[name] = debounced_contact(columns, name)
+        feet[name], steps[name] = foot_v2(columns, name, down[name], half, leg, dt)
+    reference = steps[names[0]]
+    period = median([b - a for a, b in zip(reference, reference[1:])])
+    phases = [0.0 if period else None] + [footfall_phase(reference, steps[n], period) if period else None
+                                         for n in names[1:]]
+    gait, distance = "none", None
+    if len(names) == 4 and None not in phases:
+        distance, gait = min((max(circular_distance(p, t) for p, t in zip(phases[1:], template)), name)
+                             for name, template in QUADRUPED_GAITS.items())
+        if distance > MAX_GAIT_DISTANCE:
+            gait = f"none (nearest {gait})"
+    flight = longest = 0
+    for i in range(half, rows):
+        flight = flight + 1 if all(columns[f"{n}_contact"][i] <= 0 for n in names) else 0
+        longest = max(longest, flight)
+    x = columns["waist_sagittal"]
+    strides = sum(feet[n]["strides"] for n in names) / len(names)
+    progress = (x[-1] - x[half]) / strides / leg if strides else None
+    per_foot = {
+        "steps": lambda f: f["steps"] >= MIN_FOOTFALLS_PER_FOOT,
+        "swing_share": lambda f: f["swing_share"] is not None and f["swing_share"] >= MIN_SWING_SHARE,
+        "clearance_L": lambda f: f["clearance_L"] is not None and f["clearance_L"] >= MIN_CLEARANCE_L,
+        "stride_length_L": lambda f: f["stride_length_L"] is not None and f["stride_length_L"] >= MIN_STRIDE_L,
+        "duty_factor": lambda f: f["duty_factor"] > MIN_DUTY_FACTOR,
+    }
+    failed = [] if completed else ["completed"]
+    failed += [f"{n}: {k}" for n in names for k, bar in per_foot.items() if not bar(feet[n])]
+    every_foot = not any(":" in f for f in failed)
+    if progress is None or progress < MIN_PROGRESS_PER_STRIDE_L:
+        failed.append("progress_per_stride_L")
+    if longest > MAX_FLIGHT_ROWS:
+        failed.append("flight_rows")
+    return {"legs": names, "feet": feet, "down": down, "phases": phases, "stride_period_s": period * dt if period else None,
+            "gait": gait, "gait_distance": distance,
+            "duty_factor": sum(feet[n]["duty_factor"] for n in names) / len(names), "flight_rows": longest,
+            "progress_per_stride_L": progress, "every_foot_steps": every_foot, "walks": not failed, "failed": failed}
+
+
 # The gait descriptors, in the order bipedevo's results carry them (common/sim/gait_descriptors.h).
 DESCRIPTORS = ("phase_lag", "step_frequency", "stride_length", "duty_factor", "knee_angle", "waist_height", "veer")
 

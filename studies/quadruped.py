@@ -3,14 +3,15 @@
 which gait? (docs/studies/quadruped.md)
 
     /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral] [--seeds 1-6]
-        [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2]
+        [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR]
     /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
 
 run: each controller's seeds one after another on the service: a master (--body, the paper's GA
-settings: population 200, 300 generations, 2000 steps) and --workers real bipedevo-worker processes
+settings, population 200 and 2000 steps, for 100 generations) and --workers real bipedevo-worker processes
 over ZeroMQ on loopback (a stopped run resumes from its checkpoint; a seed whose best is under
 --docs is not run again); each finished run's config.json, stats.csv and best.json are copied to
-DOCS/<controller>-seed<N>/. report: each best walked 2000 steps and judged by the gait analysis
+DOCS/<controller>-seed<N>/. report: each best re-evaluated (its recorded fitness, bit for bit), then
+walked 5000 steps (the paper's test) and judged by the gait analysis
 over N feet (gait.py limbs): which feet are down, each foot's steps, the phase of each foot's
 footfalls against the first foot's, the gait it is nearest (trot, pace, bound, pronk, the two
 four-beat walks) and whether every foot walks.
@@ -33,8 +34,9 @@ MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
 WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
 BODY = os.path.join(TOP, "docs", "bodies", "quadruped.urdf")
 CONTROLLERS = ("decoupled", "contralateral")
-# The paper's GA (Sec. 4) and evaluation, on the quadruped.
-SETTINGS = ["--population", "200", "--generations", "300", "--steps", "2000"]
+# The paper's GA (Sec. 4) and evaluation on the quadruped, for 100 generations (the paper: 300), so that
+# the 12 runs fit one session on 2 cores (a run: ~5 min with 2 workers).
+SETTINGS = ["--population", "200", "--generations", "100", "--steps", "2000"]
 KEPT = ("config.json", "stats.csv", "best.json")
 
 
@@ -75,6 +77,9 @@ def run_on_service(command, workers):
 
 
 def run(args):
+    global MASTER, WORKER
+    if args.bin:
+        MASTER, WORKER = os.path.join(args.bin, "bipedevo-master"), os.path.join(args.bin, "bipedevo-worker")
     for program in (MASTER, WORKER):
         if not os.access(program, os.X_OK):
             sys.exit(f"quadruped.py: no {program} (build first)")
@@ -100,7 +105,12 @@ def run(args):
                 shutil.copyfile(os.path.join(out, f), os.path.join(keep, f))
 
 
-def walk(best, steps=2000):
+# The walks are judged as the biped's are (criterion v2, docs/MODEL.md): over the paper's 5000-step
+# test, the second half of the trace (10 s) being the steady state.
+JUDGED_STEPS = 5000
+
+
+def walk(best, steps=JUDGED_STEPS):
     """The best walked again with a trace: its result and the N-feet gait analysis."""
     with tempfile.TemporaryDirectory() as tmp:
         trace = os.path.join(tmp, "trace.csv")
@@ -115,17 +125,18 @@ def report(args):
     runs = sorted(d for d in os.listdir(args.docs) if os.path.exists(os.path.join(args.docs, d, "best.json")))
     if not runs:
         sys.exit(f"quadruped.py: no runs under {args.docs}")
-    lines = ["| run | fitness (ul) | stop | gait (nearest, distance) | footfall phases FR, HL, HR (cycles) | "
-             "duty factor | steps per foot | every foot walks | walks |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = [f"| run | fitness (ul, 2000 steps) | {JUDGED_STEPS} steps: distance (ul) | stop | gait (nearest, distance) | footfall phases FR, HL, HR (cycles) | "
+             "duty factor | steps per foot | every foot walks | walks |", "|---|---|---|---|---|---|---|---|---|---|"]
     walks = {}
     for d in runs:
         best = os.path.join(args.docs, d, "best.json")
         recorded = json.load(open(best))["fitness"]
+        again, _, _ = walk(best, steps=2000)
+        if again["fitness"] != recorded:
+            sys.exit(f"quadruped.py: {best} walks {again['fitness']!r}, not its recorded {recorded!r}")
         result, limbs, columns = walk(best)
-        if result["fitness"] != recorded:
-            sys.exit(f"quadruped.py: {best} walks {result['fitness']!r}, not its recorded {recorded!r}")
         phases = ", ".join("-" if p is None else f"{p:.2f}" for p in limbs["phases"][1:])
-        lines.append(f"| {d} | {result['fitness']:.2f} | {result['stop']} | {limbs['gait']}"
+        lines.append(f"| {d} | {recorded:.2f} | {result['fitness']:.2f} | {result['stop']} | {limbs['gait']}"
                      + ("" if limbs["gait_distance"] is None else f" ({limbs['gait_distance']:.2f})")
                      + f" | {phases} | {limbs['duty_factor']:.2f} | "
                      + " ".join(str(f["steps"]) for f in limbs["feet"].values())
@@ -174,6 +185,7 @@ def main():
     r.add_argument("--runs", default=os.path.join(TOP, "runs", "quadruped"))
     r.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
     r.add_argument("--workers", type=int, default=2)
+    r.add_argument("--bin", default="", help="the folder of the master and worker to run (default: build/)")
     p = commands.add_parser("report")
     p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
     p.add_argument("--figure", default="")

@@ -45,6 +45,17 @@ ModelConfig settings_of(const GenomeFile& genome, const ModelConfig& flags_model
   return genome.settings ? with_given_options(*genome.settings, flags_model, model_options) : flags_model;
 }
 
+// A genome evolved on a body from a file is evaluated or described on that body only.
+void require_its_body(const GenomeFile& genome, const std::string& path, const BodyPlan* body,
+                      const std::string& body_path) {
+  if (genome.body && body_reference(body) != genome.body) {
+    throw std::invalid_argument(path + " was evolved on the body '" + genome.body->name + "' (digest " +
+                                genome.body->digest + "): give its URDF file with --body" +
+                                (body != nullptr ? " (" + body_path + " is another body, digest " + body_digest(*body) + ")"
+                                                 : std::string()));
+  }
+}
+
 // --eval: one genome file, under its recorded settings with the model flags given changing them.
 // --steps defaults to the steps the file records it was selected under (else 2000).
 int evaluate_file(const std::string& path, std::optional<int> steps_flag, const EvalOutputs& outputs,
@@ -69,13 +80,7 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   if (!outputs.body.empty()) settings.body = std::make_shared<const BodyPlan>(load_urdf_body(outputs.body));
   // The gait descriptors are a biped's.
   settings.descriptors = !settings.body || settings.body->leg_count() == 2;
-  if (genome.body && body_reference(settings.body.get()) != genome.body) {
-    throw std::invalid_argument(path + " was evolved on the body '" + genome.body->name + "' (digest " +
-                                genome.body->digest + "): give its URDF file with --body" +
-                                (settings.body ? " (" + outputs.body + " is another body, digest " +
-                                                     body_digest(*settings.body) + ")"
-                                               : std::string()));
-  }
+  require_its_body(genome, path, settings.body.get(), outputs.body);
   const EvaluationResult result = evaluate_genome(genome.genes, settings, sinks.empty() ? nullptr : &sinks);
   if (replay) {
     const std::string html = replay_html(replay->payload(replay_about(genome, settings, result)),
@@ -176,15 +181,16 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
       const ModelConfig settings = settings_of(genome, model, model_options);
       std::optional<BodyPlan> body;
       if (!outputs.body.empty()) body = load_urdf_body(outputs.body);
-      if (genome.body && body_reference(body ? &*body : nullptr) != genome.body) {
-        throw std::invalid_argument(describe_path + " was evolved on the body '" + genome.body->name + "' (digest " +
-                                    genome.body->digest + "): give its URDF file with --body");
-      }
+      require_its_body(genome, describe_path, body ? &*body : nullptr, outputs.body);
       std::cout << describe_genome(genome, settings, body ? &*body : nullptr).dump(2) << std::endl;
       return 0;
     }
     if (!export_path.empty()) {
       const GenomeFile genome = load_genome_file(export_path);
+      if (genome.body) {
+        throw std::invalid_argument(export_path + " was evolved on the body '" + genome.body->name +
+                                    "', a file already: --export-urdf writes the paper's biped of a genome's morphology genes");
+      }
       const ModelConfig settings = settings_of(genome, model, model_options);
       settings.validate();
       std::cout << to_urdf(BipedModel::build(settings, decode_morphology(genome.genes, genome.controller, settings)).body);

@@ -77,3 +77,38 @@ grep -q "broken.urdf: not XML" <<<"$out" || fail "a broken URDF says: $out"
 out=$("$MASTER" --body "$TMP/none.urdf" --local-threads 1 --out "$TMP/none" 2>&1) && fail "a missing URDF ran"
 grep -q "none.urdf: cannot be read" <<<"$out" || fail "a missing URDF says: $out"
 pass "a broken or missing --body file refused, named"
+
+# 6. A body of two pairs of legs (the committed quadruped) on real workers: the in-process run's
+# files, its genome length from the body, its genomes evaluated (and described) on it only.
+QUAD="$TOP/docs/bodies/quadruped.urdf"
+QFLAGS=(--seed 2 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 "${SHORT_GA[@]}" --body "$QUAD")
+start_worker w3 "ipc://$TMP/quad.ipc"
+start_worker w4 "ipc://$TMP/quad.ipc"
+for c in decoupled contralateral; do
+  timeout 120 "$MASTER" "${QFLAGS[@]}" --controller "$c" --generations 3 --out "$TMP/quad-$c" --bind "ipc://$TMP/quad.ipc" \
+    >"$TMP/quad-$c.log" 2>&1 || fail "a $c run on the quadruped with workers: $(tail -3 "$TMP/quad-$c.log")"
+  timeout 120 "$MASTER" "${QFLAGS[@]}" --controller "$c" --generations 3 --out "$TMP/quad-$c-local" --local-threads 2 \
+    >"$TMP/quad-$c-local.log" 2>&1 || fail "a $c run on the quadruped in-process: $(tail -3 "$TMP/quad-$c-local.log")"
+  same_results "$TMP/quad-$c" "$TMP/quad-$c-local"
+  no_errors "$TMP/quad-$c.log"
+done
+python3 - "$TMP/quad-decoupled/best.json" "$TMP/quad-contralateral/best.json" <<'EOF2' || fail "the quadruped's genomes"
+import json, sys
+for path, genes in zip(sys.argv[1:], (117, 149)):
+    best = json.load(open(path))
+    assert len(best["genes"]) == genes, (path, len(best["genes"]))
+    assert best["body"]["name"] == "quadruped", best["body"]
+EOF2
+recorded=$(python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["fitness"]))' "$TMP/quad-decoupled/best.json")
+again=$("$WORKER" --eval "$TMP/quad-decoupled/best.json" --body "$QUAD" | python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))')
+[[ "$again" == "$recorded" ]] || fail "a quadruped best re-evaluated: $again, recorded $recorded"
+"$WORKER" --describe "$TMP/quad-decoupled/best.json" --body "$QUAD" | grep -q '"front_left_knee"' \
+  || fail "--describe --body does not name the quadruped's legs"
+out=$("$WORKER" --eval "$TMP/quad-decoupled/best.json" 2>&1) && fail "a quadruped genome ran on the paper's biped: $out"
+grep -q "was evolved on the body 'quadruped'" <<<"$out" || fail "a quadruped genome without its body says: $out"
+out=$("$WORKER" --export-urdf "$TMP/quad-decoupled/best.json" 2>&1) && fail "--export-urdf of a quadruped genome: $out"
+out=$("$MASTER" --body "$QUAD" --controller monolithic --local-threads 1 --out "$TMP/quad-mono" 2>&1) && fail "a monolithic quadruped ran"
+grep -q "the monolithic controller drives the paper's biped only" <<<"$out" || fail "a monolithic quadruped says: $out"
+out=$("$MASTER" --body "$QUAD" --algorithm map-elites --local-threads 1 --out "$TMP/quad-map" 2>&1) && fail "a MAP-Elites quadruped ran"
+grep -q "the gait descriptors are a biped's" <<<"$out" || fail "a MAP-Elites quadruped says: $out"
+pass "the quadruped: 2 workers and 2 threads byte-identical (decoupled, contralateral), 117 / 149 genes, evaluated and described on its body only; monolithic and MAP-Elites refused"

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Every committed genome (docs/reproduction/, docs/studies/) re-evaluates to the fitness its file
 records, bit for bit (`bipedevo-worker --eval`, the file's own settings), on the built-in body and on
-its body exported to URDF and read back (`--export-urdf`, `--body`); and the committed walkers
+its body exported to URDF and read back (`--export-urdf`, `--body`), a genome evolved on a body from a
+file on that file (docs/bodies/NAME.urdf, NAME the body its file records); and the committed walkers
 judged by criterion v2 (docs/MODEL.md) are measured as docs/REPRODUCTION.md says."""
 import glob
 import json
@@ -23,16 +24,29 @@ GENOMES = sorted(glob.glob(os.path.join(TOP, "docs", "reproduction", "*", "best.
                  glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "elites", "*.json")))
 
 
+def body_file(path):
+    """The committed URDF file of the body a genome file records, or None for the paper's biped."""
+    with open(path) as f:
+        body = json.load(f).get("body")
+    return None if body is None else os.path.join(TOP, "docs", "bodies", body["name"] + ".urdf")
+
+
+ON_BODIES = [g for g in GENOMES if body_file(g)]
+BUILT_IN = [g for g in GENOMES if not body_file(g)]
+
+
 def reevaluated(path):
-    out = subprocess.run([rerun.WORKER, "--eval", path], check=True, capture_output=True, text=True).stdout
+    body = body_file(path)
+    out = subprocess.run([rerun.WORKER, "--eval", path] + (["--body", body] if body else []), check=True,
+                         capture_output=True, text=True).stdout
     return json.loads(out)["fitness"]
 
 
-def assert_recorded(test, evaluate):
-    """Every committed genome, evaluated by EVALUATE(path), walks the fitness its file records."""
+def assert_recorded(test, evaluate, genomes=GENOMES):
+    """Every genome of GENOMES, evaluated by EVALUATE(path), walks the fitness its file records."""
     with ThreadPoolExecutor(os.cpu_count() or 1) as pool:
-        fitnesses = list(pool.map(evaluate, GENOMES))
-    for path, fitness in zip(GENOMES, fitnesses):
+        fitnesses = list(pool.map(evaluate, genomes))
+    for path, fitness in zip(genomes, fitnesses):
         with open(path) as f:
             recorded = json.load(f)["fitness"]
         test.assertEqual(fitness.hex(), float(recorded).hex(), os.path.relpath(path, TOP))
@@ -58,7 +72,7 @@ def reevaluated_from_urdf(path):
 
 class CommittedGenomesFromTheirUrdf(unittest.TestCase):
     def test_every_committed_genome_on_its_body_read_from_urdf_walks_its_recorded_fitness_bit_for_bit(self):
-        assert_recorded(self, reevaluated_from_urdf)
+        assert_recorded(self, reevaluated_from_urdf, BUILT_IN)
 
 
 def judged(study, steps=5000):

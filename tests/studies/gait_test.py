@@ -217,5 +217,74 @@ class CriterionV2(unittest.TestCase):
         self.assertIn("completed", failed)
 
 
+QUAD_LEGS = ("front_left", "front_right", "hind_left", "hind_right")
+
+
+def quadruped(n, offsets, duty=0.6, speed=0.02, lift=0.2):
+    """A four-legged trace: foot k is down for DUTY of each PERIOD-step cycle, starting OFFSETS[k]
+    cycles after the front left; the trunk moves SPEED ul per step and every foot with it."""
+    c = {k: [] for k in ["step", "time", "waist_sagittal", "waist_lateral", "waist_height", "waist_heading"]}
+    for leg in QUAD_LEGS:
+        for key in ("contact", "foot_x", "foot_clearance"):
+            c[f"{leg}_{key}"] = []
+    for i in range(n):
+        c["step"].append(i)
+        c["time"].append((i + 1) * DT)
+        c["waist_sagittal"].append(speed * i)
+        c["waist_lateral"].append(0.0)
+        c["waist_height"].append(3.4)
+        c["waist_heading"].append(0.0)
+        for leg, offset in zip(QUAD_LEGS, offsets):
+            down = ((i / PERIOD - offset) % 1.0) < duty
+            c[f"{leg}_contact"].append(1.0 if down else -1.0)
+            c[f"{leg}_foot_x"].append(speed * i)
+            c[f"{leg}_foot_clearance"].append(0.0 if down else lift)
+    return c
+
+
+class Limbs(unittest.TestCase):
+    def test_each_named_gait_is_recognised_from_its_footfalls(self):
+        for name, (fr, hl, hr) in gait.QUADRUPED_GAITS.items():
+            r = gait.limbs(quadruped(2000, (0.0, fr, hl, hr), duty=0.8 if "walk" in name else 0.6), completed=True)
+            self.assertEqual(r["gait"], name)
+            self.assertLess(r["gait_distance"], 0.03, name)
+            self.assertEqual(r["legs"], list(QUAD_LEGS))
+
+    def test_a_trot_with_every_foot_stepping_walks(self):
+        r = gait.limbs(quadruped(2000, (0.0, 0.5, 0.5, 0.0)), completed=True)
+        self.assertTrue(r["walks"], r["failed"])
+        self.assertAlmostEqual(r["duty_factor"], 0.6, places=2)
+        self.assertAlmostEqual(r["stride_period_s"], PERIOD * DT, delta=DT)
+
+    def test_a_bound_with_a_flight_phase_does_not_walk(self):
+        # Front pair down for 0.4 of the cycle, hind pair half a cycle later: every foot off 0.1 + 0.1.
+        r = gait.limbs(quadruped(2000, (0.0, 0.0, 0.5, 0.5), duty=0.4), completed=True)
+        self.assertEqual(r["gait"], "bound")
+        self.assertFalse(r["walks"])
+        self.assertIn("flight_rows", r["failed"])
+
+    def test_a_shuffle_on_three_planted_feet_does_not_walk(self):
+        # Only the front left foot steps; the others stay down and the trunk creeps.
+        c = quadruped(2000, (0.0, 0.5, 0.5, 0.0), speed=0.002)
+        for leg in QUAD_LEGS[1:]:
+            c[f"{leg}_contact"] = [1.0] * 2000
+            c[f"{leg}_foot_clearance"] = [0.0] * 2000
+        r = gait.limbs(c, completed=True)
+        self.assertFalse(r["walks"])
+        self.assertFalse(r["every_foot_steps"])
+        self.assertTrue(any(f.startswith("hind_right") for f in r["failed"]), r["failed"])
+        self.assertEqual(r["gait"], "none")
+
+    def test_footfalls_between_the_templates_are_no_named_gait(self):
+        r = gait.limbs(quadruped(2000, (0.0, 0.3, 0.6, 0.15)), completed=True)
+        self.assertTrue(r["gait"].startswith("none (nearest"), r["gait"])
+
+    def test_the_biped_trace_has_two_legs_and_no_four_legged_gait(self):
+        r = gait.limbs(straight(2000, left_down, right_down), completed=True)
+        self.assertEqual(r["legs"], ["left", "right"])
+        self.assertAlmostEqual(r["phases"][1], 0.5, delta=0.02)
+        self.assertEqual(r["gait"], "none")
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -4,8 +4,11 @@
 import * as THREE from 'three';
 import uPlot from 'uplot';
 
-const BODY_COLOURS = [0x4f6d8f, 0x8f5a4f, 0xb07a6a, 0x4f8f62, 0x6ab07e];
-const SIDE_COLOURS = ['#c0504d', '#4f81bd'];
+// The trunk, then each leg's upper and lower body (a body plan's order): the biped's left leg brown, right green.
+const BODY_COLOURS = [0x4f6d8f, 0x8f5a4f, 0xb07a6a, 0x4f8f62, 0x6ab07e, 0x6a4f8f, 0x8a7ab0, 0x4f858f, 0x6aa5b0,
+  0x8f874f, 0xb0a86a, 0x8f4f79, 0xb06a9a];
+// One colour per leg, in the body's leg order (the biped: left, right).
+const LEG_COLOURS = ['#c0504d', '#4f81bd', '#9bbb59', '#8064a2', '#f79646', '#4bacc6'];
 
 function poseOf(frames, base, body) {
   const o = base + 1 + body * 7;
@@ -58,7 +61,7 @@ function footfalls(replay) {
   const { header, frames, count } = replay;
   const list = [];
   const feet = header.shapes.filter((s) => s.foot);
-  let previous = [false, false];
+  const previous = [];  // per leg: its contact the frame before
   for (let f = 0; f < count; ++f) {
     const base = f * header.stride;
     for (const foot of feet) {
@@ -96,7 +99,7 @@ function chart(element, title, names, replay, offset, range) {
     legend: { live: false },
     cursor: { drag: { x: false, y: false } },
     series: [{ label: 't' }, ...names.map((name, k) => ({
-      label: name, width: 1.2, stroke: SIDE_COLOURS[k < names.length / 2 ? 0 : 1], dash: k % 3 === 0 ? [] : k % 3 === 1 ? [6, 3] : [2, 2],
+      label: name, width: 1.2, stroke: LEG_COLOURS[Math.floor(k / 3) % LEG_COLOURS.length], dash: k % 3 === 0 ? [] : k % 3 === 1 ? [6, 3] : [2, 2],
     }))],
   }, [time, ...series], element);
 }
@@ -141,6 +144,7 @@ export function createReplay(container, replay, options = {}) {
   const bodies = [];
   for (let b = 0; b < header.bodies; ++b) { const g = new THREE.Group(); bodies.push(g); scene.add(g); }
   const feetMeshes = [];
+  const legCount = header.legs ? header.legs.length : 2;  // replays from before bodies of more legs name none
   for (const shape of header.shapes) {
     const mesh = makeShapeMesh(shape);
     bodies[shape.body].add(mesh);
@@ -163,7 +167,7 @@ export function createReplay(container, replay, options = {}) {
   const place = new THREE.Matrix4();
   prints.forEach((p, i) => {
     printMesh.setMatrixAt(i, place.makeTranslation(p.x, p.y, 0.01));
-    printMesh.setColorAt(i, new THREE.Color(SIDE_COLOURS[p.side]));
+    printMesh.setColorAt(i, new THREE.Color(LEG_COLOURS[p.side % LEG_COLOURS.length]));
   });
   printMesh.count = 0;
   scene.add(printMesh);
@@ -204,7 +208,7 @@ export function createReplay(container, replay, options = {}) {
       bodies[b].position.set(px, py, pz);
       bodies[b].quaternion.set(qx, qy, qz, qw);
     }
-    for (let side = 0; side < 2; ++side) {
+    for (let side = 0; side < legCount; ++side) {
       const on = frames[base + header.offsets.contact + side] > 0.5;
       if (feetMeshes[side]) feetMeshes[side].material.color.set(on ? 0xf0a020 : 0x333333);
     }

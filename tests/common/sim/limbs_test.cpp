@@ -1,0 +1,143 @@
+// Bodies beyond the biped: the committed quadruped (docs/bodies/quadruped.urdf) reads as four legs in
+// pairs, its genome layout comes from it, each pair's legs run their pair's weights, and what does
+// not fit a body of pairs of legs is refused by name.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/sim/evaluation.h"
+#include "common/sim/urdf_body.h"
+#include "tests/error_of.h"
+
+namespace bipedevo {
+namespace {
+
+using testing_support::error_of;
+
+const std::string kQuadruped = std::string(BIPEDEVO_BODIES_DIR) + "/quadruped.urdf";
+
+std::shared_ptr<const BodyPlan> quadruped() { return std::make_shared<const BodyPlan>(load_urdf_body(kQuadruped)); }
+
+// The committed decoupled quadruped of seed 1 (docs/studies/quadruped/): a genome that walks.
+std::vector<double> walker() {
+  const GenomeFile file =
+      load_genome_file(std::string(BIPEDEVO_BODIES_DIR) + "/../studies/quadruped/decoupled-seed1/best.json");
+  return file.genes;
+}
+
+std::vector<double> genome(int length, double seed) {
+  std::vector<double> genes;
+  for (int i = 0; i < length; ++i) genes.push_back(round_gene(std::sin(seed + 1.7 * i)));
+  return genes;
+}
+
+// Records each step's state.
+class States final : public TraceSink {
+ public:
+  void record(const TraceRow& row) override { rows.push_back(row.state); }
+  std::vector<BipedState> rows;
+};
+
+TEST(Limbs, TheQuadrupedReadsAsTwoPairsOfLegsAndBackAsTheSameBody) {
+  const auto body = quadruped();
+  ASSERT_EQ(body->leg_count(), 4);
+  EXPECT_EQ(body->pairs(), 2);
+  std::vector<std::string> names;
+  for (const PlanLeg& leg : body->legs) names.push_back(leg.name());
+  EXPECT_EQ(names, (std::vector<std::string>{"front_left", "front_right", "hind_left", "hind_right"}));
+  EXPECT_EQ(body->bodies.size(), 9u);
+  EXPECT_EQ(body->joints.size(), 8u);
+  EXPECT_TRUE(body_from_urdf(to_urdf(*body), "again.urdf") == *body);
+}
+
+TEST(Limbs, TheGenomeLayoutComesFromTheBody) {
+  EXPECT_EQ(layout_for(Controller::kDecoupled, 2).genes(), 2 * 51 + 3 + 12);
+  EXPECT_EQ(layout_for(Controller::kContralateral, 2).genes(), 2 * 67 + 3 + 12);
+  EXPECT_EQ(layout_for(Controller::kGlobal, 2).genes(), 2 * 63 + 3 + 12);
+  EXPECT_EQ(layout_for(Controller::kDecoupled).genes(), 60);  // the paper's biped, as ever
+  EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 10, .model = {}, .body = quadruped()};
+  EXPECT_EQ(genome_layout(settings).genes(), 117);
+  EXPECT_EQ(error_of([] { (void)layout_for(Controller::kMonolithic, 2); }),
+            "the monolithic controller drives the paper's biped only (one pair of legs), not 2 pairs");
+  EXPECT_EQ(error_of([&] { (void)evaluate_genome(genome(60, 1), settings); }),
+            "genome for controller decoupled on a body with 2 pairs of legs must have 117 genes, got 60");
+}
+
+TEST(Limbs, EveryFootIsSensedAndEachPairRunsItsOwnWeights) {
+  EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 400, .model = {}, .body = quadruped()};
+  const std::vector<double> genes = walker();
+  States states;
+  const EvaluationResult walk = evaluate_genome(genes, settings, &states);
+  ASSERT_EQ(walk.steps, 400);
+  EXPECT_EQ(states.rows.front().legs, 4);
+  // The trace's fourth foot is the hind right's, where the body put it.
+  EXPECT_LT(states.rows.front().foot[3].x, 0);
+  EXPECT_LT(states.rows.front().foot[3].y, 0);
+
+  auto changed = [&](int gene) {
+    std::vector<double> other = genes;
+    other[static_cast<std::size_t>(gene)] = other[static_cast<std::size_t>(gene)] > 0 ? -0.5 : 0.5;
+    return evaluate_genome(other, settings);
+  };
+  const GenomeLayout layout = genome_layout(settings);
+  // A hind network's output weight: the hind legs read the second block.
+  EXPECT_NE(changed(layout.network_weights() + layout.input_weights() + layout.recurrent_weights()).fitness, walk.fitness);
+  // A morphology gene: not used on a body from a file.
+  const EvaluationResult same = changed(layout.morphology_offset());
+  EXPECT_EQ(same.fitness, walk.fitness);
+  EXPECT_EQ(same.steps, walk.steps);
+}
+
+TEST(Limbs, TheLeftAndRightLegsOfAPairWithMirroredStartsMoveAlike) {
+  // One weight block per pair: with each pair's initial commands mirrored, the left and right legs
+  // of a pair get the same commands while the body stays symmetric (its first steps).
+  EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 60, .model = {}, .body = quadruped()};
+  std::vector<double> genes = walker();
+  const int first = genome_layout(settings).initial_commands_offset();
+  for (int pair = 0; pair < 2; ++pair) {
+    const int left = first + 6 * pair, right = left + 3;  // left: knee, roll, pitch; right: pitch, roll, knee
+    genes[static_cast<std::size_t>(right)] = genes[static_cast<std::size_t>(left + 2)];
+    genes[static_cast<std::size_t>(right + 1)] = genes[static_cast<std::size_t>(left + 1)];
+    genes[static_cast<std::size_t>(right + 2)] = genes[static_cast<std::size_t>(left)];
+  }
+  States states;
+  (void)evaluate_genome(genes, settings, &states);
+  ASSERT_GE(states.rows.size(), 30u);
+  for (std::size_t step = 0; step < 30; ++step) {
+    for (int pair = 0; pair < 2; ++pair) {
+      for (int joint = 0; joint < 3; ++joint) {
+        EXPECT_NEAR(states.rows[step].angle_rad[2 * pair][joint], states.rows[step].angle_rad[2 * pair + 1][joint], 1e-6)
+            << "step " << step << " pair " << pair << " joint " << joint;
+      }
+    }
+  }
+}
+
+TEST(Limbs, WhatDoesNotFitPairsOfLegsIsRefusedByName) {
+  std::string text;
+  {
+    std::ifstream in(kQuadruped);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  auto without = [&](const std::string& line) {
+    std::string t = text;
+    const std::size_t at = t.find(line);
+    EXPECT_NE(at, std::string::npos) << line;
+    return t.erase(at, line.size());
+  };
+  EXPECT_EQ(error_of([&] { (void)body_from_urdf(without("<foot pair=\"hind\" side=\"right\" link=\"hind_right_foot\"/>"), "q.urdf"); }),
+            "q.urdf: <bipedevo> must name a left and a right foot of pair 'hind' (<foot side=... link=.../>)");
+  EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 10, .model = {}, .descriptors = true,
+                              .body = quadruped()};
+  EXPECT_EQ(error_of([&] { (void)evaluate_genome(genome(117, 1), settings); }),
+            "the gait descriptors are a biped's; body 'quadruped' has 4 legs");
+}
+
+}  // namespace
+}  // namespace bipedevo
