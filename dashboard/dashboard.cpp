@@ -9,6 +9,7 @@
 #include "common/net/curve.h"
 #include "common/replay/replay_file.h"
 #include "common/sim/genome.h"
+#include "common/sim/urdf_body.h"
 #include "common/util/json_file.h"
 #include "common/util/logging.h"
 #include "tools/progress_json.h"
@@ -207,6 +208,22 @@ struct DashboardServer::Impl {
     return reply->generation_best_json;
   }
 
+  // The body a genome was evolved on, when not the paper's biped: the run folder's config.json holds
+  // it (the master's status socket sends genomes, not bodies).
+  BodyPlan body_of(const BodyReference& reference) const {
+    if (config.run.empty()) {
+      throw std::invalid_argument("it was evolved on the body '" + reference.name +
+                                  "': start the dashboard with --run DIR (its config.json holds the body)");
+    }
+    const nlohmann::json recorded = read_json_file(config.run / "config.json");
+    if (!recorded.contains("body")) throw std::invalid_argument("the run's config.json records no body");
+    BodyPlan body = recorded_body(recorded["body"], (config.run / "config.json").string());
+    if (body_reference(&body) != reference) {
+      throw std::invalid_argument("it was evolved on the body '" + reference.name + "', not the run's '" + body.name + "'");
+    }
+    return body;
+  }
+
   void replay(const httplib::Request& request, httplib::Response& response) {
     // A generation's best, or (a MAP-Elites run, from the run folder) a cell's elite.
     const bool of_cell = request.has_param("cell");
@@ -235,9 +252,10 @@ struct DashboardServer::Impl {
     std::string payload;
     try {
       const GenomeFile genome = genome_file_from_json(nlohmann::json::parse(text));
-      const EvaluationSettings settings{.controller = genome.controller,
-                                        .steps = genome.evaluation_steps.value_or(EvaluationSettings{}.steps),
-                                        .model = genome.settings.value_or(ModelConfig{})};
+      EvaluationSettings settings{.controller = genome.controller,
+                                  .steps = genome.evaluation_steps.value_or(EvaluationSettings{}.steps),
+                                  .model = genome.settings.value_or(ModelConfig{})};
+      if (genome.body) settings.body = std::make_shared<const BodyPlan>(body_of(*genome.body));
       payload = record_replay(genome, settings);
     } catch (const std::exception& error) {
       return send_error(response, 422, fmt::format("{}'s genome cannot be replayed: {}", what, error.what()));

@@ -302,11 +302,7 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
       c.initial_population = it->at("from").get<std::string>();
     }
     if (const auto it = j.find("body"); it != j.end()) {
-      auto body = std::make_shared<const BodyPlan>(body_from_urdf(it->at("urdf").get<std::string>(), "its body"));
-      if (body_digest(*body) != it->at("digest").get<std::string>()) {
-        throw std::invalid_argument("its body's text does not match its digest (the file was edited)");
-      }
-      c.evaluation.body = std::move(body);
+      c.evaluation.body = std::make_shared<const BodyPlan>(recorded_body(*it, "its body"));
     }
     // Results and GA fields must be there; service fields missing from an older file keep their defaults.
     if (const auto it = j.find("island_of"); it != j.end()) c.island_of = it->get<std::string>();

@@ -12,6 +12,8 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <nlohmann/json.hpp>
+
 #include "common/util/digest.h"
 
 namespace bipedevo {
@@ -393,6 +395,18 @@ std::optional<BodyReference> body_reference(const BodyPlan* body) {
 }
 
 BodyPlan body_from_urdf(const std::string& text, const std::string& source) { return Reader(text, source).read(); }
+
+BodyPlan recorded_body(const nlohmann::json& record, const std::string& source) {
+  if (!record.is_object() || !record.contains("urdf") || !record["urdf"].is_string() || !record.contains("digest") ||
+      !record["digest"].is_string()) {
+    throw std::invalid_argument(source + ": its body must be {\"name\", \"digest\", \"urdf\"}");
+  }
+  BodyPlan body = body_from_urdf(record["urdf"].get<std::string>(), source);
+  if (body_digest(body) != record["digest"].get<std::string>()) {
+    throw std::invalid_argument(source + ": its body's text does not match its digest (the file was edited)");
+  }
+  return body;
+}
 
 BodyPlan load_urdf_body(const std::string& path) {
   std::ifstream in(path);

@@ -18,6 +18,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "common/sim/body_plan.h"
 #include "common/sim/genome.h"
 
@@ -40,5 +42,9 @@ namespace bipedevo {
 [[nodiscard]] BodyPlan body_from_urdf(const std::string& text, const std::string& source);
 // The same for a file.
 [[nodiscard]] BodyPlan load_urdf_body(const std::string& path);
+
+// The body a run's config.json records under "body" ({"name", "digest", "urdf"}), read and checked
+// against its digest. Throws std::invalid_argument naming `source` and the problem.
+[[nodiscard]] BodyPlan recorded_body(const nlohmann::json& record, const std::string& source);
 
 }  // namespace bipedevo

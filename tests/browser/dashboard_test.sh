@@ -91,4 +91,33 @@ node "$here/dashboard_map_test.mjs" "$map_url" "${DASHBOARD_SCREENSHOTS:-}"
 [ "$(code "${map_url}api/replay?cell=99999")" = 404 ] && grep -q "holds no elite" "$TMP/body" || fail "empty cell: $(cat "$TMP/body")"
 [ "$(code "${url}api/archive")" = 404 ] && grep -q '"map_elites":false' "$TMP/body" || fail "archive without --run: $(cat "$TMP/body")"
 pass "an empty cell's replay 404 naming it; the archive without --run 404 saying it needs one"
+# A run on a body from a file (the committed quadruped): its replay is that body's, from the run
+# folder's config.json; without --run the dashboard cannot know the body and says so.
+QUAD="$(cd "$here/../.." && pwd)/docs/bodies/quadruped.urdf"
+"$MASTER" --seed 3 --body "$QUAD" --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --steps 300 \
+  --generations 2 --local-threads 1 --out "$TMP/quad" --status-bind "" >"$TMP/quad.log" 2>&1 || fail "a quadruped run: $(tail -3 "$TMP/quad.log")"
+"$DASHBOARD" --connect tcp://127.0.0.1:1 --run "$TMP/quad" --http-bind 127.0.0.1:0 >"$TMP/quad-dashboard.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "dashboard of" "$TMP/quad-dashboard.log" || fail "quadruped dashboard did not start"
+quad_url=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/quad-dashboard.log")
+[ "$(code "${quad_url}api/replay?generation=1")" = 200 ] || fail "a quadruped generation's replay: $(head -c 300 "$TMP/body")"
+python3 - "$TMP/body" "$TMP/quad/generations/0001.json" <<'EOF2' || fail "the quadruped replay's header"
+import json, struct, sys
+payload = open(sys.argv[1], "rb").read()
+(length,) = struct.unpack("<I", payload[:4])
+header = json.loads(payload[4:4 + length])
+assert header["legs"] == ["front_left", "front_right", "hind_left", "hind_right"], header["legs"]
+assert header["bodies"] == 9 and header["stride"] == 1 + 7 * 9 + 7 * 4, (header["bodies"], header["stride"])
+assert header["about"]["fitness"] == json.load(open(sys.argv[2]))["fitness"], header["about"]
+EOF2
+mkdir -p "$TMP/quad-genomes/generations"
+cp "$TMP/quad/generations/0001.json" "$TMP/quad-genomes/generations/"
+echo '{}' > "$TMP/quad-genomes/config.json"
+"$DASHBOARD" --connect tcp://127.0.0.1:1 --run "$TMP/quad-genomes" --http-bind 127.0.0.1:0 >"$TMP/quad-nobody.log" 2>&1 &
+PIDS+=($!)
+wait_for grep -q "dashboard of" "$TMP/quad-nobody.log" || fail "dashboard without the body did not start"
+nobody_url=$(grep -o "http://127.0.0.1:[0-9]*/" "$TMP/quad-nobody.log")
+[ "$(code "${nobody_url}api/replay?generation=1")" = 422 ] && grep -q "records no body" "$TMP/body" \
+  || fail "a quadruped genome without its body: $(cat "$TMP/body")"
+pass "a quadruped run's replay: its 9 bodies and 4 legs, its recorded fitness; without its body, 422 naming it"
 echo "dashboard: all passed"
