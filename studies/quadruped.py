@@ -5,6 +5,7 @@ which gait? (docs/studies/quadruped.md)
     /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral] [--seeds 1-6]
         [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR]
     /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
+        [--write docs/studies/quadruped.md]
 
 run: each controller's seeds one after another on the service: a master (--body, the paper's GA
 settings, population 200 and 2000 steps, for 100 generations) and --workers real bipedevo-worker processes
@@ -21,6 +22,7 @@ import json
 import os
 import shutil
 import socket
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -29,6 +31,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 import gait  # noqa: E402
+from study_files import parse_seeds  # noqa: E402
 
 MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
 WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
@@ -38,14 +41,6 @@ CONTROLLERS = ("decoupled", "contralateral")
 # the 12 runs fit one session on 2 cores (a run: ~5 min with 2 workers).
 SETTINGS = ["--population", "200", "--generations", "100", "--steps", "2000"]
 KEPT = ("config.json", "stats.csv", "best.json")
-
-
-def parse_seeds(text):
-    seeds = []
-    for part in text.split(","):
-        low, _, high = part.partition("-")
-        seeds += list(range(int(low), int(high or low) + 1))
-    return seeds
 
 
 def free_port():
@@ -142,9 +137,40 @@ def report(args):
                      + " ".join(str(f["steps"]) for f in limbs["feet"].values())
                      + f" | {'yes' if limbs['every_foot_steps'] else 'no'} | {'yes' if limbs['walks'] else 'no'} |")
         walks[d] = (result, limbs, columns)
-    print("\n".join(lines))
+    lines += ["", "| controller | runs | completed 5000 steps | every foot steps | walks | nearest gaits | distance over 5000 steps (ul): median, range |",
+              "|---|---|---|---|---|---|---|"]
+    for controller in sorted({d.rsplit("-seed", 1)[0] for d in walks}):
+        mine = [(r, l) for d, (r, l, _) in walks.items() if d.rsplit("-seed", 1)[0] == controller]
+        gaits = {}
+        for _, l in mine:
+            gaits[l["gait"]] = gaits.get(l["gait"], 0) + 1
+        distances = sorted(r["fitness"] for r, _ in mine)
+        median = statistics.median(distances)
+        lines.append(f"| {controller} | {len(mine)} | {sum(r['stop'] == 'completed' for r, _ in mine)} | "
+                     f"{sum(l['every_foot_steps'] for _, l in mine)} | {sum(l['walks'] for _, l in mine)} | "
+                     + ", ".join(f"{g} x{n}" for g, n in sorted(gaits.items())) + f" | {median:.1f}, {distances[0]:.1f}-{distances[-1]:.1f} |")
+    table = "\n".join(lines)
+    print(table)
+    if args.write:
+        write_table(args.write, table)
     if args.figure:
         figure(walks, args.figure)
+
+
+BEGIN, END = "<!-- quadruped.py report: begin -->", "<!-- quadruped.py report: end -->"
+
+
+def write_table(path, table):
+    """The report's tables into PATH, between its BEGIN and END markers."""
+    with open(path) as f:
+        text = f.read()
+    if BEGIN not in text or END not in text:
+        sys.exit(f"quadruped.py: {path} has no {BEGIN} ... {END} block")
+    head, rest = text.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    with open(path, "w") as f:
+        f.write(f"{head}{BEGIN}\n{table}\n{END}{tail}")
+    print(f"[quadruped] tables written to {path}")
 
 
 def figure(walks, path):
@@ -189,6 +215,7 @@ def main():
     p = commands.add_parser("report")
     p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
     p.add_argument("--figure", default="")
+    p.add_argument("--write", default="", help="write the tables into this page, between its report markers")
     args = parser.parse_args()
     return run(args) if args.command == "run" else report(args)
 

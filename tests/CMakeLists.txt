@@ -58,6 +58,8 @@ set_tests_properties(archive_tool PROPERTIES LABELS unit)
 # The results page, README and REPRODUCTION.md agree with the data (studies/results.py --check).
 add_test(NAME results_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/results.py --check)
 set_tests_properties(results_page PROPERTIES LABELS unit)
+# The quadruped study's page against its committed runs (needs the worker).
+add_test(NAME quadruped_study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/quadruped_test.py)
 # Every committed genome re-evaluated (needs the worker), and real walkers under criterion v2.
 add_test(NAME committed_genomes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/committed_genomes_test.py)
 # Every elite of every committed map of gaits re-evaluated.

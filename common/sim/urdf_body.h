@@ -1,5 +1,5 @@
-// Bodies as URDF files (liburdfdom): the paper's biped written out, and a body of the paper's
-// topology read in. A URDF file names its feet and where its trunk starts in a <bipedevo>
+// Bodies as URDF files (liburdfdom): the paper's biped written out, and a body of pairs of the
+// paper's legs read in. A URDF file names its feet and where its trunk starts in a <bipedevo>
 // element (URDF readers ignore it):
 //
 //   <robot name="...">
@@ -7,6 +7,8 @@
 //     <link>s and <joint>s
 //   </robot>
 //
+// A body of more than one pair of legs names each foot's pair: <foot pair="front" side="left" ...>;
+// the legs are read pair by pair (in the order the pairs first appear), left then right.
 // Read as: the root link is the trunk; each leg is, from the trunk to its foot link, two revolute
 // joints joined by a link without mass or shape (one ODE universal joint: roll, then pitch, with
 // the same origin), then a link with mass (the upper leg), a revolute joint (the knee), a link with
@@ -37,8 +39,8 @@ namespace bipedevo {
 
 // Reads a URDF document. `source` names it in errors. Throws std::invalid_argument naming the
 // problem: liburdfdom's own message for a file that does not parse, or what is not supported (a
-// joint type, a link without inertia where one is needed, no foot named, a topology other than
-// the paper's).
+// joint type, a link without inertia where one is needed, no foot named, a pair without its left
+// or right foot, a topology other than pairs of the paper's legs).
 [[nodiscard]] BodyPlan body_from_urdf(const std::string& text, const std::string& source);
 // The same for a file.
 [[nodiscard]] BodyPlan load_urdf_body(const std::string& path);

@@ -55,6 +55,8 @@ def assert_recorded(test, evaluate, genomes=GENOMES):
 class CommittedGenomes(unittest.TestCase):
     def test_every_committed_genome_reevaluates_to_its_recorded_fitness_bit_for_bit(self):
         self.assertGreater(len(GENOMES), 200)
+        # The quadruped study's bests (docs/studies/quadruped/) among them, on their body's file.
+        self.assertGreaterEqual(len([g for g in ON_BODIES if "/quadruped/" in g]), 12)
         assert_recorded(self, reevaluated)
 
 
