@@ -84,9 +84,6 @@ struct GenomeLayout {
 // for the monolithic controller on a body other than a biped, or pairs outside [1, kMaxLegs / 2].
 [[nodiscard]] GenomeLayout layout_for(Controller controller, int pairs = 1);
 
-// Indices into the initial commands block, in the paper's order.
-enum class InitialCommand { kLeftKnee, kLeftHipRoll, kLeftHipPitch, kRightHipPitch, kRightHipRoll, kRightKnee };
-
 // The 3 morphology genes decoded: radius and mass of each evolved link.
 struct Morphology {
   double lower_leg_radius_ul = 0;
