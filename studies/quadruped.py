@@ -121,7 +121,8 @@ def report(args):
     if not runs:
         sys.exit(f"quadruped.py: no runs under {args.docs}")
     lines = [f"| run | fitness (ul, 2000 steps) | {JUDGED_STEPS} steps: distance (ul) | stop | gait (nearest, distance) | footfall phases FR, HL, HR (cycles) | "
-             "duty factor | steps per foot | every foot walks | walks |", "|---|---|---|---|---|---|---|---|---|---|"]
+             "duty factor | steps per foot | clearance per foot (L) | knee front / hind (rad), trunk (L) | bars failed (feet) | walks |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     walks = {}
     for d in runs:
         best = os.path.join(args.docs, d, "best.json")
@@ -134,10 +135,11 @@ def report(args):
         lines.append(f"| {d} | {recorded:.2f} | {result['fitness']:.2f} | {result['stop']} | {limbs['gait']}"
                      + ("" if limbs["gait_distance"] is None else f" ({limbs['gait_distance']:.2f})")
                      + f" | {phases} | {limbs['duty_factor']:.2f} | "
-                     + " ".join(str(f["steps"]) for f in limbs["feet"].values())
-                     + f" | {'yes' if limbs['every_foot_steps'] else 'no'} | {'yes' if limbs['walks'] else 'no'} |")
+                     + " ".join(str(f["steps"]) for f in limbs["feet"].values()) + " | "
+                     + " ".join("-" if f["clearance_L"] is None else f"{f['clearance_L']:.3f}" for f in limbs["feet"].values())
+                     + f" | {posture_text(columns, limbs['legs'])} | {failed_text(limbs['failed'])} | {'yes' if limbs['walks'] else 'no'} |")
         walks[d] = (result, limbs, columns)
-    lines += ["", "| controller | runs | completed 5000 steps | every foot steps | walks | nearest gaits | distance over 5000 steps (ul): median, range |",
+    lines += ["", "| controller | runs | completed 5000 steps | every foot passes its bars | walks | nearest gaits | distance over 5000 steps (ul): median, range |",
               "|---|---|---|---|---|---|---|"]
     for controller in sorted({d.rsplit("-seed", 1)[0] for d in walks}):
         mine = [(r, l) for d, (r, l, _) in walks.items() if d.rsplit("-seed", 1)[0] == controller]
@@ -155,6 +157,29 @@ def report(args):
         write_table(args.write, table)
     if args.figure:
         figure(walks, args.figure)
+
+
+def posture_text(columns, legs):
+    """Mean knee angle of the front and of the hind pair, and trunk height / its standing height,
+    over the second half."""
+    half = len(columns["step"]) // 2
+
+    def mean(values):
+        return sum(values) / len(values)
+
+    knee = [mean([v for leg in legs[p:p + 2] for v in columns[f"{leg}_knee"][half:]]) for p in (0, 2)]
+    trunk = mean(columns["waist_height"][half:]) / columns["waist_height"][0]
+    return f"{knee[0]:.2f} / {knee[1]:.2f}, {trunk:.2f}"
+
+
+def failed_text(failed):
+    """The bars a walk fails, each with the number of feet failing it: "clearance_L (4), completed"."""
+    counts = {}
+    for f in failed:
+        bar = f.split(": ", 1)[-1]
+        counts[bar] = counts.get(bar, 0) + 1
+    return ", ".join(f"{bar} ({n})" if any(": " in f and f.endswith(bar) for f in failed) else bar
+                     for bar, n in counts.items()) or "none"
 
 
 BEGIN, END = "<!-- quadruped.py report: begin -->", "<!-- quadruped.py report: end -->"
