@@ -3,7 +3,7 @@
 which gait? (docs/studies/quadruped.md)
 
     /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral] [--seeds 1-6]
-        [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR]
+        [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR] [--generations 100]
     /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
         [--write docs/studies/quadruped.md]
 
@@ -39,7 +39,8 @@ BODY = os.path.join(TOP, "docs", "bodies", "quadruped.urdf")
 CONTROLLERS = ("decoupled", "contralateral")
 # The paper's GA (Sec. 4) and evaluation on the quadruped, for 100 generations (the paper: 300), so that
 # the 12 runs fit one session on 2 cores (a run: ~5 min with 2 workers).
-SETTINGS = ["--population", "200", "--generations", "100", "--steps", "2000"]
+SETTINGS = ["--population", "200", "--steps", "2000"]
+GENERATIONS = 100
 KEPT = ("config.json", "stats.csv", "best.json")
 
 
@@ -87,11 +88,12 @@ def run(args):
             if os.path.exists(os.path.join(keep, "best.json")):
                 print(f"[quadruped] {name}: committed earlier ({keep})", flush=True)
                 continue
+            # A run folder resumes (a longer --generations extends it: the same run as one that long).
             if os.path.exists(os.path.join(out, "checkpoint.json")):
-                command = [MASTER, "--resume", out]
+                command = [MASTER, "--resume", out, "--generations", str(args.generations)]
             else:
                 command = [MASTER, "--controller", controller, "--seed", str(seed), "--body", BODY, *SETTINGS,
-                           "--out", out]
+                           "--generations", str(args.generations), "--out", out]
             command += ["--status-bind", "", "--log-level", "warn"]
             print(f"[quadruped] {name}: {' '.join(command[1:])} + {args.workers} workers", flush=True)
             run_on_service(command, args.workers)
@@ -236,6 +238,7 @@ def main():
     r.add_argument("--runs", default=os.path.join(TOP, "runs", "quadruped"))
     r.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
     r.add_argument("--workers", type=int, default=2)
+    r.add_argument("--generations", type=int, default=GENERATIONS)
     r.add_argument("--bin", default="", help="the folder of the master and worker to run (default: build/)")
     p = commands.add_parser("report")
     p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
