@@ -40,9 +40,12 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
   for (const PlanJoint& joint : plan.joints) joints.push_back(make_joint(joint));
   waist_ = bodies_[0];
   for (const PlanLeg& leg : plan.legs) {
+    const PlanJoint& hip = plan.joints[static_cast<std::size_t>(leg.hip)];
+    const PlanJoint& knee = plan.joints[static_cast<std::size_t>(leg.knee)];
     legs_.push_back({.hip = joints[static_cast<std::size_t>(leg.hip)],
                    .knee = joints[static_cast<std::size_t>(leg.knee)],
-                   .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)]});
+                   .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)],
+                     .speed_limit = {hip.speed1, hip.speed2, knee.speed1}});
   }
   contact_buffer_.resize(static_cast<std::size_t>(c.max_contacts_per_geom));
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -165,7 +168,12 @@ void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
     // Eq. (1): velocity proportional to the angle error; ODE caps the torque at FMax (and, for
     // the compliant motor, makes it I times the velocity error).
     const auto& angle = now.angle_rad[i];
-    auto velocity = [&](LegJoint j) { return k * (t[static_cast<int>(j)] - angle[static_cast<int>(j)]); };
+    // A body's joint with a speed limit (URDF velocity) caps the target velocity at it.
+    auto velocity = [&](LegJoint j) {
+      const double v = k * (t[static_cast<int>(j)] - angle[static_cast<int>(j)]);
+      const double limit = leg.speed_limit[static_cast<std::size_t>(j)];
+      return limit > 0 ? std::clamp(v, -limit, limit) : v;
+    };
     dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
     dJointSetUniversalParam(leg.hip, dParamVel2, velocity(LegJoint::kHipPitch));
     dJointSetHingeParam(leg.knee, dParamVel, velocity(LegJoint::kKnee));

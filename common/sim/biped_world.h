@@ -92,6 +92,7 @@ class BipedWorld {
     dJointID hip = nullptr;   // universal: axis 1 roll, axis 2 pitch
     dJointID knee = nullptr;  // hinge
     dGeomID foot_geom = nullptr;
+    std::array<double, 3> speed_limit{};  // [LegJoint], rad/s; 0: none
   };
   unsigned long quickstep_random_ = 0;  // this world's state of ODE's generator (--solver quickstep)
 

@@ -57,6 +57,8 @@ void BodyPlan::validate() const {
           joint + "the child's frame is not the parent's plus the joint's origin");
     check(j.range1.min_rad <= j.range1.max_rad && j.range2.min_rad <= j.range2.max_rad,
           joint + "a limit's lower bound is above its upper bound");
+    check(std::isfinite(j.speed1) && j.speed1 >= 0 && std::isfinite(j.speed2) && j.speed2 >= 0,
+          joint + "a limit's velocity must be finite and not negative (0: no speed limit)");
   }
   check(leg_count() >= 2 && leg_count() <= kMaxLegs && leg_count() % 2 == 0,
         where + ": it needs pairs of legs, 2 to " + std::to_string(kMaxLegs) + " legs, not " + std::to_string(leg_count()));

@@ -82,6 +82,9 @@ struct PlanJoint {
   Vec3 origin{};              // the child's frame from the parent's (the anchor is the child's frame)
   Vec3 axis1{}, axis2{};      // world frame, at the start
   JointRange range1, range2;  // the stops about axis 1 and axis 2
+  // The motors' speed limits about axis 1 and axis 2, rad/s (URDF: the limit's velocity); 0: none,
+  // the paper's motor (Eq. 1).
+  double speed1 = 0, speed2 = 0;
   friend bool operator==(const PlanJoint&, const PlanJoint&) = default;
 };
 

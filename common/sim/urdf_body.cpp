@@ -40,12 +40,13 @@ void write_shape(std::ostringstream& out, const PlanShape& s) {
 }
 
 void write_revolute(std::ostringstream& out, const BodyPlan& plan, const std::string& name, const std::string& parent,
-                    const std::string& child, const Vec3& origin, const Vec3& axis, const JointRange& range) {
-  // velocity 0: the paper's motor (Eq. 1) has no speed limit, and none is read.
+                    const std::string& child, const Vec3& origin, const Vec3& axis, const JointRange& range,
+                    double speed) {
+  // velocity 0: no speed limit, the paper's motor (Eq. 1).
   out << "  <joint name=\"" << name << "\" type=\"revolute\">\n    <parent link=\"" << parent << "\"/>\n    <child link=\""
       << child << "\"/>\n    <origin xyz=\"" << triple(origin) << "\"/>\n    <axis xyz=\"" << triple(axis)
       << "\"/>\n    <limit lower=\"" << number(range.min_rad) << "\" upper=\"" << number(range.max_rad) << "\" effort=\""
-      << number(plan.torque_max) << "\" velocity=\"0\"/>\n  </joint>\n";
+      << number(plan.torque_max) << "\" velocity=\"" << number(speed) << "\"/>\n  </joint>\n";
 }
 
 void write_body(std::ostringstream& out, const PlanBody& b) {
@@ -204,11 +205,12 @@ class Reader {
       plan.joints.push_back({.kind = PlanJoint::Kind::kUniversal, .name = roll->name, .name2 = pitch->name,
                              .between = between->name, .parent = 0, .child = leg.upper, .origin = origin(roll),
                              .axis1 = vec(roll->axis), .axis2 = vec(pitch->axis), .range1 = range(roll),
-                             .range2 = range(pitch)});
+                             .range2 = range(pitch), .speed1 = roll->limits->velocity,
+                             .speed2 = pitch->limits->velocity});
       leg.knee = static_cast<int>(plan.joints.size());
       plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = knee->name, .parent = leg.upper,
                              .child = leg.lower, .origin = origin(knee), .axis1 = vec(knee->axis),
-                             .range1 = range(knee)});
+                             .range1 = range(knee), .speed1 = knee->limits->velocity});
       if (foot->collision_array.size() != 1) fail("the " + side + " foot '" + foot->name + "' must have one collision shape");
       const auto& shapes = plan.bodies.back().shapes;
       for (std::size_t k = 0; k < shapes.size(); ++k) {
@@ -377,10 +379,10 @@ std::string to_urdf(const BodyPlan& plan) {
     const std::string& child = plan.body(j.child).name;
     if (j.kind == PlanJoint::Kind::kUniversal) {
       out << "  <link name=\"" << j.between << "\"/>\n";
-      write_revolute(out, plan, j.name, parent, j.between, j.origin, j.axis1, j.range1);
-      write_revolute(out, plan, j.name2, j.between, child, {}, j.axis2, j.range2);
+      write_revolute(out, plan, j.name, parent, j.between, j.origin, j.axis1, j.range1, j.speed1);
+      write_revolute(out, plan, j.name2, j.between, child, {}, j.axis2, j.range2, j.speed2);
     } else {
-      write_revolute(out, plan, j.name, parent, child, j.origin, j.axis1, j.range1);
+      write_revolute(out, plan, j.name, parent, child, j.origin, j.axis1, j.range1, j.speed1);
     }
   }
   out << "</robot>\n";

@@ -139,5 +139,43 @@ TEST(Limbs, WhatDoesNotFitPairsOfLegsIsRefusedByName) {
             "the gait descriptors are a biped's; body 'quadruped' has 4 legs");
 }
 
+TEST(Limbs, AJointsVelocityLimitCapsItsMotorsSpeed) {
+  std::string text;
+  {
+    std::ifstream in(kQuadruped);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  // Every knee's limit velocity 0 (none) -> 0.5 rad/s.
+  const std::string knee_limit = "<limit lower=\"-1.5707963267948966\" upper=\"0\" effort=\"150\" velocity=\"0\"/>";
+  std::string limited = text;
+  int knees = 0;
+  for (std::size_t at = limited.find(knee_limit); at != std::string::npos; at = limited.find(knee_limit, at)) {
+    limited.replace(at, knee_limit.size(), "<limit lower=\"-1.5707963267948966\" upper=\"0\" effort=\"150\" velocity=\"0.5\"/>");
+    ++knees;
+  }
+  ASSERT_EQ(knees, 4);
+  const auto slow = std::make_shared<const BodyPlan>(body_from_urdf(limited, "slow.urdf"));
+  EXPECT_EQ(slow->knee(2).speed1, 0.5);
+  EXPECT_EQ(slow->hip(2).speed1, 0.0);
+  EXPECT_TRUE(body_from_urdf(to_urdf(*slow), "again.urdf") == *slow);  // written and read back
+
+  auto fastest_knee = [&](std::shared_ptr<const BodyPlan> body) {
+    EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 400, .model = {}, .body = body};
+    States states;
+    (void)evaluate_genome(walker(), settings, &states);
+    double fastest = 0;
+    for (const BipedState& s : states.rows) {
+      for (int leg = 0; leg < 4; ++leg) fastest = std::max(fastest, std::abs(s.velocity_rad_s[leg][2]));
+    }
+    return fastest;
+  };
+  const double free = fastest_knee(quadruped());
+  const double capped = fastest_knee(slow);
+  // The motor's target speed is capped; impacts and the stops can still move a knee faster
+  // (measured: 0.84 rad/s at the peak, against 3.36 without the limit).
+  EXPECT_GT(free, 2.0);
+  EXPECT_LT(capped, 2 * 0.5) << "free " << free;
+}
+
 }  // namespace
 }  // namespace bipedevo
