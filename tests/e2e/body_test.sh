@@ -102,8 +102,8 @@ EOF2
 recorded=$(python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["fitness"]))' "$TMP/quad-decoupled/best.json")
 again=$("$WORKER" --eval "$TMP/quad-decoupled/best.json" --body "$QUAD" | python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))')
 [[ "$again" == "$recorded" ]] || fail "a quadruped best re-evaluated: $again, recorded $recorded"
-"$WORKER" --describe "$TMP/quad-decoupled/best.json" --body "$QUAD" | grep -q '"front_left_knee"' \
-  || fail "--describe --body does not name the quadruped's legs"
+described=$("$WORKER" --describe "$TMP/quad-decoupled/best.json" --body "$QUAD")
+grep -q '"front_left_knee"' <<<"$described" || fail "--describe --body does not name the quadruped's legs"
 out=$("$WORKER" --eval "$TMP/quad-decoupled/best.json" 2>&1) && fail "a quadruped genome ran on the paper's biped: $out"
 grep -q "was evolved on the body 'quadruped'" <<<"$out" || fail "a quadruped genome without its body says: $out"
 out=$("$WORKER" --export-urdf "$TMP/quad-decoupled/best.json" 2>&1) && fail "--export-urdf of a quadruped genome: $out"
