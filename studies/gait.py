@@ -10,6 +10,7 @@ each of its tests and the posture beside it (docs/MODEL.md, "Is it walking?" and
     /usr/bin/python3 studies/gait.py TRACE.csv [--steps N] [--json]
 """
 import argparse
+import bisect
 import csv
 import json
 import math
@@ -358,9 +359,9 @@ def footfall_phase(reference, steps, period):
     before each, over a stride of PERIOD rows: a circular mean, None without footfalls to compare."""
     angles = []
     for t in steps:
-        before = [r for r in reference if r <= t]
-        if before:
-            angles.append(2 * math.pi * ((t - before[-1]) / period % 1.0))
+        k = bisect.bisect_right(reference, t)  # REFERENCE is in row order
+        if k:
+            angles.append(2 * math.pi * ((t - reference[k - 1]) / period % 1.0))
     if not angles:
         return None
     phase = math.atan2(sum(map(math.sin, angles)), sum(map(math.cos, angles))) / (2 * math.pi)

@@ -54,14 +54,15 @@ def run_on_service(command, workers):
     """The master's COMMAND with WORKERS worker processes connected to it; the workers are stopped
     (by pid) once the master ends, whatever its outcome."""
     endpoint = f"tcp://127.0.0.1:{free_port()}"
-    pool = []
+    master, pool = None, []
     try:
         master = subprocess.Popen(command + ["--bind", endpoint])
         pool = [subprocess.Popen([WORKER, "--connect", endpoint, "--log-level", "warn"]) for _ in range(workers)]
         code = master.wait()
     except BaseException:
-        master.terminate()
-        master.wait()
+        if master is not None:
+            master.terminate()
+            master.wait()
         raise
     finally:
         for w in pool:
