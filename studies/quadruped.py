@@ -124,8 +124,9 @@ def report(args):
     if not runs:
         sys.exit(f"quadruped.py: no runs under {args.docs}")
     lines = [f"| run | fitness (ul, 2000 steps) | {JUDGED_STEPS} steps: distance (ul) | stop | gait (nearest, distance) | footfall phases FR, HL, HR (cycles) | "
-             "duty factor | steps per foot | clearance per foot (L) | knee front / hind (rad), trunk (L) | bars failed (feet) | walks |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "duty factor | steps per foot | clearance per foot (L) | knee front / hind (rad), trunk (L) | hip pitch swing front / hind (rad) | "
+             "bars failed (feet) | walks |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     walks = {}
     for d in runs:
         best = os.path.join(args.docs, d, "best.json")
@@ -140,7 +141,7 @@ def report(args):
                      + f" | {phases} | {limbs['duty_factor']:.2f} | "
                      + " ".join(str(f["steps"]) for f in limbs["feet"].values()) + " | "
                      + " ".join("-" if f["clearance_L"] is None else f"{f['clearance_L']:.3f}" for f in limbs["feet"].values())
-                     + f" | {posture_text(columns, limbs['legs'])} | {failed_text(limbs['failed'])} | {'yes' if limbs['walks'] else 'no'} |")
+                     + f" | {posture_text(columns, limbs['legs'])} | {swing_text(columns, limbs['legs'])} | {failed_text(limbs['failed'])} | {'yes' if limbs['walks'] else 'no'} |")
         walks[d] = (result, limbs, columns)
     lines += ["", "| controller | runs | completed 5000 steps | every foot passes its bars | walks | nearest gaits | distance over 5000 steps (ul): median, range |",
               "|---|---|---|---|---|---|---|"]
@@ -173,6 +174,15 @@ def posture_text(columns, legs):
     knee = [mean([v for leg in legs[p:p + 2] for v in columns[f"{leg}_knee"][half:]]) for p in (0, 2)]
     trunk = mean(columns["waist_height"][half:]) / columns["waist_height"][0]
     return f"{knee[0]:.2f} / {knee[1]:.2f}, {trunk:.2f}"
+
+
+def swing_text(columns, legs):
+    """Each pair's hip pitch swing over the second half: half its range, the smaller of the pair's two
+    legs (the biped's posture measure, criterion_v2's hip_pitch_swing_rad), front / hind."""
+    half = len(columns["step"]) // 2
+    swing = [min((max(p) - min(p)) / 2 for p in (columns[f"{leg}_hip_pitch"][half:] for leg in legs[first:first + 2]))
+             for first in (0, 2)]
+    return f"{swing[0]:.2f} / {swing[1]:.2f}"
 
 
 def failed_text(failed):
