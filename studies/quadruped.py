@@ -2,7 +2,7 @@
 """A second robot: does per-limb decoupling walk a quadruped (docs/bodies/quadruped.urdf), and with
 which gait? (docs/studies/quadruped.md)
 
-    /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral] [--seeds 1-6]
+    /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral,global] [--seeds 1-6]
         [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR] [--generations 100]
     /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
         [--write docs/studies/quadruped.md]
@@ -36,7 +36,9 @@ from study_files import parse_seeds  # noqa: E402
 MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
 WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
 BODY = os.path.join(TOP, "docs", "bodies", "quadruped.urdf")
-CONTROLLERS = ("decoupled", "contralateral")
+# decoupled and contralateral: the first study's; global (the paper's second controller): pre-registered
+# after it (docs/studies/preregistration-quadruped-global.md).
+CONTROLLERS = ("decoupled", "contralateral", "global")
 # The paper's GA (Sec. 4) and evaluation on the quadruped, for 100 generations (the paper: 300), so that
 # the 12 runs fit one session on 2 cores (a run: ~5 min with 2 workers).
 SETTINGS = ["--population", "200", "--steps", "2000"]
