@@ -234,6 +234,23 @@ def stray_counts():
     return found
 
 
+LIMITATIONS_LINES = 12
+
+
+def long_limitations():
+    """README's "Known limitations" past LIMITATIONS_LINES lines: the detail belongs on the pages it
+    links to (docs/LIMITATIONS.md, the results page)."""
+    with open(os.path.join(TOP, "README.md")) as f:
+        text = f.read()
+    section = re.search(r"^## Known limitations\n(.*?)(?=^## |\Z)", text, re.S | re.M)
+    if section is None:
+        return "README.md has no \"## Known limitations\" section"
+    lines = [line for line in section.group(1).splitlines() if line.strip()]
+    if len(lines) > LIMITATIONS_LINES:
+        return f"README.md's Known limitations has {len(lines)} lines (at most {LIMITATIONS_LINES}: link to docs/LIMITATIONS.md)"
+    return ""
+
+
 def write_all(check=False):
     """Writes the page and the blocks (with CHECK, nothing: 1 if any differs); 2 on bad input."""
     try:
@@ -253,6 +270,10 @@ def write_all(check=False):
     if strays:
         print(f"results.py: seed counts written by hand (give them through the results page): {'; '.join(strays)}",
               file=sys.stderr)
+        return 1
+    too_long = long_limitations()
+    if too_long:
+        print(f"results.py: {too_long}", file=sys.stderr)
         return 1
     if check and stale:
         print(f"results.py: not what the data gives: {', '.join(stale)} (run /usr/bin/python3 studies/results.py)",
