@@ -23,8 +23,8 @@ class QuadrupedStudy(unittest.TestCase):
             page = f.read()
         block = page.split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip()
         self.assertEqual(block, out)
-        self.assertEqual(sum(1 for line in out.splitlines() if line.startswith("| decoupled-seed")), 6)
-        self.assertEqual(sum(1 for line in out.splitlines() if line.startswith("| contralateral-seed")), 6)
+        for controller in quadruped.CONTROLLERS:
+            self.assertEqual(sum(1 for line in out.splitlines() if line.startswith(f"| {controller}-seed")), 6, controller)
 
 
 if __name__ == "__main__":
