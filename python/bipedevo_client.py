@@ -1,15 +1,19 @@
 """A client of bipedevo's evaluation service (bipedevo-master --serve).
 
-Any optimizer can score biped genomes on bipedevo's workers:
+Any optimizer can score genomes on bipedevo's workers, on the paper's biped or on a body from a
+URDF file:
 
     from bipedevo_client import Client
     with Client("tcp://127.0.0.1:5557") as client:
         fitnesses = client.evaluate(genomes, controller="decoupled", steps=2000)
+        on_four_legs = client.evaluate(genomes_117, body="docs/bodies/quadruped.urdf")
 
-A genome is a sequence of floats in [-1, 1] (60 genes decoupled, 72 global, 76 contralateral,
-69 monolithic: docs/MODEL.md, "Genome"). Model settings are keyword arguments named as in the
-"model" section of config.json (e.g. friction_mu=0.5); the rest keep their defaults. The fitness
-of a genome is exactly what `bipedevo-worker --eval` computes for it, bit for bit.
+A genome is a sequence of floats in [-1, 1]: for the biped 60 genes decoupled, 72 global, 76
+contralateral, 69 monolithic (docs/MODEL.md, "Genome"); on a body, the length its layout gives
+(`bipedevo-worker --describe G.json --body B.urdf`), checked by the master. Model settings are
+keyword arguments named as in the "model" section of config.json (e.g. friction_mu=0.5); the rest
+keep their defaults. The fitness of a genome is exactly what `bipedevo-worker --eval` computes for
+it, bit for bit.
 
 Runs with Debian's python3-zmq and python3-protobuf (/usr/bin/python3). The wire module is
 generated from proto/ at build time into build/python (or the folder $BIPEDEVO_PYTHON names).
@@ -77,15 +81,16 @@ def _descriptors_of(reply, k):
     return {name: None if math.isnan(v) else v for name, v in zip(DESCRIPTORS, values)}
 
 
-def check_genomes(genomes, controller):
-    """The genomes as lists of floats; ValueError naming the first bad one."""
+def check_genomes(genomes, controller, biped=True):
+    """The genomes as lists of floats; ValueError naming the first bad one. Their length is checked
+    here for the BIPED; on a body from a file, by the master (the layout comes from the body)."""
     if controller not in GENES:
         raise ValueError(f"unknown controller {controller!r}: one of {', '.join(GENES)}")
     length = GENES[controller]
     out = []
     for k, genome in enumerate(genomes):
         genes = [float(g) for g in genome]
-        if len(genes) != length:
+        if biped and len(genes) != length:
             raise ValueError(f"genome {k} has {len(genes)} genes; a {controller} genome has {length}")
         for i, g in enumerate(genes):
             if not math.isfinite(g):
@@ -94,6 +99,16 @@ def check_genomes(genomes, controller):
                 raise ValueError(f"genome {k}, gene {i} must be in [-1, 1], got {g}")
         out.append(genes)
     return out
+
+
+def read_body(path):
+    """The URDF text of the body file PATH, sent with the settings (the model's "body_urdf"); the
+    master reads and checks it."""
+    try:
+        with open(path) as f:
+            return f.read()
+    except OSError as error:
+        raise ValueError(f"body {path!r}: {error.strerror}") from None
 
 
 def _read_key(path):
@@ -152,16 +167,19 @@ class Client:
         envelope.protocol_version = PROTOCOL_VERSION
         self._socket.send(envelope.SerializeToString())
 
-    def evaluate(self, genomes, controller="decoupled", steps=2000, **model):
+    def evaluate(self, genomes, controller="decoupled", steps=2000, body=None, **model):
         """The fitness of each genome, in order."""
-        return [r.fitness for r in self.evaluate_results(genomes, controller, steps, **model)]
+        return [r.fitness for r in self.evaluate_results(genomes, controller, steps, body=body, **model)]
 
-    def evaluate_results(self, genomes, controller="decoupled", steps=2000, descriptors=False, **model):
+    def evaluate_results(self, genomes, controller="decoupled", steps=2000, descriptors=False, body=None, **model):
         """A Result (fitness, steps, stop; with DESCRIPTORS, the walk's gait descriptors) for each
-        genome, in order."""
-        genomes = check_genomes(genomes, controller)
+        genome, in order. BODY: a URDF file's path (docs/MODEL.md, "Bodies beyond the biped"); None:
+        the paper's biped."""
+        genomes = check_genomes(genomes, controller, biped=body is None)
         if not genomes:
             return []
+        if body is not None:
+            model = {**model, "body_urdf": read_body(body)}
         if self._socket is None:
             self._connect()
         model_json = json.dumps(model) if model else ""

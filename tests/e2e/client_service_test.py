@@ -9,7 +9,8 @@ Checks, each printed as "ok: ..." (any failure raises and exits non-zero):
   two clients at once with different settings, served fairly and bit-identical to --eval;
   a worker SIGKILLed mid-batch changes no result; a client SIGKILLed mid-batch has its leases
   cancelled while another client is served; hostile messages are refused with a reason; the
-  cache; gait descriptors; MAP-Elites from Python building the master's archive.
+  cache; gait descriptors; MAP-Elites from Python building the master's archive; a body from a URDF
+  file (the quadruped), bit for bit.
 """
 
 import json
@@ -303,3 +304,28 @@ with Client(cached_endpoint, timeout=20) as c:
 assert map_elites.differences(other, master_archive), "another seed gave the same archive"
 ok(f"MAP-Elites in Python through the service: the master's archive ({len(ours)} elites of 64 cells) cell for "
    "cell and gene for gene; another seed differs")
+
+# 9. A body from a URDF file: the committed quadruped bests (docs/studies/quadruped/), sent with the
+#    body's text, score their recorded fitness bit for bit; a biped genome on the quadruped and a
+#    body file that is not there are refused, named.
+QUADRUPED = os.path.join(TOP, "docs", "bodies", "quadruped.urdf")
+for name in ("decoupled-seed5", "global-seed1"):
+    with open(os.path.join(TOP, "docs", "studies", "quadruped", name, "best.json")) as f:
+        best = json.load(f)
+    with Client(cached_endpoint, timeout=20) as c:
+        [r] = c.evaluate_results([best["genes"]], best["controller"], best["evaluation_steps"], body=QUADRUPED,
+                                 **best["settings"])
+    assert r.fitness == best["fitness"], (name, r, best["fitness"])
+with Client(cached_endpoint, timeout=20) as c:
+    try:
+        c.evaluate([WALKER], "decoupled", 200, body=QUADRUPED)
+        raise AssertionError("a biped genome was scored on the quadruped")
+    except BatchRefused as error:
+        assert "60 genes for 1 genomes" in str(error) and "117" in str(error), error
+    try:
+        c.evaluate([WALKER], "decoupled", 200, body=os.path.join(tmp, "no-such-body.urdf"))
+        raise AssertionError("a missing body file was sent")
+    except ValueError as error:
+        assert "no-such-body.urdf" in str(error), error
+ok("a body from a URDF file: the quadruped's decoupled and global bests score their recorded fitness bit for bit; "
+   "a biped genome on it and a missing body file are refused, named")
