@@ -1,6 +1,6 @@
 // Bodies beyond the biped: the committed quadruped (docs/bodies/quadruped.urdf) reads as four legs in
 // pairs, its genome layout comes from it, each pair's legs run their pair's weights, and what does
-// not fit a body of pairs of legs is refused by name.
+// not fit a body of pairs of legs is refused by name; the committed hexapod reads as three pairs.
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -175,6 +175,40 @@ TEST(Limbs, AJointsVelocityLimitCapsItsMotorsSpeed) {
   // (measured: 0.84 rad/s at the peak, against 3.36 without the limit).
   EXPECT_GT(free, 2.0);
   EXPECT_LT(capped, 2 * 0.5) << "free " << free;
+}
+
+// Three pairs: the committed hexapod (docs/bodies/hexapod.urdf, the quadruped with a middle pair)
+// reads as six legs pair by pair, its genome holds three weight blocks, and every foot is sensed;
+// a fourth pair (eight feet) is more than a body takes, named.
+TEST(Limbs, AHexapodIsThreePairsAndAFourthPairIsRefused) {
+  std::string text;
+  {
+    std::ifstream in(std::string(BIPEDEVO_BODIES_DIR) + "/hexapod.urdf");
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const auto body = std::make_shared<const BodyPlan>(body_from_urdf(text, "hexapod.urdf"));
+  ASSERT_EQ(body->leg_count(), 6);
+  std::vector<std::string> names;
+  for (const PlanLeg& leg : body->legs) names.push_back(leg.name());
+  EXPECT_EQ(names, (std::vector<std::string>{"front_left", "front_right", "middle_left", "middle_right", "hind_left",
+                                             "hind_right"}));
+  EXPECT_TRUE(body_from_urdf(to_urdf(*body), "again.urdf") == *body);
+  EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 300, .model = {}, .body = body};
+  EXPECT_EQ(genome_layout(settings).genes(), 3 * 51 + 3 + 18);
+  States states;
+  const EvaluationResult result = evaluate_genome(genome(174, 2), settings, &states);
+  ASSERT_FALSE(states.rows.empty());
+  EXPECT_EQ(states.rows.front().legs, 6);
+  for (int leg = 0; leg < 6; ++leg) EXPECT_TRUE(states.rows.front().contact[leg]) << "leg " << leg;  // all start down
+  EXPECT_EQ(evaluate_genome(genome(174, 2), settings).fitness, result.fitness);
+
+  // An eighth foot: the middle pair again, as a fourth pair "extra".
+  std::string eight = text;
+  const std::string middle_feet = "<foot pair=\"middle\" side=\"left\" link=\"middle_left_foot\"/>";
+  eight.insert(eight.find(middle_feet), "<foot pair=\"extra\" side=\"left\" link=\"middle_left_foot\"/>"
+                                        "<foot pair=\"extra\" side=\"right\" link=\"middle_right_foot\"/>");
+  EXPECT_NE(error_of([&] { (void)body_from_urdf(eight, "eight.urdf"); }).find("more than 6 feet"), std::string::npos)
+      << error_of([&] { (void)body_from_urdf(eight, "eight.urdf"); });
 }
 
 }  // namespace
