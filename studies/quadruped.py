@@ -2,7 +2,7 @@
 """A second robot: does per-limb decoupling walk a quadruped (docs/bodies/quadruped.urdf), and with
 which gait? (docs/studies/quadruped.md)
 
-    /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral,global] [--seeds 1-6]
+    /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral,global,body-mirrored-global] [--seeds 1-6]
         [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR] [--generations 100]
     /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
         [--write docs/studies/quadruped.md]
@@ -36,9 +36,18 @@ from study_files import parse_seeds  # noqa: E402
 MASTER = os.path.join(TOP, "build", "master", "bipedevo-master")
 WORKER = os.path.join(TOP, "build", "worker", "bipedevo-worker")
 BODY = os.path.join(TOP, "docs", "bodies", "quadruped.urdf")
-# decoupled and contralateral: the first study's; global (the paper's second controller): pre-registered
-# after it (docs/studies/preregistration-quadruped-global.md).
-CONTROLLERS = ("decoupled", "contralateral", "global")
+# The arms: a name (its runs' folders NAME-seedN), the master's controller and its model flags.
+# decoupled and contralateral: the first study's; global (the paper's second controller) and
+# body-mirrored-global (the global sensing of the biped's global headline pipeline: inputs that
+# repeat with the gait) pre-registered after it (docs/studies/preregistration-quadruped-global.md,
+# docs/studies/preregistration-quadruped-body-mirrored-global.md).
+ARMS = {
+    "decoupled": ("decoupled", []),
+    "contralateral": ("contralateral", []),
+    "global": ("global", []),
+    "body-mirrored-global": ("global", ["--heading-input", "mirrored", "--global-position-frame", "body"]),
+}
+CONTROLLERS = tuple(ARMS)
 # The paper's GA (Sec. 4) and evaluation on the quadruped, for 100 generations (the paper: 300), so that
 # the 12 runs fit one session on 2 cores (a run: ~5 min with 2 workers).
 SETTINGS = ["--population", "200", "--steps", "2000"]
@@ -84,7 +93,7 @@ def run(args):
             sys.exit(f"quadruped.py: no {program} (build first)")
     for controller in args.controllers.split(","):
         if controller not in CONTROLLERS:
-            sys.exit(f"quadruped.py: no controller {controller!r} here (known: {', '.join(CONTROLLERS)})")
+            sys.exit(f"quadruped.py: no arm {controller!r} here (known: {', '.join(CONTROLLERS)})")
         for seed in parse_seeds(args.seeds):
             name = f"{controller}-seed{seed}"
             out, keep = os.path.join(args.runs, name), os.path.join(args.docs, name)
@@ -95,8 +104,9 @@ def run(args):
             if os.path.exists(os.path.join(out, "checkpoint.json")):
                 command = [MASTER, "--resume", out, "--generations", str(args.generations)]
             else:
-                command = [MASTER, "--controller", controller, "--seed", str(seed), "--body", BODY, *SETTINGS,
-                           "--generations", str(args.generations), "--out", out]
+                master_controller, flags = ARMS[controller]
+            command = [MASTER, "--controller", master_controller, *flags, "--seed", str(seed), "--body", BODY,
+                       *SETTINGS, "--generations", str(args.generations), "--out", out]
             command += ["--status-bind", "", "--log-level", "warn"]
             print(f"[quadruped] {name}: {' '.join(command[1:])} + {args.workers} workers", flush=True)
             run_on_service(command, args.workers)
