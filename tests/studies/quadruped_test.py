@@ -23,7 +23,7 @@ class QuadrupedStudy(unittest.TestCase):
             page = f.read()
         block = page.split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip()
         self.assertEqual(block, out)
-        for controller in ("decoupled", "contralateral", "global"):  # the arms whose six runs are in
+        for controller in quadruped.CONTROLLERS:
             self.assertEqual(sum(1 for line in out.splitlines() if line.startswith(f"| {controller}-seed")), 6, controller)
 
 
