@@ -105,8 +105,8 @@ def run(args):
                 command = [MASTER, "--resume", out, "--generations", str(args.generations)]
             else:
                 master_controller, flags = ARMS[controller]
-            command = [MASTER, "--controller", master_controller, *flags, "--seed", str(seed), "--body", BODY,
-                       *SETTINGS, "--generations", str(args.generations), "--out", out]
+                command = [MASTER, "--controller", master_controller, *flags, "--seed", str(seed), "--body", BODY,
+                           *SETTINGS, "--generations", str(args.generations), "--out", out]
             command += ["--status-bind", "", "--log-level", "warn"]
             print(f"[quadruped] {name}: {' '.join(command[1:])} + {args.workers} workers", flush=True)
             run_on_service(command, args.workers)

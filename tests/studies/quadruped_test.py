@@ -2,10 +2,13 @@
 """The quadruped study's page (docs/studies/quadruped.md) says what its committed runs show: its
 tables are what `studies/quadruped.py report` measures now (each best re-evaluated to its recorded
 fitness bit for bit, then walked 5000 steps and judged over four feet)."""
+import argparse
 import os
 import subprocess
 import sys
+import tempfile
 import unittest
+from unittest import mock
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(os.path.dirname(HERE))
@@ -25,6 +28,50 @@ class QuadrupedStudy(unittest.TestCase):
         self.assertEqual(block, out)
         for controller in quadruped.CONTROLLERS:
             self.assertEqual(sum(1 for line in out.splitlines() if line.startswith(f"| {controller}-seed")), 6, controller)
+
+
+class QuadrupedRun(unittest.TestCase):
+    """What `quadruped.py run` asks of the master: a run folder with a checkpoint resumes; a new run
+    starts with its arm's controller and model flags (the service itself is tests/e2e/body_test.sh's)."""
+
+    def commands(self, arms, seeds, make):
+        with tempfile.TemporaryDirectory() as tmp:
+            bin_dir, runs, docs = (os.path.join(tmp, d) for d in ("bin", "runs", "docs"))
+            os.makedirs(bin_dir)
+            for program in ("bipedevo-master", "bipedevo-worker"):
+                path = os.path.join(bin_dir, program)
+                with open(path, "w") as f:
+                    f.write("#!/bin/sh\n")
+                os.chmod(path, 0o755)
+            make(runs)
+            seen = []
+
+            def service(command, workers):
+                seen.append(command)
+                out = command[command.index("--resume") + 1] if "--resume" in command else command[command.index("--out") + 1]
+                os.makedirs(out, exist_ok=True)
+                for name in quadruped.KEPT:
+                    open(os.path.join(out, name), "w").close()
+
+            args = argparse.Namespace(bin=bin_dir, controllers=arms, seeds=seeds, runs=runs, docs=docs, workers=2,
+                                      generations=300)
+            with mock.patch.object(quadruped, "run_on_service", service):
+                quadruped.run(args)
+            return [[os.path.basename(c[0])] + [a.replace(tmp, "TMP") for a in c[1:]] for c in seen]
+
+    def test_a_checkpointed_run_resumes_and_a_new_one_starts_with_its_arms_flags(self):
+        def make(runs):
+            os.makedirs(os.path.join(runs, "decoupled-seed4"))
+            open(os.path.join(runs, "decoupled-seed4", "checkpoint.json"), "w").close()
+
+        commands = self.commands("decoupled,body-mirrored-global", "4", make)
+        self.assertEqual(commands[0], ["bipedevo-master", "--resume", "TMP/runs/decoupled-seed4", "--generations", "300",
+                                       "--status-bind", "", "--log-level", "warn"])
+        self.assertEqual(commands[1][:10], ["bipedevo-master", "--controller", "global", "--heading-input", "mirrored",
+                                            "--global-position-frame", "body", "--seed", "4", "--body"])
+        self.assertEqual(commands[1][11:], ["--population", "200", "--steps", "2000", "--generations", "300", "--out",
+                                            "TMP/runs/body-mirrored-global-seed4", "--status-bind", "", "--log-level",
+                                            "warn"])
 
 
 if __name__ == "__main__":
