@@ -197,6 +197,12 @@ def longest_flight(left, right, first):
     return longest
 
 
+def least_swing(signals):
+    """Half the range of the least-moving of SIGNALS (each a non-empty list): a pair's hip pitch
+    swing, the posture measure beside criterion v2."""
+    return min((max(p) - min(p)) / 2 for p in signals)
+
+
 def criterion_v2(columns, completed, hip_lag_deg):
     """Criterion v2 (docs/MODEL.md): each test's value and verdict, the verdict, and the posture.
     HIP_LAG_DEG is the second half's hip pitch phase lag (analyse's, the same measure)."""
@@ -249,7 +255,7 @@ def criterion_v2(columns, completed, hip_lag_deg):
     posture = {
         "mean_knee_rad": sum(knees) / len(knees) if knees else None,
         "waist_height_L": sum(columns["waist_height"][half:]) / max(1, rows - half) / leg,
-        "hip_pitch_swing_rad": min((max(p) - min(p)) / 2 for p in (lp, rp)) if lp else None,
+        "hip_pitch_swing_rad": least_swing((lp, rp)) if lp else None,
     }
     return {"walks": not failed, "failed": failed, "values": values, "posture": posture, "feet": feet}
 

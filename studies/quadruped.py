@@ -192,8 +192,7 @@ def swing_text(columns, legs):
     """Each pair's hip pitch swing over the second half: half its range, the smaller of the pair's two
     legs (the biped's posture measure, criterion_v2's hip_pitch_swing_rad), front / hind."""
     half = len(columns["step"]) // 2
-    swing = [min((max(p) - min(p)) / 2 for p in (columns[f"{leg}_hip_pitch"][half:] for leg in legs[first:first + 2]))
-             for first in (0, 2)]
+    swing = [gait.least_swing([columns[f"{leg}_hip_pitch"][half:] for leg in legs[first:first + 2]]) for first in (0, 2)]
     return f"{swing[0]:.2f} / {swing[1]:.2f}"
 
 

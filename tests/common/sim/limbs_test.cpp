@@ -31,6 +31,11 @@ std::vector<double> walker() {
   return file.genes;
 }
 
+std::string text_of(const std::string& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 std::vector<double> genome(int length, double seed) {
   std::vector<double> genes;
   for (int i = 0; i < length; ++i) genes.push_back(round_gene(std::sin(seed + 1.7 * i)));
@@ -120,11 +125,7 @@ TEST(Limbs, TheLeftAndRightLegsOfAPairWithMirroredStartsMoveAlike) {
 }
 
 TEST(Limbs, WhatDoesNotFitPairsOfLegsIsRefusedByName) {
-  std::string text;
-  {
-    std::ifstream in(kQuadruped);
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  const std::string text = text_of(kQuadruped);
   auto without = [&](const std::string& line) {
     std::string t = text;
     const std::size_t at = t.find(line);
@@ -181,11 +182,7 @@ TEST(Limbs, AJointsVelocityLimitCapsItsMotorsSpeed) {
 // reads as six legs pair by pair, its genome holds three weight blocks, and every foot is sensed;
 // a fourth pair (eight feet) is more than a body takes, named.
 TEST(Limbs, AHexapodIsThreePairsAndAFourthPairIsRefused) {
-  std::string text;
-  {
-    std::ifstream in(std::string(BIPEDEVO_BODIES_DIR) + "/hexapod.urdf");
-    text.assign(std::istreambuf_iterator<char>(in), {});
-  }
+  const std::string text = text_of(std::string(BIPEDEVO_BODIES_DIR) + "/hexapod.urdf");
   const auto body = std::make_shared<const BodyPlan>(body_from_urdf(text, "hexapod.urdf"));
   ASSERT_EQ(body->leg_count(), 6);
   std::vector<std::string> names;
@@ -207,8 +204,8 @@ TEST(Limbs, AHexapodIsThreePairsAndAFourthPairIsRefused) {
   const std::string middle_feet = "<foot pair=\"middle\" side=\"left\" link=\"middle_left_foot\"/>";
   eight.insert(eight.find(middle_feet), "<foot pair=\"extra\" side=\"left\" link=\"middle_left_foot\"/>"
                                         "<foot pair=\"extra\" side=\"right\" link=\"middle_right_foot\"/>");
-  EXPECT_NE(error_of([&] { (void)body_from_urdf(eight, "eight.urdf"); }).find("more than 6 feet"), std::string::npos)
-      << error_of([&] { (void)body_from_urdf(eight, "eight.urdf"); });
+  const std::string refused = error_of([&] { (void)body_from_urdf(eight, "eight.urdf"); });
+  EXPECT_NE(refused.find("more than 6 feet"), std::string::npos) << refused;
 }
 
 }  // namespace
