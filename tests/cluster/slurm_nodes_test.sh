@@ -103,13 +103,13 @@ cluster_wait "$job" 300 || { in_login scancel "$job"; fail "requeued job $job di
 finished=$(stamp)
 grep -q "restart 1" "$TMP/master-lost"/slurm-*.out || fail "job $job did not restart as a requeue"
 # A requeued job that Slurm ends before its run is done (seen once in CI, with no output kept) is
-# resubmitted, the README's procedure for a job that ended: it resumes from the checkpoint. An
+# resubmitted (docs/CLUSTER.md: a resubmitted job with the same --out resumes). An
 # error of the master's own is a failure.
 if ! rows_at_least "$TMP/master-lost/stats.csv" 41; then
   why="its output: $(tail -n 12 "$TMP/master-lost"/slurm-*.out); job completion: $(grep "JobId=$job " "$CLUSTER_DIR/log/jobcomp.txt"); slurmctld: $(grep "JobId=$job\b" "$CLUSTER_DIR/log/slurmctld.log" | tail -n 12)"
   sed -n '/(restart 1)/,$p' "$TMP/master-lost"/slurm-*.out | grep -E '^bipedevo-master: |\[master\] \[(error|critical)\]' \
     && fail "requeued job $job: the master failed; $why"
-  echo "note: requeued job $job ended after $(( $(wc -l < "$TMP/master-lost/stats.csv") - 1 )) generations; resubmitted. $why"
+  echo "note: requeued job $job ended after $(( $(wc -l < "$TMP/master-lost/stats.csv") - 1 )) generations; resubmitted (docs/CLUSTER.md). $why"
   job=$(submit "$TMP/master-lost" "$port") || fail "sbatch (resubmission)"
   cluster_wait "$job" 300 || { in_login scancel "$job"; fail "resubmitted job $job did not finish"; }
   rows_at_least "$TMP/master-lost/stats.csv" 41 || fail "resubmitted job $job ended early too: $(tail -n 12 "$TMP/master-lost"/slurm-*.out)"
