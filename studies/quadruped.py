@@ -4,8 +4,9 @@ which gait? (docs/studies/quadruped.md)
 
     /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral,global,body-mirrored-global] [--seeds 1-6]
         [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR] [--generations 100]
+        [--body docs/bodies/quadruped.urdf]
     /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
-        [--write docs/studies/quadruped.md]
+        [--write docs/studies/quadruped.md] [--body docs/bodies/quadruped.urdf]
 
 run: each controller's seeds one after another on the service: a master (--body, the paper's GA
 settings, population 200 and 2000 steps, for 100 generations) and --workers real bipedevo-worker processes
@@ -252,6 +253,7 @@ def figure(walks, path):
 
 
 def main():
+    global BODY
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True)
     r = commands.add_parser("run")
@@ -262,11 +264,16 @@ def main():
     r.add_argument("--workers", type=int, default=2)
     r.add_argument("--generations", type=int, default=GENERATIONS)
     r.add_argument("--bin", default="", help="the folder of the master and worker to run (default: build/)")
+    r.add_argument("--body", default=BODY, help="the robot's URDF file (default: docs/bodies/quadruped.urdf)")
     p = commands.add_parser("report")
     p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
     p.add_argument("--figure", default="")
     p.add_argument("--write", default="", help="write the tables into this page, between its report markers")
+    p.add_argument("--body", default=BODY, help="the robot's URDF file the runs evolved on (default: docs/bodies/quadruped.urdf)")
     args = parser.parse_args()
+    BODY = os.path.abspath(args.body)
+    if not os.path.isfile(BODY):
+        sys.exit(f"quadruped.py: no body file {args.body}")
     return run(args) if args.command == "run" else report(args)
 
 
