@@ -165,13 +165,6 @@ BipedModel BipedModel::build(const ModelConfig& config, const Morphology& morpho
 
 BipedModel BipedModel::from_plan(const ModelConfig& config, BodyPlan body) {
   body.validate();
-  for (int leg = 1; leg < body.leg_count(); ++leg) {
-    if (body.hip(0).range1 != body.hip(leg).range1 || body.hip(0).range2 != body.hip(leg).range2 ||
-        body.knee(0).range1 != body.knee(leg).range1) {
-      throw std::invalid_argument("body '" + body.name +
-                                  "': the legs' joint limits differ (the networks map every leg onto the same ranges)");
-    }
-  }
   BipedModel model{.config = config};
   const Vec3 left_hip = body.body(body.legs[0].upper).frame;
   const Vec3 right_hip = body.body(body.legs[1].upper).frame;

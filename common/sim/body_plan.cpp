@@ -79,6 +79,9 @@ void BodyPlan::validate() const {
           limb + "its knee must be a revolute joint from the upper to the lower leg");
     check(leg.foot_shape >= 0 && leg.foot_shape < static_cast<int>(body(leg.lower).shapes.size()),
           limb + "its foot is not a shape of its lower leg");
+    check(hip(side).range1 == hip(0).range1 && hip(side).range2 == hip(0).range2 && knee(side).range1 == knee(0).range1,
+          limb + "its joint limits differ from the " + legs[0].name() +
+              " leg's (the networks map every leg onto the same ranges)");
   }
 }
 

@@ -1,9 +1,9 @@
 <?xml version="1.0"?>
 <!-- A quadruped for bipedevo with elbows: docs/bodies/quadruped.urdf (a box trunk 3.2 x 1.6 x 0.4 and
      four of the paper's legs, each 1.6 + 1.6 ul with a sphere foot, the paper's joint limits and
-     torque) whose front knees bend the other way, [0, pi/2]: bent, a front knee points backward, as
-     a forelimb's elbow does, and a hind knee forward (the paper's knee), so the knees point towards
-     each other. Read with: bipedevo-master --body docs/bodies/quadruped-elbows.urdf -->
+     torque) whose front knees bend the other way (their axis reversed, the paper's limits kept): bent,
+     a front knee points backward, as a forelimb's elbow does, and a hind knee forward (the paper's
+     knee), so the knees point towards each other. Read with: bipedevo-master --body docs/bodies/quadruped-elbows.urdf -->
 <robot name="quadruped-elbows">
   <bipedevo>
     <start xyz="0 0 3.4"/>
@@ -36,8 +36,8 @@
     <collision><origin xyz="0 0 -0.8"/><geometry><cylinder radius="0.14" length="1.6"/></geometry></collision>
   </link>
   <joint name="front_left_knee" type="revolute"><parent link="front_left_upper_leg"/><child link="front_left_lower_leg"/>
-    <origin xyz="0 0 -1.6"/><axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.5707963267948966" effort="150" velocity="0"/></joint>
+    <origin xyz="0 0 -1.6"/><axis xyz="0 1 0"/>
+    <limit lower="-1.5707963267948966" upper="0" effort="150" velocity="0"/></joint>
   <link name="front_left_foot"><collision><origin xyz="0 0 0"/><geometry><sphere radius="0.2"/></geometry></collision></link>
   <joint name="front_left_foot_fixed" type="fixed"><parent link="front_left_lower_leg"/><child link="front_left_foot"/><origin xyz="0 0 -1.6"/></joint>
   <link name="front_right_hip"/>
@@ -59,8 +59,8 @@
     <collision><origin xyz="0 0 -0.8"/><geometry><cylinder radius="0.14" length="1.6"/></geometry></collision>
   </link>
   <joint name="front_right_knee" type="revolute"><parent link="front_right_upper_leg"/><child link="front_right_lower_leg"/>
-    <origin xyz="0 0 -1.6"/><axis xyz="0 -1 0"/>
-    <limit lower="0" upper="1.5707963267948966" effort="150" velocity="0"/></joint>
+    <origin xyz="0 0 -1.6"/><axis xyz="0 1 0"/>
+    <limit lower="-1.5707963267948966" upper="0" effort="150" velocity="0"/></joint>
   <link name="front_right_foot"><collision><origin xyz="0 0 0"/><geometry><sphere radius="0.2"/></geometry></collision></link>
   <joint name="front_right_foot_fixed" type="fixed"><parent link="front_right_lower_leg"/><child link="front_right_foot"/><origin xyz="0 0 -1.6"/></joint>
   <link name="hind_left_hip"/>

@@ -138,6 +138,22 @@ TEST(Limbs, WhatDoesNotFitPairsOfLegsIsRefusedByName) {
                               .body = quadruped()};
   EXPECT_EQ(error_of([&] { (void)evaluate_genome(genome(117, 1), settings); }),
             "the gait descriptors are a biped's; body 'quadruped' has 4 legs");
+  // Limits that differ between legs are refused when the body is read (by the master, before any
+  // worker sees it), not by the workers one genome at a time. A knee that bends the other way with
+  // the same limits (its axis reversed) is a body of the same ranges.
+  std::string elbows = text;
+  const std::string knee = "<joint name=\"front_right_knee\"";
+  const std::size_t limit = elbows.find("lower=\"-1.5707963267948966\" upper=\"0\"", elbows.find(knee));
+  ASSERT_NE(limit, std::string::npos);
+  elbows.replace(limit, std::string("lower=\"-1.5707963267948966\" upper=\"0\"").size(),
+                 "lower=\"0\" upper=\"1.5707963267948966\"");
+  EXPECT_EQ(error_of([&] { (void)body_from_urdf(elbows, "q.urdf"); }),
+            "q.urdf: body 'quadruped', front_right leg: its joint limits differ from the front_left leg's (the "
+            "networks map every leg onto the same ranges)");
+  const BodyPlan reversed = load_urdf_body(std::string(BIPEDEVO_BODIES_DIR) + "/quadruped-elbows.urdf");
+  EXPECT_EQ(reversed.knee(0).axis1, (Vec3{0, 1, 0}));
+  EXPECT_EQ(reversed.knee(2).axis1, (Vec3{0, -1, 0}));
+  EXPECT_EQ(reversed.knee(0).range1, reversed.knee(2).range1);
 }
 
 TEST(Limbs, AJointsVelocityLimitCapsItsMotorsSpeed) {
