@@ -30,6 +30,22 @@ class QuadrupedStudy(unittest.TestCase):
             self.assertEqual(sum(1 for line in out.splitlines() if line.startswith(f"| {controller}-seed")), 6, controller)
 
 
+class HeadedQuadrupedStudy(unittest.TestCase):
+    """docs/studies/quadruped-headed.md (the body chosen by the pilot, on seeds 7-12): its tables are
+    what the report measures of its committed runs, on their body."""
+
+    def test_the_page_holds_the_tables_the_committed_runs_give(self):
+        page_path = os.path.join(TOP, "docs", "studies", "quadruped-headed.md")
+        out = subprocess.run([sys.executable, os.path.join(TOP, "studies", "quadruped.py"), "report", "--docs",
+                              os.path.join(TOP, "docs", "studies", "quadruped-headed"), "--body",
+                              os.path.join(TOP, "docs", "bodies", "quadruped-headed.urdf")],
+                             check=True, capture_output=True, text=True).stdout.strip()
+        with open(page_path) as f:
+            page = f.read()
+        self.assertEqual(page.split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip(), out)
+        self.assertIn("| decoupled-seed7 |", out)
+
+
 class QuadrupedRun(unittest.TestCase):
     """What `quadruped.py run` asks of the master: a run folder with a checkpoint resumes; a new run
     starts with its arm's controller and model flags (the service itself is tests/e2e/body_test.sh's)."""
