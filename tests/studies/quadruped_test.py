@@ -30,20 +30,23 @@ class QuadrupedStudy(unittest.TestCase):
             self.assertEqual(sum(1 for line in out.splitlines() if line.startswith(f"| {controller}-seed")), 6, controller)
 
 
-class HeadedQuadrupedStudy(unittest.TestCase):
-    """docs/studies/quadruped-headed.md (the body chosen by the pilot, on seeds 7-12): its tables are
-    what the report measures of its committed runs, on their body."""
+class LaterQuadrupedStudies(unittest.TestCase):
+    """The pages of the studies after the first (the 300-generation extension, the headed body chosen
+    by the pilot): their tables are what the report measures of their committed runs, on their body."""
+    PAGES = (("quadruped-300.md", "quadruped-300", "quadruped.urdf"),
+             ("quadruped-headed.md", "quadruped-headed", "quadruped-headed.urdf"))
 
-    def test_the_page_holds_the_tables_the_committed_runs_give(self):
-        page_path = os.path.join(TOP, "docs", "studies", "quadruped-headed.md")
-        out = subprocess.run([sys.executable, os.path.join(TOP, "studies", "quadruped.py"), "report", "--docs",
-                              os.path.join(TOP, "docs", "studies", "quadruped-headed"), "--body",
-                              os.path.join(TOP, "docs", "bodies", "quadruped-headed.urdf")],
-                             check=True, capture_output=True, text=True).stdout.strip()
-        with open(page_path) as f:
-            page = f.read()
-        self.assertEqual(page.split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip(), out)
-        self.assertIn("| decoupled-seed7 |", out)
+    def test_each_page_holds_the_tables_its_committed_runs_give(self):
+        for page_name, docs, body in self.PAGES:
+            with self.subTest(page=page_name):
+                out = subprocess.run([sys.executable, os.path.join(TOP, "studies", "quadruped.py"), "report", "--docs",
+                                      os.path.join(TOP, "docs", "studies", docs), "--body",
+                                      os.path.join(TOP, "docs", "bodies", body)],
+                                     check=True, capture_output=True, text=True).stdout.strip()
+                with open(os.path.join(TOP, "docs", "studies", page_name)) as f:
+                    page = f.read()
+                self.assertEqual(page.split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip(), out)
+                self.assertIn("| decoupled-seed", out)
 
 
 class QuadrupedRun(unittest.TestCase):
