@@ -106,7 +106,7 @@ def run(args):
                 command = [MASTER, "--resume", out, "--generations", str(args.generations)]
             else:
                 master_controller, flags = ARMS[controller]
-                command = [MASTER, "--controller", master_controller, *flags, "--seed", str(seed), "--body", BODY,
+                command = [MASTER, "--controller", master_controller, *flags, "--seed", str(seed), "--body", args.body,
                            *SETTINGS, "--generations", str(args.generations), "--out", out]
             command += ["--status-bind", "", "--log-level", "warn"]
             print(f"[quadruped] {name}: {' '.join(command[1:])} + {args.workers} workers", flush=True)
@@ -121,11 +121,11 @@ def run(args):
 JUDGED_STEPS = 5000
 
 
-def walk(best, steps=JUDGED_STEPS):
-    """The best walked again with a trace: its result and the N-feet gait analysis."""
+def walk(best, body, steps=JUDGED_STEPS):
+    """The best walked again on BODY (its URDF file) with a trace: its result and the N-feet gait analysis."""
     with tempfile.TemporaryDirectory() as tmp:
         trace = os.path.join(tmp, "trace.csv")
-        out = subprocess.run([WORKER, "--eval", best, "--body", BODY, "--steps", str(steps), "--trace", trace],
+        out = subprocess.run([WORKER, "--eval", best, "--body", body, "--steps", str(steps), "--trace", trace],
                              check=True, capture_output=True, text=True).stdout
         result = json.loads(out)
         columns = gait.load(trace)
@@ -144,10 +144,10 @@ def report(args):
     for d in runs:
         best = os.path.join(args.docs, d, "best.json")
         recorded = json.load(open(best))["fitness"]
-        again, _, _ = walk(best, steps=2000)
+        again, _, _ = walk(best, args.body, steps=2000)
         if again["fitness"] != recorded:
             sys.exit(f"quadruped.py: {best} walks {again['fitness']!r}, not its recorded {recorded!r}")
-        result, limbs, columns = walk(best)
+        result, limbs, columns = walk(best, args.body)
         phases = ", ".join("-" if p is None else f"{p:.2f}" for p in limbs["phases"][1:])
         lines.append(f"| {d} | {recorded:.2f} | {result['fitness']:.2f} | {result['stop']} | {limbs['gait']}"
                      + ("" if limbs["gait_distance"] is None else f" ({limbs['gait_distance']:.2f})")
@@ -253,7 +253,6 @@ def figure(walks, path):
 
 
 def main():
-    global BODY
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True)
     r = commands.add_parser("run")
@@ -271,8 +270,8 @@ def main():
     p.add_argument("--write", default="", help="write the tables into this page, between its report markers")
     p.add_argument("--body", default=BODY, help="the robot's URDF file the runs evolved on (default: docs/bodies/quadruped.urdf)")
     args = parser.parse_args()
-    BODY = os.path.abspath(args.body)
-    if not os.path.isfile(BODY):
+    args.body = os.path.abspath(args.body)
+    if not os.path.isfile(args.body):
         sys.exit(f"quadruped.py: no body file {args.body}")
     return run(args) if args.command == "run" else report(args)
 

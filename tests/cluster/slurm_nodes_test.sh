@@ -37,6 +37,9 @@ master_node() {  # master_node OUT: the node number the job's master runs on
   host=$(grep -ho "master on [a-z0-9]*" "$1"/slurm-*.out | tail -1 | awk '{print $3}')
   echo "${host##*n}"
 }
+job_story() {  # job_story JOB OUT: what Slurm and the job said, for a failure message (never fails)
+  echo "its output: $(tail -n 12 "$2"/slurm-*.out 2>&1); job completion: $(grep "JobId=$1 " "$CLUSTER_DIR/log/jobcomp.txt" 2>&1 || true); slurmctld: $(grep "JobId=$1\b" "$CLUSTER_DIR/log/slurmctld.log" 2>&1 | tail -n 12 || true)"
+}
 stamp() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.1f", b - a}'; }
 
@@ -106,13 +109,13 @@ grep -q "restart 1" "$TMP/master-lost"/slurm-*.out || fail "job $job did not res
 # resubmitted (docs/CLUSTER.md: a resubmitted job with the same --out resumes). An
 # error of the master's own is a failure.
 if ! rows_at_least "$TMP/master-lost/stats.csv" 41; then
-  why="its output: $(tail -n 12 "$TMP/master-lost"/slurm-*.out); job completion: $(grep "JobId=$job " "$CLUSTER_DIR/log/jobcomp.txt"); slurmctld: $(grep "JobId=$job\b" "$CLUSTER_DIR/log/slurmctld.log" | tail -n 12)"
+  why=$(job_story "$job" "$TMP/master-lost")
   sed -n '/(restart 1)/,$p' "$TMP/master-lost"/slurm-*.out | grep -E '^bipedevo-master: |\[master\] \[(error|critical)\]' \
     && fail "requeued job $job: the master failed; $why"
   echo "note: requeued job $job ended after $(( $(wc -l < "$TMP/master-lost/stats.csv") - 1 )) generations; resubmitted (docs/CLUSTER.md). $why"
   job=$(submit "$TMP/master-lost" "$port") || fail "sbatch (resubmission)"
   cluster_wait "$job" 300 || { in_login scancel "$job"; fail "resubmitted job $job did not finish"; }
-  rows_at_least "$TMP/master-lost/stats.csv" 41 || fail "resubmitted job $job ended early too: $(tail -n 12 "$TMP/master-lost"/slurm-*.out)"
+  rows_at_least "$TMP/master-lost/stats.csv" 41 || fail "resubmitted job $job ended early too: $(job_story "$job" "$TMP/master-lost")"
 fi
 same_results "$TMP/local" "$TMP/master-lost"
 pass "the master's node $(node_name "$m") killed after $done_before generations: down in Slurm $(elapsed "$killed" "$down") s later (SlurmdTimeout 10 s); requeued, node back, job $job resuming $(elapsed "$killed" "$resumed") s after the kill, finished identically $(elapsed "$killed" "$finished") s after it"

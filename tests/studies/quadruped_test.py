@@ -18,14 +18,23 @@ import quadruped  # noqa: E402
 PAGE = os.path.join(TOP, "docs", "studies", "quadruped.md")
 
 
+def report(docs, body):
+    """The tables `quadruped.py report` gives now for the runs under docs/studies/DOCS on docs/bodies/BODY."""
+    return subprocess.run([sys.executable, os.path.join(TOP, "studies", "quadruped.py"), "report", "--docs",
+                           os.path.join(TOP, "docs", "studies", docs), "--body", os.path.join(TOP, "docs", "bodies", body)],
+                          check=True, capture_output=True, text=True).stdout.strip()
+
+
+def page_tables(path):
+    """The tables a page holds between the report's markers."""
+    with open(path) as f:
+        return f.read().split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip()
+
+
 class QuadrupedStudy(unittest.TestCase):
     def test_the_page_holds_the_tables_the_committed_runs_give(self):
-        out = subprocess.run([sys.executable, os.path.join(TOP, "studies", "quadruped.py"), "report"], check=True,
-                             capture_output=True, text=True).stdout.strip()
-        with open(PAGE) as f:
-            page = f.read()
-        block = page.split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip()
-        self.assertEqual(block, out)
+        out = report("quadruped", "quadruped.urdf")
+        self.assertEqual(page_tables(PAGE), out)
         for controller in quadruped.CONTROLLERS:
             self.assertEqual(sum(1 for line in out.splitlines() if line.startswith(f"| {controller}-seed")), 6, controller)
 
@@ -39,13 +48,8 @@ class LaterQuadrupedStudies(unittest.TestCase):
     def test_each_page_holds_the_tables_its_committed_runs_give(self):
         for page_name, docs, body in self.PAGES:
             with self.subTest(page=page_name):
-                out = subprocess.run([sys.executable, os.path.join(TOP, "studies", "quadruped.py"), "report", "--docs",
-                                      os.path.join(TOP, "docs", "studies", docs), "--body",
-                                      os.path.join(TOP, "docs", "bodies", body)],
-                                     check=True, capture_output=True, text=True).stdout.strip()
-                with open(os.path.join(TOP, "docs", "studies", page_name)) as f:
-                    page = f.read()
-                self.assertEqual(page.split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip(), out)
+                out = report(docs, body)
+                self.assertEqual(page_tables(os.path.join(TOP, "docs", "studies", page_name)), out)
                 self.assertIn("| decoupled-seed", out)
 
 
@@ -73,7 +77,7 @@ class QuadrupedRun(unittest.TestCase):
                     open(os.path.join(out, name), "w").close()
 
             args = argparse.Namespace(bin=bin_dir, controllers=arms, seeds=seeds, runs=runs, docs=docs, workers=2,
-                                      generations=300)
+                                      generations=300, body=quadruped.BODY)
             with mock.patch.object(quadruped, "run_on_service", service):
                 quadruped.run(args)
             return [[os.path.basename(c[0])] + [a.replace(tmp, "TMP") for a in c[1:]] for c in seen]
