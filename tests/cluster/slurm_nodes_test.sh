@@ -40,6 +40,9 @@ master_node() {  # master_node OUT: the node number the job's master runs on
 job_story() {  # job_story JOB OUT: what Slurm and the job said, for a failure message (never fails)
   echo "its output: $(tail -n 12 "$2"/slurm-*.out 2>&1); job completion: $(grep "JobId=$1 " "$CLUSTER_DIR/log/jobcomp.txt" 2>&1 || true); slurmctld: $(grep "JobId=$1\b" "$CLUSTER_DIR/log/slurmctld.log" 2>&1 | tail -n 12 || true)"
 }
+joined() {  # joined OUT NODE: the master logged NODE's worker joining (a worker may start after the first rows)
+  grep -q "worker $(node_name "$2"):[0-9]*:[0-9]* joined" "$1"/slurm-*.out
+}
 stamp() { date +%s.%N; }
 elapsed() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.1f", b - a}'; }
 
@@ -47,14 +50,12 @@ elapsed() { awk -v a="$1" -v b="$2" 'BEGIN {printf "%.1f", b - a}'; }
 port=$((20000 + RANDOM % 20000))
 job=$(submit "$TMP/span" "$port") || fail "sbatch"
 wait_for rows_at_least "$TMP/span/stats.csv" 3 || fail "no progress in job $job"
+for n in 1 2 3; do wait_for joined "$TMP/span" "$n" || fail "no worker joined from $(node_name "$n")"; done
 m=$(master_node "$TMP/span")
 json=$(in_login "$STATUS" --connect "tcp://$(node_addr "$m"):$((port + 1))" --json) || fail "bipedevo-status from the login node"
 echo "$json" | grep -q '"workers_connected":3' || fail "not 3 workers: $json"
 cluster_wait "$job" 300 || { in_login scancel "$job"; fail "job $job did not finish"; }
 same_results "$TMP/local" "$TMP/span"
-for n in 1 2 3; do
-  grep -q "worker $(node_name "$n"):[0-9]*:[0-9]* joined" "$TMP/span"/slurm-*.out || fail "no worker on $(node_name "$n")"
-done
 pass "job $job spanned the 3 nodes (master on $(node_name "$m"), status read from the login node: 3 workers): results identical to the local run"
 
 # 2. A worker node killed mid-run.
@@ -63,6 +64,7 @@ job=$(submit "$TMP/worker-lost" "$port") || fail "sbatch"
 wait_for rows_at_least "$TMP/worker-lost/stats.csv" 4 || fail "no progress in job $job"
 m=$(master_node "$TMP/worker-lost")
 victim=$(( m % 3 + 1 ))
+wait_for joined "$TMP/worker-lost" "$victim" || fail "no worker joined from $(node_name "$victim")"
 killed=$(stamp)
 node_kill "$victim"
 wait_for grep -q "$(node_name "$victim"):.* lost" "$TMP/worker-lost"/slurm-*.out || fail "the master did not notice"
@@ -205,6 +207,7 @@ job=$(in_login timeout 30 bash "$top/deploy/slurm/submit.sh" --out "$TMP/islands
 wait_for rows_at_least "$TMP/islands-lost/stats.csv" 4 || fail "no progress in islands job $job"
 m=$(master_node "$TMP/islands-lost")
 victim=$(( m % 3 + 1 ))
+wait_for joined "$TMP/islands-lost" "$victim" || fail "no worker joined from $(node_name "$victim")"
 node_kill "$victim"
 wait_for grep -q "$(node_name "$victim"):.* lost" "$TMP/islands-lost"/slurm-*.out || fail "the master did not notice"
 cluster_wait "$job" 300 || { in_login scancel "$job"; fail "islands job $job did not finish after losing a worker node"; }
