@@ -136,7 +136,7 @@ def report(args):
     runs = sorted(d for d in os.listdir(args.docs) if os.path.exists(os.path.join(args.docs, d, "best.json")))
     if not runs:
         sys.exit(f"quadruped.py: no runs under {args.docs}")
-    lines = [f"| run | fitness (ul, 2000 steps) | {JUDGED_STEPS} steps: distance (ul) | stop | gait (nearest, distance) | footfall phases FR, HL, HR (cycles) | "
+    lines = [f"| run | fitness (ul, 2000 steps) | {args.steps} steps: distance (ul) | stop | gait (nearest, distance) | footfall phases FR, HL, HR (cycles) | "
              "duty factor | steps per foot | clearance per foot (L) | knee front / hind (rad), trunk (L) | hip pitch swing front / hind (rad) | "
              "bars failed (feet) | walks |",
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -147,7 +147,7 @@ def report(args):
         again, _, _ = walk(best, args.body, steps=2000)
         if again["fitness"] != recorded:
             sys.exit(f"quadruped.py: {best} walks {again['fitness']!r}, not its recorded {recorded!r}")
-        result, limbs, columns = walk(best, args.body)
+        result, limbs, columns = walk(best, args.body, steps=args.steps)
         phases = ", ".join("-" if p is None else f"{p:.2f}" for p in limbs["phases"][1:])
         lines.append(f"| {d} | {recorded:.2f} | {result['fitness']:.2f} | {result['stop']} | {limbs['gait']}"
                      + ("" if limbs["gait_distance"] is None else f" ({limbs['gait_distance']:.2f})")
@@ -156,7 +156,8 @@ def report(args):
                      + " ".join("-" if f["clearance_L"] is None else f"{f['clearance_L']:.3f}" for f in limbs["feet"].values())
                      + f" | {posture_text(columns, limbs['legs'])} | {swing_text(columns, limbs['legs'])} | {failed_text(limbs['failed'])} | {'yes' if limbs['walks'] else 'no'} |")
         walks[d] = (result, limbs, columns)
-    lines += ["", "| controller | runs | completed 5000 steps | every foot passes its bars | walks | nearest gaits | distance over 5000 steps (ul): median, range |",
+    lines += ["", f"| controller | runs | completed {args.steps} steps | every foot passes its bars | walks | nearest gaits | "
+              f"distance over {args.steps} steps (ul): median, range |",
               "|---|---|---|---|---|---|---|"]
     for controller in sorted({d.rsplit("-seed", 1)[0] for d in walks}):
         mine = [(r, l) for d, (r, l, _) in walks.items() if d.rsplit("-seed", 1)[0] == controller]
@@ -171,7 +172,7 @@ def report(args):
     table = "\n".join(lines)
     print(table)
     if args.write:
-        write_table(args.write, table)
+        write_table(args.write, table, args.steps)
     if args.figure:
         figure(walks, args.figure)
 
@@ -207,11 +208,16 @@ def failed_text(failed):
                      for bar, n in counts.items()) or "none"
 
 
-BEGIN, END = "<!-- quadruped.py report: begin -->", "<!-- quadruped.py report: end -->"
+def markers(steps):
+    """The BEGIN and END markers of a page's block for the report over STEPS (a page may hold one
+    block per judged length: `<!-- quadruped.py report --steps 20000: begin -->`)."""
+    which = "" if steps == JUDGED_STEPS else f" --steps {steps}"
+    return f"<!-- quadruped.py report{which}: begin -->", f"<!-- quadruped.py report{which}: end -->"
 
 
-def write_table(path, table):
-    """The report's tables into PATH, between its BEGIN and END markers."""
+def write_table(path, table, steps=JUDGED_STEPS):
+    """The report's tables into PATH, between the markers of its judged length."""
+    BEGIN, END = markers(steps)
     with open(path) as f:
         text = f.read()
     if BEGIN not in text or END not in text:
@@ -269,10 +275,14 @@ def main():
     p.add_argument("--figure", default="")
     p.add_argument("--write", default="", help="write the tables into this page, between its report markers")
     p.add_argument("--body", default=BODY, help="the robot's URDF file the runs evolved on (default: docs/bodies/quadruped.urdf)")
+    p.add_argument("--steps", type=int, default=JUDGED_STEPS,
+                   help=f"the length of the judged walk, its second half the steady state (default {JUDGED_STEPS}, the paper's test)")
     args = parser.parse_args()
     args.body = os.path.abspath(args.body)
     if not os.path.isfile(args.body):
         sys.exit(f"quadruped.py: no body file {args.body}")
+    if args.command == "report" and args.steps < 1000:
+        parser.error(f"--steps must be at least 1000 (a second half of several strides), got {args.steps}")
     return run(args) if args.command == "run" else report(args)
 
 

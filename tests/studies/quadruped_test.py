@@ -18,17 +18,19 @@ import quadruped  # noqa: E402
 PAGE = os.path.join(TOP, "docs", "studies", "quadruped.md")
 
 
-def report(docs, body):
-    """The tables `quadruped.py report` gives now for the runs under docs/studies/DOCS on docs/bodies/BODY."""
+def report(docs, body, steps=quadruped.JUDGED_STEPS):
+    """The tables `quadruped.py report --steps STEPS` gives now for the runs under docs/studies/DOCS on
+    docs/bodies/BODY."""
     return subprocess.run([sys.executable, os.path.join(TOP, "studies", "quadruped.py"), "report", "--docs",
-                           os.path.join(TOP, "docs", "studies", docs), "--body", os.path.join(TOP, "docs", "bodies", body)],
-                          check=True, capture_output=True, text=True).stdout.strip()
+                           os.path.join(TOP, "docs", "studies", docs), "--body", os.path.join(TOP, "docs", "bodies", body),
+                           "--steps", str(steps)], check=True, capture_output=True, text=True).stdout.strip()
 
 
-def page_tables(path):
-    """The tables a page holds between the report's markers."""
+def page_tables(path, steps=quadruped.JUDGED_STEPS):
+    """The tables a page holds between the markers of the report over STEPS."""
+    begin, end = quadruped.markers(steps)
     with open(path) as f:
-        return f.read().split(quadruped.BEGIN, 1)[1].split(quadruped.END, 1)[0].strip()
+        return f.read().split(begin, 1)[1].split(end, 1)[0].strip()
 
 
 class QuadrupedStudy(unittest.TestCase):
