@@ -230,14 +230,16 @@ def write_table(path, table, steps=JUDGED_STEPS):
 
 
 def figure(walks, path):
-    """The footfall diagram (which feet are down) of each controller's best, its last 3 s."""
+    """The footfall diagram (which feet are down) of each controller's best, its last 3 s: the
+    farthest of its walks that walk, or the farthest walk when none does."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     best = {}
     for d, (result, limbs, columns) in walks.items():
         controller = d.rsplit("-seed", 1)[0]
-        if controller not in best or result["fitness"] > best[controller][1]["fitness"]:
+        rank = (limbs["walks"], result["fitness"])
+        if controller not in best or rank > (best[controller][2]["walks"], best[controller][1]["fitness"]):
             best[controller] = (d, result, limbs, columns)
     fig, axes = plt.subplots(len(best), 1, figsize=(9, 1.6 + 1.1 * len(best)), squeeze=False)
     for ax, (controller, (d, result, limbs, columns)) in zip(axes[:, 0], sorted(best.items())):
@@ -251,7 +253,8 @@ def figure(walks, path):
         ax.invert_yaxis()
         ax.set_xlim(time[first], time[-1])
         ax.set_title(f"{d}: {result['fitness']:.2f} ul, nearest gait {limbs['gait']}, duty factor "
-                     f"{limbs['duty_factor']:.2f} (stance in black)", fontsize=9)
+                     f"{limbs['duty_factor']:.2f}, {'walks' if limbs['walks'] else 'does not walk'} (stance in black)",
+                     fontsize=9)
     axes[-1, 0].set_xlabel("time (s)")
     fig.tight_layout()
     fig.savefig(path, dpi=110)

@@ -43,16 +43,20 @@ class QuadrupedStudy(unittest.TestCase):
 
 class LaterQuadrupedStudies(unittest.TestCase):
     """The pages of the studies after the first (the 300-generation extension, the headed body chosen
-    by the pilot): their tables are what the report measures of their committed runs, on their body."""
-    PAGES = (("quadruped-300.md", "quadruped-300", "quadruped.urdf"),
-             ("quadruped-headed.md", "quadruped-headed", "quadruped-headed.urdf"))
+    by the pilot, the headed body judged over 20000 steps): their tables are what the report
+    measures of their committed runs, on their body, over each length the page reports."""
+    PAGES = (("quadruped-300.md", "quadruped-300", "quadruped.urdf", (5000,)),
+             ("quadruped-headed.md", "quadruped-headed", "quadruped-headed.urdf", (5000,)),
+             ("quadruped-20000.md", "quadruped-20000", "quadruped-headed.urdf", (20000, 5000)))
 
     def test_each_page_holds_the_tables_its_committed_runs_give(self):
-        for page_name, docs, body in self.PAGES:
-            with self.subTest(page=page_name):
-                out = report(docs, body)
-                self.assertEqual(page_tables(os.path.join(TOP, "docs", "studies", page_name)), out)
-                self.assertIn("| decoupled-seed", out)
+        for page_name, docs, body, lengths in self.PAGES:
+            for steps in lengths:
+                with self.subTest(page=page_name, steps=steps):
+                    out = report(docs, body, steps)
+                    self.assertEqual(page_tables(os.path.join(TOP, "docs", "studies", page_name), steps), out)
+                    self.assertIn("| decoupled-seed", out)
+                    self.assertIn(f"| completed {steps} steps |", out)
 
 
 class QuadrupedRun(unittest.TestCase):
