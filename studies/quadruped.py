@@ -6,14 +6,14 @@ which gait? (docs/studies/quadruped.md)
         [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR] [--generations 100]
         [--body docs/bodies/quadruped.urdf]
     /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
-        [--write docs/studies/quadruped.md] [--body docs/bodies/quadruped.urdf]
+        [--write docs/studies/quadruped.md] [--body docs/bodies/quadruped.urdf] [--steps 5000]
 
 run: each controller's seeds one after another on the service: a master (--body, the paper's GA
 settings, population 200 and 2000 steps, for 100 generations) and --workers real bipedevo-worker processes
 over ZeroMQ on loopback (a stopped run resumes from its checkpoint; a seed whose best is under
 --docs is not run again); each finished run's config.json, stats.csv and best.json are copied to
 DOCS/<controller>-seed<N>/. report: each best re-evaluated (its recorded fitness, bit for bit), then
-walked 5000 steps (the paper's test) and judged by the gait analysis
+walked 5000 steps (the paper's test; --steps N: an N-step walk) and judged by the gait analysis
 over N feet (gait.py limbs): which feet are down, each foot's steps, the phase of each foot's
 footfalls against the first foot's, the gait it is nearest (trot, pace, bound, pronk, the two
 four-beat walks) and whether every foot walks.
