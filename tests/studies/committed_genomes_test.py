@@ -99,6 +99,13 @@ class RealWalkersUnderCriterionV2(unittest.TestCase):
             self.assertGreater(r["v2"]["values"]["clearance_L"], 0.005, study)
             self.assertAlmostEqual(r["v2"]["values"]["hip_pitch_phase_lag_deg"], 180.0, delta=10, msg=study)
 
+    def test_a_committed_walker_passes_every_test_of_v2_over_20000_steps(self):
+        # One of the bests docs/REPRODUCTION.md names as walking by v2 on the longer walk's second half.
+        r = judged("steps5000-push40friction0.5x1resampled-decoupled-seed6", 20000)
+        self.assertTrue(r["v2"]["walks"], r["v2"]["failed"])
+        self.assertGreaterEqual(r["v2"]["values"]["clearance_L"], 0.02)
+        self.assertEqual(r["v2"]["values"]["flight_rows"], 0)
+
     def test_a_walker_that_stops_running_fails_v2_as_v1(self):
         r = judged("decoupled-seed1")
         self.assertFalse(r["walks_stably"])
