@@ -2,7 +2,8 @@
 """The one results page: what reproduces and what does not, by criterion v2 and the robustness
 curve, with the denominators and the held-out seeds, and every study configuration tried, a line
 each. Writes docs/reproduction/results.md and puts its summary between the results markers of
-docs/REPRODUCTION.md and README.md, so that the three agree by construction.
+docs/REPRODUCTION.md and README.md, so that the three agree by construction; under each heading of
+the dated study notes (NOTES), the same figures for every committed study the note names.
 
     /usr/bin/python3 studies/results.py            (write)
     /usr/bin/python3 studies/results.py --check    (exit 1, naming the file, if any is not what it would write)
@@ -173,21 +174,74 @@ def clearance_line(studies):
     return text + "."
 
 
+def study_figures(runs, rows):
+    """(v1 / v2 at 5000 steps, v1 / v2 over 20000 steps, median curve level) of a study's committed
+    RUNS and its lasting.py ROWS, as the configuration table gives them."""
+    gaits = [load_json(os.path.join(folder, "gait.json"), {}).get("gait") for _, folder in runs]
+    at5000 = (f"{sum(bool(g and g['walks_stably']) for g in gaits)} / {sum(bool(g and g.get('walks_v2')) for g in gaits)}")
+    long = f"{sum(r['long_v1'] for r in rows)} / {sum(r['long_v2'] for r in rows)}" if rows else "-"
+    levels = sorted(r["curve"]["level_90"] for r in rows if r["curve"] is not None)
+    return at5000, long, f"{levels[len(levels) // 2]:g}" if levels else "-"
+
+
 def configuration_table(studies, by_study):
     lines = ["| study | controller | flags | seeds | v1 / v2 at 5000 steps | v1 / v2 over 20000 steps | "
              "curve 90% level (median) |", "|---|---|---|---|---|---|---|"]
     for study, runs in sorted(studies.items()):
-        gaits = [load_json(os.path.join(folder, "gait.json"), {}).get("gait") for _, folder in runs]
-        at5000 = (f"{sum(bool(g and g['walks_stably']) for g in gaits)} / {sum(bool(g and g.get('walks_v2')) for g in gaits)}")
-        rows = by_study.get(study, [])
-        long = f"{sum(r['long_v1'] for r in rows)} / {sum(r['long_v2'] for r in rows)}" if rows else "-"
-        levels = sorted(r["curve"]["level_90"] for r in rows if r["curve"] is not None)
-        level = f"{levels[len(levels) // 2]:g}" if levels else "-"
+        at5000, long, level = study_figures(runs, by_study.get(study, []))
         start = study_of(study).start_study
         start = f" (generation 0 from {start}-seedN)" if start else ""
         lines.append(f"| {study} | {study_of(study).controller} | `{flags_of(study)}`{start} | "
                      f"{lasting.seeds_text([seed for seed, _ in runs])} | {at5000} | {long} | {level} |")
     return lines
+
+
+# Dated notes: under the title and each "## " heading of these, the
+# configuration table's figures for every committed study the note names, so that a note's count of
+# the time stands beside the measurement of now.
+NOTES = (os.path.join(TOP, "docs", "studies", "lasting-walkers.md"),
+         os.path.join(TOP, "docs", "studies", "2026-12-19-reproduction-studies.md"))
+NOTE_BEGIN, NOTE_END = "<!-- table:begin (studies/results.py) -->", "<!-- table:end -->"
+# A study named in prose: a hyphenated token (a folder's name, with or without -seedN), so that the
+# plain words "decoupled" and "global" are not taken for the literal-protocol studies.
+STUDY_TOKEN = re.compile(r"(?<![\w.-])([a-z0-9][a-z0-9.]*(?:-[a-z0-9.]+)+[A-Z]?)")
+
+
+BRACES = re.compile(r"([\w.-]*)\{([\w.,-]+)\}([\w.-]*)")  # a shell's steps5000-{decoupled,global}-seedN
+
+
+def named_studies(text, studies):
+    """The committed studies TEXT names, in the order it first names them."""
+    text = BRACES.sub(lambda m: " ".join(m[1] + choice + m[3] for choice in m[2].split(",")), text)
+    found = []
+    for token in STUDY_TOKEN.findall(text):
+        name = re.sub(r"-seed(?:\d+|[A-Z])$", "", token.rstrip("."))
+        if name in studies and name not in found:
+            found.append(name)
+    return found
+
+
+def note_block(names, studies, by_study):
+    if not names:
+        return []
+    cells = []
+    for name in names:
+        at5000, long, level = study_figures(studies[name], by_study.get(name, []))
+        seeds = [seed for seed, _ in studies[name]]
+        cells.append(f"{name} (seed{'s' if len(seeds) > 1 else ''} {lasting.seeds_text(seeds)}): {at5000}; {long}; {level}")
+    return [NOTE_BEGIN, "*The tables now ([every configuration tried](../reproduction/results.md); v1 / v2 at 5000 "
+            "steps; v1 / v2 over 20000 steps; the curve's median 90% level): " + "; ".join(cells) + ".*", NOTE_END]
+
+
+def with_note_blocks(text, studies, by_study):
+    """TEXT with the generated block under its title and under each section's heading."""
+    text = re.sub(r"\n" + re.escape(NOTE_BEGIN) + r".*?" + re.escape(NOTE_END) + r"\n", "\n", text, flags=re.S)
+    out = []
+    for section in re.split(r"(?m)^(?=## )", text):
+        heading, _, body = section.partition("\n")
+        block = note_block(named_studies(body, studies), studies, by_study)
+        out.append("\n".join([heading, *block]) + "\n" + body if block else section)
+    return "".join(out)
 
 
 def render():
@@ -206,6 +260,9 @@ def render():
             "[docs/studies/heldout.md](../studies/heldout.md).", "",
             *configuration_table(studies, selected)]
     out = {PAGE: "\n".join(page) + "\n"}
+    for note in NOTES:
+        with open(note) as f:
+            out[note] = with_note_blocks(f.read(), studies, selected)
     block = "\n".join([BEGIN, *head, END])
     for target in TARGETS:
         with open(target) as f:

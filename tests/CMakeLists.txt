@@ -44,7 +44,7 @@ target_link_libraries(bipedevo_tests PRIVATE bipedevo::master bipedevo::worker b
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The Python study tools (studies/): gait metrics on synthetic traces, the study files, the champion,
-# the MAP-Elites archive's table.
+# the MAP-Elites archive's table, the results page's notes.
 add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/gait_test.py)
 set_tests_properties(gait_metrics PROPERTIES LABELS unit)
 add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/lasting_test.py)
@@ -55,7 +55,10 @@ add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}
 set_tests_properties(champion_tool PROPERTIES LABELS unit)
 add_test(NAME archive_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/archive_test.py)
 set_tests_properties(archive_tool PROPERTIES LABELS unit)
-# The results page, README and REPRODUCTION.md agree with the data (studies/results.py --check).
+add_test(NAME results_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/results_test.py)
+set_tests_properties(results_tool PROPERTIES LABELS unit)
+# The results page, README, REPRODUCTION.md and the dated notes' blocks agree with the data
+# (studies/results.py --check).
 add_test(NAME results_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/results.py --check)
 set_tests_properties(results_page PROPERTIES LABELS unit)
 # The quadruped study's page against its committed runs (needs the worker).
