@@ -196,17 +196,15 @@ def configuration_table(studies, by_study):
     return lines
 
 
-# Dated notes: under the title and each "## " heading of these, the
-# configuration table's figures for every committed study the note names, so that a note's count of
-# the time stands beside the measurement of now.
+# Dated notes: under the title and each "## " heading of these, the configuration table's figures
+# for every committed study the section names, so that a note's count of the time stands beside the
+# measurement of now.
 NOTES = (os.path.join(TOP, "docs", "studies", "lasting-walkers.md"),
          os.path.join(TOP, "docs", "studies", "2026-12-19-reproduction-studies.md"))
 NOTE_BEGIN, NOTE_END = "<!-- table:begin (studies/results.py) -->", "<!-- table:end -->"
 # A study named in prose: a hyphenated token (a folder's name, with or without -seedN), so that the
 # plain words "decoupled" and "global" are not taken for the literal-protocol studies.
 STUDY_TOKEN = re.compile(r"(?<![\w.-])([a-z0-9][a-z0-9.]*(?:-[a-z0-9.]+)+[A-Z]?)")
-
-
 BRACES = re.compile(r"([\w.-]*)\{([\w.,-]+)\}([\w.-]*)")  # a shell's steps5000-{decoupled,global}-seedN
 
 
