@@ -163,6 +163,14 @@ BipedModel BipedModel::build(const ModelConfig& config, const Morphology& morpho
   return model;
 }
 
+JointRange BipedModel::command_range(LegJoint joint) const {
+  JointRange commanded = range(joint);
+  if (joint == LegJoint::kKnee && config.knee_command_overshoot_rad > 0) {
+    commanded.max_rad += config.knee_command_overshoot_rad;
+  }
+  return commanded;
+}
+
 BipedModel BipedModel::from_plan(const ModelConfig& config, BodyPlan body) {
   body.validate();
   BipedModel model{.config = config};

@@ -33,6 +33,9 @@ struct BipedModel {
 
   [[nodiscard]] int legs() const { return body.leg_count(); }
   [[nodiscard]] const JointRange& range(LegJoint joint) const { return joint_ranges[static_cast<int>(joint)]; }
+  // The angles a command in [-1, 1] maps to: the joint's range, the knee's reaching
+  // knee_command_overshoot_rad past its straight stop.
+  [[nodiscard]] JointRange command_range(LegJoint joint) const;
   // +1 for the left leg, -1 for the right (its lateral offset sign).
   [[nodiscard]] static double lateral_sign(Side side) { return side == Side::kLeft ? 1.0 : -1.0; }
   // The same for leg `leg` of the body (pair by pair, left then right).

@@ -134,7 +134,7 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
   for (int i = 0; i < legs; ++i) {
     for (LegJoint joint : kLegJoints) {
       const int k = static_cast<int>(joint);
-      targets[i][k] = model_->range(joint).from_unit(outputs[i][k]);
+      targets[i][k] = model_->command_range(joint).from_unit(outputs[i][k]);
     }
   }
   return targets;

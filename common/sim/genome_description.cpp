@@ -28,7 +28,7 @@ nlohmann::json describe_genome(const GenomeFile& genome, const ModelConfig& mode
       const auto& [name, joint] = order[static_cast<std::size_t>(k)];
       commands.push_back({{"command", body.body.legs[static_cast<std::size_t>(leg)].name() + "_" + name},
                           {"gene", unit},
-                          {"angle_rad", body.range(joint).from_unit(unit)}});
+                          {"angle_rad", body.command_range(joint).from_unit(unit)}});
     }
   }
   nlohmann::json weight_blocks = nlohmann::json::array();

@@ -102,6 +102,11 @@ struct BodyAndWorld {
   // --- Joint ranges (Table 1 / text), radians. Knee: flexion is negative. ---
   double knee_min_rad = -std::numbers::pi / 2;
   double knee_max_rad = 0.0;
+  // Beyond the paper: the knee's commanded range (network output or initial command in [-1, 1])
+  // reaches this far past the straight stop, so that a saturated output commands an angle beyond
+  // the stop and the motor presses the knee onto it ("actively locked ... at 0 degrees", Sec. 5.1).
+  // 0: the output's range is the joint's range, as the text reads ("scaled to fit the range").
+  double knee_command_overshoot_rad = 0.0;
   double hip_pitch_min_rad = -std::numbers::pi / 7;
   double hip_pitch_max_rad = std::numbers::pi / 7;
   // Table 1's [-pi/10, pi/12] (the text says [-pi/12, pi/12]). Negative = adduction.

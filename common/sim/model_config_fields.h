@@ -28,6 +28,9 @@ void visit_body_fields(Config& config, Field&& body) {
   body("limb_mass_max_um", config.limb_mass_max_um, "evolved limb/waist mass, upper bound", Range{1e-3, 1e3});
   body("knee_min_rad", config.knee_min_rad, "knee stop, flexed", Range{-kPi, kPi});
   body("knee_max_rad", config.knee_max_rad, "knee stop, straight", Range{-kPi, kPi});
+  body("knee_command_overshoot_rad", config.knee_command_overshoot_rad,
+        "beyond the paper: the knee's commanded range reaches this far past its straight stop (0: the joint's range)",
+        Range{0.0, kPi});
   body("hip_pitch_min_rad", config.hip_pitch_min_rad, "hip pitch stop, backward", Range{-kPi / 2, kPi / 2});
   body("hip_pitch_max_rad", config.hip_pitch_max_rad, "hip pitch stop, forward", Range{-kPi / 2, kPi / 2});
   body("hip_roll_min_rad", config.hip_roll_min_rad, "hip roll stop, adduction", Range{-kPi / 2, kPi / 2});

@@ -42,6 +42,45 @@ TEST(Biped, StandsThroughTwoThousandStepsOnNeutralCommands) {
   for (double clearance : last.foot_clearance) EXPECT_NEAR(clearance, 0.0, 2 * ModelConfig{}.contact_surface_layer_ul);
 }
 
+// The screen's levels (docs/studies/preregistration-screen.md) must leave a biped that stands: on
+// neutral commands for 2000 steps at every time step and the lowest torque ceiling, and holding a
+// bent knee under load at that ceiling, where a quarter of it cannot.
+TEST(Biped, StandsAndHoldsABentKneeAtTheScreensLevels) {
+  for (const double dt : {0.004, 0.006, 0.008, 0.01}) {
+    ModelConfig config;
+    config.time_step_s = dt;
+    config.torque_max = 20;
+    FixedCommands neutral;
+    const EvaluationResult result = simulate(BipedModel::build(config, kMidMorphology), neutral, 2000);
+    EXPECT_EQ(result.stop, StopReason::kCompleted) << "time step " << dt;
+  }
+  const auto knee_held = [](double torque) {
+    ModelConfig config;
+    config.torque_max = torque;
+    FixedCommands bent;
+    for (auto& leg : bent.targets) leg[static_cast<int>(LegJoint::kKnee)] = -0.3;
+    Recorder trace;
+    simulate(BipedModel::build(config, kMidMorphology), bent, 400, &trace);
+    return trace.rows.back().state.angle_rad[0][static_cast<int>(LegJoint::kKnee)];
+  };
+  EXPECT_NEAR(knee_held(20), -0.3, 0.01);
+  EXPECT_LT(knee_held(5), -0.6);
+}
+
+// The knee's commanded range reaches knee_command_overshoot_rad past the straight stop, so a
+// saturated output presses the knee onto it; at 0 (the default) it is the joint's range exactly.
+TEST(Biped, KneeCommandOvershootExtendsOnlyTheKneesCommandedRangePastItsStop) {
+  ModelConfig config;
+  const BipedModel plain = BipedModel::build(config, kMidMorphology);
+  EXPECT_EQ(plain.command_range(LegJoint::kKnee), plain.range(LegJoint::kKnee));
+  config.knee_command_overshoot_rad = 0.1;
+  const BipedModel locked = BipedModel::build(config, kMidMorphology);
+  EXPECT_DOUBLE_EQ(locked.command_range(LegJoint::kKnee).max_rad, config.knee_max_rad + 0.1);
+  EXPECT_DOUBLE_EQ(locked.command_range(LegJoint::kKnee).min_rad, config.knee_min_rad);
+  EXPECT_EQ(locked.command_range(LegJoint::kHipPitch), locked.range(LegJoint::kHipPitch));
+  EXPECT_EQ(locked.range(LegJoint::kKnee), plain.range(LegJoint::kKnee));  // the stops stay where they are
+}
+
 // The paper's simulator's defaults (docs/MODEL.md): every row's CFM epsilon x h / mass scale, ERP
 // gamma; the settings they replace are refused beside them, naming the setting.
 TEST(Biped, MathEngineConstraintDefaultsMapEpsilonAndGammaAndStillStand) {
