@@ -12,11 +12,18 @@ levels=("$@")
 [ ${#levels[@]} -gt 0 ] || levels=(literal torque75 torque20 dt0.006 dt0.008 dt0.01 kneelock0.1 kneelock0.3
                                    gain1.5 gain6 mutations3.5 mutations14)
 runs="$top/runs/screen" docs="$top/data/studies/screen"
+# Every run of the screen with one master: the first call pins build/'s (and names its commit).
+bin="$runs/bin"
+if [ ! -x "$bin/bipedevo-master" ]; then
+  mkdir -p "$bin"
+  cp "$top/build/master/bipedevo-master" "$bin/"
+  git -C "$top" rev-parse HEAD > "$bin/COMMIT"
+fi
 for level in "${levels[@]}"; do
   for controller in decoupled global; do
     study="screen-$level-$controller"
     [ -f "$top/studies/files/$study.toml" ] || { echo "screen.sh: no study file studies/files/$study.toml" >&2; exit 2; }
-    nice -n 19 /usr/bin/python3 "$top/studies/study.py" run "$study" --seeds 201-206 --runs "$runs" --docs "$docs" --threads 1
+    nice -n 19 /usr/bin/python3 "$top/studies/study.py" run "$study" --seeds 201-206 --runs "$runs" --docs "$docs" --threads 1 --master "$bin/bipedevo-master"
     for seed in 201 202 203 204 205 206; do
       run="$runs/$study-seed$seed" keep="$docs/$study-seed$seed"
       if [ -f "$run/checkpoint.json" ] && [ ! -f "$keep/population.json" ]; then
