@@ -117,6 +117,30 @@ def report(args):
 LASTING_STEPS, LASTING_LEVEL = 20000, 20.0  # the held-out headline bar (docs/studies/preregistration-heldout.md)
 
 
+def paper_test_of_elite(config, elite, genome, steps, trace):
+    """An elite of a map whose config.json is CONFIG, written as a genome file GENOME and re-run
+    noiselessly for STEPS steps: the worker's result and the trace's gait analysis."""
+    with open(genome, "w") as f:
+        json.dump({"controller": config["controller"], "genes": elite["genes"], "settings": config["model"]}, f)
+    r = rerun.paper_test(genome, steps, trace)
+    return r, gait.analyse(gait.load(trace), steps)
+
+
+def v2_walks(docs, steps, scratch):
+    """The straight-legged walks of the maps under DOCS that pass criterion v2 in the STEPS-step
+    test: (run, elite, its genome file in SCRATCH) for each."""
+    found = []
+    for d in sorted(d for d in os.listdir(docs) if os.path.exists(os.path.join(docs, d, "archive.json"))):
+        with open(os.path.join(docs, d, "config.json")) as f:
+            config = json.load(f)
+        for e in sorted(straight_walks(archive.load(os.path.join(docs, d))), key=lambda e: e["cell"]):
+            genome = os.path.join(scratch, f"{os.path.basename(docs)}-{d}-{e['cell']}.json")
+            _, g = paper_test_of_elite(config, e, genome, steps, os.path.join(scratch, "trace.csv"))
+            if g["walks_v2"]:
+                found.append((d, e, genome))
+    return found
+
+
 def judge(args):
     """Every straight-legged walk of the committed maps in the paper's 5000-step test, judged by
     criteria v1 and v2 from its trace (studies/gait.py): a map's walk is a 2000-step walk. With
@@ -138,10 +162,7 @@ def judge(args):
                 config = json.load(f)
             for e in sorted(straight_walks(a), key=lambda e: e["cell"]):
                 genome, trace = os.path.join(scratch, "genome.json"), os.path.join(scratch, "trace.csv")
-                with open(genome, "w") as f:
-                    json.dump({"controller": config["controller"], "genes": e["genes"], "settings": config["model"]}, f)
-                r = rerun.paper_test(genome, args.steps, trace)
-                g = gait.analyse(gait.load(trace), args.steps)
+                r, g = paper_test_of_elite(config, e, genome, args.steps, trace)
                 failed = g["v2"]["failed"]
                 counts["walks"] += 1
                 counts["completed"] += r["stop"] == "completed"

@@ -24,6 +24,19 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
                                        threading_.get());
   contacts_.reset(dJointGroupCreate(0));
   ground_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
+  if (c.bar_height_ul > 0) {
+    // Static boxes (no body), wide enough for any veer the twist limit allows. Each reaches below
+    // the plane: ODE's cylinder-box test finds no contact once a foot passes a box's bottom face,
+    // as a foot resting on the plane (sunk by the surface layer) would a box standing on it.
+    constexpr double kBarWidthUl = 1e3;
+    constexpr double kBarRootUl = 1.0;
+    for (int i = 0; i < c.bar_count; ++i) {
+      GeomHandle bar(dCreateBox(nullptr, c.bar_depth_ul, kBarWidthUl, c.bar_height_ul + kBarRootUl));
+      dGeomSetPosition(bar.get(), c.bar_first_ul + i * c.bar_spacing_ul + c.bar_depth_ul / 2, 0,
+                       (c.bar_height_ul - kBarRootUl) / 2);
+      bars_.push_back(std::move(bar));
+    }
+  }
   dWorldSetGravity(world_.get(), 0, 0, -c.gravity_ul_per_s2);
   dWorldSetERP(world_.get(), softness_.world_erp);
   dWorldSetCFM(world_.get(), softness_.world_cfm);
@@ -189,26 +202,21 @@ void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
 void BipedWorld::step() {
   const ModelConfig& c = model_->config;
   contact_ = {};
-  // Every geom collides with the ground; the parts do not collide with each other.
+  // Every geom collides with the ground (the plane and the bars); the parts do not collide with
+  // each other. A foot touching either is in contact.
   for (const GeomHandle& geom : geoms_) {
-    const int n = dCollide(geom.get(), ground_.get(), c.max_contacts_per_geom, &contact_buffer_[0].geom,
-                           sizeof(dContact));
-    for (int i = 0; i < n; ++i) {
-      dContact& contact = contact_buffer_[static_cast<std::size_t>(i)];
-      contact.surface.mode = dContactSoftERP | dContactSoftCFM;
-      if (c.friction_model == FrictionModel::kApprox1) contact.surface.mode |= dContactApprox1;
-      contact.surface.mu = c.friction_mu * friction_scale_;
-      contact.surface.soft_erp = softness_.contact_erp;
-      contact.surface.soft_cfm = softness_.contact_cfm;
-      if (c.contact_bounce > 0) {
-        contact.surface.mode |= dContactBounce;
-        contact.surface.bounce = c.contact_bounce;
-        contact.surface.bounce_vel = c.contact_bounce_velocity_ul_s;
+    bool touches = collide(geom.get(), ground_.get());
+    if (!bars_.empty()) {
+      // Only the bars under the geom's extent along the path can touch it.
+      dReal box[6];
+      dGeomGetAABB(geom.get(), box);
+      for (const GeomHandle& bar : bars_) {
+        const dReal near = dGeomGetPosition(bar.get())[0] - c.bar_depth_ul / 2;
+        if (near > box[1]) break;
+        if (near + c.bar_depth_ul >= box[0]) touches = collide(geom.get(), bar.get()) || touches;
       }
-      dJointID joint = dJointCreateContact(world_.get(), contacts_.get(), &contact);
-      dJointAttach(joint, dGeomGetBody(geom.get()), nullptr);
     }
-    if (n > 0) {
+    if (touches) {
       for (std::size_t i = 0; i < legs_.size(); ++i) {
         if (geom.get() == legs_[i].foot_geom) contact_[i] = true;
       }
@@ -227,6 +235,27 @@ void BipedWorld::step() {
     dWorldStep(world_.get(), c.time_step_s);
   }
   dJointGroupEmpty(contacts_.get());
+}
+
+bool BipedWorld::collide(dGeomID geom, dGeomID ground) {
+  const ModelConfig& c = model_->config;
+  const int n = dCollide(geom, ground, c.max_contacts_per_geom, &contact_buffer_[0].geom, sizeof(dContact));
+  for (int i = 0; i < n; ++i) {
+    dContact& contact = contact_buffer_[static_cast<std::size_t>(i)];
+    contact.surface.mode = dContactSoftERP | dContactSoftCFM;
+    if (c.friction_model == FrictionModel::kApprox1) contact.surface.mode |= dContactApprox1;
+    contact.surface.mu = c.friction_mu * friction_scale_;
+    contact.surface.soft_erp = softness_.contact_erp;
+    contact.surface.soft_cfm = softness_.contact_cfm;
+    if (c.contact_bounce > 0) {
+      contact.surface.mode |= dContactBounce;
+      contact.surface.bounce = c.contact_bounce;
+      contact.surface.bounce_vel = c.contact_bounce_velocity_ul_s;
+    }
+    dJointID joint = dJointCreateContact(world_.get(), contacts_.get(), &contact);
+    dJointAttach(joint, dGeomGetBody(geom), nullptr);
+  }
+  return n > 0;
 }
 
 void BipedWorld::push_waist(const Vec3& force) { dBodyAddForce(waist_, force.x, force.y, force.z); }

@@ -101,6 +101,8 @@ class BipedWorld {
   dGeomID attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation);
   [[nodiscard]] double joint_angle(const Leg& leg, LegJoint joint) const;
   [[nodiscard]] double joint_velocity(const Leg& leg, LegJoint joint) const;
+  // Contact joints between `geom` and the ground geom `ground`; true when they touch.
+  bool collide(dGeomID geom, dGeomID ground);
 
   const BipedModel* model_;
   ConstraintSoftness softness_;  // the world's and the contacts' ERP and CFM (constraint_defaults)
@@ -108,6 +110,7 @@ class BipedWorld {
   WorldHandle world_;
   JointGroupHandle contacts_;
   GeomHandle ground_;
+  std::vector<GeomHandle> bars_;  // the bars across the path, nearest first (bar_height_ul > 0)
   std::vector<GeomHandle> geoms_;               // every body's shapes, in the plan's order
   std::vector<std::vector<dGeomID>> body_geoms_;  // [body][shape]
   dBodyID waist_ = nullptr;

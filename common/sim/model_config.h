@@ -149,6 +149,16 @@ struct BodyAndWorld {
   double contact_bounce_velocity_ul_s = 0.1;
   double contact_surface_layer_ul = 0.005;
   int max_contacts_per_geom = 4;
+  // Beyond the paper: bars lying across the path (docs/MODEL.md, "Bars across the path"), the
+  // clearance test of issue 48: `bar_count` boxes `bar_height_ul` high and `bar_depth_ul` deep
+  // along the walking direction, spanning the path sideways, the first one's near face at
+  // `bar_first_ul` ahead of the start, one every `bar_spacing_ul`. They are ground: the feet touch
+  // them as they touch the plane. 0 high: a flat plane, the paper's ground.
+  double bar_height_ul = 0.0;
+  double bar_depth_ul = 0.05;
+  double bar_first_ul = 0.6;
+  double bar_spacing_ul = 1.0;
+  int bar_count = 100;
 
   // --- Controller and evaluation. ---
   // Steps during which the genome's six initial commands drive the joints (Sec. 3.3).

@@ -71,6 +71,12 @@ void visit_world_fields(Config& config, Field&& body) {
         "beyond the paper: slowest approach that bounces, with contact_bounce", Range{0.0, 100.0});
   body("contact_surface_layer_ul", config.contact_surface_layer_ul, "contact surface layer", Range{0.0, 1.0});
   body("max_contacts_per_geom", config.max_contacts_per_geom, "contact points per geom and step", Range{1, 16});
+  body("bar_height_ul", config.bar_height_ul, "beyond the paper: height of the bars across the path (0: flat ground)",
+        Range{0.0, 10.0});
+  body("bar_depth_ul", config.bar_depth_ul, "with bars: each bar's depth along the walking direction", Range{1e-3, 10.0});
+  body("bar_first_ul", config.bar_first_ul, "with bars: the first bar's near face, ahead of the start", Range{-1e3, 1e3});
+  body("bar_spacing_ul", config.bar_spacing_ul, "with bars: from one bar's near face to the next's", Range{1e-3, 1e3});
+  body("bar_count", config.bar_count, "with bars: how many", Range{1, 100000});
 }
 
 // BodyAndWorld, last third: the controller's wiring, the early stops and the fitness.

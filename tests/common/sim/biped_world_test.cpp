@@ -67,6 +67,31 @@ TEST(Biped, StandsAndHoldsABentKneeAtTheScreensLevels) {
   EXPECT_LT(knee_held(5), -0.6);
 }
 
+// Bars across the path are ground: a biped whose feet start inside one is pushed out onto it (a
+// hop, so the running stop is off here) and stands there in contact, its feet a bar's height above
+// the plane; bars ahead of it leave a standing biped as on the flat plane.
+TEST(Biped, StandsOnABarUnderItsFeetAndAsOnTheFlatBesideBarsAhead) {
+  ModelConfig config;
+  config.airborne_steps_limit = 100000;
+  config.bar_height_ul = 0.05;
+  config.bar_first_ul = -0.5;
+  config.bar_depth_ul = 1.0;
+  config.bar_count = 1;
+  FixedCommands neutral;
+  Recorder on_bar;
+  EXPECT_EQ(simulate(BipedModel::build(config, kMidMorphology), neutral, 2000, &on_bar).stop, StopReason::kCompleted);
+  const BipedState& last = on_bar.rows.back().state;
+  EXPECT_TRUE(last.contact[0] && last.contact[1]);
+  for (int leg = 0; leg < 2; ++leg) EXPECT_NEAR(last.foot_clearance[leg], 0.05, 2 * config.contact_surface_layer_ul);
+
+  config = ModelConfig{};
+  config.bar_height_ul = 0.05;
+  Recorder ahead, flat;
+  simulate(BipedModel::build(config, kMidMorphology), neutral, 500, &ahead);
+  simulate(BipedModel::build(ModelConfig{}, kMidMorphology), neutral, 500, &flat);
+  EXPECT_EQ(ahead.rows.back().state.waist.z, flat.rows.back().state.waist.z);
+}
+
 // The knee's commanded range reaches knee_command_overshoot_rad past the straight stop, so a
 // saturated output presses the knee onto it; at 0 (the default) it is the joint's range exactly.
 TEST(Biped, KneeCommandOvershootExtendsOnlyTheKneesCommandedRangePastItsStop) {
