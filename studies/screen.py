@@ -54,7 +54,8 @@ def population(checkpoint):
     between pairs of the kept 100 (the dashboard's diversity measure)."""
     with open(checkpoint) as f:
         state = json.load(f)
-    people = state["population"]
+    # The checkpoint is {"body": the run's state as JSON text, "checksum": ...}.
+    people = json.loads(state["body"])["population"]
     scored = sorted((p for p in people if "fitness" in p), key=lambda p: -p["fitness"])
     kept = [tuple(p["genes"]) for p in scored[:100]]
     pairs = [(a, b) for i, a in enumerate(kept) for b in kept[i + 1:]]
