@@ -57,6 +57,8 @@ add_test(NAME archive_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(archive_tool PROPERTIES LABELS unit)
 add_test(NAME results_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/results_test.py)
 set_tests_properties(results_tool PROPERTIES LABELS unit)
+add_test(NAME screen_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/screen_test.py)
+set_tests_properties(screen_tool PROPERTIES LABELS unit)
 # The results page, README, REPRODUCTION.md and the dated notes' blocks agree with the data
 # (studies/results.py --check).
 add_test(NAME results_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/results.py --check)
@@ -65,6 +67,8 @@ set_tests_properties(results_page PROPERTIES LABELS unit)
 add_test(NAME quadruped_study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/quadruped_test.py)
 # Every committed genome re-evaluated (needs the worker), and real walkers under criterion v2.
 add_test(NAME committed_genomes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/committed_genomes_test.py)
+# The clearance-by-bars page against its data, and a committed walker over the bars again (needs the worker).
+add_test(NAME bars_study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/bars_test.py)
 # Every elite of every committed map of gaits re-evaluated.
 add_test(NAME committed_maps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/maps_test.py)
 
