@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Every committed genome (docs/reproduction/, docs/studies/) re-evaluates to the fitness its file
+"""Every committed genome (docs/reproduction/, docs/studies/, data/studies/) re-evaluates to the fitness its file
 records, bit for bit (`bipedevo-worker --eval`, the file's own settings), on the built-in body and on
 its body exported to URDF and read back (`--export-urdf`, `--body`), a genome evolved on a body from a
 file on that file (docs/bodies/NAME.urdf, NAME the body its file records); and the committed walkers
@@ -21,7 +21,8 @@ import rerun  # noqa: E402
 
 GENOMES = sorted(glob.glob(os.path.join(TOP, "docs", "reproduction", "*", "best.json")) +
                  glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "best.json")) +
-                 glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "elites", "*.json")))
+                 glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "elites", "*.json")) +
+                 glob.glob(os.path.join(TOP, "data", "studies", "*", "*", "best.json")))
 
 
 def body_file(path):
