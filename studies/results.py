@@ -21,6 +21,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
+import bars  # noqa: E402
 import experiment  # noqa: E402
 import gait  # noqa: E402
 import lasting  # noqa: E402
@@ -35,7 +36,22 @@ TARGETS = (os.path.join(TOP, "docs", "REPRODUCTION.md"), os.path.join(TOP, "READ
 D = "steps5000-push40worst2resampled-decoupled"
 G = "then60-clean1push40worst3resampled-frombest-body-mirrored-global-champion"
 OLD_BARS = {"decoupled": (40, 30), "global": (40, 20)}  # the earlier headlines' one-push bars
-PAPER = {"decoupled": "5 of 6", "global": "6 of 6"}
+# The paper's own events (Sec. 5.1, 5.2) and the words each count quotes; ours judged by the same
+# events (docs/studies/preregistration-screen.md, "What is judged"), from studies/screen.py events.
+EVENTS = os.path.join(TOP, "data", "studies", "paper-events.json")
+PAPER_EVENTS = {
+    "decoupled": (("E1", "a stable gait cycle in the 2000-step evaluation", '5 of 6 ("five out of six runs evolved stable gait cycles")'),
+                  ("E2", "completes the 5000-step run", '3 of the 5 gaits ("two had trajectories which twisted too much and '
+                   'therefore were prematurely terminated"; the sixth run is not described)'),
+                  ("E3", "terminated by twisting in the 5000-step run", "2 of 6"),
+                  ("E4", "completes it walking straight (course within 0.2 rad)",
+                   'not stated ("the trajectories often veered off sideways")')),
+    "global": (("E1", "a stable gait cycle in the 2000-step evaluation", '6 of 6 ("all of them had evolved stable walking")'),
+               ("E2", "completes the 5000-step run", '6 of 6 ("none of the runs had to be prematurely terminated")'),
+               ("E3", "terminated by twisting in the 5000-step run", "0 of 6"),
+               ("E4", "completes it walking straight (course within 0.2 rad)",
+                '"most" of 6 ("most of the trajectories were more or less straight")')),
+}
 
 
 def study_of(name):
@@ -89,18 +105,35 @@ def heldout_cell(rows, text, wanted=6):
     return text(rows) + ("" if len(rows) >= wanted else f" (of the {len(rows)} of {wanted} seeds finished)")
 
 
+def event_counts(events, protocol, controller, group, event):
+    rows = [v for k, v in events.items() if k.split("|")[:3] == [protocol, controller, group]]
+    return count(rows, lambda r: r[event]) if rows else None
+
+
 def literal_rows(selected, heldout):
+    """The literal protocol's rows: the paper's events as the paper states them, ours counted by
+    the same events, then criteria v1 and v2 over 5000 steps; the mapped MathEngine world in one row."""
+    events = load_json(EVENTS, {})
     lines = []
     for controller in ("decoupled", "global"):
-        for prefix, label in ((controller, "literal protocol"), (f"mathengine-{controller}", "literal, MathEngine's defaults")):
-            sel, held = selected.get(prefix, []), heldout.get(prefix, [])
-            sel_text = (f"v1 {count(sel, lambda r: r['test_v1'])}, v2 {count(sel, lambda r: r['test_v2'])}"
-                        if sel else "not run")
-            lines.append(f"| {controller}, {label}: walks over 5000 steps | {PAPER[controller] if prefix == controller else '-'} | "
-                         f"{sel_text} | "
-                         + heldout_cell(held, lambda rs: f"v1 {count(rs, lambda r: r['test_v1'])}, "
-                                                         f"**v2 {count(rs, lambda r: r['test_v2'])}**")
-                         + f" | {posture(held or sel)} |")
+        for event, words, paper in PAPER_EVENTS[controller]:
+            ours = [event_counts(events, "literal", controller, group, event) or "not judged"
+                    for group in ("selected", "heldout")]
+            lines.append(f"| {controller}, literal protocol: {event}, {words} | {paper} | {ours[0]} | **{ours[1]}** | - |")
+        sel, held = selected.get(controller, []), heldout.get(controller, [])
+        sel_text = (f"v1 {count(sel, lambda r: r['test_v1'])}, v2 {count(sel, lambda r: r['test_v2'])}" if sel else "not run")
+        lines.append(f"| {controller}, literal protocol: walks by v1 / v2 over 5000 steps | - | {sel_text} | "
+                     + heldout_cell(held, lambda rs: f"v1 {count(rs, lambda r: r['test_v1'])}, "
+                                                     f"**v2 {count(rs, lambda r: r['test_v2'])}**")
+                     + f" | {posture(held or sel)} |")
+        prefix = f"mathengine-{controller}"
+        held = heldout.get(prefix, [])
+        me = ", ".join(f"{e} {event_counts(events, 'mathengine', controller, 'heldout', e) or '-'}"
+                       for e, _, _ in PAPER_EVENTS[controller])
+        lines.append(f"| {controller}, literal, MathEngine's defaults: E1-E4; v1 / v2 over 5000 steps | - | not run | "
+                     + heldout_cell(held, lambda rs: f"{me}; v1 {count(rs, lambda r: r['test_v1'])}, "
+                                                     f"**v2 {count(rs, lambda r: r['test_v2'])}**")
+                     + f" | {posture(held)} |")
     return lines
 
 
@@ -138,12 +171,25 @@ def summary(studies, selected, heldout):
     return ["**What reproduces and what does not.** Criterion v2 (docs/MODEL.md, \"Is it walking? Criterion v2\") "
             "was written down before it was applied; the robustness curve pushes every part of the stride "
             "(\"Robustness over the gait cycle\"); the held-out seeds 101-106 and their bar were committed in "
-            "docs/studies/preregistration-heldout.md before their runs. v1 is the earlier criterion, beside it.", "",
+            "docs/studies/preregistration-heldout.md before their runs. v1 is the earlier criterion, beside it. "
+            "The paper's claims are its own events (E1-E4, defined in docs/studies/preregistration-screen.md before "
+            "they judged these runs: E1 is criterion v1 on the best's own 2000-step walk, with 4 landings a foot), its "
+            "column quoting its words.", "",
             "| claim | paper | ours, seeds 1-6 | ours, held-out seeds 101-106 | knee / waist height |",
             "|---|---|---|---|---|"] + literal_rows(selected, heldout) + headline_rows(selected, heldout) + [
-            "", denominators(studies), "", clearance_line(studies), long_v2_line(selected), "The per-study counts: "
+            "", denominators(studies), "", clearance_line(studies), long_v2_line(selected), bars_line(),
+            "The per-study counts: "
             "[results.md](reproduction/results.md), [studies.md](reproduction/studies.md), "
             "[lasting.md](reproduction/lasting.md)."]
+
+
+def bars_line():
+    """What stepping over bars says of the committed walkers' clearance (studies/bars.py)."""
+    rows = load_json(os.path.join(TOP, "data", "studies", "bars", "bars.json"), [])
+    if not rows:
+        return "Clearance by bars: not run."
+    return ("Clearance by bars (docs/MODEL.md, \"Bars across the path\"; the headline walkers and the maps' v2 "
+            "walkers over bars across the path): " + bars.summary(rows) + " [bars.md](reproduction/../studies/bars.md).")
 
 
 def long_v2_line(selected):

@@ -3,6 +3,7 @@
 
     /usr/bin/python3 studies/screen.py population RUN/checkpoint.json    the last population's diversity (JSON)
     /usr/bin/python3 studies/screen.py report [--data data/studies/screen] [--out FILE.md]
+    /usr/bin/python3 studies/screen.py events [--out data/studies/paper-events.json]   the literal runs by the same events
 
 `report` judges every committed seed by the plan's events (E1 a gait in the 2000-step walk it was
 selected on, E2 completes 5000 steps, E3 twisted in them, E4 walks straight), criteria v1 and v2
@@ -25,6 +26,14 @@ import gait  # noqa: E402
 import rerun  # noqa: E402
 
 DATA = os.path.join(rerun.TOP, "data", "studies", "screen")
+# The literal protocol's committed runs judged by the same events (issue 48, item 1): the paper's
+# protocol on the selected seeds 1-6 and the held-out 101-106, and the held-out runs in the mapped
+# MathEngine world. Written by `screen.py events`, read by studies/results.py.
+EVENTS = os.path.join(rerun.TOP, "data", "studies", "paper-events.json")
+LITERAL_RUNS = {
+    "literal": (("docs/reproduction", "{c}-seed{s}", range(1, 7)), ("docs/studies/heldout", "{c}-seed{s}", range(101, 107))),
+    "mathengine": (("docs/studies/heldout", "mathengine-{c}-seed{s}", range(101, 107)),),
+}
 # The plan's levels, in its order, and each level's factor (the combination rule picks per factor).
 LEVELS = ("literal", "torque75", "torque20", "dt0.006", "dt0.008", "dt0.01", "kneelock0.1", "kneelock0.3",
           "gain1.5", "gain6", "mutations3.5", "mutations14", "combination")
@@ -238,6 +247,23 @@ def report(args):
     return 0
 
 
+def events(args):
+    """Judges the literal protocol's committed runs by the plan's events; writes EVENTS."""
+    out = {}
+    for protocol, sources in LITERAL_RUNS.items():
+        for c in CONTROLLERS:
+            for folder, pattern, seeds in sources:
+                group = "selected" if folder == "docs/reproduction" else "heldout"
+                for seed in seeds:
+                    best = os.path.join(rerun.TOP, folder, pattern.format(c=c, s=seed), "best.json")
+                    print(f"[screen] judging {os.path.relpath(best, rerun.TOP)}", file=sys.stderr, flush=True)
+                    out[f"{protocol}|{c}|{group}|{seed}"] = judge(best)
+    with open(args.out, "w") as f:
+        json.dump(out, f, indent=1, sort_keys=True)
+        f.write("\n")
+    return 0
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     commands = parser.add_subparsers(dest="command", required=True)
@@ -246,7 +272,11 @@ def main():
     rep = commands.add_parser("report", help="judge every committed seed and print the table")
     rep.add_argument("--data", default=DATA)
     rep.add_argument("--out", default="")
+    ev = commands.add_parser("events", help="judge the literal protocol's committed runs by the same events")
+    ev.add_argument("--out", default=EVENTS)
     args = parser.parse_args()
+    if args.command == "events":
+        return events(args)
     if args.command == "population":
         json.dump(population(args.checkpoint), sys.stdout, indent=1)
         sys.stdout.write("\n")
