@@ -105,10 +105,17 @@ def report(args):
         lines.append(f"| {d} | {evaluations} | {s['elites']} | {100 * s['coverage']:.1f}% | {s['qd_score']:.1f} | "
                      f"{s['best']['fitness']:.2f} | {len(walks)}" + ("" if best_walk is None else f" ({best_walk:.2f})") + " |")
         cells.setdefault(d.rsplit("-seed", 1)[0], set()).update(e["cell"] for e in a["elites"])
-    lines += ["", "| controller | cells reached (all seeds) | reached by no other controller |", "|---|---|---|"]
+    lines += ["", "| controller | cells reached (all seeds) | coverage by seed | reached by no other controller | "
+              "reached by another, missed by it (their best there, ul) |", "|---|---|---|---|---|"]
     for c, reached in cells.items():
         others = set().union(*(v for k, v in cells.items() if k != c))
-        lines.append(f"| {c} | {len(reached)} | {len(reached - others)} |")
+        missed = others - reached
+        best_missed = max((e["fitness"] for k, a in archives.items() if k.rsplit("-seed", 1)[0] != c
+                           for e in a["elites"] if e["cell"] in missed), default=None)
+        coverages = [archive.summary(a)["coverage"] for k, a in archives.items() if k.rsplit("-seed", 1)[0] == c]
+        lines.append(f"| {c} | {len(reached)} | {100 * min(coverages):.1f}-{100 * max(coverages):.1f}% | "
+                     f"{len(reached - others)} | {len(missed)}"
+                     + ("" if best_missed is None else f" ({best_missed:.2f})") + " |")
     print("\n".join(lines))
     if args.figure:
         archive.figure(list(archives.values()), args.figure, columns=len(archives) // len(cells))
