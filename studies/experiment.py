@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """The paper's whole experiment: N runs per controller through the real master and workers
 (deploy/local/run.sh), each run's best re-evaluated for 5000 steps, gait analysis, the figures,
-and docs/REPRODUCTION.md generated from the measured data. Resumable: run it again after an
+and a REPRODUCTION.md generated from the measured data, all under runs/experiment/ unless told
+(the committed docs/reproduction and docs/REPRODUCTION.md only with --into-committed). Resumable: run it again after an
 interruption and it goes on where it stopped (finished runs are kept, a stopped run resumes from
 its checkpoint).
 
     /usr/bin/python3 studies/experiment.py [--runs 6] [--controllers decoupled,global,contralateral,monolithic]
-        [--out runs/experiment] [--docs docs/reproduction] [--report docs/REPRODUCTION.md]
+        [--out runs/experiment] [--docs runs/experiment/reproduction] [--report runs/experiment/REPRODUCTION.md]
         [--reeval-steps 5000] [--workers N] [--as-islands] [-- bipedevo-master flags, e.g. --time-step-s 0.01]
     /usr/bin/python3 studies/experiment.py --refresh-included   (re-include lasting.md and discussion.md)
 
@@ -459,8 +460,11 @@ def main():
     parser.add_argument("--runs", type=int, default=6)
     parser.add_argument("--controllers", default="decoupled,global,contralateral,monolithic")
     parser.add_argument("--out", default=os.path.join(TOP, "runs", "experiment"))
-    parser.add_argument("--docs", default=os.path.join(TOP, "docs", "reproduction"))
-    parser.add_argument("--report", default=os.path.join(TOP, "docs", "REPRODUCTION.md"))
+    parser.add_argument("--docs", default=os.path.join(TOP, "runs", "experiment", "reproduction"),
+                        help="where the bests, figures and tables go (the committed ones only with --into-committed)")
+    parser.add_argument("--report", default=os.path.join(TOP, "runs", "experiment", "REPRODUCTION.md"))
+    parser.add_argument("--into-committed", action="store_true",
+                        help="allow --docs or --report to name the committed results (docs/reproduction, docs/REPRODUCTION.md)")
     parser.add_argument("--reeval-steps", type=int, default=5000)
     parser.add_argument("--workers", type=int, default=0)
     parser.add_argument("--slurm", action="store_true", help="submit to Slurm and return (see above)")
@@ -489,6 +493,10 @@ def main():
             parser.error(f"controller must be one of {', '.join(figures.LABELS)}, got {c!r}")
     if args.runs < 1:
         parser.error(f"--runs must be at least 1, got {args.runs}")
+    committed = {os.path.realpath(os.path.join(TOP, "docs", "reproduction")), os.path.realpath(os.path.join(TOP, "docs", "REPRODUCTION.md"))}
+    for flag, path in (("--docs", args.docs), ("--report", args.report)):
+        if os.path.realpath(path) in committed and not args.into_committed:
+            parser.error(f"{flag} {path} is the committed results; writing over them needs --into-committed")
     if args.refresh_included:
         refresh_included(args)
         return 0
