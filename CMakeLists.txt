@@ -49,3 +49,30 @@ if(BIPEDEVO_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+
+# Install (GNUInstallDirs): the programs, the viewer's bundled script, the wire contract and the
+# committed bodies; `cmake --install build`, or a Debian package: `cpack --config build/CPackConfig.cmake`.
+include(GNUInstallDirs)
+install(TARGETS bipedevo-master bipedevo-worker bipedevo-worker-serve bipedevo-status bipedevo-dashboard
+                bipedevo-robustness bipedevo-keygen bipedevo-open-loop-search
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_BINARY_DIR}/viewer/replay.js DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedevo/viewer)
+install(FILES proto/bipedevo/v2/bipedevo.proto proto/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedevo/proto)
+install(DIRECTORY docs/bodies/ DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedevo/bodies)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# The Debian package: its runtime libraries found by dpkg-shlibdeps from the binaries themselves,
+# what only some commands use (--video, the study tools) suggested.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME bipedevo)
+set(CPACK_PACKAGE_VENDOR "The bipedevo authors")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "distributed evolution of biped walking (C. Paul's bilateral decoupling), master and workers over ZeroMQ")
+set(CPACK_PACKAGE_CONTACT "The bipedevo authors <bipedevo@localhost>")
+set(CPACK_RESOURCE_FILE_LICENSE ${PROJECT_SOURCE_DIR}/LICENSE)
+set(CPACK_STRIP_FILES ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_SUGGESTS "chromium, ffmpeg, python3-matplotlib, python3-numpy, python3-zmq, python3-protobuf")
+include(CPack)

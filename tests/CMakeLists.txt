@@ -100,6 +100,8 @@ bipedevo_script_test(throughput_e2e e2e/throughput_test.sh e2e 600)
 bipedevo_script_test(metrics_e2e e2e/metrics_test.sh e2e 300)
 bipedevo_script_test(client_service_e2e e2e/client_service_test.sh e2e 300)
 bipedevo_script_test(lasting_run_e2e e2e/lasting_run_test.sh e2e 300)
+# The Debian package (CPack) installed by apt into a clean debootstrapped Debian root, run from PATH.
+bipedevo_script_test(deb_package e2e/deb_test.sh e2e 900)
 
 # In a real browser (Debian's Chromium through playwright-core): the replay file and the video.
 bipedevo_script_test(replay_browser browser/replay_test.sh e2e 600)

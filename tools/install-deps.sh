@@ -2,7 +2,8 @@
 # Installs everything bipedevo needs on a fresh Debian 12 machine. Idempotent:
 # packages already present are skipped, so a second run costs ~1 s.
 #   tools/install-deps.sh           everything: build, tests, figures, browser, cluster tests
-#   tools/install-deps.sh --image   only what building the container image's programs needs
+#   tools/install-deps.sh --main    only what building and running the programs needs (the main job,
+#                                   the container image; --image is the same)
 set -euo pipefail
 
 # The design card's libraries, the build tools, and the few extras named in README.md:
@@ -19,7 +20,7 @@ packages=(
   python3-matplotlib python3-numpy python3-zmq python3-protobuf python3-deap
   chromium ffmpeg prometheus prometheus-cpp-dev libcpp-httplib-dev
 )
-if [ "${1:-}" = --image ]; then
+if [ "${1:-}" = --main ] || [ "${1:-}" = --image ]; then
   packages=(build-essential cmake pkg-config libode-dev liburdfdom-dev libeigen3-dev cppzmq-dev libzmq3-dev libprotobuf-dev
             protobuf-compiler libspdlog-dev libcli11-dev nlohmann-json3-dev prometheus-cpp-dev libcpp-httplib-dev)
 fi

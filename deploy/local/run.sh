@@ -21,7 +21,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 out=${out:-$top/runs/$controller-seed$seed}
-bash "$top/tools/build.sh"
+bash "$top/tools/build.sh" --main
 source "$top/deploy/launch.sh"
 
 endpoint="ipc://$out/workers.ipc"
