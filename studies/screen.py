@@ -26,6 +26,7 @@ import gait  # noqa: E402
 import rerun  # noqa: E402
 
 DATA = os.path.join(rerun.TOP, "data", "studies", "screen")
+PAGE = os.path.join(rerun.TOP, "docs", "studies", "screen.md")
 # The literal protocol's committed runs judged by the same events (issue 48, item 1): the paper's
 # protocol on the selected seeds 1-6 and the held-out 101-106, and the held-out runs in the mapped
 # MathEngine world. Written by `screen.py events`, read by studies/results.py.
@@ -56,6 +57,11 @@ PAPER = {
                   "E4": "not stated ('often veered off sideways')"},
     "global": {"E1": "6 of 6", "E2": "6 of 6", "E3": "0 of 6", "E4": "'most' of 6"},
 }
+
+
+def load_json(path):
+    with open(path) as f:
+        return json.load(f)
 
 
 def population(checkpoint):
@@ -196,15 +202,15 @@ def table(judged, counts, chosen):
                         verdict += " (improves)" if count["improves"] else ""
             lines.append(f"| {level} | {c} | {n} | {k['E1']} of {n} | {k['E2']} of {n} | {k['E3']} of {n} | "
                          f"{k['E4']} of {n} | {k['v1']} of {n} | {k['v2']} of {n} | {verdict} |")
-    lines += ["", "Per run:", "", "| run | fitness | 5000-step stop | distance | E1 | E2 | E3 | E4 | course rad | v1 | v2 (failed) | knee rad | waist L |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines += ["", "Per run:", "", "| run | fitness | 5000-step stop | distance | E1 | E2 | E3 | E4 | course rad | v1 | v2 (failed) | knee rad | waist L | "
+              "distinct of the kept 100 |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     yes = lambda b: "yes" if b else "no"  # noqa: E731
     for (level, c, seed), r in sorted(judged.items(), key=lambda kv: (LEVELS.index(kv[0][0]), kv[0][1], kv[0][2])):
         failed = ", ".join(r["v2_failed"]) if r["v2_failed"] else "-"
         lines.append(f"| {level}-{c}-seed{seed} | {r['fitness']:.3f} | {r['test_stop']} at {r['test_steps']} | "
                      f"{r['test_distance_ul']:.2f} | {yes(r['E1'])} | {yes(r['E2'])} | {yes(r['E3'])} | {yes(r['E4'])} | "
                      f"{r['course_rad']:.2f} | {yes(r['v1'])} | {yes(r['v2'])} ({failed}) | {r['mean_knee_rad']:.2f} | "
-                     f"{r['waist_height_L']:.2f} |")
+                     f"{r['waist_height_L']:.2f} | {'-' if r.get('kept_distinct') is None else r['kept_distinct']} |")
     lines.append("")
     if chosen is None:
         lines.append("The combination: not yet determined (every factor's levels and the literal level must be judged first).")
@@ -232,13 +238,23 @@ def report(args):
         else:
             print(f"[screen] judging {os.path.relpath(best, rerun.TOP)}", file=sys.stderr, flush=True)
             judged[key] = judge(best)
+        diversity = os.path.join(os.path.dirname(best), "population.json")
+        judged[key]["kept_distinct"] = load_json(diversity)["kept_distinct"] if os.path.exists(diversity) else None
     counts = levels_of(judged)
     chosen = combination(counts)
-    with open(cache_path, "w") as f:
-        json.dump({"runs": {"|".join(map(str, k)): v for k, v in sorted(judged.items())},
-                   "levels": counts, "combination": chosen}, f, indent=1, sort_keys=True)
-        f.write("\n")
+    if not args.check:
+        with open(cache_path, "w") as f:
+            json.dump({"runs": {"|".join(map(str, k)): v for k, v in sorted(judged.items())},
+                       "levels": counts, "combination": chosen}, f, indent=1, sort_keys=True)
+            f.write("\n")
     text = table(judged, counts, chosen)
+    if args.check:
+        with open(args.out or PAGE) as f:
+            if f.read() != text:
+                print(f"screen.py: {os.path.relpath(args.out or PAGE, rerun.TOP)} is not what the committed runs give "
+                      "(run studies/screen.py report --out it)", file=sys.stderr)
+                return 1
+        return 0
     if args.out:
         with open(args.out, "w") as f:
             f.write(text)
@@ -271,7 +287,8 @@ def main():
     pop.add_argument("checkpoint")
     rep = commands.add_parser("report", help="judge every committed seed and print the table")
     rep.add_argument("--data", default=DATA)
-    rep.add_argument("--out", default="")
+    rep.add_argument("--out", default="", help="write the table here (default: stdout; docs/studies/screen.md is the page)")
+    rep.add_argument("--check", action="store_true", help="exit 1 if the page (--out, default docs/studies/screen.md) differs")
     ev = commands.add_parser("events", help="judge the literal protocol's committed runs by the same events")
     ev.add_argument("--out", default=EVENTS)
     args = parser.parse_args()

@@ -27,7 +27,8 @@ for level in "${levels[@]}"; do
     for seed in 201 202 203 204 205 206; do
       run="$runs/$study-seed$seed" keep="$docs/$study-seed$seed"
       if [ -f "$run/checkpoint.json" ] && [ ! -f "$keep/population.json" ]; then
-        /usr/bin/python3 "$top/studies/screen.py" population "$run/checkpoint.json" > "$keep/population.json"
+        /usr/bin/python3 "$top/studies/screen.py" population "$run/checkpoint.json" > "$keep/population.json.tmp"
+        mv "$keep/population.json.tmp" "$keep/population.json"
       fi
     done
   done
