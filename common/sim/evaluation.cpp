@@ -173,7 +173,7 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
       result.fitness = 0;
       return result;
     }
-    airborne = std::any_of(state.contact.begin(), state.contact.begin() + state.legs, [](bool c) { return c; })
+    airborne = std::any_of(state.contact.begin(), state.contact.begin() + state.legs, [](bool touching) { return touching; })
                    ? 0
                    : airborne + 1;
     if (state.waist.z < fall_height) {
