@@ -456,7 +456,7 @@ def header_lines(docs, count, seconds, jobs, present):
              "docs/MODEL.md, \"Robustness over the gait cycle\"); pushes and frictions at one moment by "
              f"`bipedevo-robustness --steps {TEST_STEPS} --push-step {TEST_STEPS // 2}` (the Robustness section "
              "above; a friction counts here when the biped lasts 90% of its unchanged steps and also covers half "
-             "its unchanged distance: a biped treading on the spot lasts too). The paper reports 5 of 6 decoupled and 6 of 6 global walkers at 5000 steps and tests "
+             "its unchanged distance: a biped treading on the spot lasts too). The paper reports stable gait cycles in 5 of 6 decoupled runs (3 of them completing the 5000-step run) and all 6 global runs completing it, and tests "
              "nothing longer or pushed.", "",
              "How each study evolved (every run 300 generations of the paper's GA, population 200, unless its flags "
              "say otherwise; each study's file: studies/files/NAME.toml):", ""]
