@@ -13,7 +13,7 @@ median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2) ? a[(NR + 1) / 2] : (
 seconds() { local s; s=$(date +%s.%N); "$@" >/dev/null 2>&1; echo "$(date +%s.%N) - $s" | bc -l; }
 
 # 1. The replay file of a walker that completes 5000 steps.
-genome=$top/docs/reproduction/steps5000-noise0.25x3-decoupled-seed1/best.json
+genome=$top/data/reproduction/steps5000-noise0.25x3-decoupled-seed1/best.json
 plain=() replay=()
 for _ in $(seq 1 "$reps"); do
   plain+=("$(seconds "$worker" --eval "$genome" --steps 5000 --evaluation-noise-force 0)")

@@ -3,7 +3,7 @@
 service, python/examples/) beside the paper's GA (bipedevo-master), the same budget of genome
 evaluations each, several seeds; the bests judged by the gait criterion (studies/gait.py).
 
-    /usr/bin/python3 studies/algorithms.py [--evaluations 6000] [--seeds 1 2 3] [--out docs/algorithms]
+    /usr/bin/python3 studies/algorithms.py [--evaluations 6000] [--seeds 1 2 3] [--out data/algorithms]
 
 Writes OUT/<algorithm>-seedN/{history.csv,best.json,gait.json}, OUT/summary.md (the tables) and
 docs/images/algorithms.png (best fitness per evaluation). A run whose best.json exists is not
@@ -128,7 +128,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--evaluations", type=int, default=6000)
     parser.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3])
-    parser.add_argument("--out", default=os.path.join(TOP, "docs", "algorithms"))
+    parser.add_argument("--out", default=os.path.join(TOP, "data", "algorithms"))
     parser.add_argument("--figure", default=os.path.join(TOP, "docs", "images", "algorithms.png"))
     parser.add_argument("--force", action="store_true")
     args = parser.parse_args()

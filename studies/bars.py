@@ -37,8 +37,8 @@ HEADLINE = {
     "decoupled headline (D)": "steps5000-push40worst2resampled-decoupled",
     "global headline (G)": "then60-clean1push40worst3resampled-frombest-body-mirrored-global-champion",
 }
-HEADLINE_FOLDERS = (("docs/reproduction", range(1, 7)), ("docs/studies/heldout", range(101, 107)))
-MAP_FOLDERS = ("docs/studies/maps", "docs/studies/maps-frequency", "docs/studies/maps-heldout")
+HEADLINE_FOLDERS = (("data/reproduction", range(1, 7)), ("data/studies/heldout", range(101, 107)))
+MAP_FOLDERS = ("data/studies/maps", "data/studies/maps-frequency", "data/studies/maps-heldout")
 
 
 def walkers(scratch):
@@ -105,7 +105,7 @@ def percent(share):
 # What the counts mean, read from one traced walk (the command is in the text).
 READING = """A foot is a cylinder 0.8 ul long and a bar 0.05 ul deep, so a foot often lands astride a bar and
 stands on it: the test is walking over bars, stepping onto them included, not only lifting a foot
-past them. Traced (`bipedevo-worker --eval docs/reproduction/steps5000-push40worst2resampled-decoupled-seed1/best.json
+past them. Traced (`bipedevo-worker --eval data/reproduction/steps5000-push40worst2resampled-decoupled-seed1/best.json
 --steps 5000 --bar-height-ul 0.036 --trace t.csv` and the paper test's noise flags off), the decoupled
 headline walker of seed 1 at 1% of L steps both feet onto and past the first bar (their lowest
 points 0.03 ul up, on its top) and then pitches forward, the waist running ahead of the feet, and

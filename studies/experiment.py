@@ -2,7 +2,7 @@
 """The paper's whole experiment: N runs per controller through the real master and workers
 (deploy/local/run.sh), each run's best re-evaluated for 5000 steps, gait analysis, the figures,
 and a REPRODUCTION.md generated from the measured data, all under runs/experiment/ unless told
-(the committed docs/reproduction and docs/REPRODUCTION.md only with --into-committed). Resumable: run it again after an
+(the committed data/reproduction and docs/REPRODUCTION.md only with --into-committed). Resumable: run it again after an
 interruption and it goes on where it stopped (finished runs are kept, a stopped run resumes from
 its checkpoint).
 
@@ -402,7 +402,7 @@ def every_run(data, args):
                          f"{e['result']['steps']} | {g['alternation']:.2f} ({g['alternation_whole_trace']:.2f}) | {lag} | {g['straightness']:.3f} | "
                          f"{g['lateral_drift_ul']:.2f} | {spread} | {'yes' if g['walks_stably'] else 'no'} | "
                          f"{e['wall_seconds']:.0f} |")
-    return lines + ["", "Re-run any best biped: `build/worker/bipedevo-worker --eval docs/reproduction/<run>/best.json "
+    return lines + ["", "Re-run any best biped: `build/worker/bipedevo-worker --eval data/reproduction/<run>/best.json "
                     f"--steps {args.reeval_steps} --trace trace.csv`, then `/usr/bin/python3 studies/gait.py trace.csv "
                     f"--steps {args.reeval_steps}`.", ""]
 
@@ -464,7 +464,7 @@ def main():
                         help="where the bests, figures and tables go (the committed ones only with --into-committed)")
     parser.add_argument("--report", default=os.path.join(TOP, "runs", "experiment", "REPRODUCTION.md"))
     parser.add_argument("--into-committed", action="store_true",
-                        help="allow --docs or --report to name the committed results (docs/reproduction, docs/REPRODUCTION.md)")
+                        help="allow --docs or --report to name the committed results (data/reproduction, docs/REPRODUCTION.md)")
     parser.add_argument("--reeval-steps", type=int, default=5000)
     parser.add_argument("--workers", type=int, default=0)
     parser.add_argument("--slurm", action="store_true", help="submit to Slurm and return (see above)")
@@ -493,7 +493,8 @@ def main():
             parser.error(f"controller must be one of {', '.join(figures.LABELS)}, got {c!r}")
     if args.runs < 1:
         parser.error(f"--runs must be at least 1, got {args.runs}")
-    committed = {os.path.realpath(os.path.join(TOP, "docs", "reproduction")), os.path.realpath(os.path.join(TOP, "docs", "REPRODUCTION.md"))}
+    committed = {os.path.realpath(os.path.join(TOP, "data", "reproduction")), os.path.realpath(os.path.join(TOP, "docs", "reproduction")),
+                 os.path.realpath(os.path.join(TOP, "docs", "REPRODUCTION.md"))}
     for flag, path in (("--docs", args.docs), ("--report", args.report)):
         if os.path.realpath(path) in committed and not args.into_committed:
             parser.error(f"{flag} {path} is the committed results; writing over them needs --into-committed")

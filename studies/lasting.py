@@ -2,17 +2,17 @@
 """Lasting walkers: the committed bests of the paper's protocol, the 5000-step departures and the
 studies beyond them, side by side at 5000 and at 20000 steps, under pushes and other frictions.
 
-Each best under docs/reproduction/<study>-seed<N>/ is re-run with the settings it records
+Each best under data/reproduction/<study>-seed<N>/ is re-run with the settings it records
 (evaluation noise off): 5000 steps and 20000 steps, each trace judged by studies/gait.py's
 criterion, and under bipedevo-robustness (5000 steps, a push halfway, frictions 0.5-1.5, counted
 when the biped lasts 90% of its steps and covers half its distance). Writes
 docs/reproduction/lasting.md (included in docs/REPRODUCTION.md by studies/experiment.py) and two
 figures in docs/reproduction/figures/.
 
-    /usr/bin/python3 studies/lasting.py [--docs docs/reproduction] [--jobs 2]
+    /usr/bin/python3 studies/lasting.py [--docs data/reproduction] [--jobs 2]
 
 With --run STUDY it evolves that study's runs instead (one after another, each on every core;
-interrupted, the same command resumes it) and copies their bests to docs/reproduction/:
+interrupted, the same command resumes it) and copies their bests to data/reproduction/:
 
     /usr/bin/python3 studies/lasting.py --run steps5000-push40x2-decoupled [--seeds 1-6] [--runs lasting-runs]
 """
@@ -363,9 +363,9 @@ def trajectories_figure(table, path):
 
 def parser_of():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--docs", default=os.path.join(TOP, "docs", "reproduction"))
+    parser.add_argument("--docs", default=os.path.join(TOP, "data", "reproduction"))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    parser.add_argument("--out", help="markdown file (default: DOCS/lasting.md)")
+    parser.add_argument("--out", help="markdown file (default: DOCS's pages folder, docs/ for data/, /lasting.md)")
     parser.add_argument("--run", metavar="STUDY",
                         help="instead of the report: evolve this study's runs (a study file's name), "
                              "resuming any interrupted one, and copy the bests to DOCS")
@@ -398,7 +398,7 @@ def main():
             parser.error(f"--threads must be at least 1, got {args.threads}")
         run_study(args)
         return 0
-    report(args.docs, args.jobs, args.out or os.path.join(args.docs, "lasting.md"))
+    report(args.docs, args.jobs, args.out or os.path.join(rerun.pages_of(args.docs), "lasting.md"))
     return 0
 
 
@@ -429,7 +429,7 @@ def report(docs, jobs, out, studies=None):
     lines = header_lines(docs, count, time.monotonic() - started, jobs, present)
     lines += controller_tables(table, present)
     if out != "-":
-        figure_dir = os.path.join(docs, "figures")
+        figure_dir = os.path.join(os.path.dirname(out), "figures")
         trajectories = trajectories_figure(table, os.path.join(figure_dir, "lasting-trajectories.png"))
         pushes = pushes_figure(table, os.path.join(figure_dir, "lasting-pushes.png"))
         lines += figure_lines(os.path.relpath(trajectories, os.path.dirname(out)),
@@ -440,7 +440,7 @@ def report(docs, jobs, out, studies=None):
         return table
     with open(out, "w") as f:
         f.write("\n".join(lines) + "\n")
-    write_json(table, os.path.join(os.path.dirname(out), "lasting.json"))
+    write_json(table, os.path.join(docs, "lasting.json"))
     print(f"[lasting] {count} bests in {time.monotonic() - started:.0f} s; {out}", flush=True)
     return table
 

@@ -3,9 +3,9 @@
 evaluation budget, and what the maps show (docs/studies/maps.md).
 
     /usr/bin/python3 studies/maps.py run [--grid knee|frequency] [--controllers decoupled,global,contralateral,monolithic]
-        [--seeds 1-3] [--evaluations 50000] [--runs runs/maps] [--docs docs/studies/maps] [--threads N]
-    /usr/bin/python3 studies/maps.py report [--docs docs/studies/maps] [--figure maps.png]
-    /usr/bin/python3 studies/maps.py judge [--docs docs/studies/maps] [--steps 5000] [--lasting]
+        [--seeds 1-3] [--evaluations 50000] [--runs runs/maps] [--docs data/studies/maps] [--threads N]
+    /usr/bin/python3 studies/maps.py report [--docs data/studies/maps] [--figure maps.png]
+    /usr/bin/python3 studies/maps.py judge [--docs data/studies/maps] [--steps 5000] [--lasting]
 
 run: each controller's seeds one after another (a run that was stopped resumes from its
 checkpoint; a seed whose archive is under --docs is not run again), the settings below fixed,
@@ -212,18 +212,18 @@ def main():
     # larger --evaluations (the same archive as a longer run from the start).
     r.add_argument("--evaluations", type=int, default=50_000)
     r.add_argument("--grid", choices=sorted(GRIDS), default="knee",
-                   help="knee: phase_lag x knee_angle (runs/maps, docs/studies/maps); frequency: phase_lag x "
-                        "step_frequency (runs/maps-frequency, docs/studies/maps-frequency)")
+                   help="knee: phase_lag x knee_angle (runs/maps, data/studies/maps); frequency: phase_lag x "
+                        "step_frequency (runs/maps-frequency, data/studies/maps-frequency)")
     r.add_argument("--runs")
     r.add_argument("--docs")
     r.add_argument("--threads", type=int, default=os.cpu_count() or 1)
     r.add_argument("--master", default=MASTER)
     p = sub.add_parser("report")
-    p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"),
-                   help="the committed archives (docs/studies/maps-frequency for the frequency grid)")
+    p.add_argument("--docs", default=os.path.join(TOP, "data", "studies", "maps"),
+                   help="the committed archives (data/studies/maps-frequency for the frequency grid)")
     p.add_argument("--figure")
     j = sub.add_parser("judge")
-    j.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "maps"))
+    j.add_argument("--docs", default=os.path.join(TOP, "data", "studies", "maps"))
     j.add_argument("--steps", type=int, default=5000)
     j.add_argument("--lasting", action="store_true",
                    help="also judge each v2 walk by v2 over 20000 steps and its robustness curve (>= 20)")
@@ -232,7 +232,7 @@ def main():
     if args.command == "run":
         folder = "maps" if args.grid == "knee" else f"maps-{args.grid}"
         args.runs = args.runs or os.path.join(TOP, "runs", folder)
-        args.docs = args.docs or os.path.join(TOP, "docs", "studies", folder)
+        args.docs = args.docs or os.path.join(TOP, "data", "studies", folder)
         try:
             parse_seeds(args.seeds)
         except ValueError:

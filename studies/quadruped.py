@@ -3,9 +3,9 @@
 which gait? (docs/studies/quadruped.md)
 
     /usr/bin/python3 studies/quadruped.py run [--controllers decoupled,contralateral,global,body-mirrored-global] [--seeds 1-6]
-        [--runs runs/quadruped] [--docs docs/studies/quadruped] [--workers 2] [--bin DIR] [--generations 100]
+        [--runs runs/quadruped] [--docs data/studies/quadruped] [--workers 2] [--bin DIR] [--generations 100]
         [--body docs/bodies/quadruped.urdf]
-    /usr/bin/python3 studies/quadruped.py report [--docs docs/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
+    /usr/bin/python3 studies/quadruped.py report [--docs data/studies/quadruped] [--figure docs/images/quadruped-gaits.png]
         [--write docs/studies/quadruped.md] [--body docs/bodies/quadruped.urdf] [--steps 5000]
 
 run: each controller's seeds one after another on the service: a master (--body, the paper's GA
@@ -268,13 +268,13 @@ def main():
     r.add_argument("--controllers", default=",".join(CONTROLLERS))
     r.add_argument("--seeds", default="1-6")
     r.add_argument("--runs", default=os.path.join(TOP, "runs", "quadruped"))
-    r.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
+    r.add_argument("--docs", default=os.path.join(TOP, "data", "studies", "quadruped"))
     r.add_argument("--workers", type=int, default=2)
     r.add_argument("--generations", type=int, default=GENERATIONS)
     r.add_argument("--bin", default="", help="the folder of the master and worker to run (default: build/)")
     r.add_argument("--body", default=BODY, help="the robot's URDF file (default: docs/bodies/quadruped.urdf)")
     p = commands.add_parser("report")
-    p.add_argument("--docs", default=os.path.join(TOP, "docs", "studies", "quadruped"))
+    p.add_argument("--docs", default=os.path.join(TOP, "data", "studies", "quadruped"))
     p.add_argument("--figure", default="")
     p.add_argument("--write", default="", help="write the tables into this page, between its report markers")
     p.add_argument("--body", default=BODY, help="the robot's URDF file the runs evolved on (default: docs/bodies/quadruped.urdf)")

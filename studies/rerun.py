@@ -15,6 +15,17 @@ BUILD = os.path.join(TOP, "build")
 MASTER = os.path.join(BUILD, "master", "bipedevo-master")
 WORKER = os.path.join(BUILD, "worker", "bipedevo-worker")
 ROBUSTNESS = os.path.join(BUILD, "tools", "bipedevo-robustness")
+# The committed runs live under data/, the pages about them under docs/ at the same path.
+DATA = os.path.join(TOP, "data")
+
+
+def pages_of(data):
+    """Where the pages about the runs under DATA go: the committed runs live under data/, their pages
+    under docs/ at the same path (data/reproduction -> docs/reproduction); any other folder holds both."""
+    real = os.path.realpath(data)
+    if real.startswith(os.path.realpath(DATA) + os.sep):
+        return os.path.join(TOP, "docs", os.path.relpath(real, os.path.realpath(DATA)))
+    return data
 
 
 def paper_test(genome, steps, trace=None):

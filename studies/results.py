@@ -9,7 +9,7 @@ the dated study notes (NOTES), the same figures for every committed study the no
     /usr/bin/python3 studies/results.py --check    (exit 1, naming the file, if any is not what it would write)
 
 Reads what the other tools wrote: each study's gait.json (studies/studies.py, 5000-step re-runs),
-docs/reproduction/lasting.json and docs/studies/heldout/lasting.json (studies/lasting.py); each
+data/reproduction/lasting.json and data/studies/heldout/lasting.json (studies/lasting.py); each
 study's controller, flags and start from its file (studies/files/NAME.toml).
 """
 import argparse
@@ -27,9 +27,10 @@ import gait  # noqa: E402
 import lasting  # noqa: E402
 import studies as committed_runs  # noqa: E402
 
-DOCS = os.path.join(TOP, "docs", "reproduction")
-HELDOUT = os.path.join(TOP, "docs", "studies", "heldout")
-PAGE = os.path.join(DOCS, "results.md")
+DOCS = os.path.join(TOP, "data", "reproduction")
+HELDOUT = os.path.join(TOP, "data", "studies", "heldout")
+PAGES = os.path.join(TOP, "docs", "reproduction")  # the pages about DOCS's runs
+PAGE = os.path.join(PAGES, "results.md")
 BEGIN, END = experiment.RESULTS_BEGIN, experiment.RESULTS_END
 TARGETS = (os.path.join(TOP, "docs", "REPRODUCTION.md"), os.path.join(TOP, "README.md"))
 # The headline pipelines and the literal protocol (docs/studies/preregistration-heldout.md).
@@ -159,7 +160,7 @@ def denominators(studies):
     decoupled = sum(1 for c, _ in judged if c == "decoupled")
     glob = sum(1 for c, _ in judged if c == "global")
     seeds = sum(len(r) for r in studies.values())
-    return (f"Denominators: docs/reproduction/ holds {len(studies)} study configurations ({len(evolved)} evolved, "
+    return (f"Denominators: data/reproduction/ holds {len(studies)} study configurations ({len(evolved)} evolved, "
             f"{len(studies) - len(evolved)} champion re-rankings of evolved runs) in {seeds} seed folders, every one "
             f"tried before the held-out runs; the decoupled headline was chosen among the {decoupled} decoupled and "
             f"the global one among the {glob} global configurations that studies/lasting.py judges, after seeing "
@@ -315,7 +316,7 @@ def render():
             raise ValueError(f"{os.path.relpath(target, TOP)} has no results markers ({BEGIN} ... {END})")
         start, end = text.index(BEGIN), text.index(END) + len(END)
         out[target] = text[:start] + block.replace("](reproduction/", "](" + os.path.relpath(
-            DOCS, os.path.dirname(target)) + "/") + text[end:]
+            PAGES, os.path.dirname(target)) + "/") + text[end:]
     return out
 
 

@@ -32,8 +32,8 @@ PAGE = os.path.join(rerun.TOP, "docs", "studies", "screen.md")
 # MathEngine world. Written by `screen.py events`, read by studies/results.py.
 EVENTS = os.path.join(rerun.TOP, "data", "studies", "paper-events.json")
 LITERAL_RUNS = {
-    "literal": (("docs/reproduction", "{c}-seed{s}", range(1, 7)), ("docs/studies/heldout", "{c}-seed{s}", range(101, 107))),
-    "mathengine": (("docs/studies/heldout", "mathengine-{c}-seed{s}", range(101, 107)),),
+    "literal": (("data/reproduction", "{c}-seed{s}", range(1, 7)), ("data/studies/heldout", "{c}-seed{s}", range(101, 107))),
+    "mathengine": (("data/studies/heldout", "mathengine-{c}-seed{s}", range(101, 107)),),
 }
 # The plan's levels, in its order, and each level's factor (the combination rule picks per factor).
 LEVELS = ("literal", "torque75", "torque20", "dt0.006", "dt0.008", "dt0.01", "kneelock0.1", "kneelock0.3",
@@ -269,7 +269,7 @@ def events(args):
     for protocol, sources in LITERAL_RUNS.items():
         for c in CONTROLLERS:
             for folder, pattern, seeds in sources:
-                group = "selected" if folder == "docs/reproduction" else "heldout"
+                group = "selected" if folder == "data/reproduction" else "heldout"
                 for seed in seeds:
                     best = os.path.join(rerun.TOP, folder, pattern.format(c=c, s=seed), "best.json")
                     print(f"[screen] judging {os.path.relpath(best, rerun.TOP)}", file=sys.stderr, flush=True)

@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Every committed run, re-measured: each best genome under docs/reproduction/ re-run (with the
+"""Every committed run, re-measured: each best genome under data/reproduction/ re-run (with the
 settings it records) and analysed by studies/gait.py, its gait.json rewritten, and one table per
 study (runs grouped by folder name, `<study>-seed<N>`) written to docs/reproduction/studies.md.
 This is where the counts quoted in the discussion come from.
 
-    /usr/bin/python3 studies/studies.py [--docs docs/reproduction] [--steps 5000] [--out studies.md]
+    /usr/bin/python3 studies/studies.py [--docs data/reproduction] [--steps 5000] [--out studies.md]
 """
 import argparse
 import json
@@ -142,13 +142,13 @@ def detail_lines(study, controller, rows, long_steps):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--docs", default=os.path.join(TOP, "docs", "reproduction"))
+    parser.add_argument("--docs", default=os.path.join(TOP, "data", "reproduction"))
     parser.add_argument("--steps", type=int, default=5000)
     parser.add_argument("--long-steps", type=int, default=20000,
                         help="also run each best this long, to see whether its walk lasts beyond the test")
     parser.add_argument("--out", help="markdown file (default: DOCS/studies.md)")
     args = parser.parse_args()
-    out = args.out or os.path.join(args.docs, "studies.md")
+    out = args.out or os.path.join(rerun.pages_of(args.docs), "studies.md")
     studies = committed(args.docs)
     if not studies:
         sys.exit(f"studies.py: no <study>-seed<N>/best.json under {args.docs}")

@@ -2,8 +2,8 @@
 """The studies, one command: list them, run one (resumable), report one or all.
 
     /usr/bin/python3 studies/study.py list
-    /usr/bin/python3 studies/study.py run NAME [--seeds 1-6] [--runs lasting-runs] [--docs docs/reproduction] [--threads N]
-    /usr/bin/python3 studies/study.py report [NAME] [--docs docs/reproduction] [--jobs N]
+    /usr/bin/python3 studies/study.py run NAME [--seeds 1-6] [--runs lasting-runs] [--docs data/reproduction] [--threads N]
+    /usr/bin/python3 studies/study.py report [NAME] [--docs data/reproduction] [--jobs N]
 
 A study is a file, studies/files/NAME.toml (studies/study_files.py says what it holds); a new
 study is a new file. `run` evolves its seeds one after another (interrupted, the same command
@@ -72,7 +72,7 @@ def main():
         parser.error(f"--jobs must be at least 1, got {args.jobs}")
     if args.name:
         return report_one(args.name, args.docs, args.jobs)
-    lasting.report(args.docs, args.jobs, os.path.join(args.docs, "lasting.md"))
+    lasting.report(args.docs, args.jobs, os.path.join(lasting.rerun.pages_of(args.docs), "lasting.md"))
     return results.main_write()
 
 

@@ -5,7 +5,7 @@ A study file says what a study is, not what it found:
     controller = "decoupled"                 # the master's --controller
     label = "5000-step selection"            # the report's words for it
     flags = ["--steps", "5000"]              # the master's flags beyond --controller and --seed
-    seeds = "1-6"                            # the seeds committed under docs/reproduction/NAME-seedN/
+    seeds = "1-6"                            # the seeds committed under data/reproduction/NAME-seedN/
     lasting = true                           # judged by studies/lasting.py's report (else by studies.py only)
     order = 1                                # the report's column order (studies without it come last)
     reference = "steps5000-decoupled"        # the noiseless study whose pushes are its push bar

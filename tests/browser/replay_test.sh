@@ -4,7 +4,7 @@
 source "$(dirname "$0")/../e2e/lib.sh"
 here=$(cd "$(dirname "$0")" && pwd)
 docs=$(cd "$here/../../docs" && pwd)
-genome=$docs/reproduction/steps5000-noise0.25x3-decoupled-seed1/best.json
+genome=$docs/../data/reproduction/steps5000-noise0.25x3-decoupled-seed1/best.json
 
 "$WORKER" --eval "$genome" --steps 5000 --replay "$TMP/walk.html" > "$TMP/eval.json"
 size=$(stat -c %s "$TMP/walk.html")

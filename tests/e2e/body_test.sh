@@ -6,7 +6,7 @@
 source "$(dirname "$0")/lib.sh"
 
 TOP=$(cd "$(dirname "$0")/../.." && pwd)
-GENOME="$TOP/docs/reproduction/steps5000-push40worst2resampled-decoupled-seed1/best.json"
+GENOME="$TOP/data/reproduction/steps5000-push40worst2resampled-decoupled-seed1/best.json"
 # The paper's biped with heavier, box-shaped feet: another body of the same topology.
 "$WORKER" --export-urdf "$GENOME" > "$TMP/biped.urdf"
 python3 - "$TMP/biped.urdf" "$TMP/boxfeet.urdf" <<'EOF'

@@ -15,7 +15,7 @@ expect_failure() {
 expect_failure "unknown flag" "--no-such-flag" "$MASTER" --no-such-flag
 # bipedevo-robustness's gait-cycle curve: a push row that is not a step of the walk is named.
 ROBUSTNESS="$(dirname "$MASTER")/../tools/bipedevo-robustness"
-GENOME="$(dirname "$0")/../../docs/reproduction/decoupled-seed1/best.json"
+GENOME="$(dirname "$0")/../../data/reproduction/decoupled-seed1/best.json"
 expect_failure "bad curve row" "--curve-rows: 'abc' is not a step in \[0, 5000\)" "$ROBUSTNESS" --eval "$GENOME" --curve-rows 10,abc
 expect_failure "curve row past the walk" "--curve-rows: '5000' is not a step" "$ROBUSTNESS" --eval "$GENOME" --curve-rows 5000
 expect_failure "bad controller" "controller must be" "$MASTER" --controller cpg --out "$TMP/a"

@@ -41,9 +41,9 @@ def near(genes, rng, spread):
     return [min(1.0, max(-1.0, g + rng.uniform(-spread, spread))) for g in genes]
 
 
-with open(os.path.join(TOP, "docs", "reproduction", "decoupled-seed1", "best.json")) as f:
+with open(os.path.join(TOP, "data", "reproduction", "decoupled-seed1", "best.json")) as f:
     WALKER = json.load(f)["genes"]
-with open(os.path.join(TOP, "docs", "reproduction", "global-seed1", "best.json")) as f:
+with open(os.path.join(TOP, "data", "reproduction", "global-seed1", "best.json")) as f:
     GLOBAL_WALKER = json.load(f)["genes"]
 
 
@@ -305,12 +305,12 @@ assert map_elites.differences(other, master_archive), "another seed gave the sam
 ok(f"MAP-Elites in Python through the service: the master's archive ({len(ours)} elites of 64 cells) cell for "
    "cell and gene for gene; another seed differs")
 
-# 9. A body from a URDF file: the committed quadruped bests (docs/studies/quadruped/), sent with the
+# 9. A body from a URDF file: the committed quadruped bests (data/studies/quadruped/), sent with the
 #    body's text, score their recorded fitness bit for bit; a biped genome on the quadruped and a
 #    body file that is not there are refused, named.
 QUADRUPED = os.path.join(TOP, "docs", "bodies", "quadruped.urdf")
 for name in ("decoupled-seed5", "global-seed1"):
-    with open(os.path.join(TOP, "docs", "studies", "quadruped", name, "best.json")) as f:
+    with open(os.path.join(TOP, "data", "studies", "quadruped", name, "best.json")) as f:
         best = json.load(f)
     with Client(cached_endpoint, timeout=20) as c:
         [r] = c.evaluate_results([best["genes"]], best["controller"], best["evaluation_steps"], body=QUADRUPED,

@@ -4,8 +4,8 @@
 source "$(dirname "$0")/lib.sh"
 top=$(cd "$(dirname "$0")/../.." && pwd)
 # The committed results are written only when asked: a newcomer's command cannot overwrite them.
-if /usr/bin/python3 "$top/studies/experiment.py" --docs "$top/docs/reproduction" >"$TMP/refused.log" 2>&1; then
-  fail "experiment.py wrote into the committed docs/reproduction without --into-committed"
+if /usr/bin/python3 "$top/studies/experiment.py" --docs "$top/data/reproduction" >"$TMP/refused.log" 2>&1; then
+  fail "experiment.py wrote into the committed data/reproduction without --into-committed"
 fi
 grep -q -- "--into-committed" "$TMP/refused.log" || fail "experiment.py's refusal does not name --into-committed"
 /usr/bin/python3 "$top/studies/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \

@@ -50,7 +50,7 @@ pass "bad input named"
 # spot is not withstood walking (the noise-trained decoupled seed 1 at mu x0.5 covers 2% of its
 # distance); one under which it walks is.
 ROBUSTNESS="$(dirname "$MASTER")/../tools/bipedevo-robustness"
-"$ROBUSTNESS" --eval "$(dirname "$0")/../../docs/reproduction/steps5000-noise0.25x3-decoupled-seed1/best.json" \
+"$ROBUSTNESS" --eval "$(dirname "$0")/../../data/reproduction/steps5000-noise0.25x3-decoupled-seed1/best.json" \
   >"$TMP/robustness.json" || fail "bipedevo-robustness"
 /usr/bin/python3 - "$TMP/robustness.json" <<'PY' || fail "frictions withstood walking"
 import json, sys

@@ -30,7 +30,7 @@ class Bars(unittest.TestCase):
         with open(DATA) as f:
             rows = json.load(f)
         row = next(r for r in rows if r["name"] == "steps5000-push40worst2resampled-decoupled-seed1")
-        genome = os.path.join(TOP, "docs", "reproduction", row["name"], "best.json")
+        genome = os.path.join(TOP, "data", "reproduction", row["name"], "best.json")
         with tempfile.TemporaryDirectory() as scratch:
             again = {"group": row["group"], "name": row["name"]} | bars.measure(genome, scratch)
         self.assertEqual(json.loads(json.dumps(again)), row)

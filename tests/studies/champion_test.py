@@ -14,9 +14,9 @@ sys.path.insert(0, os.path.join(TOP, "studies"))
 import champion  # noqa: E402
 import rerun  # noqa: E402
 
-PUSHED = [os.path.join(TOP, "docs", "reproduction", f"steps5000-push40x2resampled-decoupled-seed{s}", "best.json")
+PUSHED = [os.path.join(TOP, "data", "reproduction", f"steps5000-push40x2resampled-decoupled-seed{s}", "best.json")
           for s in (1, 4)]
-NOISELESS = os.path.join(TOP, "docs", "reproduction", "steps5000-decoupled-seed1", "best.json")
+NOISELESS = os.path.join(TOP, "data", "reproduction", "steps5000-decoupled-seed1", "best.json")
 
 
 def make_run(folder, genomes):

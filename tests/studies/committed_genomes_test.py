@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Every committed genome (docs/reproduction/, docs/studies/, data/studies/) re-evaluates to the fitness its file
+"""Every committed genome (data/reproduction/, data/studies/, data/algorithms/) re-evaluates to the fitness its file
 records, bit for bit (`bipedevo-worker --eval`, the file's own settings), on the built-in body and on
 its body exported to URDF and read back (`--export-urdf`, `--body`), a genome evolved on a body from a
 file on that file (docs/bodies/NAME.urdf, NAME the body its file records); and the committed walkers
@@ -19,10 +19,10 @@ sys.path.insert(0, os.path.join(TOP, "studies"))
 import gait  # noqa: E402
 import rerun  # noqa: E402
 
-GENOMES = sorted(glob.glob(os.path.join(TOP, "docs", "reproduction", "*", "best.json")) +
-                 glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "best.json")) +
-                 glob.glob(os.path.join(TOP, "docs", "studies", "*", "*", "elites", "*.json")) +
-                 glob.glob(os.path.join(TOP, "data", "studies", "*", "*", "best.json")))
+GENOMES = sorted(glob.glob(os.path.join(TOP, "data", "reproduction", "*", "best.json")) +
+                 glob.glob(os.path.join(TOP, "data", "studies", "*", "*", "best.json")) +
+                 glob.glob(os.path.join(TOP, "data", "studies", "*", "*", "elites", "*.json")) +
+                 glob.glob(os.path.join(TOP, "data", "algorithms", "*", "best.json")))
 
 
 def body_file(path):
@@ -56,7 +56,7 @@ def assert_recorded(test, evaluate, genomes=GENOMES):
 class CommittedGenomes(unittest.TestCase):
     def test_every_committed_genome_reevaluates_to_its_recorded_fitness_bit_for_bit(self):
         self.assertGreater(len(GENOMES), 200)
-        # The quadruped study's bests (docs/studies/quadruped/) among them, on their body's file.
+        # The quadruped study's bests (data/studies/quadruped/) among them, on their body's file.
         self.assertGreaterEqual(len([g for g in ON_BODIES if "/quadruped/" in g]), 12)
         assert_recorded(self, reevaluated)
 
@@ -81,7 +81,7 @@ class CommittedGenomesFromTheirUrdf(unittest.TestCase):
 def judged(study, steps=5000):
     with tempfile.TemporaryDirectory() as scratch:
         trace = os.path.join(scratch, "trace.csv")
-        rerun.paper_test(os.path.join(TOP, "docs", "reproduction", study, "best.json"), steps, trace)
+        rerun.paper_test(os.path.join(TOP, "data", "reproduction", study, "best.json"), steps, trace)
         return gait.analyse(gait.load(trace), steps)
 
 
@@ -115,10 +115,10 @@ class RealWalkersUnderCriterionV2(unittest.TestCase):
 
 class DescriptorsAgreeWithGaitPy(unittest.TestCase):
     # Literal bests that stop before 5000 steps, and lasting walkers of both controllers.
-    GENOMES = ("docs/reproduction/decoupled-seed1", "docs/reproduction/global-seed2",
-               "docs/studies/heldout/decoupled-seed101",
-               "docs/reproduction/steps5000-push40worst2resampled-decoupled-seed1",
-               "docs/reproduction/then60-clean1push40worst3resampled-frombest-body-mirrored-global-seed1")
+    GENOMES = ("data/reproduction/decoupled-seed1", "data/reproduction/global-seed2",
+               "data/studies/heldout/decoupled-seed101",
+               "data/reproduction/steps5000-push40worst2resampled-decoupled-seed1",
+               "data/reproduction/then60-clean1push40worst3resampled-frombest-body-mirrored-global-seed1")
 
     def test_the_workers_descriptors_are_gait_pys_of_the_same_trace(self):
         stops = set()

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The committed maps of gaits (docs/studies/maps*/, studies/maps.py): every elite of every archive
+"""The committed maps of gaits (data/studies/maps*/, studies/maps.py): every elite of every archive
 re-evaluates (`bipedevo-worker --eval`, the run's own settings) to the fitness and the descriptors
 its archive records, bit for bit, and lies in the cell its descriptors give."""
 import glob
@@ -22,7 +22,7 @@ from map_elites import cell_of  # noqa: E402  the client-side MAP-Elites' grid, 
 # the held-out knee maps (docs/studies/preregistration-maps.md: 2 controllers x seeds 101-103).
 STUDIES = {"maps": 12, "maps-frequency": 12, "maps-heldout": 6}
 RUNS = sorted(os.path.dirname(p) for study in STUDIES
-              for p in glob.glob(os.path.join(TOP, "docs", "studies", study, "*", "archive.json")))
+              for p in glob.glob(os.path.join(TOP, "data", "studies", study, "*", "archive.json")))
 
 
 def reevaluated(job):

@@ -22,7 +22,7 @@ def report(docs, body, steps=quadruped.JUDGED_STEPS):
     """The tables `quadruped.py report --steps STEPS` gives now for the runs under docs/studies/DOCS on
     docs/bodies/BODY."""
     return subprocess.run([sys.executable, os.path.join(TOP, "studies", "quadruped.py"), "report", "--docs",
-                           os.path.join(TOP, "docs", "studies", docs), "--body", os.path.join(TOP, "docs", "bodies", body),
+                           os.path.join(TOP, "data", "studies", docs), "--body", os.path.join(TOP, "docs", "bodies", body),
                            "--steps", str(steps)], check=True, capture_output=True, text=True).stdout.strip()
 
 

@@ -16,14 +16,14 @@ STUDIES = {name: [(1, "/nonexistent"), (2, "/nonexistent")] for name in ("decoup
 
 class NamedStudies(unittest.TestCase):
     def test_folders_with_or_without_their_seed_are_studies_and_plain_words_are_not(self):
-        text = ("The decoupled controller, global sensing: genomes under docs/reproduction/decoupled-seed1 and "
+        text = ("The decoupled controller, global sensing: genomes under data/reproduction/decoupled-seed1 and "
                 "`steps5000-push40worst2resampled-decoupled-champion`, then steps5000-push40worst2resampled-decoupled-seedN.")
         self.assertEqual(results.named_studies(text, STUDIES),
                          ["decoupled", "steps5000-push40worst2resampled-decoupled-champion",
                           "steps5000-push40worst2resampled-decoupled"])
 
     def test_a_shells_braces_name_each_study(self):
-        text = "genomes under docs/reproduction/steps5000-damping0.01-{decoupled,mirrored-global}-seedS, re-run"
+        text = "genomes under data/reproduction/steps5000-damping0.01-{decoupled,mirrored-global}-seedS, re-run"
         self.assertEqual(results.named_studies(text, STUDIES),
                          ["steps5000-damping0.01-decoupled", "steps5000-damping0.01-mirrored-global"])
 
@@ -32,7 +32,7 @@ class NamedStudies(unittest.TestCase):
 
 
 class NoteBlocks(unittest.TestCase):
-    NOTE = "# A note\n\nIntro.\n\n## 2026-12-18: one\n\nRuns under docs/reproduction/decoupled-seed1.\n\n## 2026-12-19: two\n\nNone named.\n"
+    NOTE = "# A note\n\nIntro.\n\n## 2026-12-18: one\n\nRuns under data/reproduction/decoupled-seed1.\n\n## 2026-12-19: two\n\nNone named.\n"
 
     def test_a_block_goes_under_each_heading_that_names_a_study_and_nowhere_else(self):
         out = results.with_note_blocks(self.NOTE, STUDIES, {})

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """studies/study_files.py: every study file reads, names what is wrong in a bad one, and agrees with
-the seeds committed under docs/reproduction/."""
+the seeds committed under data/reproduction/."""
 import os
 import sys
 import tempfile
@@ -54,7 +54,7 @@ class StudyFiles(unittest.TestCase):
             self.assertIn("later.toml: [start] study 'earlier' has no study file", str(refused.exception))
 
     def test_every_study_file_names_the_seeds_committed_for_it(self):
-        docs = os.path.join(TOP, "docs", "reproduction")
+        docs = os.path.join(TOP, "data", "reproduction")
         folders = set(os.listdir(docs))
         studies = study_files.load_all()
         self.assertGreater(len(studies), 50)

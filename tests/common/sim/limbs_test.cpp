@@ -24,7 +24,7 @@ const std::string kQuadruped = std::string(BIPEDEVO_BODIES_DIR) + "/quadruped.ur
 
 std::shared_ptr<const BodyPlan> quadruped() { return std::make_shared<const BodyPlan>(load_urdf_body(kQuadruped)); }
 
-// The committed decoupled quadruped of seed 1 (docs/studies/quadruped/): a genome that walks.
+// The committed decoupled quadruped of seed 1 (data/studies/quadruped/): a genome that walks.
 std::vector<double> walker() {
   const GenomeFile file =
       load_genome_file(std::string(BIPEDEVO_BODIES_DIR) + "/../studies/quadruped/decoupled-seed1/best.json");
