@@ -57,6 +57,61 @@ def fitness_curves(runs, title, path):
     return _save(fig, path)
 
 
+STOPS = ("completed", "fell", "twisted", "running", "unstable")
+
+
+def read_run(folder):
+    """A run folder's per-generation rows: ("ga", stats.csv rows) or ("map-elites", qd.csv rows)."""
+    for kind, name in (("ga", "stats.csv"), ("map-elites", "qd.csv")):
+        path = os.path.join(folder, name)
+        if os.path.exists(path):
+            with open(path, newline="") as f:
+                rows = list(csv.DictReader(f))
+            if not rows:
+                raise ValueError(f"{path}: no rows yet")
+            return kind, rows
+    raise ValueError(f"{folder}: not a run folder (no stats.csv or qd.csv)")
+
+
+def run_figure(folders, path):
+    """A finished or running run, or several on one chart: best (solid), mean and median (dashed,
+    dotted) per generation and each generation's stop reasons (GA runs); elites, QD-score and best
+    per batch (MAP-Elites runs)."""
+    runs = [(os.path.basename(os.path.normpath(f)), *read_run(f)) for f in folders]
+    kinds = {kind for _, kind, _ in runs}
+    if len(kinds) > 1:
+        raise ValueError("a GA run and a MAP-Elites run cannot share a chart: plot them apart")
+    ga = kinds == {"ga"}
+    fig, axes = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for name, _, rows in runs:
+        x = [int(r["generation" if ga else "batch"]) for r in rows]
+        line, = axes[0].plot(x, [float(r["best"]) for r in rows], label=f"{name}: best")
+        if ga:
+            axes[0].plot(x, [float(r["mean"]) for r in rows], "--", color=line.get_color(), lw=0.8, label=f"{name}: mean")
+            axes[0].plot(x, [float(r["median"]) for r in rows], ":", color=line.get_color(), lw=0.8, label=f"{name}: median")
+        else:
+            axes[1].plot(x, [float(r["qd_score"]) for r in rows], color=line.get_color(), label=f"{name}: QD-score")
+    axes[0].set_ylabel("fitness (ul)")
+    axes[0].legend(fontsize=6)
+    axes[0].grid(alpha=0.3)
+    if ga:
+        # Stop reasons of the generation's evaluations, as shares, for the first run (the others' lines would hide it).
+        name, _, rows = runs[0]
+        x = [int(r["generation"]) for r in rows]
+        totals = [max(1, sum(int(r[s]) for s in STOPS)) for r in rows]
+        axes[1].stackplot(x, *[[int(r[s]) / t for r, t in zip(rows, totals)] for s in STOPS], labels=STOPS, alpha=0.8)
+        axes[1].set_ylabel(f"stop reasons ({name})")
+        axes[1].set_ylim(0, 1)
+        axes[1].set_xlabel("generation")
+    else:
+        axes[1].set_ylabel("QD-score (ul)")
+        axes[1].set_xlabel("batch")
+    axes[1].legend(fontsize=6, loc="upper right")
+    axes[1].grid(alpha=0.3)
+    axes[0].set_title(", ".join(name for name, _, _ in runs), fontsize=9)
+    return _save(fig, path)
+
+
 def trajectories(traces, title, path):
     """Fig. 5 / 12: top-down waist paths of each run's best. traces: [(label, columns)]."""
     fig, ax = plt.subplots(figsize=(6, 4.5))

@@ -57,6 +57,8 @@ add_test(NAME archive_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/
 set_tests_properties(archive_tool PROPERTIES LABELS unit)
 add_test(NAME results_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/results_test.py)
 set_tests_properties(results_tool PROPERTIES LABELS unit)
+add_test(NAME plot_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/plot_test.py)
+set_tests_properties(plot_tool PROPERTIES LABELS unit)
 # The screen's page against its committed runs (studies/screen.py report --check).
 add_test(NAME screen_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/screen.py report --check)
 set_tests_properties(screen_page PROPERTIES LABELS unit)
