@@ -136,9 +136,14 @@ function showDashboard() {
     if (!p) return;
     app.querySelector('.run').textContent = `${p.run_id} (${p.controller})`;
     app.querySelector('.state').textContent = p.state;
+    // A MAP-Elites run counts batches and keeps an archive, not a population: no mean or median.
+    const archive = mapShown() ? map.archive : null;
+    const population = archive ? [['elites', archive.elites.length],
+      ['coverage', `${(100 * archive.elites.length / archive.shape.cells ** archive.shape.descriptors.length).toFixed(1)}%`]]
+      : [['mean', fmt(p.mean_fitness, 3)], ['median', fmt(p.median_fitness, 3)]];
     app.querySelector('.figures').innerHTML = [
-      ['generation', `${p.generation} / ${p.generations}`], ['best', fmt(p.best_fitness, 3)], ['mean', fmt(p.mean_fitness, 3)],
-      ['median', fmt(p.median_fitness, 3)], ['evaluations', p.evaluations_done], ['evals/s', fmt(p.evaluations_per_second)],
+      [archive ? 'batch' : 'generation', `${p.generation} / ${p.generations}`], ['best', fmt(p.best_fitness, 3)], ...population,
+      ['evaluations', p.evaluations_done], ['evals/s', fmt(p.evaluations_per_second)],
       ['in flight', p.evaluations_in_flight], ['queued', p.evaluations_queued], ['workers', p.workers_connected],
       ['elapsed', duration(p.elapsed_seconds)], ['ETA', duration(p.remaining_seconds)],
     ].map(([k, v]) => `<div class="figure"><span class="label">${k}</span><span class="value" data-figure="${k}">${v}</span></div>`).join('');
@@ -211,7 +216,7 @@ function showDashboard() {
     const hi = Math.max(lo + 1e-9, ...fits);
     const canvas = element.querySelector('canvas');
     const ctx = canvas.getContext('2d');
-    const pad = { left: 50, bottom: 36, top: 8, right: 8 };
+    const pad = { left: 64, bottom: 48, top: 10, right: 72 };
     const w = (canvas.width - pad.left - pad.right) / cells;
     const h = (canvas.height - pad.top - pad.bottom) / rows;
     map.cellBox = (x, y) => ({ left: pad.left + x * w, top: pad.top + (rows - 1 - y) * h, width: w, height: h });
@@ -226,13 +231,49 @@ function showDashboard() {
       const b = map.cellBox(x, y);
       ctx.fillRect(b.left, b.top, Math.ceil(b.width), Math.ceil(b.height));
     }));
+    // Axes: five ticks along each descriptor's range, its name below (beside) them.
+    const tick = (v) => String(Number(Number(v).toPrecision(3)));
+    const bottom = pad.top + rows * h;
+    ctx.strokeStyle = '#333';
     ctx.fillStyle = '#333';
-    ctx.font = '12px sans-serif';
-    ctx.fillText(`${d[0].name}: ${d[0].min} .. ${d[0].max}`, pad.left, canvas.height - 12);
-    if (d.length >= 2) {
-      ctx.save(); ctx.translate(14, canvas.height - pad.bottom); ctx.rotate(-Math.PI / 2);
-      ctx.fillText(`${d[1].name}: ${d[1].min} .. ${d[1].max}`, 0, 0); ctx.restore();
+    ctx.font = '11px sans-serif';
+    ctx.textAlign = 'center';
+    for (let i = 0; i <= 4; i += 1) {
+      const x = pad.left + (i / 4) * cells * w;
+      ctx.beginPath(); ctx.moveTo(x, bottom); ctx.lineTo(x, bottom + 5); ctx.stroke();
+      ctx.fillText(tick(d[0].min + (i / 4) * (d[0].max - d[0].min)), x, bottom + 17);
     }
+    ctx.font = '12px sans-serif';
+    ctx.fillText(d[0].name, pad.left + (cells * w) / 2, canvas.height - 8);
+    if (d.length >= 2) {
+      ctx.textAlign = 'right';
+      ctx.font = '11px sans-serif';
+      for (let i = 0; i <= 4; i += 1) {
+        const y = bottom - (i / 4) * rows * h;
+        ctx.beginPath(); ctx.moveTo(pad.left - 5, y); ctx.lineTo(pad.left, y); ctx.stroke();
+        ctx.fillText(tick(d[1].min + (i / 4) * (d[1].max - d[1].min)), pad.left - 8, y + 4);
+      }
+      ctx.save(); ctx.translate(14, pad.top + (rows * h) / 2); ctx.rotate(-Math.PI / 2);
+      ctx.textAlign = 'center'; ctx.font = '12px sans-serif';
+      ctx.fillText(d[1].name, 0, 0); ctx.restore();
+    }
+    // The colour scale: fitness from lo (bottom) to hi (top), in the cells' colours.
+    const bar = { left: canvas.width - pad.right + 14, width: 14, top: pad.top, height: rows * h };
+    for (let i = 0; i < bar.height; i += 1) {
+      const t = 1 - i / bar.height;
+      ctx.fillStyle = `hsl(${260 - 200 * t} 70% ${25 + 45 * t}%)`;
+      ctx.fillRect(bar.left, bar.top + i, bar.width, 1);
+    }
+    ctx.strokeRect(bar.left, bar.top, bar.width, bar.height);
+    ctx.fillStyle = '#333';
+    ctx.textAlign = 'left';
+    ctx.font = '11px sans-serif';
+    ctx.fillText(tick(hi), bar.left + bar.width + 3, bar.top + 9);
+    ctx.fillText(tick((lo + hi) / 2), bar.left + bar.width + 3, bar.top + bar.height / 2 + 4);
+    ctx.fillText(tick(lo), bar.left + bar.width + 3, bar.top + bar.height);
+    ctx.save(); ctx.translate(canvas.width - 4, pad.top + bar.height / 2); ctx.rotate(-Math.PI / 2);
+    ctx.textAlign = 'center'; ctx.fillText('fitness (ul)', 0, 0); ctx.restore();
+    ctx.textAlign = 'start';
     const size = cells ** d.length;
     element.querySelector('.map-title').textContent = `archive after batch ${a.batch}: ${a.elites.length} of ${size} cells ` +
       `(${(100 * a.elites.length / size).toFixed(1)}%), fitness ${lo.toFixed(2)} .. ${hi.toFixed(2)} ul` +

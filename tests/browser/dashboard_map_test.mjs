@@ -24,6 +24,12 @@ try {
   check(seen.title.includes(`archive after batch ${seen.batch}: ${seen.elites} of ${seen.cells ** 2} cells`),
     `the map says what it shows (${seen.title})`);
   check(!seen.genes, 'the page is sent the elites without their genes');
+  // A MAP-Elites run counts batches and has no population: its figures say so.
+  await page.waitForFunction(() => [...document.querySelectorAll('.figures .label')].some((e) => e.textContent === 'batch'),
+    null, { timeout: 15000 });
+  const labels = await page.$$eval('.figures .label', (els) => els.map((e) => e.textContent));
+  check(labels.includes('batch') && labels.includes('elites') && !labels.includes('generation') && !labels.includes('mean') &&
+    !labels.includes('median'), `the figures count batches and elites, no mean or median (${labels.join(', ')})`);
   const drawn = await canvasStats(page, '.map canvas');
   check(drawn.differing > 500, `the heat map is drawn (${drawn.differing} pixels)`);
   const qd = await canvasStats(page, '.qd canvas');
