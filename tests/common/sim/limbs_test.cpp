@@ -27,7 +27,7 @@ std::shared_ptr<const BodyPlan> quadruped() { return std::make_shared<const Body
 // The committed decoupled quadruped of seed 1 (data/studies/quadruped/): a genome that walks.
 std::vector<double> walker() {
   const GenomeFile file =
-      load_genome_file(std::string(BIPEDEVO_BODIES_DIR) + "/../studies/quadruped/decoupled-seed1/best.json");
+      load_genome_file(std::string(BIPEDEVO_DATA_DIR) + "/studies/quadruped/decoupled-seed1/best.json");
   return file.genes;
 }
 
