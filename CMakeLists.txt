@@ -52,10 +52,13 @@ endif()
 
 # Install (GNUInstallDirs): the programs, the viewer's bundled script, the wire contract and the
 # committed bodies; `cmake --install build`, or a Debian package: `cpack --config build/CPackConfig.cmake`.
+# The programs are also one target, `programs`: what the main job builds (tools/build.sh --main).
+set(BIPEDEVO_PROGRAMS bipedevo-master bipedevo-worker bipedevo-worker-serve bipedevo-status bipedevo-dashboard
+    bipedevo-robustness bipedevo-keygen bipedevo-open-loop-search)
+add_custom_target(programs)
+add_dependencies(programs ${BIPEDEVO_PROGRAMS})
 include(GNUInstallDirs)
-install(TARGETS bipedevo-master bipedevo-worker bipedevo-worker-serve bipedevo-status bipedevo-dashboard
-                bipedevo-robustness bipedevo-keygen bipedevo-open-loop-search
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS ${BIPEDEVO_PROGRAMS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_BINARY_DIR}/viewer/replay.js DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedevo/viewer)
 install(FILES proto/bipedevo/v2/bipedevo.proto proto/README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedevo/proto)
 install(DIRECTORY docs/bodies/ DESTINATION ${CMAKE_INSTALL_DATADIR}/bipedevo/bodies)

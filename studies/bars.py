@@ -12,7 +12,6 @@ GENOME arguments the walkers are the committed headline walkers (both headline p
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -63,10 +62,10 @@ def bars_passed(columns, first_ul):
 
 
 def walk(genome, trace, height_ul, first_ul=BAR_FIRSTS_UL[0]):
-    command = [rerun.WORKER, "--eval", genome, "--steps", str(STEPS), "--trace", trace, *gait.PAPER_TEST_FLAGS,
-               "--bar-height-ul", repr(height_ul), "--bar-first-ul", repr(first_ul),
-               "--bar-spacing-ul", repr(BAR_SPACING_UL), "--bar-depth-ul", repr(BAR_DEPTH_UL)]
-    result = json.loads(subprocess.run(command, check=True, capture_output=True, text=True).stdout)
+    """The paper's test over bars HEIGHT_UL high (0: the flat) whose first is FIRST_UL ahead: result, trace."""
+    result = rerun.paper_test(genome, STEPS, trace, ["--bar-height-ul", repr(height_ul), "--bar-first-ul", repr(first_ul),
+                                                     "--bar-spacing-ul", repr(BAR_SPACING_UL),
+                                                     "--bar-depth-ul", repr(BAR_DEPTH_UL)])
     return result, gait.load(trace)
 
 
@@ -77,9 +76,8 @@ def measure(genome, scratch):
     leg = columns["waist_height"][0]
     row = {"flat_distance_ul": flat["fitness"], "flat_stop": flat["stop"], "v2": analysis["walks_v2"],
            "v2_failed": analysis["v2"]["failed"], "v2_clearance_L": analysis["v2"]["values"]["clearance_L"],
-           "leg_ul": leg, "bars": []}
+           "leg_ul": leg, "bars": [], "clears_L": 0.0}
     cleared_all = True
-    row["clears_L"] = 0.0
     for share in HEIGHTS_L:
         layouts = []
         for first in BAR_FIRSTS_UL:

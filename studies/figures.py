@@ -75,8 +75,8 @@ def read_run(folder):
 
 def run_figure(folders, path):
     """A finished or running run, or several on one chart: best (solid), mean and median (dashed,
-    dotted) per generation and each generation's stop reasons (GA runs); elites, QD-score and best
-    per batch (MAP-Elites runs)."""
+    dotted) per generation and the first run's stop reasons (GA runs); best and QD-score per batch
+    (MAP-Elites runs)."""
     runs = [(os.path.basename(os.path.normpath(f)), *read_run(f)) for f in folders]
     kinds = {kind for _, kind, _ in runs}
     if len(kinds) > 1:

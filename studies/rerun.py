@@ -28,10 +28,11 @@ def pages_of(data):
     return data
 
 
-def paper_test(genome, steps, trace=None):
-    """The worker's result (fitness, steps, stop) of `steps` steps; the trace written to `trace` if given."""
+def paper_test(genome, steps, trace=None, flags=()):
+    """The worker's result (fitness, steps, stop) of `steps` steps; the trace written to `trace` if given.
+    FLAGS: further model flags for the walk (bars across the path, say)."""
     command = [WORKER, "--eval", genome, "--steps", str(steps)] + (["--trace", trace] if trace else [])
-    return json.loads(subprocess.run(command + gait.PAPER_TEST_FLAGS, check=True, capture_output=True,
+    return json.loads(subprocess.run(command + gait.PAPER_TEST_FLAGS + list(flags), check=True, capture_output=True,
                                      text=True).stdout)
 
 

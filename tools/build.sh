@@ -7,13 +7,14 @@ source "$top/tools/setup_steps.sh"
 export setup_started
 # --main: only the programs (the main job): their dependencies, and on a first configure no tests
 # or benchmarks, so that neither GoogleTest, Google Benchmark nor the test bench is installed.
-main=0
-[ "${1:-}" = --main ] && main=1
-if [ "$main" = 1 ]; then
-  bash "$top/tools/install-deps.sh" --main || { echo "[setup] FAILED: the dependencies (tools/install-deps.sh --main)" >&2; exit 1; }
-else
-  bash "$top/tools/install-deps.sh" || { echo "[setup] FAILED: the dependencies (tools/install-deps.sh)" >&2; exit 1; }
-fi
+main=0 deps=()
+case "${1:-}" in
+  "") ;;
+  --main) main=1 deps=(--main) ;;
+  *) echo "build.sh: unknown option $1 (the only one is --main: just the programs)" >&2; exit 2 ;;
+esac
+bash "$top/tools/install-deps.sh" "${deps[@]}" ||
+  { echo "[setup] FAILED: the dependencies (tools/install-deps.sh ${deps[*]})" >&2; exit 1; }
 # The viewer's packages (three.js, uPlot, esbuild, playwright-core), exactly as the lock file has
 # them; again only when the lock file changed.
 if ! cmp -s "$top/package-lock.json" "$top/node_modules/.package-lock.json.installed" 2>/dev/null; then
@@ -34,8 +35,7 @@ else
 fi
 # The programs: what the main job builds (the tests' command builds everything).
 targets=()
-[ "$main" = 1 ] && targets=(--target bipedevo-master bipedevo-worker bipedevo-worker-serve bipedevo-status
-                              bipedevo-dashboard bipedevo-robustness bipedevo-keygen bipedevo-open-loop-search)
+[ "$main" = 1 ] && targets=(--target programs)
 # make's own "[ 42%] Building ..." lines are the progress; the lines of targets already built are not.
 build() {
   cmake --build "$top/build" -j"$(nproc)" "${targets[@]}" |

@@ -207,14 +207,14 @@ void BipedWorld::step() {
   for (const GeomHandle& geom : geoms_) {
     bool touches = collide(geom.get(), ground_.get());
     if (!bars_.empty()) {
-      // Only the bars under the geom's extent along the path can touch it.
+      // Only the bars under the geom's extent along the path can touch it: bar i spans
+      // [first + i spacing, first + i spacing + depth].
       dReal box[6];
       dGeomGetAABB(geom.get(), box);
-      for (const GeomHandle& bar : bars_) {
-        const dReal near = dGeomGetPosition(bar.get())[0] - c.bar_depth_ul / 2;
-        if (near > box[1]) break;
-        if (near + c.bar_depth_ul >= box[0]) touches = collide(geom.get(), bar.get()) || touches;
-      }
+      const auto count = static_cast<long>(bars_.size());
+      const long from = std::max(0L, static_cast<long>(std::ceil((box[0] - c.bar_first_ul - c.bar_depth_ul) / c.bar_spacing_ul)));
+      const long to = std::min(count - 1, static_cast<long>(std::floor((box[1] - c.bar_first_ul) / c.bar_spacing_ul)));
+      for (long i = from; i <= to; ++i) touches = collide(geom.get(), bars_[static_cast<std::size_t>(i)].get()) || touches;
     }
     if (touches) {
       for (std::size_t i = 0; i < legs_.size(); ++i) {

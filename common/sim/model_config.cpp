@@ -47,6 +47,9 @@ void ModelConfig::validate() const {
   require_ordered("knee_min_rad", knee_min_rad, "knee_max_rad", knee_max_rad);
   require_ordered("hip_pitch_min_rad", hip_pitch_min_rad, "hip_pitch_max_rad", hip_pitch_max_rad);
   require_ordered("hip_roll_min_rad", hip_roll_min_rad, "hip_roll_max_rad", hip_roll_max_rad);
+  // Bars apart from each other, so that each is its own obstacle (and the world finds the bars
+  // near a geom by their spacing alone).
+  if (bar_height_ul > 0) require_ordered("bar_depth_ul", bar_depth_ul, "bar_spacing_ul", bar_spacing_ul);
   if (evaluation_push_steps > evaluation_push_interval_steps / 2) {
     throw std::invalid_argument("model setting evaluation_push_steps (" + std::to_string(evaluation_push_steps) +
                                 ") must be at most half of evaluation_push_interval_steps (" +

@@ -36,6 +36,14 @@ TEST(ModelConfig, APushMustEndWithinItsInterval) {
               HasSubstr("evaluation_push_steps (51) must be at most half of evaluation_push_interval_steps (100)"));
 }
 
+TEST(ModelConfig, BarsMustBeShallowerThanTheirSpacing) {
+  ModelConfig config;
+  config.bar_depth_ul = 2.0;  // no bars (height 0): the layout is not used
+  config.validate();
+  config.bar_height_ul = 0.05;
+  EXPECT_THAT(error_of([&] { config.validate(); }), HasSubstr("bar_depth_ul (2) must be below bar_spacing_ul (1)"));
+}
+
 TEST(ModelConfig, CleanTrialsNeedNoiseOrPushes) {
   ModelConfig config;
   config.evaluation_clean_trials = 1;
