@@ -40,6 +40,7 @@ add_subdirectory(master)
 add_subdirectory(worker)
 add_subdirectory(tools)
 add_subdirectory(dashboard)
+add_subdirectory(python)
 
 if(BIPEDEVO_BUILD_TESTS)
   enable_testing()

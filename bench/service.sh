@@ -11,7 +11,7 @@
 # BENCH_QUICK=1: smaller workloads (a smoke run, not for the record).
 set -euo pipefail
 source "$(dirname "$0")/lib.sh"
-py=/usr/bin/python3
+py=$b/venv/bin/python  # the Python package of this build
 client=$top/bench/service_client.py
 population=$([ "$quick" = 1 ] && echo 100 || echo 400)
 reps=$([ "$quick" = 1 ] && echo 1 || echo 3)

@@ -1,22 +1,19 @@
-#!/usr/bin/python3
 """The client side of bench/service.sh: evaluations per second through the evaluation service,
 and the client's overhead per batch. Prints one "name value" line per figure.
 
-    /usr/bin/python3 bench/service_client.py ENDPOINT MODE
+    build/venv/bin/python bench/service_client.py ENDPOINT MODE
 MODE: same CHECKPOINT BATCH  (the population of a GA checkpoint, in batches of BATCH genomes,
                               early stops off: every evaluation 2000 steps)
       roundtrip N         (N one-genome, one-step batches: the round trip)
       bulk GENOMES        (one batch, null-evaluation workers: the per-genome cost of the path)
 """
 import json
-import os
 import random
 import statistics
 import sys
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "python"))
-from bipedevo_client import Client  # noqa: E402
+from bipedevo.client import Client
 
 FULL_LENGTH = {"fall_height_fraction": 0, "twist_limit_rad": 3.14159, "airborne_steps_limit": 2000}
 endpoint, mode = sys.argv[1], sys.argv[2]

@@ -13,7 +13,12 @@ add_custom_command(OUTPUT ${page_out}/dashboard_assets.cpp
     -DNAMESPACE=dashboard_assets -P ${PROJECT_SOURCE_DIR}/common/replay/embed.cmake
   DEPENDS ${page_out}/dashboard.js ${PROJECT_SOURCE_DIR}/common/replay/embed.cmake)
 
+# The runs browser's files and paths (run_browser.h), apart for its unit tests.
+add_library(bipedevo_run_browser STATIC run_browser.cpp)
+target_include_directories(bipedevo_run_browser PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(bipedevo_run_browser PUBLIC bipedevo::util nlohmann_json::nlohmann_json PRIVATE bipedevo_warnings)
+
 add_executable(bipedevo-dashboard dashboard_main.cpp dashboard.cpp ${page_out}/dashboard_assets.cpp)
 target_include_directories(bipedevo-dashboard PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(bipedevo-dashboard PRIVATE bipedevo_progress_json bipedevo::replay bipedevo::cli PkgConfig::HTTPLIB
+target_link_libraries(bipedevo-dashboard PRIVATE bipedevo_run_browser bipedevo_progress_json bipedevo::replay bipedevo::cli PkgConfig::HTTPLIB
   bipedevo_warnings)

@@ -1,5 +1,7 @@
 #include "dashboard/dashboard.h"
 
+#include "dashboard/run_browser.h"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -54,11 +56,12 @@ void send_error(httplib::Response& response, int status, const std::string& why)
   response.set_content(nlohmann::json{{"error", why}}.dump(), "application/json");
 }
 
-std::string page(const std::string& title) {
+// The page; MODE tells its script what to show ("live", "runs" or "replay").
+std::string page(const std::string& title, const std::string& mode) {
   return fmt::format(
       "<!doctype html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{}</title></head>\n"
-      "<body><div id=\"app\"></div><script src=\"/dashboard.js\"></script></body></html>\n",
-      title);
+      "<body><div id=\"app\" data-mode=\"{}\"></div><script src=\"/dashboard.js\"></script></body></html>\n",
+      title, mode);
 }
 
 }  // namespace
@@ -187,11 +190,11 @@ nlohmann::json MasterWatch::history(std::size_t from, std::size_t limit) const {
 }
 
 struct DashboardServer::Impl {
-  MasterWatch& watch;
+  MasterWatch* watch;  // null: no live master, only config.runs
   DashboardConfig config;
   httplib::Server http;
   std::mutex replay_mutex;
-  std::map<std::string, std::string> replays;  // "generation N" or "cell N" -> payload (a few, most recent)
+  std::map<std::string, std::string> replays;  // "RUN generation N", "RUN cell N", "RUN best" -> payload (a few, most recent)
 
   static std::string file_text(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
@@ -200,54 +203,67 @@ struct DashboardServer::Impl {
     return in ? text.str() : "";
   }
 
-  // The genome file of generation `g`: from the run folder when given, else from the master.
-  std::string genome_text(std::size_t g) {
-    if (!config.run.empty()) return file_text(config.run / "generations" / fmt::format("{:04d}.json", g));
-    const auto reply = watch.ask({.include_generation_best = true, .generation_best = static_cast<std::uint32_t>(g)});
+  // The genome file of generation `g`: from the run folder RUN when given, else from the master.
+  std::string genome_text(const std::filesystem::path& run, std::size_t g) {
+    if (!run.empty()) return file_text(run_file(run_file(run, "generations"), fmt::format("{:04d}.json", g)));
+    if (watch == nullptr) throw std::runtime_error("no master to ask");
+    const auto reply = watch->ask({.include_generation_best = true, .generation_best = static_cast<std::uint32_t>(g)});
     if (!reply) throw std::runtime_error("master unreachable");
     return reply->generation_best_json;
   }
 
   // The body a genome was evolved on, when not the paper's biped: the run folder's config.json holds
   // it (the master's status socket sends genomes, not bodies).
-  BodyPlan body_of(const BodyReference& reference) const {
-    if (config.run.empty()) {
+  static BodyPlan body_of(const std::filesystem::path& run, const BodyReference& reference) {
+    if (run.empty()) {
       throw std::invalid_argument("it was evolved on the body '" + reference.name +
                                   "': start the dashboard with --run DIR (its config.json holds the body)");
     }
-    const nlohmann::json recorded = read_json_file(config.run / "config.json");
+    const nlohmann::json recorded = read_json_file(run_file(run, "config.json"));
     if (!recorded.contains("body")) throw std::invalid_argument("the run's config.json records no body");
-    BodyPlan body = recorded_body(recorded["body"], (config.run / "config.json").string());
+    BodyPlan body = recorded_body(recorded["body"], (run / "config.json").string());
     if (body_reference(&body) != reference) {
       throw std::invalid_argument("it was evolved on the body '" + reference.name + "', not the run's '" + body.name + "'");
     }
     return body;
   }
 
-  void replay(const httplib::Request& request, httplib::Response& response) {
-    // A generation's best, or (a MAP-Elites run, from the run folder) a cell's elite.
-    const bool of_cell = request.has_param("cell");
-    const auto number = size_parameter(request, of_cell ? "cell" : "generation");
+  // A generation's best, a MAP-Elites cell's elite (from the run folder), or (?best) the run's
+  // best.json, of the run folder RUN (empty: the live master's run, with --run's folder if given).
+  void replay(const httplib::Request& request, httplib::Response& response, const std::filesystem::path& run) {
+    const bool of_best = request.has_param("best"), of_cell = request.has_param("cell");
+    const auto number = of_best ? std::optional<std::size_t>(0) : size_parameter(request, of_cell ? "cell" : "generation");
     if (!number) return send_error(response, 400, "give ?generation=N (a generation number) or ?cell=N (an archive's cell)");
-    const std::string what = fmt::format("{} {}", of_cell ? "cell" : "generation", *number);
+    const std::string what = of_best ? "the best" : fmt::format("{} {}", of_cell ? "cell" : "generation", *number);
+    const std::string key = run.string() + " " + what;
     {
       const std::lock_guard lock(replay_mutex);
-      if (auto it = replays.find(what); it != replays.end()) {
+      if (auto it = replays.find(key); it != replays.end()) {
         return response.set_content(it->second, "application/octet-stream");
       }
     }
     std::string text;
-    if (of_cell) {
-      if (config.run.empty()) return send_error(response, 404, "a cell's elite is read from the run's folder: start the dashboard with --run DIR");
-      text = file_text(config.run / "elites" / fmt::format("{:06d}.json", *number));
-      if (text.empty()) return send_error(response, 404, what + " holds no elite");
-    } else {
-      try {
-        text = genome_text(*number);
-      } catch (const std::exception& error) {
-        return send_error(response, 503, error.what());
+    try {
+      if (of_best) {
+        if (run.empty()) return send_error(response, 404, "the best is read from a run's folder: browse it with --runs DIR");
+        text = file_text(run_file(run, "best.json"));
+        if (text.empty()) return send_error(response, 404, "the run has no best.json yet (it has not finished)");
+      } else if (of_cell) {
+        if (run.empty()) return send_error(response, 404, "a cell's elite is read from the run's folder: start the dashboard with --run DIR");
+        text = file_text(run_file(run_file(run, "elites"), fmt::format("{:06d}.json", *number)));
+        if (text.empty()) return send_error(response, 404, what + " holds no elite");
+      } else {
+        try {
+          text = genome_text(run, *number);
+        } catch (const std::invalid_argument&) {
+          throw;
+        } catch (const std::exception& error) {
+          return send_error(response, 503, error.what());
+        }
+        if (text.empty()) return send_error(response, 404, what + " is not done (or not kept)");
       }
-      if (text.empty()) return send_error(response, 404, what + " is not done (or not kept)");
+    } catch (const std::invalid_argument& refused) {
+      return send_error(response, 403, refused.what());
     }
     std::string payload;
     try {
@@ -255,7 +271,7 @@ struct DashboardServer::Impl {
       EvaluationSettings settings{.controller = genome.controller,
                                   .steps = genome.evaluation_steps.value_or(EvaluationSettings{}.steps),
                                   .model = genome.settings.value_or(ModelConfig{})};
-      if (genome.body) settings.body = std::make_shared<const BodyPlan>(body_of(*genome.body));
+      if (genome.body) settings.body = std::make_shared<const BodyPlan>(body_of(run, *genome.body));
       payload = record_replay(genome, settings);
     } catch (const std::exception& error) {
       return send_error(response, 422, fmt::format("{}'s genome cannot be replayed: {}", what, error.what()));
@@ -263,9 +279,24 @@ struct DashboardServer::Impl {
     {
       const std::lock_guard lock(replay_mutex);
       if (replays.size() >= 8) replays.erase(replays.begin());
-      replays[what] = payload;
+      replays[key] = payload;
     }
     response.set_content(payload, "application/octet-stream");
+  }
+
+  // The run folder a request's ?path= names under --runs; an error answer (and nullopt) otherwise.
+  std::optional<std::filesystem::path> requested_run(const httplib::Request& request, httplib::Response& response) {
+    if (config.runs.empty()) {
+      send_error(response, 404, "no runs folder: start the dashboard with --runs DIR");
+      return std::nullopt;
+    }
+    try {
+      return run_folder_under(config.runs, request.get_param_value("path"));
+    } catch (const std::invalid_argument& refused) {
+      const std::string why = refused.what();
+      send_error(response, why.find("not a run folder") != std::string::npos || why.find("no run folder") != std::string::npos ? 404 : 403, why);
+      return std::nullopt;
+    }
   }
 
   // A MAP-Elites run's archive for the heat map, from the run folder: its grid, each elite
@@ -315,20 +346,53 @@ struct DashboardServer::Impl {
     http.set_default_headers({{"Content-Security-Policy", "default-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:"},
                               {"X-Content-Type-Options", "nosniff"},
                               {"Cache-Control", "no-store"}});
-    http.Get("/", [](const httplib::Request&, httplib::Response& r) { r.set_content(page("bipedevo dashboard"), "text/html"); });
-    http.Get("/replay", [](const httplib::Request&, httplib::Response& r) { r.set_content(page("bipedevo replay"), "text/html"); });
+    http.Get("/", [this](const httplib::Request&, httplib::Response& r) {
+      if (watch != nullptr) return r.set_content(page("bipedevo dashboard", "live"), "text/html");
+      r.set_content(page("bipedevo runs", "runs"), "text/html");
+    });
+    http.Get("/runs", [](const httplib::Request&, httplib::Response& r) { r.set_content(page("bipedevo runs", "runs"), "text/html"); });
+    http.Get("/replay", [](const httplib::Request&, httplib::Response& r) { r.set_content(page("bipedevo replay", "replay"), "text/html"); });
     http.Get("/dashboard.js", [](const httplib::Request&, httplib::Response& r) {
       r.set_content(dashboard_assets::kDashboardScript, "text/javascript");
     });
     http.Get("/api/status", [this](const httplib::Request&, httplib::Response& r) {
-      r.set_content(watch.status().dump(), "application/json");
+      if (watch == nullptr) {
+        return r.set_content(nlohmann::json{{"reachable", false}, {"error", "no master: browsing --runs"}, {"history_length", 0}}.dump(),
+                             "application/json");
+      }
+      r.set_content(watch->status().dump(), "application/json");
     });
     http.Get("/api/history", [this](const httplib::Request& request, httplib::Response& r) {
+      if (watch == nullptr) return send_error(r, 404, "no master: browsing --runs");
       const auto from = request.has_param("from") ? size_parameter(request, "from") : std::optional<std::size_t>(0);
       if (!from) return send_error(r, 400, "?from= must be a generation number");
-      r.set_content(watch.history(*from, 2000).dump(), "application/json");
+      r.set_content(watch->history(*from, 2000).dump(), "application/json");
     });
-    http.Get("/api/replay", [this](const httplib::Request& request, httplib::Response& r) { replay(request, r); });
+    http.Get("/api/replay", [this](const httplib::Request& request, httplib::Response& r) { replay(request, r, config.run); });
+    // A folder of runs (--runs): the list, one run's files as the page draws them, its replays.
+    http.Get("/api/runs", [this](const httplib::Request&, httplib::Response& r) {
+      if (config.runs.empty()) return send_error(r, 404, "no runs folder: start the dashboard with --runs DIR");
+      try {
+        r.set_content(nlohmann::json{{"root", config.runs.filename().string()}, {"runs", list_runs(config.runs)}}.dump(),
+                      "application/json");
+      } catch (const std::exception& error) {
+        send_error(r, 500, error.what());
+      }
+    });
+    http.Get("/api/run", [this](const httplib::Request& request, httplib::Response& r) {
+      const auto run = requested_run(request, r);
+      if (!run) return;
+      try {
+        r.set_content(run_view(config.runs, *run).dump(), "application/json");
+      } catch (const std::invalid_argument& refused) {
+        send_error(r, 403, refused.what());
+      } catch (const std::exception& error) {
+        send_error(r, 500, std::string("cannot read the run: ") + error.what());
+      }
+    });
+    http.Get("/api/run/replay", [this](const httplib::Request& request, httplib::Response& r) {
+      if (const auto run = requested_run(request, r)) replay(request, r, *run);
+    });
     http.Get("/api/archive", [this](const httplib::Request&, httplib::Response& r) { archive(r); });
     // Read-only: nothing but GET (and HEAD) is served.
     const auto refuse = [](const httplib::Request&, httplib::Response& r) {
@@ -344,7 +408,7 @@ struct DashboardServer::Impl {
   }
 };
 
-DashboardServer::DashboardServer(MasterWatch& watch, DashboardConfig config)
+DashboardServer::DashboardServer(MasterWatch* watch, DashboardConfig config)
     : impl_(new Impl{.watch = watch, .config = std::move(config)}) {
   impl_->routes();
 }

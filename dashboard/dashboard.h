@@ -1,6 +1,7 @@
 // bipedevo-dashboard's parts: the watch over a master's status socket (a thread that polls it,
 // keeps every generation's summary it has seen, and notices when the master goes away and comes
-// back) and the read-only HTTP server of the page, its JSON and the replays.
+// back) and the read-only HTTP server of the page, its JSON and the replays, and of a folder of
+// finished runs to browse.
 #pragma once
 
 #include <atomic>
@@ -65,13 +66,15 @@ struct DashboardConfig {
   int port = 8080;
   std::filesystem::path run;  // the run's folder, if given: replays read generations/ there, and
                               // a MAP-Elites run's archive.json, qd.csv and elites/
+  std::filesystem::path runs;  // a folder of runs to browse, if given (run_browser.h): /runs lists
+                               // them, draws any from its files and replays its bests
 };
 
 // Serves the dashboard until stop() (from another thread); throws std::runtime_error if it
-// cannot bind.
+// cannot bind. WATCH: the live master's, or null (browsing config.runs only).
 class DashboardServer {
  public:
-  DashboardServer(MasterWatch& watch, DashboardConfig config);
+  DashboardServer(MasterWatch* watch, DashboardConfig config);
   ~DashboardServer();
   // Binds; returns the port (config.port 0: one the system chose).
   int bind();

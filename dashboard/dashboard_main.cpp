@@ -1,8 +1,10 @@
 // bipedevo-dashboard: a live page of a running master (fitness, stop reasons and diversity per
 // generation, throughput, ETA, workers), fed by its status socket; a generation's best opens in
-// the 3D replay. Read-only, on loopback by default (docs/DASHBOARD.md).
+// the 3D replay. With --runs DIR, also (or only) a browser of the runs under DIR, drawn from their
+// files. Read-only, on loopback by default (docs/SEEING.md).
 #include <csignal>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
@@ -33,12 +35,14 @@ bipedevo::DashboardConfig parse_bind(const std::string& text) {
 int main(int argc, char** argv) {
   CLI::App app{"bipedevo-dashboard: a live, read-only web page of a running bipedevo-master"};
   bipedevo::WatchConfig watch{.endpoint = "tcp://127.0.0.1:5556"};
-  std::string bind = "127.0.0.1:8080", run, server_key, secret_key, log_level = "info";
+  std::string bind = "127.0.0.1:8080", run, runs, server_key, secret_key, log_level = "info";
   int poll_ms = 500, timeout_ms = 2000;
   app.add_option("--connect", watch.endpoint, "the master's --status-bind endpoint")->default_str(watch.endpoint);
   app.add_option("--http-bind", bind, "HOST:PORT to serve the page on (port 0: any free one)")->default_str(bind);
   app.add_option("--run", run, "the run's output folder: replays read its generations/ (else they ask the master); "
                               "a MAP-Elites run's archive and elites are read there");
+  app.add_option("--runs", runs, "a folder of runs to browse at /runs (every run folder under it, finished or live, "
+                                "drawn from its files); without --connect, the only thing served");
   app.add_option("--poll-ms", poll_ms, "ask the master this often")->default_str("500")->check(CLI::Range(50, 60000));
   app.add_option("--timeout-ms", timeout_ms, "the master is unreachable after this long without an answer")
       ->default_str("2000")
@@ -53,6 +57,8 @@ int main(int argc, char** argv) {
     bipedevo::log::init("dashboard", bipedevo::log::level_from_string(log_level));
     config = parse_bind(bind);
     config.run = run;
+    config.runs = runs;
+    if (!runs.empty() && !std::filesystem::is_directory(runs)) throw std::invalid_argument("--runs " + runs + " is not a folder");
     if (!run.empty() && !std::filesystem::is_directory(std::filesystem::path(run) / "generations") &&
         !std::filesystem::exists(std::filesystem::path(run) / "config.json")) {
       throw std::invalid_argument("--run " + run + " is not a run folder (it has no generations/ nor config.json)");
@@ -73,11 +79,14 @@ int main(int argc, char** argv) {
   const std::atomic<bool>& stop_requested = bipedevo::stop_on_signals({SIGINT, SIGTERM});
   try {
     zmq::context_t context;
-    bipedevo::MasterWatch master(context, watch);
-    bipedevo::DashboardServer server(master, config);
+    // Browsing runs only, unless a master is named too.
+    std::optional<bipedevo::MasterWatch> master;
+    if (runs.empty() || app.count("--connect") > 0) master.emplace(context, watch);
+    bipedevo::DashboardServer server(master ? &*master : nullptr, config);
     const int port = server.bind();
-    bipedevo::log::get()->info("dashboard of {} on http://{}:{}/", watch.endpoint,
-                               config.host.find(':') != std::string::npos ? "[" + config.host + "]" : config.host, port);
+    const std::string host = config.host.find(':') != std::string::npos ? "[" + config.host + "]" : config.host;
+    if (master) bipedevo::log::get()->info("dashboard of {} on http://{}:{}/", watch.endpoint, host, port);
+    if (!runs.empty()) bipedevo::log::get()->info("runs of {} on http://{}:{}/runs", runs, host, port);
     std::jthread stopper([&](const std::stop_token& stop) {
       while (!stop.stop_requested() && !stop_requested) std::this_thread::sleep_for(std::chrono::milliseconds(50));
       server.stop();

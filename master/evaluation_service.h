@@ -1,5 +1,5 @@
 // The master as an evaluation service (bipedevo-master --serve): clients (any optimizer;
-// python/bipedevo_client.py from Python) send batches of genomes with their own settings on a
+// python/bipedevo/client.py from Python) send batches of genomes with their own settings on a
 // ROUTER socket of their own; each batch becomes a job of the one dispatcher, which leases it to
 // the workers with everything the GA path has (credit, heartbeats, re-dispatch, verification,
 // CURVE), and the client gets one reply per batch with the results in its order.

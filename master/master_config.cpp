@@ -80,7 +80,7 @@ void visit_master_fields(Config& c, Visitor&& visit) {
   visit("metrics_bind", S::kSession, "Service", c.metrics_bind,
         "serve Prometheus /metrics on HOST:PORT (e.g. 127.0.0.1:9464), \"\" for none", Unbounded{});
   visit("serve", S::kSession, "Service", c.serve,
-        "run no GA: serve evaluation requests from clients (python/bipedevo_client.py) on --client-bind", Switch{});
+        "run no GA: serve evaluation requests from clients (python/bipedevo/client.py) on --client-bind", Switch{});
   visit("client_bind", S::kSession, "Service", c.client_bind, "with --serve: endpoint clients connect to",
         Unbounded{});
   visit("log_level", S::kSession, "Service", c.log_level, "trace, debug, info, warn, error", Unbounded{});

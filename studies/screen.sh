@@ -23,11 +23,11 @@ for level in "${levels[@]}"; do
   for controller in decoupled global; do
     study="screen-$level-$controller"
     [ -f "$top/studies/files/$study.toml" ] || { echo "screen.sh: no study file studies/files/$study.toml" >&2; exit 2; }
-    nice -n 19 /usr/bin/python3 "$top/studies/study.py" run "$study" --seeds 201-206 --runs "$runs" --docs "$docs" --threads 1 --master "$bin/bipedevo-master"
+    nice -n 19 "$top/build/venv/bin/bipedevo" study run "$study" --seeds 201-206 --runs "$runs" --docs "$docs" --threads 1 --master "$bin/bipedevo-master"
     for seed in 201 202 203 204 205 206; do
       run="$runs/$study-seed$seed" keep="$docs/$study-seed$seed"
       if [ -f "$run/checkpoint.json" ] && [ ! -f "$keep/population.json" ]; then
-        /usr/bin/python3 "$top/studies/screen.py" population "$run/checkpoint.json" > "$keep/population.json.tmp"
+        "$top/build/venv/bin/bipedevo" screen population "$run/checkpoint.json" > "$keep/population.json.tmp"
         mv "$keep/population.json.tmp" "$keep/population.json"
       fi
     done

@@ -16,6 +16,7 @@ add_executable(bipedevo_tests
   common/sim/urdf_body_test.cpp
   common/sim/limbs_test.cpp
   common/util/digest_test.cpp
+  dashboard/run_browser_test.cpp
   master/evaluation_service_test.cpp
   master/evolution_test.cpp
   master/fitness_cache_test.cpp
@@ -40,42 +41,42 @@ target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # The bodies committed under docs/bodies/ and the runs under data/, read by the tests of bodies beyond the biped.
 set_source_files_properties(common/sim/limbs_test.cpp PROPERTIES
   COMPILE_DEFINITIONS "BIPEDEVO_BODIES_DIR=\"${PROJECT_SOURCE_DIR}/docs/bodies\";BIPEDEVO_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")
-target_link_libraries(bipedevo_tests PRIVATE bipedevo::master bipedevo::worker bipedevo::replay bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
+target_link_libraries(bipedevo_tests PRIVATE bipedevo_run_browser bipedevo::master bipedevo::worker bipedevo::replay bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-# The Python study tools (studies/): gait metrics on synthetic traces, the study files, the champion,
-# the MAP-Elites archive's table, the results page's notes.
-add_test(NAME gait_metrics COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/gait_test.py)
-set_tests_properties(gait_metrics PROPERTIES LABELS unit)
-add_test(NAME lasting_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/lasting_test.py)
-set_tests_properties(lasting_tool PROPERTIES LABELS unit)
-add_test(NAME study_files COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/study_files_test.py)
-set_tests_properties(study_files PROPERTIES LABELS unit)
-add_test(NAME champion_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/champion_test.py)
-set_tests_properties(champion_tool PROPERTIES LABELS unit)
-add_test(NAME archive_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/archive_test.py)
-set_tests_properties(archive_tool PROPERTIES LABELS unit)
-add_test(NAME results_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/results_test.py)
-set_tests_properties(results_tool PROPERTIES LABELS unit)
-add_test(NAME plot_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/plot_test.py)
-set_tests_properties(plot_tool PROPERTIES LABELS unit)
-# The screen's page against its committed runs (studies/screen.py report --check).
-add_test(NAME screen_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/screen.py report --check)
+# The Python package (python/, installed into build/venv): gait metrics on synthetic traces, the
+# study files, the champion, the MAP-Elites archive's table, the results page's notes, the figures.
+# Each test module runs from the checkout's build, where bipedevo.paths finds the programs.
+set(BIPEDEVO_PY_TESTS ${PROJECT_SOURCE_DIR}/python/tests)
+function(bipedevo_python_test name module)
+  add_test(NAME ${name} COMMAND ${BIPEDEVO_VENV_PYTHON} ${BIPEDEVO_PY_TESTS}/${module}_test.py)
+  if(ARGN)
+    set_tests_properties(${name} PROPERTIES ${ARGN})
+  endif()
+endfunction()
+bipedevo_python_test(gait_metrics gait LABELS unit)
+bipedevo_python_test(lasting_tool lasting LABELS unit)
+bipedevo_python_test(study_files study_files LABELS unit)
+bipedevo_python_test(champion_tool champion LABELS unit)
+bipedevo_python_test(archive_tool archive LABELS unit)
+bipedevo_python_test(results_tool results LABELS unit)
+bipedevo_python_test(plot_tool plot LABELS unit)
+bipedevo_python_test(screen_tool screen LABELS unit)
+# The screen's page against its committed runs (bipedevo screen report --check).
+add_test(NAME screen_page COMMAND ${BIPEDEVO_VENV}/bin/bipedevo screen report --check)
 set_tests_properties(screen_page PROPERTIES LABELS unit)
-add_test(NAME screen_tool COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/screen_test.py)
-set_tests_properties(screen_tool PROPERTIES LABELS unit)
 # The results page, README, REPRODUCTION.md and the dated notes' blocks agree with the data
-# (studies/results.py --check).
-add_test(NAME results_page COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/studies/results.py --check)
+# (bipedevo results --check).
+add_test(NAME results_page COMMAND ${BIPEDEVO_VENV}/bin/bipedevo results --check)
 set_tests_properties(results_page PROPERTIES LABELS unit)
 # The quadruped study's page against its committed runs (needs the worker).
-add_test(NAME quadruped_study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/quadruped_test.py)
+bipedevo_python_test(quadruped_study quadruped)
 # Every committed genome re-evaluated (needs the worker), and real walkers under criterion v2.
-add_test(NAME committed_genomes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/committed_genomes_test.py)
+bipedevo_python_test(committed_genomes committed_genomes)
 # The clearance-by-bars page against its data, and a committed walker over the bars again (needs the worker).
-add_test(NAME bars_study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/bars_test.py)
+bipedevo_python_test(bars_study bars)
 # Every elite of every committed map of gaits re-evaluated.
-add_test(NAME committed_maps COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/studies/maps_test.py)
+bipedevo_python_test(committed_maps maps)
 
 # Helpers of the end-to-end tests: a hostile peer, and the fuzzer's seed corpus.
 add_executable(bipedevo-rogue-peer e2e/rogue_peer.cpp)
@@ -92,7 +93,8 @@ function(bipedevo_script_test name script label timeout)
 endfunction()
 
 # End to end: the service, bad input, a short experiment, CURVE, hostile peers, the evaluation
-# service's Python clients, a study run by studies/lasting.py --run.
+# service's Python clients, a study run by bipedevo lasting --run, the Python package installed
+# into a fresh venv.
 bipedevo_script_test(service_e2e e2e/service_test.sh e2e 600)
 bipedevo_script_test(islands_e2e e2e/islands_test.sh e2e 300)
 bipedevo_script_test(map_elites_e2e e2e/map_elites_test.sh e2e 300)
@@ -105,12 +107,14 @@ bipedevo_script_test(throughput_e2e e2e/throughput_test.sh e2e 600)
 bipedevo_script_test(metrics_e2e e2e/metrics_test.sh e2e 300)
 bipedevo_script_test(client_service_e2e e2e/client_service_test.sh e2e 300)
 bipedevo_script_test(lasting_run_e2e e2e/lasting_run_test.sh e2e 300)
+bipedevo_script_test(python_package e2e/python_package_test.sh e2e 300)
 # The Debian package (CPack) installed by apt into a clean debootstrapped Debian root, run from PATH.
 bipedevo_script_test(deb_package e2e/deb_test.sh e2e 900)
 
 # In a real browser (Debian's Chromium through playwright-core): the replay file and the video.
 bipedevo_script_test(replay_browser browser/replay_test.sh e2e 600)
 bipedevo_script_test(dashboard_browser browser/dashboard_test.sh e2e 600)
+bipedevo_script_test(dashboard_runs_browser browser/dashboard_runs_test.sh e2e 600)
 
 # Cluster: a real single-node Slurm, a real 3-node Slurm in namespaces, a multi-host run in
 # network namespaces (root), and the

@@ -17,7 +17,7 @@ packages=(
   libprotobuf-dev protobuf-compiler libspdlog-dev libgtest-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   clang libclang-rt-14-dev
-  python3-matplotlib python3-numpy python3-zmq python3-protobuf python3-deap
+  python3-matplotlib python3-numpy python3-zmq python3-protobuf python3-deap python3-venv python3-setuptools python3-wheel
   chromium ffmpeg prometheus prometheus-cpp-dev libcpp-httplib-dev
 )
 if [ "${1:-}" = --main ] || [ "${1:-}" = --image ]; then

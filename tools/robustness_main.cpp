@@ -12,7 +12,7 @@
 //                       [--recovery-steps 500]
 //
 // With --curve-rows R1,R2,... it pushes at each of those rows instead (docs/MODEL.md, "Robustness
-// over the gait cycle"; studies/robustness_curve.py picks the rows from the stride): every row x 4
+// over the gait cycle"; python/bipedevo/studies/robustness_curve.py picks the rows from the stride): every row x 4
 // directions x the magnitude ladder, and from every row each friction factor, each a fresh walk of
 // --steps steps, withstood when it completes them and covers at least half the unpushed distance.
 // Prints one JSON object with every walk's outcome.

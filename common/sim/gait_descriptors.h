@@ -1,5 +1,5 @@
 // What kind of gait a walk is, in a few numbers (docs/MODEL.md, "Gait descriptors"): measured
-// over the second half of the evaluated walk, as studies/gait.py measures the same trace.
+// over the second half of the evaluated walk, as python/bipedevo/studies/gait.py measures the same trace.
 #pragma once
 
 #include <array>

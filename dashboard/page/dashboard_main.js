@@ -1,6 +1,7 @@
 // The dashboard page (served by bipedevo-dashboard): /replay?generation=N shows a generation's
-// best in the 3D replay (/replay?cell=N a MAP-Elites cell's elite); anything else is the live
-// view of the run.
+// best in the 3D replay (/replay?cell=N a MAP-Elites cell's elite; with &run=PATH, of a run under
+// --runs, and &best=1 its best.json); /runs (and / without a master) browses the runs under --runs;
+// anything else is the live view of the run.
 import uPlot from 'uplot';
 import { createReplay } from '../../viewer/src/viewer.js';
 import { parsePayload } from '../../viewer/src/payload.js';
@@ -9,21 +10,25 @@ import { injectStyles } from '../../viewer/src/styles.js';
 injectStyles();
 const app = document.getElementById('app');
 
-async function showReplay(kind, number) {
-  document.title = `bipedevo replay: ${kind} ${number}`;
-  const response = await fetch(`/api/replay?${kind}=${encodeURIComponent(number)}`);
+// KIND: generation, cell or best; RUN: a run's path under --runs, or null (the live run's).
+async function showReplay(kind, number, run) {
+  const what = kind === 'best' ? 'the best' : `${kind} ${number}`;
+  document.title = `bipedevo replay: ${run ? `${run}, ` : ''}${what}`;
+  const query = `${kind}=${encodeURIComponent(number)}`;
+  const response = await fetch(run ? `/api/run/replay?path=${encodeURIComponent(run)}&${query}` : `/api/replay?${query}`);
+  const backHref = run ? `/runs?run=${encodeURIComponent(run)}` : '/';
   if (!response.ok) {
     const body = await response.json().catch(() => ({ error: response.statusText }));
-    app.innerHTML = '<p class="problem"></p><p><a href="/">back to the dashboard</a></p>';
-    app.querySelector('.problem').textContent = `cannot replay ${kind} ${number}: ${body.error}`;
+    app.innerHTML = `<p class="problem"></p><p><a href="${backHref}">back</a></p>`;
+    app.querySelector('.problem').textContent = `cannot replay ${what}: ${body.error}`;
     return;
   }
   const replay = parsePayload(await response.arrayBuffer());
   window.bipedevoReplay = createReplay(app, replay);
   const back = document.createElement('a');
-  back.href = '/';
+  back.href = backHref;
   back.className = 'back';
-  back.textContent = '← dashboard';
+  back.textContent = run ? '← runs' : '← dashboard';
   app.querySelector('.stage').appendChild(back);
 }
 
@@ -40,6 +45,101 @@ function makeChart(element, title, series, options = {}) {
     series: [{ label: x }, ...series],
     hooks: options.hooks ?? {},
   }, [[], ...series.map(() => [])], element);
+}
+
+// A MAP-Elites archive drawn on CANVAS as a heat map over its first two descriptors (over a third:
+// the fittest), with ticks along each descriptor and a colour scale of fitness. Returns the grid of
+// elites drawn, each cell's box on the canvas, and a title saying what it shows.
+function paintArchive(canvas, a) {
+  const d = a.shape.descriptors;
+  const cells = a.shape.cells;
+  const rows = d.length >= 2 ? cells : 1;
+  const grid = Array.from({ length: rows }, () => Array(cells).fill(null));
+  for (const e of a.elites) {
+    const [x, y = 0] = e.coordinates;
+    if (grid[y][x] === null || e.fitness > grid[y][x].fitness) grid[y][x] = e;
+  }
+  const fits = a.elites.map((e) => e.fitness);
+  const lo = Math.min(0, ...fits);
+  const hi = Math.max(lo + 1e-9, ...fits);
+  const ctx = canvas.getContext('2d');
+  const pad = { left: 64, bottom: 48, top: 10, right: 72 };
+  const w = (canvas.width - pad.left - pad.right) / cells;
+  const h = (canvas.height - pad.top - pad.bottom) / rows;
+  const cellBox = (x, y) => ({ left: pad.left + x * w, top: pad.top + (rows - 1 - y) * h, width: w, height: h });
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(0, 0, canvas.width, canvas.height);
+  ctx.fillStyle = '#eee';
+  ctx.fillRect(pad.left, pad.top, cells * w, rows * h);
+  grid.forEach((row, y) => row.forEach((e, x) => {
+    if (!e) return;
+    const t = (e.fitness - lo) / (hi - lo);
+    ctx.fillStyle = `hsl(${260 - 200 * t} 70% ${25 + 45 * t}%)`;
+    const b = cellBox(x, y);
+    ctx.fillRect(b.left, b.top, Math.ceil(b.width), Math.ceil(b.height));
+  }));
+  // Axes: five ticks along each descriptor's range, its name below (beside) them.
+  const tick = (v) => String(Number(Number(v).toPrecision(3)));
+  const bottom = pad.top + rows * h;
+  ctx.strokeStyle = '#333';
+  ctx.fillStyle = '#333';
+  ctx.font = '11px sans-serif';
+  ctx.textAlign = 'center';
+  for (let i = 0; i <= 4; i += 1) {
+    const x = pad.left + (i / 4) * cells * w;
+    ctx.beginPath(); ctx.moveTo(x, bottom); ctx.lineTo(x, bottom + 5); ctx.stroke();
+    ctx.fillText(tick(d[0].min + (i / 4) * (d[0].max - d[0].min)), x, bottom + 17);
+  }
+  ctx.font = '12px sans-serif';
+  ctx.fillText(d[0].name, pad.left + (cells * w) / 2, canvas.height - 8);
+  if (d.length >= 2) {
+    ctx.textAlign = 'right';
+    ctx.font = '11px sans-serif';
+    for (let i = 0; i <= 4; i += 1) {
+      const y = bottom - (i / 4) * rows * h;
+      ctx.beginPath(); ctx.moveTo(pad.left - 5, y); ctx.lineTo(pad.left, y); ctx.stroke();
+      ctx.fillText(tick(d[1].min + (i / 4) * (d[1].max - d[1].min)), pad.left - 8, y + 4);
+    }
+    ctx.save(); ctx.translate(14, pad.top + (rows * h) / 2); ctx.rotate(-Math.PI / 2);
+    ctx.textAlign = 'center'; ctx.font = '12px sans-serif';
+    ctx.fillText(d[1].name, 0, 0); ctx.restore();
+  }
+  // The colour scale: fitness from lo (bottom) to hi (top), in the cells' colours.
+  const bar = { left: canvas.width - pad.right + 14, width: 14, top: pad.top, height: rows * h };
+  for (let i = 0; i < bar.height; i += 1) {
+    const t = 1 - i / bar.height;
+    ctx.fillStyle = `hsl(${260 - 200 * t} 70% ${25 + 45 * t}%)`;
+    ctx.fillRect(bar.left, bar.top + i, bar.width, 1);
+  }
+  ctx.strokeRect(bar.left, bar.top, bar.width, bar.height);
+  ctx.fillStyle = '#333';
+  ctx.textAlign = 'left';
+  ctx.font = '11px sans-serif';
+  ctx.fillText(tick(hi), bar.left + bar.width + 3, bar.top + 9);
+  ctx.fillText(tick((lo + hi) / 2), bar.left + bar.width + 3, bar.top + bar.height / 2 + 4);
+  ctx.fillText(tick(lo), bar.left + bar.width + 3, bar.top + bar.height);
+  ctx.save(); ctx.translate(canvas.width - 4, pad.top + bar.height / 2); ctx.rotate(-Math.PI / 2);
+  ctx.textAlign = 'center'; ctx.fillText('fitness (ul)', 0, 0); ctx.restore();
+  ctx.textAlign = 'start';
+  const size = cells ** d.length;
+  const title = `archive after batch ${a.batch}: ${a.elites.length} of ${size} cells ` +
+    `(${(100 * a.elites.length / size).toFixed(1)}%), fitness ${lo.toFixed(2)} .. ${hi.toFixed(2)} ul` +
+    (d.length > 2 ? ` (the fittest over ${d[2].name})` : '');
+  return { grid, cellBox, title };
+}
+
+// The elite of the heat map's cell a click on its canvas landed in (paintArchive's grid and boxes), or null.
+function eliteAt(event, grid, cellBox) {
+  const canvas = event.currentTarget;
+  const px = (event.offsetX * canvas.width) / canvas.clientWidth;
+  const py = (event.offsetY * canvas.height) / canvas.clientHeight;
+  for (let y = 0; y < grid.length; y += 1) {
+    for (let x = 0; x < grid[y].length; x += 1) {
+      const b = cellBox(x, y);
+      if (grid[y][x] && px >= b.left && px < b.left + b.width && py >= b.top && py < b.top + b.height) return grid[y][x];
+    }
+  }
+  return null;
 }
 
 function showDashboard() {
@@ -68,11 +168,14 @@ function showDashboard() {
   let drawn = -1;
   const openGeneration = (g) => { if (!mapShown()) location.href = `/replay?generation=${g}`; };  // MAP-Elites keeps cells, not generations
   const mapShown = () => !app.querySelector('.map').hidden;
-  const fitness = makeChart(app.querySelector('.fitness'), 'fitness (ul)', [
+  // A MAP-Elites run's rows are batches: its chart is made again with that axis once its archive shows.
+  const makeFitness = (xLabel) => makeChart(app.querySelector('.fitness'), 'fitness (ul)', [
     { label: 'best', stroke: '#2a7f3f', width: 2 }, { label: 'mean', stroke: '#4f81bd' }, { label: 'median', stroke: '#8064a2', dash: [5, 3] },
   ], {
+    xLabel,
     hooks: { ready: [(u) => u.over.addEventListener('click', () => { if (u.cursor.idx != null) openGeneration(history.generation[u.cursor.idx]); })] },
   });
+  let fitness = makeFitness('generation');
   let stops = null;
   let islands = null;  // a run of islands: one curve per island, a dashed line at each migration
   let shownIslands = 0;
@@ -195,90 +298,21 @@ function showDashboard() {
     map.archive = await response.json();
     drawArchive();
   }
-  // The archive as a heat map over its first two descriptors (over a third: the fittest).
+  // The archive as a heat map (paintArchive), and coverage and QD-score over evaluations.
   function drawArchive() {
     const a = map.archive;
-    const d = a.shape.descriptors;
-    const cells = a.shape.cells;
-    const rows = d.length >= 2 ? cells : 1;
-    const grid = Array.from({ length: rows }, () => Array(cells).fill(null));
-    for (const e of a.elites) {
-      const [x, y = 0] = e.coordinates;
-      if (grid[y][x] === null || e.fitness > grid[y][x].fitness) grid[y][x] = e;
-    }
-    map.grid = grid;
     const element = app.querySelector('.map');
     element.hidden = false;
     app.querySelector('.diversity').hidden = true;  // MAP-Elites has no population
     app.querySelector('.generations').parentElement.hidden = true;  // nor generations' bests: its cells are replayed
-    const fits = a.elites.map((e) => e.fitness);
-    const lo = Math.min(0, ...fits);
-    const hi = Math.max(lo + 1e-9, ...fits);
-    const canvas = element.querySelector('canvas');
-    const ctx = canvas.getContext('2d');
-    const pad = { left: 64, bottom: 48, top: 10, right: 72 };
-    const w = (canvas.width - pad.left - pad.right) / cells;
-    const h = (canvas.height - pad.top - pad.bottom) / rows;
-    map.cellBox = (x, y) => ({ left: pad.left + x * w, top: pad.top + (rows - 1 - y) * h, width: w, height: h });
-    ctx.fillStyle = '#fff';
-    ctx.fillRect(0, 0, canvas.width, canvas.height);
-    ctx.fillStyle = '#eee';
-    ctx.fillRect(pad.left, pad.top, cells * w, rows * h);
-    grid.forEach((row, y) => row.forEach((e, x) => {
-      if (!e) return;
-      const t = (e.fitness - lo) / (hi - lo);
-      ctx.fillStyle = `hsl(${260 - 200 * t} 70% ${25 + 45 * t}%)`;
-      const b = map.cellBox(x, y);
-      ctx.fillRect(b.left, b.top, Math.ceil(b.width), Math.ceil(b.height));
-    }));
-    // Axes: five ticks along each descriptor's range, its name below (beside) them.
-    const tick = (v) => String(Number(Number(v).toPrecision(3)));
-    const bottom = pad.top + rows * h;
-    ctx.strokeStyle = '#333';
-    ctx.fillStyle = '#333';
-    ctx.font = '11px sans-serif';
-    ctx.textAlign = 'center';
-    for (let i = 0; i <= 4; i += 1) {
-      const x = pad.left + (i / 4) * cells * w;
-      ctx.beginPath(); ctx.moveTo(x, bottom); ctx.lineTo(x, bottom + 5); ctx.stroke();
-      ctx.fillText(tick(d[0].min + (i / 4) * (d[0].max - d[0].min)), x, bottom + 17);
-    }
-    ctx.font = '12px sans-serif';
-    ctx.fillText(d[0].name, pad.left + (cells * w) / 2, canvas.height - 8);
-    if (d.length >= 2) {
-      ctx.textAlign = 'right';
-      ctx.font = '11px sans-serif';
-      for (let i = 0; i <= 4; i += 1) {
-        const y = bottom - (i / 4) * rows * h;
-        ctx.beginPath(); ctx.moveTo(pad.left - 5, y); ctx.lineTo(pad.left, y); ctx.stroke();
-        ctx.fillText(tick(d[1].min + (i / 4) * (d[1].max - d[1].min)), pad.left - 8, y + 4);
-      }
-      ctx.save(); ctx.translate(14, pad.top + (rows * h) / 2); ctx.rotate(-Math.PI / 2);
-      ctx.textAlign = 'center'; ctx.font = '12px sans-serif';
-      ctx.fillText(d[1].name, 0, 0); ctx.restore();
-    }
-    // The colour scale: fitness from lo (bottom) to hi (top), in the cells' colours.
-    const bar = { left: canvas.width - pad.right + 14, width: 14, top: pad.top, height: rows * h };
-    for (let i = 0; i < bar.height; i += 1) {
-      const t = 1 - i / bar.height;
-      ctx.fillStyle = `hsl(${260 - 200 * t} 70% ${25 + 45 * t}%)`;
-      ctx.fillRect(bar.left, bar.top + i, bar.width, 1);
-    }
-    ctx.strokeRect(bar.left, bar.top, bar.width, bar.height);
-    ctx.fillStyle = '#333';
-    ctx.textAlign = 'left';
-    ctx.font = '11px sans-serif';
-    ctx.fillText(tick(hi), bar.left + bar.width + 3, bar.top + 9);
-    ctx.fillText(tick((lo + hi) / 2), bar.left + bar.width + 3, bar.top + bar.height / 2 + 4);
-    ctx.fillText(tick(lo), bar.left + bar.width + 3, bar.top + bar.height);
-    ctx.save(); ctx.translate(canvas.width - 4, pad.top + bar.height / 2); ctx.rotate(-Math.PI / 2);
-    ctx.textAlign = 'center'; ctx.fillText('fitness (ul)', 0, 0); ctx.restore();
-    ctx.textAlign = 'start';
-    const size = cells ** d.length;
-    element.querySelector('.map-title').textContent = `archive after batch ${a.batch}: ${a.elites.length} of ${size} cells ` +
-      `(${(100 * a.elites.length / size).toFixed(1)}%), fitness ${lo.toFixed(2)} .. ${hi.toFixed(2)} ul` +
-      (d.length > 2 ? ` (the fittest over ${d[2].name})` : '');
+    const painted = paintArchive(element.querySelector('canvas'), a);
+    map.grid = painted.grid;
+    map.cellBox = painted.cellBox;
+    element.querySelector('.map-title').textContent = painted.title;
     if (map.qd === null) {
+      fitness.destroy();
+      fitness = makeFitness('batch');
+      fitness.setData([history.generation, history.best, history.mean, history.median]);
       const qdElement = app.querySelector('.qd');
       qdElement.hidden = false;
       map.qd = makeChart(qdElement, 'coverage and QD-score', [
@@ -288,14 +322,8 @@ function showDashboard() {
     map.qd.setData([a.qd.evaluations, a.qd.coverage, a.qd.qd_score]);
   }
   app.querySelector('.map canvas').addEventListener('click', (event) => {
-    if (!map.grid) return;
-    const canvas = event.currentTarget;
-    const px = (event.offsetX * canvas.width) / canvas.clientWidth;
-    const py = (event.offsetY * canvas.height) / canvas.clientHeight;
-    map.grid.forEach((row, y) => row.forEach((e, x) => {
-      const b = map.cellBox(x, y);
-      if (e && px >= b.left && px < b.left + b.width && py >= b.top && py < b.top + b.height) location.href = `/replay?cell=${e.cell}`;
-    }));
+    const elite = map.grid && eliteAt(event, map.grid, map.cellBox);
+    if (elite) location.href = `/replay?cell=${elite.cell}`;
   });
   // One refresh at a time: two overlapping ones (a slow answer, a busy machine) would both append
   // the same new rows, and the page would take the doubled history for another run's.
@@ -310,9 +338,171 @@ function showDashboard() {
       refreshing = false;
     }
   };
-  window.bipedevoDashboard = { history, refresh: refreshAll, islandChart: () => islands, map };
+  window.bipedevoDashboard = { history, refresh: refreshAll, islandChart: () => islands, fitnessChart: () => fitness, map };
   refreshAll();
   setInterval(refreshAll, 1000);
+}
+
+// The runs under --runs: a table of them; one chosen (?run=PATH) drawn from its files (fitness,
+// stop reasons; a map's archive, coverage and QD-score), its best and kept generations replayed;
+// two or more ticked compared on one chart of best fitness over evaluations. Re-read every few
+// seconds, so a live run's curves grow.
+function showRuns() {
+  document.title = 'bipedevo runs';
+  app.innerHTML = `
+    <div class="dashboard runs">
+      <header><h1>bipedevo runs</h1><span class="root"></span><span class="reachability"></span></header>
+      <section class="compare" hidden><div class="chart compare-chart"></div></section>
+      <section class="selected" hidden><h2 class="run-title"></h2><p class="actions"></p>
+        <div class="charts"><div class="chart run-fitness"></div><div class="chart run-stops"></div>
+          <div class="chart map" hidden><div class="map-title"></div><canvas width="560" height="400" style="max-width: 100%; height: auto"></canvas>
+            <p class="hint">fitness per cell (brighter: farther); click a cell to replay its elite</p></div>
+          <div class="chart qd" hidden></div></div>
+      </section>
+      <section class="tables"><div><h2>Runs</h2><p class="hint">click a run to draw it; tick two or more to compare them</p>
+        <table class="run-list"><thead><tr><th>compare</th><th>run</th><th>kind</th><th>controller</th><th>seed</th>
+          <th>rows</th><th>best</th><th>state</th></tr></thead><tbody></tbody></table></div></section>
+    </div>`;
+  const params = new URLSearchParams(location.search);
+  const state = { runs: [], selected: params.get('run'), view: null, compared: new Set(), charts: {}, drawnRows: -1, comparedKey: '' };
+  window.bipedevoRuns = state;
+  const fmt = (v, digits = 3) => (v === null || v === undefined ? '–' : Number(v).toFixed(digits));
+  const replayHref = (run, query) => `/replay?run=${encodeURIComponent(run)}&${query}`;
+  const chartOf = (name, element, title, series, options) => {
+    state.charts[name]?.destroy();
+    state.charts[name] = makeChart(element, title, series, options);
+    return state.charts[name];
+  };
+  // Evaluations so far at each row: a GA's stats.csv counts each generation's, qd.csv the total.
+  const evaluationsOf = (view) => {
+    const e = view.columns.evaluations ?? [];
+    if (view.kind === 'map-elites') return e;
+    let sum = 0;
+    return e.map((v) => (sum += v ?? 0));
+  };
+
+  function drawList() {
+    app.querySelector('.run-list tbody').innerHTML = state.runs.map((r) =>
+      `<tr data-run="${escape(r.path)}" class="${r.path === state.selected ? 'chosen' : ''}">` +
+      `<td><input type="checkbox" ${state.compared.has(r.path) ? 'checked' : ''}></td>` +
+      `<td><a href="/runs?run=${encodeURIComponent(r.path)}">${escape(r.path)}</a></td><td>${r.kind}</td>` +
+      `<td>${escape(r.controller ?? '–')}</td><td>${r.seed ?? '–'}</td><td>${r.rows}</td><td>${fmt(r.best)}</td>` +
+      `<td>${r.finished ? 'finished' : 'running or stopped'}</td></tr>`).join('') ||
+      '<tr><td colspan="8">no run folders (none holds a stats.csv or a qd.csv)</td></tr>';
+  }
+
+  function drawRun(view) {
+    const section = app.querySelector('.selected');
+    section.hidden = false;
+    const columns = view.columns;
+    const map = view.kind === 'map-elites';
+    const x = map ? columns.batch : columns.generation;
+    const rows = (x ?? []).length;
+    if (rows === state.drawnRows && view.path === state.view?.path) return;
+    state.view = view;
+    state.drawnRows = rows;
+    section.querySelector('.run-title').textContent = `${view.path}: ${view.kind}, ${rows} ${map ? 'batches' : 'generations'}` +
+      (view.finished ? ', finished' : ', running or stopped');
+    // Which panels show, first: each chart takes its width from its panel when made.
+    const stopNames = Object.keys(STOP_COLOURS).filter((n) => columns[n]);
+    const stopsElement = section.querySelector('.run-stops');
+    stopsElement.hidden = stopNames.length === 0;
+    const mapElement = section.querySelector('.map');
+    mapElement.hidden = !(map && view.archive);
+    section.querySelector('.qd').hidden = !map;
+    const kept = new Set(view.generations);
+    section.querySelector('.actions').innerHTML = (view.finished ? `<a class="replay-best" href="${replayHref(view.path, 'best=1')}">replay its best</a>` : '') +
+      (kept.size ? ` <span class="hint">click a point of the fitness chart to replay that generation's best</span>` : '');
+    const series = [{ label: 'best', stroke: '#2a7f3f', width: 2 }];
+    const data = [x, columns.best];
+    for (const [name, stroke, dash] of [['mean', '#4f81bd'], ['median', '#8064a2', [5, 3]], ['worst', '#c0504d', [2, 3]]]) {
+      if (columns[name]) { series.push({ label: name, stroke, ...(dash ? { dash } : {}) }); data.push(columns[name]); }
+    }
+    const fitness = chartOf('fitness', section.querySelector('.run-fitness'), 'fitness (ul)', series, {
+      xLabel: map ? 'batch' : 'generation',
+      hooks: { ready: [(u) => u.over.addEventListener('click', () => {
+        const g = u.cursor.idx != null ? x[u.cursor.idx] : null;
+        if (g !== null && kept.has(g)) location.href = replayHref(view.path, `generation=${g}`);
+      })] },
+    });
+    fitness.setData(data);
+    if (stopNames.length) {
+      const totals = x.map((_, i) => stopNames.reduce((sum, n) => sum + (columns[n][i] ?? 0), 0) || 1);
+      chartOf('stops', stopsElement, 'stop reasons (share of the population)',
+        stopNames.map((n) => ({ label: n, stroke: STOP_COLOURS[n], width: 1.5 })), { scales: { y: { range: [0, 1] } } })
+        .setData([x, ...stopNames.map((n) => columns[n].map((v, i) => (v ?? 0) / totals[i]))]);
+    }
+    if (map) {
+      chartOf('qd', section.querySelector('.qd'), 'coverage and QD-score', [
+        { label: 'coverage', stroke: '#2a7f3f', scale: 'c' }, { label: 'QD-score', stroke: '#4f81bd', scale: 'y' },
+      ], { xLabel: 'evaluations', scales: { c: { range: [0, 1] } }, extraAxes: [{ scale: 'c', side: 1, grid: { show: false } }] })
+        .setData([columns.evaluations, columns.coverage, columns.qd_score]);
+      if (view.archive) {
+        const painted = paintArchive(mapElement.querySelector('canvas'), view.archive);
+        state.grid = painted.grid;
+        state.cellBox = painted.cellBox;
+        mapElement.querySelector('.map-title').textContent = painted.title;
+      }
+    }
+  }
+
+  async function drawCompared() {
+    const paths = state.runs.map((r) => r.path).filter((p) => state.compared.has(p));
+    const section = app.querySelector('.compare');
+    section.hidden = paths.length < 2;
+    if (paths.length < 2) return;
+    const views = await Promise.all(paths.map(async (p) => (await fetch(`/api/run?path=${encodeURIComponent(p)}`)).json()));
+    const key = views.map((v) => `${v.path}:${(v.columns.best ?? []).length}`).join('|');
+    if (key === state.comparedKey) return;
+    state.comparedKey = key;
+    const joined = uPlot.join(views.map((v) => [evaluationsOf(v), v.columns.best]));
+    chartOf('compare', section.querySelector('.compare-chart'), `best fitness of ${paths.length} runs (ul)`,
+      views.map((v, k) => ({ label: v.path, stroke: `hsl(${(k * 137) % 360} 60% 42%)`, width: 1.5, spanGaps: true })),
+      { xLabel: 'evaluations' }).setData(joined);
+    state.comparedViews = views;
+  }
+
+  async function refresh() {
+    const reach = app.querySelector('.reachability');
+    try {
+      const list = await (await fetch('/api/runs')).json();
+      if (list.error) throw new Error(list.error);
+      app.querySelector('.root').textContent = `${list.root}: ${list.runs.length} runs`;
+      state.runs = list.runs;
+      drawList();
+      if (state.selected) {
+        const response = await fetch(`/api/run?path=${encodeURIComponent(state.selected)}`);
+        const view = await response.json();
+        if (!response.ok) throw new Error(`${state.selected}: ${view.error}`);
+        drawRun(view);
+      }
+      await drawCompared();
+      reach.textContent = '';
+      reach.className = 'reachability';
+    } catch (error) {
+      reach.textContent = error.message;
+      reach.className = 'reachability unreachable';
+    }
+  }
+  app.querySelector('.run-list').addEventListener('change', (event) => {
+    const row = event.target.closest('tr[data-run]');
+    if (!row) return;
+    const path = row.dataset.run;
+    if (event.target.checked) state.compared.add(path); else state.compared.delete(path);
+    drawCompared();
+  });
+  app.querySelector('.map canvas').addEventListener('click', (event) => {
+    const elite = state.grid && eliteAt(event, state.grid, state.cellBox);
+    if (elite) location.href = replayHref(state.view.path, `cell=${elite.cell}`);
+  });
+  let refreshing = false;
+  state.refresh = async () => {
+    if (refreshing) return;
+    refreshing = true;
+    try { await refresh(); } finally { refreshing = false; }
+  };
+  state.refresh();
+  setInterval(state.refresh, 5000);
 }
 
 function escape(text) {
@@ -321,7 +511,12 @@ function escape(text) {
 
 const params = new URLSearchParams(location.search);
 if (location.pathname === '/replay') {
-  if (params.has('cell')) showReplay('cell', params.get('cell')); else showReplay('generation', params.get('generation') ?? '');
+  const run = params.get('run');
+  if (params.has('best')) showReplay('best', '1', run);
+  else if (params.has('cell')) showReplay('cell', params.get('cell'), run);
+  else showReplay('generation', params.get('generation') ?? '', run);
+} else if (app.dataset.mode === 'runs') {
+  showRuns();
 } else {
   showDashboard();
 }

@@ -170,7 +170,7 @@ EXP=(--runs 2 --controllers decoupled,global --out "$TMP/exp/runs" --docs "$TMP/
      --reeval-steps 600 --slurm --nodes 1 --workers-per-node 2 --threads 1 --port $((port + 20)) --
      --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 40 --steps 300)
 exp_started=$(date +%s)
-in_login /usr/bin/python3 "$top/studies/experiment.py" "${EXP[@]}" >"$TMP/exp1.log" 2>&1 || { cat "$TMP/exp1.log"; fail "experiment.py --slurm"; }
+in_login "$top/build/venv/bin/bipedevo" experiment "${EXP[@]}" >"$TMP/exp1.log" 2>&1 || { cat "$TMP/exp1.log"; fail "experiment.py --slurm"; }
 victim_job=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['runs']['global-seed2'])" "$TMP/exp/runs/slurm-jobs.json")
 first_report=$(tail -1 "$TMP/exp1.log")
 wait_for rows_at_least "$TMP/exp/runs/global-seed2/stats.csv" 4 || fail "global seed 2 made no progress"
@@ -180,7 +180,7 @@ rows_at_least "$TMP/exp/runs/global-seed2/stats.csv" 41 && fail "global seed 2 f
 for name in decoupled-seed1 decoupled-seed2 global-seed1; do
   wait_for test -f "$TMP/exp/runs/$name/best.json" || fail "$name did not finish"
 done
-in_login /usr/bin/python3 "$top/studies/experiment.py" "${EXP[@]}" >"$TMP/exp2.log" 2>&1 || { cat "$TMP/exp2.log"; fail "experiment.py --slurm again"; }
+in_login "$top/build/venv/bin/bipedevo" experiment "${EXP[@]}" >"$TMP/exp2.log" 2>&1 || { cat "$TMP/exp2.log"; fail "experiment.py --slurm again"; }
 [ "$(grep -c "done already" "$TMP/exp2.log")" -eq 3 ] || fail "finished runs resubmitted: $(cat "$TMP/exp2.log")"
 grep -q "global-seed2: job [0-9]* (resumes its checkpoint)" "$TMP/exp2.log" || fail "the cancelled run was not resubmitted"
 grep -q "cancelled the previous report job $first_report" "$TMP/exp2.log" || fail "the stale report job stayed"

@@ -26,8 +26,8 @@ import zmq
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOP = os.path.join(HERE, "..", "..")
-sys.path.insert(0, os.path.join(TOP, "python"))
-from bipedevo_client import (BatchRefused, Client, MasterUnreachable, check_genomes, pb)  # noqa: E402
+import bipedevo.client
+from bipedevo.client import BatchRefused, Client, MasterUnreachable, check_genomes, pb
 
 client_endpoint, status_endpoint, worker_binary, status_binary, victim_pid, tmp, cached_endpoint = sys.argv[1:8]
 victim_pid = int(victim_pid)
@@ -124,8 +124,7 @@ ok("a worker SIGKILLed mid-batch: all 300 results identical to the undisturbed b
 # 3. A client SIGKILLed mid-batch: its leases are cancelled, another client is served meanwhile.
 doomed = subprocess.Popen([sys.executable, "-c", f"""
 import sys, random
-sys.path.insert(0, {os.path.join(TOP, 'python')!r})
-from bipedevo_client import Client
+from bipedevo.client import Client
 rng = random.Random(5)
 genes = {WALKER!r}
 genomes = [[min(1.0, max(-1.0, g + rng.uniform(-0.03, 0.03))) for g in genes] for _ in range(3000)]
@@ -259,10 +258,9 @@ ok("cache: 50 genomes (10 repeated within the batch) evaluated once, all 50 answ
 
 # 7. Gait descriptors (docs/MODEL.md): asked for, each result carries the walk's, the same numbers
 #    as --eval prints for it; the cache keeps them apart from results that did not ask.
-sys.path.insert(0, os.path.join(TOP, "studies"))
-import gait  # noqa: E402
+from bipedevo.studies import gait  # noqa: E402
 
-assert gait.DESCRIPTORS == __import__("bipedevo_client").DESCRIPTORS
+assert gait.DESCRIPTORS == bipedevo.client.DESCRIPTORS
 pair = [WALKER, big[0]]
 with Client(cached_endpoint, timeout=20) as c:
     plain = c.evaluate_results(pair, "decoupled", 1500)
@@ -281,10 +279,9 @@ assert described[0].descriptors["phase_lag"] is not None
 ok(f"descriptors: the walker's {described[0].descriptors} equal --eval's, bit for bit, as do a mutant's; "
    "fitness unchanged; cached apart from results without them")
 
-# 8. MAP-Elites from Python (python/examples/map_elites.py) builds, through the service, the same
+# 8. MAP-Elites from Python (bipedevo.examples.map_elites) builds, through the service, the same
 #    archive as bipedevo-master --algorithm map-elites for the same seed and settings.
-sys.path.insert(0, os.path.join(TOP, "python", "examples"))
-import map_elites  # noqa: E402
+from bipedevo.examples import map_elites  # noqa: E402
 
 master_binary = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(worker_binary))), "master",
                              "bipedevo-master")

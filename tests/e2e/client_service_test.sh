@@ -18,7 +18,7 @@ start_worker c1 "ipc://$TMP/cached.ipc"
 wait_for grep -q "2 connected" "$TMP/master.log" || fail "workers did not join"
 wait_for grep -q "1 connected" "$TMP/cached.log" || fail "the cached master's worker did not join"
 
-/usr/bin/python3 "$top/tests/e2e/client_service_test.py" "tcp://127.0.0.1:$client_port" \
+"$PYTHON" "$top/tests/e2e/client_service_test.py" "tcp://127.0.0.1:$client_port" \
   "tcp://127.0.0.1:$status_port" "$WORKER" "$STATUS" "$victim" "$TMP" "tcp://127.0.0.1:$cached_port" \
   || { tail -20 "$TMP/master.log"; fail "the Python clients' checks"; }
 
@@ -33,8 +33,8 @@ grep -q "evaluation service stopping: [0-9]* batches served, [1-9][0-9]* refused
 no_errors "$TMP/master.log"
 pass "master log: the worker lost with leases re-queued, the silent client's batches cancelled, a clean stop"
 
-# docs/SERVICE.md's ten lines are python/examples/ten_lines.py, and they run.
-/usr/bin/python3 - "$top/docs/SERVICE.md" "$top/python/examples/ten_lines.py" <<'PY' || fail "docs/SERVICE.md's example differs from ten_lines.py"
+# docs/SERVICE.md's ten lines are python/ten_lines.py, and they run.
+/usr/bin/python3 - "$top/docs/SERVICE.md" "$top/python/ten_lines.py" <<'PY' || fail "docs/SERVICE.md's example differs from python/ten_lines.py"
 import sys
 readme, example = (open(p).read() for p in sys.argv[1:])
 assert example.count("\n") == 10 and "```python\n" + example + "```" in readme
@@ -45,9 +45,9 @@ PY
 PIDS+=($!); ten=$!
 start_worker t1 "ipc://$TMP/ten.ipc"
 start_worker t2 "ipc://$TMP/ten.ipc"
-(cd "$top" && timeout 120 /usr/bin/python3 python/examples/ten_lines.py "ipc://$TMP/ten-clients.ipc") >"$TMP/ten.out" \
+(cd "$top" && timeout 120 "$PYTHON" python/ten_lines.py "ipc://$TMP/ten-clients.ipc") >"$TMP/ten.out" \
   || fail "the ten-line example"
 grep -qE "^best fitness [0-9.-]+ after 1001 evaluations$" "$TMP/ten.out" || fail "ten-line example: $(cat "$TMP/ten.out")"
 kill -TERM "$ten"; wait "$ten" || fail "the verifying master did not stop cleanly"
 grep -qE "verified: [1-9][0-9]*, disagreements: 0" "$TMP/ten.log" || fail "no result was verified: $(grep incidents "$TMP/ten.log")"
-pass "docs/SERVICE.md's ten-line example is python/examples/ten_lines.py and runs, every result verified by a second worker: $(cat "$TMP/ten.out")"
+pass "docs/SERVICE.md's ten-line example is python/ten_lines.py and runs, every result verified by a second worker: $(cat "$TMP/ten.out")"

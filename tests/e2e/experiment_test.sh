@@ -4,11 +4,11 @@
 source "$(dirname "$0")/lib.sh"
 top=$(cd "$(dirname "$0")/../.." && pwd)
 # The committed results are written only when asked: a newcomer's command cannot overwrite them.
-if /usr/bin/python3 "$top/studies/experiment.py" --docs "$top/data/reproduction" >"$TMP/refused.log" 2>&1; then
+if "$BIPEDEVO" experiment --docs "$top/data/reproduction" >"$TMP/refused.log" 2>&1; then
   fail "experiment.py wrote into the committed data/reproduction without --into-committed"
 fi
 grep -q -- "--into-committed" "$TMP/refused.log" || fail "experiment.py's refusal does not name --into-committed"
-/usr/bin/python3 "$top/studies/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
+"$BIPEDEVO" experiment --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
   --report "$TMP/REPRODUCTION.md" --reeval-steps 600 -- \
   --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
   >"$TMP/experiment.log" 2>&1 || { tail -20 "$TMP/experiment.log"; fail "experiment.py"; }
@@ -35,16 +35,16 @@ grep -q "## Robustness" "$TMP/REPRODUCTION.md" || fail "report has no robustness
   fail "report should list 8 runs"
 # Interrupted and run again, it resumes: nothing is redone, the report is the same.
 cp "$TMP/REPRODUCTION.md" "$TMP/first.md"
-/usr/bin/python3 "$top/studies/experiment.py" --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
+"$BIPEDEVO" experiment --runs 2 --out "$TMP/runs" --docs "$TMP/docs" \
   --report "$TMP/REPRODUCTION.md" --reeval-steps 600 -- \
   --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
   >"$TMP/again.log" 2>&1 || fail "second experiment.py"
 grep -q "done already" "$TMP/again.log" || fail "finished runs were redone"
 diff <(grep '^| decoupled \|^| global ' "$TMP/first.md") <(grep '^| decoupled \|^| global ' "$TMP/REPRODUCTION.md") \
   || fail "the report changed on a second pass"
-# studies/studies.py re-measures every committed run: the same verdicts as the experiment's own.
+# python/bipedevo/studies/studies.py re-measures every committed run: the same verdicts as the experiment's own.
 cp "$TMP/docs/decoupled-seed1/gait.json" "$TMP/gait-experiment.json"
-/usr/bin/python3 "$top/studies/studies.py" --docs "$TMP/docs" --steps 600 --long-steps 900 >"$TMP/studies.log" 2>&1 ||
+"$BIPEDEVO" studies --docs "$TMP/docs" --steps 600 --long-steps 900 >"$TMP/studies.log" 2>&1 ||
   { cat "$TMP/studies.log"; fail "studies.py"; }
 cmp -s "$TMP/gait-experiment.json" "$TMP/docs/decoupled-seed1/gait.json" ||
   fail "studies.py measured decoupled seed 1 differently from experiment.py"
@@ -55,7 +55,7 @@ done
 pass "short experiment: every figure, the report, re-runnable genomes, resumable; studies.py agrees"
 
 # --as-islands: each controller's seeds as one master run of islands, byte for byte the separate runs.
-/usr/bin/python3 "$top/studies/experiment.py" --runs 2 --controllers decoupled,global --as-islands --out "$TMP/isl-runs" \
+"$BIPEDEVO" experiment --runs 2 --controllers decoupled,global --as-islands --out "$TMP/isl-runs" \
   --docs "$TMP/isl-docs" --report "$TMP/ISLANDS.md" --reeval-steps 600 -- \
   --population 20 --survivors 10 --crossover-pairs 3 --mutated-copies 4 --generations 3 --steps 300 \
   >"$TMP/islands.log" 2>&1 || { tail -20 "$TMP/islands.log"; fail "experiment.py --as-islands"; }

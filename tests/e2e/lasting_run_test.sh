@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
-# studies/lasting.py --run: a study's runs evolved one after another into a runs folder and their
+# bipedevo lasting --run: a study's runs evolved one after another into a runs folder and their
 # bests copied to the docs folder; interrupted (SIGTERM to the script), it lets the master end its
 # generation, and the same command resumes the run and does the rest, with the same results as
 # an uninterrupted call; done runs are not run again; bad input is named.
 source "$(dirname "$0")/lib.sh"
-LASTING=(/usr/bin/python3 "$(dirname "$0")/../../studies/lasting.py" --master "$MASTER" --threads 2)
+LASTING=("$BIPEDEVO" lasting --master "$MASTER" --threads 2)
 STUDY=steps5000-push40x2-decoupled
 RUN=(--run "$STUDY" --generations 10 --runs "$TMP/runs" --docs "$TMP/docs")
 

@@ -4,6 +4,9 @@ set -euo pipefail
 MASTER=$1
 WORKER=$2
 STATUS=$3
+# The Python package of this build (build/venv): its interpreter and its command.
+PYTHON=$(dirname "$(dirname "$MASTER")")/venv/bin/python
+BIPEDEVO=$(dirname "$(dirname "$MASTER")")/venv/bin/bipedevo
 TMP=$(mktemp -d /tmp/bipedevo-e2e.XXXXXX)
 PIDS=()
 
