@@ -306,15 +306,17 @@ def report_relative(args, path):
 
 
 def included_sections(args):
-    """The report's closing sections, from files under --docs: python/bipedevo/studies/lasting.py's table and the
+    """The report's closing sections, from the pages about the runs under --docs (rerun.pages_of:
+    docs/reproduction for the committed data/reproduction): bipedevo lasting's table and the
     hand-written discussion."""
     lines = []
-    lasting = os.path.join(args.docs, "lasting.md")
+    pages = rerun.pages_of(args.docs)
+    lasting = os.path.join(pages, "lasting.md")
     if os.path.exists(lasting):
-        with open(lasting) as f:  # its figure links are relative to the docs folder
-            text = f.read().replace("](figures/", f"]({report_relative(args, os.path.join(args.docs, 'figures'))}/")
+        with open(lasting) as f:  # its figure links are relative to the pages' folder
+            text = f.read().replace("](figures/", f"]({report_relative(args, os.path.join(pages, 'figures'))}/")
         lines += [INCLUDED_HEADINGS[0], "", text]
-    discussion = os.path.join(args.docs, "discussion.md")
+    discussion = os.path.join(pages, "discussion.md")
     if os.path.exists(discussion):
         with open(discussion) as f:
             lines += [INCLUDED_HEADINGS[1], "", f.read()]
