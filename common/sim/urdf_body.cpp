@@ -102,6 +102,27 @@ Vec3 vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
 bool unrotated(const urdf::Rotation& r) { return r.x == 0 && r.y == 0 && r.z == 0 && r.w == 1; }
 
+Vec3 scaled(const Vec3& v, double k) { return {k * v.x, k * v.y, k * v.z}; }
+
+// The inertia about a point D away from the centre of mass of M (parallel axes): I + M (|D|^2 E - D D^T),
+// in PlanMass's order (I11, I22, I33, I12, I13, I23).
+std::array<double, 6> shifted(const std::array<double, 6>& i, double m, const Vec3& d) {
+  return {i[0] + m * (d.y * d.y + d.z * d.z), i[1] + m * (d.x * d.x + d.z * d.z), i[2] + m * (d.x * d.x + d.y * d.y),
+          i[3] - m * d.x * d.y, i[4] - m * d.x * d.z, i[5] - m * d.y * d.z};
+}
+
+// BODY with a rigidly attached mass MASS (inertia about its own centre, body axes) whose centre is
+// at CENTRE from the body's frame: one rigid body, its mass, centre and inertia combined exactly.
+void merge_mass(PlanBody& body, const PlanMass& mass, const Vec3& centre) {
+  const double total = body.mass.mass + mass.mass;
+  const Vec3 joint = scaled(scaled(body.centre_of_mass, body.mass.mass) + scaled(centre, mass.mass), 1 / total);
+  const std::array<double, 6> a = shifted(body.mass.inertia, body.mass.mass, body.centre_of_mass - joint);
+  const std::array<double, 6> b = shifted(mass.inertia, mass.mass, centre - joint);
+  for (std::size_t k = 0; k < a.size(); ++k) body.mass.inertia[k] = a[k] + b[k];
+  body.mass.mass = total;
+  body.centre_of_mass = joint;
+}
+
 class Reader {
  public:
   Reader(const std::string& text, std::string source) : source_(std::move(source)) {
@@ -170,8 +191,17 @@ class Reader {
              "'): a loop in the kinematic tree");
       }
     }
-    const urdf::LinkConstSharedPtr root = model_->getRoot();
-    add_body(plan, root, trunk_frame);
+    // The trunk: the root link, or, when the root is a massless frame with no shape fixed to one
+    // link (a ROS robot's base / base_link), that link, its frame placed by the fixed joint.
+    urdf::LinkConstSharedPtr root = model_->getRoot();
+    Vec3 root_frame = trunk_frame;
+    if (massless_frame(root)) {
+      const urdf::JointConstSharedPtr fixed = root->child_joints.front();
+      used_links_.insert(root->name);
+      root_frame = trunk_frame + origin(fixed);
+      root = model_->getLink(fixed->child_link_name);
+    }
+    add_body(plan, root, root_frame);
     const std::vector<urdf::JointConstSharedPtr> hips = moving_children(root);
     for (const Foot& limb : order) {
       PlanLeg& leg = plan.legs.emplace_back();
@@ -257,6 +287,20 @@ class Reader {
     return vec(joint->parent_to_joint_origin_transform.position);
   }
 
+  // A root link that is only a frame: no mass, no shape, one child, fixed to it.
+  static bool massless_frame(const urdf::LinkConstSharedPtr& link) {
+    return (!link->inertial || link->inertial->mass == 0) && link->collision_array.empty() &&
+           link->child_joints.size() == 1 && link->child_joints.front()->type == urdf::Joint::FIXED;
+  }
+
+  // A link's own mass, about its centre (URDF's inertial origin: unrotated), or none.
+  PlanMass mass_of(const urdf::LinkConstSharedPtr& link) const {
+    if (!link->inertial || link->inertial->mass == 0) return {};
+    const urdf::Inertial& i = *link->inertial;
+    if (!unrotated(i.origin.rotation)) fail("link '" + link->name + "': a rotated inertial origin (rpy) is not supported");
+    return {.mass = i.mass, .inertia = {i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz}};
+  }
+
   std::vector<urdf::JointConstSharedPtr> moving_children(const urdf::LinkConstSharedPtr& link) const {
     std::vector<urdf::JointConstSharedPtr> out;
     for (const auto& j : link->child_joints) {
@@ -327,26 +371,28 @@ class Reader {
       }
       body.shapes.push_back(shape);
     }
-    // Links fixed to this one join the body: their shapes, no mass.
+    // Links fixed to this one join the body: their shapes, and their mass merged into the body's
+    // (centre and inertia combined exactly; a massless one changes nothing).
     for (const auto& j : link->child_joints) {
       if (j->type != urdf::Joint::FIXED) continue;
       const urdf::LinkConstSharedPtr child = model_->getLink(j->child_link_name);
-      if (child->inertial && child->inertial->mass != 0) {
-        fail("link '" + child->name + "' is fixed to '" + link->name + "' and has mass (a fixed link's mass is not merged)");
+      const Vec3 offset = link_offset + origin(j);
+      if (const PlanMass mass = mass_of(child); mass.mass != 0) {
+        merge_mass(body, mass, offset + vec(child->inertial->origin.position));
       }
       used_links_.insert(child->name);
-      add_shapes(body, child, link_offset + origin(j));
+      add_shapes(body, child, offset);
     }
   }
 
   int add_body(BodyPlan& plan, const urdf::LinkConstSharedPtr& link, const Vec3& frame) {
-    if (!link->inertial || !(link->inertial->mass > 0)) fail("link '" + link->name + "' needs an <inertial> with a mass");
-    const urdf::Inertial& i = *link->inertial;
-    if (!unrotated(i.origin.rotation)) fail("link '" + link->name + "': a rotated inertial origin (rpy) is not supported");
-    PlanBody body{.name = link->name, .frame = frame, .centre_of_mass = vec(i.origin.position),
-                  .mass = {.mass = i.mass, .inertia = {i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz}}};
+    PlanBody body{.name = link->name, .frame = frame, .mass = mass_of(link)};
+    if (body.mass.mass != 0) body.centre_of_mass = vec(link->inertial->origin.position);
     used_links_.insert(link->name);
     add_shapes(body, link, {});
+    if (!(body.mass.mass > 0)) {
+      fail("link '" + link->name + "' needs an <inertial> with a mass (its own, or of a link fixed to it)");
+    }
     plan.bodies.push_back(std::move(body));
     return static_cast<int>(plan.bodies.size()) - 1;
   }

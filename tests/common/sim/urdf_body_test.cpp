@@ -96,6 +96,55 @@ TEST(UrdfBody, TravelsInTheSettingsTextAndOnlyWhenGiven) {
   EXPECT_EQ(error_of([] { (void)parse_settings_json("{\"body_urdf\": \"<robot\"}"); }).rfind("the sent body: not XML", 0), 0u);
 }
 
+// A link fixed to the waist with a mass: one rigid body, its mass, centre and inertia the sums by
+// the parallel axes (worked out here by hand for a tail of 2 um whose centre is 0.5 ul ahead of
+// and 1 ul above the waist's frame, its inertia about its centre diag(0.1, 0.2, 0.3)).
+TEST(UrdfBody, AFixedLinksMassIsMergedIntoItsParentExactly) {
+  const BodyPlan plain = body_from_urdf(paper_urdf(), "robot.urdf");
+  const BodyPlan merged = body_from_urdf(
+      edited("</robot>", "  <joint name=\"tail_mount\" type=\"fixed\"><parent link=\"waist\"/><child link=\"tail\"/>"
+                         "<origin xyz=\"0.5 0 0.25\"/></joint>\n  <link name=\"tail\"><inertial><origin xyz=\"0 0 0.75\"/>"
+                         "<mass value=\"2\"/><inertia ixx=\"0.1\" iyy=\"0.2\" izz=\"0.3\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/>"
+                         "</inertial></link>\n</robot>"),
+      "robot.urdf");
+  const PlanBody& waist = plain.bodies[0];
+  ASSERT_EQ(waist.centre_of_mass, (Vec3{0, 0, 0}));  // the paper's waist: its centre at its frame
+  const double mw = waist.mass.mass, m = mw + 2;
+  const Vec3 c{2 * 0.5 / m, 0, 2 * 1.0 / m};  // the joint centre: the tail's 2 um at (0.5, 0, 1)
+  const Vec3 dw{-c.x, 0, -c.z}, dt{0.5 - c.x, 0, 1 - c.z};
+  const auto& iw = waist.mass.inertia;
+  const PlanBody& body = merged.bodies[0];
+  EXPECT_DOUBLE_EQ(body.mass.mass, m);
+  EXPECT_DOUBLE_EQ(body.centre_of_mass.x, c.x);
+  EXPECT_DOUBLE_EQ(body.centre_of_mass.y, 0);
+  EXPECT_DOUBLE_EQ(body.centre_of_mass.z, c.z);
+  EXPECT_DOUBLE_EQ(body.mass.inertia[0], iw[0] + mw * dw.z * dw.z + 0.1 + 2 * dt.z * dt.z);  // Ixx: y^2 + z^2
+  EXPECT_DOUBLE_EQ(body.mass.inertia[1], iw[1] + mw * (dw.x * dw.x + dw.z * dw.z) + 0.2 + 2 * (dt.x * dt.x + dt.z * dt.z));
+  EXPECT_DOUBLE_EQ(body.mass.inertia[2], iw[2] + mw * dw.x * dw.x + 0.3 + 2 * dt.x * dt.x);  // Izz: x^2 + y^2
+  EXPECT_DOUBLE_EQ(body.mass.inertia[3], 0);                                                // Ixy: no y offset
+  EXPECT_DOUBLE_EQ(body.mass.inertia[4], -mw * dw.x * dw.z - 2 * dt.x * dt.z);              // Ixz
+  EXPECT_DOUBLE_EQ(body.mass.inertia[5], 0);
+  // The rest of the body is untouched, and the merged body writes and reads back as itself.
+  EXPECT_EQ(merged.bodies[1].mass, plain.bodies[1].mass);
+  EXPECT_EQ(body_digest(body_from_urdf(to_urdf(merged), "again.urdf")), body_digest(merged));
+}
+
+// A ROS robot's root: a massless frame with no shape (base_link) fixed to the trunk. The trunk is
+// the link it holds, placed by the fixed joint: the same body as without that frame.
+TEST(UrdfBody, AMasslessRootFrameFixedToTheTrunkIsTheTrunksFrame) {
+  std::string text = edited("<start xyz=\"0 0 3.6000000000000001\"/>", "<start xyz=\"0 0 3.1000000000000001\"/>");
+  text = edited("<link name=\"waist\">", "<link name=\"base_link\"/>\n  <joint name=\"base_to_waist\" type=\"fixed\">"
+                "<parent link=\"base_link\"/><child link=\"waist\"/><origin xyz=\"0 0 0.5\"/></joint>\n  <link name=\"waist\">", text);
+  const BodyPlan body = body_from_urdf(text, "robot.urdf");
+  const BodyPlan plain = body_from_urdf(paper_urdf(), "robot.urdf");
+  EXPECT_EQ(body.bodies[0].name, "waist");
+  EXPECT_DOUBLE_EQ(body.bodies[0].frame.z, 3.1000000000000001 + 0.5);
+  EXPECT_EQ(body_digest(body), body_digest(plain));
+  // A root with a mass, or with a shape, is the trunk itself, as before.
+  EXPECT_NE(refusal(edited("<link name=\"base_link\"/>", "<link name=\"base_link\"><collision><geometry><sphere radius=\"0.1\"/>"
+                           "</geometry></collision></link>", text)).find("is not on the trunk"), std::string::npos);
+}
+
 TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
   EXPECT_EQ(refusal("<robot name=\"x\">\n  <link name=\"a\" =/>\n</robot>"), "robot.urdf: not XML: Error reading Attributes. (line 2, column 18)");
   EXPECT_NE(refusal("<robot name=\"x\"><joint name=\"j\" type=\"revolute\"/></robot>").find("robot.urdf: not a URDF robot: "),
@@ -115,12 +164,12 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
   const std::size_t from = text.find(upper) + upper.size() - 10;
   const std::size_t to = text.find("</inertial>", from) + 11;
   EXPECT_EQ(refusal(std::string(text).replace(from, to - from, "")),
-            "robot.urdf: link 'left_upper_leg' needs an <inertial> with a mass");
+            "robot.urdf: link 'left_upper_leg' needs an <inertial> with a mass (its own, or of a link fixed to it)");
   EXPECT_EQ(refusal(edited("<geometry><sphere radius=\"0.20000000000000001\"/>", "<geometry><mesh filename=\"a.stl\"/>")),
             "robot.urdf: link 'waist': a mesh collision is not supported (sphere, cylinder, box are)");
-  EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"tail\" type=\"fixed\"><parent link=\"waist\"/><child link=\"tail\"/></joint>\n"
-                                       "  <link name=\"tail\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" ixz=\"0\" iyz=\"0\"/></inertial></link>\n</robot>")),
-            "robot.urdf: link 'tail' is fixed to 'waist' and has mass (a fixed link's mass is not merged)");
+  EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"tail\" type=\"fixed\"><parent link=\"waist\"/><child link=\"tail\"/>"
+                                       "<origin xyz=\"0 0 1\" rpy=\"0 0.2 0\"/></joint>\n  <link name=\"tail\"/>\n</robot>")),
+            "robot.urdf: joint 'tail': a rotated joint origin (rpy) is not supported");
   EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"arm\" type=\"revolute\"><parent link=\"waist\"/><child link=\"arm\"/>"
                                        "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"0\"/></joint>\n  <link name=\"arm\"/>\n</robot>")),
             "robot.urdf: the trunk 'waist' must have one moving child (a hip) per foot named, 2, not 3");
