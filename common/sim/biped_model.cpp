@@ -182,7 +182,7 @@ BipedModel BipedModel::from_plan(const ModelConfig& config, BodyPlan body) {
   model.limb_length_ul = left_hip.z - knee.z;
   model.waist_width_ul = left_hip.y - right_hip.y;
   model.joint_ranges[static_cast<int>(LegJoint::kHipRoll)] = body.hip(0).range1;
-  model.joint_ranges[static_cast<int>(LegJoint::kHipPitch)] = body.hip(0).range2;
+  model.joint_ranges[static_cast<int>(LegJoint::kHipPitch)] = body.hip_pitch_range(0);
   model.joint_ranges[static_cast<int>(LegJoint::kKnee)] = body.knee(0).range1;
   model.body = std::move(body);
   return model;

@@ -52,13 +52,13 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
   std::vector<dJointID> joints;
   for (const PlanJoint& joint : plan.joints) joints.push_back(make_joint(joint));
   waist_ = bodies_[0];
-  for (const PlanLeg& leg : plan.legs) {
-    const PlanJoint& hip = plan.joints[static_cast<std::size_t>(leg.hip)];
-    const PlanJoint& knee = plan.joints[static_cast<std::size_t>(leg.knee)];
+  for (int k = 0; k < plan.leg_count(); ++k) {
+    const PlanLeg& leg = plan.legs[static_cast<std::size_t>(k)];
     legs_.push_back({.hip = joints[static_cast<std::size_t>(leg.hip)],
-                   .knee = joints[static_cast<std::size_t>(leg.knee)],
-                   .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)],
-                     .speed_limit = {hip.speed1, hip.speed2, knee.speed1}});
+                     .hip_pitch = leg.hip_link >= 0 ? joints[static_cast<std::size_t>(leg.hip_pitch)] : nullptr,
+                     .knee = joints[static_cast<std::size_t>(leg.knee)],
+                     .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)],
+                     .speed_limit = {plan.hip(k).speed1, plan.hip_pitch_speed(k), plan.knee(k).speed1}});
   }
   contact_buffer_.resize(static_cast<std::size_t>(c.max_contacts_per_geom));
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
@@ -157,8 +157,8 @@ dJointID BipedWorld::make_joint(const PlanJoint& plan) {
 
 double BipedWorld::joint_angle(const Leg& leg, LegJoint joint) const {
   switch (joint) {
-    case LegJoint::kHipRoll: return dJointGetUniversalAngle1(leg.hip);
-    case LegJoint::kHipPitch: return dJointGetUniversalAngle2(leg.hip);
+    case LegJoint::kHipRoll: return leg.hip_pitch ? dJointGetHingeAngle(leg.hip) : dJointGetUniversalAngle1(leg.hip);
+    case LegJoint::kHipPitch: return leg.hip_pitch ? dJointGetHingeAngle(leg.hip_pitch) : dJointGetUniversalAngle2(leg.hip);
     case LegJoint::kKnee: return dJointGetHingeAngle(leg.knee);
   }
   return 0;
@@ -166,8 +166,9 @@ double BipedWorld::joint_angle(const Leg& leg, LegJoint joint) const {
 
 double BipedWorld::joint_velocity(const Leg& leg, LegJoint joint) const {
   switch (joint) {
-    case LegJoint::kHipRoll: return dJointGetUniversalAngle1Rate(leg.hip);
-    case LegJoint::kHipPitch: return dJointGetUniversalAngle2Rate(leg.hip);
+    case LegJoint::kHipRoll: return leg.hip_pitch ? dJointGetHingeAngleRate(leg.hip) : dJointGetUniversalAngle1Rate(leg.hip);
+    case LegJoint::kHipPitch:
+      return leg.hip_pitch ? dJointGetHingeAngleRate(leg.hip_pitch) : dJointGetUniversalAngle2Rate(leg.hip);
     case LegJoint::kKnee: return dJointGetHingeAngleRate(leg.knee);
   }
   return 0;
@@ -187,13 +188,23 @@ void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
       const double limit = leg.speed_limit[static_cast<std::size_t>(j)];
       return limit > 0 ? std::clamp(v, -limit, limit) : v;
     };
-    dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
-    dJointSetUniversalParam(leg.hip, dParamVel2, velocity(LegJoint::kHipPitch));
+    if (leg.hip_pitch) {
+      dJointSetHingeParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
+      dJointSetHingeParam(leg.hip_pitch, dParamVel, velocity(LegJoint::kHipPitch));
+    } else {
+      dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
+      dJointSetUniversalParam(leg.hip, dParamVel2, velocity(LegJoint::kHipPitch));
+    }
     dJointSetHingeParam(leg.knee, dParamVel, velocity(LegJoint::kKnee));
     if (const double c = model_->config.joint_damping; c > 0) {
       const auto& spin = now.velocity_rad_s[i];
-      dJointAddUniversalTorques(leg.hip, -c * spin[static_cast<int>(LegJoint::kHipRoll)],
-                                -c * spin[static_cast<int>(LegJoint::kHipPitch)]);
+      if (leg.hip_pitch) {
+        dJointAddHingeTorque(leg.hip, -c * spin[static_cast<int>(LegJoint::kHipRoll)]);
+        dJointAddHingeTorque(leg.hip_pitch, -c * spin[static_cast<int>(LegJoint::kHipPitch)]);
+      } else {
+        dJointAddUniversalTorques(leg.hip, -c * spin[static_cast<int>(LegJoint::kHipRoll)],
+                                  -c * spin[static_cast<int>(LegJoint::kHipPitch)]);
+      }
       dJointAddHingeTorque(leg.knee, -c * spin[static_cast<int>(LegJoint::kKnee)]);
     }
   }

@@ -89,7 +89,8 @@ class BipedWorld {
 
  private:
   struct Leg {
-    dJointID hip = nullptr;   // universal: axis 1 roll, axis 2 pitch
+    dJointID hip = nullptr;   // universal: axis 1 roll, axis 2 pitch; with hip_pitch: the roll hinge
+    dJointID hip_pitch = nullptr;  // a hip of two hinges: the pitch hinge
     dJointID knee = nullptr;  // hinge
     dGeomID foot_geom = nullptr;
     std::array<double, 3> speed_limit{};  // [LegJoint], rad/s; 0: none

@@ -70,19 +70,38 @@ void BodyPlan::validate() const {
     for (int other = 0; other < side - side % 2; other += 2) {
       check(legs[static_cast<std::size_t>(other)].pair != leg.pair, limb + "two pairs named '" + leg.pair + "'");
     }
+    const bool split = leg.hip_link >= 0;
     check(leg.upper > 0 && leg.upper < body_count && leg.lower > 0 && leg.lower < body_count && leg.hip >= 0 &&
-              leg.hip < joint_count && leg.knee >= 0 && leg.knee < joint_count,
+              leg.hip < joint_count && leg.knee >= 0 && leg.knee < joint_count &&
+              (!split || (leg.hip_link > 0 && leg.hip_link < body_count && leg.hip_pitch >= 0 && leg.hip_pitch < joint_count)),
           limb + "names links or joints that are not there");
-    check(hip(side).kind == PlanJoint::Kind::kUniversal && hip(side).parent == 0 && hip(side).child == leg.upper,
-          limb + "its hip must be two revolute joints (roll, then pitch) from the trunk to the upper leg");
+    if (split) {
+      const PlanJoint& pitch = joints[static_cast<std::size_t>(leg.hip_pitch)];
+      check(hip(side).kind == PlanJoint::Kind::kHinge && hip(side).parent == 0 && hip(side).child == leg.hip_link &&
+                pitch.kind == PlanJoint::Kind::kHinge && pitch.parent == leg.hip_link && pitch.child == leg.upper,
+            limb + "its hip must be two revolute joints (roll, then pitch) from the trunk to the upper leg");
+    } else {
+      check(hip(side).kind == PlanJoint::Kind::kUniversal && hip(side).parent == 0 && hip(side).child == leg.upper,
+            limb + "its hip must be two revolute joints (roll, then pitch) from the trunk to the upper leg");
+    }
     check(knee(side).kind == PlanJoint::Kind::kHinge && knee(side).parent == leg.upper && knee(side).child == leg.lower,
           limb + "its knee must be a revolute joint from the upper to the lower leg");
     check(leg.foot_shape >= 0 && leg.foot_shape < static_cast<int>(body(leg.lower).shapes.size()),
           limb + "its foot is not a shape of its lower leg");
-    check(hip(side).range1 == hip(0).range1 && hip(side).range2 == hip(0).range2 && knee(side).range1 == knee(0).range1,
+    check(hip(side).range1 == hip(0).range1 && hip_pitch_range(side) == hip_pitch_range(0) && knee(side).range1 == knee(0).range1,
           limb + "its joint limits differ from the " + legs[0].name() +
               " leg's (the networks map every leg onto the same ranges)");
   }
+}
+
+const JointRange& BodyPlan::hip_pitch_range(int leg) const {
+  const PlanLeg& l = legs[static_cast<std::size_t>(leg)];
+  return l.hip_link >= 0 ? joints[static_cast<std::size_t>(l.hip_pitch)].range1 : hip(leg).range2;
+}
+
+double BodyPlan::hip_pitch_speed(int leg) const {
+  const PlanLeg& l = legs[static_cast<std::size_t>(leg)];
+  return l.hip_link >= 0 ? joints[static_cast<std::size_t>(l.hip_pitch)].speed1 : hip(leg).speed2;
 }
 
 }  // namespace bipedevo

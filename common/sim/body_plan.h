@@ -71,7 +71,8 @@ struct PlanBody {
 };
 
 // A knee (kHinge: axis 1) or a hip (kUniversal: axis 1 on the parent, axis 2 on the child; in
-// URDF two revolute joints with a link between them that has no mass and no shape).
+// URDF two revolute joints with a link between them that has no mass and no shape). A hip whose
+// link between has a mass (a real robot's hip link) is two hinges with that link a body between.
 struct PlanJoint {
   enum class Kind { kUniversal, kHinge };
   Kind kind = Kind::kHinge;
@@ -93,7 +94,9 @@ inline constexpr int kMaxLegs = 6;
 // One leg: its bodies, its joints and its foot (a shape of the lower body).
 struct PlanLeg {
   int upper = 0, lower = 0;  // body indices
-  int hip = 0, knee = 0;     // joint indices
+  int hip = 0, knee = 0;     // joint indices (a hip of two hinges: hip is the roll, from the trunk)
+  int hip_link = -1;         // a hip of two hinges: the body between them; -1: one universal joint
+  int hip_pitch = -1;        // a hip of two hinges: the pitch's joint index, to the upper body
   int foot_shape = 0;        // index into the lower body's shapes
   int side = 0;              // 0 left, 1 right
   std::string pair;          // the pair of mirrored legs it belongs to ("" for the paper's biped)
@@ -113,6 +116,9 @@ struct BodyPlan {
 
   [[nodiscard]] const PlanJoint& hip(int leg) const { return joints[static_cast<std::size_t>(legs[static_cast<std::size_t>(leg)].hip)]; }
   [[nodiscard]] const PlanJoint& knee(int leg) const { return joints[static_cast<std::size_t>(legs[static_cast<std::size_t>(leg)].knee)]; }
+  // The hip pitch's stops and speed limit: axis 2 of a universal hip, or its second hinge's.
+  [[nodiscard]] const JointRange& hip_pitch_range(int leg) const;
+  [[nodiscard]] double hip_pitch_speed(int leg) const;
   [[nodiscard]] int leg_count() const { return static_cast<int>(legs.size()); }
   [[nodiscard]] int pairs() const { return leg_count() / 2; }
   [[nodiscard]] const PlanBody& body(int index) const { return bodies[static_cast<std::size_t>(index)]; }

@@ -218,25 +218,40 @@ class Reader {
       const urdf::LinkConstSharedPtr between = upper->getParent();
       const urdf::JointConstSharedPtr roll = revolute(between->parent_joint, "the hip roll above the hip pitch");
       if (between->getParent() != root) fail("the " + side + " leg's hip roll '" + roll->name + "' is not on the trunk");
-      if ((between->inertial && between->inertial->mass != 0) || !between->collision_array.empty() ||
-          between->child_joints.size() != 1) {
-        fail("link '" + between->name + "' between the hip's two joints must have no mass, no shape and no other child");
+      // A link between the hip's joints with a mass or a shape (a real robot's hip link) is a body,
+      // the hip two hinges; one with neither is the paper's universal joint.
+      const bool split = (between->inertial && between->inertial->mass != 0) || !between->collision_array.empty();
+      if (split ? moving_children(between).size() != 1 : between->child_joints.size() != 1) {
+        fail("link '" + between->name + "' between the hip's two joints must have no other moving child" +
+             (split ? "" : " (and, with no mass, no child at all)"));
       }
-      if (!(vec(pitch->parent_to_joint_origin_transform.position) == Vec3{})) {
-        fail("joint '" + pitch->name + "': the hip's two joints must share their origin (one universal joint)");
+      if (!split && !(vec(pitch->parent_to_joint_origin_transform.position) == Vec3{})) {
+        fail("joint '" + pitch->name + "': the hip's two joints must share their origin (one universal joint), "
+             "or the link between them must have a mass (two hinges)");
       }
       if (moving_children(upper).size() != 1) fail("link '" + upper->name + "' must have one moving child (the knee)");
       if (!moving_children(lower).empty()) fail("link '" + lower->name + "' below the knee must have no moving children");
 
       const Vec3 hip_frame = plan.bodies[0].frame + origin(roll);
+      if (split) leg.hip_link = add_body(plan, between, hip_frame);
       leg.upper = add_body(plan, upper, hip_frame + origin(pitch));
       leg.lower = add_body(plan, lower, plan.bodies.back().frame + origin(knee));
       leg.hip = static_cast<int>(plan.joints.size());
-      plan.joints.push_back({.kind = PlanJoint::Kind::kUniversal, .name = roll->name, .name2 = pitch->name,
-                             .between = between->name, .parent = 0, .child = leg.upper, .origin = origin(roll),
-                             .axis1 = vec(roll->axis), .axis2 = vec(pitch->axis), .range1 = range(roll),
-                             .range2 = range(pitch), .speed1 = roll->limits->velocity,
-                             .speed2 = pitch->limits->velocity});
+      if (split) {
+        plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = roll->name, .parent = 0, .child = leg.hip_link,
+                               .origin = origin(roll), .axis1 = vec(roll->axis), .range1 = range(roll),
+                               .speed1 = roll->limits->velocity});
+        leg.hip_pitch = static_cast<int>(plan.joints.size());
+        plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = pitch->name, .parent = leg.hip_link,
+                               .child = leg.upper, .origin = origin(pitch), .axis1 = vec(pitch->axis),
+                               .range1 = range(pitch), .speed1 = pitch->limits->velocity});
+      } else {
+        plan.joints.push_back({.kind = PlanJoint::Kind::kUniversal, .name = roll->name, .name2 = pitch->name,
+                               .between = between->name, .parent = 0, .child = leg.upper, .origin = origin(roll),
+                               .axis1 = vec(roll->axis), .axis2 = vec(pitch->axis), .range1 = range(roll),
+                               .range2 = range(pitch), .speed1 = roll->limits->velocity,
+                               .speed2 = pitch->limits->velocity});
+      }
       leg.knee = static_cast<int>(plan.joints.size());
       plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = knee->name, .parent = leg.upper,
                              .child = leg.lower, .origin = origin(knee), .axis1 = vec(knee->axis),

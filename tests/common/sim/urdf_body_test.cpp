@@ -145,6 +145,52 @@ TEST(UrdfBody, AMasslessRootFrameFixedToTheTrunkIsTheTrunksFrame) {
                            "</geometry></collision></link>", text)).find("is not on the trunk"), std::string::npos);
 }
 
+// A real robot's hip: the link between the abduction and the pitch joint has a mass (here 0.02 um,
+// the paper's joint origins kept), so it is a body and the hip two hinges. The motors drive both
+// (the pitch swings 0.16 rad in the first 100 steps), and the walk stays within 1e-4 rad of the
+// paper's universal hip, which the same file without that mass gives (measured 5.4e-5).
+TEST(UrdfBody, AHipLinkWithAMassMakesTheHipTwoHingesAroundABody) {
+  const std::string mass = "<inertial><mass value=\"0.02\"/><inertia ixx=\"1e-4\" iyy=\"1e-4\" izz=\"1e-4\" ixy=\"0\" "
+                           "ixz=\"0\" iyz=\"0\"/></inertial>";
+  std::string text = edited("<link name=\"left_hip\"/>", "<link name=\"left_hip\">" + mass + "</link>");
+  text = edited("<link name=\"right_hip\"/>", "<link name=\"right_hip\">" + mass + "</link>", text);
+  const auto body = std::make_shared<const BodyPlan>(body_from_urdf(text, "robot.urdf"));
+  ASSERT_EQ(body->bodies.size(), 7u);  // the waist, and per leg its hip link, upper and lower leg
+  for (int leg = 0; leg < 2; ++leg) {
+    const PlanLeg& l = body->legs[static_cast<std::size_t>(leg)];
+    ASSERT_GE(l.hip_link, 1);
+    EXPECT_EQ(body->body(l.hip_link).mass.mass, 0.02);
+    EXPECT_EQ(body->hip(leg).kind, PlanJoint::Kind::kHinge);
+    EXPECT_EQ(body->hip(leg).child, l.hip_link);
+    EXPECT_EQ(body->joints[static_cast<std::size_t>(l.hip_pitch)].parent, l.hip_link);
+    EXPECT_EQ(body->hip_pitch_range(leg), body_from_urdf(paper_urdf(), "robot.urdf").hip_pitch_range(leg));
+  }
+  EXPECT_TRUE(body_from_urdf(to_urdf(*body), "again.urdf") == *body);  // written and read back
+
+  auto walk = [](std::shared_ptr<const BodyPlan> plan) {
+    Recorder rows;
+    const EvaluationSettings settings{.controller = Controller::kDecoupled, .steps = 300, .model = {}, .body = plan};
+    (void)evaluate_genome(test_genome(), settings, &rows);
+    return rows.rows;
+  };
+  const auto split = walk(body);
+  const auto paper = walk(std::make_shared<const BodyPlan>(body_from_urdf(paper_urdf(), "robot.urdf")));
+  ASSERT_GE(split.size(), 100u);
+  double lowest = 1e9, highest = -1e9, apart = 0;
+  for (std::size_t k = 0; k < 100; ++k) {
+    for (int j = 0; j < 2; ++j) {  // hip roll, hip pitch
+      const double a = split[k].state.angle_rad[0][static_cast<std::size_t>(j)];
+      apart = std::max(apart, std::abs(a - paper[k].state.angle_rad[0][static_cast<std::size_t>(j)]));
+      if (j == 1) {
+        lowest = std::min(lowest, a);
+        highest = std::max(highest, a);
+      }
+    }
+  }
+  EXPECT_GT(highest - lowest, 0.1) << "the hip pitch hinge does not move";
+  EXPECT_LT(apart, 1e-4) << "two hinges around a light link walk away from the universal hip";
+}
+
 TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
   EXPECT_EQ(refusal("<robot name=\"x\">\n  <link name=\"a\" =/>\n</robot>"), "robot.urdf: not XML: Error reading Attributes. (line 2, column 18)");
   EXPECT_NE(refusal("<robot name=\"x\"><joint name=\"j\" type=\"revolute\"/></robot>").find("robot.urdf: not a URDF robot: "),
@@ -174,7 +220,8 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
                                        "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"0\"/></joint>\n  <link name=\"arm\"/>\n</robot>")),
             "robot.urdf: the trunk 'waist' must have one moving child (a hip) per foot named, 2, not 3");
   EXPECT_EQ(refusal(edited("<origin xyz=\"0 0 0\"/>\n    <axis xyz=\"0 -1 0\"/>", "<origin xyz=\"0 0 0.1\"/>\n    <axis xyz=\"0 -1 0\"/>")),
-            "robot.urdf: joint 'left_hip_pitch': the hip's two joints must share their origin (one universal joint)");
+            "robot.urdf: joint 'left_hip_pitch': the hip's two joints must share their origin (one universal joint), "
+            "or the link between them must have a mass (two hinges)");
   EXPECT_EQ(refusal(edited("effort=\"150\"", "effort=\"151\"")),
             "robot.urdf: the revolute joints' efforts differ (one torque ceiling for every motor)");
   EXPECT_EQ(refusal(edited("<origin xyz=\"0 0.80000000000000004 0\"/>\n    <axis", "<origin xyz=\"0 0.80000000000000004 0\" rpy=\"0 0 0.1\"/>\n    <axis")),
