@@ -39,7 +39,7 @@ add_executable(bipedevo_tests
   worker/request_validation_test.cpp)
 target_include_directories(bipedevo_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # The bodies committed under docs/bodies/ and the runs under data/, read by the tests of bodies beyond the biped.
-set_source_files_properties(common/sim/limbs_test.cpp PROPERTIES
+set_source_files_properties(common/sim/limbs_test.cpp common/sim/urdf_body_test.cpp PROPERTIES
   COMPILE_DEFINITIONS "BIPEDEVO_BODIES_DIR=\"${PROJECT_SOURCE_DIR}/docs/bodies\";BIPEDEVO_DATA_DIR=\"${PROJECT_SOURCE_DIR}/data\"")
 target_link_libraries(bipedevo_tests PRIVATE bipedevo_run_browser bipedevo::master bipedevo::worker bipedevo::replay bipedevo::open_loop bipedevo::proto GTest::gtest GTest::gmock)
 gtest_discover_tests(bipedevo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

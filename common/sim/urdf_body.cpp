@@ -1,6 +1,8 @@
 #include "common/sim/urdf_body.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <set>
@@ -102,6 +104,22 @@ Vec3 vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
 
 bool unrotated(const urdf::Rotation& r) { return r.x == 0 && r.y == 0 && r.z == 0 && r.w == 1; }
 
+// How far a shape reaches below its centre, turned by its rpy (bodies start unturned).
+double depth_below_centre(const PlanShape& shape) {
+  urdf::Rotation r;
+  if (shape.rpy) r.setFromRPY(shape.rpy->x, shape.rpy->y, shape.rpy->z);
+  // The world z axis in the shape's frame: the last row of its rotation matrix.
+  const double zx = 2 * (r.x * r.z - r.w * r.y), zy = 2 * (r.y * r.z + r.w * r.x), zz = 1 - 2 * (r.x * r.x + r.y * r.y);
+  switch (shape.kind) {
+    case PlanShape::Kind::kSphere: return shape.radius;
+    case PlanShape::Kind::kBox:
+      return (std::abs(zx) * shape.sides.x + std::abs(zy) * shape.sides.y + std::abs(zz) * shape.sides.z) / 2;
+    case PlanShape::Kind::kCylinder:
+      return std::abs(zz) * shape.length / 2 + shape.radius * std::sqrt(std::max(0.0, 1 - zz * zz));
+  }
+  return 0;
+}
+
 Vec3 scaled(const Vec3& v, double k) { return {k * v.x, k * v.y, k * v.z}; }
 
 // The inertia about a point D away from the centre of mass of M (parallel axes): I + M (|D|^2 E - D D^T),
@@ -143,20 +161,17 @@ class Reader {
 
   BodyPlan read() {
     BodyPlan plan{.name = model_->getName()};
+    // Where it starts and its feet, as a <bipedevo> element names them; what it does not name is
+    // found: the feet from the tree (found_feet), the start from the feet (on_the_ground).
     const TiXmlElement* section = xml_.RootElement()->FirstChildElement("bipedevo");
-    if (section == nullptr) fail("no <bipedevo> element naming its feet and where it starts");
-    const TiXmlElement* start = section->FirstChildElement("start");
-    if (start == nullptr || start->Attribute("xyz") == nullptr) fail("<bipedevo> has no <start xyz=\"...\"/>");
-    const Vec3 trunk_frame = parse_vector(start->Attribute("xyz"), "<bipedevo><start xyz>");
-    // The feet, grouped into pairs (in the order the pairs first appear), each pair left then right.
-    struct Foot {
-      std::string pair;
-      int side = 0;
-      std::string link;
-    };
+    const TiXmlElement* start = section != nullptr ? section->FirstChildElement("start") : nullptr;
+    if (start != nullptr && start->Attribute("xyz") == nullptr) fail("<bipedevo><start> has no xyz=\"...\"");
+    const Vec3 trunk_frame = start != nullptr ? parse_vector(start->Attribute("xyz"), "<bipedevo><start xyz>") : Vec3{};
     std::vector<std::string> pairs;
     std::map<std::pair<std::string, int>, std::string> feet;  // (pair, side) -> link
-    for (const TiXmlElement* f = section->FirstChildElement("foot"); f != nullptr; f = f->NextSiblingElement("foot")) {
+    const TiXmlElement* first_foot = section != nullptr ? section->FirstChildElement("foot") : nullptr;
+    if (first_foot == nullptr) found_feet(pairs, feet);
+    for (const TiXmlElement* f = first_foot; f != nullptr; f = f->NextSiblingElement("foot")) {
       const char* side = f->Attribute("side");
       const char* link = f->Attribute("link");
       const char* pair_attribute = f->Attribute("pair");
@@ -169,8 +184,14 @@ class Reader {
       if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
       if (!feet.emplace(std::pair{pair, std::string(side) == "left" ? 0 : 1}, link).second) fail("two " + named + " feet");
     }
-    if (feet.empty()) fail("<bipedevo> names no feet (<foot side=... link=.../>)");
+    if (feet.empty()) fail("no feet: no leaf link with a collision shape, and no <bipedevo><foot side=... link=.../>");
     if (static_cast<int>(feet.size()) > kMaxLegs) fail("more than " + std::to_string(kMaxLegs) + " feet");
+    // The feet, grouped into pairs (in the order the pairs first appear), each pair left then right.
+    struct Foot {
+      std::string pair;
+      int side = 0;
+      std::string link;
+    };
     std::vector<Foot> order;
     for (const std::string& pair : pairs) {
       for (int side = 0; side < 2; ++side) {
@@ -274,6 +295,7 @@ class Reader {
     }
     if (efforts_.size() != 1) fail("the revolute joints' efforts differ (one torque ceiling for every motor)");
     plan.torque_max = *efforts_.begin();
+    if (start == nullptr) on_the_ground(plan);
     try {
       plan.validate();
     } catch (const std::invalid_argument& error) {
@@ -300,6 +322,50 @@ class Reader {
       fail("joint '" + joint->name + "': a rotated joint origin (rpy) is not supported");
     }
     return vec(joint->parent_to_joint_origin_transform.position);
+  }
+
+  // The feet of a file that names none: every leaf link with a collision shape, on the left (+y) or
+  // the right of the root where it starts, in pairs from front (+x) to back: one pair for two feet
+  // (the paper's biped), "front" and "hind" for four, "front", "middle" and "hind" for six.
+  void found_feet(std::vector<std::string>& pairs, std::map<std::pair<std::string, int>, std::string>& feet) const {
+    struct Found {
+      std::string link;
+      Vec3 at;  // its frame from the root's, at the start
+    };
+    std::vector<Found> found;
+    std::vector<urdf::LinkSharedPtr> links;
+    model_->getLinks(links);
+    for (const auto& link : links) {
+      if (!link->child_joints.empty() || link->collision_array.empty() || link == model_->getRoot()) continue;
+      Vec3 at{};
+      for (urdf::LinkConstSharedPtr l = link; l->parent_joint; l = l->getParent()) at = at + origin(l->parent_joint);
+      found.push_back({link->name, at});
+    }
+    std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) { return a.at.x > b.at.x; });
+    static const std::map<std::size_t, std::vector<std::string>> kNames = {
+        {2, {""}}, {4, {"front", "hind"}}, {6, {"front", "middle", "hind"}}};
+    const auto names = kNames.find(found.size());
+    if (names == kNames.end()) {
+      fail("no <bipedevo> element names its feet, and the tree has " + std::to_string(found.size()) +
+           " leaf links with a collision shape (2, 4 or 6 feet are found; name them otherwise)");
+    }
+    for (std::size_t k = 0; k < found.size(); ++k) {
+      const Found& foot = found[k];
+      if (foot.at.y == 0) fail("foot '" + foot.link + "' starts on the trunk's midline: name the feet in a <bipedevo> element");
+      const std::string& pair = names->second[k / 2];
+      if (k % 2 == 0) pairs.push_back(pair);
+      if (!feet.emplace(std::pair{pair, foot.at.y > 0 ? 0 : 1}, foot.link).second) {
+        fail("the feet found from the tree do not pair left and right from front to back ('" + foot.link +
+             "'): name them in a <bipedevo> element");
+      }
+    }
+  }
+
+  // A body with no start given: raised (or lowered) so that its lowest collision shape touches the
+  // ground, the root above the origin.
+  static void on_the_ground(BodyPlan& plan) {
+    const double lowest = lowest_point(plan);
+    for (PlanBody& body : plan.bodies) body.frame.z -= lowest;
   }
 
   // A root link that is only a frame: no mass, no shape, one child, fixed to it.
@@ -477,6 +543,16 @@ BodyPlan load_urdf_body(const std::string& path) {
   std::stringstream text;
   text << in.rdbuf();
   return body_from_urdf(text.str(), path);
+}
+
+double lowest_point(const BodyPlan& plan) {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const PlanBody& body : plan.bodies) {
+    for (const PlanShape& shape : body.shapes) {
+      lowest = std::min(lowest, (body.frame + shape.link_offset + shape.origin).z - depth_below_centre(shape));
+    }
+  }
+  return lowest;
 }
 
 }  // namespace bipedevo

@@ -39,11 +39,17 @@ namespace bipedevo {
 
 // Reads a URDF document. `source` names it in errors. Throws std::invalid_argument naming the
 // problem: liburdfdom's own message for a file that does not parse, or what is not supported (a
-// joint type, a link without inertia where one is needed, no foot named, a pair without its left
-// or right foot, a topology other than pairs of the paper's legs).
+// joint type, a link without inertia where one is needed, no foot named or found, a pair without
+// its left or right foot, a topology other than pairs of the paper's legs). Feet and the start
+// not named in a <bipedevo> element are found: the leaf links with a collision shape, the start
+// with the lowest shape on the ground.
 [[nodiscard]] BodyPlan body_from_urdf(const std::string& text, const std::string& source);
 // The same for a file.
 [[nodiscard]] BodyPlan load_urdf_body(const std::string& path);
+
+// The height of the body's lowest collision shape at the start (world z; the ground is at 0). A
+// file that gives no <bipedevo><start> is placed with this at 0.
+[[nodiscard]] double lowest_point(const BodyPlan& plan);
 
 // The body a run's config.json records under "body" ({"name", "digest", "urdf"}), read and checked
 // against its digest. Throws std::invalid_argument naming `source` and the problem.

@@ -191,12 +191,44 @@ TEST(UrdfBody, AHipLinkWithAMassMakesTheHipTwoHingesAroundABody) {
   EXPECT_LT(apart, 1e-4) << "two hinges around a light link walk away from the universal hip";
 }
 
+// A file as a robot's maker ships it has no <bipedevo> element: the feet are its leaf links with a
+// collision shape, sided by where they start (+y left) and paired front to back, and it starts
+// with its lowest shape on the ground. The committed bodies without theirs read as the same legs,
+// every body raised or lowered alike.
+TEST(UrdfBody, WithoutABipedevoElementTheFeetAreFoundFromTheTreeAndTheStartFromTheFeet) {
+  auto without_element = [](std::string text) {
+    const std::size_t from = text.find("  <bipedevo>"), to = text.find("</bipedevo>\n");
+    EXPECT_NE(from, std::string::npos);
+    return text.erase(from, to + 12 - from);
+  };
+  std::vector<std::pair<std::string, std::string>> files = {{"paper", paper_urdf()}};
+  for (const char* name : {"quadruped.urdf", "quadruped-headed.urdf", "hexapod.urdf"}) {
+    files.emplace_back(name, read_file(std::string(BIPEDEVO_BODIES_DIR) + "/" + name));
+  }
+  for (const auto& [name, text] : files) {
+    const BodyPlan named = body_from_urdf(text, name);
+    const BodyPlan found = body_from_urdf(without_element(text), name);
+    EXPECT_EQ(found.legs, named.legs) << name;
+    ASSERT_EQ(found.bodies.size(), named.bodies.size()) << name;
+    EXPECT_NEAR(lowest_point(found), 0, 1e-12) << name;
+    const double raised = found.bodies[0].frame.z - named.bodies[0].frame.z;
+    for (std::size_t k = 0; k < found.bodies.size(); ++k) {
+      EXPECT_NEAR(found.bodies[k].frame.z - named.bodies[k].frame.z, raised, 1e-12) << name << " body " << k;
+      EXPECT_EQ(found.bodies[k].frame.x, named.bodies[k].frame.x) << name;
+    }
+    // The committed files start their lowest shapes on the ground (measured: 4.4e-16 ul off it).
+    EXPECT_NEAR(raised, 0, 1e-12) << name << " starts " << raised << " ul off the ground";
+  }
+  // Feet it cannot side or pair are refused, naming what to do.
+  std::string midline = without_element(paper_urdf());
+  EXPECT_NE(refusal(edited("<origin xyz=\"0 0.80000000000000004 0\"/>\n    <axis", "<origin xyz=\"0 0 0\"/>\n    <axis", midline))
+                .find("starts on the trunk's midline: name the feet in a <bipedevo> element"), std::string::npos);
+}
+
 TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
   EXPECT_EQ(refusal("<robot name=\"x\">\n  <link name=\"a\" =/>\n</robot>"), "robot.urdf: not XML: Error reading Attributes. (line 2, column 18)");
   EXPECT_NE(refusal("<robot name=\"x\"><joint name=\"j\" type=\"revolute\"/></robot>").find("robot.urdf: not a URDF robot: "),
             std::string::npos);
-  EXPECT_EQ(refusal(edited("</bipedevo>", "</other>", edited("<bipedevo>", "<other>"))),
-            "robot.urdf: no <bipedevo> element naming its feet and where it starts");
   EXPECT_EQ(refusal(edited("    <foot side=\"right\" link=\"right_foot\"/>\n", "")),
             "robot.urdf: <bipedevo> must name a left and a right foot (<foot side=... link=.../>)");
   EXPECT_EQ(refusal(edited("link=\"left_foot\"/>", "link=\"toe\"/>")),
