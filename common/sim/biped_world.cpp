@@ -134,8 +134,8 @@ dJointID BipedWorld::make_joint(const PlanJoint& plan) {
     dJointSetUniversalParam(joint, dParamBounce2, c.stop_bounce);
     dJointSetUniversalParam(joint, dParamFudgeFactor, c.stop_fudge_factor);
     dJointSetUniversalParam(joint, dParamFudgeFactor2, c.stop_fudge_factor);
-    dJointSetUniversalParam(joint, dParamFMax, torque);
-    dJointSetUniversalParam(joint, dParamFMax2, torque);
+    dJointSetUniversalParam(joint, dParamFMax, plan.torque(1, torque));
+    dJointSetUniversalParam(joint, dParamFMax2, plan.torque(2, torque));
     if (compliant) {
       dJointSetUniversalParam(joint, dParamCFM, cfm);
       dJointSetUniversalParam(joint, dParamCFM2, cfm);
@@ -149,7 +149,7 @@ dJointID BipedWorld::make_joint(const PlanJoint& plan) {
     dJointSetHingeParam(joint, dParamHiStop, plan.range1.max_rad);
     dJointSetHingeParam(joint, dParamBounce, c.stop_bounce);
     dJointSetHingeParam(joint, dParamFudgeFactor, c.stop_fudge_factor);
-    dJointSetHingeParam(joint, dParamFMax, torque);
+    dJointSetHingeParam(joint, dParamFMax, plan.torque(1, torque));
     if (compliant) dJointSetHingeParam(joint, dParamCFM, cfm);
   }
   return joint;

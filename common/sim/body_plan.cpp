@@ -59,6 +59,8 @@ void BodyPlan::validate() const {
           joint + "a limit's lower bound is above its upper bound");
     check(std::isfinite(j.speed1) && j.speed1 >= 0 && std::isfinite(j.speed2) && j.speed2 >= 0,
           joint + "a limit's velocity must be finite and not negative (0: no speed limit)");
+    check(std::isfinite(j.torque1) && j.torque1 >= 0 && std::isfinite(j.torque2) && j.torque2 >= 0,
+          joint + "a limit's effort must be finite and not negative (0: the body's torque_max)");
   }
   check(leg_count() >= 2 && leg_count() <= kMaxLegs && leg_count() % 2 == 0,
         where + ": it needs pairs of legs, 2 to " + std::to_string(kMaxLegs) + " legs, not " + std::to_string(leg_count()));

@@ -86,6 +86,13 @@ struct PlanJoint {
   // The motors' speed limits about axis 1 and axis 2, rad/s (URDF: the limit's velocity); 0: none,
   // the paper's motor (Eq. 1).
   double speed1 = 0, speed2 = 0;
+  // The motors' torque ceilings about axis 1 and axis 2 (URDF: the limit's effort) when a body's
+  // joints differ; 0: the body's torque_max, as every joint of a body whose efforts are all one.
+  double torque1 = 0, torque2 = 0;
+  [[nodiscard]] double torque(int axis, double body_torque) const {
+    const double own = axis == 1 ? torque1 : torque2;
+    return own > 0 ? own : body_torque;
+  }
   friend bool operator==(const PlanJoint&, const PlanJoint&) = default;
 };
 
@@ -111,7 +118,8 @@ struct BodyPlan {
   std::vector<PlanJoint> joints;
   // Pair by pair, left then right: leg i is pair i / 2, side i % 2 (the biped: left, right).
   std::vector<PlanLeg> legs;
-  double torque_max = 0;          // every motor's torque ceiling (URDF: the joints' effort)
+  double torque_max = 0;          // every motor's torque ceiling (URDF: the joints' effort; the
+                                  // largest where they differ, each joint then carrying its own)
   friend bool operator==(const BodyPlan&, const BodyPlan&) = default;
 
   [[nodiscard]] const PlanJoint& hip(int leg) const { return joints[static_cast<std::size_t>(legs[static_cast<std::size_t>(leg)].hip)]; }

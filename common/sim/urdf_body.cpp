@@ -41,14 +41,14 @@ void write_shape(std::ostringstream& out, const PlanShape& s) {
   out << "</geometry>\n    </collision>\n";
 }
 
-void write_revolute(std::ostringstream& out, const BodyPlan& plan, const std::string& name, const std::string& parent,
+void write_revolute(std::ostringstream& out, const std::string& name, const std::string& parent,
                     const std::string& child, const Vec3& origin, const Vec3& axis, const JointRange& range,
-                    double speed) {
+                    double speed, double torque) {
   // velocity 0: no speed limit, the paper's motor (Eq. 1).
   out << "  <joint name=\"" << name << "\" type=\"revolute\">\n    <parent link=\"" << parent << "\"/>\n    <child link=\""
       << child << "\"/>\n    <origin xyz=\"" << triple(origin) << "\"/>\n    <axis xyz=\"" << triple(axis)
       << "\"/>\n    <limit lower=\"" << number(range.min_rad) << "\" upper=\"" << number(range.max_rad) << "\" effort=\""
-      << number(plan.torque_max) << "\" velocity=\"" << number(speed) << "\"/>\n  </joint>\n";
+      << number(torque) << "\" velocity=\"" << number(speed) << "\"/>\n  </joint>\n";
 }
 
 void write_body(std::ostringstream& out, const PlanBody& b) {
@@ -293,8 +293,15 @@ class Reader {
     for (const auto& link : links) {
       if (!used_links_.contains(link->name)) fail("link '" + link->name + "' is not part of the topology (a trunk and the legs of the feet named)");
     }
-    if (efforts_.size() != 1) fail("the revolute joints' efforts differ (one torque ceiling for every motor)");
-    plan.torque_max = *efforts_.begin();
+    // One effort for every joint: the body's torque_max. Efforts that differ (a real robot's
+    // abduction, hip and knee motors): each joint its own, torque_max the largest.
+    plan.torque_max = *efforts_.rbegin();
+    if (efforts_.size() > 1) {
+      for (PlanJoint& j : plan.joints) {
+        j.torque1 = model_->getJoint(j.name)->limits->effort;
+        if (j.kind == PlanJoint::Kind::kUniversal) j.torque2 = model_->getJoint(j.name2)->limits->effort;
+      }
+    }
     if (start == nullptr) on_the_ground(plan);
     try {
       plan.validate();
@@ -399,6 +406,7 @@ class Reader {
       default: fail("joint '" + joint->name + "': its type is not supported (revolute and fixed joints are)");
     }
     if (!joint->limits) fail("joint '" + joint->name + "': no <limit>");
+    if (!(joint->limits->effort > 0)) fail("joint '" + joint->name + "': its effort (the motor's torque ceiling) must be positive");
     efforts_.insert(joint->limits->effort);
     return joint;
   }
@@ -506,10 +514,10 @@ std::string to_urdf(const BodyPlan& plan) {
     const std::string& child = plan.body(j.child).name;
     if (j.kind == PlanJoint::Kind::kUniversal) {
       out << "  <link name=\"" << j.between << "\"/>\n";
-      write_revolute(out, plan, j.name, parent, j.between, j.origin, j.axis1, j.range1, j.speed1);
-      write_revolute(out, plan, j.name2, j.between, child, {}, j.axis2, j.range2, j.speed2);
+      write_revolute(out, j.name, parent, j.between, j.origin, j.axis1, j.range1, j.speed1, j.torque(1, plan.torque_max));
+      write_revolute(out, j.name2, j.between, child, {}, j.axis2, j.range2, j.speed2, j.torque(2, plan.torque_max));
     } else {
-      write_revolute(out, plan, j.name, parent, child, j.origin, j.axis1, j.range1, j.speed1);
+      write_revolute(out, j.name, parent, child, j.origin, j.axis1, j.range1, j.speed1, j.torque(1, plan.torque_max));
     }
   }
   out << "</robot>\n";

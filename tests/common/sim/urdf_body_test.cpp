@@ -225,6 +225,34 @@ TEST(UrdfBody, WithoutABipedevoElementTheFeetAreFoundFromTheTreeAndTheStartFromT
                 .find("starts on the trunk's midline: name the feet in a <bipedevo> element"), std::string::npos);
 }
 
+// A real robot's motors differ (its abduction, hip and knee): each joint its own effort. Knees of
+// effort 5 let a bent knee sink on a standing biped whose hips keep 150; at 150 everywhere it holds
+// (as Biped.StandsAndHoldsABentKneeAtTheScreensLevels finds for the built-in biped at 5 and 20).
+TEST(UrdfBody, EachJointHasItsOwnEffortWhenTheyDiffer) {
+  std::string text = paper_urdf();
+  for (const char* knee : {"left_knee", "right_knee"}) {
+    const std::size_t at = text.find("effort=\"150\"", text.find(std::string("<joint name=\"") + knee + "\""));
+    text.replace(at, 13, "effort=\"5\"");
+  }
+  const BodyPlan weak = body_from_urdf(text, "robot.urdf");
+  EXPECT_EQ(weak.torque_max, 150);
+  EXPECT_EQ(weak.knee(0).torque(1, weak.torque_max), 5);
+  EXPECT_EQ(weak.hip(0).torque(1, weak.torque_max), 150);
+  EXPECT_EQ(weak.hip(1).torque(2, weak.torque_max), 150);
+  EXPECT_TRUE(body_from_urdf(to_urdf(weak), "again.urdf") == weak);
+  const BodyPlan plain = body_from_urdf(paper_urdf(), "robot.urdf");
+  EXPECT_EQ(plain.knee(0).torque1, 0);  // one effort everywhere: the plan as before
+  const auto knee_after_a_bend = [](const BodyPlan& body) {
+    FixedCommands bent;
+    for (auto& leg : bent.targets) leg[static_cast<int>(LegJoint::kKnee)] = -0.3;
+    Recorder trace;
+    simulate(BipedModel::from_plan(ModelConfig{}, body), bent, 400, &trace);
+    return trace.rows.back().state.angle_rad[0][static_cast<int>(LegJoint::kKnee)];
+  };
+  EXPECT_NEAR(knee_after_a_bend(plain), -0.3, 0.01);
+  EXPECT_LT(knee_after_a_bend(weak), -0.6);
+}
+
 TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
   EXPECT_EQ(refusal("<robot name=\"x\">\n  <link name=\"a\" =/>\n</robot>"), "robot.urdf: not XML: Error reading Attributes. (line 2, column 18)");
   EXPECT_NE(refusal("<robot name=\"x\"><joint name=\"j\" type=\"revolute\"/></robot>").find("robot.urdf: not a URDF robot: "),
@@ -254,8 +282,8 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
   EXPECT_EQ(refusal(edited("<origin xyz=\"0 0 0\"/>\n    <axis xyz=\"0 -1 0\"/>", "<origin xyz=\"0 0 0.1\"/>\n    <axis xyz=\"0 -1 0\"/>")),
             "robot.urdf: joint 'left_hip_pitch': the hip's two joints must share their origin (one universal joint), "
             "or the link between them must have a mass (two hinges)");
-  EXPECT_EQ(refusal(edited("effort=\"150\"", "effort=\"151\"")),
-            "robot.urdf: the revolute joints' efforts differ (one torque ceiling for every motor)");
+  EXPECT_EQ(refusal(edited("effort=\"150\"", "effort=\"0\"")),
+            "robot.urdf: joint 'left_hip_roll': its effort (the motor's torque ceiling) must be positive");
   EXPECT_EQ(refusal(edited("<origin xyz=\"0 0.80000000000000004 0\"/>\n    <axis", "<origin xyz=\"0 0.80000000000000004 0\" rpy=\"0 0 0.1\"/>\n    <axis")),
             "robot.urdf: joint 'left_hip_roll': a rotated joint origin (rpy) is not supported");
   EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"loop\" type=\"fixed\"><parent link=\"right_foot\"/><child link=\"left_foot\"/></joint>\n</robot>")),
