@@ -33,14 +33,24 @@ clean_root() {  # clean_root DIR: a minbase Debian with the machine's apt source
   cp /etc/resolv.conf "$root/etc/resolv.conf"
   mount -t proc proc "$root/proc" && mounted+=("$root/proc")
   mount --bind /dev "$root/dev" && mounted+=("$root/dev")
-  # sudo is what the set-up uses when not root; here it runs as root. git for the build's version.
+  # The machine's own certificate authorities (a proxy's, for npm's registry), as it has them: the
+  # root's ca-certificates then bundles them too, where NODE_EXTRA_CA_CERTS points.
+  mkdir -p "$root/usr/local/share/ca-certificates"
+  cp -r /usr/local/share/ca-certificates/. "$root/usr/local/share/ca-certificates/" 2>/dev/null || true
+  if [ -n "${NODE_EXTRA_CA_CERTS:-}" ] && [ -f "$NODE_EXTRA_CA_CERTS" ]; then
+    mkdir -p "$root$(dirname "$NODE_EXTRA_CA_CERTS")"
+    cp "$NODE_EXTRA_CA_CERTS" "$root$NODE_EXTRA_CA_CERTS"
+  fi
   mkdir -p "$root/src"
   git -C "$top" archive HEAD | tar -x -C "$root/src"
 }
 
-in_root() { chroot "$1" /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin HOME=/root TERM=dumb bash -c "$2"; }
+in_root() {
+  chroot "$1" /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin HOME=/root TERM=dumb \
+    ${NODE_EXTRA_CA_CERTS:+NODE_EXTRA_CA_CERTS=$NODE_EXTRA_CA_CERTS} bash -c "$2"
+}
 
-seconds() { local t0 t1; t0=$(date +%s.%N); "$@"; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
+seconds() { local t0 t1; t0=$(date +%s.%N); "$@" || return $?; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
 
 echo "machine: $(nproc) cores, $(awk '/MemTotal/ {printf "%.0f GiB", $2 / 1048576}' /proc/meminfo), $(. /etc/os-release && echo "$PRETTY_NAME"), $(date -u +%Y-%m-%d)"
 echo "| set-up | packages added | their size on disk | install (min) | build (min) | compile units |"
@@ -55,11 +65,13 @@ for setup in "${which[@]}"; do
   clean_root "$root"
   before=$(in_root "$root" "dpkg-query -W -f='\${binary:Package}\n' | wc -l")
   size_before=$(in_root "$root" "dpkg-query -W -f='\${Installed-Size}\n' | awk '{s += \$1} END {print s}'")
-  install=$(seconds in_root "$root" "cd /src && bash $deps" 2>"$work/$setup-install.log") || { tail "$work/$setup-install.log"; exit 1; }
-  built=$(seconds in_root "$root" "cd /src && bash $build > /tmp/build.log 2>&1") || { in_root "$root" "tail /tmp/build.log"; exit 1; }
+  install=$(seconds in_root "$root" "cd /src && bash $deps" 2>"$work/$setup-install.log") \
+    || { tail "$work/$setup-install.log"; echo "install_cost.sh: $setup: $deps failed" >&2; exit 1; }
+  built=$(seconds in_root "$root" "cd /src && bash $build > /tmp/build.log 2>&1") \
+    || { tail -30 "$root/tmp/build.log"; echo "install_cost.sh: $setup: $build failed" >&2; exit 1; }
   after=$(in_root "$root" "dpkg-query -W -f='\${binary:Package}\n' | wc -l")
   size_after=$(in_root "$root" "dpkg-query -W -f='\${Installed-Size}\n' | awk '{s += \$1} END {print s}'")
-  units=$(in_root "$root" "grep -c 'Building CXX object' /tmp/build.log || true")
+  units=$(grep -c 'Building CXX object' "$root/tmp/build.log" || true)
   printf "| %s (\`%s\`, \`%s\`) | %d | %.0f MB | %.1f | %.1f | %d |\n" "$setup" "$deps" "$build" $((after - before)) \
     "$(echo "($size_after - $size_before) / 1024" | bc -l)" "$(echo "$install / 60" | bc -l)" "$(echo "$built / 60" | bc -l)" "$units"
   for m in "$root/dev" "$root/proc"; do umount -l "$m" 2>/dev/null || true; done

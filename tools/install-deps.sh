@@ -14,7 +14,7 @@ set -euo pipefail
 packages=(
   build-essential cmake pkg-config
   libode-dev liburdfdom-dev libeigen3-dev cppzmq-dev libzmq3-dev
-  libprotobuf-dev protobuf-compiler libspdlog-dev libgtest-dev libbenchmark-dev
+  libprotobuf-dev protobuf-compiler libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev
   clang libclang-rt-14-dev
   python3-matplotlib python3-numpy python3-zmq python3-protobuf python3-deap python3-venv python3-setuptools python3-wheel
