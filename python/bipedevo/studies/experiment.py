@@ -181,7 +181,7 @@ def slurm_submit(args, master_flags):
             record["runs"][name] = job
             runs.append(job)
             say(f"{name}: job {job}{' (resumes its checkpoint)' if os.path.exists(os.path.join(folder, 'checkpoint.json')) else ''}")
-    analyse = [sys.executable, os.path.abspath(__file__), "--analyse-only", "--runs", str(args.runs), "--controllers",
+    analyse = [sys.executable, "-m", "bipedevo", "experiment", "--analyse-only", "--runs", str(args.runs), "--controllers",
                ",".join(args.controllers), "--out", os.path.abspath(args.out), "--docs", os.path.abspath(args.docs),
                "--report", os.path.abspath(args.report), "--reeval-steps", str(args.reeval_steps), "--"] + master_flags
     sbatch = ["sbatch", "--parsable", "--job-name=bipedevo-report", "--ntasks=1", "--chdir", TOP,
