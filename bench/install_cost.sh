@@ -19,28 +19,13 @@ teardown() {
   rm -rf "$work"
 }
 trap teardown EXIT
-mirror=$(awk '/^URIs:/ {print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null || true)
-mirror=${mirror:-http://deb.debian.org/debian}
+source "$top/tools/debian_root.sh"
 
 clean_root() {  # clean_root DIR: a minbase Debian with the machine's apt sources, /proc and /dev mounted
   local root=$1
-  debootstrap --variant=minbase bookworm "$root" "$mirror" >"$work/debootstrap.log" 2>&1 || { tail "$work/debootstrap.log"; exit 1; }
-  if [ -f /etc/apt/sources.list.d/debian.sources ]; then
-    rm -f "$root/etc/apt/sources.list"
-    cp /etc/apt/sources.list.d/debian.sources "$root/etc/apt/sources.list.d/"
-  fi
-  cp /etc/apt/apt.conf.d/99* "$root/etc/apt/apt.conf.d/" 2>/dev/null || true
-  cp /etc/resolv.conf "$root/etc/resolv.conf"
+  debian_root "$root" "$work/debootstrap.log" || { tail "$work/debootstrap.log"; exit 1; }
   mount -t proc proc "$root/proc" && mounted+=("$root/proc")
   mount --bind /dev "$root/dev" && mounted+=("$root/dev")
-  # The machine's own certificate authorities (a proxy's, for npm's registry), as it has them: the
-  # root's ca-certificates then bundles them too, where NODE_EXTRA_CA_CERTS points.
-  mkdir -p "$root/usr/local/share/ca-certificates"
-  cp -r /usr/local/share/ca-certificates/. "$root/usr/local/share/ca-certificates/" 2>/dev/null || true
-  if [ -n "${NODE_EXTRA_CA_CERTS:-}" ] && [ -f "$NODE_EXTRA_CA_CERTS" ]; then
-    mkdir -p "$root$(dirname "$NODE_EXTRA_CA_CERTS")"
-    cp "$NODE_EXTRA_CA_CERTS" "$root$NODE_EXTRA_CA_CERTS"
-  fi
   mkdir -p "$root/src"
   git -C "$top" archive HEAD | tar -x -C "$root/src"
 }

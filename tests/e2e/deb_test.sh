@@ -26,16 +26,8 @@ if grep -Eq -- '-dev|gtest|benchmark|chromium|prometheus \(' <<<"$depends"; then
 pass "$(basename "$deb"): $(stat -c %s "$deb" | awk '{printf "%.1f MB", $1 / 1e6}'), depends on $(tr ',' '\n' <<<"$depends" | wc -l) packages"
 
 # 2. A clean Debian root with the machine's apt sources (the same archive the package was built against).
-command -v debootstrap >/dev/null || DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends debootstrap >/dev/null
-mirror=$(awk '/^URIs:/ {print $2; exit}' /etc/apt/sources.list.d/debian.sources 2>/dev/null || true)
-mirror=${mirror:-http://deb.debian.org/debian}
-debootstrap --variant=minbase bookworm "$root" "$mirror" >"$TMP/debootstrap.log" 2>&1 || { tail "$TMP/debootstrap.log"; fail "debootstrap"; }
-if [ -f /etc/apt/sources.list.d/debian.sources ]; then
-  rm -f "$root/etc/apt/sources.list"
-  cp /etc/apt/sources.list.d/debian.sources "$root/etc/apt/sources.list.d/"
-fi
-cp /etc/apt/apt.conf.d/99* "$root/etc/apt/apt.conf.d/" 2>/dev/null || true
-cp /etc/resolv.conf "$root/etc/resolv.conf"
+source "$top/tools/debian_root.sh"
+debian_root "$root" "$TMP/debootstrap.log" || { tail "$TMP/debootstrap.log"; fail "debootstrap"; }
 mount -t proc proc "$root/proc" && mounted+=("$root/proc")
 in_root() { chroot "$root" /usr/bin/env -i PATH=/usr/local/bin:/usr/bin:/bin HOME=/root "$@"; }
 before=$(in_root dpkg-query -W -f='${Package}\n' | wc -l)
