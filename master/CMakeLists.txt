@@ -8,6 +8,8 @@ add_library(bipedevo_master STATIC
   verifier.cpp
   worker_table.cpp
   writer_thread.cpp
+  algorithm.cpp
+  algorithms.cpp
   evolution.cpp
   fitness_cache.cpp
   ga.cpp
@@ -19,6 +21,7 @@ add_library(bipedevo_master STATIC
   master_config.cpp
   master_main.cpp
   progress.cpp
+  run_folder.cpp
   random.cpp
   result_validation.cpp
   run_state.cpp

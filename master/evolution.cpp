@@ -1,9 +1,5 @@
 #include "master/evolution.h"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <cstring>
 #include <ctime>
@@ -44,24 +40,6 @@ double process_cpu_seconds() {
 
 }  // namespace
 
-FolderLock::FolderLock(const std::filesystem::path& folder) {
-  std::error_code error;
-  std::filesystem::create_directories(folder, error);
-  if (error) throw std::runtime_error("cannot create output folder " + folder.string() + ": " + error.message());
-  const std::filesystem::path path = folder / ".lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw std::runtime_error("output folder " + folder.string() + " is not writable: " + std::strerror(errno));
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    ::close(fd_);
-    fd_ = -1;
-    throw std::runtime_error("output folder " + folder.string() + " is in use by another master");
-  }
-}
-
-FolderLock::~FolderLock() {
-  if (fd_ >= 0) ::close(fd_);
-}
-
 namespace {
 int stats_stop_columns(bool cutoff) { return cutoff ? kStopReasonCount : static_cast<int>(StopReason::kHopeless); }
 // Whether the run cuts hopeless walks (its tables then count them).
@@ -83,14 +61,8 @@ std::string stats_csv_row(const GenerationStats& s, bool cutoff) {
 }
 
 Evolution::Evolution(const MasterConfig& config, ProgressBoard& board, std::string label)
-    : config_(config), board_(board), label_(std::move(label)), lock_(config.out) {
+    : config_(config), board_(board), label_(std::move(label)), folder_(config, {"generations"}) {
   const auto& out = config.out;
-  std::error_code error;
-  std::filesystem::create_directories(out / "generations", error);
-  if (error) throw std::runtime_error("cannot create output folder " + out.string() + ": " + error.message());
-  const std::filesystem::path probe = out / ".write-test";
-  if (!std::ofstream(probe)) throw std::runtime_error("output folder " + out.string() + " is not writable");
-  std::filesystem::remove(probe, error);
 
   const std::string fingerprint = results_fingerprint(config);
   if (config.resume) {
@@ -114,10 +86,6 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board, std::stri
     log::get()->info("{}resuming {} after generation {} ({} evaluations so far)", label_, out.string(),
                      state_.generations_done - 1, state_.evaluations_total);
   } else {
-    if (std::filesystem::exists(checkpoint_path(out))) {
-      throw std::invalid_argument("output folder " + out.string() +
-                                  " already holds a run (checkpoint.json); use --resume or another --out");
-    }
     state_.run_id = run_id(config);
     state_.config_fingerprint = fingerprint;
     state_.random = Random(config.ga.seed);
@@ -126,7 +94,7 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board, std::stri
       state_.cache_digest = cache_->flush().digest;
     }
   }
-  write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
+  folder_.write_config(config);
   rewrite_tables();
 
   const std::lock_guard lock(board_.mutex);
@@ -204,12 +172,13 @@ EvaluationSettings Evolution::settings_with_cutoff(const std::vector<Individual>
   return settings;
 }
 
-Evolution::Batch Evolution::plan_evaluations(std::vector<Individual>& next, int generation) const {
+Evolution::Plan Evolution::plan_evaluations(std::vector<Individual>& next, int generation) const {
   // Survivors keep their fitness; exact copies of genomes scored earlier in the run take the
   // cached result; twins within the generation share one evaluation. Under resampled noise every
   // genome is evaluated afresh, survivors too, and earlier results are not reused.
   const bool resampled = config_.evaluation.model.resampled_evaluation();
-  Batch batch;
+  Plan plan;
+  std::vector<EvaluationTask>& tasks = plan.batch.tasks;
   std::map<std::span<const double>, std::size_t, GenesLess> in_batch;
   for (std::size_t i = 0; i < next.size(); ++i) {
     if (resampled) next[i].result.reset();
@@ -218,27 +187,27 @@ Evolution::Batch Evolution::plan_evaluations(std::vector<Individual>& next, int 
     if (cache_) {
       if (auto cached = resampled ? std::nullopt : cache_->find(genes)) {
         next[i].result = *cached;
-        ++batch.cache_hits;
+        ++plan.cache_hits;
         continue;
       }
       if (auto twin = in_batch.find(genes); twin != in_batch.end()) {
-        batch.takers[twin->second].push_back(i);
-        ++batch.cache_hits;
+        plan.takers[twin->second].push_back(i);
+        ++plan.cache_hits;
         continue;
       }
-      in_batch.emplace(genes, batch.tasks.size());
+      in_batch.emplace(genes, tasks.size());
     }
-    batch.tasks.push_back({.genome_id = next[i].id, .generation = static_cast<std::uint32_t>(generation), .genes = genes});
-    batch.takers.push_back({i});
+    tasks.push_back({.genome_id = next[i].id, .generation = static_cast<std::uint32_t>(generation), .genes = genes});
+    plan.takers.push_back({i});
   }
-  return batch;
+  return plan;
 }
 
-void Evolution::take_results(const Batch& batch, const std::vector<EvaluationResult>& results,
+void Evolution::take_results(const Plan& plan, const std::vector<EvaluationResult>& results,
                              std::vector<Individual>& next) {
-  for (std::size_t k = 0; k < batch.tasks.size(); ++k) {
-    for (std::size_t i : batch.takers[k]) next[i].result = results[k];
-    if (cache_ && !config_.evaluation.model.resampled_evaluation()) cache_->insert(batch.tasks[k].genes, results[k]);
+  for (std::size_t k = 0; k < plan.batch.tasks.size(); ++k) {
+    for (std::size_t i : plan.takers[k]) next[i].result = results[k];
+    if (cache_ && !config_.evaluation.model.resampled_evaluation()) cache_->insert(plan.batch.tasks[k].genes, results[k]);
   }
 }
 
@@ -269,19 +238,19 @@ void Evolution::show_progress(const GenerationFiles& files, const Evaluator& eva
                    counters.workers_connected, figures.remaining_seconds);
 }
 
-void Evolution::run(Evaluator& evaluator) {
-  try {
-    while (!done()) {
-      Generation generation = begin_generation();
-      const std::vector<EvaluationResult> results = evaluator.evaluate(generation.batch.tasks, generation.settings);
-      end_generation(std::move(generation), results, evaluator);
-    }
-    writer_.wait();
-  } catch (...) {
-    writer_.wait();  // the last completed generation's checkpoint on disk (or its write's error) first
-    throw;
-  }
-  finish();
+const Batch& Evolution::ask() {
+  asked_ = begin_generation();
+  return asked_->plan.batch;
+}
+
+void Evolution::tell(const std::vector<EvaluationResult>& results, const Evaluator& evaluator) {
+  end_generation(std::move(*asked_), results, evaluator);
+  asked_.reset();
+}
+
+std::string Evolution::summary() const {
+  return fmt::format("run finished: best fitness {:.3f} after {} generations; results in {}", state_.stats.back().best,
+                     config_.ga.generations, config_.out.string());
 }
 
 void Evolution::finish() {
@@ -321,8 +290,8 @@ Evolution::Generation Evolution::begin_generation(std::span<const Individual> im
     g.next = next_generation(population, g.generation, config_.ga, genome_length, g.random, g.next_id,
                              config_.initial_genes);
   }
-  g.batch = plan_evaluations(g.next, g.generation);
-  g.settings = settings_with_cutoff(g.next, g.generation);
+  g.plan = plan_evaluations(g.next, g.generation);
+  g.plan.batch.settings = settings_with_cutoff(g.next, g.generation);
   g.started = std::chrono::steady_clock::now();
   g.cpu_started = process_cpu_seconds() - writer_.cpu_seconds();
   return g;
@@ -332,16 +301,16 @@ void Evolution::end_generation(Generation&& g, const std::vector<EvaluationResul
                                const Evaluator& evaluator) {
   const double eval_cpu_seconds = process_cpu_seconds() - writer_.cpu_seconds() - g.cpu_started;
   const double eval_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - g.started).count();
-  take_results(g.batch, results, g.next);
+  take_results(g.plan, results, g.next);
 
   const int generation = g.generation;
   state_.population = std::move(g.next);
   state_.random = g.random;
   state_.next_id = g.next_id;
   state_.generations_done = generation + 1;
-  state_.evaluations_total += g.batch.tasks.size();
-  const int evaluations = static_cast<int>(g.batch.tasks.size());
-  const GenerationStats stats = compute_stats(generation, state_.population, evaluations, g.batch.cache_hits);
+  state_.evaluations_total += g.plan.batch.tasks.size();
+  const int evaluations = static_cast<int>(g.plan.batch.tasks.size());
+  const GenerationStats stats = compute_stats(generation, state_.population, evaluations, g.plan.cache_hits);
   const double wall = wall_before_session_ +
                       std::chrono::duration<double>(std::chrono::steady_clock::now() - session_start_).count();
   const GenerationTiming timing{.generation = generation, .evaluations = evaluations,

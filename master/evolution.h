@@ -15,10 +15,12 @@
 #include <functional>
 #include <optional>
 
+#include "master/algorithm.h"
 #include "master/evaluator.h"
 #include "master/fitness_cache.h"
 #include "master/master_config.h"
 #include "master/progress.h"
+#include "master/run_folder.h"
 #include "master/run_state.h"
 #include "master/writer_thread.h"
 
@@ -29,20 +31,7 @@ namespace bipedevo {
 [[nodiscard]] std::string stats_csv_header(bool cutoff);
 [[nodiscard]] std::string stats_csv_row(const GenerationStats& stats, bool cutoff);
 
-// An exclusive lock on the output folder (flock on DIR/.lock), held while the run lives, so
-// that two masters never write one folder. Throws std::runtime_error if another holds it.
-class FolderLock {
- public:
-  explicit FolderLock(const std::filesystem::path& folder);
-  ~FolderLock();
-  FolderLock(const FolderLock&) = delete;
-  FolderLock& operator=(const FolderLock&) = delete;
-
- private:
-  int fd_ = -1;
-};
-
-class Evolution {
+class Evolution final : public Algorithm {
  public:
   // Prepares the output folder: a fresh run refuses a folder that already holds a checkpoint;
   // config.resume loads it (and refuses one made under another configuration).
@@ -50,15 +39,20 @@ class Evolution {
   // `label` begins its progress lines (an island's name).
   Evolution(const MasterConfig& config, ProgressBoard& board, std::string label = {});
 
-  // Runs to the last generation. Throws Interrupted (after the last complete generation's
-  // checkpoint is safely on disk) when the evaluator is interrupted.
-  void run(Evaluator& evaluator);
+  // The Algorithm: a generation at a time (ask breeds it, tell takes its results and hands its
+  // files to the writer thread, settle waits for them).
+  [[nodiscard]] bool done() const override { return state_.generations_done >= config_.ga.generations; }
+  const Batch& ask() override;
+  void tell(const std::vector<EvaluationResult>& results, const Evaluator& evaluator) override;
+  void settle() override { writer_.wait(); }
+  void finish() override;
+  [[nodiscard]] std::string summary() const override;
 
   [[nodiscard]] const RunState& state() const { return state_; }
 
   // The genomes of a generation that need evaluating, each distinct genome once.
-  struct Batch {
-    std::vector<EvaluationTask> tasks;
+  struct Plan {
+    Batch batch;  // with the settings its genomes are evaluated under
     std::vector<std::vector<std::size_t>> takers;  // takers[k]: indices in the generation that get result k
     int cache_hits = 0;
   };
@@ -68,22 +62,17 @@ class Evolution {
     std::vector<Individual> next;
     Random random{1};
     std::uint64_t next_id = 0;
-    Batch batch;
-    EvaluationSettings settings;  // what its genomes are evaluated under
+    Plan plan;
     std::chrono::steady_clock::time_point bred, started;
     double cpu_started = 0;
   };
-  // run() one generation at a time, for a driver that evaluates several runs' generations at
-  // once (islands). begin_generation() breeds the next generation, the `immigrants` (evaluated,
+  // ask() and tell() for a driver that evaluates several runs' generations at once (islands):
+  // begin_generation() breeds the next generation, the `immigrants` (evaluated,
   // from another island) first replacing the worst of the population it is bred from, and says
   // what to evaluate; end_generation() takes the results (in the batch's task order) and hands
   // the generation's files to the writer thread; finish() writes best.json once done().
-  [[nodiscard]] bool done() const { return state_.generations_done >= config_.ga.generations; }
   [[nodiscard]] Generation begin_generation(std::span<const Individual> immigrants = {}) const;
   void end_generation(Generation&& generation, const std::vector<EvaluationResult>& results, const Evaluator& evaluator);
-  // Waits for the generation being written (rethrowing its error).
-  void wait_for_files() { writer_.wait(); }
-  void finish();
   // The configuration the run was made with.
   [[nodiscard]] const MasterConfig& config() const { return config_; }
 
@@ -103,8 +92,8 @@ class Evolution {
   // The same with the cut-off's threshold and speed from the generation's survivors (the first
   // `survivors` of `next`, best first), when the cut-off is on and there are survivors.
   [[nodiscard]] EvaluationSettings settings_with_cutoff(const std::vector<Individual>& next, int generation) const;
-  Batch plan_evaluations(std::vector<Individual>& next, int generation) const;
-  void take_results(const Batch& batch, const std::vector<EvaluationResult>& results, std::vector<Individual>& next);
+  Plan plan_evaluations(std::vector<Individual>& next, int generation) const;
+  void take_results(const Plan& plan, const std::vector<EvaluationResult>& results, std::vector<Individual>& next);
   // On the writer thread: stats.csv and timing.csv rows, the generation's best, the fitness
   // cache's entries, the checkpoint; then the progress board and the progress line.
   void write_generation(const GenerationFiles& files, const Evaluator& evaluator);
@@ -115,12 +104,13 @@ class Evolution {
   const MasterConfig& config_;
   ProgressBoard& board_;
   std::string label_;
-  FolderLock lock_;
+  RunFolder folder_;
   RunState state_;
   std::optional<FitnessCache> cache_;  // when config.fitness_cache
   std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
   double wall_before_session_ = 0;
   WriterThread writer_;  // the generation being written
+  std::optional<Generation> asked_;  // between ask() and tell()
 };
 
 }  // namespace bipedevo

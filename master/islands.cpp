@@ -94,7 +94,7 @@ std::filesystem::path emigrants_path(const std::filesystem::path& out, int gener
 }  // namespace
 
 IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
-    : config_(config), board_(board), lock_(config.out) {
+    : config_(config), board_(board), folder_(config, {"migrations", "generations"}, {"islands", "checkpoint.json"}) {
   const auto& out = config.out;
   if (config.resume) {
     const nlohmann::json recorded = read_json_file(out / "config.json");
@@ -103,12 +103,8 @@ IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
                                   ": it was made under another configuration; use the same seed, controller, steps, "
                                   "GA, islands and model settings");
     }
-  } else if (std::filesystem::exists(out / "islands") || std::filesystem::exists(out / "checkpoint.json")) {
-    throw std::invalid_argument("output folder " + out.string() + " already holds a run; use --resume or another --out");
   }
-  std::filesystem::create_directories(out / "migrations");
-  std::filesystem::create_directories(out / "generations");
-  write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
+  folder_.write_config(config);
   islands_.reserve(static_cast<std::size_t>(config.islands.count));
   for (int k = 0; k < config.islands.count; ++k) {
     MasterConfig& island = configs_.emplace_back(island_config(config, k));
@@ -193,7 +189,7 @@ void IslandRun::update_stats() {
     rows.push_back(std::move(row));
     // The best island's genome file of the generation (on disk once its writer is done with it).
     Evolution& best = *islands_[static_cast<std::size_t>(s.best_island)];
-    best.wait_for_files();
+    best.settle();
     const std::string name = fmt::format("{:04d}.json", g);
     nlohmann::json file = read_json_file(island_folder(config_.out, s.best_island) / "generations" / name);
     file["island"] = s.best_island;
@@ -243,6 +239,11 @@ void IslandRun::write_best() const {
                    last.generation + 1);
 }
 
+std::string IslandRun::summary() const {
+  return fmt::format("run finished: best fitness {:.3f} after {} generations; results in {}", last_stats().best,
+                     config_.ga.generations, config_.out.string());
+}
+
 void IslandRun::run(Evaluator& evaluator) {
   const auto count = static_cast<std::size_t>(islands());
   std::vector<std::optional<Evolution::Generation>> pending(count);
@@ -266,9 +267,9 @@ void IslandRun::run(Evaluator& evaluator) {
           arrived = std::move(*sent);
         }
         pending[k] = island.begin_generation(arrived);
-        std::vector<EvaluationTask> tasks = pending[k]->batch.tasks;
+        std::vector<EvaluationTask> tasks = pending[k]->plan.batch.tasks;
         for (EvaluationTask& task : tasks) task.genome_id = island_genome_id(static_cast<int>(k), task.genome_id);
-        open.emplace(evaluator.submit(tasks, pending[k]->settings, fmt::format("island-{:03d}", k)), k);
+        open.emplace(evaluator.submit(tasks, pending[k]->plan.batch.settings, fmt::format("island-{:03d}", k)), k);
       }
       if (open.empty()) break;  // every island done
       std::vector<Evaluator::JobId> jobs;
@@ -282,12 +283,12 @@ void IslandRun::run(Evaluator& evaluator) {
       }
       update_stats();
     }
-    for (const auto& island : islands_) island->wait_for_files();
+    for (const auto& island : islands_) island->settle();
   } catch (...) {
     // Every island's last completed generation on disk first (errors but the first dropped).
     for (const auto& island : islands_) {
       try {
-        island->wait_for_files();
+        island->settle();
       } catch (const std::exception& error) {
         log::get()->error("{}", error.what());
       }
@@ -299,6 +300,39 @@ void IslandRun::run(Evaluator& evaluator) {
   const std::lock_guard lock(board_.mutex);
   board_.state = RunPhase::kFinished;
   board_.generation = config_.ga.generations;
+}
+
+AlgorithmKind ga_kind() {
+  auto check = [](const MasterConfig& c) {
+    const IslandConfig& islands = c.islands;
+    if (islands.count <= 1) return;
+    if (islands.migration_interval > 0 && islands.migrants == 0) {
+      throw std::invalid_argument("--migrants 0 with --migration-interval " + std::to_string(islands.migration_interval) +
+                                  " moves nothing; give --migration-interval 0 for independent islands");
+    }
+    const double genomes = static_cast<double>(islands.count) * c.ga.population;
+    if (genomes > kMaxIslandGenomes) {
+      throw std::invalid_argument(fmt::format("--islands {} of --population {} is {:.0f} genomes held in memory, more than {} "
+                                              "(about 6 GB of decoupled genomes)",
+                                              islands.count, c.ga.population, genomes, kMaxIslandGenomes));
+    }
+    if (islands.migration_interval > 0 && islands.migration_interval >= c.ga.generations) {
+      throw std::invalid_argument("--migration-interval " + std::to_string(islands.migration_interval) +
+                                  " with --generations " + std::to_string(c.ga.generations) +
+                                  ": no migration would happen (the first is into generation " +
+                                  std::to_string(islands.migration_interval) +
+                                  "); give --migration-interval 0 for independent islands");
+    }
+    if (islands.migration_interval > 0 && islands.migrants > c.ga.population / 2) {
+      throw std::invalid_argument("--migrants " + std::to_string(islands.migrants) + " is more than half of --population " +
+                                  std::to_string(c.ga.population) + ": migrants replace an island's worst genomes, not most of it");
+    }
+  };
+  auto make = [](const MasterConfig& c, ProgressBoard& board) -> std::unique_ptr<Run> {
+    if (c.islands.count > 1) return std::make_unique<IslandRun>(c, board);
+    return std::make_unique<Evolution>(c, board);
+  };
+  return {.name = "ga", .help = "the paper's GA (Sec. 4); with --islands, islands of it", .check = check, .make = make};
 }
 
 }  // namespace bipedevo

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "master/algorithm.h"
 #include "master/evolution.h"
 #include "master/master_config.h"
 #include "master/progress.h"
@@ -53,7 +54,7 @@ struct IslandsStats {
 [[nodiscard]] std::string islands_stats_csv_header();
 [[nodiscard]] std::string islands_stats_csv_row(const IslandsStats& stats);
 
-class IslandRun {
+class IslandRun final : public Run {
  public:
   // Prepares the folder and every island (config.resume resumes each from its checkpoint).
   // Throws std::runtime_error / std::invalid_argument with the reason.
@@ -61,7 +62,8 @@ class IslandRun {
 
   // Runs every island to the last generation. Throws Interrupted (after every island's last
   // complete generation is on disk) when the evaluator is interrupted.
-  void run(Evaluator& evaluator);
+  void run(Evaluator& evaluator) override;
+  [[nodiscard]] std::string summary() const override;
 
   [[nodiscard]] int islands() const { return static_cast<int>(islands_.size()); }
   [[nodiscard]] const Evolution& island(int k) const { return *islands_[static_cast<std::size_t>(k)]; }
@@ -82,7 +84,7 @@ class IslandRun {
 
   const MasterConfig& config_;
   ProgressBoard& board_;
-  FolderLock lock_;
+  RunFolder folder_;
   std::deque<MasterConfig> configs_;  // a deque never relocates them (each Evolution holds one)
   std::deque<ProgressBoard> boards_;
   std::vector<std::unique_ptr<Evolution>> islands_;

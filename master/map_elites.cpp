@@ -8,7 +8,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "common/util/digest.h"
 #include "common/sim/urdf_body.h"
 #include "common/util/json_file.h"
 #include "common/util/logging.h"
@@ -51,24 +50,15 @@ std::string qd_csv_row(const BatchStats& s) {
 MapElitesRun::MapElitesRun(const MasterConfig& config, ProgressBoard& board)
     : config_(config),
       board_(board),
-      lock_(config.out),
+      folder_(config, {}),
       fingerprint_(results_fingerprint(config)),
       archive_(archive_shape(config.map_elites)),
       random_(config.ga.seed) {
   const std::filesystem::path& out = config.out;
   if (config.resume) {
-    const nlohmann::json file = read_json_file(checkpoint_path(out));
+    const nlohmann::json state =
+        load_sealed_checkpoint(checkpoint_path(out), fingerprint_, "configuration or archive shape");
     try {
-      const nlohmann::json& state = file.at("state");
-      if (file.at("digest").get<std::string>() != digest_hex(state.dump())) {
-        throw std::runtime_error(checkpoint_path(out).string() + " is corrupt (its digest does not match its content)");
-      }
-      if (state.at("fingerprint").get<std::string>() != fingerprint_) {
-        throw std::invalid_argument("cannot resume " + out.string() +
-                                    ": its checkpoint was made under another configuration or archive shape "
-                                    "(fingerprint " + state.at("fingerprint").get<std::string>() + ", now " +
-                                    fingerprint_ + ")");
-      }
       batches_done_ = state.at("batches_done").get<int>();
       if (batches_done_ > total_batches()) {
         throw std::invalid_argument("cannot resume " + out.string() + ": it has " + std::to_string(batches_done_) +
@@ -82,11 +72,8 @@ MapElitesRun::MapElitesRun(const MasterConfig& config, ProgressBoard& board)
       throw std::runtime_error(checkpoint_path(out).string() + ": " + error.what());
     }
     log::get()->info("resuming {} after batch {} ({} elites)", out.string(), batches_done_ - 1, archive_.elites().size());
-  } else if (std::filesystem::exists(checkpoint_path(out))) {
-    throw std::invalid_argument("output folder " + out.string() +
-                                " already holds a run (checkpoint.json); use --resume or another --out");
   }
-  write_file_atomically(out / "config.json", to_json(config).dump(2) + "\n");
+  folder_.write_config(config);
   std::string table = qd_csv_header() + "\n";
   for (const BatchStats& row : rows_) table += qd_csv_row(row) + "\n";
   write_file_atomically(out / "qd.csv", table);
@@ -137,51 +124,59 @@ std::vector<Elite> MapElitesRun::breed(int batch, Random& random, std::uint64_t&
   return genomes;
 }
 
-void MapElitesRun::run(Evaluator& evaluator) {
-  while (batches_done_ < total_batches()) {
-    const int batch = batches_done_;
-    {
-      const std::lock_guard lock(board_.mutex);
-      board_.generation = batch;
-      board_.state = RunPhase::kEvaluating;
-    }
-    Random random = random_;
-    std::uint64_t next_id = next_id_;
-    std::vector<Elite> genomes = breed(batch, random, next_id);
-    std::vector<EvaluationTask> tasks;
-    tasks.reserve(genomes.size());
-    for (const Elite& g : genomes) tasks.push_back({.genome_id = g.id, .generation = static_cast<std::uint32_t>(batch), .genes = g.genes});
-    const std::vector<EvaluationResult> results = evaluator.evaluate(tasks, batch_settings(batch));
-    // In task order: the archive is the same whatever order the results arrived in.
-    int inserted = 0;
-    std::set<std::size_t> changed;
-    for (std::size_t k = 0; k < genomes.size(); ++k) {
-      genomes[k].result = results[k];
-      if (archive_.insert(genomes[k])) {
-        ++inserted;
-        changed.insert(*archive_.cell_of(*genomes[k].result.descriptors));
-      }
-    }
-    random_ = random;
-    next_id_ = next_id;
-    batches_done_ = batch + 1;
-    const Elite* best = archive_.best();
-    BatchStats stats{.batch = batch,
-                     .evaluations = (rows_.empty() ? 0 : rows_.back().evaluations) + genomes.size(),
-                     .elites = archive_.elites().size(),
-                     .coverage = archive_.coverage(),
-                     .qd_score = archive_.qd_score(),
-                     .best = best != nullptr ? best->result.fitness : 0.0,
-                     .best_cell = best != nullptr ? *archive_.cell_of(*best->result.descriptors) : 0,
-                     .inserted = inserted};
-    rows_.push_back(stats);
-    nlohmann::json archive = {{"shape", shape_json(archive_.shape())}, {"batch", batch}, {"elites", archive_.to_json()}};
-    write_file_atomically(config_.out / "archive.json", archive.dump() + "\n");
-    for (std::size_t cell : changed) write_elite(cell, archive_.elites().at(cell));
-    std::ofstream(config_.out / "qd.csv", std::ios::app) << qd_csv_row(stats) << "\n";
-    save(checkpoint_path(config_.out));  // last: a crash before it leaves the previous batch's, which resume rewrites from
-    show(stats, results);
+const Batch& MapElitesRun::ask() {
+  const int batch = batches_done_;
+  {
+    const std::lock_guard lock(board_.mutex);
+    board_.generation = batch;
+    board_.state = RunPhase::kEvaluating;
   }
+  Asked& asked = asked_.emplace(Asked{.random = random_, .next_id = next_id_});
+  asked.genomes = breed(batch, asked.random, asked.next_id);
+  asked.batch.tasks.reserve(asked.genomes.size());
+  for (const Elite& g : asked.genomes) {
+    asked.batch.tasks.push_back({.genome_id = g.id, .generation = static_cast<std::uint32_t>(batch), .genes = g.genes});
+  }
+  asked.batch.settings = batch_settings(batch);
+  return asked.batch;
+}
+
+void MapElitesRun::tell(const std::vector<EvaluationResult>& results, const Evaluator&) {
+  const int batch = batches_done_;
+  std::vector<Elite>& genomes = asked_->genomes;
+  // In task order: the archive is the same whatever order the results arrived in.
+  int inserted = 0;
+  std::set<std::size_t> changed;
+  for (std::size_t k = 0; k < genomes.size(); ++k) {
+    genomes[k].result = results[k];
+    if (archive_.insert(genomes[k])) {
+      ++inserted;
+      changed.insert(*archive_.cell_of(*genomes[k].result.descriptors));
+    }
+  }
+  random_ = asked_->random;
+  next_id_ = asked_->next_id;
+  batches_done_ = batch + 1;
+  const Elite* best = archive_.best();
+  BatchStats stats{.batch = batch,
+                   .evaluations = (rows_.empty() ? 0 : rows_.back().evaluations) + genomes.size(),
+                   .elites = archive_.elites().size(),
+                   .coverage = archive_.coverage(),
+                   .qd_score = archive_.qd_score(),
+                   .best = best != nullptr ? best->result.fitness : 0.0,
+                   .best_cell = best != nullptr ? *archive_.cell_of(*best->result.descriptors) : 0,
+                   .inserted = inserted};
+  asked_.reset();
+  rows_.push_back(stats);
+  nlohmann::json archive = {{"shape", shape_json(archive_.shape())}, {"batch", batch}, {"elites", archive_.to_json()}};
+  write_file_atomically(config_.out / "archive.json", archive.dump() + "\n");
+  for (std::size_t cell : changed) write_elite(cell, archive_.elites().at(cell));
+  std::ofstream(config_.out / "qd.csv", std::ios::app) << qd_csv_row(stats) << "\n";
+  save(checkpoint_path(config_.out));  // last: a crash before it leaves the previous batch's, which resume rewrites from
+  show(stats, results);
+}
+
+void MapElitesRun::finish() {
   if (const Elite* best = archive_.best()) {
     write_file_atomically(config_.out / "best.json", elite_file(*archive_.cell_of(*best->result.descriptors), *best));
   }
@@ -190,13 +185,18 @@ void MapElitesRun::run(Evaluator& evaluator) {
   board_.generation = total_batches();
 }
 
+std::string MapElitesRun::summary() const {
+  const BatchStats& last = rows_.back();
+  return fmt::format("run finished: {} elites ({:.1f}% of the cells), QD-score {:.2f}, best {:.3f}; archive in {}",
+                     last.elites, 100 * last.coverage, last.qd_score, last.best, config_.out.string());
+}
+
 void MapElitesRun::save(const std::filesystem::path& checkpoint) const {
   nlohmann::json rows = nlohmann::json::array();
   for (const BatchStats& row : rows_) rows.push_back(row_json(row));
-  const nlohmann::json state = {{"fingerprint", fingerprint_}, {"batches_done", batches_done_},
-                                {"random", random_.state()},   {"next_id", next_id_},
-                                {"rows", std::move(rows)},     {"archive", archive_.to_json()}};
-  write_file_atomically(checkpoint, nlohmann::json{{"digest", digest_hex(state.dump())}, {"state", state}}.dump() + "\n");
+  save_sealed_checkpoint(checkpoint, {{"fingerprint", fingerprint_}, {"batches_done", batches_done_},
+                                      {"random", random_.state()},   {"next_id", next_id_},
+                                      {"rows", std::move(rows)},     {"archive", archive_.to_json()}});
 }
 
 std::string MapElitesRun::elite_file(std::size_t cell, const Elite& elite) const {
@@ -236,6 +236,32 @@ void MapElitesRun::show(const BatchStats& stats, const std::vector<EvaluationRes
                    "{} new elites",
                    stats.batch, total_batches() - 1, stats.evaluations, stats.elites, 100 * stats.coverage,
                    archive_.shape().size(), stats.qd_score, stats.best, stats.best_cell, stats.inserted);
+}
+
+AlgorithmKind map_elites_kind() {
+  auto check = [](const MasterConfig& c) {
+    (void)archive_shape(c.map_elites);  // names a bad descriptor, range or size
+    if (c.evaluation.body && c.evaluation.body->leg_count() != 2) {
+      throw std::invalid_argument("--algorithm map-elites: the gait descriptors are a biped's; body '" +
+                                  c.evaluation.body->name + "' has " + std::to_string(c.evaluation.body->leg_count()) +
+                                  " legs");
+    }
+    auto refuse = [](const std::string& what) {
+      throw std::invalid_argument("--algorithm map-elites cannot be used with " + what);
+    };
+    if (c.islands.count > 1) refuse("--islands (islands are copies of the paper's GA)");
+    if (!c.initial_population.empty()) refuse("--initial-population (its first batch is random)");
+    if (c.evaluation.model.evaluation_cutoff_factor > 0) {
+      refuse("--evaluation-cutoff-factor (the cut-off needs the GA's survivors, and would end the walks it measures)");
+    }
+  };
+  auto make = [](const MasterConfig& c, ProgressBoard& board) -> std::unique_ptr<Run> {
+    return std::make_unique<MapElitesRun>(c, board);
+  };
+  return {.name = "map-elites",
+          .help = "an archive of the best genome for each kind of gait (Mouret & Clune 2015)",
+          .check = check,
+          .make = make};
 }
 
 }  // namespace bipedevo

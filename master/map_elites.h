@@ -11,15 +11,17 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "master/algorithm.h"
 #include "master/archive.h"
 #include "master/evaluator.h"
-#include "master/evolution.h"
 #include "master/master_config.h"
 #include "master/progress.h"
 #include "master/random.h"
+#include "master/run_folder.h"
 
 namespace bipedevo {
 
@@ -35,13 +37,18 @@ struct BatchStats {
 [[nodiscard]] std::string qd_csv_header();
 [[nodiscard]] std::string qd_csv_row(const BatchStats& stats);
 
-class MapElitesRun {
+class MapElitesRun final : public Algorithm {
  public:
   // Prepares the folder as Evolution does (a fresh run refuses one with a checkpoint; a resume
   // loads it and refuses another configuration or archive shape). Throws with the reason.
   MapElitesRun(const MasterConfig& config, ProgressBoard& board);
-  // Runs the batches left. Throws Interrupted after the last complete batch is on disk.
-  void run(Evaluator& evaluator);
+
+  // The Algorithm: a batch at a time, its files and checkpoint written in tell().
+  [[nodiscard]] bool done() const override { return batches_done_ >= total_batches(); }
+  const Batch& ask() override;
+  void tell(const std::vector<EvaluationResult>& results, const Evaluator& evaluator) override;
+  void finish() override;
+  [[nodiscard]] std::string summary() const override;
 
   [[nodiscard]] const GridArchive& archive() const { return archive_; }
   [[nodiscard]] const std::vector<BatchStats>& rows() const { return rows_; }
@@ -59,13 +66,21 @@ class MapElitesRun {
 
   const MasterConfig& config_;
   ProgressBoard& board_;
-  FolderLock lock_;
+  RunFolder folder_;
   std::string fingerprint_;
   GridArchive archive_;
   Random random_;
   std::uint64_t next_id_ = 0;
   int batches_done_ = 0;
   std::vector<BatchStats> rows_;
+  // Between ask() and tell(): the batch's genomes and the draws that made them.
+  struct Asked {
+    std::vector<Elite> genomes;
+    Random random{1};
+    std::uint64_t next_id = 0;
+    Batch batch;
+  };
+  std::optional<Asked> asked_;
 };
 
 }  // namespace bipedevo

@@ -32,18 +32,6 @@ double number(std::string_view text, std::string_view range) {
 
 }  // namespace
 
-std::string to_string(Algorithm algorithm) { return algorithm == Algorithm::kGa ? "ga" : "map-elites"; }
-
-void from_string(const std::string& text, Algorithm& algorithm) {
-  if (text == "ga") {
-    algorithm = Algorithm::kGa;
-  } else if (text == "map-elites") {
-    algorithm = Algorithm::kMapElites;
-  } else {
-    throw std::invalid_argument("algorithm must be ga or map-elites, got \"" + text + "\"");
-  }
-}
-
 std::size_t ArchiveShape::size() const {
   std::size_t n = 1;
   for (std::size_t i = 0; i < descriptors.size(); ++i) n *= static_cast<std::size_t>(cells);

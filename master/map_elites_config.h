@@ -12,13 +12,7 @@
 
 namespace bipedevo {
 
-// What searches: the paper's GA (the default), or MAP-Elites.
-enum class Algorithm { kGa, kMapElites };
-[[nodiscard]] std::string to_string(Algorithm algorithm);
-void from_string(const std::string& text, Algorithm& algorithm);
-
 struct MapElitesConfig {
-  Algorithm algorithm = Algorithm::kGa;
   // 1-3 descriptor names, comma-separated (gait_descriptors.h).
   std::string descriptors = "phase_lag,step_frequency";
   // "MIN:MAX" per descriptor, comma-separated, in the descriptors' order; "" for each one's

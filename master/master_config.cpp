@@ -8,6 +8,7 @@
 #include "common/sim/urdf_body.h"
 #include "common/util/digest.h"
 #include "common/util/fields.h"
+#include "master/algorithm.h"
 #include "master/run_state.h"
 
 namespace bipedevo {
@@ -52,8 +53,9 @@ void visit_master_fields(Config& c, Visitor&& visit) {
   visit("topology", S::kIslands, "Islands", c.islands.topology,
         "with --islands: ring (island k sends to k + 1) or random (a ring in an order drawn at each migration)",
         Unbounded{});
-  visit("algorithm", S::kMapElites, "MAP-Elites", c.map_elites.algorithm,
-        "ga (the paper's) or map-elites: an archive of the best genome for each kind of gait", Unbounded{});
+  visit("algorithm", S::kMapElites, "Run", c.algorithm,
+        "what searches: ga (the paper's), map-elites (an archive of the best genome for each kind of gait)",
+        Unbounded{});
   visit("map_descriptors", S::kMapElites, "MAP-Elites", c.map_elites.descriptors,
         "with map-elites: 1-3 gait descriptors the grid is over, comma-separated (phase_lag, step_frequency, "
         "stride_length, duty_factor, knee_angle, waist_height, veer)",
@@ -116,7 +118,7 @@ nlohmann::json results_json(const MasterConfig& c) {
                              const auto&) {
     if (section == FieldSection::kResults || section == FieldSection::kGa ||
         (section == FieldSection::kIslands && c.islands.count > 1) ||
-        (section == FieldSection::kMapElites && c.map_elites.algorithm == Algorithm::kMapElites)) {
+        (section == FieldSection::kMapElites && c.algorithm == "map-elites")) {
       (*section_of(j, section))[name] = field_to_json(field);
     }
   });
@@ -144,10 +146,6 @@ void MasterConfig::validate() const {
                                 const auto& range) { require_in("", flag_name(name).c_str(), field, range); });
   evaluation.model.validate();
   ga.validate(genome_layout(evaluation).genes());
-  if (map_elites.algorithm == Algorithm::kMapElites && evaluation.body && evaluation.body->leg_count() != 2) {
-    throw std::invalid_argument("--algorithm map-elites: the gait descriptors are a biped's; body '" +
-                                evaluation.body->name + "' has " + std::to_string(evaluation.body->leg_count()) + " legs");
-  }
   if (bind.empty()) throw std::invalid_argument("--bind must name an endpoint, e.g. tcp://127.0.0.1:5555");
   if (heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
     throw std::invalid_argument("heartbeat timeout (" + std::to_string(heartbeat_timeout_ms) +
@@ -170,42 +168,12 @@ void MasterConfig::validate() const {
                                 ": its migrants come from the other islands, so it resumes only with them "
                                 "(bipedevo-master --resume the run's folder, two levels up)");
   }
-  if (islands.count > 1) {
-    if (serve) throw std::invalid_argument("--serve runs no GA: it has no islands (--islands " + std::to_string(islands.count) + ")");
-    if (islands.migration_interval > 0 && islands.migrants == 0) {
-      throw std::invalid_argument("--migrants 0 with --migration-interval " + std::to_string(islands.migration_interval) +
-                                  " moves nothing; give --migration-interval 0 for independent islands");
-    }
-    const double genomes = static_cast<double>(islands.count) * ga.population;
-    if (genomes > kMaxIslandGenomes) {
-      throw std::invalid_argument(fmt::format("--islands {} of --population {} is {:.0f} genomes held in memory, more than {} "
-                                              "(about 6 GB of decoupled genomes)",
-                                              islands.count, ga.population, genomes, kMaxIslandGenomes));
-    }
-    if (islands.migration_interval > 0 && islands.migration_interval >= ga.generations) {
-      throw std::invalid_argument("--migration-interval " + std::to_string(islands.migration_interval) +
-                                  " with --generations " + std::to_string(ga.generations) +
-                                  ": no migration would happen (the first is into generation " +
-                                  std::to_string(islands.migration_interval) +
-                                  "); give --migration-interval 0 for independent islands");
-    }
-    if (islands.migration_interval > 0 && islands.migrants > ga.population / 2) {
-      throw std::invalid_argument("--migrants " + std::to_string(islands.migrants) + " is more than half of --population " +
-                                  std::to_string(ga.population) + ": migrants replace an island's worst genomes, not most of it");
-    }
+  const AlgorithmKind& kind = algorithm_kind(algorithm);  // names an unknown one
+  if (serve && islands.count > 1) {
+    throw std::invalid_argument("--serve runs no GA: it has no islands (--islands " + std::to_string(islands.count) + ")");
   }
-  if (map_elites.algorithm == Algorithm::kMapElites) {
-    (void)archive_shape(map_elites);  // names a bad descriptor, range or size
-    auto refuse = [](const std::string& what) {
-      throw std::invalid_argument("--algorithm map-elites cannot be used with " + what);
-    };
-    if (serve) refuse("--serve (it runs no search)");
-    if (islands.count > 1) refuse("--islands (islands are copies of the paper's GA)");
-    if (!initial_population.empty()) refuse("--initial-population (its first batch is random)");
-    if (evaluation.model.evaluation_cutoff_factor > 0) {
-      refuse("--evaluation-cutoff-factor (the cut-off needs the GA's survivors, and would end the walks it measures)");
-    }
-  }
+  if (serve && algorithm != "ga") throw std::invalid_argument("--serve runs no search: it cannot be used with --algorithm " + algorithm);
+  if (!serve) kind.check(*this);
   const ModelConfig& model = evaluation.model;
   if (!serve && model.evaluation_noise_resample && !model.noisy_evaluation()) {
     throw std::invalid_argument("--evaluation-noise-resample needs noise to draw afresh: "

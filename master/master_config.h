@@ -19,9 +19,11 @@
 namespace bipedevo {
 
 struct MasterConfig {
+  // What searches: a name registered in master/algorithms.cpp; "ga", the paper's, by default.
+  std::string algorithm = "ga";
   GaConfig ga;
   IslandConfig islands;  // count 1: the paper's one population
-  MapElitesConfig map_elites;  // algorithm ga: the paper's GA, none of the rest used
+  MapElitesConfig map_elites;  // used by --algorithm map-elites only
   // Set on the configuration of an island of a run of islands with migration: which one (its
   // results depend on the others', so it cannot be resumed alone). Empty otherwise.
   std::string island_of;
@@ -60,14 +62,16 @@ struct MasterConfig {
   bool allow_null_workers = false;
   std::string log_level = "info";
 
-  // Throws std::invalid_argument naming the bad value.
+  // Throws std::invalid_argument naming the bad value (each algorithm's own settings checked by
+  // its AlgorithmKind).
   void validate() const;
 };
 
 // Where a field of MasterConfig lives in config.json: at the top (and in the results
 // fingerprint), in "ga" (likewise), in "islands" (likewise, and only for more than one island),
-// in "map_elites" (likewise, and only with --algorithm map-elites), in "service", or nowhere
-// (this session only).
+// in an algorithm's own section (likewise, and only with that --algorithm: "map_elites"), in
+// "service", or nowhere (this session only). The algorithm's name is in its own section; the
+// GA, the default, records none.
 enum class FieldSection { kResults, kGa, kIslands, kMapElites, kService, kSession };
 
 // The flags add_master_options made, by field name, to tell which were given.

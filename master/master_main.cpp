@@ -14,11 +14,10 @@
 #include "common/util/json_file.h"
 #include "common/sim/ode_handle.h"
 #include "common/util/logging.h"
+#include "master/algorithm.h"
 #include "master/evaluation_service.h"
-#include "master/evolution.h"
-#include "master/islands.h"
 #include "master/local_evaluator.h"
-#include "master/map_elites.h"
+#include "master/master_config.h"
 #include "master/metrics.h"
 #include "master/status_server.h"
 #include "master/zmq_dispatcher.h"
@@ -152,16 +151,7 @@ int master_main(int argc, char** argv) {
       log_ode_message_count();
       return 0;
     }
-    std::unique_ptr<Evolution> evolution;
-    std::unique_ptr<IslandRun> islands;
-    std::unique_ptr<MapElitesRun> map;
-    if (config.map_elites.algorithm == Algorithm::kMapElites) {
-      map = std::make_unique<MapElitesRun>(config, board);
-    } else if (config.islands.count > 1) {
-      islands = std::make_unique<IslandRun>(config, board);
-    } else {
-      evolution = std::make_unique<Evolution>(config, board);
-    }
+    const std::unique_ptr<Run> run = algorithm_kind(config.algorithm).make(config, board);
     Service service(config, board, stop_requested);
     if (service.dispatcher != nullptr && config.min_workers > 0) {
       {
@@ -170,24 +160,10 @@ int master_main(int argc, char** argv) {
       }
       service.dispatcher->wait_for_workers(static_cast<std::size_t>(config.min_workers));
     }
-    if (map) {
-      map->run(*service.evaluator);
-      if (service.dispatcher != nullptr) service.dispatcher->log_incidents();
-      const BatchStats& last = map->rows().back();
-      log::get()->info("run finished: {} elites ({:.1f}% of the cells), QD-score {:.2f}, best {:.3f}; archive in {}",
-                       last.elites, 100 * last.coverage, last.qd_score, last.best, config.out.string());
-      return 0;
-    }
-    if (islands) {
-      islands->run(*service.evaluator);
-    } else {
-      evolution->run(*service.evaluator);
-    }
+    run->run(*service.evaluator);
     if (service.dispatcher != nullptr) service.dispatcher->log_incidents();
     log_ode_message_count();
-    const double best = islands ? islands->last_stats().best : evolution->state().stats.back().best;
-    log::get()->info("run finished: best fitness {:.3f} after {} generations; results in {}", best,
-                     config.ga.generations, config.out.string());
+    log::get()->info("{}", run->summary());
     return 0;
   } catch (const Interrupted&) {
     log::get()->warn("stopped by signal; the checkpoint holds every completed generation. Resume with: "

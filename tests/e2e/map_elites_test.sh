@@ -61,7 +61,7 @@ refused 'unknown gait descriptor "cadence"' --algorithm map-elites --map-descrip
 refused "has min >= max" --algorithm map-elites --map-descriptors veer --map-ranges 1:0
 refused "1 to 3 descriptors, got 4" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle,duty_factor
 refused "more than 1000000" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle --map-cells 101
-refused "algorithm must be ga or map-elites" --algorithm cmaes
+refused "algorithm must be one of ga, map-elites" --algorithm annealing
 refused "cannot be used with --islands" --algorithm map-elites --islands 2
 if timeout 60 "$MASTER" --resume "$TMP/one" --map-cells 11 >"$TMP/reshaped.log" 2>&1; then fail "resumed another shape"; fi
 grep -q "another configuration or archive shape" "$TMP/reshaped.log" || fail "no named refusal: $(cat "$TMP/reshaped.log")"

@@ -101,7 +101,8 @@ class MapElitesTest : public ::testing::Test {
     std::filesystem::remove_all(root_);
     config_.ga.seed = 5;
     config_.evaluation = {.controller = Controller::kDecoupled, .steps = 300, .model = ModelConfig{}};
-    config_.map_elites = {.algorithm = Algorithm::kMapElites, .descriptors = "duty_factor,knee_angle", .cells = 6,
+    config_.algorithm = "map-elites";
+    config_.map_elites = {.descriptors = "duty_factor,knee_angle", .cells = 6,
                           .initial_batch = 24, .batch_size = 12, .batches = 4};
   }
   void TearDown() override { std::filesystem::remove_all(root_); }
@@ -172,7 +173,7 @@ TEST_F(MapElitesTest, TheConfigurationRefusesWhatMapElitesCannotDo) {
   EXPECT_THAT(error([](MasterConfig& c) { c.map_elites.descriptors = "gait"; }), HasSubstr("unknown gait descriptor"));
   EXPECT_THAT(error([](MasterConfig& c) { c.evaluation.model.evaluation_cutoff_factor = 2; }),
               HasSubstr("--evaluation-cutoff-factor"));
-  EXPECT_EQ(error([](MasterConfig& c) { c.map_elites.algorithm = Algorithm::kGa; c.map_elites.descriptors = "x"; }),
+  EXPECT_EQ(error([](MasterConfig& c) { c.algorithm = "ga"; c.map_elites.descriptors = "x"; }),
             "no error");  // the GA ignores MAP-Elites' settings
 }
 

@@ -1,0 +1,73 @@
+// The seam between the run driver and a search. A search is an Algorithm: asked for a batch of
+// genomes, told their results, and it keeps its own state, files and checkpoint. drive() is
+// the one loop that evaluates any of them. Every kind of run is registered by name in
+// master/algorithms.cpp (--algorithm NAME), with the checks of the settings it owns.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "master/evaluator.h"
+#include "master/progress.h"
+
+namespace bipedevo {
+
+struct MasterConfig;
+
+// A run the master can carry out: an Algorithm driven batch by batch, or a run of several
+// (islands) that drives its own.
+class Run {
+ public:
+  virtual ~Run() = default;
+  // Runs to the end. Throws Interrupted (after the last complete batch is on disk) when the
+  // evaluator is interrupted.
+  virtual void run(Evaluator& evaluator) = 0;
+  // The line the master logs once the run has finished.
+  [[nodiscard]] virtual std::string summary() const = 0;
+};
+
+// What a search asks to have evaluated: the tasks (their genes owned by the search until it is
+// told the results) and the settings they are evaluated under.
+struct Batch {
+  std::vector<EvaluationTask> tasks;
+  EvaluationSettings settings;
+};
+
+class Algorithm : public Run {
+ public:
+  // Whether the search has spent its budget.
+  [[nodiscard]] virtual bool done() const = 0;
+  // The next batch. The search's state moves on only in tell(), so that a run stopped while a
+  // batch is out resumes as if it had never been asked.
+  virtual const Batch& ask() = 0;
+  // The asked batch's results, in task order: the state moves on and the batch's files and
+  // checkpoint are written (or handed to a thread that writes them).
+  virtual void tell(const std::vector<EvaluationResult>& results, const Evaluator& evaluator) = 0;
+  // Waits for files being written on another thread, rethrowing their error.
+  virtual void settle() {}
+  // Once done(): the run's last files (best.json) and the progress board's end.
+  virtual void finish() = 0;
+
+  // ask, evaluate, tell until done(); settle() before an error or interruption leaves.
+  void run(Evaluator& evaluator) final;
+};
+
+// A kind of run, as --algorithm names it.
+struct AlgorithmKind {
+  std::string name;
+  std::string help;
+  // Refuses, naming them, the settings this kind cannot run with (std::invalid_argument).
+  std::function<void(const MasterConfig&)> check;
+  // Prepares the run's folder (a resume loads its checkpoint). Throws with the reason.
+  std::function<std::unique_ptr<Run>(const MasterConfig&, ProgressBoard&)> make;
+};
+
+// Every registered kind (master/algorithms.cpp), and one by name (std::invalid_argument listing
+// the names when there is none).
+[[nodiscard]] const std::vector<AlgorithmKind>& algorithm_kinds();
+[[nodiscard]] const AlgorithmKind& algorithm_kind(const std::string& name);
+
+}  // namespace bipedevo
