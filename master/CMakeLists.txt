@@ -14,6 +14,7 @@ add_library(bipedevo_master STATIC
   fitness_cache.cpp
   ga.cpp
   archive.cpp
+  cmaes.cpp
   islands.cpp
   map_elites.cpp
   map_elites_config.cpp

@@ -5,9 +5,10 @@ namespace bipedevo {
 
 AlgorithmKind ga_kind();          // master/islands.cpp: the paper's GA, islands of it
 AlgorithmKind map_elites_kind();  // master/map_elites.cpp
+AlgorithmKind cmaes_kind();       // master/cmaes.cpp
 
 const std::vector<AlgorithmKind>& algorithm_kinds() {
-  static const std::vector<AlgorithmKind> kinds{ga_kind(), map_elites_kind()};
+  static const std::vector<AlgorithmKind> kinds{ga_kind(), map_elites_kind(), cmaes_kind()};
   return kinds;
 }
 

@@ -16,12 +16,13 @@ std::string to_string(Origin origin) {
     case Origin::kMutation: return "mutation";
     case Origin::kSeeded: return "seeded";
     case Origin::kMigrant: return "migrant";
+    case Origin::kSampled: return "sampled";
   }
   return "random";
 }
 
 void from_string(const std::string& text, Origin& origin) {
-  for (Origin o : {Origin::kRandom, Origin::kCrossover, Origin::kMutation, Origin::kSeeded, Origin::kMigrant}) {
+  for (Origin o : {Origin::kRandom, Origin::kCrossover, Origin::kMutation, Origin::kSeeded, Origin::kMigrant, Origin::kSampled}) {
     if (text == to_string(o)) {
       origin = o;
       return;

@@ -47,8 +47,8 @@ CopySource copy_source_from_string(const std::string& text);
 inline void from_string(const std::string& text, CopySource& source) { source = copy_source_from_string(text); }
 
 // How a genome came to be (Sec. 4).
-enum class Origin { kRandom, kCrossover, kMutation, kSeeded, kMigrant };  // kSeeded: --initial-population;
-                                                                        // kMigrant: from another island
+// kSeeded: --initial-population; kMigrant: from another island; kSampled: drawn by CMA-ES.
+enum class Origin { kRandom, kCrossover, kMutation, kSeeded, kMigrant, kSampled };
 [[nodiscard]] std::string to_string(Origin origin);
 void from_string(const std::string& text, Origin& origin);
 

@@ -16,6 +16,11 @@ namespace {
 
 // MasterConfig's one field list (the model's is visit_model_fields): calls
 // visit(name, section, group, field, help, range) for each field of `c` (const or not).
+// The section of config.json an algorithm's name (and its own settings) go to: none for the GA.
+FieldSection algorithm_section(const std::string& algorithm) {
+  return algorithm == "cmaes" ? FieldSection::kCmaes : FieldSection::kMapElites;
+}
+
 template <typename Config, typename Visitor>
 void visit_master_fields(Config& c, Visitor&& visit) {
   using S = FieldSection;
@@ -53,8 +58,9 @@ void visit_master_fields(Config& c, Visitor&& visit) {
   visit("topology", S::kIslands, "Islands", c.islands.topology,
         "with --islands: ring (island k sends to k + 1) or random (a ring in an order drawn at each migration)",
         Unbounded{});
-  visit("algorithm", S::kMapElites, "Run", c.algorithm,
-        "what searches: ga (the paper's), map-elites (an archive of the best genome for each kind of gait)",
+  visit("algorithm", algorithm_section(c.algorithm), "Run", c.algorithm,
+        "what searches: ga (the paper's), map-elites (an archive of the best genome for each kind of gait) or "
+        "cmaes (CMA-ES, optionally with IPOP restarts)",
         Unbounded{});
   visit("map_descriptors", S::kMapElites, "MAP-Elites", c.map_elites.descriptors,
         "with map-elites: 1-3 gait descriptors the grid is over, comma-separated (phase_lag, step_frequency, "
@@ -70,6 +76,17 @@ void visit_master_fields(Config& c, Visitor&& visit) {
         "with map-elites: mutated copies of uniformly drawn elites per batch", Range{1, 1'000'000});
   visit("map_batches", S::kMapElites, "MAP-Elites", c.map_elites.batches,
         "with map-elites: batches after the initial one", Range{0, 10'000'000});
+  visit("cmaes_lambda", S::kCmaes, "CMA-ES", c.cmaes.lambda,
+        "with cmaes: samples per generation; 0: 4 + floor(3 ln n), n the genes", Range{0, 1'000'000});
+  visit("cmaes_sigma0", S::kCmaes, "CMA-ES", c.cmaes.sigma0, "with cmaes: the first step size, in genes",
+        Range{1e-6, 2.0});
+  visit("cmaes_evaluations", S::kCmaes, "CMA-ES", c.cmaes.evaluations,
+        "with cmaes: the budget; the run ends with the generation that reaches it", Range{1, 1'000'000'000});
+  visit("cmaes_restarts", S::kCmaes, "CMA-ES", c.cmaes.restarts,
+        "with cmaes: IPOP restarts, each with twice the samples, once a search has converged", Range{0, 20});
+  visit("cmaes_tolfun", S::kCmaes, "CMA-ES", c.cmaes.tolfun,
+        "with cmaes: converged when a generation's fitness range and its last 10 bests' range are below this",
+        Range{0.0, 1e9});
   visit("bind", S::kService, "Service", c.bind, "endpoint workers connect to", Unbounded{});
   visit("status_bind", S::kService, "Service", c.status_bind, "endpoint answering progress requests, \"\" for none",
         Unbounded{});
@@ -105,6 +122,7 @@ nlohmann::json* section_of(nlohmann::json& j, FieldSection section) {
     case FieldSection::kGa: return &j["ga"];
     case FieldSection::kIslands: return &j["islands"];
     case FieldSection::kMapElites: return &j["map_elites"];
+    case FieldSection::kCmaes: return &j["cmaes"];
     case FieldSection::kService: return &j["service"];
     case FieldSection::kSession: return nullptr;
   }
@@ -118,7 +136,8 @@ nlohmann::json results_json(const MasterConfig& c) {
                              const auto&) {
     if (section == FieldSection::kResults || section == FieldSection::kGa ||
         (section == FieldSection::kIslands && c.islands.count > 1) ||
-        (section == FieldSection::kMapElites && c.algorithm == "map-elites")) {
+        (section == FieldSection::kMapElites && c.algorithm == "map-elites") ||
+        (section == FieldSection::kCmaes && c.algorithm == "cmaes")) {
       (*section_of(j, section))[name] = field_to_json(field);
     }
   });
@@ -274,6 +293,7 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
     }
     // Results and GA fields must be there; service fields missing from an older file keep their defaults.
     if (const auto it = j.find("island_of"); it != j.end()) c.island_of = it->get<std::string>();
+    if (j.contains("cmaes")) c.algorithm = "cmaes";  // its name is in its section, read below
     static const nlohmann::json kNone = nlohmann::json::object();
     visit_master_fields(c, [&](const char* name, FieldSection section, const char*, auto& field, const char*,
                                const auto&) {
@@ -283,11 +303,12 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
                                     : section == FieldSection::kIslands ? (j.contains("islands") ? j.at("islands") : kNone)
                                     : section == FieldSection::kMapElites
                                         ? (j.contains("map_elites") ? j.at("map_elites") : kNone)
-                                        : j.at("service");
+                                    : section == FieldSection::kCmaes ? (j.contains("cmaes") ? j.at("cmaes") : kNone)
+                                                                      : j.at("service");
       if (const auto it = where.find(name); it != where.end()) {
         field_from_json(*it, "", name, field);
       } else if (section != FieldSection::kService && section != FieldSection::kIslands &&
-                 section != FieldSection::kMapElites) {
+                 section != FieldSection::kMapElites && section != FieldSection::kCmaes) {
         throw std::invalid_argument(std::string("missing field ") + name);
       }
     });
@@ -301,6 +322,7 @@ std::string results_fingerprint(const MasterConfig& config) {
   nlohmann::json j = results_json(config);
   j["ga"].erase("generations");  // a run may be resumed with more generations
   if (j.contains("map_elites")) j["map_elites"].erase("map_batches");  // or more batches
+  if (j.contains("cmaes")) j["cmaes"].erase("cmaes_evaluations");       // or a larger budget
   j.erase("model");                // named by settings_fingerprint, which ignores defaulted additions
   if (j.contains("initial_population")) j["initial_population"].erase("from");  // its genomes' digest names it
   if (j.contains("body")) j["body"].erase("urdf");                              // and the body's digest names it

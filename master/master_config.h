@@ -11,6 +11,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "common/net/wire_codec.h"
+#include "master/cmaes_config.h"
 #include "master/evaluator.h"
 #include "master/ga.h"
 #include "master/island_config.h"
@@ -24,6 +25,7 @@ struct MasterConfig {
   GaConfig ga;
   IslandConfig islands;  // count 1: the paper's one population
   MapElitesConfig map_elites;  // used by --algorithm map-elites only
+  CmaesConfig cmaes;           // used by --algorithm cmaes only
   // Set on the configuration of an island of a run of islands with migration: which one (its
   // results depend on the others', so it cannot be resumed alone). Empty otherwise.
   std::string island_of;
@@ -69,10 +71,11 @@ struct MasterConfig {
 
 // Where a field of MasterConfig lives in config.json: at the top (and in the results
 // fingerprint), in "ga" (likewise), in "islands" (likewise, and only for more than one island),
-// in an algorithm's own section (likewise, and only with that --algorithm: "map_elites"), in
+// in an algorithm's own section (likewise, and only with that --algorithm: "map_elites",
+// "cmaes"), in
 // "service", or nowhere (this session only). The algorithm's name is in its own section; the
 // GA, the default, records none.
-enum class FieldSection { kResults, kGa, kIslands, kMapElites, kService, kSession };
+enum class FieldSection { kResults, kGa, kIslands, kMapElites, kCmaes, kService, kSession };
 
 // The flags add_master_options made, by field name, to tell which were given.
 struct MasterOptions {

@@ -3,7 +3,9 @@
 // whose algorithms the standard leaves open) so that a seed means the same run everywhere.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <random>
 #include <string>
 
@@ -21,6 +23,13 @@ class Random {
     std::uint64_t x;
     do x = engine_(); while (x >= limit);
     return x % n;
+  }
+  // Standard normal (Box-Muller on two uniforms; the second value is not kept, so the state
+  // is the engine's alone).
+  double normal() {
+    const double u1 = 1.0 - uniform01();  // (0, 1]: log defined
+    const double u2 = uniform01();
+    return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
   }
   // A gene: uniform over the 201 two-decimal values in [-1.00, 1.00].
   double gene() { return static_cast<double>(static_cast<std::int64_t>(below(201)) - 100) / 100.0; }

@@ -23,6 +23,7 @@ add_executable(bipedevo_tests
   master/ga_test.cpp
   master/islands_test.cpp
   master/map_elites_test.cpp
+  master/cmaes_test.cpp
   master/lease_book_test.cpp
   master/local_evaluator_test.cpp
   master/master_config_test.cpp
@@ -98,6 +99,7 @@ endfunction()
 bipedevo_script_test(service_e2e e2e/service_test.sh e2e 600)
 bipedevo_script_test(islands_e2e e2e/islands_test.sh e2e 300)
 bipedevo_script_test(map_elites_e2e e2e/map_elites_test.sh e2e 300)
+bipedevo_script_test(cmaes_e2e e2e/cmaes_test.sh e2e 300)
 bipedevo_script_test(body_e2e e2e/body_test.sh e2e 300)
 bipedevo_script_test(cli_e2e e2e/cli_test.sh e2e 300)
 bipedevo_script_test(experiment_e2e e2e/experiment_test.sh e2e 600)

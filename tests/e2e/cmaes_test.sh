@@ -1,0 +1,79 @@
+#!/usr/bin/env bash
+# CMA-ES end to end (--algorithm cmaes): real master and worker processes. The same run whatever
+# the workers and after the master is killed and resumed with a worker lost; the IPOP restart
+# doubles the samples; every genome file re-evaluates to its fitness; bad input named.
+source "$(dirname "$0")/lib.sh"
+
+FLAGS=(--seed 4 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 --steps 600
+       --algorithm cmaes --cmaes-lambda 12)
+master() {  # master OUT ENDPOINT [flags...]: in the foreground, bounded by timeout
+  local out=$1 endpoint=$2; shift 2
+  timeout 120 "$MASTER" "${FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$out.log" 2>&1
+}
+same_run() {
+  for f in stats.csv cmaes.csv best.json checkpoint.json; do cmp "$1/$f" "$2/$f" || fail "$f differ: $1 vs $2"; done
+  diff -r "$1/generations" "$2/generations" >/dev/null || fail "generations/ differ: $1 vs $2"
+}
+
+# 1. One worker and three workers: the same files, the checkpoint included.
+start_worker w1 "ipc://$TMP/one.ipc"
+master "$TMP/one" "ipc://$TMP/one.ipc" --cmaes-evaluations 240 || fail "CMA-ES on 1 worker: $(tail -3 "$TMP/one.log")"
+for i in 1 2 3; do start_worker "w3$i" "ipc://$TMP/three.ipc"; done
+master "$TMP/three" "ipc://$TMP/three.ipc" --cmaes-evaluations 240 || fail "CMA-ES on 3 workers"
+same_run "$TMP/one" "$TMP/three"
+no_errors "$TMP/one.log"; no_errors "$TMP/three.log"
+[ "$(wc -l < "$TMP/one/stats.csv")" -eq 21 ] || fail "expected a header and 20 generations of 12 in stats.csv"
+pass "CMA-ES on 1 worker and on 3 workers: byte-identical stats.csv, cmaes.csv, best.json, checkpoint and 20 generation files"
+
+# 2. Its genome files re-evaluate to their recorded fitness from the file alone; the best is the
+#    best of every generation's.
+for file in "$TMP/one/best.json" "$TMP/one/generations/"00{00,07,19}.json; do
+  recorded=$(python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["fitness"]))' "$file")
+  again=$("$WORKER" --eval "$file" | python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))')
+  [ "$recorded" = "$again" ] || fail "$file: recorded $recorded, re-evaluated $again"
+done
+best=$(python3 -c 'import csv, sys; print(max(float(r["best"]) for r in csv.DictReader(open(sys.argv[1]))))' "$TMP/one/stats.csv")
+python3 -c 'import json, sys; assert abs(json.load(open(sys.argv[1]))["fitness"] - float(sys.argv[2])) < 1e-8' \
+  "$TMP/one/best.json" "$best" || fail "best.json is not the best of stats.csv ($best)"
+pass "best.json and generation files re-evaluate to their recorded fitness; best.json holds the run's best ($best)"
+
+# 3. Killed (SIGKILL) mid-run and resumed, a worker lost meanwhile: the same files as a run that
+#    never stopped.
+master "$TMP/whole" "ipc://$TMP/three.ipc" --cmaes-evaluations 600 --steps 2000 || fail "uninterrupted run"
+"$MASTER" "${FLAGS[@]}" --cmaes-evaluations 600 --steps 2000 --out "$TMP/killed" --bind "ipc://$TMP/three.ipc" \
+  >"$TMP/killed.log" 2>&1 &
+PIDS+=($!); victim=$!
+wait_for rows_at_least "$TMP/killed/stats.csv" 8 || fail "the run never reached generation 7"
+kill -9 "$LAST_PID"  # a worker, too
+kill -9 "$victim"; wait "$victim" 2>/dev/null || true
+[ ! -f "$TMP/killed/best.json" ] || fail "the run finished before it was killed: make it longer"
+start_worker w34 "ipc://$TMP/three.ipc"
+timeout 120 "$MASTER" --resume "$TMP/killed" >"$TMP/resumed.log" 2>&1 || fail "resume: $(tail -3 "$TMP/resumed.log")"
+same_run "$TMP/whole" "$TMP/killed"
+pass "killed mid-run (and a worker lost), resumed: the same files as the run that never stopped"
+
+# 4. IPOP: a search that converges restarts with twice the samples. A tolerance wider than any
+#    fitness range converges after the 10 generations it looks back on.
+master "$TMP/ipop" "ipc://$TMP/three.ipc" --cmaes-tolfun 1e6 --cmaes-restarts 1 --cmaes-evaluations 400 ||
+  fail "IPOP run: $(tail -3 "$TMP/ipop.log")"
+python3 - "$TMP/ipop/cmaes.csv" <<'PY' || fail "no restart with 24 samples in $(cat "$TMP/ipop/cmaes.csv")"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [r["lambda"] for r in rows[:11]] == ["12"] * 10 + ["24"], rows
+assert rows[-1]["restart"] == "1" and rows[-1]["lambda"] == "24", rows[-1]
+PY
+pass "IPOP: the converged search restarted with 24 samples"
+
+# 5. Bad input named, nothing started.
+refused() {  # refused WHY FLAGS...: the master exits non-zero naming WHY
+  local why=$1; shift
+  if "$MASTER" --out "$TMP/bad" --local-threads 1 "$@" >"$TMP/bad.log" 2>&1; then fail "accepted: $*"; fi
+  grep -q -- "$why" "$TMP/bad.log" || fail "no \"$why\" in: $(cat "$TMP/bad.log")"
+}
+refused "--cmaes-lambda must be 0 (the default) or at least 2" --algorithm cmaes --cmaes-lambda 1
+refused "cmaes-sigma0" --algorithm cmaes --cmaes-sigma0 0
+refused "--algorithm cmaes cannot be used with --islands" --algorithm cmaes --islands 2
+refused "algorithm must be one of ga, map-elites, cmaes" --algorithm cma
+if timeout 60 "$MASTER" --resume "$TMP/one" --cmaes-sigma0 0.5 >"$TMP/changed.log" 2>&1; then fail "resumed another sigma0"; fi
+grep -q "another configuration" "$TMP/changed.log" || fail "no named refusal: $(cat "$TMP/changed.log")"
+pass "bad input named: lambda 1, sigma0 0, islands, an unknown algorithm, a resume under another sigma0"

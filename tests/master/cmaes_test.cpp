@@ -1,0 +1,134 @@
+// CMA-ES: the strategy on functions whose optimum is known (so that its update is the
+// textbook's, not merely one that runs), exact resume, and its refusals.
+#include "master/cmaes.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/common/sim/sim_test_support.h"
+#include "tests/error_of.h"
+
+namespace bipedevo {
+namespace {
+
+using ::testing::HasSubstr;
+using testing_support::error_of;
+
+// Scores genomes by a function of their genes instead of a walk: the optimizer's test bench.
+class FunctionEvaluator : public Evaluator {
+ public:
+  explicit FunctionEvaluator(std::function<double(std::span<const double>)> f) : f_(std::move(f)) {}
+  std::vector<EvaluationResult> evaluate(std::span<const EvaluationTask> tasks, const EvaluationSettings&) override {
+    std::vector<EvaluationResult> results;
+    for (const EvaluationTask& task : tasks) results.push_back({.fitness = f_(task.genes), .steps = 1});
+    count_ += tasks.size();
+    return results;
+  }
+  JobId submit(std::span<const EvaluationTask>, const EvaluationSettings&, const std::string&) override {
+    throw std::logic_error("not used");
+  }
+  std::vector<JobId> wait_finished(std::span<const JobId>) override { throw std::logic_error("not used"); }
+  std::vector<EvaluationResult> take(JobId) override { throw std::logic_error("not used"); }
+  EvaluatorCounters counters() const override { return {.evaluations_done = count_}; }
+
+ private:
+  std::function<double(std::span<const double>)> f_;
+  std::uint64_t count_ = 0;
+};
+
+// Minus the squared distance to 0.3 in every gene, each axis weighted by `scale`^(i / (n - 1)).
+double ellipsoid(std::span<const double> genes, double scale) {
+  double sum = 0;
+  for (std::size_t i = 0; i < genes.size(); ++i) {
+    const double weight = std::pow(scale, static_cast<double>(i) / static_cast<double>(genes.size() - 1));
+    sum += weight * (genes[i] - 0.3) * (genes[i] - 0.3);
+  }
+  return -sum;
+}
+
+class CmaesTest : public ::testing::Test {
+ protected:
+  std::filesystem::path root_ = std::filesystem::temp_directory_path() / ("bipedevo-cmaes-" + std::to_string(getpid()));
+  MasterConfig config_;
+  void SetUp() override {
+    std::filesystem::remove_all(root_);
+    config_.algorithm = "cmaes";
+    config_.ga.seed = 7;
+    config_.out = root_ / "run";
+  }
+  void TearDown() override { std::filesystem::remove_all(root_); }
+};
+
+TEST_F(CmaesTest, SolvesTheSphereInSixtyGenes) {
+  config_.cmaes.evaluations = 6'000;
+  ProgressBoard board;
+  CmaesRun run(config_, board);
+  FunctionEvaluator sphere([](std::span<const double> g) { return ellipsoid(g, 1); });
+  run.run(sphere);
+  ASSERT_TRUE(run.state().best);
+  EXPECT_GT(run.state().best->fitness(), -1e-6);  // from about -5 at the first mean
+  EXPECT_LT(run.state().sigma, 0.01);               // the step shrank with the distance
+}
+
+TEST_F(CmaesTest, LearnsTheShapeOfAnEllipsoid) {
+  config_.cmaes.evaluations = 4'000;
+  ProgressBoard board;
+  CmaesRun run(config_, board);
+  FunctionEvaluator function([](std::span<const double> g) { return ellipsoid(g, 100); });
+  run.run(function);
+  // Covariance learning: the axis ratio grows towards the function's, sqrt(100) = 10 (2.0 after
+  // these 4,000 evaluations; on the sphere it stays near 1), the longest axis along the genes
+  // that weigh least (the first).
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> axes(run.state().covariance);
+  EXPECT_GT(std::sqrt(axes.eigenvalues().maxCoeff() / axes.eigenvalues().minCoeff()), 1.5);
+  Eigen::Index longest = 0;
+  axes.eigenvectors().col(axes.eigenvalues().size() - 1).cwiseAbs().maxCoeff(&longest);
+  EXPECT_LT(longest, 15);
+}
+
+TEST_F(CmaesTest, ResumesExactly) {
+  FunctionEvaluator function([](std::span<const double> g) { return ellipsoid(g, 10); });
+  config_.cmaes.evaluations = 800;
+  {
+    ProgressBoard board;
+    CmaesRun whole(config_, board);
+    whole.run(function);
+  }
+  MasterConfig half = config_;
+  half.out = root_ / "half";
+  half.cmaes.evaluations = 400;
+  {
+    ProgressBoard board;
+    CmaesRun first(half, board);
+    first.run(function);
+  }
+  half.cmaes.evaluations = 800;
+  half.resume = true;
+  ProgressBoard board;
+  CmaesRun second(half, board);
+  second.run(function);
+  for (const char* file : {"stats.csv", "cmaes.csv", "best.json", "checkpoint.json"}) {
+    EXPECT_EQ(testing_support::read_file(config_.out / file), testing_support::read_file(half.out / file)) << file;
+  }
+}
+
+TEST_F(CmaesTest, RefusesWhatItCannotRun) {
+  auto error = [&](auto change) {
+    MasterConfig c = config_;
+    change(c);
+    return error_of([&] { c.validate(); });
+  };
+  EXPECT_THAT(error([](MasterConfig& c) { c.cmaes.lambda = 1; }), HasSubstr("--cmaes-lambda must be 0"));
+  EXPECT_THAT(error([](MasterConfig& c) { c.islands.count = 2; }), HasSubstr("cannot be used with --islands"));
+  EXPECT_THAT(error([](MasterConfig& c) { c.cmaes.sigma0 = -1; }), HasSubstr("cmaes-sigma0"));
+  EXPECT_THAT(error([](MasterConfig& c) { c.algorithm = "cma"; }),
+              HasSubstr("--algorithm must be one of ga, map-elites, cmaes"));
+}
+
+}  // namespace
+}  // namespace bipedevo
