@@ -77,6 +77,7 @@ CmaesRun::CmaesRun(const MasterConfig& config, ProgressBoard& board)
   state_.random = Random(config.ga.seed);
   if (config.resume) {
     load();
+    decompose();
   } else {
     start_search(config.cmaes.lambda > 0 ? config.cmaes.lambda : default_lambda(genes_));
   }
@@ -111,6 +112,13 @@ void CmaesRun::start_search(int lambda) {
   state_.pc = Eigen::VectorXd::Zero(genes_);
   state_.covariance = Eigen::MatrixXd::Identity(genes_, genes_);
   state_.recent_bests.clear();
+  decompose();
+}
+
+void CmaesRun::decompose() {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(state_.covariance);
+  eigenvectors_ = eigen.eigenvectors();
+  eigenvalues_ = eigen.eigenvalues();
 }
 
 bool CmaesRun::done() const {
@@ -124,8 +132,7 @@ const Batch& CmaesRun::ask() {
     board_.state = RunPhase::kEvaluating;
   }
   Asked& asked = asked_.emplace(Asked{.random = state_.random, .next_id = state_.next_id});
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(state_.covariance);
-  const Eigen::MatrixXd bd = eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  const Eigen::MatrixXd bd = eigenvectors_ * eigenvalues_.cwiseMax(0.0).cwiseSqrt().asDiagonal();
   Eigen::VectorXd z(genes_);
   for (int k = 0; k < state_.lambda; ++k) {
     for (int i = 0; i < genes_; ++i) z[i] = asked.random.normal();
@@ -151,10 +158,9 @@ void CmaesRun::update(const std::vector<std::size_t>& order, const std::vector<E
   Eigen::VectorXd yw = Eigen::VectorXd::Zero(genes_);
   for (int i = 0; i < k.mu; ++i) yw += k.weights[i] * steps[order[static_cast<std::size_t>(i)]];
   state_.mean += state_.sigma * yw;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(state_.covariance);
-  const Eigen::MatrixXd inverse_sqrt = eigen.eigenvectors() *
-                                       eigen.eigenvalues().cwiseMax(1e-300).cwiseSqrt().cwiseInverse().asDiagonal() *
-                                       eigen.eigenvectors().transpose();
+  const Eigen::MatrixXd inverse_sqrt = eigenvectors_ *
+                                       eigenvalues_.cwiseMax(1e-300).cwiseSqrt().cwiseInverse().asDiagonal() *
+                                       eigenvectors_.transpose();
   state_.ps = (1 - k.cs) * state_.ps + std::sqrt(k.cs * (2 - k.cs) * k.mueff) * (inverse_sqrt * yw);
   const int g = state_.generation_in_restart + 1;
   const bool hsig = state_.ps.norm() / std::sqrt(1 - std::pow(1 - k.cs, 2.0 * g)) / k.chi_n < 1.4 + 2.0 / (genes_ + 1);
@@ -168,9 +174,10 @@ void CmaesRun::update(const std::vector<std::size_t>& order, const std::vector<E
   state_.covariance = keep * state_.covariance + k.c1 * state_.pc * state_.pc.transpose() + k.cmu * rank_mu;
   state_.covariance = 0.5 * (state_.covariance + state_.covariance.transpose()).eval();
   state_.sigma *= std::exp((k.cs / k.damps) * (state_.ps.norm() / k.chi_n - 1));
+  decompose();
 }
 
-bool CmaesRun::converged(const Eigen::VectorXd& eigenvalues, double generation_range) const {
+bool CmaesRun::converged(double generation_range) const {
   const auto& bests = state_.recent_bests;
   if (bests.size() >= kFlatGenerations && generation_range < config_.cmaes.tolfun) {
     const auto [low, high] = std::minmax_element(bests.begin(), bests.end());
@@ -179,7 +186,7 @@ bool CmaesRun::converged(const Eigen::VectorXd& eigenvalues, double generation_r
   const double largest_step =
       state_.sigma * std::max(state_.covariance.diagonal().cwiseSqrt().maxCoeff(), state_.pc.cwiseAbs().maxCoeff());
   if (largest_step < kTolX * config_.cmaes.sigma0) return true;
-  return eigenvalues.minCoeff() <= 0 || eigenvalues.maxCoeff() / eigenvalues.minCoeff() > kMaxCondition;
+  return eigenvalues_.minCoeff() <= 0 || eigenvalues_.maxCoeff() / eigenvalues_.minCoeff() > kMaxCondition;
 }
 
 void CmaesRun::tell(const std::vector<EvaluationResult>& results, const Evaluator&) {
@@ -200,14 +207,13 @@ void CmaesRun::tell(const std::vector<EvaluationResult>& results, const Evaluato
   if (state_.recent_bests.size() > kFlatGenerations) state_.recent_bests.erase(state_.recent_bests.begin());
   const GenerationStats stats =
       compute_stats(state_.generation, asked.samples, static_cast<int>(asked.samples.size()), 0);
-  const Eigen::VectorXd eigenvalues = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(state_.covariance).eigenvalues();
   const CmaesRow row{.generation = state_.generation, .evaluations = state_.evaluations, .restart = state_.restart,
                      .lambda = state_.lambda, .sigma = state_.sigma,
-                     .axis_ratio = std::sqrt(eigenvalues.maxCoeff() / std::max(eigenvalues.minCoeff(), 1e-300)),
+                     .axis_ratio = std::sqrt(eigenvalues_.maxCoeff() / std::max(eigenvalues_.minCoeff(), 1e-300)),
                      .best_ever = state_.best->fitness()};
   ++state_.generation;
   ++state_.generation_in_restart;
-  if (converged(eigenvalues, stats.best - stats.worst) && !done()) {
+  if (converged(stats.best - stats.worst) && !done()) {
     if (state_.restart < config_.cmaes.restarts) {
       ++state_.restart;
       log::get()->info("CMA-ES converged after {} generations of this search; restart {} with {} samples",

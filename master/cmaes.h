@@ -68,11 +68,14 @@ class CmaesRun final : public Algorithm {
  private:
   // A fresh search of `lambda` samples from a new random mean (the first, and each restart).
   void start_search(int lambda);
+  // The covariance's eigendecomposition (once per generation: sampling, the update's C^-1/2,
+  // the stops and the axis ratio all read it).
+  void decompose();
   // The strategy's update from the generation's samples, best first.
   void update(const std::vector<std::size_t>& order, const std::vector<Eigen::VectorXd>& steps);
   // Whether the search has converged: flat fitness (the generation's range and the last 10
   // generations' bests within --cmaes-tolfun), no step left, or a degenerate covariance.
-  [[nodiscard]] bool converged(const Eigen::VectorXd& eigenvalues, double generation_range) const;
+  [[nodiscard]] bool converged(double generation_range) const;
   void write_files(const GenerationStats& stats, const CmaesRow& row, const std::vector<Individual>& samples) const;
   void write_genome(const std::filesystem::path& path, const Individual& individual, int generation) const;
   void save() const;
@@ -85,6 +88,8 @@ class CmaesRun final : public Algorithm {
   std::string fingerprint_;
   int genes_ = 0;
   CmaesState state_;
+  Eigen::MatrixXd eigenvectors_;  // of state_.covariance (decompose)
+  Eigen::VectorXd eigenvalues_;
   std::vector<GenerationStats> stats_;
   std::vector<CmaesRow> rows_;
   // Between ask() and tell(): the samples (clipped), their unclipped steps, the draws after them.

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Other optimizers on bipedevo's workers: DEAP's CMA-ES and DEAP's GA (through the evaluation
-service, python/bipedevo/examples/) beside the paper's GA (bipedevo-master), the same budget of genome
-evaluations each, several seeds; the bests judged by the gait criterion (python/bipedevo/studies/gait.py).
+service, python/bipedevo/examples/) beside the paper's GA and CMA-ES in C++ (bipedevo-master
+--algorithm cmaes), the same budget of genome evaluations each, several seeds; the bests judged by
+the gait criterion (python/bipedevo/studies/gait.py).
 
     bipedevo algorithms [--evaluations 6000] [--seeds 1 2 3] [--out data/algorithms]
 
@@ -27,8 +28,10 @@ from ..examples import deap_cmaes, deap_ga
 from ..examples.common import save_run
 
 TOP = paths.top()
-ALGORITHMS = ["paper-ga", "deap-cma-es", "deap-ga"]
-LABELS = {"paper-ga": "paper's GA (bipedevo-master)", "deap-cma-es": "DEAP CMA-ES", "deap-ga": "DEAP GA (mu + lambda)"}
+ALGORITHMS = ["paper-ga", "deap-cma-es", "deap-ga", "cpp-cma-es"]
+LABELS = {"paper-ga": "paper's GA (bipedevo-master)", "deap-cma-es": "DEAP CMA-ES", "deap-ga": "DEAP GA (mu + lambda)",
+          "cpp-cma-es": "CMA-ES in C++ (bipedevo-master --algorithm cmaes)"}
+MASTER_RUNS = ("paper-ga", "cpp-cma-es")  # run by bipedevo-master itself, not through the service
 
 
 def log(text):
@@ -49,6 +52,20 @@ def paper_ga(folder, seed, evaluations, scratch):
     with open(os.path.join(run, "best.json")) as f:
         best = json.load(f)
     save_run(folder, history, best["genes"], best["fitness"], "decoupled", 2000, best["origin"])
+
+
+def cpp_cmaes(folder, seed, evaluations, scratch):
+    """CMA-ES in C++ with DEAP's settings (lambda 4 + 3 ln n, sigma 0.3, first mean uniform in [-0.5, 0.5])."""
+    run = os.path.join(scratch, f"cmaes-seed{seed}")
+    subprocess.run([paths.program("bipedevo-master"), "--algorithm", "cmaes", "--seed", str(seed), "--cmaes-evaluations",
+                    str(evaluations), "--local-threads", str(os.cpu_count()), "--status-bind", "", "--out", run,
+                    "--log-level", "warn"], check=True)
+    with open(os.path.join(run, "cmaes.csv")) as f:
+        history = [(int(r["evaluations"]), float(r["best_ever"])) for r in csv.DictReader(f)]
+    with open(os.path.join(run, "best.json")) as f:
+        best = json.load(f)
+    save_run(folder, history, best["genes"], best["fitness"], "decoupled", 2000, best["origin"])
+    shutil.copy(os.path.join(run, "cmaes.csv"), folder)
 
 
 class Service:
@@ -103,7 +120,7 @@ def figure(out, runs, evaluations, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    colors = {"paper-ga": "tab:blue", "deap-cma-es": "tab:red", "deap-ga": "tab:green"}
+    colors = {"paper-ga": "tab:blue", "deap-cma-es": "tab:red", "deap-ga": "tab:green", "cpp-cma-es": "tab:purple"}
     fig, ax = plt.subplots(figsize=(7.5, 4.2), dpi=110)
     for algorithm in ALGORITHMS:
         for k, seed in enumerate(runs[algorithm]):
@@ -134,10 +151,11 @@ def main():
     try:
         todo = [(a, s) for a in ALGORITHMS for s in args.seeds
                 if args.force or not os.path.exists(os.path.join(args.out, f"{a}-seed{s}", "best.json"))]
-        for algorithm, seed in [t for t in todo if t[0] == "paper-ga"]:
-            log(f"paper-ga seed {seed}")
-            paper_ga(os.path.join(args.out, f"paper-ga-seed{seed}"), seed, args.evaluations, scratch)
-        deap = [t for t in todo if t[0] != "paper-ga"]
+        for algorithm, seed in [t for t in todo if t[0] in MASTER_RUNS]:
+            log(f"{algorithm} seed {seed}")
+            run = paper_ga if algorithm == "paper-ga" else cpp_cmaes
+            run(os.path.join(args.out, f"{algorithm}-seed{seed}"), seed, args.evaluations, scratch)
+        deap = [t for t in todo if t[0] not in MASTER_RUNS]
         if deap:
             with Service() as service, Client(service.endpoint, timeout=60) as client:
                 for algorithm, seed in deap:
