@@ -36,6 +36,7 @@ bool inside(const fs::path& root, const fs::path& path) {
 
 std::string kind_of(const fs::path& run) {
   if (is_plain_file(run / "qd.csv")) return "map-elites";
+  if (is_plain_file(run / "cmaes.csv")) return "cmaes";
   std::error_code error;
   if (fs::symlink_status(run / "islands", error).type() == fs::file_type::directory) return "islands";
   return "ga";

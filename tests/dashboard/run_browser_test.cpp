@@ -37,6 +37,9 @@ class RunBrowser : public ::testing::Test {
     write(root_ / "study" / "map-seed2" / "archive.json", R"({"batch": 0, "elites": [{"cell": 12, "fitness": 3.9, "genes": [0.5]}]})");
     write(root_ / "islands-seed3" / "stats.csv", "generation,best,mean,worst,evaluations,cache_hits,best_island,best_id\n0,1,0.5,0,600,0,1,4\n");
     write(root_ / "islands-seed3" / "islands" / "000" / "stats.csv", kStats);  // an island: part of its run, not a run
+    write(root_ / "study" / "z-cmaes-seed4" / "stats.csv", std::string(kStats) + "0,0.5,0.1,0.1,0,16,0,0,16,0,0,0,9\n");
+    write(root_ / "study" / "z-cmaes-seed4" / "cmaes.csv", "generation,evaluations,restart,lambda,sigma,axis_ratio,best_ever\n");
+    write(root_ / "study" / "z-cmaes-seed4" / "config.json", R"({"controller": "decoupled", "ga": {"seed": 4}, "cmaes": {}})");
     write(root_ / "notes" / "readme.txt", "not a run");
     write(root_ / ".." / (root_.filename().string() + "-outside") / "stats.csv", kStats);
     fs::create_directory_symlink(root_.parent_path() / (root_.filename().string() + "-outside"), root_ / "linked");
@@ -50,7 +53,7 @@ class RunBrowser : public ::testing::Test {
 
 TEST_F(RunBrowser, ListsEveryRunUnderTheFolderButNoIslandNorALinkedFolder) {
   const nlohmann::json runs = list_runs(root_);
-  ASSERT_EQ(runs.size(), 3u) << runs.dump();
+  ASSERT_EQ(runs.size(), 4u) << runs.dump();
   EXPECT_EQ(runs[0]["path"], "ga-seed1");
   EXPECT_EQ(runs[0]["kind"], "ga");
   EXPECT_EQ(runs[0]["finished"], true);
@@ -64,6 +67,9 @@ TEST_F(RunBrowser, ListsEveryRunUnderTheFolderButNoIslandNorALinkedFolder) {
   EXPECT_EQ(runs[2]["kind"], "map-elites");
   EXPECT_EQ(runs[2]["controller"], "decoupled");
   EXPECT_EQ(runs[2]["seed"], 2);
+  EXPECT_EQ(runs[3]["kind"], "cmaes");  // a GA's stats.csv, and cmaes.csv beside it
+  EXPECT_EQ(runs[3]["seed"], 4);
+  EXPECT_EQ(runs[3]["best"], 0.5);
 }
 
 TEST_F(RunBrowser, ARunsViewHoldsItsColumnsItsKeptGenerationsAndItsArchiveWithoutGenes) {
