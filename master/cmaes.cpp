@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -55,15 +56,31 @@ Eigen::VectorXd vector_from(const nlohmann::json& j, int n) {
   return Eigen::Map<const Eigen::VectorXd>(values.data(), n);
 }
 
-nlohmann::json row_json(const CmaesRow& r) {
-  return {{"generation", r.generation}, {"evaluations", r.evaluations}, {"restart", r.restart}, {"lambda", r.lambda},
-          {"sigma", r.sigma},           {"axis_ratio", r.axis_ratio},   {"best_ever", r.best_ever}};
+// The header and first `rows` rows of a table the run appends to, rewritten without the row of a
+// generation whose checkpoint was never saved. Throws naming the file when it has fewer rows.
+std::vector<std::string> keep_rows(const std::filesystem::path& path, int rows) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  if (lines.size() < static_cast<std::size_t>(rows) + 1) {
+    throw std::runtime_error(path.string() + " has " + std::to_string(lines.empty() ? 0 : lines.size() - 1) +
+                             " rows, fewer than the checkpoint's " + std::to_string(rows) + " generations");
+  }
+  lines.resize(static_cast<std::size_t>(rows) + 1);
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  write_file_atomically(path, text);
+  return lines;
 }
-CmaesRow row_from(const nlohmann::json& j) {
-  return {.generation = j.at("generation").get<int>(), .evaluations = j.at("evaluations").get<std::uint64_t>(),
-          .restart = j.at("restart").get<int>(), .lambda = j.at("lambda").get<int>(),
-          .sigma = j.at("sigma").get<double>(), .axis_ratio = j.at("axis_ratio").get<double>(),
-          .best_ever = j.at("best_ever").get<double>()};
+
+// A row of stats.csv as the progress board's history holds it (generation to evaluations).
+GenerationStats stats_from_row(const std::string& row) {
+  std::vector<std::string> fields;
+  std::istringstream in(row);
+  for (std::string field; std::getline(in, field, ',');) fields.push_back(field);
+  if (fields.size() < 6) throw std::runtime_error("stats.csv: a row of " + std::to_string(fields.size()) + " fields");
+  return {.generation = std::stoi(fields[0]), .best = std::stod(fields[1]), .mean = std::stod(fields[2]),
+          .median = std::stod(fields[3]), .worst = std::stod(fields[4]), .evaluations = std::stoi(fields[5])};
 }
 
 }  // namespace
@@ -82,12 +99,15 @@ CmaesRun::CmaesRun(const MasterConfig& config, ProgressBoard& board)
     start_search(config.cmaes.lambda > 0 ? config.cmaes.lambda : default_lambda(genes_));
   }
   folder_.write_config(config);
-  std::string stats = stats_csv_header(false) + "\n";
-  for (const GenerationStats& s : stats_) stats += stats_csv_row(s, false) + "\n";
-  write_file_atomically(config.out / "stats.csv", stats);
-  std::string table = cmaes_csv_header() + "\n";
-  for (const CmaesRow& r : rows_) table += cmaes_csv_row(r) + "\n";
-  write_file_atomically(config.out / "cmaes.csv", table);
+  std::vector<std::string> history;
+  if (config.resume) {
+    history = keep_rows(config.out / "stats.csv", state_.generation);
+    keep_rows(config.out / "cmaes.csv", state_.generation);
+    history.erase(history.begin());
+  } else {
+    write_file_atomically(config.out / "stats.csv", stats_csv_header(false) + "\n");
+    write_file_atomically(config.out / "cmaes.csv", cmaes_csv_header() + "\n");
+  }
   const std::lock_guard lock(board_.mutex);
   board_.run_id = run_id(config);
   board_.controller = to_string(config.evaluation.controller);
@@ -98,7 +118,7 @@ CmaesRun::CmaesRun(const MasterConfig& config, ProgressBoard& board)
                                                                 state_.evaluations, config.cmaes.evaluations) +
                                                             state_.lambda - 1) / state_.lambda);
   board_.evaluations_before_session = state_.evaluations;
-  for (const GenerationStats& s : stats_) board_.history.push_back({.stats = s});
+  for (const std::string& row : history) board_.history.push_back({.stats = stats_from_row(row)});
   if (state_.best) board_.best = state_.best->fitness();
 }
 
@@ -225,8 +245,6 @@ void CmaesRun::tell(const std::vector<EvaluationResult>& results, const Evaluato
                        state_.evaluations, config_.cmaes.restarts);
     }
   }
-  stats_.push_back(stats);
-  rows_.push_back(row);
   write_files(stats, row, asked.samples);
   show(stats, row, asked.samples);
   asked_.reset();
@@ -250,13 +268,10 @@ void CmaesRun::write_files(const GenerationStats& stats, const CmaesRow& row,
   std::ofstream(config_.out / "cmaes.csv", std::ios::app) << cmaes_csv_row(row) << "\n";
   const auto best = std::find_if(samples.begin(), samples.end(), [&](const Individual& i) { return i.id == stats.best_id; });
   write_genome(config_.out / "generations" / fmt::format("{:04d}.json", stats.generation), *best, stats.generation);
-  save();  // last: a crash before it leaves the previous generation's, which resume rewrites the tables from
+  save();  // last: a crash before it leaves the previous generation's, and resume cuts the tables to it
 }
 
 void CmaesRun::save() const {
-  nlohmann::json stats = nlohmann::json::array(), rows = nlohmann::json::array();
-  for (const GenerationStats& s : stats_) stats.push_back(s);
-  for (const CmaesRow& r : rows_) rows.push_back(row_json(r));
   const Eigen::MatrixXd& c = state_.covariance;
   nlohmann::json state = {
       {"fingerprint", fingerprint_},  {"generation", state_.generation},
@@ -266,8 +281,7 @@ void CmaesRun::save() const {
       {"ps", vector_json(state_.ps)}, {"pc", vector_json(state_.pc)},
       {"covariance", std::vector<double>(c.data(), c.data() + c.size())},
       {"recent_bests", state_.recent_bests}, {"converged", state_.converged},
-      {"random", state_.random.state()}, {"next_id", state_.next_id},
-      {"stats", std::move(stats)},    {"rows", std::move(rows)}};
+      {"random", state_.random.state()}, {"next_id", state_.next_id}};
   if (state_.best) state["best"] = *state_.best;
   save_sealed_checkpoint(checkpoint_path(config_.out), state);
 }
@@ -292,8 +306,6 @@ void CmaesRun::load() {
     s.random = Random::from_state(j.at("random").get<std::string>());
     s.next_id = j.at("next_id").get<std::uint64_t>();
     if (j.contains("best")) s.best = j.at("best").get<Individual>();
-    for (const nlohmann::json& row : j.at("stats")) stats_.push_back(row.get<GenerationStats>());
-    for (const nlohmann::json& row : j.at("rows")) rows_.push_back(row_from(row));
   } catch (const std::exception& error) {
     throw std::runtime_error(path.string() + ": " + error.what());
   }

@@ -9,8 +9,8 @@
 //
 // Output folder: config.json; stats.csv (the GA's columns, over each generation's samples);
 // cmaes.csv (generation, evaluations, restart, lambda, sigma, axis_ratio, best_ever);
-// generations/NNNN.json (each generation's best sample); checkpoint.json; at the end best.json
-// (the best sample of the run).
+// generations/NNNN.json (each generation's best sample); checkpoint.json (the strategy alone: a
+// resume cuts the tables to its generations); at the end best.json (the best sample of the run).
 #pragma once
 
 #include <optional>
@@ -90,8 +90,6 @@ class CmaesRun final : public Algorithm {
   CmaesState state_;
   Eigen::MatrixXd eigenvectors_;  // of state_.covariance (decompose)
   Eigen::VectorXd eigenvalues_;
-  std::vector<GenerationStats> stats_;
-  std::vector<CmaesRow> rows_;
   // Between ask() and tell(): the samples (clipped), their unclipped steps, the draws after them.
   struct Asked {
     std::vector<Individual> samples;
