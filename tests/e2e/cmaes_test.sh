@@ -40,15 +40,7 @@ pass "best.json and generation files re-evaluate to their recorded fitness; best
 # 3. Killed (SIGKILL) mid-run and resumed, a worker lost meanwhile: the same files as a run that
 #    never stopped.
 master "$TMP/whole" "ipc://$TMP/three.ipc" --cmaes-evaluations 600 --steps 2000 || fail "uninterrupted run"
-"$MASTER" "${FLAGS[@]}" --cmaes-evaluations 600 --steps 2000 --out "$TMP/killed" --bind "ipc://$TMP/three.ipc" \
-  >"$TMP/killed.log" 2>&1 &
-PIDS+=($!); victim=$!
-wait_for rows_at_least "$TMP/killed/stats.csv" 8 || fail "the run never reached generation 7"
-kill -9 "$LAST_PID"  # a worker, too
-kill -9 "$victim"; wait "$victim" 2>/dev/null || true
-[ ! -f "$TMP/killed/best.json" ] || fail "the run finished before it was killed: make it longer"
-start_worker w34 "ipc://$TMP/three.ipc"
-timeout 120 "$MASTER" --resume "$TMP/killed" >"$TMP/resumed.log" 2>&1 || fail "resume: $(tail -3 "$TMP/resumed.log")"
+killed_and_resumed "$TMP/killed" stats.csv 8 "ipc://$TMP/three.ipc" "${FLAGS[@]}" --cmaes-evaluations 600 --steps 2000
 same_run "$TMP/whole" "$TMP/killed"
 pass "killed mid-run (and a worker lost), resumed: the same files as the run that never stopped"
 

@@ -34,14 +34,7 @@ pass "the best of the islands re-evaluates to its recorded fitness"
 #    never stopped.
 LONG=("${ISLANDS[@]}" --generations 24 --steps 2000)
 master "$TMP/whole" "ipc://$TMP/three.ipc" "${LONG[@]}" || fail "uninterrupted islands run"
-"$MASTER" "${FLAGS[@]}" "${LONG[@]}" --out "$TMP/killed" --bind "ipc://$TMP/three.ipc" >"$TMP/killed.log" 2>&1 &
-PIDS+=($!); victim=$!
-wait_for rows_at_least "$TMP/killed/stats.csv" 6 || fail "the run never reached generation 5"
-kill -9 "$LAST_PID"  # a worker, too
-kill -9 "$victim"; wait "$victim" 2>/dev/null || true
-[ ! -f "$TMP/killed/best.json" ] || fail "the run finished before it was killed: make it longer"
-start_worker w34 "ipc://$TMP/three.ipc"
-timeout 120 "$MASTER" --resume "$TMP/killed" >"$TMP/resumed.log" 2>&1 || fail "resume: $(tail -3 "$TMP/resumed.log")"
+killed_and_resumed "$TMP/killed" stats.csv 6 "ipc://$TMP/three.ipc" "${FLAGS[@]}" "${LONG[@]}"
 same_islands "$TMP/whole" "$TMP/killed"
 pass "killed mid-run (and a worker lost), resumed: the same files as the run that never stopped"
 

@@ -45,6 +45,23 @@ wait_for() {
 # rows_at_least FILE N: FILE exists with at least N lines
 rows_at_least() { [ -f "$1" ] && [ "$(wc -l < "$1")" -ge "$2" ]; }
 
+# killed_and_resumed OUT TABLE ROWS ENDPOINT [master flags...]: a master run into OUT on the
+# workers at ENDPOINT, SIGKILLed once OUT/TABLE has ROWS lines (the last worker started is
+# killed with it), then one new worker started there and OUT resumed to the end. The caller
+# compares OUT with a run never stopped.
+killed_and_resumed() {
+  local out=$1 table=$2 rows=$3 endpoint=$4; shift 4
+  "$MASTER" "$@" --out "$out" --bind "$endpoint" >"$out.log" 2>&1 &
+  PIDS+=($!)
+  local victim=$!
+  wait_for rows_at_least "$out/$table" "$rows" || fail "the run never wrote $rows lines of $table"
+  kill -9 "$LAST_PID"  # a worker, too
+  kill -9 "$victim"; wait "$victim" 2>/dev/null || true
+  [ ! -f "$out/best.json" ] || fail "the run finished before it was killed: make it longer"
+  start_worker "$(basename "$out")-after" "$endpoint"
+  timeout 120 "$MASTER" --resume "$out" >"$out.resumed.log" 2>&1 || fail "resume: $(tail -3 "$out.resumed.log")"
+}
+
 # No error lines in a log (the house rule for tests).
 no_errors() {
   if grep -E '\[(error|critical)\]' "$1"; then fail "error lines in $1"; fi

@@ -62,29 +62,31 @@ class CmaesTest : public ::testing::Test {
     config_.out = root_ / "run";
   }
   void TearDown() override { std::filesystem::remove_all(root_); }
+
+  // The strategy's state after `evaluations` on the ellipsoid of `scale`.
+  CmaesState solve(double scale, int evaluations) {
+    config_.cmaes.evaluations = evaluations;
+    ProgressBoard board;
+    CmaesRun run(config_, board);
+    FunctionEvaluator function([scale](std::span<const double> g) { return ellipsoid(g, scale); });
+    run.run(function);
+    return run.state();
+  }
 };
 
 TEST_F(CmaesTest, SolvesTheSphereInSixtyGenes) {
-  config_.cmaes.evaluations = 6'000;
-  ProgressBoard board;
-  CmaesRun run(config_, board);
-  FunctionEvaluator sphere([](std::span<const double> g) { return ellipsoid(g, 1); });
-  run.run(sphere);
-  ASSERT_TRUE(run.state().best);
-  EXPECT_GT(run.state().best->fitness(), -1e-6);  // from about -5 at the first mean
-  EXPECT_LT(run.state().sigma, 0.01);               // the step shrank with the distance
+  const CmaesState state = solve(1, 6'000);
+  ASSERT_TRUE(state.best);
+  EXPECT_GT(state.best->fitness(), -1e-6);  // from about -5 at the first mean
+  EXPECT_LT(state.sigma, 0.01);               // the step shrank with the distance
 }
 
 TEST_F(CmaesTest, LearnsTheShapeOfAnEllipsoid) {
-  config_.cmaes.evaluations = 4'000;
-  ProgressBoard board;
-  CmaesRun run(config_, board);
-  FunctionEvaluator function([](std::span<const double> g) { return ellipsoid(g, 100); });
-  run.run(function);
+  const CmaesState state = solve(100, 4'000);
   // Covariance learning: the axis ratio grows towards the function's, sqrt(100) = 10 (2.0 after
   // these 4,000 evaluations; on the sphere it stays near 1), the longest axis along the genes
   // that weigh least (the first).
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> axes(run.state().covariance);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> axes(state.covariance);
   EXPECT_GT(std::sqrt(axes.eigenvalues().maxCoeff() / axes.eigenvalues().minCoeff()), 1.5);
   Eigen::Index longest = 0;
   axes.eigenvectors().col(axes.eigenvalues().size() - 1).cwiseAbs().maxCoeff(&longest);
