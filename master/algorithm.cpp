@@ -1,6 +1,11 @@
 #include "master/algorithm.h"
 
+#include <map>
 #include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "common/util/logging.h"
 
 namespace bipedevo {
 
@@ -16,6 +21,45 @@ void Algorithm::run(Evaluator& evaluator) {
     throw;
   }
   finish();
+}
+
+void drive_together(std::span<Algorithm* const> searches, Evaluator& evaluator,
+                    const std::function<bool(std::size_t)>& ready, const std::function<void(std::size_t)>& told) {
+  std::map<Evaluator::JobId, std::size_t> open;  // job -> search
+  std::vector<bool> asked(searches.size(), false);
+  try {
+    for (;;) {
+      for (std::size_t k = 0; k < searches.size(); ++k) {
+        if (asked[k] || searches[k]->done() || !ready(k)) continue;
+        const Batch& batch = searches[k]->ask();
+        std::vector<EvaluationTask> tasks = batch.tasks;
+        for (EvaluationTask& task : tasks) task.genome_id = island_genome_id(static_cast<int>(k), task.genome_id);
+        open.emplace(evaluator.submit(tasks, batch.settings, fmt::format("island-{:03d}", k)), k);
+        asked[k] = true;
+      }
+      if (open.empty()) break;  // every search done
+      std::vector<Evaluator::JobId> jobs;
+      for (const auto& [job, k] : open) jobs.push_back(job);
+      for (const Evaluator::JobId job : evaluator.wait_finished(jobs)) {
+        const std::size_t k = open.at(job);
+        open.erase(job);
+        searches[k]->tell(evaluator.take(job), evaluator);
+        asked[k] = false;
+        told(k);
+      }
+    }
+    for (Algorithm* search : searches) search->settle();
+  } catch (...) {
+    // Every search's last completed batch on disk first (errors but the first dropped).
+    for (Algorithm* search : searches) {
+      try {
+        search->settle();
+      } catch (const std::exception& error) {
+        log::get()->error("{}", error.what());
+      }
+    }
+    throw;
+  }
 }
 
 const AlgorithmKind& algorithm_kind(const std::string& name) {

@@ -55,6 +55,19 @@ class Algorithm : public Run {
   void run(Evaluator& evaluator) final;
 };
 
+// Several searches on one evaluator at once (islands): each asks for its next batch as soon as
+// its last one is back and `ready(k)` says it may (the GA's islands wait for their migrants),
+// every batch its own job (owner "island-KKK", genome ids made unique with island_genome_id);
+// `told(k)` runs after search k is told a batch. Returns once every search is done; on an error
+// or interruption every search settles first (errors but the first logged) and it rethrows.
+void drive_together(std::span<Algorithm* const> searches, Evaluator& evaluator,
+                    const std::function<bool(std::size_t)>& ready, const std::function<void(std::size_t)>& told);
+
+// The genome ids an island's tasks carry to the evaluator: unique over the islands' open jobs.
+[[nodiscard]] inline std::uint64_t island_genome_id(int island, std::uint64_t id) {
+  return (static_cast<std::uint64_t>(island) << 40) | id;
+}
+
 // A kind of run, as --algorithm names it.
 struct AlgorithmKind {
   std::string name;

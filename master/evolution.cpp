@@ -239,7 +239,8 @@ void Evolution::show_progress(const GenerationFiles& files, const Evaluator& eva
 }
 
 const Batch& Evolution::ask() {
-  asked_ = begin_generation();
+  asked_ = begin_generation(immigrants_);
+  immigrants_.clear();
   return asked_->plan.batch;
 }
 

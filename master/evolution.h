@@ -66,8 +66,10 @@ class Evolution final : public Algorithm {
     std::chrono::steady_clock::time_point bred, started;
     double cpu_started = 0;
   };
-  // ask() and tell() for a driver that evaluates several runs' generations at once (islands):
-  // begin_generation() breeds the next generation, the `immigrants` (evaluated,
+  // Islands: the evaluated genomes from another island that replace the worst of the population
+  // the next ask() breeds from.
+  void immigrate(std::vector<Individual> immigrants) { immigrants_ = std::move(immigrants); }
+  // ask() and tell() in parts: begin_generation() breeds the next generation, the `immigrants` (evaluated,
   // from another island) first replacing the worst of the population it is bred from, and says
   // what to evaluate; end_generation() takes the results (in the batch's task order) and hands
   // the generation's files to the writer thread; finish() writes best.json once done().
@@ -111,6 +113,7 @@ class Evolution final : public Algorithm {
   double wall_before_session_ = 0;
   WriterThread writer_;  // the generation being written
   std::optional<Generation> asked_;  // between ask() and tell()
+  std::vector<Individual> immigrants_;  // for the next ask()
 };
 
 }  // namespace bipedevo

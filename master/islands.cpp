@@ -245,56 +245,26 @@ std::string IslandRun::summary() const {
 }
 
 void IslandRun::run(Evaluator& evaluator) {
-  const auto count = static_cast<std::size_t>(islands());
-  std::vector<std::optional<Evolution::Generation>> pending(count);
-  std::map<Evaluator::JobId, std::size_t> open;  // job -> island
   {
     const std::lock_guard lock(board_.mutex);
     board_.state = RunPhase::kEvaluating;
   }
-  try {
-    for (;;) {
-      // Every island that can breed its next generation does.
-      for (std::size_t k = 0; k < count; ++k) {
-        Evolution& island = *islands_[k];
-        if (pending[k] || island.done()) continue;
-        const int generation = island.state().generations_done;
-        std::vector<Individual> arrived;
-        if (config_.islands.migrates_into(generation, config_.ga.generations)) {
-          // Waits for the island that sends to this one (not for every island).
-          auto sent = immigrants(static_cast<int>(k), generation);
-          if (!sent) continue;
-          arrived = std::move(*sent);
-        }
-        pending[k] = island.begin_generation(arrived);
-        std::vector<EvaluationTask> tasks = pending[k]->plan.batch.tasks;
-        for (EvaluationTask& task : tasks) task.genome_id = island_genome_id(static_cast<int>(k), task.genome_id);
-        open.emplace(evaluator.submit(tasks, pending[k]->plan.batch.settings, fmt::format("island-{:03d}", k)), k);
-      }
-      if (open.empty()) break;  // every island done
-      std::vector<Evaluator::JobId> jobs;
-      for (const auto& [job, k] : open) jobs.push_back(job);
-      for (const Evaluator::JobId job : evaluator.wait_finished(jobs)) {
-        const std::size_t k = open.at(job);
-        open.erase(job);
-        islands_[k]->end_generation(std::move(*pending[k]), evaluator.take(job), evaluator);
-        pending[k].reset();
-        write_emigrants(static_cast<int>(k));  // before the island breeds from the population they leave
-      }
-      update_stats();
-    }
-    for (const auto& island : islands_) island->settle();
-  } catch (...) {
-    // Every island's last completed generation on disk first (errors but the first dropped).
-    for (const auto& island : islands_) {
-      try {
-        island->settle();
-      } catch (const std::exception& error) {
-        log::get()->error("{}", error.what());
-      }
-    }
-    throw;
-  }
+  std::vector<Algorithm*> searches;
+  for (const auto& island : islands_) searches.push_back(island.get());
+  auto ready = [&](std::size_t k) {
+    const int generation = islands_[k]->state().generations_done;
+    if (!config_.islands.migrates_into(generation, config_.ga.generations)) return true;
+    // Waits for the island that sends to this one (not for every island).
+    auto sent = immigrants(static_cast<int>(k), generation);
+    if (!sent) return false;
+    islands_[k]->immigrate(std::move(*sent));
+    return true;
+  };
+  auto told = [&](std::size_t k) {
+    write_emigrants(static_cast<int>(k));  // before the island breeds from the population they leave
+    update_stats();
+  };
+  drive_together(searches, evaluator, ready, told);
   for (const auto& island : islands_) island->finish();
   write_best();
   const std::lock_guard lock(board_.mutex);

@@ -36,11 +36,6 @@ namespace bipedevo {
 // migration, island_of naming it). Without migration it is the single run of that seed.
 [[nodiscard]] MasterConfig island_config(const MasterConfig& run, int island);
 
-// The genome ids an island's tasks carry to the evaluator: unique over the islands' open jobs.
-[[nodiscard]] inline std::uint64_t island_genome_id(int island, std::uint64_t id) {
-  return (static_cast<std::uint64_t>(island) << 40) | id;
-}
-
 // One row of a run of islands' stats.csv: generation g of every island.
 struct IslandsStats {
   int generation = 0;
