@@ -16,6 +16,7 @@ add_library(bipedevo_master STATIC
   archive.cpp
   cmaes.cpp
   islands.cpp
+  island_pool.cpp
   map_elites.cpp
   map_elites_config.cpp
   local_evaluator.cpp

@@ -13,6 +13,7 @@
 #include "common/util/json_file.h"
 #include "common/util/logging.h"
 #include "master/evolution.h"
+#include "master/island_pool.h"
 
 namespace bipedevo {
 namespace {
@@ -349,11 +350,14 @@ AlgorithmKind cmaes_kind() {
       throw std::invalid_argument("--algorithm cmaes cannot be used with " + what);
     };
     if (c.cmaes.lambda == 1) throw std::invalid_argument("--cmaes-lambda must be 0 (the default) or at least 2, got 1");
-    if (c.islands.count > 1) refuse("--islands (islands are copies of the paper's GA)");
+    if (c.islands.count > 1 && c.islands.migration_interval > 0) {
+      refuse("--islands with migration (migrants are the GA's; --migration-interval 0 runs independent islands)");
+    }
     if (!c.initial_population.empty()) refuse("--initial-population (its first mean is random)");
     if (c.evaluation.model.evaluation_cutoff_factor > 0) refuse("--evaluation-cutoff-factor (it needs the GA's survivors)");
   };
   auto make = [](const MasterConfig& c, ProgressBoard& board) -> std::unique_ptr<Run> {
+    if (c.islands.count > 1) return std::make_unique<IslandPool>(c, board);
     return std::make_unique<CmaesRun>(c, board);
   };
   return {.name = "cmaes", .help = "CMA-ES (Hansen 2016), optionally with IPOP restarts", .check = check, .make = make};

@@ -96,14 +96,7 @@ std::filesystem::path emigrants_path(const std::filesystem::path& out, int gener
 IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
     : config_(config), board_(board), folder_(config, {"migrations", "generations"}, {"islands", "checkpoint.json"}) {
   const auto& out = config.out;
-  if (config.resume) {
-    const nlohmann::json recorded = read_json_file(out / "config.json");
-    if (recorded.value("results_fingerprint", "") != results_fingerprint(config)) {
-      throw std::invalid_argument("cannot resume " + out.string() +
-                                  ": it was made under another configuration; use the same seed, controller, steps, "
-                                  "GA, islands and model settings");
-    }
-  }
+  folder_.refuse_another_configuration(config, "seed, controller, steps, GA, islands and model settings");
   folder_.write_config(config);
   islands_.reserve(static_cast<std::size_t>(config.islands.count));
   for (int k = 0; k < config.islands.count; ++k) {

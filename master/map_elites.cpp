@@ -11,6 +11,7 @@
 #include "common/sim/urdf_body.h"
 #include "common/util/json_file.h"
 #include "common/util/logging.h"
+#include "master/island_pool.h"
 
 namespace bipedevo {
 namespace {
@@ -249,13 +250,16 @@ AlgorithmKind map_elites_kind() {
     auto refuse = [](const std::string& what) {
       throw std::invalid_argument("--algorithm map-elites cannot be used with " + what);
     };
-    if (c.islands.count > 1) refuse("--islands (islands are copies of the paper's GA)");
+    if (c.islands.count > 1 && c.islands.migration_interval > 0) {
+      refuse("--islands with migration (migrants are the GA's; --migration-interval 0 runs independent islands)");
+    }
     if (!c.initial_population.empty()) refuse("--initial-population (its first batch is random)");
     if (c.evaluation.model.evaluation_cutoff_factor > 0) {
       refuse("--evaluation-cutoff-factor (the cut-off needs the GA's survivors, and would end the walks it measures)");
     }
   };
   auto make = [](const MasterConfig& c, ProgressBoard& board) -> std::unique_ptr<Run> {
+    if (c.islands.count > 1) return std::make_unique<IslandPool>(c, board);
     return std::make_unique<MapElitesRun>(c, board);
   };
   return {.name = "map-elites",

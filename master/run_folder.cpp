@@ -57,6 +57,15 @@ void RunFolder::write_config(const MasterConfig& config) const {
   write_file_atomically(path_ / "config.json", to_json(config).dump(2) + "\n");
 }
 
+void RunFolder::refuse_another_configuration(const MasterConfig& config, const std::string& what) const {
+  if (!config.resume) return;
+  const nlohmann::json recorded = read_json_file(path_ / "config.json");
+  if (recorded.value("results_fingerprint", "") != results_fingerprint(config)) {
+    throw std::invalid_argument("cannot resume " + path_.string() + ": it was made under another configuration; use the same " +
+                                what);
+  }
+}
+
 void save_sealed_checkpoint(const std::filesystem::path& path, const nlohmann::json& state) {
   write_file_atomically(path, nlohmann::json{{"digest", digest_hex(state.dump())}, {"state", state}}.dump() + "\n");
 }

@@ -36,6 +36,9 @@ class RunFolder {
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
   // config.json: once a resume's checks have passed, so that a refused one leaves the file.
   void write_config(const MasterConfig& config) const;
+  // For a run whose parts keep their own checkpoints (islands): a resume refuses a config.json
+  // recorded under another configuration (`what` names what counts). Nothing on a fresh run.
+  void refuse_another_configuration(const MasterConfig& config, const std::string& what) const;
 
  private:
   FolderLock lock_;

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # CMA-ES end to end (--algorithm cmaes): real master and worker processes. The same run whatever
 # the workers and after the master is killed and resumed with a worker lost; the IPOP restart
-# doubles the samples; every genome file re-evaluates to its fitness; bad input named.
+# doubles the samples; every genome file re-evaluates to its fitness; islands of it; bad input
+# named.
 source "$(dirname "$0")/lib.sh"
 
 FLAGS=(--seed 4 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 --steps 600
@@ -56,7 +57,24 @@ assert rows[-1]["restart"] == "1" and rows[-1]["lambda"] == "24", rows[-1]
 PY
 pass "IPOP: the converged search restarted with 24 samples"
 
-# 5. Bad input named, nothing started.
+# 5. Islands of CMA-ES (no migration): island k is byte for byte the single run of seed + k, and
+#    a run killed mid-way and resumed is the run never stopped.
+ISLANDS=(--islands 3 --migration-interval 0 --cmaes-evaluations 240)
+master "$TMP/pool" "ipc://$TMP/three.ipc" "${ISLANDS[@]}" || fail "islands of CMA-ES: $(tail -3 "$TMP/pool.log")"
+master "$TMP/seed5" "ipc://$TMP/three.ipc" --cmaes-evaluations 240 --seed 5 || fail "CMA-ES seed 5"
+same_run "$TMP/seed5" "$TMP/pool/islands/001"
+[ "$(wc -l < "$TMP/pool/islands.csv")" -eq 4 ] || fail "islands.csv: $(cat "$TMP/pool/islands.csv")"
+best_island=$(python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["island"])' "$TMP/pool/best.json")
+master "$TMP/pool-whole" "ipc://$TMP/three.ipc" --islands 3 --migration-interval 0 --cmaes-evaluations 480 --steps 2000 ||
+  fail "uninterrupted islands of CMA-ES"
+killed_and_resumed "$TMP/pool-killed" islands/002/stats.csv 6 "ipc://$TMP/three.ipc" "${FLAGS[@]}" \
+  --islands 3 --migration-interval 0 --cmaes-evaluations 480 --steps 2000
+for k in 000 001 002; do same_run "$TMP/pool-whole/islands/$k" "$TMP/pool-killed/islands/$k"; done
+cmp "$TMP/pool-whole/islands.csv" "$TMP/pool-killed/islands.csv" || fail "islands.csv differ"
+cmp "$TMP/pool-whole/best.json" "$TMP/pool-killed/best.json" || fail "best.json differ"
+pass "3 islands of CMA-ES: island 1 is the single run of seed 5, byte for byte; the best is island $best_island's; killed and resumed: the same files"
+
+# 6. Bad input named, nothing started.
 refused() {  # refused WHY FLAGS...: the master exits non-zero naming WHY
   local why=$1; shift
   if "$MASTER" --out "$TMP/bad" --local-threads 1 "$@" >"$TMP/bad.log" 2>&1; then fail "accepted: $*"; fi
@@ -64,8 +82,8 @@ refused() {  # refused WHY FLAGS...: the master exits non-zero naming WHY
 }
 refused "--cmaes-lambda must be 0 (the default) or at least 2" --algorithm cmaes --cmaes-lambda 1
 refused "cmaes-sigma0" --algorithm cmaes --cmaes-sigma0 0
-refused "--algorithm cmaes cannot be used with --islands" --algorithm cmaes --islands 2
+refused "--algorithm cmaes cannot be used with --islands with migration" --algorithm cmaes --islands 2
 refused "algorithm must be one of ga, map-elites, cmaes" --algorithm cma
 if timeout 60 "$MASTER" --resume "$TMP/one" --cmaes-sigma0 0.5 >"$TMP/changed.log" 2>&1; then fail "resumed another sigma0"; fi
 grep -q "another configuration" "$TMP/changed.log" || fail "no named refusal: $(cat "$TMP/changed.log")"
-pass "bad input named: lambda 1, sigma0 0, islands, an unknown algorithm, a resume under another sigma0"
+pass "bad input named: lambda 1, sigma0 0, islands with migration, an unknown algorithm, a resume under another sigma0"

@@ -43,7 +43,15 @@ killed_and_resumed "$TMP/killed" qd.csv 6 "ipc://$TMP/three.ipc" "${FLAGS[@]}" -
 same_archive "$TMP/whole" "$TMP/killed"
 pass "killed mid-run (and a worker lost), resumed: the same archive as the run that never stopped"
 
-# 4. Bad input named, nothing started.
+# 4. Islands of MAP-Elites (no migration): island k is byte for byte the single run of seed + k.
+master "$TMP/pool" "ipc://$TMP/three.ipc" --map-batches 4 --islands 2 --migration-interval 0 ||
+  fail "islands of MAP-Elites: $(tail -3 "$TMP/pool.log")"
+master "$TMP/seed4" "ipc://$TMP/three.ipc" --map-batches 4 --seed 4 || fail "MAP-Elites seed 4"
+same_archive "$TMP/seed4" "$TMP/pool/islands/001"
+[ "$(wc -l < "$TMP/pool/islands.csv")" -eq 3 ] || fail "islands.csv: $(cat "$TMP/pool/islands.csv")"
+pass "2 islands of MAP-Elites: island 1 is the single run of seed 4, byte for byte"
+
+# 5. Bad input named, nothing started.
 refused() {  # refused WHY FLAGS...: the master exits non-zero naming WHY
   local why=$1; shift
   if "$MASTER" --out "$TMP/bad" --local-threads 1 "$@" >"$TMP/bad.log" 2>&1; then fail "accepted: $*"; fi
@@ -54,7 +62,7 @@ refused "has min >= max" --algorithm map-elites --map-descriptors veer --map-ran
 refused "1 to 3 descriptors, got 4" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle,duty_factor
 refused "more than 1000000" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle --map-cells 101
 refused "algorithm must be one of ga, map-elites" --algorithm annealing
-refused "cannot be used with --islands" --algorithm map-elites --islands 2
+refused "cannot be used with --islands with migration" --algorithm map-elites --islands 2
 if timeout 60 "$MASTER" --resume "$TMP/one" --map-cells 11 >"$TMP/reshaped.log" 2>&1; then fail "resumed another shape"; fi
 grep -q "another configuration or archive shape" "$TMP/reshaped.log" || fail "no named refusal: $(cat "$TMP/reshaped.log")"
-pass "bad input named: an unknown descriptor, min >= max, 4 descriptors, 1,030,301 cells, an unknown algorithm, islands, a resume with another shape"
+pass "bad input named: an unknown descriptor, min >= max, 4 descriptors, 1,030,301 cells, an unknown algorithm, islands with migration, a resume with another shape"
