@@ -50,6 +50,13 @@ class Evolution final : public Algorithm {
 
   [[nodiscard]] const RunState& state() const { return state_; }
 
+  // Islands: the evaluated genomes from another island that replace the worst of the population
+  // the next ask() breeds from.
+  void immigrate(std::vector<Individual> immigrants) { immigrants_ = std::move(immigrants); }
+  // The configuration the run was made with.
+  [[nodiscard]] const MasterConfig& config() const { return config_; }
+
+ private:
   // The genomes of a generation that need evaluating, each distinct genome once.
   struct Plan {
     Batch batch;  // with the settings its genomes are evaluated under
@@ -66,19 +73,12 @@ class Evolution final : public Algorithm {
     std::chrono::steady_clock::time_point bred, started;
     double cpu_started = 0;
   };
-  // Islands: the evaluated genomes from another island that replace the worst of the population
-  // the next ask() breeds from.
-  void immigrate(std::vector<Individual> immigrants) { immigrants_ = std::move(immigrants); }
-  // ask() and tell() in parts: begin_generation() breeds the next generation, the `immigrants` (evaluated,
-  // from another island) first replacing the worst of the population it is bred from, and says
-  // what to evaluate; end_generation() takes the results (in the batch's task order) and hands
-  // the generation's files to the writer thread; finish() writes best.json once done().
-  [[nodiscard]] Generation begin_generation(std::span<const Individual> immigrants = {}) const;
+  // ask() and tell() in parts: begin_generation() breeds the next generation, the `immigrants`
+  // (evaluated, from another island) first replacing the worst of the population it is bred
+  // from, and says what to evaluate; end_generation() takes the results (in the batch's task
+  // order) and hands the generation's files to the writer thread.
+  [[nodiscard]] Generation begin_generation(std::span<const Individual> immigrants) const;
   void end_generation(Generation&& generation, const std::vector<EvaluationResult>& results, const Evaluator& evaluator);
-  // The configuration the run was made with.
-  [[nodiscard]] const MasterConfig& config() const { return config_; }
-
- private:
   // What the writer thread needs of a completed generation: copies, so the run can go on.
   struct GenerationFiles {
     GenerationStats stats;

@@ -67,7 +67,10 @@ void RunFolder::refuse_another_configuration(const MasterConfig& config, const s
 }
 
 void save_sealed_checkpoint(const std::filesystem::path& path, const nlohmann::json& state) {
-  write_file_atomically(path, nlohmann::json{{"digest", digest_hex(state.dump())}, {"state", state}}.dump() + "\n");
+  // The state formatted once: the file is what nlohmann would print for {"digest", "state"} (keys
+  // in order), without formatting the state a second time.
+  const std::string text = state.dump();
+  write_file_atomically(path, "{\"digest\":\"" + digest_hex(text) + "\",\"state\":" + text + "}\n");
 }
 
 nlohmann::json load_sealed_checkpoint(const std::filesystem::path& path, const std::string& fingerprint,

@@ -7,10 +7,6 @@ source "$(dirname "$0")/lib.sh"
 
 FLAGS=(--seed 4 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 --steps 600
        --algorithm cmaes --cmaes-lambda 12)
-master() {  # master OUT ENDPOINT [flags...]: in the foreground, bounded by timeout
-  local out=$1 endpoint=$2; shift 2
-  timeout 120 "$MASTER" "${FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$out.log" 2>&1
-}
 same_run() {
   for f in stats.csv cmaes.csv best.json checkpoint.json; do cmp "$1/$f" "$2/$f" || fail "$f differ: $1 vs $2"; done
   diff -r "$1/generations" "$2/generations" >/dev/null || fail "generations/ differ: $1 vs $2"

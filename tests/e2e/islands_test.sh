@@ -6,10 +6,6 @@ source "$(dirname "$0")/lib.sh"
 
 FLAGS=(--seed 5 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 "${SHORT_GA[@]}")
 ISLANDS=(--islands 3 --migration-interval 2 --migrants 2 --topology random)
-master() {  # master OUT ENDPOINT [flags...]: in the foreground, bounded by timeout
-  local out=$1 endpoint=$2; shift 2
-  timeout 120 "$MASTER" "${FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$out.log" 2>&1
-}
 
 # 1. One worker and three workers: the same files.
 start_worker w1 "ipc://$TMP/one.ipc"

@@ -45,6 +45,13 @@ wait_for() {
 # rows_at_least FILE N: FILE exists with at least N lines
 rows_at_least() { [ -f "$1" ] && [ "$(wc -l < "$1")" -ge "$2" ]; }
 
+# master OUT ENDPOINT [flags...]: a master with the test's FLAGS, in the foreground, bounded by
+# timeout, its log in OUT.log (a test with other needs defines its own).
+master() {
+  local out=$1 endpoint=$2; shift 2
+  timeout 120 "$MASTER" "${FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$out.log" 2>&1
+}
+
 # killed_and_resumed OUT TABLE ROWS ENDPOINT [master flags...]: a master run into OUT on the
 # workers at ENDPOINT, SIGKILLed once OUT/TABLE has ROWS lines (the last worker started is
 # killed with it), then one new worker started there and OUT resumed to the end. The caller

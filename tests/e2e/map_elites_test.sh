@@ -7,10 +7,6 @@ source "$(dirname "$0")/lib.sh"
 FLAGS=(--seed 3 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 --steps 800
        --algorithm map-elites --map-descriptors duty_factor,knee_angle --map-ranges 0:1,-1.6:0 --map-cells 10
        --map-initial-batch 60 --map-batch-size 40)
-master() {  # master OUT ENDPOINT [flags...]: in the foreground, bounded by timeout
-  local out=$1 endpoint=$2; shift 2
-  timeout 120 "$MASTER" "${FLAGS[@]}" --out "$out" --bind "$endpoint" "$@" >"$out.log" 2>&1
-}
 same_archive() {
   for f in qd.csv archive.json best.json; do cmp "$1/$f" "$2/$f" || fail "$f differ: $1 vs $2"; done
   diff -r "$1/elites" "$2/elites" >/dev/null || fail "elites/ differ: $1 vs $2"
