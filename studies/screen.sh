@@ -10,7 +10,7 @@ set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 levels=("$@")
 [ ${#levels[@]} -gt 0 ] || levels=(literal torque75 torque20 dt0.006 dt0.008 dt0.01 kneelock0.1 kneelock0.3
-                                   gain1.5 gain6 mutations3.5 mutations14)
+                                   gain1.5 gain6 mutations3.5 mutations14 combination)
 runs="$top/runs/screen" docs="$top/data/studies/screen"
 # Every run of the screen with one master: the first call pins build/'s (and names its commit).
 bin="$runs/bin"
