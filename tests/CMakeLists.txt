@@ -13,6 +13,7 @@ add_executable(bipedevo_tests
   common/sim/genome_test.cpp
   common/sim/model_config_test.cpp
   common/sim/rhythm_generator_test.cpp
+  common/sim/task_test.cpp
   common/sim/urdf_body_test.cpp
   common/sim/limbs_test.cpp
   common/util/digest_test.cpp
@@ -100,6 +101,7 @@ bipedevo_script_test(service_e2e e2e/service_test.sh e2e 600)
 bipedevo_script_test(islands_e2e e2e/islands_test.sh e2e 300)
 bipedevo_script_test(map_elites_e2e e2e/map_elites_test.sh e2e 300)
 bipedevo_script_test(cmaes_e2e e2e/cmaes_test.sh e2e 300)
+bipedevo_script_test(task_e2e e2e/task_test.sh e2e 300)
 bipedevo_script_test(body_e2e e2e/body_test.sh e2e 300)
 bipedevo_script_test(cli_e2e e2e/cli_test.sh e2e 300)
 bipedevo_script_test(experiment_e2e e2e/experiment_test.sh e2e 600)

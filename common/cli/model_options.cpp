@@ -11,6 +11,7 @@ namespace {
 const char* group_of(ModelPart part) {
   switch (part) {
     case ModelPart::kBodyAndWorld: return "Model: body, world and controller (the paper's Table 1, the simulator)";
+    case ModelPart::kTask: return "Model: the task (beyond the paper: fitness, early stops, terrain)";
     case ModelPart::kProtocol: return "Model: evaluation protocol (beyond the paper: noisy walks, pushes, frictions)";
     case ModelPart::kPolicy: return "Model: the master's selection policy";
     case ModelPart::kRound: break;

@@ -21,6 +21,24 @@ nlohmann::json pose_json(const BodyPose& pose) {
   return {{"position", {pose.position.x, pose.position.y, pose.position.z}}, {"quaternion", pose.quaternion}};
 }
 
+// The ground as the viewer draws it: the terrain's name, a slope's angle, its boxes and its
+// height grid (heights in rows across the path, a row's columns along it).
+nlohmann::json ground_json(const BipedWorld& world) {
+  const ModelConfig& c = world.model().config;
+  const GroundShapes& shapes = world.ground().shapes();
+  nlohmann::json boxes = nlohmann::json::array();
+  for (const auto& [centre, sides] : shapes.boxes) {
+    boxes.push_back({{"position", {centre.x, centre.y, centre.z}}, {"sides", {sides.x, sides.y, sides.z}}});
+  }
+  nlohmann::json ground = {{"terrain", to_string(c.terrain)}, {"slope_deg", c.slope_deg}, {"boxes", boxes}};
+  if (shapes.columns > 0) {
+    ground["grid"] = {{"columns", shapes.columns}, {"rows", shapes.rows}, {"x0", shapes.x0}, {"y0", shapes.y0},
+                      {"dx", shapes.dx}, {"dy", shapes.dy},
+                      {"heights", std::vector<float>(shapes.heights.begin(), shapes.heights.end())}};
+  }
+  return ground;
+}
+
 constexpr std::array<const char*, 3> kJointNames{"hip roll", "hip pitch", "knee"};
 
 }  // namespace
@@ -32,6 +50,7 @@ void ReplayRecorder::begin(const BipedWorld& world) {
   leg_names_.clear();
   for (const PlanLeg& leg : world.model().body.legs) leg_names_.push_back(leg.name());
   waist_height_ = world.state().waist.z;
+  ground_ = ground_json(world);
   data_.clear();
 }
 
@@ -89,6 +108,7 @@ std::string ReplayRecorder::payload(const nlohmann::json& about) const {
                    {"motor", contact + 4 * legs_}}},
       {"joint_names", joint_names},
       {"shapes", shapes},
+      {"ground", ground_},
       {"about", about}};
   const std::string text = header.dump();
   std::string out(4, '\0');

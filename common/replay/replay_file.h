@@ -41,6 +41,7 @@ class ReplayRecorder final : public TraceSink {
   std::vector<std::string> leg_names_;
   std::vector<GeomShape> shapes_;
   double waist_height_ = 0;
+  nlohmann::json ground_;  // the terrain as the viewer draws it
   std::vector<float> data_;
 };
 

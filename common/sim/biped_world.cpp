@@ -15,7 +15,8 @@ Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
 
 }  // namespace
 
-BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(constraint_softness(model.config)) {
+BipedWorld::BipedWorld(const BipedModel& model)
+    : model_(&model), softness_(constraint_softness(model.config)), ground_(model.config) {
   ensure_ode_ready_for_this_thread();
   const ModelConfig& c = model.config;
   threading_.reset(dThreadingAllocateSelfThreadedImplementation());
@@ -23,21 +24,8 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
   dWorldSetStepThreadingImplementation(world_.get(), dThreadingImplementationGetFunctions(threading_.get()),
                                        threading_.get());
   contacts_.reset(dJointGroupCreate(0));
-  ground_.reset(dCreatePlane(nullptr, 0, 0, 1, 0));
-  if (c.bar_height_ul > 0) {
-    // Static boxes (no body), wide enough for any veer the twist limit allows. Each reaches below
-    // the plane: ODE's cylinder-box test finds no contact once a foot passes a box's bottom face,
-    // as a foot resting on the plane (sunk by the surface layer) would a box standing on it.
-    constexpr double kBarWidthUl = 1e3;
-    constexpr double kBarRootUl = 1.0;
-    for (int i = 0; i < c.bar_count; ++i) {
-      GeomHandle bar(dCreateBox(nullptr, c.bar_depth_ul, kBarWidthUl, c.bar_height_ul + kBarRootUl));
-      dGeomSetPosition(bar.get(), c.bar_first_ul + i * c.bar_spacing_ul + c.bar_depth_ul / 2, 0,
-                       (c.bar_height_ul - kBarRootUl) / 2);
-      bars_.push_back(std::move(bar));
-    }
-  }
-  dWorldSetGravity(world_.get(), 0, 0, -c.gravity_ul_per_s2);
+  const Vec3 gravity = ground_.gravity(c.gravity_ul_per_s2);
+  dWorldSetGravity(world_.get(), gravity.x, gravity.y, gravity.z);
   dWorldSetERP(world_.get(), softness_.world_erp);
   dWorldSetCFM(world_.get(), softness_.world_cfm);
   dWorldSetContactSurfaceLayer(world_.get(), c.contact_surface_layer_ul);
@@ -52,6 +40,9 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
   std::vector<dJointID> joints;
   for (const PlanJoint& joint : plan.joints) joints.push_back(make_joint(joint));
   waist_ = bodies_[0];
+  // The waist's up at the start, in its own frame: the third row of its rotation.
+  const dReal* start = dBodyGetRotation(waist_);
+  waist_up_ = {start[8], start[9], start[10]};
   for (int k = 0; k < plan.leg_count(); ++k) {
     const PlanLeg& leg = plan.legs[static_cast<std::size_t>(k)];
     legs_.push_back({.hip = joints[static_cast<std::size_t>(leg.hip)],
@@ -61,6 +52,16 @@ BipedWorld::BipedWorld(const BipedModel& model) : model_(&model), softness_(cons
                      .speed_limit = {plan.hip(k).speed1, plan.hip_pitch_speed(k), plan.knee(k).speed1}});
   }
   contact_buffer_.resize(static_cast<std::size_t>(c.max_contacts_per_geom));
+  if (c.fitness == FitnessMeasure::kDistancePerEnergy) {
+    // The joints report their forces (joint_power); this changes nothing of the motion.
+    feedback_.resize(3 * legs_.size());
+    std::size_t next = 0;
+    for (const Leg& leg : legs_) {
+      for (dJointID joint : {leg.hip, leg.hip_pitch, leg.knee}) {
+        if (joint != nullptr) dJointSetFeedback(joint, &feedback_[next++]);
+      }
+    }
+  }
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     dMass mass;
     dBodyGetMass(bodies_[b], &mass);
@@ -164,6 +165,48 @@ double BipedWorld::joint_angle(const Leg& leg, LegJoint joint) const {
   return 0;
 }
 
+namespace {
+
+// The torque a joint's motor and stops put on its first body about `axis`, from the joint's
+// feedback: the feedback's torque on that body less the moment of its force about the anchor.
+double axis_torque(dJointID joint, const dVector3& anchor, const dVector3& axis) {
+  const dJointFeedback* f = dJointGetFeedback(joint);
+  const dReal* p = dBodyGetPosition(dJointGetBody(joint, 0));
+  const double r[3] = {anchor[0] - p[0], anchor[1] - p[1], anchor[2] - p[2]};
+  const double m[3] = {f->t1[0] - (r[1] * f->f1[2] - r[2] * f->f1[1]), f->t1[1] - (r[2] * f->f1[0] - r[0] * f->f1[2]),
+                       f->t1[2] - (r[0] * f->f1[1] - r[1] * f->f1[0])};
+  return m[0] * axis[0] + m[1] * axis[1] + m[2] * axis[2];
+}
+
+// |torque x relative angular speed| of a hinge over the last step.
+double hinge_power(dJointID hinge) {
+  dVector3 anchor, axis;
+  dJointGetHingeAnchor(hinge, anchor);
+  dJointGetHingeAxis(hinge, axis);
+  return std::abs(axis_torque(hinge, anchor, axis) * dJointGetHingeAngleRate(hinge));
+}
+
+}  // namespace
+
+double BipedWorld::joint_power() const {
+  if (feedback_.empty()) return 0;
+  double power = 0;
+  for (const Leg& leg : legs_) {
+    if (leg.hip_pitch) {
+      power += hinge_power(leg.hip) + hinge_power(leg.hip_pitch);
+    } else {
+      dVector3 anchor, axis1, axis2;
+      dJointGetUniversalAnchor(leg.hip, anchor);
+      dJointGetUniversalAxis1(leg.hip, axis1);
+      dJointGetUniversalAxis2(leg.hip, axis2);
+      power += std::abs(axis_torque(leg.hip, anchor, axis1) * dJointGetUniversalAngle1Rate(leg.hip)) +
+               std::abs(axis_torque(leg.hip, anchor, axis2) * dJointGetUniversalAngle2Rate(leg.hip));
+    }
+    power += hinge_power(leg.knee);
+  }
+  return power;
+}
+
 double BipedWorld::joint_velocity(const Leg& leg, LegJoint joint) const {
   switch (joint) {
     case LegJoint::kHipRoll: return leg.hip_pitch ? dJointGetHingeAngleRate(leg.hip) : dJointGetUniversalAngle1Rate(leg.hip);
@@ -213,20 +256,11 @@ void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
 void BipedWorld::step() {
   const ModelConfig& c = model_->config;
   contact_ = {};
-  // Every geom collides with the ground (the plane and the bars); the parts do not collide with
-  // each other. A foot touching either is in contact.
+  // Every geom collides with the ground near it (ground.h); the parts do not collide with each
+  // other. A foot touching any of it is in contact.
   for (const GeomHandle& geom : geoms_) {
-    bool touches = collide(geom.get(), ground_.get());
-    if (!bars_.empty()) {
-      // Only the bars under the geom's extent along the path can touch it: bar i spans
-      // [first + i spacing, first + i spacing + depth].
-      dReal box[6];
-      dGeomGetAABB(geom.get(), box);
-      const auto count = static_cast<long>(bars_.size());
-      const long from = std::max(0L, static_cast<long>(std::ceil((box[0] - c.bar_first_ul - c.bar_depth_ul) / c.bar_spacing_ul)));
-      const long to = std::min(count - 1, static_cast<long>(std::floor((box[1] - c.bar_first_ul) / c.bar_spacing_ul)));
-      for (long i = from; i <= to; ++i) touches = collide(geom.get(), bars_[static_cast<std::size_t>(i)].get()) || touches;
-    }
+    bool touches = false;
+    ground_.near(geom.get(), [&](dGeomID ground) { touches = collide(geom.get(), ground) || touches; });
     if (touches) {
       for (std::size_t i = 0; i < legs_.size(); ++i) {
         if (geom.get() == legs_[i].foot_geom) contact_[i] = true;
@@ -362,12 +396,13 @@ BipedState BipedWorld::state() const {
     }
     s.contact[i] = contact_[i];
     s.foot[i] = to_vec(dGeomGetPosition(leg.foot_geom));
-    s.foot_clearance[i] = lowest_point(leg.foot_geom);
+    s.foot_clearance[i] = lowest_point(leg.foot_geom) - ground_.height(s.foot[i].x, s.foot[i].y);
   }
   s.waist = to_vec(dBodyGetPosition(waist_));
   // Heading from the waist's lateral axis (the cylinder may spin about its own axis).
   const dReal* r = dBodyGetRotation(waist_);
   s.heading_rad = std::atan2(-r[1], r[5]);
+  s.waist_up_z = r[8] * waist_up_[0] + r[9] * waist_up_[1] + r[10] * waist_up_[2];
 
   // Centre of mass, and the checks that tell a blown-up simulation.
   for (std::size_t b = 0; b < bodies_.size(); ++b) {

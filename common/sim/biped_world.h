@@ -8,6 +8,7 @@
 #include <ode/ode.h>
 
 #include "common/sim/biped_model.h"
+#include "common/sim/ground.h"
 #include "common/sim/ode_handle.h"
 
 namespace bipedevo {
@@ -30,6 +31,7 @@ struct BipedState {
   Vec3 waist{};
   Vec3 centre_of_mass{};
   double heading_rad = 0;  // waist's turn about z from its initial heading, (-pi, pi]
+  double waist_up_z = 1;   // the cosine of the waist's tilt from its attitude at the start
   bool finite = true;      // every position and velocity is a finite number
   double max_speed = 0;    // fastest body's linear speed
   double max_distance = 0; // farthest body's distance from the origin
@@ -70,6 +72,9 @@ class BipedWorld {
   void step();
   // Positions, angles and contacts as of the last step (contacts false before the first).
   [[nodiscard]] BipedState state() const;
+  // The joints' mechanical power over the last step, sum |torque x angular speed| over every joint
+  // axis (motors and stops), um ul^2/s^3; only with fitness distance_per_energy (0 otherwise).
+  [[nodiscard]] double joint_power() const;
   // Every body's pose, in BodyPoses order (replays; not read by the evaluation).
   [[nodiscard]] BodyPoses body_poses() const;
   // The geoms of the biped, read back from ODE (replays draw exactly what collides).
@@ -86,6 +91,7 @@ class BipedWorld {
   [[nodiscard]] double friction_scale() const { return friction_scale_; }
 
   [[nodiscard]] const BipedModel& model() const { return *model_; }
+  [[nodiscard]] const Ground& ground() const { return ground_; }
 
  private:
   struct Leg {
@@ -110,11 +116,11 @@ class BipedWorld {
   ThreadingHandle threading_;  // outlives the world, which uses it
   WorldHandle world_;
   JointGroupHandle contacts_;
-  GeomHandle ground_;
-  std::vector<GeomHandle> bars_;  // the bars across the path, nearest first (bar_height_ul > 0)
+  Ground ground_;
   std::vector<GeomHandle> geoms_;               // every body's shapes, in the plan's order
   std::vector<std::vector<dGeomID>> body_geoms_;  // [body][shape]
   dBodyID waist_ = nullptr;
+  std::array<double, 3> waist_up_{};  // the world's up at the start, in the waist's frame
   std::vector<Leg> legs_;
   PerLeg<bool> contact_{};
   std::vector<dBodyID> bodies_;  // BodyPoses order
@@ -122,6 +128,7 @@ class BipedWorld {
   double total_mass_ = 0;
   double friction_scale_ = 1.0;
   std::vector<dContact> contact_buffer_;
+  std::vector<dJointFeedback> feedback_;  // with fitness distance_per_energy: each joint's forces
 };
 
 }  // namespace bipedevo

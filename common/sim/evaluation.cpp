@@ -140,11 +140,20 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
   return targets;
 }
 
+double task_fitness(const ModelConfig& c, double distance, int steps, double work, double uprightness, double lateral) {
+  double fitness = distance;
+  if (c.fitness == FitnessMeasure::kSpeed) fitness = steps > 0 ? distance / (steps * c.time_step_s) : 0;
+  // A walk that did no work is scored as one that did a tiny amount: its sign stays its distance's.
+  if (c.fitness == FitnessMeasure::kDistancePerEnergy) fitness = distance / std::max(work, 1e-9);
+  return fitness - c.fitness_straightness_weight * std::abs(lateral) + c.fitness_uprightness_weight * uprightness;
+}
+
 EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace,
                           StepHook* hook, const Cutoff* cutoff) {
   const ModelConfig& c = model.config;
   BipedWorld world(model);
   BipedState state = world.state();
+  const BipedState start_state = state;
   // Sec. 3.3: at the start the haptic sensors read 1 (the feet rest on the ground).
   for (int i = 0; i < state.legs; ++i) state.contact[i] = true;
   const double start = sagittal_position(state, c.distance);
@@ -152,6 +161,7 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
 
   EvaluationResult result;
   int airborne = 0;
+  double uprightness = 0, work = 0;  // summed over the steps (the task's terms)
   MotorOutputs motor{};
   const bool poses = trace != nullptr && trace->want_poses();
   if (trace != nullptr) trace->begin(world);
@@ -176,15 +186,17 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
     airborne = std::any_of(state.contact.begin(), state.contact.begin() + state.legs, [](bool touching) { return touching; })
                    ? 0
                    : airborne + 1;
-    if (state.waist.z < fall_height) {
+    uprightness += state.waist_up_z;
+    work += world.joint_power() * c.time_step_s;
+    if (c.stop_fell && state.waist.z - world.ground().height(state.waist.x, state.waist.y) < fall_height) {
       result.stop = StopReason::kFell;
       break;
     }
-    if (std::abs(state.heading_rad) > c.twist_limit_rad) {
+    if (c.stop_twisted && std::abs(state.heading_rad) > c.twist_limit_rad) {
       result.stop = StopReason::kTwisted;
       break;
     }
-    if (airborne >= c.airborne_steps_limit) {
+    if (c.stop_running && airborne >= c.airborne_steps_limit) {
       result.stop = StopReason::kRunning;
       break;
     }
@@ -196,6 +208,11 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
     }
   }
   result.fitness = sagittal_position(state, c.distance) - start;
+  if (!c.distance_fitness()) {
+    const double lateral = c.distance == DistanceMeasure::kWaist ? state.waist.y - start_state.waist.y
+                                                                 : state.centre_of_mass.y - start_state.centre_of_mass.y;
+    result.fitness = task_fitness(c, result.fitness, result.steps, work, uprightness / std::max(1, result.steps), lateral);
+  }
   return result;
 }
 

@@ -216,6 +216,11 @@ struct Cutoff {
   double speed_ul_per_step = 0;
 };
 
+// The task's fitness (ModelConfig's Task) of a walk that went `distance` ul in `steps` steps, with
+// `work` of the joints (um ul^2/s^2), a mean waist uprightness and a final lateral offset (ul).
+[[nodiscard]] double task_fitness(const ModelConfig& config, double distance, int steps, double work,
+                                  double uprightness, double lateral);
+
 // Runs `steps` steps of `source` on a fresh world of `model`, with the early stops (and the
 // cut-off, if given).
 EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace = nullptr,

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <cstdio>
 #include <set>
 #include <sstream>
@@ -30,6 +31,45 @@ void require_ordered(const char* lo_name, double lo, const char* hi_name, double
   }
 }
 
+// The task's own rules: each terrain's settings belong to it, the ground must be one the feet can
+// stand on, and the cut-off bounds the paper's distance alone.
+void validate_task(const ModelConfig& c) {
+  const ModelConfig defaults;
+  const auto only_with = [&](Terrain terrain, const char* name, bool differs) {
+    if (differs && c.terrain != terrain) {
+      throw std::invalid_argument(std::string("model setting ") + name + " is set, but it belongs to terrain " +
+                                  to_string(terrain) + " and terrain is " + to_string(c.terrain));
+    }
+  };
+  only_with(Terrain::kSlope, "slope_deg", c.slope_deg != defaults.slope_deg);
+  only_with(Terrain::kBars, "bar_height_ul", c.bar_height_ul != defaults.bar_height_ul);
+  if (c.terrain == Terrain::kBars) {
+    if (c.bar_height_ul <= 0) throw std::invalid_argument("model setting bar_height_ul must be above 0 with terrain bars");
+    // Bars apart from each other, so that each is its own obstacle (and the world finds the bars
+    // near a geom by their spacing alone).
+    require_ordered("bar_depth_ul", c.bar_depth_ul, "bar_spacing_ul", c.bar_spacing_ul);
+  }
+  if (c.terrain == Terrain::kSlope) {
+    // Coulomb friction holds a foot on a slope while tan(angle) <= mu; steeper, nothing stands.
+    const double rise = std::tan(std::abs(c.slope_deg) * std::numbers::pi / 180);
+    if (c.friction_model == FrictionModel::kApprox1 && rise > c.friction_mu) {
+      std::ostringstream out;
+      out << "model setting slope_deg " << c.slope_deg << " is steeper than the feet can stand on: tan(" << c.slope_deg
+          << " deg) = " << rise << " is above friction_mu " << c.friction_mu << " (Coulomb friction)";
+      throw std::invalid_argument(out.str());
+    }
+  }
+  if (c.terrain == Terrain::kBumps && c.bump_wavelength_ul * 4 > c.terrain_length_ul) {
+    require_ordered("bump_wavelength_ul x 4", c.bump_wavelength_ul * 4, "terrain_length_ul", c.terrain_length_ul);
+  }
+  if (!c.distance_fitness() && (c.evaluation_cutoff_factor > 0 || c.evaluation_cutoff_speed_ul_per_step > 0)) {
+    throw std::invalid_argument(
+        "model setting fitness " + to_string(c.fitness) +
+        " (or a weighted fitness term) cannot be used with the cut-off (evaluation_cutoff_factor): it bounds the "
+        "distance alone");
+  }
+}
+
 }  // namespace
 
 double BodyAndWorld::limb_length_ul() const {
@@ -47,9 +87,7 @@ void ModelConfig::validate() const {
   require_ordered("knee_min_rad", knee_min_rad, "knee_max_rad", knee_max_rad);
   require_ordered("hip_pitch_min_rad", hip_pitch_min_rad, "hip_pitch_max_rad", hip_pitch_max_rad);
   require_ordered("hip_roll_min_rad", hip_roll_min_rad, "hip_roll_max_rad", hip_roll_max_rad);
-  // Bars apart from each other, so that each is its own obstacle (and the world finds the bars
-  // near a geom by their spacing alone).
-  if (bar_height_ul > 0) require_ordered("bar_depth_ul", bar_depth_ul, "bar_spacing_ul", bar_spacing_ul);
+  validate_task(*this);
   if (evaluation_push_steps > evaluation_push_interval_steps / 2) {
     throw std::invalid_argument("model setting evaluation_push_steps (" + std::to_string(evaluation_push_steps) +
                                 ") must be at most half of evaluation_push_interval_steps (" +
@@ -120,10 +158,10 @@ std::string settings_fingerprint(const ModelConfig& config) {
 namespace {
 
 // Each enum setting's names, in one table per type, for both directions.
-template <typename E>
+template <typename E, std::size_t N = 2>
 struct Choices {
   const char* setting;
-  std::array<std::pair<E, const char*>, 2> names;
+  std::array<std::pair<E, const char*>, N> names;
 };
 constexpr Choices<LimbReading> kLimbReadings{
     "limb_reading", {{{LimbReading::kSocketRadii, "socket_radii"}, {LimbReading::kTable1, "table1"}}}};
@@ -142,17 +180,23 @@ constexpr Choices<PositionFrame> kPositionFrames{
     "global_position_frame", {{{PositionFrame::kWorld, "world"}, {PositionFrame::kBody, "body"}}}};
 constexpr Choices<TrialsFitness> kTrialsFitnesses{
     "evaluation_trials_fitness", {{{TrialsFitness::kMean, "mean"}, {TrialsFitness::kWorst, "worst"}}}};
+constexpr Choices<FitnessMeasure, 3> kFitnessMeasures{
+    "fitness", {{{FitnessMeasure::kDistance, "distance"}, {FitnessMeasure::kSpeed, "speed"},
+                 {FitnessMeasure::kDistancePerEnergy, "distance_per_energy"}}}};
+constexpr Choices<Terrain, 5> kTerrains{
+    "terrain", {{{Terrain::kFlat, "flat"}, {Terrain::kSlope, "slope"}, {Terrain::kBumps, "bumps"},
+                 {Terrain::kSteps, "steps"}, {Terrain::kBars, "bars"}}}};
 
-template <typename E>
-std::string name_of(const Choices<E>& choices, E value) {
+template <typename E, std::size_t N>
+std::string name_of(const Choices<E, N>& choices, E value) {
   for (const auto& [e, name] : choices.names) {
     if (e == value) return name;
   }
   throw std::logic_error(std::string("unnamed ") + choices.setting + " value");
 }
 
-template <typename E>
-void parse_choice(const Choices<E>& choices, const std::string& text, E& value) {
+template <typename E, std::size_t N>
+void parse_choice(const Choices<E, N>& choices, const std::string& text, E& value) {
   std::string names;
   for (const auto& [e, name] : choices.names) {
     if (text == name) {
@@ -186,6 +230,8 @@ std::string to_string(Actuator actuator) { return name_of(kActuators, actuator);
 std::string to_string(HeadingInput input) { return name_of(kHeadingInputs, input); }
 std::string to_string(PositionFrame frame) { return name_of(kPositionFrames, frame); }
 std::string to_string(TrialsFitness fitness) { return name_of(kTrialsFitnesses, fitness); }
+std::string to_string(FitnessMeasure measure) { return name_of(kFitnessMeasures, measure); }
+std::string to_string(Terrain terrain) { return name_of(kTerrains, terrain); }
 
 void from_string(const std::string& text, LimbReading& reading) { parse_choice(kLimbReadings, text, reading); }
 void from_string(const std::string& text, DistanceMeasure& measure) { parse_choice(kDistances, text, measure); }
@@ -198,5 +244,7 @@ void from_string(const std::string& text, Actuator& actuator) { parse_choice(kAc
 void from_string(const std::string& text, HeadingInput& input) { parse_choice(kHeadingInputs, text, input); }
 void from_string(const std::string& text, PositionFrame& frame) { parse_choice(kPositionFrames, text, frame); }
 void from_string(const std::string& text, TrialsFitness& fitness) { parse_choice(kTrialsFitnesses, text, fitness); }
+void from_string(const std::string& text, FitnessMeasure& measure) { parse_choice(kFitnessMeasures, text, measure); }
+void from_string(const std::string& text, Terrain& terrain) { parse_choice(kTerrains, text, terrain); }
 
 }  // namespace bipedevo

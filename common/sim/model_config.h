@@ -80,7 +80,23 @@ enum class PositionFrame {
   kBody,
 };
 
-// ModelConfig in four parts (docs/MODEL.md), each a type of its own; a genome file, config.json
+// What a walk's fitness measures (the task, docs/MODEL.md "The task").
+enum class FitnessMeasure {
+  kDistance,           // the sagittal distance walked, the paper's: default
+  kSpeed,              // that distance over the time walked (ul/s)
+  kDistancePerEnergy,  // that distance over the joints' mechanical work, sum |torque x speed| dt
+};
+
+// The ground the walk is on (the task, docs/MODEL.md "The task").
+enum class Terrain {
+  kFlat,   // ODE's plane, the paper's ground: default
+  kSlope,  // the plane tilted by slope_deg about the lateral axis, uphill ahead (gravity tilted)
+  kBumps,  // an ODE heightfield of random bumps, bump_height_ul high every bump_wavelength_ul
+  kSteps,  // a staircase of boxes step_height_ul high and step_length_ul long, up ahead
+  kBars,   // boxes lying across the path (bar_*): the clearance test of issue 48
+};
+
+// ModelConfig in five parts (docs/MODEL.md), each a type of its own; a genome file, config.json
 // and every message still carry them as one flat set of settings, so old files keep their meaning.
 //
 // The body, the world and the controller's wiring: what the paper (Table 1, Sec. 3) and the
@@ -149,17 +165,6 @@ struct BodyAndWorld {
   double contact_bounce_velocity_ul_s = 0.1;
   double contact_surface_layer_ul = 0.005;
   int max_contacts_per_geom = 4;
-  // Beyond the paper: bars lying across the path (docs/MODEL.md, "Bars across the path"), the
-  // clearance test of issue 48: `bar_count` boxes `bar_height_ul` high and `bar_depth_ul` deep
-  // along the walking direction, spanning the path sideways, the first one's near face at
-  // `bar_first_ul` ahead of the start, one every `bar_spacing_ul`. They are ground: the feet touch
-  // them as they touch the plane. 0 high: a flat plane, the paper's ground.
-  double bar_height_ul = 0.0;
-  double bar_depth_ul = 0.05;
-  double bar_first_ul = 0.6;
-  double bar_spacing_ul = 1.0;
-  int bar_count = 100;
-
   // --- Controller and evaluation. ---
   // Steps during which the genome's six initial commands drive the joints (Sec. 3.3).
   int initial_command_steps = 10;
@@ -239,6 +244,54 @@ struct EvaluationRound {
   friend bool operator==(const EvaluationRound&, const EvaluationRound&) = default;
 };
 
+// The task: what a walk is scored on, when it stops and the ground it walks on. The default is the
+// paper's: the sagittal distance, the three early stops, a flat plane.
+struct Task {
+  FitnessMeasure fitness = FitnessMeasure::kDistance;
+  // Optional weighted terms added to the fitness: minus weight x the fitness point's final
+  // lateral offset from its start (ul), and plus weight x the waist's mean uprightness over the
+  // walk (the cosine of its tilt from its starting attitude, 1 upright).
+  double fitness_straightness_weight = 0.0;
+  double fitness_uprightness_weight = 0.0;
+  // The paper's early stops, each switchable (their thresholds: fall_height_fraction,
+  // twist_limit_rad, airborne_steps_limit).
+  bool stop_fell = true;
+  bool stop_twisted = true;
+  bool stop_running = true;
+
+  Terrain terrain = Terrain::kFlat;
+  // slope: degrees, + uphill ahead.
+  double slope_deg = 0.0;
+  // bumps and steps: flat ground up to this far ahead of the start, where the biped stands.
+  double terrain_first_ul = 0.6;
+  // bumps: heights in [0, bump_height_ul], smooth between random heights drawn (bump_seed) every
+  // bump_wavelength_ul / 2 along and across the path, over terrain_length_ul ahead.
+  double bump_height_ul = 0.02;
+  double bump_wavelength_ul = 1.0;
+  int bump_seed = 1;
+  double terrain_length_ul = 100.0;
+  // steps: step_count steps up, each step_height_ul higher and step_length_ul long.
+  double step_height_ul = 0.02;
+  double step_length_ul = 1.0;
+  int step_count = 20;
+  // bars (docs/MODEL.md, "Bars across the path"): `bar_count` boxes `bar_height_ul` high and
+  // `bar_depth_ul` deep along the walking direction, spanning the path sideways, the first one's
+  // near face at `bar_first_ul` ahead of the start, one every `bar_spacing_ul`. They are ground:
+  // the feet touch them as they touch the plane.
+  double bar_height_ul = 0.0;
+  double bar_depth_ul = 0.05;
+  double bar_first_ul = 0.6;
+  double bar_spacing_ul = 1.0;
+  int bar_count = 100;
+
+  // Whether the fitness is the paper's distance alone (the cut-off bounds that distance).
+  [[nodiscard]] bool distance_fitness() const {
+    return fitness == FitnessMeasure::kDistance && fitness_straightness_weight == 0 && fitness_uprightness_weight == 0;
+  }
+
+  friend bool operator==(const Task&, const Task&) = default;
+};
+
 // The master's selection policy over the evaluations (flags of bipedevo-master only).
 struct SelectionPolicy {
   // Beyond the paper: the noise afresh every generation (docs/MODEL.md). Under it the master
@@ -253,8 +306,8 @@ struct SelectionPolicy {
   friend bool operator==(const SelectionPolicy&, const SelectionPolicy&) = default;
 };
 
-// Every setting an evaluation depends on: the four parts together.
-struct ModelConfig : BodyAndWorld, EvaluationProtocol, EvaluationRound, SelectionPolicy {
+// Every setting an evaluation depends on: the five parts together.
+struct ModelConfig : BodyAndWorld, Task, EvaluationProtocol, EvaluationRound, SelectionPolicy {
 
   // Whether survivors are re-evaluated each generation under fresh noise.
   [[nodiscard]] bool resampled_evaluation() const { return evaluation_noise_resample && noisy_evaluation(); }
@@ -288,6 +341,8 @@ struct ConstraintSoftness {
 [[nodiscard]] std::string to_string(HeadingInput input);
 [[nodiscard]] std::string to_string(PositionFrame frame);
 [[nodiscard]] std::string to_string(TrialsFitness fitness);
+[[nodiscard]] std::string to_string(FitnessMeasure measure);
+[[nodiscard]] std::string to_string(Terrain terrain);
 // Parse a setting's name back (throws std::invalid_argument naming the setting and its choices).
 void from_string(const std::string& text, LimbReading& reading);
 void from_string(const std::string& text, DistanceMeasure& measure);
@@ -298,5 +353,7 @@ void from_string(const std::string& text, Actuator& actuator);
 void from_string(const std::string& text, HeadingInput& input);
 void from_string(const std::string& text, PositionFrame& frame);
 void from_string(const std::string& text, TrialsFitness& fitness);
+void from_string(const std::string& text, FitnessMeasure& measure);
+void from_string(const std::string& text, Terrain& terrain);
 
 }  // namespace bipedevo

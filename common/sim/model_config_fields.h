@@ -10,7 +10,7 @@
 namespace bipedevo {
 
 // The parts of ModelConfig (model_config.h), as the flags group them.
-enum class ModelPart { kBodyAndWorld, kProtocol, kRound, kPolicy };
+enum class ModelPart { kBodyAndWorld, kTask, kProtocol, kRound, kPolicy };
 
 // BodyAndWorld, first third: the body, the joints and the actuators (Table 1, Eq. 1).
 template <typename Config, typename Field>
@@ -71,12 +71,6 @@ void visit_world_fields(Config& config, Field&& body) {
         "beyond the paper: slowest approach that bounces, with contact_bounce", Range{0.0, 100.0});
   body("contact_surface_layer_ul", config.contact_surface_layer_ul, "contact surface layer", Range{0.0, 1.0});
   body("max_contacts_per_geom", config.max_contacts_per_geom, "contact points per geom and step", Range{1, 16});
-  body("bar_height_ul", config.bar_height_ul, "beyond the paper: height of the bars across the path (0: flat ground)",
-        Range{0.0, 10.0});
-  body("bar_depth_ul", config.bar_depth_ul, "with bars: each bar's depth along the walking direction", Range{1e-3, 10.0});
-  body("bar_first_ul", config.bar_first_ul, "with bars: the first bar's near face, ahead of the start", Range{-1e3, 1e3});
-  body("bar_spacing_ul", config.bar_spacing_ul, "with bars: from one bar's near face to the next's", Range{1e-3, 1e3});
-  body("bar_count", config.bar_count, "with bars: how many", Range{1, 100000});
 }
 
 // BodyAndWorld, last third: the controller's wiring, the early stops and the fitness.
@@ -99,6 +93,38 @@ void visit_controller_fields(Config& config, Field&& body) {
   body("unstable_speed_ul_per_s", config.unstable_speed_ul_per_s, "a body this fast: unstable", Range{1.0, 1e9});
 }
 
+// The task: the fitness, the early stops and the terrain (docs/MODEL.md, "The task").
+template <typename Config, typename Field>
+void visit_task_fields(Config& config, Field&& task) {
+  task("fitness", config.fitness,
+       "beyond the paper: the fitness, distance (sagittal, the paper's), speed (distance / time walked) or "
+       "distance_per_energy (distance / the joints' mechanical work)", Unbounded{});
+  task("fitness_straightness_weight", config.fitness_straightness_weight,
+       "beyond the paper: minus this x the final lateral offset (ul) is added to the fitness", Range{0.0, 1e6});
+  task("fitness_uprightness_weight", config.fitness_uprightness_weight,
+       "beyond the paper: this x the waist's mean uprightness (cosine of its tilt) is added to the fitness", Range{0.0, 1e6});
+  task("stop_fell", config.stop_fell, "the early stop 'fell' (true: on, the paper's)", Unbounded{});
+  task("stop_twisted", config.stop_twisted, "the early stop 'twisted' (true: on, the paper's)", Unbounded{});
+  task("stop_running", config.stop_running, "the early stop 'running' (true: on, the paper's)", Unbounded{});
+  task("terrain", config.terrain, "beyond the paper: the ground, flat (the paper's), slope, bumps, steps or bars",
+       Unbounded{});
+  task("slope_deg", config.slope_deg, "with terrain slope: its angle, degrees, + uphill ahead", Range{-45.0, 45.0});
+  task("terrain_first_ul", config.terrain_first_ul, "with bumps or steps: flat ground up to this far ahead of the start",
+       Range{0.0, 1e3});
+  task("bump_height_ul", config.bump_height_ul, "with bumps: the highest bump", Range{1e-4, 10.0});
+  task("bump_wavelength_ul", config.bump_wavelength_ul, "with bumps: from one bump to the next", Range{0.05, 100.0});
+  task("bump_seed", config.bump_seed, "with bumps: the seed of their heights", Range{0, 1000000000});
+  task("terrain_length_ul", config.terrain_length_ul, "with bumps: how far ahead they reach", Range{1.0, 1e4});
+  task("step_height_ul", config.step_height_ul, "with steps: each step's rise (negative: down)", Range{-10.0, 10.0});
+  task("step_length_ul", config.step_length_ul, "with steps: each step's length along the path", Range{0.05, 1e3});
+  task("step_count", config.step_count, "with steps: how many", Range{1, 100000});
+  task("bar_height_ul", config.bar_height_ul, "with terrain bars: their height", Range{0.0, 10.0});
+  task("bar_depth_ul", config.bar_depth_ul, "with bars: each bar's depth along the walking direction", Range{1e-3, 10.0});
+  task("bar_first_ul", config.bar_first_ul, "with bars: the first bar's near face, ahead of the start", Range{-1e3, 1e3});
+  task("bar_spacing_ul", config.bar_spacing_ul, "with bars: from one bar's near face to the next's", Range{1e-3, 1e3});
+  task("bar_count", config.bar_count, "with bars: how many", Range{1, 100000});
+}
+
 // Calls visit(part, name, field, help, range) for every field of `config` (const or not), part by
 // part; the range is the one ModelConfig::validate enforces.
 template <typename Config, typename Visitor>
@@ -108,11 +134,12 @@ void visit_model_parts(Config& config, Visitor&& visit) {
       visit(part, name, field, help, range);
     };
   };
-  const auto body = in(ModelPart::kBodyAndWorld), protocol = in(ModelPart::kProtocol);
+  const auto body = in(ModelPart::kBodyAndWorld), task = in(ModelPart::kTask), protocol = in(ModelPart::kProtocol);
   const auto per_batch = in(ModelPart::kRound), policy = in(ModelPart::kPolicy);
   visit_body_fields(config, body);
   visit_world_fields(config, body);
   visit_controller_fields(config, body);
+  visit_task_fields(config, task);
   protocol("evaluation_noise_force", config.evaluation_noise_force,
         "beyond the paper: random waist force per step, each component up to this, um ul/s^2 (0: none)", Range{0.0, 1e4});
   protocol("evaluation_noise_trials", config.evaluation_noise_trials, "noisy walks making the fitness", Range{1, 64});

@@ -25,6 +25,9 @@ struct GeomDeleter {
   void operator()(dxGeom* geom) const { dGeomDestroy(geom); }
 };
 
+struct HeightfieldDataDeleter {
+  void operator()(dxHeightfieldData* data) const { dGeomHeightfieldDataDestroy(data); }
+};
 struct ThreadingDeleter {
   void operator()(dxThreadingImplementation* threading) const { dThreadingFreeImplementation(threading); }
 };
@@ -33,6 +36,7 @@ struct ThreadingDeleter {
 using WorldHandle = std::unique_ptr<dxWorld, WorldDeleter>;
 using JointGroupHandle = std::unique_ptr<dxJointGroup, JointGroupDeleter>;
 using GeomHandle = std::unique_ptr<dxGeom, GeomDeleter>;
+using HeightfieldDataHandle = std::unique_ptr<dxHeightfieldData, HeightfieldDataDeleter>;
 // ODE's default stepping "threading" is one process-wide object that concurrent worlds corrupt
 // (an assertion in ReleaseAJob); every world gets its own self-threaded implementation.
 using ThreadingHandle = std::unique_ptr<dxThreadingImplementation, ThreadingDeleter>;

@@ -71,11 +71,6 @@ cmp "$TMP/pool-whole/best.json" "$TMP/pool-killed/best.json" || fail "best.json 
 pass "3 islands of CMA-ES: island 1 is the single run of seed 5, byte for byte; the best is island $best_island's; killed and resumed: the same files"
 
 # 6. Bad input named, nothing started.
-refused() {  # refused WHY FLAGS...: the master exits non-zero naming WHY
-  local why=$1; shift
-  if "$MASTER" --out "$TMP/bad" --local-threads 1 "$@" >"$TMP/bad.log" 2>&1; then fail "accepted: $*"; fi
-  grep -q -- "$why" "$TMP/bad.log" || fail "no \"$why\" in: $(cat "$TMP/bad.log")"
-}
 refused "--cmaes-lambda must be 0 (the default) or at least 2" --algorithm cmaes --cmaes-lambda 1
 refused "cmaes-sigma0" --algorithm cmaes --cmaes-sigma0 0
 refused "--algorithm cmaes cannot be used with --islands with migration" --algorithm cmaes --islands 2

@@ -69,6 +69,13 @@ killed_and_resumed() {
   timeout 120 "$MASTER" --resume "$out" >"$out.resumed.log" 2>&1 || fail "resume: $(tail -3 "$out.resumed.log")"
 }
 
+# refused WHY FLAGS...: the master exits non-zero naming WHY
+refused() {
+  local why=$1; shift
+  if "$MASTER" --out "$TMP/bad" --local-threads 1 "$@" >"$TMP/bad.log" 2>&1; then fail "accepted: $*"; fi
+  grep -qF -- "$why" "$TMP/bad.log" || fail "no \"$why\" in: $(cat "$TMP/bad.log")"
+}
+
 # No error lines in a log (the house rule for tests).
 no_errors() {
   if grep -E '\[(error|critical)\]' "$1"; then fail "error lines in $1"; fi

@@ -48,11 +48,6 @@ same_archive "$TMP/seed4" "$TMP/pool/islands/001"
 pass "2 islands of MAP-Elites: island 1 is the single run of seed 4, byte for byte"
 
 # 5. Bad input named, nothing started.
-refused() {  # refused WHY FLAGS...: the master exits non-zero naming WHY
-  local why=$1; shift
-  if "$MASTER" --out "$TMP/bad" --local-threads 1 "$@" >"$TMP/bad.log" 2>&1; then fail "accepted: $*"; fi
-  grep -q -- "$why" "$TMP/bad.log" || fail "no \"$why\" in: $(cat "$TMP/bad.log")"
-}
 refused 'unknown gait descriptor "cadence"' --algorithm map-elites --map-descriptors phase_lag,cadence
 refused "has min >= max" --algorithm map-elites --map-descriptors veer --map-ranges 1:0
 refused "1 to 3 descriptors, got 4" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle,duty_factor

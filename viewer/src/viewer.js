@@ -37,6 +37,53 @@ function groundPlane(plain) {
   return plane;
 }
 
+// The task's terrain (the replay header's "ground"): its boxes (steps, bars) and its height grid
+// (bumps), in the simulation's frame. Replays from before terrains have none: a flat plane.
+function terrainMeshes(ground) {
+  const meshes = [];
+  if (!ground) return meshes;
+  // Neighbouring boxes in two shades, so that each step or bar stands out from the next.
+  const shades = [0xc9b79c, 0x9c8a70].map((color) => new THREE.MeshStandardMaterial({ color, roughness: 0.9 }));
+  const edge = new THREE.LineBasicMaterial({ color: 0x4a3c2a });
+  for (const [i, box] of ground.boxes.entries()) {
+    const geometry = new THREE.BoxGeometry(...box.sides);
+    const mesh = new THREE.Mesh(geometry, shades[i % 2]);
+    mesh.position.set(...box.position);
+    mesh.add(new THREE.LineSegments(new THREE.EdgesGeometry(geometry), edge));
+    meshes.push(mesh);
+  }
+  const grid = ground.grid;
+  if (grid) {
+    // Coloured by height, dark in the hollows and light on the tops, so that the relief shows.
+    const vertices = new Float32Array(grid.columns * grid.rows * 3);
+    const colours = new Float32Array(grid.columns * grid.rows * 3);
+    const top = grid.heights.reduce((a, b) => Math.max(a, b), 1e-9);
+    const low = new THREE.Color(0x7d6a4f), high = new THREE.Color(0xe6d8c0), colour = new THREE.Color();
+    for (let r = 0; r < grid.rows; ++r) {
+      for (let c = 0; c < grid.columns; ++c) {
+        const i = r * grid.columns + c;
+        vertices.set([grid.x0 + c * grid.dx, grid.y0 + r * grid.dy, grid.heights[i]], i * 3);
+        colour.lerpColors(low, high, grid.heights[i] / top);
+        colours.set([colour.r, colour.g, colour.b], i * 3);
+      }
+    }
+    const index = [];
+    for (let r = 0; r + 1 < grid.rows; ++r) {
+      for (let c = 0; c + 1 < grid.columns; ++c) {
+        const a = r * grid.columns + c, b = a + 1, d = a + grid.columns, e = d + 1;
+        index.push(a, d, b, b, d, e);
+      }
+    }
+    const geometry = new THREE.BufferGeometry();
+    geometry.setAttribute('position', new THREE.BufferAttribute(vertices, 3));
+    geometry.setAttribute('color', new THREE.BufferAttribute(colours, 3));
+    geometry.setIndex(index);
+    geometry.computeVertexNormals();
+    meshes.push(new THREE.Mesh(geometry, new THREE.MeshStandardMaterial({ vertexColors: true, roughness: 1, side: THREE.DoubleSide })));
+  }
+  return meshes;
+}
+
 function makeShapeMesh(shape) {
   const colour = shape.foot ? 0x333333 : BODY_COLOURS[shape.body] ?? 0x888888;
   const material = new THREE.MeshStandardMaterial({ color: colour, roughness: 0.6, metalness: 0.1 });
@@ -68,7 +115,7 @@ function footfalls(replay) {
       const on = frames[base + header.offsets.contact + foot.side] > 0.5;
       if (on && !previous[foot.side]) {
         const p = footPosition(frames, base, foot);
-        list.push({ frame: f, side: foot.side, x: p.x, y: p.y });
+        list.push({ frame: f, side: foot.side, x: p.x, y: p.y, z: p.z - (foot.radius ?? 0) });
       }
       previous[foot.side] = on;
     }
@@ -131,7 +178,12 @@ export function createReplay(container, replay, options = {}) {
   const scene = new THREE.Scene();
   scene.background = new THREE.Color(0xeef2f6);
   const camera = new THREE.PerspectiveCamera(40, 1, 0.1, 1000);
-  camera.up.set(0, 0, 1);
+  // On a slope the simulation tilts gravity, not the plane: the camera's up is against gravity.
+  const ground = header.ground;
+  const tilt = ground && ground.terrain === 'slope' ? ground.slope_deg * Math.PI / 180 : 0;
+  camera.up.set(Math.sin(tilt), 0, Math.cos(tilt));
+  // On steps and bumps the camera follows the waist up and down.
+  const rises = ground && (ground.terrain === 'steps' || ground.terrain === 'bumps');
   scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(10, -20, 30);
@@ -139,7 +191,12 @@ export function createReplay(container, replay, options = {}) {
 
   const height = header.waist_height;
   scene.fog = new THREE.Fog(0xeef2f6, 6 * height, 22 * height);
-  scene.add(groundPlane(options.plainGround === true));
+  if (!ground || ground.terrain !== 'steps') {
+    const plane = groundPlane(options.plainGround === true);
+    if (ground && ground.grid) plane.position.z = -0.005;  // under the bumps' flat parts
+    scene.add(plane);
+  }
+  for (const mesh of terrainMeshes(ground)) scene.add(mesh);
 
   const bodies = [];
   for (let b = 0; b < header.bodies; ++b) { const g = new THREE.Group(); bodies.push(g); scene.add(g); }
@@ -166,7 +223,7 @@ export function createReplay(container, replay, options = {}) {
     new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.55 }), Math.max(1, prints.length));
   const place = new THREE.Matrix4();
   prints.forEach((p, i) => {
-    printMesh.setMatrixAt(i, place.makeTranslation(p.x, p.y, 0.01));
+    printMesh.setMatrixAt(i, place.makeTranslation(p.x, p.y, rises ? p.z + 0.01 : 0.01));
     printMesh.setColorAt(i, new THREE.Color(LEG_COLOURS[p.side % LEG_COLOURS.length]));
   });
   printMesh.count = 0;
@@ -216,11 +273,12 @@ export function createReplay(container, replay, options = {}) {
     while (shown < prints.length && prints[shown].frame <= frame) shown++;
     printMesh.count = shown;
     pathGeometry.setDrawRange(0, frame + 1);
-    const [wx, wy] = poseOf(frames, base, 0);
-    const goal = new THREE.Vector3(wx, wy, 0);
+    const [wx, wy, wz] = poseOf(frames, base, 0);
+    const goal = new THREE.Vector3(wx, wy, rises ? wz - height : 0);
     if (snap || !cameraReady) { target.copy(goal); cameraReady = true; } else target.lerp(goal, 0.08);
-    camera.position.set(target.x + 2.0 * height, target.y - 2.9 * height, 1.1 * height);
-    camera.lookAt(target.x, target.y, 0.45 * height);
+    const lift = new THREE.Vector3(camera.up.x, camera.up.y, camera.up.z);
+    camera.position.set(target.x + 2.0 * height, target.y - 2.9 * height, target.z).addScaledVector(lift, 1.1 * height);
+    camera.lookAt(new THREE.Vector3(target.x, target.y, target.z).addScaledVector(lift, 0.45 * height));
     scrub.value = String(frame);
     const t = frames[base];
     clock.textContent = `${t.toFixed(2)} s · step ${frame + 1} / ${count}`;

@@ -62,9 +62,10 @@ def bars_passed(columns, first_ul):
 
 def walk(genome, trace, height_ul, first_ul=BAR_FIRSTS_UL[0]):
     """The paper's test over bars HEIGHT_UL high (0: the flat) whose first is FIRST_UL ahead: result, trace."""
-    result = rerun.paper_test(genome, STEPS, trace, ["--bar-height-ul", repr(height_ul), "--bar-first-ul", repr(first_ul),
-                                                     "--bar-spacing-ul", repr(BAR_SPACING_UL),
-                                                     "--bar-depth-ul", repr(BAR_DEPTH_UL)])
+    terrain = ["--terrain", "bars", "--bar-height-ul", repr(height_ul)] if height_ul > 0 else []
+    result = rerun.paper_test(genome, STEPS, trace, terrain + ["--bar-first-ul", repr(first_ul),
+                                                               "--bar-spacing-ul", repr(BAR_SPACING_UL),
+                                                               "--bar-depth-ul", repr(BAR_DEPTH_UL)])
     return result, gait.load(trace)
 
 
@@ -103,7 +104,7 @@ def percent(share):
 READING = """A foot is a cylinder 0.8 ul long and a bar 0.05 ul deep, so a foot often lands astride a bar and
 stands on it: the test is walking over bars, stepping onto them included, not only lifting a foot
 past them. Traced (`bipedevo-worker --eval data/reproduction/steps5000-push40worst2resampled-decoupled-seed1/best.json
---steps 5000 --bar-height-ul 0.036 --trace t.csv` and the paper test's noise flags off), the decoupled
+--steps 5000 --terrain bars --bar-height-ul 0.036 --trace t.csv` and the paper test's noise flags off), the decoupled
 headline walker of seed 1 at 1% of L steps both feet onto and past the first bar (their lowest
 points 0.03 ul up, on its top) and then pitches forward, the waist running ahead of the feet, and
 its walk ends as running at step 707. So what v2 measures, the highest point of a swing over the

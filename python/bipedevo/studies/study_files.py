@@ -12,6 +12,9 @@ A study file says what a study is, not what it found:
     champion = true                          # also the study NAME-champion: each run's champion (champion.py)
     curve = true                             # its bests pushed over the gait cycle in the report
     champion_curve = true                    # the champion study's too
+    [task]                                   # the task (docs/MODEL.md, "The task"), as model settings:
+    terrain = "slope"                        #   each key a setting, passed as its flag (--terrain slope);
+    slope_deg = 5.0                          #   the master and the workers check them and name a wrong one
     [start]                                  # generation 0 from another study's seed N:
     from = "best"                            #   its committed best ("best") or its run's last population
     study = "steps5000-push40x1resampled-body-mirrored-global"   # ("last-population")
@@ -52,7 +55,22 @@ class Study:
 # key: (type, required)
 KEYS = {"controller": (str, True), "label": (str, True), "flags": (list, True), "seeds": (str, True),
         "lasting": (bool, True), "order": (int, False), "reference": (str, False), "champion": (bool, False),
-        "curve": (bool, False), "champion_curve": (bool, False), "start": (dict, False)}
+        "curve": (bool, False), "champion_curve": (bool, False), "start": (dict, False), "task": (dict, False)}
+
+
+def task_flags(task: dict, where: str) -> list[str]:
+    """A [task] table as the master's flags: key k = v is --k-with-dashes v (booleans true/false);
+    ValueError naming the file and the key for a value that is not a string, number or boolean."""
+    flags = []
+    for key, value in task.items():
+        if isinstance(value, bool):
+            text = "true" if value else "false"
+        elif isinstance(value, (int, float, str)):
+            text = repr(value) if isinstance(value, float) else str(value)
+        else:
+            raise ValueError(f"{where}: [task] {key} must be a string, number or boolean, got {value!r}")
+        flags += ["--" + key.replace("_", "-"), text]
+    return flags
 
 
 def parse_seeds(text: str, allow_none: bool = False) -> list[int]:
@@ -95,7 +113,7 @@ def _checked(path, data):
         seeds = parse_seeds(data["seeds"], allow_none=True)
     except ValueError as error:
         raise ValueError(f"{where}: seeds: {error}") from None
-    return data, start, seeds
+    return data, start, seeds, task_flags(data.get("task", {}), where)
 
 
 def load(path: str) -> Study:
@@ -105,9 +123,9 @@ def load(path: str) -> Study:
             data = tomllib.load(f)
     except tomllib.TOMLDecodeError as error:
         raise ValueError(f"{os.path.basename(path)}: not TOML: {error}") from None
-    data, start, seeds = _checked(path, data)
+    data, start, seeds, task = _checked(path, data)
     return Study(name=os.path.basename(path)[:-len(".toml")], controller=data["controller"], label=data["label"],
-                 flags=tuple(data["flags"]), seeds=tuple(seeds), lasting=data["lasting"],
+                 flags=tuple(data["flags"]) + tuple(task), seeds=tuple(seeds), lasting=data["lasting"],
                  order=data.get("order", LAST), reference=data.get("reference", ""),
                  champion=data.get("champion", False), curve=data.get("curve", False),
                  champion_curve=data.get("champion_curve", False),

@@ -73,6 +73,46 @@ TEST_F(ReplayTest, OneFramePerStepWithEveryBodyPoseAndTheEvaluationsResult) {
   EXPECT_NEAR(p.frames[3], p.header["waist_height"].get<double>(), 0.05);
 }
 
+// The header carries the task's ground as the viewer draws it: the terrain's name, a slope's
+// angle, the boxes of steps, the height grid of bumps (at the heights the simulation's ground has).
+TEST_F(ReplayTest, TheHeaderCarriesTheTasksGround) {
+  const auto ground = [&](const ModelConfig& model) {
+    EvaluationSettings s = settings;
+    s.model = model;
+    s.steps = 5;
+    ReplayRecorder recorder(model.time_step_s);
+    const EvaluationResult result = evaluate_genome(genome.genes, s, &recorder);
+    return parse(recorder.payload(replay_about(genome, s, result))).header["ground"];
+  };
+  const nlohmann::json flat = ground(ModelConfig{});
+  EXPECT_EQ(flat["terrain"], "flat");
+  EXPECT_TRUE(flat["boxes"].empty());
+  EXPECT_FALSE(flat.contains("grid"));
+  ModelConfig steps;
+  steps.terrain = Terrain::kSteps;
+  steps.step_count = 3;
+  steps.step_height_ul = 0.05;
+  const nlohmann::json stairs = ground(steps);
+  ASSERT_EQ(stairs["boxes"].size(), 4u);  // the start's platform and 3 steps
+  const auto& top = stairs["boxes"][3];
+  EXPECT_NEAR(top["position"][2].get<double>() + top["sides"][2].get<double>() / 2, 0.15, 1e-12);
+  ModelConfig bumps;
+  bumps.terrain = Terrain::kBumps;
+  bumps.terrain_length_ul = 10;
+  const nlohmann::json field = ground(bumps);
+  const auto& grid = field["grid"];
+  ASSERT_EQ(grid["heights"].size(), grid["columns"].get<std::size_t>() * grid["rows"].get<std::size_t>());
+  const Ground world(bumps);
+  const std::size_t at = 5 * grid["columns"].get<std::size_t>() + 40;
+  EXPECT_NEAR(grid["heights"][at].get<double>(),
+              world.height(grid["x0"].get<double>() + 40 * grid["dx"].get<double>(),
+                                    grid["y0"].get<double>() + 5 * grid["dy"].get<double>()), 1e-7);
+  ModelConfig slope;
+  slope.terrain = Terrain::kSlope;
+  slope.slope_deg = 5;
+  EXPECT_EQ(ground(slope)["slope_deg"], 5.0);
+}
+
 TEST_F(ReplayTest, RecordingPosesDoesNotChangeTheEvaluation) {
   ReplayRecorder recorder(settings.model.time_step_s);
   const EvaluationResult with = evaluate_genome(genome.genes, settings, &recorder);

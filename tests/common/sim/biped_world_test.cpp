@@ -73,6 +73,7 @@ TEST(Biped, StandsAndHoldsABentKneeAtTheScreensLevels) {
 TEST(Biped, StandsOnABarUnderItsFeetAndAsOnTheFlatBesideBarsAhead) {
   ModelConfig config;
   config.airborne_steps_limit = 100000;
+  config.terrain = Terrain::kBars;
   config.bar_height_ul = 0.05;
   config.bar_first_ul = -0.5;
   config.bar_depth_ul = 1.0;
@@ -85,6 +86,7 @@ TEST(Biped, StandsOnABarUnderItsFeetAndAsOnTheFlatBesideBarsAhead) {
   for (int leg = 0; leg < 2; ++leg) EXPECT_NEAR(last.foot_clearance[leg], 0.05, 2 * config.contact_surface_layer_ul);
 
   config = ModelConfig{};
+  config.terrain = Terrain::kBars;
   config.bar_height_ul = 0.05;
   Recorder ahead, flat;
   simulate(BipedModel::build(config, kMidMorphology), neutral, 500, &ahead);
