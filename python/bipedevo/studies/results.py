@@ -23,6 +23,7 @@ from . import bars
 from . import experiment
 from . import gait
 from . import lasting
+from . import screen
 from . import studies as committed_runs
 
 TOP = paths.top()
@@ -176,7 +177,7 @@ def summary(studies, selected, heldout):
             "column quoting its words.", "",
             "| claim | paper | ours, seeds 1-6 | ours, held-out seeds 101-106 | knee / waist height |",
             "|---|---|---|---|---|"] + literal_rows(selected, heldout) + headline_rows(selected, heldout) + [
-            "", denominators(studies), "", clearance_line(studies), long_v2_line(selected), bars_line(),
+            "", denominators(studies), "", clearance_line(studies), long_v2_line(selected), bars_line(), screen_line(),
             "The per-study counts: "
             "[results.md](reproduction/results.md), [studies.md](reproduction/studies.md), "
             "[lasting.md](reproduction/lasting.md)."]
@@ -189,6 +190,16 @@ def bars_line():
         return "Clearance by bars: not run."
     return ("Clearance by bars (docs/MODEL.md, \"Bars across the path\"; the headline walkers and the maps' v2 "
             "walkers over bars across the path): " + bars.summary(rows) + " [bars.md](reproduction/../studies/bars.md).")
+
+
+def screen_line():
+    """What the pre-registered screen of the literal protocol's factors found (python/bipedevo/studies/screen.py)."""
+    judged = load_json(os.path.join(TOP, "data", "studies", "screen", "screen.json"), {})
+    counts = judged.get("levels", {})
+    if not counts or not all(level in counts for level in screen.LEVELS):
+        return "The screen of the literal protocol's factors: not complete."
+    return ("The screen of the literal protocol's factors (docs/studies/preregistration-screen.md, on seeds 201-206): "
+            + screen.summary(counts) + " [screen.md](reproduction/../studies/screen.md).")
 
 
 def long_v2_line(selected):
