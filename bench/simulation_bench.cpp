@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "common/sim/controllers.h"
 #include "common/sim/evaluation.h"
 
 namespace bipedevo {
@@ -43,7 +44,8 @@ void BM_StepOverheadAlongAWalk(benchmark::State& state) {
   std::int64_t steps = 0;
   for (auto _ : state) {
     // The body of simulate(), with the world step timed on its own.
-    NetworkController controller(model, genome.genes, genome.controller);
+    const std::unique_ptr<CommandSource> source = kind_of(genome.controller).make(model, genome.genes, genome.controller);
+    CommandSource& controller = *source;
     BipedWorld world(model);
     BipedState s = world.state();
     s.contact = {true, true};

@@ -19,6 +19,7 @@ add_library(bipedevo_sim STATIC
   sim/genome_description.cpp
   sim/model_config.cpp
   sim/ode_handle.cpp
+  sim/controllers.cpp
   sim/ground.cpp
   sim/rhythm_generator.cpp
   sim/trace_csv.cpp

@@ -14,6 +14,7 @@ add_executable(bipedevo_tests
   common/sim/model_config_test.cpp
   common/sim/rhythm_generator_test.cpp
   common/sim/task_test.cpp
+  common/sim/controllers_test.cpp
   common/sim/urdf_body_test.cpp
   common/sim/limbs_test.cpp
   common/util/digest_test.cpp

@@ -29,6 +29,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/sim/controllers.h"
 #include "common/sim/evaluation.h"
 
 namespace {
@@ -40,8 +41,8 @@ constexpr double kWalkingDistanceFraction = 0.5;
 
 EvaluationResult run(const GenomeFile& genome, const ModelConfig& model, int steps, StepHook* hook) {
   const BipedModel biped = BipedModel::build(model, decode_morphology(genome.genes, genome.controller, model));
-  NetworkController controller(biped, genome.genes, genome.controller);
-  return simulate(biped, controller, steps, nullptr, hook);
+  const std::unique_ptr<CommandSource> controller = kind_of(genome.controller).make(biped, genome.genes, genome.controller);
+  return simulate(biped, *controller, steps, nullptr, hook);
 }
 
 nlohmann::json outcome(const EvaluationResult& r) {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "common/cli/cli.h"
+#include "common/sim/controllers.h"
 #include "common/sim/evaluation.h"
 #include "common/sim/gait_descriptors.h"
 #include "common/sim/genome_description.h"
@@ -147,6 +148,11 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
                                   "print what this genome file means (gene layout, body, initial commands, settings) "
                                   "as JSON, without evaluating");
   describe->excludes(connect)->excludes(eval);
+  bool show_controllers = false;
+  auto* list_controllers = app.add_flag("--controllers", show_controllers,
+                                        std::string("print the registered controller kinds as JSON (name, what it is, genes on the "
+                                        "paper's biped) and exit"));
+  list_controllers->excludes(connect)->excludes(eval)->excludes(describe);
   std::string export_path;
   auto* export_urdf = app.add_option("--export-urdf", export_path,
                                      "print the body of this genome file (its morphology decoded) as URDF, which "
@@ -175,6 +181,14 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
     log::init("worker", log::level_from_string(config.log_level));
     if (body_option->count() > 0 && eval_path.empty() && describe_path.empty()) {
       throw std::invalid_argument("--body goes with --eval or --describe");
+    }
+    if (show_controllers) {
+      nlohmann::json kinds = nlohmann::json::array();
+      for (const ControllerKind& kind : controller_kinds()) {
+        kinds.push_back({{"name", kind.name}, {"help", kind.help}, {"genes", kind.layout(1).genes()}});
+      }
+      std::cout << kinds.dump(2) << std::endl;
+      return 0;
     }
     if (!describe_path.empty()) {
       const GenomeFile genome = load_genome_file(describe_path);

@@ -43,7 +43,7 @@ CLI::Option* add_parsed_option(CLI::App& app, const std::string& flag, T& field,
 // A field's value as its help text shows it ("(default 200)").
 template <typename T>
 std::string default_text(const T& value) {
-  if constexpr (std::is_enum_v<T>) {
+  if constexpr (NamedChoice<T>) {
     return to_string(value);
   } else if constexpr (std::is_same_v<T, bool>) {
     return value ? "true" : "false";
@@ -63,7 +63,7 @@ CLI::Option* add_field_option(CLI::App& app, const char* name, T& field, const s
     return app.add_flag(flag, field, help);
   } else {
     const std::string description = help + " (default " + default_text(field) + ")";
-    if constexpr (std::is_enum_v<T>) {
+    if constexpr (NamedChoice<T>) {
       const auto parse = [](const std::string& text) {
         T value{};
         from_string(text, value);

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/sim/controllers.h"
 #include "common/sim/gait_descriptors.h"
 #include "common/sim/urdf_body.h"
 #include "common/util/digest.h"
@@ -32,6 +33,34 @@ StopReason stop_reason_from_string(const std::string& text) {
   throw std::invalid_argument("unknown stop reason \"" + text + "\"");
 }
 
+MotorOutputs initial_commands(const BipedModel& model, std::span<const double> genes, const GenomeLayout& layout) {
+  // Leg by leg: a left leg's knee, hip roll, hip pitch; a right leg's hip pitch, hip roll, knee
+  // (the paper's order for the biped).
+  MotorOutputs initial{};
+  const int offset = layout.initial_commands_offset();
+  constexpr std::array<LegJoint, 3> kLeftOrder{LegJoint::kKnee, LegJoint::kHipRoll, LegJoint::kHipPitch};
+  constexpr std::array<LegJoint, 3> kRightOrder{LegJoint::kHipPitch, LegJoint::kHipRoll, LegJoint::kKnee};
+  for (int leg = 0; leg < model.legs(); ++leg) {
+    const auto& order = model.lateral_sign(leg) > 0 ? kLeftOrder : kRightOrder;
+    for (int k = 0; k < 3; ++k) {
+      initial[static_cast<std::size_t>(leg)][static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] =
+          genes[static_cast<std::size_t>(offset + 3 * leg + k)];
+    }
+  }
+  return initial;
+}
+
+JointTargets joint_targets(const BipedModel& model, const MotorOutputs& outputs) {
+  JointTargets targets{};
+  for (int i = 0; i < model.legs(); ++i) {
+    for (LegJoint joint : kLegJoints) {
+      const int k = static_cast<int>(joint);
+      targets[i][k] = model.command_range(joint).from_unit(outputs[i][k]);
+    }
+  }
+  return targets;
+}
+
 NetworkController::NetworkController(const BipedModel& model, std::span<const double> genes, Controller controller)
     : model_(&model), controller_(controller) {
   const double scale = model.config.weight_scale;
@@ -47,18 +76,7 @@ NetworkController::NetworkController(const BipedModel& model, std::span<const do
     }
     for (int leg = 0; leg < legs; ++leg) legs_.emplace_back(leg_weights_[static_cast<std::size_t>(leg / 2)]);
   }
-  // The initial commands, leg by leg: a left leg's knee, hip roll, hip pitch; a right leg's hip
-  // pitch, hip roll, knee (the paper's order for the biped).
-  const int offset = layout.initial_commands_offset();
-  constexpr std::array<LegJoint, 3> kLeftOrder{LegJoint::kKnee, LegJoint::kHipRoll, LegJoint::kHipPitch};
-  constexpr std::array<LegJoint, 3> kRightOrder{LegJoint::kHipPitch, LegJoint::kHipRoll, LegJoint::kKnee};
-  for (int leg = 0; leg < legs; ++leg) {
-    const auto& order = model.lateral_sign(leg) > 0 ? kLeftOrder : kRightOrder;
-    for (int k = 0; k < 3; ++k) {
-      initial_[static_cast<std::size_t>(leg)][static_cast<std::size_t>(order[static_cast<std::size_t>(k)])] =
-          genes[static_cast<std::size_t>(offset + 3 * leg + k)];
-    }
-  }
+  initial_ = initial_commands(model, genes, layout);
 }
 
 JointTargets NetworkController::commands(int step, const BipedState& state, MotorOutputs& outputs) {
@@ -130,14 +148,7 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
       for (int k = 0; k < 3; ++k) outputs[i][k] = o[k];
     }
   }
-  JointTargets targets{};
-  for (int i = 0; i < legs; ++i) {
-    for (LegJoint joint : kLegJoints) {
-      const int k = static_cast<int>(joint);
-      targets[i][k] = model_->command_range(joint).from_unit(outputs[i][k]);
-    }
-  }
-  return targets;
+  return joint_targets(*model_, outputs);
 }
 
 double task_fitness(const ModelConfig& c, double distance, int steps, double work, double uprightness, double lateral) {
@@ -318,9 +329,9 @@ EvaluationResult simulate_trials(const BipedModel& model, std::span<const double
   const int steps = settings.steps;
   const bool cut = config.evaluation_cutoff_speed_ul_per_step > 0;
   if (!config.noisy_evaluation()) {
-    NetworkController controller_source(model, genes, controller);
+    const std::unique_ptr<CommandSource> source = kind_of(controller).make(model, genes, controller);
     const Cutoff cutoff{config.evaluation_cutoff_threshold_ul, config.evaluation_cutoff_speed_ul_per_step};
-    return simulate(model, controller_source, steps, trace, nullptr, cut ? &cutoff : nullptr);
+    return simulate(model, *source, steps, trace, nullptr, cut ? &cutoff : nullptr);
   }
   // Under noise: the mean fitness of the trials, or under TrialsFitness::kWorst the least; steps
   // and stop of the one that went least far.
@@ -331,7 +342,7 @@ EvaluationResult simulate_trials(const BipedModel& model, std::span<const double
   EvaluationResult worst;
   double total = 0;
   for (int trial = 0; trial < trials; ++trial) {
-    NetworkController controller_source(model, genes, controller);
+    const std::unique_ptr<CommandSource> source = kind_of(controller).make(model, genes, controller);
     const std::uint64_t seed = noise_seed(genes, trial, config.evaluation_noise_round);
     WaistNoise noise(config.evaluation_noise_force, seed);
     WaistPushes pushes(config.evaluation_push_force, config.evaluation_push_interval_steps,
@@ -348,7 +359,7 @@ EvaluationResult simulate_trials(const BipedModel& model, std::span<const double
                                         static_cast<double>(trials - 1 - trial) * steps * speed,
                         .speed_ul_per_step = speed};
     const EvaluationResult r =
-        simulate(model, controller_source, steps, trial == 0 ? trace : nullptr, &hooks, cut ? &cutoff : nullptr);
+        simulate(model, *source, steps, trial == 0 ? trace : nullptr, &hooks, cut ? &cutoff : nullptr);
     total += r.fitness;
     if (trial == 0 || r.fitness < worst.fitness) worst = r;
     if (r.stop == StopReason::kHopeless) {

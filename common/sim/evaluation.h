@@ -87,6 +87,13 @@ class CommandSource {
   virtual JointTargets commands(int step, const BipedState& state, MotorOutputs& outputs) = 0;
 };
 
+// The genome's initial commands as unit values, [leg][LegJoint] (what every kind drives the joints
+// with for the first initial_command_steps steps).
+[[nodiscard]] MotorOutputs initial_commands(const BipedModel& model, std::span<const double> genes,
+                                            const GenomeLayout& layout);
+// Unit commands [-1, 1] to desired angles, each over its joint's commanded range.
+[[nodiscard]] JointTargets joint_targets(const BipedModel& model, const MotorOutputs& outputs);
+
 // Sec. 3: the initial commands for the first steps, then one rhythm generator per leg, both legs
 // of a pair with the same weights; the global variant adds waist orientation, waist and foot
 // position; the contralateral one feeds each leg's hidden layer the other legs' (their mean).

@@ -12,39 +12,6 @@
 
 namespace bipedevo {
 
-namespace {
-constexpr std::array<const char*, kControllers.size()> kControllerNames{"decoupled", "global", "contralateral",
-                                                                      "monolithic"};
-}  // namespace
-
-std::string to_string(Controller controller) { return kControllerNames[static_cast<std::size_t>(controller)]; }
-
-Controller controller_from_string(const std::string& text) {
-  for (Controller c : kControllers) {
-    if (text == to_string(c)) return c;
-  }
-  throw std::invalid_argument(
-      "controller must be \"decoupled\", \"global\", \"contralateral\" or \"monolithic\", got \"" + text + "\"");
-}
-
-GenomeLayout layout_for(Controller controller, int pairs) {
-  if (pairs < 1 || pairs > kMaxLegs / 2) {
-    throw std::invalid_argument("a body has 1 to " + std::to_string(kMaxLegs / 2) + " pairs of legs, not " +
-                                std::to_string(pairs));
-  }
-  if (controller == Controller::kMonolithic && pairs != 1) {
-    throw std::invalid_argument("the monolithic controller drives the paper's biped only (one pair of legs), not " +
-                                std::to_string(pairs) + " pairs");
-  }
-  switch (controller) {
-    case Controller::kDecoupled: return GenomeLayout{.inputs = 4, .pairs = pairs};
-    case Controller::kGlobal: return GenomeLayout{.inputs = 7, .pairs = pairs};
-    case Controller::kContralateral: return GenomeLayout{.inputs = 4, .contralateral = true, .pairs = pairs};
-    case Controller::kMonolithic: return GenomeLayout{.inputs = 8, .hidden = 3, .outputs = 6, .networks = 1};
-  }
-  throw std::logic_error("unknown controller");
-}
-
 double scale_gene(double gene, double lo, double hi) { return lo + (gene + 1.0) * 0.5 * (hi - lo); }
 
 Morphology decode_morphology(std::span<const double> genes, Controller controller, const ModelConfig& model) {

@@ -37,17 +37,27 @@
 
 namespace bipedevo {
 
-enum class Controller {
-  kDecoupled,      // Sec. 3.1: one rhythm generator per leg, 4 inputs each, no link between them
-  kGlobal,         // Sec. 3.2: + waist orientation, waist and own foot sagittal position
-  kContralateral,  // beyond the paper: decoupled, plus each leg's hidden layer fed by the other's
-  kMonolithic,     // Paul & Bongard 2001: one network, every sensor, 3 recurrent hidden, 6 outputs
+// A controller kind: what a genome's genes drive, by its place in the registry
+// (common/sim/controllers.h, controller_kinds()). The paper's kinds are registered first, in this
+// order, so their names below stay what they were:
+//   decoupled      Sec. 3.1: one rhythm generator per leg, 4 inputs each, no link between them
+//   global         Sec. 3.2: + waist orientation, waist and own foot sagittal position
+//   contralateral  beyond the paper: decoupled, plus each leg's hidden layer fed by the other's
+//   monolithic     Paul & Bongard 2001: one network, every sensor, 3 recurrent hidden, 6 outputs
+struct Controller {
+  int id = 0;
+  static const Controller kDecoupled, kGlobal, kContralateral, kMonolithic;
+  friend bool operator==(const Controller&, const Controller&) = default;
+  friend auto operator<=>(const Controller&, const Controller&) = default;
 };
-inline constexpr std::array<Controller, 4> kControllers{Controller::kDecoupled, Controller::kGlobal,
-                                                        Controller::kContralateral, Controller::kMonolithic};
+inline constexpr Controller Controller::kDecoupled{0};
+inline constexpr Controller Controller::kGlobal{1};
+inline constexpr Controller Controller::kContralateral{2};
+inline constexpr Controller Controller::kMonolithic{3};
 
+// Its registered name ("decoupled", ...).
 [[nodiscard]] std::string to_string(Controller controller);
-// Throws std::invalid_argument for anything but "decoupled", "global", "contralateral", "monolithic".
+// Throws std::invalid_argument naming every registered kind for anything else.
 Controller controller_from_string(const std::string& text);
 inline void from_string(const std::string& text, Controller& controller) { controller = controller_from_string(text); }
 
@@ -61,6 +71,9 @@ struct GenomeLayout {
   bool contralateral = false;  // hidden layer also fed by the other leg's hidden layer
   int networks = 2;            // 2: one per leg, a pair's legs the same weights; 1: one for the whole body
   int pairs = 1;               // pairs of legs; per-limb controllers: one weight block per pair
+  // A kind whose weight block is not the rhythm generator's: its genes per weight set (0: the
+  // network's, from the sizes above).
+  int block_genes = 0;
 
   [[nodiscard]] int legs() const { return 2 * pairs; }
   [[nodiscard]] int weight_sets() const { return networks == 1 ? 1 : pairs; }
@@ -71,6 +84,7 @@ struct GenomeLayout {
   [[nodiscard]] int output_weights() const { return outputs * (hidden + 1); }
   // One network's weights (one weight block).
   [[nodiscard]] int network_weights() const {
+    if (block_genes > 0) return block_genes;
     return input_weights() + recurrent_weights() + contralateral_weights() + output_weights();
   }
   [[nodiscard]] int weights() const { return weight_sets() * network_weights(); }
@@ -80,8 +94,9 @@ struct GenomeLayout {
   [[nodiscard]] int genes() const { return initial_commands_offset() + initial_commands(); }
 };
 
-// The paper's biped (pairs 1) or a body with `pairs` pairs of legs. Throws std::invalid_argument
-// for the monolithic controller on a body other than a biped, or pairs outside [1, kMaxLegs / 2].
+// The paper's biped (pairs 1) or a body with `pairs` pairs of legs, as the kind lays it out
+// (controllers.cpp). Throws std::invalid_argument for a body the kind cannot drive (the monolithic
+// controller on a body other than a biped) or pairs outside [1, kMaxLegs / 2].
 [[nodiscard]] GenomeLayout layout_for(Controller controller, int pairs = 1);
 
 // The 3 morphology genes decoded: radius and mass of each evolved link.

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <concepts>
 #include <type_traits>
 
 #include <nlohmann/json.hpp>
@@ -42,10 +43,18 @@ void require_in(const std::string&, const char*, const T&, Unbounded) {}
 template <typename T>
 void require_in(const std::string&, const char*, const T&, Switch) {}
 
-// A field's JSON: enums as their names (to_string), everything else as itself.
+// A field chosen among names: an enum, or a type like Controller whose values are registered by
+// name. Either has a to_string and a from_string(text, value) (found by argument lookup).
+template <typename T>
+concept NamedChoice = std::is_enum_v<T> || requires(T value, const std::string& text) {
+  { to_string(value) } -> std::convertible_to<std::string>;
+  from_string(text, value);
+};
+
+// A field's JSON: named choices as their names (to_string), everything else as itself.
 template <typename T>
 nlohmann::json field_to_json(const T& value) {
-  if constexpr (std::is_enum_v<T>) {
+  if constexpr (NamedChoice<T>) {
     return to_string(value);
   } else {
     return value;
@@ -55,7 +64,7 @@ nlohmann::json field_to_json(const T& value) {
 // Reads a field back, refusing a value of the wrong JSON type with a message naming the field.
 template <typename T>
 void field_from_json(const nlohmann::json& j, const std::string& what, const char* name, T& value) {
-  if constexpr (std::is_enum_v<T>) {
+  if constexpr (NamedChoice<T>) {
     if (!j.is_string()) throw std::invalid_argument(what + name + " must be a string, got " + j.dump());
     from_string(j.get<std::string>(), value);
   } else if constexpr (std::is_same_v<T, bool>) {

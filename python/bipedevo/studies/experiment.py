@@ -246,7 +246,7 @@ def summarise(out, controllers, runs, reeval_steps, docs):
             shutil.copy(os.path.join(folder, "stats.csv"), os.path.join(target, "stats.csv"))
             with open(os.path.join(target, "gait.json"), "w") as f:
                 json.dump({"reevaluation": result, "gait": analysis}, f, indent=2)
-        label = figures.LABELS[controller]
+        label = figures.LABELS.get(controller, controller)
         figs = {
             "fitness": figures.fitness_curves([(f"seed {e['seed']}", os.path.join(e["folder"], "stats.csv"))
                                                for e in entries], f"Best fitness per generation, {label}",

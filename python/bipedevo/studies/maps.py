@@ -22,13 +22,14 @@ import subprocess
 import sys
 import tempfile
 
-from .. import paths
+from .. import controllers, paths
 from . import archive
 from . import gait
 from . import rerun
 from .study_files import parse_seeds
 
 TOP = paths.top()
+# The maps study's controllers (docs/studies/preregistration-maps.md); any registered kind may be named.
 CONTROLLERS = ("decoupled", "global", "contralateral", "monolithic")
 # The grids, over the paper's 2000-step evaluation: hip phase lag (hops, walks, gallops) by mean knee
 # angle (straight to crouched), and by step frequency (both feet's steps per second: a still stance,
@@ -53,8 +54,8 @@ def run(args):
         sys.exit(f"bipedevo maps: --evaluations must be {INITIAL} + a multiple of {BATCH}, got {args.evaluations}")
     batches = (args.evaluations - INITIAL) // BATCH
     for controller in args.controllers.split(","):
-        if controller not in CONTROLLERS:
-            sys.exit(f"bipedevo maps: no controller {controller!r} (known: {', '.join(CONTROLLERS)})")
+        if controller not in controllers.names():
+            sys.exit(f"bipedevo maps: no controller {controller!r} (registered: {', '.join(controllers.names())})")
         for seed in parse_seeds(args.seeds):
             name = f"{controller}-seed{seed}"
             out, keep = os.path.join(args.runs, name), os.path.join(args.docs, name)

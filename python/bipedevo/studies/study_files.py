@@ -27,10 +27,9 @@ import dataclasses
 import os
 import tomllib
 
-from .. import paths
+from .. import controllers, paths
 
 FILES = paths.in_checkout("studies", "files")
-CONTROLLERS = ("decoupled", "global", "contralateral", "monolithic")
 STARTS = ("best", "last-population")
 LAST = 1_000_000  # the order of a study that gives none
 
@@ -102,8 +101,7 @@ def _checked(path, data):
             raise ValueError(f"{where}: missing {key!r}")
         if key in data and not isinstance(data[key], kind):
             raise ValueError(f"{where}: {key!r} must be a {kind.__name__}, got {data[key]!r}")
-    if data["controller"] not in CONTROLLERS:
-        raise ValueError(f"{where}: controller must be one of {', '.join(CONTROLLERS)}, got {data['controller']!r}")
+    controllers.check(data["controller"], where)
     if not all(isinstance(flag, str) for flag in data["flags"]):
         raise ValueError(f"{where}: 'flags' must be a list of strings")
     start = data.get("start", {})

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/sim/controllers.h"
+
 namespace bipedevo {
 namespace {
 
@@ -36,7 +38,10 @@ TEST(GenomeLayout, ContralateralAdds16WeightsAndMonolithicIsPaulAndBongards) {
   EXPECT_EQ(mono.recurrent_weights(), 9);
   EXPECT_EQ(mono.output_weights(), 24);  // 6 outputs x (3 hidden + B2)
   EXPECT_EQ(mono.genes(), 69);
-  for (Controller c : kControllers) EXPECT_EQ(controller_from_string(to_string(c)), c);
+  for (std::size_t i = 0; i < controller_kinds().size(); ++i) {
+    const Controller c{static_cast<int>(i)};
+    EXPECT_EQ(controller_from_string(to_string(c)), c);
+  }
   EXPECT_THROW(controller_from_string("cpg"), std::invalid_argument);
 }
 
