@@ -21,6 +21,7 @@ add_library(bipedevo_sim STATIC
   sim/ode_handle.cpp
   sim/controllers.cpp
   sim/ground.cpp
+  sim/matsuoka.cpp
   sim/rhythm_generator.cpp
   sim/trace_csv.cpp
   sim/urdf_body.cpp)

@@ -6,6 +6,9 @@
 
 namespace bipedevo {
 
+// Kinds defined in their own files.
+ControllerKind matsuoka_kind();  // common/sim/matsuoka.cpp
+
 namespace {
 
 // The paper's network kinds (Sec. 3, and Paul & Bongard's monolithic one): NetworkController.
@@ -33,6 +36,7 @@ std::vector<ControllerKind> registered() {
                                  }
                                  return GenomeLayout{.inputs = 8, .hidden = 3, .outputs = 6, .networks = 1};
                                }));
+  kinds.push_back(matsuoka_kind());
   return kinds;
 }
 

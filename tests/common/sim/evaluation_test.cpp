@@ -60,6 +60,8 @@ void expect_mirrored_trajectory(Controller controller, const ModelConfig& config
 
 TEST(Biped, MirroredInitialCommandsGiveAMirroredTrajectory) {
   expect_mirrored_trajectory(Controller::kDecoupled, ModelConfig{});
+  // The Matsuoka kind's legs are decoupled and identical too (controllers.h).
+  expect_mirrored_trajectory(controller_from_string("matsuoka"), ModelConfig{});
 }
 
 TEST(Biped, GlobalSensingKeepsTheMirrorSymmetryWithEitherHeadingInput) {
