@@ -68,6 +68,9 @@ bipedevo_python_test(screen_tool screen LABELS unit)
 # The screen's page against its committed runs (bipedevo screen report --check).
 add_test(NAME screen_page COMMAND ${BIPEDEVO_VENV}/bin/bipedevo screen report --check)
 set_tests_properties(screen_page PROPERTIES LABELS unit)
+# The controller kinds' page against its committed runs (bipedevo kinds report --check).
+add_test(NAME kinds_page COMMAND ${BIPEDEVO_VENV}/bin/bipedevo kinds report --check)
+set_tests_properties(kinds_page PROPERTIES LABELS unit)
 # The results page, README, REPRODUCTION.md and the dated notes' blocks agree with the data
 # (bipedevo results --check).
 add_test(NAME results_page COMMAND ${BIPEDEVO_VENV}/bin/bipedevo results --check)

@@ -19,6 +19,7 @@ COMMANDS: dict[str, tuple[str, str, str | None]] = {
     "lasting": ("lasting", "the lasting walkers: bests, 5000-step departures, robustness", "the same command resumes"),
     "screen": ("screen", "the pre-registered screen of the literal protocol's factors", "run it again"),
     "bars": ("bars", "clearance measured by stepping over bars", "run it again"),
+    "kinds": ("kinds", "controller kinds (the Matsuoka oscillators) beside the paper's network", "run it again"),
     "maps": ("maps", "MAP-Elites maps of gaits for each controller", "the same command resumes"),
     "quadruped": ("quadruped", "per-limb decoupling on a quadruped", None),
     "algorithms": ("algorithms", "other optimizers (DEAP's CMA-ES and GA) beside the paper's GA", None),
@@ -32,7 +33,7 @@ COMMANDS: dict[str, tuple[str, str, str | None]] = {
 }
 
 # The commands that read or write a checkout's committed runs, study files or pages.
-NEED_CHECKOUT = {"study", "experiment", "results", "studies", "lasting", "screen", "bars", "maps", "quadruped",
+NEED_CHECKOUT = {"study", "experiment", "results", "studies", "lasting", "screen", "bars", "kinds", "maps", "quadruped",
                  "algorithms"}
 
 
