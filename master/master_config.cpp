@@ -25,8 +25,9 @@ template <typename Config, typename Visitor>
 void visit_master_fields(Config& c, Visitor&& visit) {
   using S = FieldSection;
   visit("controller", S::kResults, "Run", c.evaluation.controller,
-        "decoupled (Sec. 3.1), global (Sec. 3.2), contralateral (+ links between the legs' networks) or "
-        "monolithic (one network, Paul & Bongard 2001)",
+        "a registered controller kind (bipedevo-worker --controllers): decoupled (Sec. 3.1), global (Sec. 3.2), "
+        "contralateral (+ links between the legs' networks), monolithic (one network, Paul & Bongard 2001), "
+        "matsuoka (an oscillator per joint)",
         Unbounded{});
   visit("steps", S::kResults, "Run", c.evaluation.steps, "simulation steps per evaluation", Range{1, kMaxSteps});
   visit("out", S::kSession, "Run", c.out, "output folder", Unbounded{});

@@ -108,6 +108,95 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   return 0;
 }
 
+// The commands on one genome file (--eval, --describe, --export-urdf) and --controllers.
+struct FileCommands {
+  std::string eval, describe, export_urdf;
+  bool controllers = false;
+  int steps = 2000;
+  EvalOutputs outputs;
+  CLI::Option* steps_option = nullptr;
+  CLI::Option* body_option = nullptr;
+};
+
+void add_file_commands(CLI::App& app, CLI::Option* connect, FileCommands& c) {
+  auto* eval = app.add_option("--eval", c.eval, "evaluate this genome file (JSON) and print the result");
+  connect->excludes(eval);
+  auto* describe = app.add_option("--describe", c.describe,
+                                  "print what this genome file means (gene layout, body, initial commands, settings) "
+                                  "as JSON, without evaluating");
+  describe->excludes(connect)->excludes(eval);
+  app.add_flag("--controllers", c.controllers,
+               std::string("print the registered controller kinds as JSON (name, what it is, genes on the paper's "
+                           "biped) and exit"))
+      ->excludes(connect)->excludes(eval)->excludes(describe);
+  app.add_option("--export-urdf", c.export_urdf,
+                 "print the body of this genome file (its morphology decoded) as URDF, which --body reads back")
+      ->excludes(connect)->excludes(eval)->excludes(describe);
+  c.body_option = app.add_option("--body", c.outputs.body,
+                                 "with --eval or --describe: the genome's controller on the body of this URDF "
+                                 "file (a trunk and pairs of legs; the morphology genes are then not used)");
+  c.steps_option = app.add_option("--steps", c.steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
+  app.add_option("--trace", c.outputs.trace, "with --eval: write a per-step CSV trace here");
+  app.add_option("--replay", c.outputs.replay, "with --eval: write a self-contained HTML 3D replay here (opens offline)");
+  app.add_option("--video", c.outputs.video, "with --eval: render the replay headless to this .mp4 or .gif "
+                                             "(Chromium and ffmpeg; no display needed)");
+  app.add_option("--video-size", c.outputs.video_options.size, "with --video: WIDTHxHEIGHT in pixels")
+      ->default_str(c.outputs.video_options.size);
+  app.add_option("--video-fps", c.outputs.video_options.fps, "with --video: frames per second of simulated time")
+      ->default_str(std::to_string(c.outputs.video_options.fps));
+}
+
+void print_controllers() {
+  nlohmann::json kinds = nlohmann::json::array();
+  for (const ControllerKind& kind : controller_kinds()) {
+    kinds.push_back({{"name", kind.name}, {"help", kind.help}, {"genes", kind.layout(1).genes()}});
+  }
+  std::cout << kinds.dump(2) << std::endl;
+}
+
+void export_urdf(const std::string& path, const ModelConfig& model, const ModelOptions& model_options) {
+  const GenomeFile genome = load_genome_file(path);
+  if (genome.body) {
+    throw std::invalid_argument(path + " was evolved on the body '" + genome.body->name +
+                                "', a file already: --export-urdf writes the paper's biped of a genome's morphology genes");
+  }
+  const ModelConfig settings = settings_of(genome, model, model_options);
+  settings.validate();
+  std::cout << to_urdf(BipedModel::build(settings, decode_morphology(genome.genes, genome.controller, settings)).body);
+}
+
+// Runs the file command given, if any: its exit code. Throws std::invalid_argument for bad input.
+std::optional<int> run_file_command(const FileCommands& c, const ModelConfig& model, const ModelOptions& model_options) {
+  if (c.body_option->count() > 0 && c.eval.empty() && c.describe.empty()) {
+    throw std::invalid_argument("--body goes with --eval or --describe");
+  }
+  if (c.controllers) {
+    print_controllers();
+    return 0;
+  }
+  if (!c.describe.empty()) {
+    const GenomeFile genome = load_genome_file(c.describe);
+    const ModelConfig settings = settings_of(genome, model, model_options);
+    std::optional<BodyPlan> body;
+    if (!c.outputs.body.empty()) body = load_urdf_body(c.outputs.body);
+    require_its_body(genome, c.describe, body ? &*body : nullptr, c.outputs.body);
+    std::cout << describe_genome(genome, settings, body ? &*body : nullptr).dump(2) << std::endl;
+    return 0;
+  }
+  if (!c.export_urdf.empty()) {
+    export_urdf(c.export_urdf, model, model_options);
+    return 0;
+  }
+  if (!c.eval.empty()) {
+    if (c.steps < 1 || c.steps > kMaxSteps) {
+      throw std::invalid_argument("--steps must be in [1, " + std::to_string(kMaxSteps) + "], got " + std::to_string(c.steps));
+    }
+    return evaluate_file(c.eval, c.steps_option->count() > 0 ? std::optional<int>(c.steps) : std::nullopt, c.outputs,
+                         model, model_options);
+  }
+  return std::nullopt;
+}
+
 // The flags of serving a master (not --eval's).
 void add_serving_options(CLI::App& app, WorkerConfig& config) {
   visit_worker_fields(config, [&](const char* name, auto& field, const char* help, const auto& range) {
@@ -136,40 +225,10 @@ int exec_serving(char** argv) {
 int worker_main(int argc, char** argv, ServeFunction serve) {
   CLI::App app{"bipedevo-worker: evaluates biped genomes for a bipedevo-master, or one genome file with --eval"};
   WorkerConfig config;
-  std::string eval_path;
-  EvalOutputs outputs;
-  int steps = 2000;
-  ModelConfig model;
+  FileCommands files;
   auto* connect = app.add_option("--connect", config.connect, "master endpoint, e.g. tcp://127.0.0.1:5555");
-  auto* eval = app.add_option("--eval", eval_path, "evaluate this genome file (JSON) and print the result");
-  connect->excludes(eval);
-  std::string describe_path;
-  auto* describe = app.add_option("--describe", describe_path,
-                                  "print what this genome file means (gene layout, body, initial commands, settings) "
-                                  "as JSON, without evaluating");
-  describe->excludes(connect)->excludes(eval);
-  bool show_controllers = false;
-  auto* list_controllers = app.add_flag("--controllers", show_controllers,
-                                        std::string("print the registered controller kinds as JSON (name, what it is, genes on the "
-                                        "paper's biped) and exit"));
-  list_controllers->excludes(connect)->excludes(eval)->excludes(describe);
-  std::string export_path;
-  auto* export_urdf = app.add_option("--export-urdf", export_path,
-                                     "print the body of this genome file (its morphology decoded) as URDF, which "
-                                     "--body reads back");
-  export_urdf->excludes(connect)->excludes(eval)->excludes(describe);
-  auto* body_option = app.add_option("--body", outputs.body,
-                                     "with --eval or --describe: the genome's controller on the body of this URDF "
-                                     "file (a trunk and pairs of legs; the morphology genes are then not used)");
-  auto* steps_option = app.add_option("--steps", steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
-  app.add_option("--trace", outputs.trace, "with --eval: write a per-step CSV trace here");
-  app.add_option("--replay", outputs.replay, "with --eval: write a self-contained HTML 3D replay here (opens offline)");
-  app.add_option("--video", outputs.video, "with --eval: render the replay headless to this .mp4 or .gif "
-                                           "(Chromium and ffmpeg; no display needed)");
-  app.add_option("--video-size", outputs.video_options.size, "with --video: WIDTHxHEIGHT in pixels")
-      ->default_str(outputs.video_options.size);
-  app.add_option("--video-fps", outputs.video_options.fps, "with --video: frames per second of simulated time")
-      ->default_str(std::to_string(outputs.video_options.fps));
+  ModelConfig model;
+  add_file_commands(app, connect, files);
   add_serving_options(app, config);
   const ModelOptions model_options = add_model_options(app, model);
   try {
@@ -179,44 +238,7 @@ int worker_main(int argc, char** argv, ServeFunction serve) {
   }
   try {
     log::init("worker", log::level_from_string(config.log_level));
-    if (body_option->count() > 0 && eval_path.empty() && describe_path.empty()) {
-      throw std::invalid_argument("--body goes with --eval or --describe");
-    }
-    if (show_controllers) {
-      nlohmann::json kinds = nlohmann::json::array();
-      for (const ControllerKind& kind : controller_kinds()) {
-        kinds.push_back({{"name", kind.name}, {"help", kind.help}, {"genes", kind.layout(1).genes()}});
-      }
-      std::cout << kinds.dump(2) << std::endl;
-      return 0;
-    }
-    if (!describe_path.empty()) {
-      const GenomeFile genome = load_genome_file(describe_path);
-      const ModelConfig settings = settings_of(genome, model, model_options);
-      std::optional<BodyPlan> body;
-      if (!outputs.body.empty()) body = load_urdf_body(outputs.body);
-      require_its_body(genome, describe_path, body ? &*body : nullptr, outputs.body);
-      std::cout << describe_genome(genome, settings, body ? &*body : nullptr).dump(2) << std::endl;
-      return 0;
-    }
-    if (!export_path.empty()) {
-      const GenomeFile genome = load_genome_file(export_path);
-      if (genome.body) {
-        throw std::invalid_argument(export_path + " was evolved on the body '" + genome.body->name +
-                                    "', a file already: --export-urdf writes the paper's biped of a genome's morphology genes");
-      }
-      const ModelConfig settings = settings_of(genome, model, model_options);
-      settings.validate();
-      std::cout << to_urdf(BipedModel::build(settings, decode_morphology(genome.genes, genome.controller, settings)).body);
-      return 0;
-    }
-    if (!eval_path.empty()) {
-      if (steps < 1 || steps > kMaxSteps) {
-        throw std::invalid_argument("--steps must be in [1, " + std::to_string(kMaxSteps) + "], got " + std::to_string(steps));
-      }
-      return evaluate_file(eval_path, steps_option->count() > 0 ? std::optional<int>(steps) : std::nullopt, outputs,
-                           model, model_options);
-    }
+    if (const std::optional<int> done = run_file_command(files, model, model_options)) return *done;
     if (connect->count() == 0) throw std::invalid_argument("give --connect ENDPOINT (serve a master) or --eval FILE");
     config.validate();
   } catch (const std::exception& error) {

@@ -151,6 +151,22 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
   return joint_targets(*model_, outputs);
 }
 
+namespace {
+
+// The task's early stop a step's state calls for, if any, in order: a fall, a twist, running
+// (each as the task switches it).
+std::optional<StopReason> task_stop(const ModelConfig& c, const BipedState& state, const BipedWorld& world,
+                                    double fall_height, int airborne) {
+  if (c.stop_fell && state.waist.z - world.ground().height(state.waist.x, state.waist.y) < fall_height) {
+    return StopReason::kFell;
+  }
+  if (c.stop_twisted && std::abs(state.heading_rad) > c.twist_limit_rad) return StopReason::kTwisted;
+  if (c.stop_running && airborne >= c.airborne_steps_limit) return StopReason::kRunning;
+  return std::nullopt;
+}
+
+}  // namespace
+
 double task_fitness(const ModelConfig& c, double distance, int steps, double work, double uprightness, double lateral) {
   double fitness = distance;
   if (c.fitness == FitnessMeasure::kSpeed) fitness = steps > 0 ? distance / (steps * c.time_step_s) : 0;
@@ -199,16 +215,8 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
                    : airborne + 1;
     uprightness += state.waist_up_z;
     work += world.joint_power() * c.time_step_s;
-    if (c.stop_fell && state.waist.z - world.ground().height(state.waist.x, state.waist.y) < fall_height) {
-      result.stop = StopReason::kFell;
-      break;
-    }
-    if (c.stop_twisted && std::abs(state.heading_rad) > c.twist_limit_rad) {
-      result.stop = StopReason::kTwisted;
-      break;
-    }
-    if (c.stop_running && airborne >= c.airborne_steps_limit) {
-      result.stop = StopReason::kRunning;
+    if (const std::optional<StopReason> stop = task_stop(c, state, world, fall_height, airborne)) {
+      result.stop = *stop;
       break;
     }
     if (cutoff != nullptr && result.steps < steps &&

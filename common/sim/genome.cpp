@@ -56,7 +56,7 @@ GenomeFile genome_file_from_json(const nlohmann::json& j) {
   GenomeFile file;
   auto controller = j.find("controller");
   if (controller == j.end() || !controller->is_string()) {
-    throw std::invalid_argument("genome file needs \"controller\": \"decoupled\" or \"global\"");
+    throw std::invalid_argument("genome file needs \"controller\": the name of a controller kind (bipedevo-worker --controllers)");
   }
   file.controller = controller_from_string(controller->get<std::string>());
   auto genes = j.find("genes");

@@ -8,9 +8,9 @@ URDF file:
         fitnesses = client.evaluate(genomes, controller="decoupled", steps=2000)
         on_four_legs = client.evaluate(genomes_117, body="docs/bodies/quadruped.urdf")
 
-A genome is a sequence of floats in [-1, 1]: for the biped 60 genes decoupled, 72 global, 76
-contralateral, 69 monolithic (docs/MODEL.md, "Genome"); on a body, the length its layout gives
-(`bipedevo-worker --describe G.json --body B.urdf`), checked by the master. Model settings are
+A genome is a sequence of floats in [-1, 1], as many as its controller kind's layout gives
+(`bipedevo-worker --controllers` lists the kinds and their lengths on the biped; on a body,
+`bipedevo-worker --describe G.json --body B.urdf`); the master checks the length and names it. Model settings are
 keyword arguments named as in the "model" section of config.json (e.g. friction_mu=0.5); the rest
 keep their defaults. The fitness of a genome is exactly what `bipedevo-worker --eval` computes for
 it, bit for bit.
@@ -38,7 +38,6 @@ except ImportError as error:  # pragma: no cover - a setup problem, named
         "generates from proto/ with protoc (pip install ./python, or bash tools/build.sh in a checkout)") from error
 
 PROTOCOL_VERSION = 2
-GENES = {"decoupled": 60, "global": 72, "contralateral": 76, "monolithic": 69}
 # Genomes per message (the master takes up to 50,000; smaller chunks pipeline better).
 CHUNK = 2048
 # Batches the master lets one client have in flight.
@@ -81,17 +80,14 @@ def _descriptors_of(reply: Any, k: int) -> dict[str, float | None]:
     return {name: None if math.isnan(v) else v for name, v in zip(DESCRIPTORS, values)}
 
 
-def check_genomes(genomes: Iterable[Sequence[float]], controller: str, biped: bool = True) -> list[list[float]]:
-    """The genomes as lists of floats; ValueError naming the first bad one. Their length is checked
-    here for the BIPED; on a body from a file, by the master (the layout comes from the body)."""
-    if controller not in GENES:
-        raise ValueError(f"unknown controller {controller!r}: one of {', '.join(GENES)}")
-    length = GENES[controller]
+def check_genomes(genomes: Iterable[Sequence[float]]) -> list[list[float]]:
+    """The genomes as lists of floats, all of one length; ValueError naming the first bad one. The
+    length their controller kind needs is checked by the master, which names it."""
     out = []
     for k, genome in enumerate(genomes):
         genes = [float(g) for g in genome]
-        if biped and len(genes) != length:
-            raise ValueError(f"genome {k} has {len(genes)} genes; a {controller} genome has {length}")
+        if out and len(genes) != len(out[0]):
+            raise ValueError(f"genome {k} has {len(genes)} genes, genome 0 {len(out[0])}: a batch's genomes are of one kind")
         for i, g in enumerate(genes):
             if not math.isfinite(g):
                 raise ValueError(f"genome {k}, gene {i} is not a finite number ({g})")
@@ -178,7 +174,7 @@ class Client:
         """A Result (fitness, steps, stop; with DESCRIPTORS, the walk's gait descriptors) for each
         genome, in order. BODY: a URDF file's path (docs/MODEL.md, "Bodies beyond the biped"); None:
         the paper's biped."""
-        genomes = check_genomes(genomes, controller, biped=body is None)
+        genomes = check_genomes(genomes)
         if not genomes:
             return []
         if body is not None:

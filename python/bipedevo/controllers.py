@@ -20,6 +20,12 @@ def names() -> tuple[str, ...]:
     return tuple(kind["name"] for kind in kinds())
 
 
+def genes(name: str) -> int:
+    """How many genes a NAME genome has on the paper's biped; ValueError for an unregistered NAME."""
+    check(name, "bipedevo")
+    return next(kind["genes"] for kind in kinds() if kind["name"] == name)
+
+
 def check(name: str, where: str) -> None:
     """ValueError naming WHERE and every registered kind when NAME is none of them."""
     if name not in names():

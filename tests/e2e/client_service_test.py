@@ -221,10 +221,16 @@ ok(f"hostile client: garbage, a 10,000,000-genome batch, wrong lengths, NaN and 
 
 # 5. The client's own errors name the problem.
 try:
-    check_genomes([[0.0] * 59], "decoupled")
-    raise AssertionError("a 59-gene genome was accepted")
+    check_genomes([[0.0] * 60, [0.0] * 59])
+    raise AssertionError("genomes of two lengths were accepted")
 except ValueError as error:
-    assert "genome 0 has 59 genes" in str(error), error
+    assert "genome 1 has 59 genes, genome 0 60" in str(error), error
+try:
+    with Client(client_endpoint, timeout=20) as c:
+        c.evaluate([[0.0] * 59], "decoupled", 100)
+    raise AssertionError("a 59-gene decoupled genome was accepted")
+except BatchRefused as error:
+    assert "60" in str(error) and "59" in str(error), error
 try:
     with Client(client_endpoint, timeout=20) as c:
         c.evaluate([[0.0] * 60], "decoupled", 100, frction_mu=1)

@@ -12,7 +12,7 @@ the best genome (a genome file, re-evaluable with bipedevo-worker --eval).
 import numpy as np
 from deap import base, cma, creator
 
-from bipedevo.client import GENES
+from bipedevo import controllers
 from bipedevo.examples.common import clip, main
 
 if not hasattr(creator, "FitnessMax"):
@@ -23,7 +23,7 @@ if not hasattr(creator, "FitnessMax"):
 def run(client, seed, evaluations, controller="decoupled", steps=2000, sigma=0.3, lambda_=None, progress=print,
         **model):
     """Returns (history [(evaluations, best)], best genes, best fitness)."""
-    n = GENES[controller]
+    n = controllers.genes(controller)
     np.random.seed(seed)  # deap.cma draws from numpy's global generator
     centroid = np.random.uniform(-0.5, 0.5, n)
     strategy = cma.Strategy(centroid=list(centroid), sigma=sigma, **({"lambda_": lambda_} if lambda_ else {}))

@@ -11,7 +11,7 @@ import random
 
 from deap import base, creator, tools
 
-from bipedevo.client import GENES
+from bipedevo import controllers
 from bipedevo.examples.common import clip, main
 
 if not hasattr(creator, "FitnessMax"):
@@ -23,7 +23,7 @@ def run(client, seed, evaluations, controller="decoupled", steps=2000, mu=100, l
         progress=print, **model):
     """Returns (history [(evaluations, best)], best genes, best fitness)."""
     rng = random.Random(seed)
-    n = GENES[controller]
+    n = controllers.genes(controller)
     toolbox = base.Toolbox()
     toolbox.register("mate", tools.cxTwoPoint)
     toolbox.register("mutate", tools.mutGaussian, mu=0.0, sigma=0.2, indpb=0.1)

@@ -14,7 +14,8 @@ import json
 import math
 import sys
 
-from bipedevo.client import GENES, Client
+from bipedevo import controllers
+from bipedevo.client import Client
 
 M64 = (1 << 64) - 1
 
@@ -69,7 +70,7 @@ def cell_of(descriptors, names, ranges, cells):
 def map_elites(client, seed, names, ranges, cells, initial, batch, batches, mutations=7.0, controller="decoupled",
                steps=2000, **model):
     """{cell: (fitness, genes)} after the initial batch and BATCHES more, as the master builds it."""
-    random, archive, length = Random(seed), {}, GENES[controller]
+    random, archive, length = Random(seed), {}, controllers.genes(controller)
     for b in range(batches + 1):
         if b == 0 or not archive:
             genomes = [[random.gene() for _ in range(length)] for _ in range(initial if b == 0 else batch)]

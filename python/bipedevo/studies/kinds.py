@@ -104,20 +104,7 @@ def main(argv=None):
     r.add_argument("--out", default=None, help=f"the page (default: stdout; --check: {os.path.relpath(PAGE, rerun.TOP)})")
     r.add_argument("--check", action="store_true", help="exit 1 if the page is not what the committed runs give")
     args = parser.parse_args(argv)
-    text = page(judged_runs(args.check))
-    if args.check:
-        with open(args.out or PAGE) as f:
-            if f.read() != text:
-                print(f"bipedevo kinds: {os.path.relpath(args.out or PAGE, rerun.TOP)} is not what the committed runs give "
-                      "(run bipedevo kinds report --out it)", file=sys.stderr)
-                return 1
-        return 0
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
-    return 0
+    return rerun.publish(page(judged_runs(args.check)), args.out, PAGE, "kinds report", args.check)
 
 
 if __name__ == "__main__":

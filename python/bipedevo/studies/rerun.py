@@ -75,3 +75,22 @@ def run_main(main: Callable[[], int | None], name: str, resume_hint: str | None 
     except KeyboardInterrupt:
         print(f"{name}: interrupted" + (f"; {resume_hint}" if resume_hint else ""), file=sys.stderr)
         return 130
+
+
+def publish(text: str, out: str | None, page: str, command: str, check: bool) -> int:
+    """A generated page: with CHECK, 0 if OUT (default PAGE) holds TEXT, else 1 saying which
+    COMMAND (e.g. "screen report") rewrites it; without, TEXT written to OUT, or to stdout."""
+    if check:
+        path = out or page
+        with open(path) as f:
+            if f.read() != text:
+                print(f"bipedevo {command.split()[0]}: {os.path.relpath(path, TOP)} is not what the committed runs give "
+                      f"(run bipedevo {command} --out it)", file=sys.stderr)
+                return 1
+        return 0
+    if out:
+        with open(out, "w") as f:
+            f.write(text)
+    else:
+        sys.stdout.write(text)
+    return 0

@@ -273,20 +273,7 @@ def report(args):
             json.dump({"runs": {"|".join(map(str, k)): v for k, v in sorted(judged.items())},
                        "levels": counts, "combination": chosen}, f, indent=1, sort_keys=True)
             f.write("\n")
-    text = table(judged, counts, chosen)
-    if args.check:
-        with open(args.out or PAGE) as f:
-            if f.read() != text:
-                print(f"bipedevo screen: {os.path.relpath(args.out or PAGE, rerun.TOP)} is not what the committed runs give "
-                      "(run bipedevo screen report --out it)", file=sys.stderr)
-                return 1
-        return 0
-    if args.out:
-        with open(args.out, "w") as f:
-            f.write(text)
-    else:
-        sys.stdout.write(text)
-    return 0
+    return rerun.publish(table(judged, counts, chosen), args.out, PAGE, "screen report", args.check)
 
 
 def events(args):
