@@ -149,7 +149,10 @@ nlohmann::json list_runs(const fs::path& root) {
       continue;
     }
     const std::string name = it->path().filename().string();
-    const bool part = std::find(kRunParts.begin(), kRunParts.end(), name) != kRunParts.end();
+    // A run's own folders are parts of it; an island pool (islands of a search, no migration:
+    // islands.csv and no stats.csv at its top) is no run itself, so its islands are listed as runs.
+    const bool part = std::find(kRunParts.begin(), kRunParts.end(), name) != kRunParts.end() &&
+                      is_run(it->path().parent_path());
     if (part || is_run(it->path()) || it.depth() + 1 >= kRunSearchDepth) it.disable_recursion_pending();
     if (!part && is_run(it->path())) found.push_back(it->path());
   }

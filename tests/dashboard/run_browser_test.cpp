@@ -40,6 +40,10 @@ class RunBrowser : public ::testing::Test {
     write(root_ / "study" / "z-cmaes-seed4" / "stats.csv", std::string(kStats) + "0,0.5,0.1,0.1,0,16,0,0,16,0,0,0,9\n");
     write(root_ / "study" / "z-cmaes-seed4" / "cmaes.csv", "generation,evaluations,restart,lambda,sigma,axis_ratio,best_ever\n");
     write(root_ / "study" / "z-cmaes-seed4" / "config.json", R"({"controller": "decoupled", "ga": {"seed": 4}, "cmaes": {}})");
+    // An island pool (islands of CMA-ES, no migration): no run at its top, each island one.
+    write(root_ / "pool-seed5" / "islands.csv", "island,seed,best,best_id\n");
+    write(root_ / "pool-seed5" / "islands" / "000" / "stats.csv", std::string(kStats) + "0,0.25,0.1,0.1,0,16,0,0,16,0,0,0,2\n");
+    write(root_ / "pool-seed5" / "islands" / "000" / "cmaes.csv", "generation,evaluations,restart,lambda,sigma,axis_ratio,best_ever\n");
     write(root_ / "notes" / "readme.txt", "not a run");
     write(root_ / ".." / (root_.filename().string() + "-outside") / "stats.csv", kStats);
     fs::create_directory_symlink(root_.parent_path() / (root_.filename().string() + "-outside"), root_ / "linked");
@@ -51,9 +55,9 @@ class RunBrowser : public ::testing::Test {
   fs::path root_;
 };
 
-TEST_F(RunBrowser, ListsEveryRunUnderTheFolderButNoIslandNorALinkedFolder) {
+TEST_F(RunBrowser, ListsEveryRunUnderTheFolderAndEachIslandOfAPoolButNoIslandOfARunNorALinkedFolder) {
   const nlohmann::json runs = list_runs(root_);
-  ASSERT_EQ(runs.size(), 4u) << runs.dump();
+  ASSERT_EQ(runs.size(), 5u) << runs.dump();
   EXPECT_EQ(runs[0]["path"], "ga-seed1");
   EXPECT_EQ(runs[0]["kind"], "ga");
   EXPECT_EQ(runs[0]["finished"], true);
@@ -63,13 +67,16 @@ TEST_F(RunBrowser, ListsEveryRunUnderTheFolderButNoIslandNorALinkedFolder) {
   EXPECT_EQ(runs[1]["path"], "islands-seed3");
   EXPECT_EQ(runs[1]["kind"], "islands");
   EXPECT_EQ(runs[1]["finished"], false);
-  EXPECT_EQ(runs[2]["path"], "study/map-seed2");
-  EXPECT_EQ(runs[2]["kind"], "map-elites");
-  EXPECT_EQ(runs[2]["controller"], "decoupled");
-  EXPECT_EQ(runs[2]["seed"], 2);
-  EXPECT_EQ(runs[3]["kind"], "cmaes");  // a GA's stats.csv, and cmaes.csv beside it
-  EXPECT_EQ(runs[3]["seed"], 4);
-  EXPECT_EQ(runs[3]["best"], 0.5);
+  EXPECT_EQ(runs[2]["path"], "pool-seed5/islands/000");
+  EXPECT_EQ(runs[2]["kind"], "cmaes");
+  EXPECT_EQ(runs[2]["best"], 0.25);
+  EXPECT_EQ(runs[3]["path"], "study/map-seed2");
+  EXPECT_EQ(runs[3]["kind"], "map-elites");
+  EXPECT_EQ(runs[3]["controller"], "decoupled");
+  EXPECT_EQ(runs[3]["seed"], 2);
+  EXPECT_EQ(runs[4]["kind"], "cmaes");  // a GA's stats.csv, and cmaes.csv beside it
+  EXPECT_EQ(runs[4]["seed"], 4);
+  EXPECT_EQ(runs[4]["best"], 0.5);
 }
 
 TEST_F(RunBrowser, ARunsViewHoldsItsColumnsItsKeptGenerationsAndItsArchiveWithoutGenes) {
