@@ -1,14 +1,14 @@
-"""Controller kinds compared on the paper's literal protocol: the Matsuoka oscillators
-(`--controller matsuoka`, docs/MODEL.md) beside the paper's decoupled network on the same fresh
-seeds 201-206, both judged by the screen's events and criteria v1 and v2
-(python/bipedevo/studies/screen.py `judge`).
+"""Beyond the paper's experiment on its literal protocol: the Matsuoka oscillators
+(`--controller matsuoka`) and the paper's network up a 5-degree slope (a study file's [task])
+beside the paper's decoupled network on the same fresh seeds 201-206, all judged by the screen's
+events and criteria v1 and v2 (python/bipedevo/studies/screen.py `judge`).
 
     bipedevo kinds report [--out docs/studies/controllers.md] [--check]
 
 The network's runs are the screen's literal level (data/studies/screen/, judged there); the
-oscillators' are the study file controllers-matsuoka's (data/studies/controllers/, run by
-`bipedevo study run controllers-matsuoka --seeds 201-206 --runs runs/controllers --docs
-data/studies/controllers --threads 1`). Every best is re-evaluated to its recorded fitness first.
+others are the study files controllers-matsuoka's and task-slope5-decoupled's (run by `bipedevo
+study run STUDY --seeds 201-206 --runs runs/R --docs data/studies/controllers (or tasks)
+--threads 1`). Every best is re-evaluated to its recorded fitness first.
 """
 from __future__ import annotations
 
@@ -20,76 +20,107 @@ import sys
 from . import rerun
 from . import screen
 
-DATA = os.path.join(rerun.TOP, "data", "studies", "controllers")
 PAGE = os.path.join(rerun.TOP, "docs", "studies", "controllers.md")
-STUDY = "controllers-matsuoka"
+# The studies judged here beside the paper's network: (label, study file, the folder of its runs).
+STUDIES = (("matsuoka", "controllers-matsuoka", os.path.join(rerun.TOP, "data", "studies", "controllers")),
+           ("decoupled network up 5 degrees", "task-slope5-decoupled", os.path.join(rerun.TOP, "data", "studies", "tasks")))
+NETWORK = "decoupled network"
 EVENTS = ("E1", "E2", "E3", "E4", "v1", "v2")
 
 
-def judged_runs(check):
-    """The oscillators' runs judged (cached by recorded fitness in DATA/controllers.json), and the network's."""
-    cache_path = os.path.join(DATA, "controllers.json")
+def judged_study(study, folder, check):
+    """A study's committed bests on the screen's seeds, judged (cached by recorded fitness in
+    FOLDER/<folder's name>.json)."""
+    cache_path = os.path.join(folder, os.path.basename(folder) + ".json")
     cache = screen.load_json(cache_path)["runs"] if os.path.exists(cache_path) else {}
-    cpg = {}
+    runs = {}
     for seed in screen.SEEDS:
-        best = os.path.join(DATA, f"{STUDY}-seed{seed}", "best.json")
+        best = os.path.join(folder, f"{study}-seed{seed}", "best.json")
         if not os.path.exists(best):
             continue
         fitness = screen.load_json(best)["fitness"]
         key = str(seed)
         if key in cache and cache[key]["fitness"] == fitness:
-            cpg[seed] = cache[key]
+            runs[seed] = cache[key]
         else:
             print(f"[kinds] judging {os.path.relpath(best, rerun.TOP)}", file=sys.stderr, flush=True)
-            cpg[seed] = screen.judge(best)
-    if not check:
+            runs[seed] = screen.judge(best)
+    if not check and runs:
         with open(cache_path, "w") as f:
-            json.dump({"runs": {str(k): v for k, v in sorted(cpg.items())}}, f, indent=1, sort_keys=True)
+            json.dump({"runs": {str(k): v for k, v in sorted(runs.items())}}, f, indent=1, sort_keys=True)
             f.write("\n")
+    return runs
+
+
+def judged_runs(check):
+    """Every study's runs judged, and the paper's network's (the screen's literal level, judged there)."""
+    kinds = {label: judged_study(study, folder, check) for label, study, folder in STUDIES}
     network_runs = screen.load_json(os.path.join(screen.DATA, "screen.json"))["runs"]
-    network = {s: network_runs[f"literal|decoupled|{s}"] for s in screen.SEEDS if f"literal|decoupled|{s}" in network_runs}
-    return {"matsuoka": cpg, "decoupled network": network}
+    kinds[NETWORK] = {s: network_runs[f"literal|decoupled|{s}"] for s in screen.SEEDS if f"literal|decoupled|{s}" in network_runs}
+    return kinds
+
+
+def mean_fitness(runs):
+    return sum(r["fitness"] for r in runs.values()) / len(runs) if runs else float("nan")
+
+
+def mean_of(runs, key):
+    return sum(r[key] for r in runs.values()) / len(runs)
+
+
+def comparison(name, counts, kinds):
+    """NAME's counts beside the network's on the same seeds, in words."""
+    a, b = counts[name], counts[NETWORK]
+    more = screen.fisher_one_sided(a["E1"], a["runs"], b["E1"], b["runs"])
+    fewer = screen.fisher_one_sided(b["E1"], b["runs"], a["E1"], a["runs"])
+    return (f"Mean fitness {mean_fitness(kinds[name]):.2f} against the network's {mean_fitness(kinds[NETWORK]):.2f} ul; "
+            f"a gait by E1 (both feet alternating, a repeating cycle) in {a['E1']} of {a['runs']} seeds against "
+            f"{b['E1']} of {b['runs']} (one-sided Fisher exact: more often p = {more:.3f}, less often p = {fewer:.3f}); "
+            f"{a['E2']} of {a['runs']} against {b['E2']} of {b['runs']} complete the 5000-step run; criterion v2 passes "
+            f"{a['v2']} and {b['v2']}. Posture over the 5000-step walk, mean of the seeds: knee "
+            f"{mean_of(kinds[name], 'mean_knee_rad'):.2f} rad against {mean_of(kinds[NETWORK], 'mean_knee_rad'):.2f}, "
+            f"waist {mean_of(kinds[name], 'waist_height_L'):.2f} L against {mean_of(kinds[NETWORK], 'waist_height_L'):.2f}.")
 
 
 def page(kinds):
-    counts = {name: {e: sum(1 for r in runs.values() if r[e]) for e in EVENTS} | {"runs": len(runs)}
-              for name, runs in kinds.items()}
-    lines = ["# Controller kinds on the paper's protocol: Matsuoka oscillators beside the paper's network", "",
-             "<!-- generated by bipedevo kinds report; the runs: data/studies/controllers/ and data/studies/screen/ -->", "",
+    order = [NETWORK] + [label for label, _, _ in STUDIES]
+    counts = {name: {e: sum(1 for r in kinds[name].values() if r[e]) for e in EVENTS} | {"runs": len(kinds[name])}
+              for name in order}
+    lines = ["# Beyond the paper's experiment, on its protocol: another controller, another task", "",
+             "<!-- generated by bipedevo kinds report; the runs: data/studies/controllers/, data/studies/tasks/ "
+             "and data/studies/screen/ -->", "",
              "The paper's literal protocol (population 200, 300 generations, 2000-step evaluation, no noise) on the "
-             "fresh seeds 201-206, for two controllers whose legs share no neural link: the paper's decoupled "
-             "rhythm generator (the screen's literal level) and a Matsuoka half-centre oscillator per joint "
-             "(`--controller matsuoka`, docs/MODEL.md). Both are judged by the screen's events (E1 a gait in the "
-             "2000-step walk, E2 completes the 5000-step run, E3 twisted in it, E4 completes it and walks straight) "
-             "and criteria v1 and v2 on the 5000-step run. Two kinds, one configuration each, six seeds each; "
-             "nothing was tuned on these seeds.", "",
-             "| controller | runs | mean fitness | E1 gait | E2 completes 5000 | E3 twisted | E4 straight | v1 | v2 |",
+             "fresh seeds 201-206: the paper's decoupled rhythm generator on the flat (the screen's literal level), "
+             "a Matsuoka half-centre oscillator per joint on the flat (`--controller matsuoka`, docs/MODEL.md, "
+             "\"Controller kinds\"), and the paper's decoupled network evolved up a 5-degree slope (a study file's "
+             "`[task]`, docs/MODEL.md, \"The task\"). Each is judged on its own task by the screen's events (E1 a "
+             "gait in the 2000-step walk, E2 completes the 5000-step run, E3 twisted in it, E4 completes it and walks "
+             "straight) and criteria v1 and v2 on the 5000-step run. One configuration each, six seeds each; nothing "
+             "was tuned on these seeds.", "",
+             "| study | runs | mean fitness | E1 gait | E2 completes 5000 | E3 twisted | E4 straight | v1 | v2 |",
              "|---|---|---|---|---|---|---|---|---|"]
-    for name, runs in kinds.items():
+    for name in order:
         n = counts[name]["runs"]
-        mean = sum(r["fitness"] for r in runs.values()) / n if n else float("nan")
-        lines.append(f"| {name} | {n} | {mean:.2f} | " + " | ".join(f"{counts[name][e]} of {n}" for e in EVENTS) + " |")
-    a, b = counts["matsuoka"], counts["decoupled network"]
-    if a["runs"] and b["runs"]:
-        more = screen.fisher_one_sided(a["E1"], a["runs"], b["E1"], b["runs"])
-        fewer = screen.fisher_one_sided(b["E1"], b["runs"], a["E1"], a["runs"])
-        mean = {name: sum(r["fitness"] for r in runs.values()) / len(runs) for name, runs in kinds.items()}
-        lines += ["", f"E1, one-sided Fisher exact: the oscillators more often than the network p = {more:.3f}, "
-                      f"less often p = {fewer:.3f}.", "",
-                  "## What it shows", "",
-                  f"On its own 2000-step walk the oscillators' best goes further than the network's (mean fitness "
-                  f"{mean['matsuoka']:.2f} against {mean['decoupled network']:.2f} ul), and it is a gait by E1 (both feet "
-                  f"alternating, a repeating cycle) in {a['E1']} of {a['runs']} seeds against {b['E1']} of {b['runs']}; "
-                  f"{a['E2']} of {a['runs']} against {b['E2']} of {b['runs']} complete the 5000-step run, and criterion v2 "
-                  f"passes {a['v2']} and {b['v2']}. Like the paper's network under this protocol, the oscillators' gaits "
-                  "end soon after the 2000 steps they were selected on. One configuration of the oscillator's gene "
-                  "ranges was tried; no difference here passes a test at p < 0.05."]
+        lines.append(f"| {name} | {n} | {mean_fitness(kinds[name]):.2f} | " +
+                     " | ".join(f"{counts[name][e]} of {n}" for e in EVENTS) + " |")
+    lines += ["", "## A controller kind: Matsuoka oscillators", ""]
+    if counts["matsuoka"]["runs"]:
+        lines.append(comparison("matsuoka", counts, kinds) + " Like the paper's network under this protocol, the "
+                     "oscillators' gaits end soon after the 2000 steps they were selected on. One configuration of "
+                     "the oscillator's gene ranges was tried.")
+    slope = STUDIES[1][0]
+    lines += ["", "## A task: up a 5-degree slope", ""]
+    if counts[slope]["runs"]:
+        lines.append(comparison(slope, counts, kinds) + " The fitness is the distance along the slope, uphill; the "
+                     "network's is on the flat.")
+    else:
+        lines.append("Not run yet.")
     lines += ["", "Per run:", "",
-              "| controller | seed | fitness | 5000-step stop | distance | E1 | E2 | E4 | v1 | v2 (failed) | knee rad | waist L |",
+              "| study | seed | fitness | 5000-step stop | distance | E1 | E2 | E4 | v1 | v2 (failed) | knee rad | waist L |",
               "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     yes = lambda flag: "yes" if flag else "no"  # noqa: E731
-    for name, runs in kinds.items():
-        for seed, r in sorted(runs.items()):
+    for name in order:
+        for seed, r in sorted(kinds[name].items()):
             failed = ", ".join(r["v2_failed"]) or "-"
             lines.append(f"| {name} | {seed} | {r['fitness']:.3f} | {r['test_stop']} at {r['test_steps']} | "
                          f"{r['test_distance_ul']:.2f} | {yes(r['E1'])} | {yes(r['E2'])} | {yes(r['E4'])} | {yes(r['v1'])} | "
