@@ -42,7 +42,28 @@ void validate_task(const ModelConfig& c) {
     }
   };
   only_with(Terrain::kSlope, "slope_deg", c.slope_deg != defaults.slope_deg);
-  only_with(Terrain::kBars, "bar_height_ul", c.bar_height_ul != defaults.bar_height_ul);
+  for (const auto& [name, differs] : {std::pair{"bump_height_ul", c.bump_height_ul != defaults.bump_height_ul},
+                                      std::pair{"bump_wavelength_ul", c.bump_wavelength_ul != defaults.bump_wavelength_ul},
+                                      std::pair{"bump_seed", c.bump_seed != defaults.bump_seed},
+                                      std::pair{"terrain_length_ul", c.terrain_length_ul != defaults.terrain_length_ul}}) {
+    only_with(Terrain::kBumps, name, differs);
+  }
+  for (const auto& [name, differs] : {std::pair{"step_height_ul", c.step_height_ul != defaults.step_height_ul},
+                                      std::pair{"step_length_ul", c.step_length_ul != defaults.step_length_ul},
+                                      std::pair{"step_count", c.step_count != defaults.step_count}}) {
+    only_with(Terrain::kSteps, name, differs);
+  }
+  for (const auto& [name, differs] : {std::pair{"bar_height_ul", c.bar_height_ul != defaults.bar_height_ul},
+                                      std::pair{"bar_depth_ul", c.bar_depth_ul != defaults.bar_depth_ul},
+                                      std::pair{"bar_first_ul", c.bar_first_ul != defaults.bar_first_ul},
+                                      std::pair{"bar_spacing_ul", c.bar_spacing_ul != defaults.bar_spacing_ul},
+                                      std::pair{"bar_count", c.bar_count != defaults.bar_count}}) {
+    only_with(Terrain::kBars, name, differs);
+  }
+  if (c.terrain_first_ul != defaults.terrain_first_ul && c.terrain != Terrain::kBumps && c.terrain != Terrain::kSteps) {
+    throw std::invalid_argument("model setting terrain_first_ul is set, but it belongs to terrains bumps and steps and "
+                                "terrain is " + to_string(c.terrain));
+  }
   if (c.terrain == Terrain::kBars) {
     if (c.bar_height_ul <= 0) throw std::invalid_argument("model setting bar_height_ul must be above 0 with terrain bars");
     // Bars apart from each other, so that each is its own obstacle (and the world finds the bars

@@ -62,10 +62,9 @@ def bars_passed(columns, first_ul):
 
 def walk(genome, trace, height_ul, first_ul=BAR_FIRSTS_UL[0]):
     """The paper's test over bars HEIGHT_UL high (0: the flat) whose first is FIRST_UL ahead: result, trace."""
-    terrain = ["--terrain", "bars", "--bar-height-ul", repr(height_ul)] if height_ul > 0 else []
-    result = rerun.paper_test(genome, STEPS, trace, terrain + ["--bar-first-ul", repr(first_ul),
-                                                               "--bar-spacing-ul", repr(BAR_SPACING_UL),
-                                                               "--bar-depth-ul", repr(BAR_DEPTH_UL)])
+    bars = ["--terrain", "bars", "--bar-height-ul", repr(height_ul), "--bar-first-ul", repr(first_ul),
+            "--bar-spacing-ul", repr(BAR_SPACING_UL), "--bar-depth-ul", repr(BAR_DEPTH_UL)]
+    result = rerun.paper_test(genome, STEPS, trace, bars if height_ul > 0 else [])
     return result, gait.load(trace)
 
 

@@ -38,10 +38,11 @@ TEST(ModelConfig, APushMustEndWithinItsInterval) {
 
 TEST(ModelConfig, BarsMustBeShallowerThanTheirSpacing) {
   ModelConfig config;
-  config.bar_depth_ul = 2.0;  // no bars (height 0): the layout is not used
-  config.validate();
   config.terrain = Terrain::kBars;
   config.bar_height_ul = 0.05;
+  config.bar_depth_ul = 0.5;
+  config.validate();
+  config.bar_depth_ul = 2.0;
   EXPECT_THAT(error_of([&] { config.validate(); }), HasSubstr("bar_depth_ul (2) must be below bar_spacing_ul (1)"));
 }
 

@@ -164,6 +164,11 @@ TEST(Task, AWrongTaskIsRefusedNamingItsKey) {
   EXPECT_THAT(refusal({{"terrain", "bars"}}), HasSubstr("bar_height_ul must be above 0 with terrain bars"));
   EXPECT_THAT(refusal({{"bar_height_ul", 0.01}}), HasSubstr("bar_height_ul is set, but it belongs to terrain bars"));
   EXPECT_THAT(refusal({{"slope_deg", 5.0}}), HasSubstr("slope_deg is set, but it belongs to terrain slope"));
+  EXPECT_THAT(refusal({{"terrain", "slope"}, {"slope_deg", 5.0}, {"step_count", 3}}),
+              HasSubstr("step_count is set, but it belongs to terrain steps and terrain is slope"));
+  EXPECT_THAT(refusal({{"bump_seed", 7}}), HasSubstr("bump_seed is set, but it belongs to terrain bumps"));
+  EXPECT_THAT(refusal({{"bar_spacing_ul", 2.0}}), HasSubstr("bar_spacing_ul is set, but it belongs to terrain bars"));
+  EXPECT_THAT(refusal({{"terrain_first_ul", 1.0}}), HasSubstr("terrain_first_ul is set, but it belongs to terrains bumps and steps"));
   EXPECT_THAT(refusal({{"terrain", "slope"}, {"slope_deg", 40.0}, {"friction_mu", 0.5}}),
               HasSubstr("slope_deg 40 is steeper than the feet can stand on"));
   EXPECT_THAT(refusal({{"terrain", "slope"}, {"slope_deg", 60.0}}), HasSubstr("slope_deg must be in [-45, 45]"));
