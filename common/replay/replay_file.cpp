@@ -34,7 +34,7 @@ nlohmann::json ground_json(const BipedWorld& world) {
   if (shapes.columns > 0) {
     ground["grid"] = {{"columns", shapes.columns}, {"rows", shapes.rows}, {"x0", shapes.x0}, {"y0", shapes.y0},
                       {"dx", shapes.dx}, {"dy", shapes.dy},
-                      {"heights", std::vector<float>(shapes.heights.begin(), shapes.heights.end())}};
+                      {"heights", std::vector<float>(shapes.heights->begin(), shapes.heights->end())}};
   }
   return ground;
 }

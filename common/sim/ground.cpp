@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 #include <numbers>
+#include <tuple>
 
 #include "common/util/digest.h"
 
@@ -31,6 +34,21 @@ double lattice(int seed, long i, long j) {
   std::uint64_t state = static_cast<std::uint64_t>(seed) * 0x9e3779b97f4a7c15ULL ^
                         static_cast<std::uint64_t>(i) * 0xbf58476d1ce4e5b9ULL ^ static_cast<std::uint64_t>(j) * 0x94d049bb133111ebULL;
   return unit_interval(splitmix64(state));
+}
+
+// The bumps' height grid of `c`'s bump settings: made by `make` the first time, then shared (a
+// world of bumps would otherwise spend ~0.8 ms of its evaluation building it). ODE only reads it.
+std::shared_ptr<const std::vector<double>> bump_grid(
+    const ModelConfig& c, const std::function<std::shared_ptr<const std::vector<double>>()>& make) {
+  using Key = std::tuple<double, double, int, double, double>;
+  static std::mutex lock;
+  static std::map<Key, std::shared_ptr<const std::vector<double>>> grids;
+  constexpr std::size_t kKept = 16;  // settings kept; a run uses one
+  const Key key{c.bump_height_ul, c.bump_wavelength_ul, c.bump_seed, c.terrain_length_ul, c.terrain_first_ul};
+  const std::lock_guard guard(lock);
+  if (const auto found = grids.find(key); found != grids.end()) return found->second;
+  if (grids.size() >= kKept) grids.clear();
+  return grids[key] = make();
 }
 
 }  // namespace
@@ -95,15 +113,17 @@ void Ground::build_bumps(const ModelConfig& c) {
   shapes_.y0 = field_half_width_;
   shapes_.dx = step;
   shapes_.dy = -step;
-  shapes_.heights.resize(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows));
-  for (int row = 0; row < rows; ++row) {
-    for (int column = 0; column < columns; ++column) {
-      shapes_.heights[static_cast<std::size_t>(row) * columns + column] =
-          bump(shapes_.x0 + column * step, shapes_.y0 - row * step);
+  shapes_.heights = bump_grid(c, [&] {
+    auto heights = std::make_shared<std::vector<double>>(static_cast<std::size_t>(columns) * static_cast<std::size_t>(rows));
+    for (int row = 0; row < rows; ++row) {
+      for (int column = 0; column < columns; ++column) {
+        (*heights)[static_cast<std::size_t>(row) * columns + column] = bump(shapes_.x0 + column * step, shapes_.y0 - row * step);
+      }
     }
-  }
+    return heights;
+  });
   field_data_.reset(dGeomHeightfieldDataCreate());
-  dGeomHeightfieldDataBuildDouble(field_data_.get(), shapes_.heights.data(), 0, field_to_x_ - field_from_x_,
+  dGeomHeightfieldDataBuildDouble(field_data_.get(), shapes_.heights->data(), 0, field_to_x_ - field_from_x_,
                                   2 * field_half_width_, columns, rows, 1.0, 0.0, kBoxRootUl, 0);
   dGeomHeightfieldDataSetBounds(field_data_.get(), 0.0, c.bump_height_ul);
   field_.reset(dCreateHeightfield(nullptr, field_data_.get(), 1));

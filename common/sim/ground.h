@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include <ode/ode.h>
@@ -19,7 +20,8 @@ struct GroundShapes {
   // The height grid: heights[row * columns + column] at (x0 + column dx, y0 + row dy).
   int columns = 0, rows = 0;
   double x0 = 0, y0 = 0, dx = 0, dy = 0;
-  std::vector<double> heights;
+  // Shared by every world of the same bump settings (computed once a process, ground.cpp).
+  std::shared_ptr<const std::vector<double>> heights;
 };
 
 class Ground {
