@@ -19,6 +19,7 @@ add_library(bipedevo_master STATIC
   island_pool.cpp
   map_elites.cpp
   map_elites_config.cpp
+  search_settings.cpp
   local_evaluator.cpp
   master_config.cpp
   master_main.cpp

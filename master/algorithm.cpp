@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "common/util/logging.h"
 
@@ -23,6 +24,10 @@ void Algorithm::run(Evaluator& evaluator) {
   finish();
 }
 
+int Algorithm::batches_told() const { throw std::logic_error("this search has no migration"); }
+nlohmann::json Algorithm::emigrants(int) const { throw std::logic_error("this search has no migration"); }
+void Algorithm::immigrate(const nlohmann::json&) { throw std::logic_error("this search has no migration"); }
+
 void drive_together(std::span<Algorithm* const> searches, Evaluator& evaluator,
                     const std::function<bool(std::size_t)>& ready, const std::function<void(std::size_t)>& told) {
   std::map<Evaluator::JobId, std::size_t> open;  // job -> search
@@ -37,7 +42,12 @@ void drive_together(std::span<Algorithm* const> searches, Evaluator& evaluator,
         open.emplace(evaluator.submit(tasks, batch.settings, fmt::format("island-{:03d}", k)), k);
         asked[k] = true;
       }
-      if (open.empty()) break;  // every search done
+      if (open.empty()) {
+        for (const Algorithm* search : searches) {
+          if (!search->done()) throw std::logic_error("the searches wait for each other: none can ask for a batch");
+        }
+        break;  // every search done
+      }
       std::vector<Evaluator::JobId> jobs;
       for (const auto& [job, k] : open) jobs.push_back(job);
       for (const Evaluator::JobId job : evaluator.wait_finished(jobs)) {
@@ -60,6 +70,13 @@ void drive_together(std::span<Algorithm* const> searches, Evaluator& evaluator,
     }
     throw;
   }
+}
+
+const AlgorithmKind* find_algorithm_kind(const std::string& name) {
+  for (const AlgorithmKind& kind : algorithm_kinds()) {
+    if (kind.name == name) return &kind;
+  }
+  return nullptr;
 }
 
 const AlgorithmKind& algorithm_kind(const std::string& name) {

@@ -10,8 +10,11 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "master/evaluator.h"
 #include "master/progress.h"
+#include "master/search_settings.h"
 
 namespace bipedevo {
 
@@ -53,6 +56,15 @@ class Algorithm : public Run {
 
   // ask, evaluate, tell until done(); settle() before an error or interruption leaves.
   void run(Evaluator& evaluator) final;
+
+  // Migration between islands of this search (IslandPool), for a kind whose `migrates` is set:
+  // the batches told so far; its emigrants, the best `n` of what it holds, in the form its own
+  // immigrate() reads (what a migrant is, each search says); and another island's emigrants,
+  // taken before its next batch is asked (the state moves: the checkpoint after that batch
+  // holds them). The defaults throw std::logic_error.
+  [[nodiscard]] virtual int batches_told() const;
+  [[nodiscard]] virtual nlohmann::json emigrants(int n) const;
+  virtual void immigrate(const nlohmann::json& migrants);
 };
 
 // Several searches on one evaluator at once (islands): each asks for its next batch as soon as
@@ -72,6 +84,15 @@ void drive_together(std::span<Algorithm* const> searches, Evaluator& evaluator,
 struct AlgorithmKind {
   std::string name;
   std::string help;
+  // Its own settings, if it has any beyond the GA's seed: their defaults (their flags go to the
+  // help's group `group`), config.json's section that records them and the name (`section`),
+  // and the field a resume may raise (`budget`, left out of the results fingerprint).
+  std::function<std::unique_ptr<SearchSettings>()> settings;
+  std::string group;
+  std::string section;
+  std::string budget;
+  // Whether islands of it may exchange migrants (its Algorithm says what a migrant is).
+  bool migrates = false;
   // Refuses, naming them, the settings this kind cannot run with (std::invalid_argument).
   std::function<void(const MasterConfig&)> check;
   // Prepares the run's folder (a resume loads its checkpoint). Throws with the reason.
@@ -82,5 +103,6 @@ struct AlgorithmKind {
 // the names when there is none).
 [[nodiscard]] const std::vector<AlgorithmKind>& algorithm_kinds();
 [[nodiscard]] const AlgorithmKind& algorithm_kind(const std::string& name);
+[[nodiscard]] const AlgorithmKind* find_algorithm_kind(const std::string& name);  // nullptr: none
 
 }  // namespace bipedevo

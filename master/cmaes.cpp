@@ -88,6 +88,7 @@ GenerationStats stats_from_row(const std::string& row) {
 
 CmaesRun::CmaesRun(const MasterConfig& config, ProgressBoard& board)
     : config_(config),
+      settings_(config.searches.of<CmaesConfig>("cmaes")),
       board_(board),
       folder_(config, {"generations"}),
       fingerprint_(results_fingerprint(config)),
@@ -97,7 +98,7 @@ CmaesRun::CmaesRun(const MasterConfig& config, ProgressBoard& board)
     load();
     decompose();
   } else {
-    start_search(config.cmaes.lambda > 0 ? config.cmaes.lambda : default_lambda(genes_));
+    start_search(settings_.lambda > 0 ? settings_.lambda : default_lambda(genes_));
   }
   folder_.write_config(config);
   std::vector<std::string> history;
@@ -115,8 +116,8 @@ CmaesRun::CmaesRun(const MasterConfig& config, ProgressBoard& board)
   board_.out = config.out;
   board_.stop_reasons = static_cast<int>(StopReason::kHopeless);
   board_.generation = state_.generation;
-  board_.generations = state_.generation + static_cast<int>((config.cmaes.evaluations - std::min<std::uint64_t>(
-                                                                state_.evaluations, config.cmaes.evaluations) +
+  board_.generations = state_.generation + static_cast<int>((settings_.evaluations - std::min<std::uint64_t>(
+                                                                state_.evaluations, settings_.evaluations) +
                                                             state_.lambda - 1) / state_.lambda);
   board_.evaluations_before_session = state_.evaluations;
   for (const std::string& row : history) board_.history.push_back({.stats = stats_from_row(row)});
@@ -126,7 +127,7 @@ CmaesRun::CmaesRun(const MasterConfig& config, ProgressBoard& board)
 void CmaesRun::start_search(int lambda) {
   state_.lambda = lambda;
   state_.generation_in_restart = 0;
-  state_.sigma = config_.cmaes.sigma0;
+  state_.sigma = settings_.sigma0;
   state_.mean.resize(genes_);
   for (int i = 0; i < genes_; ++i) state_.mean[i] = state_.random.uniform01() - 0.5;
   state_.ps = Eigen::VectorXd::Zero(genes_);
@@ -143,7 +144,7 @@ void CmaesRun::decompose() {
 }
 
 bool CmaesRun::done() const {
-  return state_.converged || state_.evaluations >= static_cast<std::uint64_t>(config_.cmaes.evaluations);
+  return state_.converged || state_.evaluations >= static_cast<std::uint64_t>(settings_.evaluations);
 }
 
 const Batch& CmaesRun::ask() {
@@ -163,6 +164,7 @@ const Batch& CmaesRun::ask() {
     asked.samples.push_back({.id = asked.next_id++, .genes = std::vector<double>(x.data(), x.data() + genes_),
                              .origin = Origin::kSampled});
   }
+  inject(asked);
   for (const Individual& sample : asked.samples) {
     asked.batch.tasks.push_back({.genome_id = sample.id, .generation = static_cast<std::uint32_t>(state_.generation),
                                  .genes = sample.genes});
@@ -172,6 +174,44 @@ const Batch& CmaesRun::ask() {
     asked.batch.settings.model.evaluation_noise_round = state_.generation + 1;
   }
   return asked.batch;
+}
+
+void CmaesRun::inject(Asked& asked) const {
+  const std::size_t count = std::min(immigrants_.size(), static_cast<std::size_t>(state_.lambda / 2));
+  const double n = genes_;
+  const double limit = std::sqrt(n) + 2 * n / (n + 2);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t place = asked.samples.size() - count + i;
+    const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(immigrants_[i].data(), genes_).cwiseMax(-1.0).cwiseMin(1.0);
+    Eigen::VectorXd y = (x - state_.mean) / state_.sigma;
+    // ||C^-1/2 y||: C^-1/2 y = B D^-1 B^T y, whose norm is that of D^-1 B^T y.
+    const double norm = (eigenvalues_.cwiseMax(1e-300).cwiseSqrt().cwiseInverse().asDiagonal() *
+                         (eigenvectors_.transpose() * y)).norm();
+    if (norm > limit) y *= limit / norm;
+    asked.steps[place] = y;
+    asked.samples[place].genes = std::vector<double>(x.data(), x.data() + genes_);
+    asked.samples[place].origin = Origin::kMigrant;
+  }
+}
+
+nlohmann::json CmaesRun::emigrants(int n) const {
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < state_.last_generation.size() && i < static_cast<std::size_t>(n); ++i) {
+    out.push_back(state_.last_generation[i]);
+  }
+  return out;
+}
+
+void CmaesRun::immigrate(const nlohmann::json& migrants) {
+  immigrants_.clear();
+  for (const nlohmann::json& m : migrants) {
+    auto genes = m.at("genes").get<std::vector<double>>();
+    if (std::ssize(genes) != genes_) {
+      throw std::invalid_argument("a migrant has " + std::to_string(genes.size()) + " genes, not " +
+                                  std::to_string(genes_));
+    }
+    immigrants_.push_back(std::move(genes));
+  }
 }
 
 void CmaesRun::update(const std::vector<std::size_t>& order, const std::vector<Eigen::VectorXd>& steps) {
@@ -200,13 +240,13 @@ void CmaesRun::update(const std::vector<std::size_t>& order, const std::vector<E
 
 bool CmaesRun::converged(double generation_range) const {
   const auto& bests = state_.recent_bests;
-  if (bests.size() >= kFlatGenerations && generation_range < config_.cmaes.tolfun) {
+  if (bests.size() >= kFlatGenerations && generation_range < settings_.tolfun) {
     const auto [low, high] = std::minmax_element(bests.begin(), bests.end());
-    if (*high - *low < config_.cmaes.tolfun) return true;
+    if (*high - *low < settings_.tolfun) return true;
   }
   const double largest_step =
       state_.sigma * std::max(state_.covariance.diagonal().cwiseSqrt().maxCoeff(), state_.pc.cwiseAbs().maxCoeff());
-  if (largest_step < kTolX * config_.cmaes.sigma0) return true;
+  if (largest_step < kTolX * settings_.sigma0) return true;
   return eigenvalues_.minCoeff() <= 0 || eigenvalues_.maxCoeff() / eigenvalues_.minCoeff() > kMaxCondition;
 }
 
@@ -221,6 +261,11 @@ void CmaesRun::tell(const std::vector<EvaluationResult>& results, const Evaluato
   const Individual& best = asked.samples[order.front()];
   if (!state_.best || best.fitness() > state_.best->fitness()) state_.best = best;
   update(order, asked.steps);
+  immigrants_.clear();
+  if (!config_.island_of.empty()) {
+    state_.last_generation.clear();
+    for (const std::size_t i : order) state_.last_generation.push_back(asked.samples[i]);
+  }
   state_.random = asked.random;
   state_.next_id = asked.next_id;
   state_.evaluations += asked.samples.size();
@@ -235,7 +280,7 @@ void CmaesRun::tell(const std::vector<EvaluationResult>& results, const Evaluato
   ++state_.generation;
   ++state_.generation_in_restart;
   if (converged(stats.best - stats.worst) && !done()) {
-    if (state_.restart < config_.cmaes.restarts) {
+    if (state_.restart < settings_.restarts) {
       ++state_.restart;
       log::get()->info("CMA-ES converged after {} generations of this search; restart {} with {} samples",
                        state_.generation_in_restart, state_.restart, 2 * state_.lambda);
@@ -243,7 +288,7 @@ void CmaesRun::tell(const std::vector<EvaluationResult>& results, const Evaluato
     } else {
       state_.converged = true;
       log::get()->info("CMA-ES converged after {} evaluations, no restart left (--cmaes-restarts {})",
-                       state_.evaluations, config_.cmaes.restarts);
+                       state_.evaluations, settings_.restarts);
     }
   }
   write_files(stats, row, asked.samples);
@@ -284,6 +329,7 @@ void CmaesRun::save() const {
       {"recent_bests", state_.recent_bests}, {"converged", state_.converged},
       {"random", state_.random.state()}, {"next_id", state_.next_id}};
   if (state_.best) state["best"] = *state_.best;
+  if (!state_.last_generation.empty()) state["last_generation"] = state_.last_generation;
   save_sealed_checkpoint(checkpoint_path(config_.out), state);
 }
 
@@ -307,6 +353,7 @@ void CmaesRun::load() {
     s.random = Random::from_state(j.at("random").get<std::string>());
     s.next_id = j.at("next_id").get<std::uint64_t>();
     if (j.contains("best")) s.best = j.at("best").get<Individual>();
+    if (j.contains("last_generation")) s.last_generation = j.at("last_generation").get<std::vector<Individual>>();
   } catch (const std::exception& error) {
     throw std::runtime_error(path.string() + ": " + error.what());
   }
@@ -327,7 +374,7 @@ void CmaesRun::show(const GenerationStats& stats, const CmaesRow& row, const std
   }
   log::get()->info("generation {}  best {:.3f} (ever {:.3f})  mean {:.3f}  sigma {:.4f}  axis ratio {:.1f}  |  {}/{} evals",
                    row.generation, stats.best, row.best_ever, stats.mean, row.sigma, row.axis_ratio, row.evaluations,
-                   config_.cmaes.evaluations);
+                   settings_.evaluations);
 }
 
 void CmaesRun::finish() {
@@ -344,15 +391,32 @@ std::string CmaesRun::summary() const {
                      config_.out.string());
 }
 
+namespace {
+
+struct CmaesFields {
+  template <typename Config, typename Visitor>
+  static void visit(Config& c, Visitor&& visit) {
+    visit("cmaes_lambda", c.lambda, "with cmaes: samples per generation; 0: 4 + floor(3 ln n), n the genes",
+          Range{0, 1'000'000});
+    visit("cmaes_sigma0", c.sigma0, "with cmaes: the first step size, in genes", Range{1e-6, 2.0});
+    visit("cmaes_evaluations", c.evaluations, "with cmaes: the budget; the run ends with the generation that reaches it",
+          Range{1, 1'000'000'000});
+    visit("cmaes_restarts", c.restarts,
+          "with cmaes: IPOP restarts, each with twice the samples, once a search has converged", Range{0, 20});
+    visit("cmaes_tolfun", c.tolfun,
+          "with cmaes: converged when a generation's fitness range and its last 10 bests' range are below this",
+          Range{0.0, 1e9});
+  }
+};
+
+}  // namespace
+
 AlgorithmKind cmaes_kind() {
   auto check = [](const MasterConfig& c) {
     auto refuse = [](const std::string& what) {
       throw std::invalid_argument("--algorithm cmaes cannot be used with " + what);
     };
-    if (c.cmaes.lambda == 1) throw std::invalid_argument("--cmaes-lambda must be 0 (the default) or at least 2, got 1");
-    if (c.islands.count > 1 && c.islands.migration_interval > 0) {
-      refuse("--islands with migration (migrants are the GA's; --migration-interval 0 runs independent islands)");
-    }
+    if (c.searches.of<CmaesConfig>("cmaes").lambda == 1) throw std::invalid_argument("--cmaes-lambda must be 0 (the default) or at least 2, got 1");
     if (!c.initial_population.empty()) refuse("--initial-population (its first mean is random)");
     if (c.evaluation.model.evaluation_cutoff_factor > 0) refuse("--evaluation-cutoff-factor (it needs the GA's survivors)");
   };
@@ -360,7 +424,15 @@ AlgorithmKind cmaes_kind() {
     if (c.islands.count > 1) return std::make_unique<IslandPool>(c, board);
     return std::make_unique<CmaesRun>(c, board);
   };
-  return {.name = "cmaes", .help = "CMA-ES (Hansen 2016), optionally with IPOP restarts", .check = check, .make = make};
+  return {.name = "cmaes",
+          .help = "CMA-ES, Hansen 2016, optionally with IPOP restarts",
+          .settings = [] { return std::make_unique<SettingsOf<CmaesConfig, CmaesFields>>(); },
+          .group = "CMA-ES",
+          .section = "cmaes",
+          .budget = "cmaes_evaluations",
+          .migrates = true,
+          .check = check,
+          .make = make};
 }
 
 }  // namespace bipedevo

@@ -28,6 +28,16 @@
 
 namespace bipedevo {
 
+// CMA-ES's own settings (its flags: cmaes.cpp's CmaesFields).
+struct CmaesConfig {
+  int lambda = 0;            // samples per generation; 0: 4 + floor(3 ln n), n the genes
+  double sigma0 = 0.3;       // the first step size, in genes (which span [-1, 1])
+  int evaluations = 30'000;  // the budget: the run ends with the generation that reaches it
+  int restarts = 0;          // IPOP: restarts with twice the samples once a search has converged
+  double tolfun = 1e-11;     // converged: a generation's and the last 10 bests' range below it (pycma's)
+  friend bool operator==(const CmaesConfig&, const CmaesConfig&) = default;
+};
+
 // The strategy's state: what a checkpoint holds and a resume restores exactly.
 struct CmaesState {
   int generation = 0;          // generations done, over every restart
@@ -43,6 +53,9 @@ struct CmaesState {
   Random random{1};
   std::uint64_t next_id = 0;
   std::optional<Individual> best;    // of the run
+  // An island's under migration (else empty, and not in the checkpoint): the last generation's
+  // samples, best first, which its emigrants are drawn from.
+  std::vector<Individual> last_generation;
 };
 
 // One row of cmaes.csv.
@@ -62,6 +75,14 @@ class CmaesRun final : public Algorithm {
   void tell(const std::vector<EvaluationResult>& results, const Evaluator& evaluator) override;
   void finish() override;
   [[nodiscard]] std::string summary() const override;
+
+  // Migration: a migrant is a sample (its genes), the best N of the island's last generation.
+  // Immigrants are injected into the next generation (Hansen 2011, "Injecting external solutions
+  // into CMA-ES"): they take the places of its last samples, at most half of them, evaluated as
+  // they are, their steps from the mean clipped to a Mahalanobis norm of sqrt(n) + 2n/(n + 2).
+  [[nodiscard]] int batches_told() const override { return state_.generation; }
+  [[nodiscard]] nlohmann::json emigrants(int n) const override;
+  void immigrate(const nlohmann::json& migrants) override;
 
   [[nodiscard]] const CmaesState& state() const { return state_; }
 
@@ -83,6 +104,7 @@ class CmaesRun final : public Algorithm {
   void show(const GenerationStats& stats, const CmaesRow& row, const std::vector<Individual>& samples);
 
   const MasterConfig& config_;
+  const CmaesConfig& settings_;  // config_'s
   ProgressBoard& board_;
   RunFolder folder_;
   std::string fingerprint_;
@@ -99,6 +121,9 @@ class CmaesRun final : public Algorithm {
     Batch batch;
   };
   std::optional<Asked> asked_;
+  std::vector<std::vector<double>> immigrants_;  // taken for the next generation
+  // The immigrants' places in the asked generation, and their steps.
+  void inject(Asked& asked) const;
 };
 
 }  // namespace bipedevo

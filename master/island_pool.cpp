@@ -3,11 +3,21 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <limits>
+
 #include "common/util/json_file.h"
 #include "common/util/logging.h"
 #include "master/islands.h"
 
 namespace bipedevo {
+
+namespace {
+
+// The pool's batches are unbounded: a search says when it is done.
+constexpr int kNoLastBatch = std::numeric_limits<int>::max();
+
+}  // namespace
 
 IslandPool::IslandPool(const MasterConfig& config, ProgressBoard& board)
     : config_(config), board_(board), folder_(config, {}, {"islands", "checkpoint.json"}) {
@@ -22,6 +32,9 @@ IslandPool::IslandPool(const MasterConfig& config, ProgressBoard& board)
     if (search == nullptr) throw std::invalid_argument("--algorithm " + config.algorithm + " cannot be an island");
     searches_.push_back(search);
   }
+  // A run stopped after an island's batch and before its emigrants' file: written now, from the
+  // state its checkpoint restored.
+  for (int k = 0; k < config.islands.count; ++k) write_emigrants(k);
   const std::lock_guard lock(board_.mutex);
   board_.run_id = run_id(config);
   board_.controller = to_string(config.evaluation.controller);
@@ -35,6 +48,7 @@ void IslandPool::run(Evaluator& evaluator) {
     board_.state = RunPhase::kEvaluating;
   }
   auto told = [&](std::size_t k) {
+    write_emigrants(static_cast<int>(k));  // before the island asks again
     if (!searches_[k]->done()) return;
     searches_[k]->settle();
     searches_[k]->finish();
@@ -47,11 +61,49 @@ void IslandPool::run(Evaluator& evaluator) {
   for (std::size_t k = 0; k < searches_.size(); ++k) {
     if (searches_[k]->done()) searches_[k]->finish();
   }
-  drive_together(searches_, evaluator, [](std::size_t) { return true; }, told);
+  drive_together(searches_, evaluator, [&](std::size_t k) { return take_immigrants(static_cast<int>(k)); }, told);
   write_results();
   const std::lock_guard lock(board_.mutex);
   board_.state = RunPhase::kFinished;
   board_.generation = config_.islands.count;
+}
+
+void IslandPool::write_emigrants(int from) const {
+  const Algorithm& island = *searches_[static_cast<std::size_t>(from)];
+  const int batch = island.batches_told();
+  if (!config_.islands.migrates_into(batch, kNoLastBatch)) return;
+  const auto path = emigrants_path(config_.out, batch, from);
+  if (std::filesystem::exists(path)) return;
+  const int to = migration_targets(config_.islands, config_.ga.seed, batch)[static_cast<std::size_t>(from)];
+  std::filesystem::create_directories(path.parent_path());
+  const nlohmann::json j{{"batch", batch}, {"from", from}, {"to", to}, {"topology", to_string(config_.islands.topology)},
+                         {"migrants", island.emigrants(config_.islands.migrants)}};
+  write_file_atomically(path, j.dump() + "\n");
+  log::get()->debug("island {}: its best {} leave for island {} (batch {})", from, config_.islands.migrants, to, batch);
+}
+
+bool IslandPool::take_immigrants(int to) {
+  Algorithm& island = *searches_[static_cast<std::size_t>(to)];
+  const int batch = island.batches_told();
+  if (!config_.islands.migrates_into(batch, kNoLastBatch)) return true;
+  const std::vector<int> targets = migration_targets(config_.islands, config_.ga.seed, batch);
+  const auto from = static_cast<int>(std::find(targets.begin(), targets.end(), to) - targets.begin());
+  const auto path = emigrants_path(config_.out, batch, from);
+  if (!std::filesystem::exists(path)) {
+    const Algorithm& sender = *searches_[static_cast<std::size_t>(from)];
+    return sender.done() && sender.batches_told() < batch;  // it finished before this migration
+  }
+  try {
+    const nlohmann::json j = read_json_file(path);
+    if (j.at("to").get<int>() != to || j.at("batch").get<int>() != batch) {
+      throw std::invalid_argument("it sends to island " + j.at("to").dump() + " at batch " + j.at("batch").dump() +
+                                  ", not to island " + std::to_string(to) + " at batch " + std::to_string(batch));
+    }
+    island.immigrate(j.at("migrants"));
+  } catch (const std::exception& error) {
+    throw std::runtime_error(path.string() + ": " + error.what());
+  }
+  return true;
 }
 
 void IslandPool::write_results() {

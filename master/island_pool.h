@@ -2,9 +2,15 @@
 // --islands K --migration-interval 0): K runs of it, island k on seed + k in OUT/islands/KKK/,
 // each an ordinary run folder and byte for byte the single run of its seed, all evaluated at
 // once by one evaluator (drive_together), so one island's slow batch is covered by the others'
-// work. No migration: what a migrant is has been said for the GA alone (master/islands.h).
+// work. With --migration-interval M (a search whose kind migrates): as soon as an island has
+// been told batch B - 1, B a multiple of M, its best --migrants N (its Algorithm::emigrants) go
+// to OUT/migrations/BBBB-from-KKK.json, and the island they go to (--topology) takes them before
+// it asks for batch B: it waits for that one island, never for all, and for nothing once that
+// island has finished with fewer batches (a CMA-ES island after a restart). A resumed run takes
+// the same migrants, so results stay a function of the seed and the configuration.
 //
-// Output folder: config.json (the run's), islands/KKK/ (each island's own files), and once
+// Output folder: config.json (the run's), islands/KKK/ (each island's own files), migrations/
+// (with migration), and once
 // every island is done islands.csv (island, seed, best fitness; empty for a map whose archive
 // stayed empty) and best.json (the best island's best.json, with "island"; ties to the lower
 // island).
@@ -12,7 +18,10 @@
 
 #include <deque>
 #include <memory>
+#include <optional>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 #include "master/algorithm.h"
 #include "master/master_config.h"
@@ -30,6 +39,11 @@ class IslandPool final : public Run {
 
  private:
   void write_results();
+  // Island `from`'s emigrants into its next batch, if a migration is due and its file is missing.
+  void write_emigrants(int from) const;
+  // Before island `to` asks for its next batch: takes the migrants due, if any. False while the
+  // island that sends them has not sent them yet.
+  [[nodiscard]] bool take_immigrants(int to);
 
   const MasterConfig& config_;
   ProgressBoard& board_;

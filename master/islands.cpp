@@ -38,6 +38,10 @@ std::vector<int> migration_targets(const IslandConfig& islands, std::uint64_t se
   return targets;
 }
 
+std::filesystem::path emigrants_path(const std::filesystem::path& out, int generation, int from) {
+  return out / "migrations" / fmt::format("{:04d}-from-{:03d}.json", generation, from);
+}
+
 std::filesystem::path island_folder(const std::filesystem::path& out, int island) {
   return out / "islands" / fmt::format("{:03d}", island);
 }
@@ -85,13 +89,6 @@ std::string islands_stats_csv_row(const IslandsStats& s) {
                      s.cache_hits, s.best_island, s.best_id);
 }
 
-namespace {
-
-std::filesystem::path emigrants_path(const std::filesystem::path& out, int generation, int from) {
-  return out / "migrations" / fmt::format("{:04d}-from-{:03d}.json", generation, from);
-}
-
-}  // namespace
 
 IslandRun::IslandRun(const MasterConfig& config, ProgressBoard& board)
     : config_(config), board_(board), folder_(config, {"migrations", "generations"}, {"islands", "checkpoint.json"}) {
@@ -269,10 +266,6 @@ AlgorithmKind ga_kind() {
   auto check = [](const MasterConfig& c) {
     const IslandConfig& islands = c.islands;
     if (islands.count <= 1) return;
-    if (islands.migration_interval > 0 && islands.migrants == 0) {
-      throw std::invalid_argument("--migrants 0 with --migration-interval " + std::to_string(islands.migration_interval) +
-                                  " moves nothing; give --migration-interval 0 for independent islands");
-    }
     const double genomes = static_cast<double>(islands.count) * c.ga.population;
     if (genomes > kMaxIslandGenomes) {
       throw std::invalid_argument(fmt::format("--islands {} of --population {} is {:.0f} genomes held in memory, more than {} "
@@ -295,7 +288,11 @@ AlgorithmKind ga_kind() {
     if (c.islands.count > 1) return std::make_unique<IslandRun>(c, board);
     return std::make_unique<Evolution>(c, board);
   };
-  return {.name = "ga", .help = "the paper's GA (Sec. 4); with --islands, islands of it", .check = check, .make = make};
+  return {.name = "ga",
+          .help = "the paper's GA (Sec. 4); with --islands, islands of it",
+          .migrates = true,
+          .check = check,
+          .make = make};
 }
 
 }  // namespace bipedevo

@@ -32,6 +32,8 @@ namespace bipedevo {
 
 // Island k's folder under a run's folder.
 [[nodiscard]] std::filesystem::path island_folder(const std::filesystem::path& out, int island);
+// The file of the emigrants island `from` sends into generation (or batch) `generation`.
+[[nodiscard]] std::filesystem::path emigrants_path(const std::filesystem::path& out, int generation, int from);
 // Island k's configuration: the run's, with seed + k, one island, its own folder (and, under
 // migration, island_of naming it). Without migration it is the single run of that seed.
 [[nodiscard]] MasterConfig island_config(const MasterConfig& run, int island);

@@ -50,10 +50,11 @@ std::string qd_csv_row(const BatchStats& s) {
 
 MapElitesRun::MapElitesRun(const MasterConfig& config, ProgressBoard& board)
     : config_(config),
+      settings_(config.searches.of<MapElitesConfig>("map-elites")),
       board_(board),
       folder_(config, {}),
       fingerprint_(results_fingerprint(config)),
-      archive_(archive_shape(config.map_elites)),
+      archive_(archive_shape(settings_)),
       random_(config.ga.seed) {
   const std::filesystem::path& out = config.out;
   if (config.resume) {
@@ -63,7 +64,7 @@ MapElitesRun::MapElitesRun(const MasterConfig& config, ProgressBoard& board)
       batches_done_ = state.at("batches_done").get<int>();
       if (batches_done_ > total_batches()) {
         throw std::invalid_argument("cannot resume " + out.string() + ": it has " + std::to_string(batches_done_) +
-                                    " batches, more than 1 + --map-batches " + std::to_string(config.map_elites.batches));
+                                    " batches, more than 1 + --map-batches " + std::to_string(settings_.batches));
       }
       random_ = Random::from_state(state.at("random").get<std::string>());
       next_id_ = state.at("next_id").get<std::uint64_t>();
@@ -105,7 +106,7 @@ std::vector<Elite> MapElitesRun::breed(int batch, Random& random, std::uint64_t&
   // The first batch, and any batch while the archive is empty (no walk defined the descriptors):
   // random genomes.
   if (batch == 0 || archive_.elites().empty()) {
-    const int count = batch == 0 ? config_.map_elites.initial_batch : config_.map_elites.batch_size;
+    const int count = batch == 0 ? settings_.initial_batch : settings_.batch_size;
     for (int k = 0; k < count; ++k) {
       Elite e{.id = next_id++, .genes = std::vector<double>(static_cast<std::size_t>(length))};
       for (double& gene : e.genes) gene = random.gene();
@@ -116,7 +117,7 @@ std::vector<Elite> MapElitesRun::breed(int batch, Random& random, std::uint64_t&
   // Elites by cell, so that a draw names the same elite whatever the map's layout in memory.
   std::vector<const Elite*> elites;
   for (const auto& [cell, elite] : archive_.elites()) elites.push_back(&elite);
-  for (int k = 0; k < config_.map_elites.batch_size; ++k) {
+  for (int k = 0; k < settings_.batch_size; ++k) {
     const Elite& parent = *elites[random.below(elites.size())];
     Elite child{.id = next_id++, .genes = parent.genes};
     mutate(child.genes, config_.ga.mutations_per_genome, random);
@@ -147,7 +148,8 @@ void MapElitesRun::tell(const std::vector<EvaluationResult>& results, const Eval
   std::vector<Elite>& genomes = asked_->genomes;
   // In task order: the archive is the same whatever order the results arrived in.
   int inserted = 0;
-  std::set<std::size_t> changed;
+  std::set<std::size_t> changed = std::move(immigrated_);
+  immigrated_.clear();
   for (std::size_t k = 0; k < genomes.size(); ++k) {
     genomes[k].result = results[k];
     if (archive_.insert(genomes[k])) {
@@ -175,6 +177,27 @@ void MapElitesRun::tell(const std::vector<EvaluationResult>& results, const Eval
   std::ofstream(config_.out / "qd.csv", std::ios::app) << qd_csv_row(stats) << "\n";
   save(checkpoint_path(config_.out));  // last: a crash before it leaves the previous batch's, which resume rewrites from
   show(stats, results);
+}
+
+nlohmann::json MapElitesRun::emigrants(int n) const {
+  auto elites = archive_.to_json().get<std::vector<nlohmann::json>>();  // in cell order
+  std::stable_sort(elites.begin(), elites.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.at("fitness").get<double>() > b.at("fitness").get<double>();
+  });
+  elites.resize(std::min(elites.size(), static_cast<std::size_t>(n)));
+  return elites;
+}
+
+void MapElitesRun::immigrate(const nlohmann::json& migrants) {
+  const GridArchive incoming = GridArchive::from_json(archive_.shape(), migrants);
+  std::size_t taken = 0;
+  for (const auto& [cell, elite] : incoming.elites()) {
+    if (archive_.insert(elite)) {
+      immigrated_.insert(cell);
+      ++taken;
+    }
+  }
+  log::get()->info("{}: {} of {} immigrants took their cells", config_.out.string(), taken, incoming.elites().size());
 }
 
 void MapElitesRun::finish() {
@@ -239,9 +262,30 @@ void MapElitesRun::show(const BatchStats& stats, const std::vector<EvaluationRes
                    archive_.shape().size(), stats.qd_score, stats.best, stats.best_cell, stats.inserted);
 }
 
+namespace {
+
+struct MapElitesFields {
+  template <typename Config, typename Visitor>
+  static void visit(Config& c, Visitor&& visit) {
+    visit("map_descriptors", c.descriptors,
+          "with map-elites: 1-3 gait descriptors the grid is over, comma-separated (phase_lag, step_frequency, "
+          "stride_length, duty_factor, knee_angle, waist_height, veer)",
+          Unbounded{});
+    visit("map_ranges", c.ranges,
+          "with map-elites: MIN:MAX per descriptor, comma-separated; \"\" for each one's default range", Unbounded{});
+    visit("map_cells", c.cells, "with map-elites: cells per descriptor", Range{1, 1'000'000});
+    visit("map_initial_batch", c.initial_batch, "with map-elites: random genomes first", Range{1, 1'000'000});
+    visit("map_batch_size", c.batch_size, "with map-elites: mutated copies of uniformly drawn elites per batch",
+          Range{1, 1'000'000});
+    visit("map_batches", c.batches, "with map-elites: batches after the initial one", Range{0, 10'000'000});
+  }
+};
+
+}  // namespace
+
 AlgorithmKind map_elites_kind() {
   auto check = [](const MasterConfig& c) {
-    (void)archive_shape(c.map_elites);  // names a bad descriptor, range or size
+    (void)archive_shape(c.searches.of<MapElitesConfig>("map-elites"));  // names a bad descriptor, range or size
     if (c.evaluation.body && c.evaluation.body->leg_count() != 2) {
       throw std::invalid_argument("--algorithm map-elites: the gait descriptors are a biped's; body '" +
                                   c.evaluation.body->name + "' has " + std::to_string(c.evaluation.body->leg_count()) +
@@ -250,9 +294,6 @@ AlgorithmKind map_elites_kind() {
     auto refuse = [](const std::string& what) {
       throw std::invalid_argument("--algorithm map-elites cannot be used with " + what);
     };
-    if (c.islands.count > 1 && c.islands.migration_interval > 0) {
-      refuse("--islands with migration (migrants are the GA's; --migration-interval 0 runs independent islands)");
-    }
     if (!c.initial_population.empty()) refuse("--initial-population (its first batch is random)");
     if (c.evaluation.model.evaluation_cutoff_factor > 0) {
       refuse("--evaluation-cutoff-factor (the cut-off needs the GA's survivors, and would end the walks it measures)");
@@ -263,7 +304,12 @@ AlgorithmKind map_elites_kind() {
     return std::make_unique<MapElitesRun>(c, board);
   };
   return {.name = "map-elites",
-          .help = "an archive of the best genome for each kind of gait (Mouret & Clune 2015)",
+          .help = "an archive of the best genome for each kind of gait, Mouret & Clune 2015",
+          .settings = [] { return std::make_unique<SettingsOf<MapElitesConfig, MapElitesFields>>(); },
+          .group = "MAP-Elites",
+          .section = "map_elites",
+          .budget = "map_batches",
+          .migrates = true,
           .check = check,
           .make = make};
 }

@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -50,11 +51,18 @@ class MapElitesRun final : public Algorithm {
   void finish() override;
   [[nodiscard]] std::string summary() const override;
 
+  // Migration: a migrant is an elite (genes, fitness, descriptors, its cell), the best N of the
+  // archive by fitness; an immigrant goes into its cell if it beats the cell's elite, as an
+  // evaluated genome does. Its genome id stays the one its own island gave it.
+  [[nodiscard]] int batches_told() const override { return batches_done_; }
+  [[nodiscard]] nlohmann::json emigrants(int n) const override;
+  void immigrate(const nlohmann::json& migrants) override;
+
   [[nodiscard]] const GridArchive& archive() const { return archive_; }
   [[nodiscard]] const std::vector<BatchStats>& rows() const { return rows_; }
 
  private:
-  [[nodiscard]] int total_batches() const { return 1 + config_.map_elites.batches; }
+  [[nodiscard]] int total_batches() const { return 1 + settings_.batches; }
   [[nodiscard]] EvaluationSettings batch_settings(int batch) const;
   // The next batch's genomes, drawn with `random` (a copy: the state moves on only once it is done).
   [[nodiscard]] std::vector<Elite> breed(int batch, Random& random, std::uint64_t& next_id) const;
@@ -65,6 +73,7 @@ class MapElitesRun final : public Algorithm {
   void show(const BatchStats& stats, const std::vector<EvaluationResult>& results);
 
   const MasterConfig& config_;
+  const MapElitesConfig& settings_;  // config_'s
   ProgressBoard& board_;
   RunFolder folder_;
   std::string fingerprint_;
@@ -73,6 +82,7 @@ class MapElitesRun final : public Algorithm {
   std::uint64_t next_id_ = 0;
   int batches_done_ = 0;
   std::vector<BatchStats> rows_;
+  std::set<std::size_t> immigrated_;  // cells immigrants took since the last tell (their files)
   // Between ask() and tell(): the batch's genomes and the draws that made them.
   struct Asked {
     std::vector<Elite> genomes;

@@ -14,13 +14,9 @@
 namespace bipedevo {
 namespace {
 
-// MasterConfig's one field list (the model's is visit_model_fields): calls
-// visit(name, section, group, field, help, range) for each field of `c` (const or not).
-// The section of config.json an algorithm's name (and its own settings) go to: none for the GA.
-FieldSection algorithm_section(const std::string& algorithm) {
-  return algorithm == "cmaes" ? FieldSection::kCmaes : FieldSection::kMapElites;
-}
-
+// MasterConfig's one field list (the model's is visit_model_fields; a search's own, its
+// SettingsOf): calls visit(name, section, group, field, help, range) for each field of `c`
+// (const or not).
 template <typename Config, typename Visitor>
 void visit_master_fields(Config& c, Visitor&& visit) {
   using S = FieldSection;
@@ -50,44 +46,17 @@ void visit_master_fields(Config& c, Visitor&& visit) {
         Unbounded{});
   visit("seed", S::kGa, "GA", c.ga.seed, "random seed: the run is a function of seed and configuration", Unbounded{});
   visit("islands", S::kIslands, "Islands", c.islands.count,
-        "beyond the paper: N populations, island k the paper's GA on seed + k, exchanging migrants", Range{1, 1000});
+        "beyond the paper: N runs of the search, island k on seed + k, exchanging migrants", Range{1, 1000});
   visit("migration_interval", S::kIslands, "Islands", c.islands.migration_interval,
-        "with --islands: generations between migrations; 0: none, each island the single run of its seed",
+        "with --islands: generations (batches) between migrations; 0: none, each island the single run of its seed",
         Range{0, 1'000'000});
   visit("migrants", S::kIslands, "Islands", c.islands.migrants,
-        "with --islands: the best N of an island replace the worst N of the island it sends to", Range{0, 500'000});
+        "with --islands: the best N of an island go to the island it sends to (the GA's replace its worst N; "
+        "MAP-Elites' elites go into their cells; CMA-ES' samples are injected into its next generation)",
+        Range{0, 500'000});
   visit("topology", S::kIslands, "Islands", c.islands.topology,
         "with --islands: ring (island k sends to k + 1) or random (a ring in an order drawn at each migration)",
         Unbounded{});
-  visit("algorithm", algorithm_section(c.algorithm), "Run", c.algorithm,
-        "what searches: ga (the paper's), map-elites (an archive of the best genome for each kind of gait) or "
-        "cmaes (CMA-ES, optionally with IPOP restarts)",
-        Unbounded{});
-  visit("map_descriptors", S::kMapElites, "MAP-Elites", c.map_elites.descriptors,
-        "with map-elites: 1-3 gait descriptors the grid is over, comma-separated (phase_lag, step_frequency, "
-        "stride_length, duty_factor, knee_angle, waist_height, veer)",
-        Unbounded{});
-  visit("map_ranges", S::kMapElites, "MAP-Elites", c.map_elites.ranges,
-        "with map-elites: MIN:MAX per descriptor, comma-separated; \"\" for each one's default range", Unbounded{});
-  visit("map_cells", S::kMapElites, "MAP-Elites", c.map_elites.cells, "with map-elites: cells per descriptor",
-        Range{1, 1'000'000});
-  visit("map_initial_batch", S::kMapElites, "MAP-Elites", c.map_elites.initial_batch,
-        "with map-elites: random genomes first", Range{1, 1'000'000});
-  visit("map_batch_size", S::kMapElites, "MAP-Elites", c.map_elites.batch_size,
-        "with map-elites: mutated copies of uniformly drawn elites per batch", Range{1, 1'000'000});
-  visit("map_batches", S::kMapElites, "MAP-Elites", c.map_elites.batches,
-        "with map-elites: batches after the initial one", Range{0, 10'000'000});
-  visit("cmaes_lambda", S::kCmaes, "CMA-ES", c.cmaes.lambda,
-        "with cmaes: samples per generation; 0: 4 + floor(3 ln n), n the genes", Range{0, 1'000'000});
-  visit("cmaes_sigma0", S::kCmaes, "CMA-ES", c.cmaes.sigma0, "with cmaes: the first step size, in genes",
-        Range{1e-6, 2.0});
-  visit("cmaes_evaluations", S::kCmaes, "CMA-ES", c.cmaes.evaluations,
-        "with cmaes: the budget; the run ends with the generation that reaches it", Range{1, 1'000'000'000});
-  visit("cmaes_restarts", S::kCmaes, "CMA-ES", c.cmaes.restarts,
-        "with cmaes: IPOP restarts, each with twice the samples, once a search has converged", Range{0, 20});
-  visit("cmaes_tolfun", S::kCmaes, "CMA-ES", c.cmaes.tolfun,
-        "with cmaes: converged when a generation's fitness range and its last 10 bests' range are below this",
-        Range{0.0, 1e9});
   visit("bind", S::kService, "Service", c.bind, "endpoint workers connect to", Unbounded{});
   visit("status_bind", S::kService, "Service", c.status_bind, "endpoint answering progress requests, \"\" for none",
         Unbounded{});
@@ -122,8 +91,6 @@ nlohmann::json* section_of(nlohmann::json& j, FieldSection section) {
     case FieldSection::kResults: return &j;
     case FieldSection::kGa: return &j["ga"];
     case FieldSection::kIslands: return &j["islands"];
-    case FieldSection::kMapElites: return &j["map_elites"];
-    case FieldSection::kCmaes: return &j["cmaes"];
     case FieldSection::kService: return &j["service"];
     case FieldSection::kSession: return nullptr;
   }
@@ -136,12 +103,15 @@ nlohmann::json results_json(const MasterConfig& c) {
   visit_master_fields(c, [&](const char* name, FieldSection section, const char*, const auto& field, const char*,
                              const auto&) {
     if (section == FieldSection::kResults || section == FieldSection::kGa ||
-        (section == FieldSection::kIslands && c.islands.count > 1) ||
-        (section == FieldSection::kMapElites && c.algorithm == "map-elites") ||
-        (section == FieldSection::kCmaes && c.algorithm == "cmaes")) {
+        (section == FieldSection::kIslands && c.islands.count > 1)) {
       (*section_of(j, section))[name] = field_to_json(field);
     }
   });
+  if (const AlgorithmKind* kind = find_algorithm_kind(c.algorithm); kind != nullptr && !kind->section.empty()) {
+    nlohmann::json& own = j[kind->section];
+    if (const SearchSettings* settings = c.searches.find(kind->name)) own = settings->to_json();
+    own["algorithm"] = kind->name;
+  }
   if (!c.island_of.empty()) j["island_of"] = c.island_of;
   j["model"] = c.evaluation.model;
   j["settings_fingerprint"] = settings_fingerprint(c.evaluation.model);
@@ -164,6 +134,9 @@ nlohmann::json results_json(const MasterConfig& c) {
 void MasterConfig::validate() const {
   visit_master_fields(*this, [](const char* name, FieldSection, const char*, const auto& field, const char*,
                                 const auto& range) { require_in("", flag_name(name).c_str(), field, range); });
+  for (const AlgorithmKind& kind : algorithm_kinds()) {
+    if (const SearchSettings* settings = searches.find(kind.name)) settings->check_ranges();
+  }
   evaluation.model.validate();
   ga.validate(genome_layout(evaluation).genes());
   if (bind.empty()) throw std::invalid_argument("--bind must name an endpoint, e.g. tcp://127.0.0.1:5555");
@@ -193,6 +166,16 @@ void MasterConfig::validate() const {
     throw std::invalid_argument("--serve runs no GA: it has no islands (--islands " + std::to_string(islands.count) + ")");
   }
   if (serve && algorithm != "ga") throw std::invalid_argument("--serve runs no search: it cannot be used with --algorithm " + algorithm);
+  if (!serve && islands.count > 1 && islands.migration_interval > 0) {
+    if (islands.migrants == 0) {
+      throw std::invalid_argument("--migrants 0 with --migration-interval " + std::to_string(islands.migration_interval) +
+                                  " moves nothing; give --migration-interval 0 for independent islands");
+    }
+    if (!kind.migrates) {
+      throw std::invalid_argument("--algorithm " + algorithm + " has no migrants: give --migration-interval 0 for "
+                                  "independent islands");
+    }
+  }
   if (!serve) kind.check(*this);
   const ModelConfig& model = evaluation.model;
   if (!serve && model.evaluation_noise_resample && !model.noisy_evaluation()) {
@@ -246,6 +229,13 @@ MasterOptions add_master_options(CLI::App& app, MasterConfig& c, std::string& re
                              const auto& range) {
     options.by_field[name] = add_field_option(app, name, field, help, range)->group(group);
   });
+  std::string algorithms = "what searches:";
+  for (const AlgorithmKind& kind : algorithm_kinds()) {
+    algorithms += (kind.name == algorithm_kinds().front().name ? " " : "; ") + kind.name + " (" + kind.help + ")";
+    if (SearchSettings* settings = c.searches.find(kind.name)) settings->add_options(app, kind.group, options.by_field);
+  }
+  options.by_field["algorithm"] =
+      add_field_option(app, "algorithm", c.algorithm, algorithms, Unbounded{})->group("Run");
   app.add_option("--resume", resume_dir, "continue the run in this folder from its last checkpoint")->group("Run");
   app.add_option("--initial-population", c.initial_population,
                  "beyond the paper: generation 0 from another run's population (its folder or checkpoint.json), "
@@ -294,7 +284,14 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
     }
     // Results and GA fields must be there; service fields missing from an older file keep their defaults.
     if (const auto it = j.find("island_of"); it != j.end()) c.island_of = it->get<std::string>();
-    if (j.contains("cmaes")) c.algorithm = "cmaes";  // its name is in its section, read below
+    for (const AlgorithmKind& kind : algorithm_kinds()) {  // the chosen search's section names it
+      const auto it = kind.section.empty() ? j.end() : j.find(kind.section);
+      if (it == j.end()) continue;
+      if (!it->is_object()) throw std::invalid_argument(kind.section + " must be an object");
+      c.algorithm = kind.name;
+      if (const auto name = it->find("algorithm"); name != it->end()) field_from_json(*name, kind.section + ".", "algorithm", c.algorithm);
+      if (SearchSettings* settings = c.searches.find(kind.name)) settings->from_json(*it);
+    }
     static const nlohmann::json kNone = nlohmann::json::object();
     visit_master_fields(c, [&](const char* name, FieldSection section, const char*, auto& field, const char*,
                                const auto&) {
@@ -302,14 +299,10 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
       const nlohmann::json& where = section == FieldSection::kResults ? j
                                     : section == FieldSection::kGa    ? j.at("ga")
                                     : section == FieldSection::kIslands ? (j.contains("islands") ? j.at("islands") : kNone)
-                                    : section == FieldSection::kMapElites
-                                        ? (j.contains("map_elites") ? j.at("map_elites") : kNone)
-                                    : section == FieldSection::kCmaes ? (j.contains("cmaes") ? j.at("cmaes") : kNone)
-                                                                      : j.at("service");
+                                                                        : j.at("service");
       if (const auto it = where.find(name); it != where.end()) {
         field_from_json(*it, "", name, field);
-      } else if (section != FieldSection::kService && section != FieldSection::kIslands &&
-                 section != FieldSection::kMapElites && section != FieldSection::kCmaes) {
+      } else if (section != FieldSection::kService && section != FieldSection::kIslands) {
         throw std::invalid_argument(std::string("missing field ") + name);
       }
     });
@@ -322,8 +315,9 @@ MasterConfig master_config_from_json(const nlohmann::json& j) {
 std::string results_fingerprint(const MasterConfig& config) {
   nlohmann::json j = results_json(config);
   j["ga"].erase("generations");  // a run may be resumed with more generations
-  if (j.contains("map_elites")) j["map_elites"].erase("map_batches");  // or more batches
-  if (j.contains("cmaes")) j["cmaes"].erase("cmaes_evaluations");       // or a larger budget
+  if (const AlgorithmKind* kind = find_algorithm_kind(config.algorithm); kind != nullptr && !kind->budget.empty()) {
+    j[kind->section].erase(kind->budget);  // or a larger budget (more batches, evaluations)
+  }
   j.erase("model");                // named by settings_fingerprint, which ignores defaulted additions
   if (j.contains("initial_population")) j["initial_population"].erase("from");  // its genomes' digest names it
   if (j.contains("body")) j["body"].erase("urdf");                              // and the body's digest names it

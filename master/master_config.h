@@ -11,21 +11,21 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "common/net/wire_codec.h"
-#include "master/cmaes_config.h"
 #include "master/evaluator.h"
 #include "master/ga.h"
 #include "master/island_config.h"
-#include "master/map_elites_config.h"
+#include "master/search_settings.h"
 
 namespace bipedevo {
 
 struct MasterConfig {
   // What searches: a name registered in master/algorithms.cpp; "ga", the paper's, by default.
   std::string algorithm = "ga";
-  GaConfig ga;
+  GaConfig ga;  // its seed seeds every search
   IslandConfig islands;  // count 1: the paper's one population
-  MapElitesConfig map_elites;  // used by --algorithm map-elites only
-  CmaesConfig cmaes;           // used by --algorithm cmaes only
+  // Every other search's own settings, declared by it (AlgorithmKind::settings); the chosen
+  // one's are read by `searches.of<Its>(algorithm)`.
+  SearchSettingsSet searches;
   // Set on the configuration of an island of a run of islands with migration: which one (its
   // results depend on the others', so it cannot be resumed alone). Empty otherwise.
   std::string island_of;
@@ -71,11 +71,10 @@ struct MasterConfig {
 
 // Where a field of MasterConfig lives in config.json: at the top (and in the results
 // fingerprint), in "ga" (likewise), in "islands" (likewise, and only for more than one island),
-// in an algorithm's own section (likewise, and only with that --algorithm: "map_elites",
-// "cmaes"), in
-// "service", or nowhere (this session only). The algorithm's name is in its own section; the
-// GA, the default, records none.
-enum class FieldSection { kResults, kGa, kIslands, kMapElites, kCmaes, kService, kSession };
+// in "service", or nowhere (this session only). A search's own settings and its name go to its
+// section (AlgorithmKind::section; likewise, and only with that --algorithm); the GA, the
+// default, records none.
+enum class FieldSection { kResults, kGa, kIslands, kService, kSession };
 
 // The flags add_master_options made, by field name, to tell which were given.
 struct MasterOptions {

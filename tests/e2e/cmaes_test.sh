@@ -70,11 +70,33 @@ cmp "$TMP/pool-whole/islands.csv" "$TMP/pool-killed/islands.csv" || fail "island
 cmp "$TMP/pool-whole/best.json" "$TMP/pool-killed/best.json" || fail "best.json differ"
 pass "3 islands of CMA-ES: island 1 is the single run of seed 5, byte for byte; the best is island $best_island's; killed and resumed: the same files"
 
+# 5b. Islands of CMA-ES with migration: every 3 generations the best 2 samples of each island are
+#     injected into the next island's next generation. The first 3 generations are the islands'
+#     own (the runs without migration), the rest differ; the same files on 1 worker and on 3, and
+#     after a kill and resume.
+MIGRATE=(--islands 3 --migration-interval 3 --migrants 2 --cmaes-evaluations 240)
+master "$TMP/mig-one" "ipc://$TMP/one.ipc" "${MIGRATE[@]}" || fail "migrating CMA-ES islands: $(tail -3 "$TMP/mig-one.log")"
+master "$TMP/mig-three" "ipc://$TMP/three.ipc" "${MIGRATE[@]}" || fail "migrating CMA-ES islands on 3 workers"
+for k in 000 001 002; do same_run "$TMP/mig-one/islands/$k" "$TMP/mig-three/islands/$k"; done
+diff -r "$TMP/mig-one/migrations" "$TMP/mig-three/migrations" >/dev/null || fail "migrations/ differ"
+[ "$(head -4 "$TMP/mig-one/islands/001/stats.csv")" = "$(head -4 "$TMP/pool/islands/001/stats.csv")" ] ||
+  fail "generations before the first migration differ from the islands without it"
+cmp -s "$TMP/mig-one/islands/001/stats.csv" "$TMP/pool/islands/001/stats.csv" && fail "migration changed nothing"
+python3 -c 'import json, sys; m = json.load(open(sys.argv[1])); assert m["to"] == 1 and len(m["migrants"]) == 2, m' \
+  "$TMP/mig-one/migrations/0003-from-000.json" || fail "island 0's emigrants at generation 3"
+killed_and_resumed "$TMP/mig-killed" islands/002/stats.csv 6 "ipc://$TMP/three.ipc" "${FLAGS[@]}" \
+  --islands 3 --migration-interval 3 --migrants 2 --cmaes-evaluations 480 --steps 2000
+master "$TMP/mig-whole" "ipc://$TMP/three.ipc" --islands 3 --migration-interval 3 --migrants 2 --cmaes-evaluations 480 \
+  --steps 2000 || fail "uninterrupted migrating CMA-ES islands"
+for k in 000 001 002; do same_run "$TMP/mig-whole/islands/$k" "$TMP/mig-killed/islands/$k"; done
+diff -r "$TMP/mig-whole/migrations" "$TMP/mig-killed/migrations" >/dev/null || fail "migrations/ differ after the kill"
+pass "3 islands of CMA-ES with migration: the islands' own until generation 3, then injected migrants; the same files on 1 and 3 workers and after a kill and resume"
+
 # 6. Bad input named, nothing started.
 refused "--cmaes-lambda must be 0 (the default) or at least 2" --algorithm cmaes --cmaes-lambda 1
 refused "cmaes-sigma0" --algorithm cmaes --cmaes-sigma0 0
-refused "--algorithm cmaes cannot be used with --islands with migration" --algorithm cmaes --islands 2
+refused "--migrants 0 with --migration-interval 3 moves nothing" --algorithm cmaes --islands 2 --migration-interval 3 --migrants 0
 refused "algorithm must be one of ga, map-elites, cmaes" --algorithm cma
 if timeout 60 "$MASTER" --resume "$TMP/one" --cmaes-sigma0 0.5 >"$TMP/changed.log" 2>&1; then fail "resumed another sigma0"; fi
 grep -q "another configuration" "$TMP/changed.log" || fail "no named refusal: $(cat "$TMP/changed.log")"
-pass "bad input named: lambda 1, sigma0 0, islands with migration, an unknown algorithm, a resume under another sigma0"
+pass "bad input named: lambda 1, sigma0 0, islands migrating nothing, an unknown algorithm, a resume under another sigma0"

@@ -47,13 +47,34 @@ same_archive "$TMP/seed4" "$TMP/pool/islands/001"
 [ "$(wc -l < "$TMP/pool/islands.csv")" -eq 3 ] || fail "islands.csv: $(cat "$TMP/pool/islands.csv")"
 pass "2 islands of MAP-Elites: island 1 is the single run of seed 4, byte for byte"
 
+# 4b. Islands of MAP-Elites with migration: every 2 batches the best 3 elites of each island go
+#     to the next, into their cells if they beat the cells' elites. The same archives on 1 worker
+#     and on 3, and after the master is killed mid-run and resumed.
+MIGRATE=(--map-batches 6 --islands 3 --migration-interval 2 --migrants 3)
+master "$TMP/mig-one" "ipc://$TMP/one.ipc" "${MIGRATE[@]}" || fail "migrating islands: $(tail -3 "$TMP/mig-one.log")"
+master "$TMP/mig-three" "ipc://$TMP/three.ipc" "${MIGRATE[@]}" || fail "migrating islands on 3 workers"
+for k in 000 001 002; do same_archive "$TMP/mig-one/islands/$k" "$TMP/mig-three/islands/$k"; done
+diff -r "$TMP/mig-one/migrations" "$TMP/mig-three/migrations" >/dev/null || fail "migrations/ differ"
+[ "$(ls "$TMP/mig-one/migrations" | wc -l)" -eq 9 ] || fail "expected 3 migrations of 3 islands: $(ls "$TMP/mig-one/migrations")"
+python3 -c 'import json, sys; m = json.load(open(sys.argv[1])); assert m["to"] == 1 and len(m["migrants"]) == 3, m' \
+  "$TMP/mig-one/migrations/0002-from-000.json" || fail "island 0's emigrants at batch 2"
+grep -qE "islands/001: [1-3] of 3 immigrants took their cells" "$TMP/mig-one.log" || fail "no immigrant entered island 1"
+cmp -s "$TMP/pool/islands/001/qd.csv" "$TMP/mig-one/islands/001/qd.csv" && fail "migration changed nothing in island 1"
+killed_and_resumed "$TMP/mig-killed" islands/002/qd.csv 4 "ipc://$TMP/three.ipc" "${FLAGS[@]}" "${MIGRATE[@]}" \
+  --map-batches 16 --steps 2000
+master "$TMP/mig-whole" "ipc://$TMP/three.ipc" "${MIGRATE[@]}" --map-batches 16 --steps 2000 ||
+  fail "uninterrupted migrating islands"
+for k in 000 001 002; do same_archive "$TMP/mig-whole/islands/$k" "$TMP/mig-killed/islands/$k"; done
+diff -r "$TMP/mig-whole/migrations" "$TMP/mig-killed/migrations" >/dev/null || fail "migrations/ differ after the kill"
+pass "3 islands of MAP-Elites with migration: immigrants took cells of island 1; the same archives on 1 and 3 workers and after a kill and resume"
+
 # 5. Bad input named, nothing started.
 refused 'unknown gait descriptor "cadence"' --algorithm map-elites --map-descriptors phase_lag,cadence
 refused "has min >= max" --algorithm map-elites --map-descriptors veer --map-ranges 1:0
 refused "1 to 3 descriptors, got 4" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle,duty_factor
 refused "more than 1000000" --algorithm map-elites --map-descriptors phase_lag,veer,knee_angle --map-cells 101
 refused "algorithm must be one of ga, map-elites" --algorithm annealing
-refused "cannot be used with --islands with migration" --algorithm map-elites --islands 2
+refused "--migrants 0 with --migration-interval 2 moves nothing" --algorithm map-elites --islands 2 --migration-interval 2 --migrants 0
 if timeout 60 "$MASTER" --resume "$TMP/one" --map-cells 11 >"$TMP/reshaped.log" 2>&1; then fail "resumed another shape"; fi
 grep -q "another configuration or archive shape" "$TMP/reshaped.log" || fail "no named refusal: $(cat "$TMP/reshaped.log")"
-pass "bad input named: an unknown descriptor, min >= max, 4 descriptors, 1,030,301 cells, an unknown algorithm, islands with migration, a resume with another shape"
+pass "bad input named: an unknown descriptor, min >= max, 4 descriptors, 1,030,301 cells, an unknown algorithm, islands migrating nothing, a resume with another shape"

@@ -4,11 +4,13 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/common/sim/sim_test_support.h"
 #include "tests/error_of.h"
@@ -65,7 +67,7 @@ class CmaesTest : public ::testing::Test {
 
   // The strategy's state after `evaluations` on the ellipsoid of `scale`.
   CmaesState solve(double scale, int evaluations) {
-    config_.cmaes.evaluations = evaluations;
+    config_.searches.of<CmaesConfig>("cmaes").evaluations = evaluations;
     ProgressBoard board;
     CmaesRun run(config_, board);
     FunctionEvaluator function([scale](std::span<const double> g) { return ellipsoid(g, scale); });
@@ -95,7 +97,7 @@ TEST_F(CmaesTest, LearnsTheShapeOfAnEllipsoid) {
 
 TEST_F(CmaesTest, ResumesExactly) {
   FunctionEvaluator function([](std::span<const double> g) { return ellipsoid(g, 10); });
-  config_.cmaes.evaluations = 800;
+  config_.searches.of<CmaesConfig>("cmaes").evaluations = 800;
   {
     ProgressBoard board;
     CmaesRun whole(config_, board);
@@ -103,13 +105,13 @@ TEST_F(CmaesTest, ResumesExactly) {
   }
   MasterConfig half = config_;
   half.out = root_ / "half";
-  half.cmaes.evaluations = 400;
+  half.searches.of<CmaesConfig>("cmaes").evaluations = 400;
   {
     ProgressBoard board;
     CmaesRun first(half, board);
     first.run(function);
   }
-  half.cmaes.evaluations = 800;
+  half.searches.of<CmaesConfig>("cmaes").evaluations = 800;
   half.resume = true;
   ProgressBoard board;
   CmaesRun second(half, board);
@@ -119,15 +121,36 @@ TEST_F(CmaesTest, ResumesExactly) {
   }
 }
 
+TEST_F(CmaesTest, AnInjectedMigrantIsEvaluatedAsItIsAndPullsTheMeanItsWay) {
+  config_.searches.of<CmaesConfig>("cmaes").lambda = 10;
+  FunctionEvaluator sphere([](std::span<const double> g) { return ellipsoid(g, 1); });
+  auto mean_distance_after_two = [&](bool inject) {
+    std::filesystem::remove_all(config_.out);
+    ProgressBoard board;
+    CmaesRun run(config_, board);
+    const Batch& first = run.ask();
+    run.tell(sphere.evaluate(first.tasks, first.settings), sphere);
+    const std::vector<double> optimum(first.tasks.front().genes.size(), 0.3);
+    if (inject) run.immigrate(nlohmann::json::array({{{"genes", optimum}}}));
+    const Batch& second = run.ask();
+    EXPECT_EQ(std::ranges::equal(second.tasks.back().genes, optimum), inject);  // the last sample's place
+    run.tell(sphere.evaluate(second.tasks, second.settings), sphere);
+    if (inject) EXPECT_EQ(run.state().best->fitness(), 0.0);  // the optimum itself, evaluated
+    return (run.state().mean.array() - 0.3).matrix().norm();
+  };
+  EXPECT_LT(mean_distance_after_two(true), mean_distance_after_two(false));
+}
+
 TEST_F(CmaesTest, RefusesWhatItCannotRun) {
   auto error = [&](auto change) {
     MasterConfig c = config_;
     change(c);
     return error_of([&] { c.validate(); });
   };
-  EXPECT_THAT(error([](MasterConfig& c) { c.cmaes.lambda = 1; }), HasSubstr("--cmaes-lambda must be 0"));
-  EXPECT_THAT(error([](MasterConfig& c) { c.islands.count = 2; }), HasSubstr("cannot be used with --islands"));
-  EXPECT_THAT(error([](MasterConfig& c) { c.cmaes.sigma0 = -1; }), HasSubstr("cmaes-sigma0"));
+  EXPECT_THAT(error([](MasterConfig& c) { c.searches.of<CmaesConfig>("cmaes").lambda = 1; }), HasSubstr("--cmaes-lambda must be 0"));
+  EXPECT_THAT(error([](MasterConfig& c) { c.islands = {.count = 2, .migrants = 0}; }), HasSubstr("moves nothing"));
+  EXPECT_EQ(error([](MasterConfig& c) { c.islands.count = 2; }), "no error");  // islands exchanging samples
+  EXPECT_THAT(error([](MasterConfig& c) { c.searches.of<CmaesConfig>("cmaes").sigma0 = -1; }), HasSubstr("cmaes-sigma0"));
   EXPECT_THAT(error([](MasterConfig& c) { c.algorithm = "cma"; }),
               HasSubstr("--algorithm must be one of ga, map-elites, cmaes"));
 }

@@ -102,7 +102,7 @@ class MapElitesTest : public ::testing::Test {
     config_.ga.seed = 5;
     config_.evaluation = {.controller = Controller::kDecoupled, .steps = 300, .model = ModelConfig{}};
     config_.algorithm = "map-elites";
-    config_.map_elites = {.descriptors = "duty_factor,knee_angle", .cells = 6,
+    config_.searches.of<MapElitesConfig>("map-elites") = {.descriptors = "duty_factor,knee_angle", .cells = 6,
                           .initial_batch = 24, .batch_size = 12, .batches = 4};
   }
   void TearDown() override { std::filesystem::remove_all(root_); }
@@ -131,7 +131,7 @@ TEST_F(MapElitesTest, TheArchiveDependsOnlyOnSeedAndConfigurationAndEveryEliteIs
   EXPECT_EQ(std::count(qd.begin(), qd.end(), '\n'), 1 + 5);  // header, the initial batch and 4 more
   EXPECT_THAT(qd, HasSubstr("\n4,72,"));                     // 24 + 4 x 12 evaluations
   // Each elite's file re-evaluates to its fitness and descriptors, and lies in its cell.
-  const GridArchive map = GridArchive::from_json(archive_shape(config_.map_elites), elites);
+  const GridArchive map = GridArchive::from_json(archive_shape(config_.searches.of<MapElitesConfig>("map-elites")), elites);
   for (const auto& [cell, e] : map.elites()) {
     const std::filesystem::path file = one / "elites" / fmt::format("{:06d}.json", cell);
     ASSERT_TRUE(std::filesystem::exists(file)) << file;
@@ -147,7 +147,7 @@ TEST_F(MapElitesTest, TheArchiveDependsOnlyOnSeedAndConfigurationAndEveryEliteIs
 TEST_F(MapElitesTest, AStoppedRunResumesToTheSameFilesAndMoreBatchesGoOn) {
   const auto whole = run("whole", 2, config_);
   MasterConfig first = config_;
-  first.map_elites.batches = 2;
+  first.searches.of<MapElitesConfig>("map-elites").batches = 2;
   run("resumed", 2, first);
   MasterConfig rest = config_;
   rest.resume = true;
@@ -156,7 +156,7 @@ TEST_F(MapElitesTest, AStoppedRunResumesToTheSameFilesAndMoreBatchesGoOn) {
     EXPECT_EQ(read_file(whole / file), read_file(root_ / "resumed" / file)) << file;
   }
   MasterConfig changed = config_;
-  changed.map_elites.cells = 7;
+  changed.searches.of<MapElitesConfig>("map-elites").cells = 7;
   changed.resume = true;
   changed.out = whole;
   ProgressBoard board;
@@ -169,11 +169,12 @@ TEST_F(MapElitesTest, TheConfigurationRefusesWhatMapElitesCannotDo) {
     change(c);
     return error_of([&] { c.validate(); });
   };
-  EXPECT_THAT(error([](MasterConfig& c) { c.islands.count = 3; }), HasSubstr("cannot be used with --islands"));
-  EXPECT_THAT(error([](MasterConfig& c) { c.map_elites.descriptors = "gait"; }), HasSubstr("unknown gait descriptor"));
+  EXPECT_THAT(error([](MasterConfig& c) { c.islands = {.count = 3, .migrants = 0}; }), HasSubstr("moves nothing"));
+  EXPECT_EQ(error([](MasterConfig& c) { c.islands.count = 3; }), "no error");  // islands exchanging elites
+  EXPECT_THAT(error([](MasterConfig& c) { c.searches.of<MapElitesConfig>("map-elites").descriptors = "gait"; }), HasSubstr("unknown gait descriptor"));
   EXPECT_THAT(error([](MasterConfig& c) { c.evaluation.model.evaluation_cutoff_factor = 2; }),
               HasSubstr("--evaluation-cutoff-factor"));
-  EXPECT_EQ(error([](MasterConfig& c) { c.algorithm = "ga"; c.map_elites.descriptors = "x"; }),
+  EXPECT_EQ(error([](MasterConfig& c) { c.algorithm = "ga"; c.searches.of<MapElitesConfig>("map-elites").descriptors = "x"; }),
             "no error");  // the GA ignores MAP-Elites' settings
 }
 

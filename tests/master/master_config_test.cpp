@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "master/cmaes.h"
 #include "tests/error_of.h"
 
 namespace bipedevo {
@@ -35,6 +36,32 @@ TEST(MasterConfig, RoundTripsThroughConfigJson) {
   const MasterConfig back = master_config_from_json(j);
   EXPECT_EQ(to_json(back), j);
   EXPECT_EQ(results_fingerprint(back), results_fingerprint(c));
+}
+
+TEST(MasterConfig, ASearchsOwnSettingsTravelInItsSectionAndNowhereElse) {
+  MasterConfig c;
+  c.searches.of<CmaesConfig>("cmaes").sigma0 = 0.5;
+  EXPECT_FALSE(to_json(c).contains("cmaes"));  // the GA runs: CMA-ES' settings are not the run's
+  c.algorithm = "cmaes";
+  const nlohmann::json j = to_json(c);
+  EXPECT_EQ(j.at("cmaes").at("algorithm"), "cmaes");
+  EXPECT_EQ(j.at("cmaes").at("cmaes_sigma0"), 0.5);
+  MasterConfig back = master_config_from_json(j);
+  EXPECT_EQ(back.algorithm, "cmaes");
+  EXPECT_EQ(back.searches.of<CmaesConfig>("cmaes"), c.searches.of<CmaesConfig>("cmaes"));
+  const MasterConfig copy = back;  // a copy owns its own settings
+  back.searches.of<CmaesConfig>("cmaes").sigma0 = 0.1;
+  EXPECT_EQ(copy.searches.of<CmaesConfig>("cmaes").sigma0, 0.5);
+  EXPECT_NE(results_fingerprint(back), results_fingerprint(copy));
+  back.searches.of<CmaesConfig>("cmaes") = copy.searches.of<CmaesConfig>("cmaes");
+  back.searches.of<CmaesConfig>("cmaes").evaluations = 99;  // the budget: a resume may raise it
+  EXPECT_EQ(results_fingerprint(back), results_fingerprint(copy));
+  nlohmann::json wrong = j;
+  wrong["cmaes"]["cmaes_lambda"] = "many";
+  EXPECT_THAT(testing_support::error_of([&] { (void)master_config_from_json(wrong); }),
+              HasSubstr("cmaes_lambda must be an integer"));
+  back.searches.of<CmaesConfig>("cmaes").sigma0 = 3;
+  EXPECT_THAT(error_of(back), HasSubstr("--cmaes-sigma0 must be in [1e-06, 2], got 3"));
 }
 
 TEST(MasterConfig, FromJsonNamesAMissingOrMistypedField) {
