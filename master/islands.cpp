@@ -262,8 +262,33 @@ void IslandRun::run(Evaluator& evaluator) {
   board_.generation = config_.ga.generations;
 }
 
+namespace {
+
+// The GA's selection-policy rules: the cut-off projects from the survivors, so it needs them
+// evaluated once and read by tournaments alone.
+void check_cutoff(const MasterConfig& c) {
+  const ModelConfig& model = c.evaluation.model;
+  if (model.evaluation_cutoff_factor <= 0) return;
+  if (model.evaluation_cutoff_factor < 1) {
+    throw std::invalid_argument("--evaluation-cutoff-factor must be 0 (off) or at least 1, got " +
+                                fmt::format("{}", model.evaluation_cutoff_factor) +
+                                ": below 1 it would project every walk slower than the best survivor walked");
+  }
+  if (model.resampled_evaluation()) {
+    throw std::invalid_argument("--evaluation-cutoff-factor cannot be used with --evaluation-noise-resample: "
+                                "the survivors are re-evaluated, so no threshold is known before a generation");
+  }
+  if (c.ga.copy_source == CopySource::kPopulation) {
+    throw std::invalid_argument("--evaluation-cutoff-factor cannot be used with --copy-source population: "
+                                "the copies' tournaments read the fitness of genomes that did not survive");
+  }
+}
+
+}  // namespace
+
 AlgorithmKind ga_kind() {
   auto check = [](const MasterConfig& c) {
+    check_cutoff(c);
     const IslandConfig& islands = c.islands;
     if (islands.count <= 1) return;
     const double genomes = static_cast<double>(islands.count) * c.ga.population;

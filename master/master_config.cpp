@@ -131,6 +131,83 @@ nlohmann::json results_json(const MasterConfig& c) {
 
 }  // namespace
 
+namespace {
+
+// --serve's own refusals: it runs no search, so what only a run can use is refused.
+void check_service(const MasterConfig& c) {
+  if (c.local_threads > 0) throw std::invalid_argument("--serve needs workers, not --local-threads");
+  if (c.client_bind.empty()) throw std::invalid_argument("--serve needs --client-bind ENDPOINT");
+  if (c.resume) throw std::invalid_argument("--serve runs no GA: there is nothing to --resume");
+  if (!c.body_file.empty()) {
+    throw std::invalid_argument("--serve runs no GA: its clients name their own settings (--body is for a run)");
+  }
+  if (!c.initial_population.empty()) {
+    throw std::invalid_argument("--serve runs no GA: it has no generation 0 for --initial-population");
+  }
+  if (c.islands.count > 1) {
+    throw std::invalid_argument("--serve runs no GA: it has no islands (--islands " + std::to_string(c.islands.count) +
+                                ")");
+  }
+  if (c.algorithm != "ga") {
+    throw std::invalid_argument("--serve runs no search: it cannot be used with --algorithm " + c.algorithm);
+  }
+}
+
+// Islands' own refusals, whatever the search: migration that moves nothing, or of a search
+// that has no migrants.
+void check_islands(const MasterConfig& c, const AlgorithmKind& kind) {
+  const IslandConfig& islands = c.islands;
+  if (islands.count <= 1 || islands.migration_interval == 0) return;
+  if (islands.migrants == 0) {
+    throw std::invalid_argument("--migrants 0 with --migration-interval " + std::to_string(islands.migration_interval) +
+                                " moves nothing; give --migration-interval 0 for independent islands");
+  }
+  if (!kind.migrates) {
+    throw std::invalid_argument("--algorithm " + c.algorithm +
+                                " has no migrants: give --migration-interval 0 for independent islands");
+  }
+}
+
+// The model settings a run's master sets itself, each generation, refused when given.
+void check_master_set_settings(const ModelConfig& model) {
+  if (model.evaluation_noise_resample && !model.noisy_evaluation()) {
+    throw std::invalid_argument("--evaluation-noise-resample needs noise to draw afresh: "
+                                "--evaluation-noise-force, --evaluation-push-force or --evaluation-friction-spread");
+  }
+  if (model.resampled_evaluation() && model.evaluation_noise_round != 0) {
+    throw std::invalid_argument("the model's evaluation_noise_round (" + std::to_string(model.evaluation_noise_round) +
+                                ") cannot be set with --evaluation-noise-resample: the master sets it each generation");
+  }
+  if (model.evaluation_cutoff_threshold_ul != 0 || model.evaluation_cutoff_speed_ul_per_step != 0) {
+    throw std::invalid_argument("the model's evaluation_cutoff_threshold_ul and evaluation_cutoff_speed_ul_per_step "
+                                "are set by the master each generation (--evaluation-cutoff-factor)");
+  }
+}
+
+void check_endpoints(const MasterConfig& c) {
+  if (c.bind.empty()) throw std::invalid_argument("--bind must name an endpoint, e.g. tcp://127.0.0.1:5555");
+  if (c.heartbeat_timeout_ms < 2 * c.heartbeat_interval_ms) {
+    throw std::invalid_argument("heartbeat timeout (" + std::to_string(c.heartbeat_timeout_ms) +
+                                " ms) must be at least twice the interval (" +
+                                std::to_string(c.heartbeat_interval_ms) + " ms)");
+  }
+  if (!c.metrics_bind.empty()) {
+    const auto colon = c.metrics_bind.rfind(':');
+    const std::string port = colon == std::string::npos ? "" : c.metrics_bind.substr(colon + 1);
+    if (colon == 0 || port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) {
+      throw std::invalid_argument("--metrics-bind must be HOST:PORT (e.g. 127.0.0.1:9464), got '" + c.metrics_bind +
+                                  "'");
+    }
+  }
+  if (c.curve_secret_key.empty() != c.curve_clients.empty()) {
+    throw std::invalid_argument("CURVE needs both --curve-secret-key FILE and --curve-clients DIR");
+  }
+}
+
+}  // namespace
+
+// Each part refuses what it owns: the ranges (the field lists), the model, the GA's proportions,
+// the endpoints, the service, the islands, the chosen search (its kind's check).
 void MasterConfig::validate() const {
   visit_master_fields(*this, [](const char* name, FieldSection, const char*, const auto& field, const char*,
                                 const auto& range) { require_in("", flag_name(name).c_str(), field, range); });
@@ -139,82 +216,22 @@ void MasterConfig::validate() const {
   }
   evaluation.model.validate();
   ga.validate(genome_layout(evaluation).genes());
-  if (bind.empty()) throw std::invalid_argument("--bind must name an endpoint, e.g. tcp://127.0.0.1:5555");
-  if (heartbeat_timeout_ms < 2 * heartbeat_interval_ms) {
-    throw std::invalid_argument("heartbeat timeout (" + std::to_string(heartbeat_timeout_ms) +
-                                " ms) must be at least twice the interval (" + std::to_string(heartbeat_interval_ms) +
-                                " ms)");
-  }
+  check_endpoints(*this);
   if (out.empty()) throw std::invalid_argument("--out must name a folder");
   if (min_workers > 0 && local_threads > 0) throw std::invalid_argument("--min-workers needs workers, not --local-threads");
-  if (serve && local_threads > 0) throw std::invalid_argument("--serve needs workers, not --local-threads");
-  if (serve && client_bind.empty()) throw std::invalid_argument("--serve needs --client-bind ENDPOINT");
-  if (serve && resume) throw std::invalid_argument("--serve runs no GA: there is nothing to --resume");
-  if (serve && !body_file.empty()) {
-    throw std::invalid_argument("--serve runs no GA: its clients name their own settings (--body is for a run)");
-  }
-  if (serve && !initial_population.empty()) {
-    throw std::invalid_argument("--serve runs no GA: it has no generation 0 for --initial-population");
-  }
   if (!island_of.empty()) {
     throw std::invalid_argument("this folder is " + island_of +
                                 ": its migrants come from the other islands, so it resumes only with them "
                                 "(bipedevo-master --resume the run's folder, two levels up)");
   }
   const AlgorithmKind& kind = algorithm_kind(algorithm);  // names an unknown one
-  if (serve && islands.count > 1) {
-    throw std::invalid_argument("--serve runs no GA: it has no islands (--islands " + std::to_string(islands.count) + ")");
+  if (serve) {
+    check_service(*this);
+    return;
   }
-  if (serve && algorithm != "ga") throw std::invalid_argument("--serve runs no search: it cannot be used with --algorithm " + algorithm);
-  if (!serve && islands.count > 1 && islands.migration_interval > 0) {
-    if (islands.migrants == 0) {
-      throw std::invalid_argument("--migrants 0 with --migration-interval " + std::to_string(islands.migration_interval) +
-                                  " moves nothing; give --migration-interval 0 for independent islands");
-    }
-    if (!kind.migrates) {
-      throw std::invalid_argument("--algorithm " + algorithm + " has no migrants: give --migration-interval 0 for "
-                                  "independent islands");
-    }
-  }
-  if (!serve) kind.check(*this);
-  const ModelConfig& model = evaluation.model;
-  if (!serve && model.evaluation_noise_resample && !model.noisy_evaluation()) {
-    throw std::invalid_argument("--evaluation-noise-resample needs noise to draw afresh: "
-                                "--evaluation-noise-force, --evaluation-push-force or --evaluation-friction-spread");
-  }
-  if (!serve && model.resampled_evaluation() && model.evaluation_noise_round != 0) {
-    throw std::invalid_argument("the model's evaluation_noise_round (" + std::to_string(model.evaluation_noise_round) +
-                                ") cannot be set with --evaluation-noise-resample: the master sets it each generation");
-  }
-  if (!serve && model.evaluation_cutoff_factor > 0) {
-    if (model.evaluation_cutoff_factor < 1) {
-      throw std::invalid_argument("--evaluation-cutoff-factor must be 0 (off) or at least 1, got " +
-                                  fmt::format("{}", model.evaluation_cutoff_factor) +
-                                  ": below 1 it would project every walk slower than the best survivor walked");
-    }
-    if (model.resampled_evaluation()) {
-      throw std::invalid_argument("--evaluation-cutoff-factor cannot be used with --evaluation-noise-resample: "
-                                  "the survivors are re-evaluated, so no threshold is known before a generation");
-    }
-    if (ga.copy_source == CopySource::kPopulation) {
-      throw std::invalid_argument("--evaluation-cutoff-factor cannot be used with --copy-source population: "
-                                  "the copies' tournaments read the fitness of genomes that did not survive");
-    }
-  }
-  if (!serve && (model.evaluation_cutoff_threshold_ul != 0 || model.evaluation_cutoff_speed_ul_per_step != 0)) {
-    throw std::invalid_argument("the model's evaluation_cutoff_threshold_ul and evaluation_cutoff_speed_ul_per_step "
-                                "are set by the master each generation (--evaluation-cutoff-factor)");
-  }
-  if (!metrics_bind.empty()) {
-    const auto colon = metrics_bind.rfind(':');
-    const std::string port = colon == std::string::npos ? "" : metrics_bind.substr(colon + 1);
-    if (colon == 0 || port.empty() || port.size() > 5 || port.find_first_not_of("0123456789") != std::string::npos) {
-      throw std::invalid_argument("--metrics-bind must be HOST:PORT (e.g. 127.0.0.1:9464), got '" + metrics_bind + "'");
-    }
-  }
-  if (curve_secret_key.empty() != curve_clients.empty()) {
-    throw std::invalid_argument("CURVE needs both --curve-secret-key FILE and --curve-clients DIR");
-  }
+  check_islands(*this, kind);
+  kind.check(*this);
+  check_master_set_settings(evaluation.model);
 }
 
 bool MasterOptions::given(const std::string& field) const {
