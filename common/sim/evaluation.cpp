@@ -165,14 +165,27 @@ std::optional<StopReason> task_stop(const ModelConfig& c, const BipedState& stat
   return std::nullopt;
 }
 
+// The mean clearance above the ground of the feet off it (0 when every foot touches).
+double swing_clearance(const BipedState& state) {
+  double sum = 0;
+  int swinging = 0;
+  for (int i = 0; i < state.legs; ++i) {
+    if (state.contact[i]) continue;
+    sum += std::max(0.0, state.foot_clearance[i]);
+    ++swinging;
+  }
+  return swinging > 0 ? sum / swinging : 0.0;
+}
+
 }  // namespace
 
-double task_fitness(const ModelConfig& c, double distance, int steps, double work, double uprightness, double lateral) {
-  double fitness = distance;
-  if (c.fitness == FitnessMeasure::kSpeed) fitness = steps > 0 ? distance / (steps * c.time_step_s) : 0;
+double task_fitness(const ModelConfig& c, const WalkMeasures& walk) {
+  double fitness = walk.distance;
+  if (c.fitness == FitnessMeasure::kSpeed) fitness = walk.steps > 0 ? walk.distance / (walk.steps * c.time_step_s) : 0;
   // A walk that did no work is scored as one that did a tiny amount: its sign stays its distance's.
-  if (c.fitness == FitnessMeasure::kDistancePerEnergy) fitness = distance / std::max(work, 1e-9);
-  return fitness - c.fitness_straightness_weight * std::abs(lateral) + c.fitness_uprightness_weight * uprightness;
+  if (c.fitness == FitnessMeasure::kDistancePerEnergy) fitness = walk.distance / std::max(walk.work, 1e-9);
+  return fitness - c.fitness_straightness_weight * std::abs(walk.lateral) +
+         c.fitness_uprightness_weight * walk.uprightness + c.fitness_clearance_weight * walk.clearance;
 }
 
 EvaluationResult simulate(const BipedModel& model, CommandSource& source, int steps, TraceSink* trace,
@@ -188,7 +201,7 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
 
   EvaluationResult result;
   int airborne = 0;
-  double uprightness = 0, work = 0;  // summed over the steps (the task's terms)
+  double uprightness = 0, work = 0, clearance = 0;  // summed over the steps (the task's terms)
   MotorOutputs motor{};
   const bool poses = trace != nullptr && trace->want_poses();
   if (trace != nullptr) trace->begin(world);
@@ -215,6 +228,7 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
                    : airborne + 1;
     uprightness += state.waist_up_z;
     work += world.joint_power() * c.time_step_s;
+    if (c.fitness_clearance_weight != 0) clearance += swing_clearance(state);
     if (const std::optional<StopReason> stop = task_stop(c, state, world, fall_height, airborne)) {
       result.stop = *stop;
       break;
@@ -230,7 +244,10 @@ EvaluationResult simulate(const BipedModel& model, CommandSource& source, int st
   if (!c.distance_fitness()) {
     const double lateral = c.distance == DistanceMeasure::kWaist ? state.waist.y - start_state.waist.y
                                                                  : state.centre_of_mass.y - start_state.centre_of_mass.y;
-    result.fitness = task_fitness(c, result.fitness, result.steps, work, uprightness / std::max(1, result.steps), lateral);
+    const double per_step = 1.0 / std::max(1, result.steps);
+    result.fitness = task_fitness(c, {.distance = result.fitness, .steps = result.steps, .work = work,
+                                      .uprightness = uprightness * per_step, .lateral = lateral,
+                                      .clearance = clearance * per_step});
   }
   return result;
 }

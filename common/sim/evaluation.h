@@ -223,10 +223,17 @@ struct Cutoff {
   double speed_ul_per_step = 0;
 };
 
-// The task's fitness (ModelConfig's Task) of a walk that went `distance` ul in `steps` steps, with
-// `work` of the joints (um ul^2/s^2), a mean waist uprightness and a final lateral offset (ul).
-[[nodiscard]] double task_fitness(const ModelConfig& config, double distance, int steps, double work,
-                                  double uprightness, double lateral);
+// What a walk's task fitness is made of, summed over its steps or read at its end.
+struct WalkMeasures {
+  double distance = 0;     // the paper's (ul)
+  int steps = 0;
+  double work = 0;         // of the joints (um ul^2/s^2)
+  double uprightness = 0;  // the waist's, mean over the steps
+  double lateral = 0;      // the fitness point's final lateral offset (ul)
+  double clearance = 0;    // the swing feet's, mean over the steps (ul)
+};
+// The task's fitness (ModelConfig's Task) of a walk.
+[[nodiscard]] double task_fitness(const ModelConfig& config, const WalkMeasures& walk);
 
 // Runs `steps` steps of `source` on a fresh world of `model`, with the early stops (and the
 // cut-off, if given).

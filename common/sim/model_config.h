@@ -249,10 +249,13 @@ struct EvaluationRound {
 struct Task {
   FitnessMeasure fitness = FitnessMeasure::kDistance;
   // Optional weighted terms added to the fitness: minus weight x the fitness point's final
-  // lateral offset from its start (ul), and plus weight x the waist's mean uprightness over the
-  // walk (the cosine of its tilt from its starting attitude, 1 upright).
+  // lateral offset from its start (ul), plus weight x the waist's mean uprightness over the walk
+  // (the cosine of its tilt from its starting attitude, 1 upright), and plus weight x the swing
+  // feet's mean clearance (ul: at each step the mean height above the ground of the feet off it,
+  // 0 when every foot touches, averaged over the steps).
   double fitness_straightness_weight = 0.0;
   double fitness_uprightness_weight = 0.0;
+  double fitness_clearance_weight = 0.0;
   // The paper's early stops, each switchable (their thresholds: fall_height_fraction,
   // twist_limit_rad, airborne_steps_limit).
   bool stop_fell = true;
@@ -286,7 +289,8 @@ struct Task {
 
   // Whether the fitness is the paper's distance alone (the cut-off bounds that distance).
   [[nodiscard]] bool distance_fitness() const {
-    return fitness == FitnessMeasure::kDistance && fitness_straightness_weight == 0 && fitness_uprightness_weight == 0;
+    return fitness == FitnessMeasure::kDistance && fitness_straightness_weight == 0 && fitness_uprightness_weight == 0 &&
+           fitness_clearance_weight == 0;
   }
 
   friend bool operator==(const Task&, const Task&) = default;

@@ -103,6 +103,9 @@ void visit_task_fields(Config& config, Field&& task) {
        "beyond the paper: minus this x the final lateral offset (ul) is added to the fitness", Range{0.0, 1e6});
   task("fitness_uprightness_weight", config.fitness_uprightness_weight,
        "beyond the paper: this x the waist's mean uprightness (cosine of its tilt) is added to the fitness", Range{0.0, 1e6});
+  task("fitness_clearance_weight", config.fitness_clearance_weight,
+       "beyond the paper: this x the swing feet's mean clearance above the ground (ul) is added to the fitness",
+       Range{0.0, 1e6});
   task("stop_fell", config.stop_fell, "the early stop 'fell' (true: on, the paper's)", Unbounded{});
   task("stop_twisted", config.stop_twisted, "the early stop 'twisted' (true: on, the paper's)", Unbounded{});
   task("stop_running", config.stop_running, "the early stop 'running' (true: on, the paper's)", Unbounded{});

@@ -150,6 +150,26 @@ TEST(Task, TheFitnessMeasuresAreTheDistanceOverTimeOrWork) {
   straight.fitness_straightness_weight = 1;
   const double lateral = plain_trace.rows.back().state.centre_of_mass.y - plain_trace.rows.front().state.centre_of_mass.y;
   EXPECT_NEAR(walk(straight).fitness, plain.fitness - std::abs(lateral), 0.05);
+
+  // The swing feet's clearance, from the trace: each step's mean height of the feet off the ground.
+  double swing = 0;
+  int lifted = 0;
+  for (const auto& row : plain_trace.rows) {
+    double sum = 0;
+    int off = 0;
+    for (int i = 0; i < row.state.legs; ++i) {
+      if (row.state.contact[i]) continue;
+      sum += std::max(0.0, row.state.foot_clearance[i]);
+      ++off;
+    }
+    if (off > 0) ++lifted;
+    swing += off > 0 ? sum / off : 0.0;
+  }
+  ASSERT_GT(lifted, 0);  // the walk lifts a foot
+  ModelConfig clear;
+  clear.fitness_clearance_weight = 10;
+  EXPECT_NEAR(walk(clear).fitness - plain.fitness, 10 * swing / static_cast<double>(plain.steps), 1e-9);
+  EXPECT_GT(walk(clear).fitness, plain.fitness);
 }
 
 // A wrong task is refused naming its key.
