@@ -79,76 +79,88 @@ NetworkController::NetworkController(const BipedModel& model, std::span<const do
   initial_ = initial_commands(model, genes, layout);
 }
 
+double NetworkController::unit_angle(const BipedState& state, int leg, LegJoint joint) const {
+  return model_->range(joint).to_unit(state.angle_rad[leg][static_cast<int>(joint)]);
+}
+
 JointTargets NetworkController::commands(int step, const BipedState& state, MotorOutputs& outputs) {
-  auto unit_angle = [&](int leg, LegJoint joint) {
-    return model_->range(joint).to_unit(state.angle_rad[leg][static_cast<int>(joint)]);
-  };
-  const int legs = state.legs;
   if (step < model_->config.initial_command_steps) {
     outputs = initial_;
   } else if (body_) {
-    // One network: the six joint angles (left leg, then right), then the two foot contacts.
-    std::array<double, 8> in{};
-    for (Side side : kSides) {
-      const int i = static_cast<int>(side);
-      for (LegJoint joint : kLegJoints) in[3 * i + static_cast<int>(joint)] = unit_angle(i, joint);
-      in[6 + i] = state.contact[i] ? 1.0 : -1.0;
-    }
-    const MonolithicNetwork::Outputs o = body_->step(in);
-    for (int i = 0; i < 2; ++i) {
-      for (int k = 0; k < 3; ++k) outputs[i][k] = o[3 * i + k];
-    }
+    step_monolithic(state, outputs);
   } else {
-    // The other legs' hidden outputs of the previous step, their mean (read only by contralateral
-    // networks; for the biped, the other leg's).
-    const bool contralateral = controller_ == Controller::kContralateral;
-    PerLeg<RhythmGenerator::Hidden> others;
-    if (contralateral) {
-      for (int i = 0; i < legs; ++i) {
-        int count = 0;
-        for (int j = 0; j < legs; ++j) {
-          if (j == i) continue;
-          others[i] = count == 0 ? legs_[j].hidden() : RhythmGenerator::Hidden(others[i] + legs_[j].hidden());
-          ++count;
-        }
-        if (count > 1) others[i] *= 1.0 / count;
-      }
-    }
-    // The feet's mean sagittal position (global sensing in the body frame).
-    double feet_x = state.foot[0].x;
-    for (int i = 1; i < legs; ++i) feet_x += state.foot[i].x;
-    feet_x *= 1.0 / legs;
-    for (int i = 0; i < legs; ++i) {
-      // Inputs: hip roll, hip pitch, knee (scaled to [-1, 1]), foot contact (+1 / -1), and
-      // with global sensing: waist orientation (heading_input), waist and own foot sagittal position.
-      std::array<double, 7> in{};
-      for (LegJoint joint : kLegJoints) in[static_cast<int>(joint)] = unit_angle(i, joint);
-      in[3] = state.contact[i] ? 1.0 : -1.0;
-      std::size_t n = 4;
-      if (controller_ == Controller::kGlobal) {
-        const double limit = model_->config.twist_limit_rad;
-        if (model_->config.heading_input == HeadingInput::kMirrored) {
-          const double towards_own_side = model_->lateral_sign(i) * state.heading_rad;  // + = left turn
-          in[4] = std::clamp(towards_own_side, -limit, limit);
-        } else {
-          in[4] = std::min(std::abs(state.heading_rad), limit);
-        }
-        const double gain = model_->config.global_position_gain;
-        if (model_->config.global_position_frame == PositionFrame::kBody) {
-          in[5] = gain * (state.waist.x - feet_x);
-          in[6] = gain * (state.foot[i].x - state.waist.x);
-        } else {
-          in[5] = gain * state.waist.x;
-          in[6] = gain * state.foot[i].x;
-        }
-        n = 7;
-      }
-      const RhythmGenerator::Outputs o = legs_[static_cast<std::size_t>(i)].step(
-          std::span<const double>(in.data(), n), contralateral ? &others[i] : nullptr);
-      for (int k = 0; k < 3; ++k) outputs[i][k] = o[k];
-    }
+    step_legs(state, outputs);
   }
   return joint_targets(*model_, outputs);
+}
+
+void NetworkController::step_monolithic(const BipedState& state, MotorOutputs& outputs) {
+  std::array<double, 8> in{};
+  for (Side side : kSides) {
+    const int i = static_cast<int>(side);
+    for (LegJoint joint : kLegJoints) in[3 * i + static_cast<int>(joint)] = unit_angle(state, i, joint);
+    in[6 + i] = state.contact[i] ? 1.0 : -1.0;
+  }
+  const MonolithicNetwork::Outputs o = body_->step(in);
+  for (int i = 0; i < 2; ++i) {
+    for (int k = 0; k < 3; ++k) outputs[i][k] = o[3 * i + k];
+  }
+}
+
+void NetworkController::global_inputs(const BipedState& state, int i, double feet_x, std::array<double, 7>& in) const {
+  const double limit = model_->config.twist_limit_rad;
+  if (model_->config.heading_input == HeadingInput::kMirrored) {
+    const double towards_own_side = model_->lateral_sign(i) * state.heading_rad;  // + = left turn
+    in[4] = std::clamp(towards_own_side, -limit, limit);
+  } else {
+    in[4] = std::min(std::abs(state.heading_rad), limit);
+  }
+  const double gain = model_->config.global_position_gain;
+  if (model_->config.global_position_frame == PositionFrame::kBody) {
+    in[5] = gain * (state.waist.x - feet_x);
+    in[6] = gain * (state.foot[i].x - state.waist.x);
+  } else {
+    in[5] = gain * state.waist.x;
+    in[6] = gain * state.foot[i].x;
+  }
+}
+
+void NetworkController::step_legs(const BipedState& state, MotorOutputs& outputs) {
+  const int legs = state.legs;
+  // The other legs' hidden outputs of the previous step, their mean (read only by contralateral
+  // networks; for the biped, the other leg's).
+  const bool contralateral = controller_ == Controller::kContralateral;
+  PerLeg<RhythmGenerator::Hidden> others;
+  if (contralateral) {
+    for (int i = 0; i < legs; ++i) {
+      int count = 0;
+      for (int j = 0; j < legs; ++j) {
+        if (j == i) continue;
+        others[i] = count == 0 ? legs_[j].hidden() : RhythmGenerator::Hidden(others[i] + legs_[j].hidden());
+        ++count;
+      }
+      if (count > 1) others[i] *= 1.0 / count;
+    }
+  }
+  // The feet's mean sagittal position (global sensing in the body frame).
+  double feet_x = state.foot[0].x;
+  for (int i = 1; i < legs; ++i) feet_x += state.foot[i].x;
+  feet_x *= 1.0 / legs;
+  for (int i = 0; i < legs; ++i) {
+    // Inputs: hip roll, hip pitch, knee (scaled to [-1, 1]), foot contact (+1 / -1), and with
+    // global sensing: waist orientation (heading_input), waist and own foot sagittal position.
+    std::array<double, 7> in{};
+    for (LegJoint joint : kLegJoints) in[static_cast<int>(joint)] = unit_angle(state, i, joint);
+    in[3] = state.contact[i] ? 1.0 : -1.0;
+    std::size_t n = 4;
+    if (controller_ == Controller::kGlobal) {
+      global_inputs(state, i, feet_x, in);
+      n = 7;
+    }
+    const RhythmGenerator::Outputs o = legs_[static_cast<std::size_t>(i)].step(
+        std::span<const double>(in.data(), n), contralateral ? &others[i] : nullptr);
+    for (int k = 0; k < 3; ++k) outputs[i][k] = o[k];
+  }
 }
 
 namespace {

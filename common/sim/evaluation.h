@@ -105,6 +105,14 @@ class NetworkController final : public CommandSource {
   JointTargets commands(int step, const BipedState& state, MotorOutputs& outputs) override;
 
  private:
+  // A joint's angle scaled to [-1, 1].
+  [[nodiscard]] double unit_angle(const BipedState& state, int leg, LegJoint joint) const;
+  // The monolithic network's step: the six joint angles (left leg, then right), the two contacts.
+  void step_monolithic(const BipedState& state, MotorOutputs& outputs);
+  // The legs' networks' step, each with its own inputs (and the global or contralateral ones).
+  void step_legs(const BipedState& state, MotorOutputs& outputs);
+  // Global sensing's inputs 4-6 of leg i: waist orientation, waist and own foot sagittal position.
+  void global_inputs(const BipedState& state, int leg, double feet_x, std::array<double, 7>& in) const;
   const BipedModel* model_;
   Controller controller_;
   // One rhythm generator per leg (decoupled, global, contralateral), the weights one per pair, or
