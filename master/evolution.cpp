@@ -111,9 +111,11 @@ Evolution::Evolution(const MasterConfig& config, ProgressBoard& board, std::stri
     board_.best = last.best;
     board_.mean = last.mean;
     board_.median = last.median;
-    const Diversity diversity = population_diversity(state_.population);
-    board_.history.back().diversity = diversity.mean_distance;
-    board_.history.back().distinct = diversity.distinct;
+    if (label_.empty()) {
+      const Diversity diversity = population_diversity(state_.population);
+      board_.history.back().diversity = diversity.mean_distance;
+      board_.history.back().distinct = diversity.distinct;
+    }
   }
 }
 
@@ -213,7 +215,7 @@ void Evolution::take_results(const Plan& plan, const std::vector<EvaluationResul
 
 void Evolution::show_progress(const GenerationFiles& files, const Evaluator& evaluator) {
   const GenerationStats& stats = files.stats;
-  const Diversity diversity = population_diversity(files.state.population);
+  const Diversity diversity = label_.empty() ? population_diversity(files.state.population) : Diversity{};
   const EvaluatorCounters counters = evaluator.counters();
   ProgressFigures figures;
   {

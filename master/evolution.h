@@ -37,6 +37,8 @@ class Evolution final : public Algorithm {
   // config.resume loads it (and refuses one made under another configuration).
   // Throws std::runtime_error / std::invalid_argument with the reason.
   // `label` begins its progress lines (an island's name).
+  // An island's (`label` "island K: ") board is read for its figures only, not its history's
+  // diversity, which is then not computed: it is all pairs of up to 400 genomes each generation.
   Evolution(const MasterConfig& config, ProgressBoard& board, std::string label = {});
 
   // The Algorithm: a generation at a time (ask breeds it, tell takes its results and hands its

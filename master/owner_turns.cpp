@@ -1,21 +1,23 @@
 #include "master/owner_turns.h"
 
 #include <algorithm>
-#include <numeric>
-#include <tuple>
 
 namespace bipedevo {
 
-std::vector<std::size_t> OwnerTurns::order(const std::vector<std::string>& owners) const {
-  std::vector<std::size_t> order(owners.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  static constexpr int kAfter = 0, kBefore = 1, kLast = 2;
-  const auto turn = [&](std::size_t job) {
-    const std::string& owner = owners[job];
-    return std::tie(owner > last_ ? kAfter : owner < last_ ? kBefore : kLast, owner);
-  };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return turn(a) < turn(b); });
-  return order;
+void OwnerTurns::remove(const std::string& owner, std::uint64_t job) {
+  const auto it = jobs_.find(owner);
+  if (it == jobs_.end()) return;
+  std::erase(it->second, job);
+  if (it->second.empty()) jobs_.erase(it);
+}
+
+std::vector<std::uint64_t> OwnerTurns::order() const {
+  std::vector<std::uint64_t> jobs;
+  offer([&](std::uint64_t job) {
+    jobs.push_back(job);
+    return false;
+  });
+  return jobs;
 }
 
 }  // namespace bipedevo

@@ -138,6 +138,7 @@ ZmqDispatcher::JobId ZmqDispatcher::submit(std::span<const EvaluationTask> tasks
   job->leases.open(job->tasks);
   const JobId id = next_job_++;
   for (const EvaluationTask& task : tasks) job_of_[task.genome_id] = id;
+  turns_.add(job->owner, id);
   jobs_.emplace(id, std::move(job));
   publish(true);
   return id;
@@ -165,6 +166,7 @@ void ZmqDispatcher::forget(JobId job) {
   const auto it = jobs_.find(job);
   done_in_closed_ += it->second->leases.done_total();
   for (const EvaluationTask& task : it->second->tasks) job_of_.erase(task.genome_id);
+  turns_.remove(it->second->owner, job);
   jobs_.erase(it);
 }
 
@@ -382,26 +384,19 @@ bool ZmqDispatcher::send_batch(const std::string& identity) {
   const std::size_t share = (queued() + 2 * workers_.size() - 1) / (2 * workers_.size());
   const std::size_t size = std::min({worker.free_credit(), wire::kMaxBatch, std::max<std::size_t>(share, 1)});
   // The owners in turn, starting after the one served last; an owner's jobs in order.
-  std::vector<Job*> open;
-  std::vector<std::string> owners;
-  for (const auto& [id, job] : jobs_) {
-    open.push_back(job.get());
-    owners.push_back(job->owner);
-  }
   std::vector<std::size_t> batch;
   Job* job = nullptr;
-  for (std::size_t turn : turns_.order(owners)) {
-    Job* candidate = open[turn];
+  turns_.offer([&](std::uint64_t id) {
+    Job* candidate = jobs_.at(id).get();
     while (batch.size() < size) {
       const std::optional<std::size_t> index = candidate->leases.next_for(identity);
       if (!index) break;
       batch.push_back(*index);
     }
-    if (!batch.empty()) {
-      job = candidate;
-      break;
-    }
-  }
+    if (batch.empty()) return false;
+    job = candidate;
+    return true;
+  });
   if (job == nullptr) return false;
   turns_.served(job->owner);
   const std::string payload = build_request(*job, batch, !worker.has_settings(job->settings_id));
