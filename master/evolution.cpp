@@ -150,9 +150,15 @@ void Evolution::write_generation(const GenerationFiles& files, const Evaluator& 
   write_best(config_.out / "generations" / fmt::format("{:04d}.json", files.stats.generation), *best,
              files.stats.generation);
   if (cache_) cache_->append(files.cache_entries);
-  // The checkpoint last: a crash before this line leaves the previous generation's, and resume
-  // rewrites the tables (and cuts the fitness cache) from it.
-  save_checkpoint(checkpoint_path(config_.out), files.state);
+  // The checkpoint last: a crash before this line leaves the previous one, and resume rewrites
+  // the tables (and cuts the fitness cache) from it.
+  const auto now = std::chrono::steady_clock::now();
+  const bool last = files.state.generations_done >= config_.ga.generations;
+  if (config_.checkpoint_interval_s == 0 || last || last_checkpoint_ == std::chrono::steady_clock::time_point{} ||
+      std::chrono::duration<double>(now - last_checkpoint_).count() >= config_.checkpoint_interval_s) {
+    save_checkpoint(checkpoint_path(config_.out), files.state);
+    last_checkpoint_ = now;
+  }
   show_progress(files, evaluator);
 }
 

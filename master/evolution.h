@@ -1,5 +1,7 @@
 // One evolutionary run: generation 0 at random, then keep / breed / evaluate, writing the
-// output folder and a checkpoint after every generation.
+// output folder and a checkpoint after every generation (with --checkpoint-interval-s S: after
+// a session's first generation, then once S seconds have passed since the last, and after the
+// run's last; a resume re-computes, to the same bytes, what came after the last checkpoint).
 //
 // A generation's files are written on a thread of their own while the next generation breeds
 // and evaluates (at most one generation in writing: the next waits for it). The progress board
@@ -113,6 +115,8 @@ class Evolution final : public Algorithm {
   std::optional<FitnessCache> cache_;  // when config.fitness_cache
   std::chrono::steady_clock::time_point session_start_ = std::chrono::steady_clock::now();
   double wall_before_session_ = 0;
+  // When the writer thread last wrote a checkpoint (none yet this session: the epoch).
+  std::chrono::steady_clock::time_point last_checkpoint_{};
   WriterThread writer_;  // the generation being written
   std::optional<Generation> asked_;  // between ask() and tell()
   std::vector<Individual> immigrants_;  // for the next ask()

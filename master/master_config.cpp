@@ -27,6 +27,10 @@ void visit_master_fields(Config& c, Visitor&& visit) {
         Unbounded{});
   visit("steps", S::kResults, "Run", c.evaluation.steps, "simulation steps per evaluation", Range{1, kMaxSteps});
   visit("out", S::kSession, "Run", c.out, "output folder", Unbounded{});
+  visit("checkpoint_interval_s", S::kService, "Run", c.checkpoint_interval_s,
+        "the GA's checkpoint at most every this many seconds (and after the last generation) instead of after every "
+        "generation (0); a crash costs the evaluations since, which a resume re-computes to the same bytes",
+        Range{0.0, 1e6});
   visit("fitness_cache", S::kResults, "Run", c.fitness_cache,
         "answer exact copies of genomes scored earlier from a cache; results are the same", Unbounded{});
   visit("population", S::kGa, "GA", c.ga.population,

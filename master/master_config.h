@@ -38,6 +38,9 @@ struct MasterConfig {
   std::string client_bind = "tcp://127.0.0.1:5557";
   std::filesystem::path out = "bipedevo-run";
   bool resume = false;
+  // The GA's checkpoint after every generation (0), or at most every this many seconds (and
+  // after the run's last generation): what a crash can cost is the evaluations since.
+  double checkpoint_interval_s = 0;
   // Generation 0 from another run's evaluated population (its checkpoint, or its folder), best
   // first, re-evaluated under this run's settings, the rest random; empty: random (the paper).
   // initial_genes holds its genomes once read (read_initial_population), and the results

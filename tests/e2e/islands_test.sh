@@ -34,6 +34,31 @@ killed_and_resumed "$TMP/killed" stats.csv 6 "ipc://$TMP/three.ipc" "${FLAGS[@]}
 same_islands "$TMP/whole" "$TMP/killed"
 pass "killed mid-run (and a worker lost), resumed: the same files as the run that never stopped"
 
+# 3b. Checkpoints by time (--checkpoint-interval-s): each island checkpoints after a session's
+#     first generation and its last, and in between only once an hour has passed, so a kill
+#     loses everything after generation 0, which the resume re-computes. Killed at two points:
+#     the same files as the run that never stopped under the default policy, checkpoints included.
+same_checkpoints() {
+  python3 - "$1" "$2" <<'PY' || fail "checkpoints differ: $1 vs $2"
+import glob, json, sys
+def body(path):
+    state = json.loads(json.load(open(path))["body"])
+    state.pop("timing")
+    return state
+for path in sorted(glob.glob(f"{sys.argv[1]}/islands/*/checkpoint.json")):
+    assert body(path) == body(path.replace(sys.argv[1], sys.argv[2], 1)), path
+PY
+}
+for rows in 4 12; do
+  killed_and_resumed "$TMP/by-time-$rows" islands/002/stats.csv "$rows" "ipc://$TMP/three.ipc" "${FLAGS[@]}" "${LONG[@]}" \
+    --checkpoint-interval-s 3600
+  grep -q "island 2: resuming .* after generation 0 (" "$TMP/by-time-$rows.resumed.log" ||
+    fail "island 2 did not resume from generation 0: $(grep resuming "$TMP/by-time-$rows.resumed.log")"
+  same_islands "$TMP/whole" "$TMP/by-time-$rows"
+  same_checkpoints "$TMP/whole" "$TMP/by-time-$rows"
+done
+pass "checkpoints by time, killed after 3 and after 11 generations and resumed from generation 0's: the same files and checkpoints as the run checkpointed every generation"
+
 # 4. An island of a migrating run is not resumed alone.
 if "$MASTER" --resume "$TMP/one/islands/001" >"$TMP/alone.log" 2>&1; then fail "an island resumed alone"; fi
 grep -q "island 1 of 3 of the run decoupled-seed5" "$TMP/alone.log" || fail "no named refusal: $(cat "$TMP/alone.log")"
