@@ -8,7 +8,9 @@
 # beside a cost, and large enough that the master's load on these 2 cores is what a real
 # cluster's would be at 1/D of the speed). Prints, per configuration: evaluations per second
 # (in emulated time: x D), worker utilization (the sockets' busy time / (W x the run's wall time
-# from the last worker's hello to the end)), and the master's CPU per evaluation.
+# from the last worker's hello to the end)), the master's CPU per evaluation, the real
+# evaluations per second and the real cores one master feeds (real evaluations/s x the cost
+# model's mean evaluation). At W = 1000 also rows at D = 4 and D = 1: a real cluster's pace.
 # Arguments: the W to run (e.g. `bash bench/barrier.sh 1000`); none: 16 64 256 1000.
 # BARRIER_ONLY=REGEX: only the rows whose name matches (e.g. 'islands128').
 # BENCH_QUICK=1: W = 16 and 64 only, fewer generations (a smoke run, not for the record).
@@ -84,6 +86,15 @@ for w in $ws; do
       done
       one "islands128m0-w$w" "128 islands of 200, no migration, 30 generations" "$w" "$d" --population 200 \
         --islands 128 --migration-interval 0 --generations 30
+      # At a real cluster's pace: the same run slowed 4 times and not at all (the master's CPU is
+      # then what limits), each island checkpointing every generation and by time.
+      for dd in 4 1; do
+        one "islands128d$dd-w$w" "128 islands of 200, no migration, 6 generations" "$w" "$dd" --population 200 \
+          --islands 128 --migration-interval 0 --generations "$(gens 6)"
+        one "islands128d${dd}ck60-w$w" "128 islands of 200, no migration, 6 generations, --checkpoint-interval-s 60" \
+          "$w" "$dd" --population 200 --islands 128 --migration-interval 0 --generations "$(gens 6)" \
+          --checkpoint-interval-s 60
+      done
       for m in 1 5 30; do
         one "islands16m$m-w$w" "16 islands of 200, migration every $m" "$w" "$d" --population 200 --islands 16 \
           --migration-interval "$(every "$m" 30)" --migrants 5 --generations 30
@@ -97,8 +108,11 @@ import csv, datetime, glob, re, sys
 tmp = sys.argv[1]
 def stamp(line):
     return datetime.datetime.strptime(line[1:24], "%Y-%m-%d %H:%M:%S.%f")
-print("| configuration | emulated workers W | dilation D | evaluations | evaluations/s (emulated) | worker utilization | master CPU per evaluation |")
-print("|---|---|---|---|---|---|---|")
+costs = [float(line) for line in open(f"{tmp}/costs.txt")]
+mean_cost = sum(costs) / len(costs) / 1e6  # seconds of a real core per evaluation
+print("| configuration | emulated workers W | dilation D | evaluations | evaluations/s (emulated) | real evaluations/s | "
+      "worker utilization | master CPU per evaluation | real cores one master feeds |")
+print("|---|---|---|---|---|---|---|---|---|")
 for line in open(f"{tmp}/rows.txt"):
     name, w, d, shape = line.rstrip("\n").split(" ", 3)
     w, d = int(w), int(d)
@@ -111,6 +125,7 @@ for line in open(f"{tmp}/rows.txt"):
     rows = list(csv.DictReader(open(f"{tmp}/{name}/stats.csv")))
     evaluations = sum(int(r["evaluations"]) for r in rows)
     user, system = map(float, open(f"{tmp}/{name}.time").read().split()[-2:])
-    print(f"| {shape} | {w} | {d} | {evaluations} | {evaluations / wall * d:,.0f} | {busy / (w * wall):.1%} | "
-          f"{(user + system) / evaluations * 1e6:.1f} us |")
+    real = evaluations / wall
+    print(f"| {shape} | {w} | {d} | {evaluations} | {real * d:,.0f} | {real:,.0f} | {busy / (w * wall):.1%} | "
+          f"{(user + system) / evaluations * 1e6:.1f} us | {real * mean_cost:,.0f} |")
 PY
