@@ -20,6 +20,7 @@ COMMANDS: dict[str, tuple[str, str, str | None]] = {
     "screen": ("screen", "the pre-registered screen of the literal protocol's factors", "run it again"),
     "bars": ("bars", "clearance measured by stepping over bars", "run it again"),
     "kinds": ("kinds", "controller kinds (the Matsuoka oscillators) beside the paper's network", "run it again"),
+    "islands": ("islands", "four islands against one population at the paper's budget (pre-registered)", "run it again"),
     "maps": ("maps", "MAP-Elites maps of gaits for each controller", "the same command resumes"),
     "quadruped": ("quadruped", "per-limb decoupling on a quadruped", None),
     "algorithms": ("algorithms", "other optimizers (DEAP's CMA-ES and GA) beside the paper's GA", None),
@@ -33,8 +34,8 @@ COMMANDS: dict[str, tuple[str, str, str | None]] = {
 }
 
 # The commands that read or write a checkout's committed runs, study files or pages.
-NEED_CHECKOUT = {"study", "experiment", "results", "studies", "lasting", "screen", "bars", "kinds", "maps", "quadruped",
-                 "algorithms"}
+NEED_CHECKOUT = {"study", "experiment", "results", "studies", "lasting", "screen", "bars", "kinds", "islands", "maps",
+                 "quadruped", "algorithms"}
 
 
 def usage() -> str:

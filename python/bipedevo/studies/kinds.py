@@ -28,13 +28,13 @@ NETWORK = "decoupled network"
 EVENTS = ("E1", "E2", "E3", "E4", "v1", "v2")
 
 
-def judged_study(study, folder, check):
-    """A study's committed bests on the screen's seeds, judged (cached by recorded fitness in
-    FOLDER/<folder's name>.json)."""
-    cache_path = os.path.join(folder, os.path.basename(folder) + ".json")
+def judged_study(study, folder, check, seeds=screen.SEEDS, cache_name=None):
+    """A study's committed bests on SEEDS (the screen's by default), judged (cached by recorded
+    fitness in FOLDER/CACHE_NAME, by default <folder's name>.json)."""
+    cache_path = os.path.join(folder, cache_name or os.path.basename(folder) + ".json")
     cache = screen.load_json(cache_path)["runs"] if os.path.exists(cache_path) else {}
     runs = {}
-    for seed in screen.SEEDS:
+    for seed in seeds:
         best = os.path.join(folder, f"{study}-seed{seed}", "best.json")
         if not os.path.exists(best):
             continue
@@ -43,7 +43,7 @@ def judged_study(study, folder, check):
         if key in cache and cache[key]["fitness"] == fitness:
             runs[seed] = cache[key]
         else:
-            print(f"[kinds] judging {os.path.relpath(best, rerun.TOP)}", file=sys.stderr, flush=True)
+            print(f"[judge] {os.path.relpath(best, rerun.TOP)}", file=sys.stderr, flush=True)
             runs[seed] = screen.judge(best)
     if not check and runs:
         with open(cache_path, "w") as f:

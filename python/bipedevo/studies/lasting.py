@@ -19,6 +19,7 @@ interrupted, the same command resumes it) and copies their bests to data/reprodu
 import argparse
 import concurrent.futures
 import csv
+import glob
 import json
 import os
 import shutil
@@ -195,8 +196,7 @@ def run_study(args):
                 print(f"[lasting] {name}: {' '.join(command[1:])}", flush=True)
             command += ["--local-threads", str(args.threads), "--status-bind", args.status_bind, "--log-level", "warn"]
             run_master(command)
-        with open(os.path.join(out, "timing.csv"), newline="") as f:
-            compute += float(list(csv.DictReader(f))[-1]["wall_seconds"])  # cumulative over resumes
+        compute += run_wall_seconds(out)
         os.makedirs(keep, exist_ok=True)
         shutil.copyfile(os.path.join(out, "stats.csv"), os.path.join(keep, "stats.csv"))
         if source == prefix:
@@ -206,6 +206,19 @@ def run_study(args):
             champion.write(best, os.path.join(keep, "best.json"))
     print(f"[lasting] {prefix}: {len(seeds)} runs, {compute / 60:.1f} min of run time in all "
           f"({time.monotonic() - started:.0f} s this call); bests in {args.docs}/{prefix}-seedN/", flush=True)
+
+
+def run_wall_seconds(out):
+    """A run folder's wall time, cumulative over resumes: its timing.csv's, or for a run of
+    islands (which has none of its own) its slowest island's, the islands running together."""
+    tables = [os.path.join(out, "timing.csv")]
+    if not os.path.exists(tables[0]):
+        tables = glob.glob(os.path.join(out, "islands", "*", "timing.csv"))
+    walls = []
+    for table in tables:
+        with open(table, newline="") as f:
+            walls.append(float(list(csv.DictReader(f))[-1]["wall_seconds"]))
+    return max(walls)
 
 
 def run_with_trace(genome, steps, scratch):
