@@ -71,6 +71,9 @@ set_tests_properties(screen_page PROPERTIES LABELS unit)
 # The controller kinds' page against its committed runs (bipedevo kinds report --check).
 add_test(NAME kinds_page COMMAND ${BIPEDEVO_VENV}/bin/bipedevo kinds report --check)
 set_tests_properties(kinds_page PROPERTIES LABELS unit)
+# The islands comparison's page against its committed runs (bipedevo islands report --check).
+add_test(NAME islands_page COMMAND ${BIPEDEVO_VENV}/bin/bipedevo islands report --check)
+set_tests_properties(islands_page PROPERTIES LABELS unit)
 # The results page, README, REPRODUCTION.md and the dated notes' blocks agree with the data
 # (bipedevo results --check).
 add_test(NAME results_page COMMAND ${BIPEDEVO_VENV}/bin/bipedevo results --check)

@@ -57,6 +57,10 @@ def page(arms):
         lines.append(f"E1: the islands {a['E1']} of 6 against {b['E1']} of 6, one-sided Fisher exact p = {p:.3f}: by the "
                      f"plan's bar (p < 0.05 on E1) islands {verdict} one population. E2: {a['E2']} against {b['E2']}; "
                      f"criterion v2: {a['v2']} against {b['v2']}. No default changes either way.")
+        steps = {label: sum(r["test_steps"] for r in runs.values()) / len(runs) for label, runs in arms.items()}
+        lines += ["", f"Not in the plan, so not judged (read it as a question for a next plan): the 5000-step re-runs "
+                      f"last {steps[four]:.0f} steps on average for the islands against {steps[single]:.0f} for one "
+                      f"population."]
     else:
         lines.append(f"Not judged yet: {a['runs']} of 6 island runs and {b['runs']} of 6 single runs are committed.")
     lines += ["", "Per run:", "",
