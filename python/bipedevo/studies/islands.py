@@ -10,7 +10,6 @@ is re-evaluated to its recorded fitness first.
 """
 from __future__ import annotations
 
-import argparse
 import os
 import sys
 
@@ -63,27 +62,12 @@ def page(arms):
                       f"population."]
     else:
         lines.append(f"Not judged yet: {a['runs']} of 6 island runs and {b['runs']} of 6 single runs are committed.")
-    lines += ["", "Per run:", "",
-              "| arm | seed | fitness | 5000-step stop | distance | E1 | E2 | E4 | v1 | v2 (failed) | knee rad | waist L |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
-    yes = lambda flag: "yes" if flag else "no"  # noqa: E731
-    for label, _, _ in ARMS:
-        for seed, r in sorted(arms[label].items()):
-            failed = ", ".join(r["v2_failed"]) or "-"
-            lines.append(f"| {label} | {seed} | {r['fitness']:.3f} | {r['test_stop']} at {r['test_steps']} | "
-                         f"{r['test_distance_ul']:.2f} | {yes(r['E1'])} | {yes(r['E2'])} | {yes(r['E4'])} | {yes(r['v1'])} | "
-                         f"{yes(r['v2'])} ({failed}) | {r['mean_knee_rad']:.2f} | {r['waist_height_L']:.2f} |")
+    lines += kinds.per_run_table("arm", [(label, arms[label]) for label, _, _ in ARMS])
     return "\n".join(lines) + "\n"
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="bipedevo islands", description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("report", help="judge the committed runs and write the page")
-    r.add_argument("--out", default=None, help=f"the page (default: stdout; --check: {os.path.relpath(PAGE, rerun.TOP)})")
-    r.add_argument("--check", action="store_true", help="exit 1 if the page is not what the committed runs give")
-    args = parser.parse_args(argv)
-    return rerun.publish(page(judged_arms(args.check)), args.out, PAGE, "islands report", args.check)
+    return kinds.report_main("islands", __doc__.splitlines()[0], PAGE, lambda check: page(judged_arms(check)), argv)
 
 
 if __name__ == "__main__":

@@ -115,27 +115,40 @@ def page(kinds):
                      "network's is on the flat.")
     else:
         lines.append("Not run yet.")
-    lines += ["", "Per run:", "",
-              "| study | seed | fitness | 5000-step stop | distance | E1 | E2 | E4 | v1 | v2 (failed) | knee rad | waist L |",
-              "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines += per_run_table("study", [(name, kinds[name]) for name in order])
+    return "\n".join(lines) + "\n"
+
+
+def per_run_table(first, groups):
+    """The per-run lines of a judged page: GROUPS is (name, {seed: judged run}) in order; FIRST
+    heads the name's column."""
+    lines = ["", "Per run:", "",
+             f"| {first} | seed | fitness | 5000-step stop | distance | E1 | E2 | E4 | v1 | v2 (failed) | knee rad | waist L |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     yes = lambda flag: "yes" if flag else "no"  # noqa: E731
-    for name in order:
-        for seed, r in sorted(kinds[name].items()):
+    for name, runs in groups:
+        for seed, r in sorted(runs.items()):
             failed = ", ".join(r["v2_failed"]) or "-"
             lines.append(f"| {name} | {seed} | {r['fitness']:.3f} | {r['test_stop']} at {r['test_steps']} | "
                          f"{r['test_distance_ul']:.2f} | {yes(r['E1'])} | {yes(r['E2'])} | {yes(r['E4'])} | {yes(r['v1'])} | "
                          f"{yes(r['v2'])} ({failed}) | {r['mean_knee_rad']:.2f} | {r['waist_height_L']:.2f} |")
-    return "\n".join(lines) + "\n"
+    return lines
+
+
+def report_main(prog, description, page_path, make_page, argv=None):
+    """`PROG report [--out FILE] [--check]`: MAKE_PAGE(check)'s text to FILE or stdout, or with
+    --check whether PAGE_PATH holds it (rerun.publish)."""
+    parser = argparse.ArgumentParser(prog=f"bipedevo {prog}", description=description)
+    sub = parser.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("report", help="judge the committed runs and write the page")
+    r.add_argument("--out", default=None, help=f"the page (default: stdout; --check: {os.path.relpath(page_path, rerun.TOP)})")
+    r.add_argument("--check", action="store_true", help="exit 1 if the page is not what the committed runs give")
+    args = parser.parse_args(argv)
+    return rerun.publish(make_page(args.check), args.out, page_path, f"{prog} report", args.check)
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog="bipedevo kinds", description=__doc__.splitlines()[0])
-    sub = parser.add_subparsers(dest="command", required=True)
-    r = sub.add_parser("report", help="judge the committed runs and write the page")
-    r.add_argument("--out", default=None, help=f"the page (default: stdout; --check: {os.path.relpath(PAGE, rerun.TOP)})")
-    r.add_argument("--check", action="store_true", help="exit 1 if the page is not what the committed runs give")
-    args = parser.parse_args(argv)
-    return rerun.publish(page(judged_runs(args.check)), args.out, PAGE, "kinds report", args.check)
+    return report_main("kinds", __doc__.splitlines()[0], PAGE, lambda check: page(judged_runs(check)), argv)
 
 
 if __name__ == "__main__":
