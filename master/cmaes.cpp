@@ -419,6 +419,7 @@ AlgorithmKind cmaes_kind() {
     if (c.searches.of<CmaesConfig>("cmaes").lambda == 1) throw std::invalid_argument("--cmaes-lambda must be 0 (the default) or at least 2, got 1");
     if (!c.initial_population.empty()) refuse("--initial-population (its first mean is random)");
     if (c.evaluation.model.evaluation_cutoff_factor > 0) refuse("--evaluation-cutoff-factor (it needs the GA's survivors)");
+    if (c.checkpoint_interval_s > 0) refuse("--checkpoint-interval-s (it checkpoints after every generation)");
   };
   auto make = [](const MasterConfig& c, ProgressBoard& board) -> std::unique_ptr<Run> {
     if (c.islands.count > 1) return std::make_unique<IslandPool>(c, board);

@@ -180,12 +180,13 @@ void MapElitesRun::tell(const std::vector<EvaluationResult>& results, const Eval
 }
 
 nlohmann::json MapElitesRun::emigrants(int n) const {
-  auto elites = archive_.to_json().get<std::vector<nlohmann::json>>();  // in cell order
-  std::stable_sort(elites.begin(), elites.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    return a.at("fitness").get<double>() > b.at("fitness").get<double>();
-  });
-  elites.resize(std::min(elites.size(), static_cast<std::size_t>(n)));
-  return elites;
+  std::vector<const Elite*> elites;  // in cell order, then fittest first (a tie to the lower cell)
+  for (const auto& [cell, elite] : archive_.elites()) elites.push_back(&elite);
+  std::stable_sort(elites.begin(), elites.end(),
+                   [](const Elite* a, const Elite* b) { return a->result.fitness > b->result.fitness; });
+  GridArchive best(archive_.shape());
+  for (std::size_t k = 0; k < elites.size() && k < static_cast<std::size_t>(n); ++k) best.insert(*elites[k]);
+  return best.to_json();
 }
 
 void MapElitesRun::immigrate(const nlohmann::json& migrants) {
@@ -298,6 +299,7 @@ AlgorithmKind map_elites_kind() {
     if (c.evaluation.model.evaluation_cutoff_factor > 0) {
       refuse("--evaluation-cutoff-factor (the cut-off needs the GA's survivors, and would end the walks it measures)");
     }
+    if (c.checkpoint_interval_s > 0) refuse("--checkpoint-interval-s (it checkpoints after every batch)");
   };
   auto make = [](const MasterConfig& c, ProgressBoard& board) -> std::unique_ptr<Run> {
     if (c.islands.count > 1) return std::make_unique<IslandPool>(c, board);

@@ -5,6 +5,7 @@
 // sort of every open job's owner.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -25,25 +26,16 @@ class OwnerTurns {
   // Calls take(job) until it returns true; returns whether one did.
   template <typename Take>
   bool offer(Take&& take) const {
+    const auto taken = [&](const std::vector<std::uint64_t>& jobs) { return std::ranges::any_of(jobs, take); };
     const auto first = jobs_.upper_bound(last_);
     const auto own = jobs_.find(last_);
     for (auto it = first; it != jobs_.end(); ++it) {
-      for (const std::uint64_t job : it->second) {
-        if (take(job)) return true;
-      }
+      if (taken(it->second)) return true;
     }
     for (auto it = jobs_.begin(); it != first; ++it) {
-      if (it == own) continue;
-      for (const std::uint64_t job : it->second) {
-        if (take(job)) return true;
-      }
+      if (it != own && taken(it->second)) return true;
     }
-    if (own != jobs_.end()) {
-      for (const std::uint64_t job : own->second) {
-        if (take(job)) return true;
-      }
-    }
-    return false;
+    return own != jobs_.end() && taken(own->second);
   }
   // The turn order as a list (what offer() visits, for tests).
   [[nodiscard]] std::vector<std::uint64_t> order() const;

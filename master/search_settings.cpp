@@ -1,5 +1,7 @@
 #include "master/search_settings.h"
 
+#include <utility>
+
 #include "master/algorithm.h"
 
 namespace bipedevo {
@@ -19,9 +21,13 @@ SearchSettingsSet& SearchSettingsSet::operator=(const SearchSettingsSet& other) 
   return *this;
 }
 
-SearchSettings* SearchSettingsSet::find(const std::string& search) const {
+const SearchSettings* SearchSettingsSet::find(const std::string& search) const {
   const auto it = by_search_.find(search);
   return it == by_search_.end() ? nullptr : it->second.get();
+}
+
+SearchSettings* SearchSettingsSet::find(const std::string& search) {
+  return const_cast<SearchSettings*>(std::as_const(*this).find(search));
 }
 
 }  // namespace bipedevo

@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -77,17 +78,19 @@ class SearchSettingsSet {
   SearchSettingsSet& operator=(SearchSettingsSet&&) noexcept = default;
   ~SearchSettingsSet() = default;
 
-  [[nodiscard]] SearchSettings* find(const std::string& search) const;
+  // The settings of `search`, or nullptr when it declares none.
+  [[nodiscard]] SearchSettings* find(const std::string& search);
+  [[nodiscard]] const SearchSettings* find(const std::string& search) const;
   // The settings of `search` as its Config (std::logic_error if it declared no such type).
   template <typename Config>
   [[nodiscard]] Config& of(const std::string& search) {
-    auto* typed = dynamic_cast<TypedSettings<Config>*>(find(search));
-    if (typed == nullptr) throw std::logic_error("search " + search + " declares no such settings");
-    return typed->value;
+    return const_cast<Config&>(std::as_const(*this).of<Config>(search));
   }
   template <typename Config>
   [[nodiscard]] const Config& of(const std::string& search) const {
-    return const_cast<SearchSettingsSet*>(this)->of<Config>(search);
+    const auto* typed = dynamic_cast<const TypedSettings<Config>*>(find(search));
+    if (typed == nullptr) throw std::logic_error("search " + search + " declares no such settings");
+    return typed->value;
   }
 
  private:

@@ -150,6 +150,8 @@ TEST_F(CmaesTest, RefusesWhatItCannotRun) {
   EXPECT_THAT(error([](MasterConfig& c) { c.searches.of<CmaesConfig>("cmaes").lambda = 1; }), HasSubstr("--cmaes-lambda must be 0"));
   EXPECT_THAT(error([](MasterConfig& c) { c.islands = {.count = 2, .migrants = 0}; }), HasSubstr("moves nothing"));
   EXPECT_EQ(error([](MasterConfig& c) { c.islands.count = 2; }), "no error");  // islands exchanging samples
+  EXPECT_THAT(error([](MasterConfig& c) { c.checkpoint_interval_s = 60; }),
+              HasSubstr("cannot be used with --checkpoint-interval-s"));
   EXPECT_THAT(error([](MasterConfig& c) { c.searches.of<CmaesConfig>("cmaes").sigma0 = -1; }), HasSubstr("cmaes-sigma0"));
   EXPECT_THAT(error([](MasterConfig& c) { c.algorithm = "cma"; }),
               HasSubstr("--algorithm must be one of ga, map-elites, cmaes"));

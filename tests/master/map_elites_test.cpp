@@ -171,6 +171,8 @@ TEST_F(MapElitesTest, TheConfigurationRefusesWhatMapElitesCannotDo) {
   };
   EXPECT_THAT(error([](MasterConfig& c) { c.islands = {.count = 3, .migrants = 0}; }), HasSubstr("moves nothing"));
   EXPECT_EQ(error([](MasterConfig& c) { c.islands.count = 3; }), "no error");  // islands exchanging elites
+  EXPECT_THAT(error([](MasterConfig& c) { c.checkpoint_interval_s = 60; }),
+              HasSubstr("cannot be used with --checkpoint-interval-s"));
   EXPECT_THAT(error([](MasterConfig& c) { c.searches.of<MapElitesConfig>("map-elites").descriptors = "gait"; }), HasSubstr("unknown gait descriptor"));
   EXPECT_THAT(error([](MasterConfig& c) { c.evaluation.model.evaluation_cutoff_factor = 2; }),
               HasSubstr("--evaluation-cutoff-factor"));

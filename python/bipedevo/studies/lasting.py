@@ -214,6 +214,8 @@ def run_wall_seconds(out):
     tables = [os.path.join(out, "timing.csv")]
     if not os.path.exists(tables[0]):
         tables = glob.glob(os.path.join(out, "islands", "*", "timing.csv"))
+    if not tables:
+        sys.exit(f"bipedevo study: {out} has no timing.csv, nor islands with one: not a GA run's folder")
     walls = []
     for table in tables:
         with open(table, newline="") as f:
