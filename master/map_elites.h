@@ -52,8 +52,9 @@ class MapElitesRun final : public Algorithm {
   [[nodiscard]] std::string summary() const override;
 
   // Migration: a migrant is an elite (genes, fitness, descriptors, its cell), the best N of the
-  // archive by fitness (a tie to the lower cell), listed in cell order as archive.json lists them; an immigrant goes into its cell if it beats the cell's elite, as an
-  // evaluated genome does. Its genome id stays the one its own island gave it.
+  // archive by fitness (a tie to the lower cell), listed in cell order as archive.json lists
+  // them; an immigrant goes into its cell if it beats the cell's elite, as an evaluated genome
+  // does. Its genome id stays the one its own island gave it.
   [[nodiscard]] int batches_told() const override { return batches_done_; }
   [[nodiscard]] nlohmann::json emigrants(int n) const override;
   void immigrate(const nlohmann::json& migrants) override;
