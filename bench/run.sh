@@ -120,7 +120,9 @@ dispatch() {  # dispatch SOCKETS PROCESSES
   for pid in "${wp[@]}"; do rss=$((rss + $(awk '/VmHWM/ {print $2}' "/proc/$pid/status"))); done
   kill "${wp[@]}"; wait "${wp[@]}" 2>/dev/null || true
   # evaluations and seconds of generations 1-5 (generation 0 also times the first requests)
-  awk -F, 'NR > 2 {s += $3; n += $2; c += $6} END {printf "%d %.4f %.4f ", n, s, c}' "$tmp/null-$sockets/timing.csv"
+  # and every generation's evaluations (the whole process's CPU is over all of them)
+  awk -F, 'NR > 1 {a += $2} NR > 2 {s += $3; n += $2; c += $6} END {printf "%d %.4f %.4f %d ", n, s, c, a}' \
+    "$tmp/null-$sockets/timing.csv"
   echo "$sockets $processes $(cat "$tmp/null-$sockets.time") $rss"
 }
 {
@@ -132,15 +134,24 @@ dispatch() {  # dispatch SOCKETS PROCESSES
 } >"$tmp/dispatch.txt"
 /usr/bin/python3 - "$tmp/dispatch.txt" <<'PY'
 import sys
-print("| null-evaluation worker sockets (processes) | evaluations/s | master CPU per evaluation | master's share of a core while dispatching | master CPU, whole run (s) | master peak RSS | workers' peak RSS, total |")
-print("|---|---|---|---|---|---|---|")
-for line in open(sys.argv[1]):
-    n, s, cpu, sockets, processes, user, system, rss, wrss = line.split()
-    print(f"| {sockets} ({processes}) | {int(n) / float(s):,.0f} | {1e6 * float(cpu) / int(n):.2f} us | "
-          f"{float(cpu) / float(s):.0%} | {float(user) + float(system):.2f} | "
+rows = [line.split() for line in open(sys.argv[1])]
+dispatch = {r[4]: 1e6 * float(r[2]) / int(r[0]) for r in rows}  # us per evaluation, by socket count
+at8 = dispatch.get("8")
+print("| null-evaluation worker sockets (processes) | evaluations/s | master CPU per evaluation (dispatch) | dispatch / dispatch at 8 sockets | "
+      "all-in master CPU per evaluation | all-in / dispatch at 8 sockets | master's share of a core while dispatching | "
+      "master CPU, whole run (s) | master peak RSS | workers' peak RSS, total |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for n, s, cpu, every, sockets, processes, user, system, rss, wrss in rows:
+    whole = float(user) + float(system)
+    allin = 1e6 * whole / int(every)
+    ratio = lambda us: f"{us / at8:.2f}x" if at8 else "-"
+    print(f"| {sockets} ({processes}) | {int(n) / float(s):,.0f} | {dispatch[sockets]:.2f} us | {ratio(dispatch[sockets])} | "
+          f"{allin:.2f} us | {ratio(allin)} | {float(cpu) / float(s):.0%} | {whole:.2f} | "
           f"{int(rss) / 1024:.0f} MiB | {int(wrss) / 1024:.0f} MiB |")
 PY
-echo "(population $pop: $((pop / 2)) new genomes per generation; rate over generations 1-5; window 32 per socket)"
+echo "(population $pop: $((pop / 2)) new genomes per generation; rate and dispatch CPU over generations 1-5, the"
+echo " master's CPU while dispatching; all-in: the whole process's user + system CPU, files and checkpoints included,"
+echo " over every evaluation of the run; window 32 per socket)"
 echo
 
 fi

@@ -59,6 +59,26 @@ for rows in 4 12; do
 done
 pass "checkpoints by time, killed after 3 and after 11 generations and resumed from generation 0's: the same files and checkpoints as the run checkpointed every generation"
 
+# 3c. Faults among many workers: ten worker processes, one of them (a tenth) killed mid-run and
+#     another started in its place. Its evaluations are re-queued: the same files as the run that
+#     never lost one (the bench's run of it at 1,000 sockets: bench/barrier.sh, "fault").
+for i in $(seq 1 10); do start_worker "w10$i" "ipc://$TMP/ten.ipc"; done
+victim=$LAST_PID
+timeout 120 "$MASTER" "${FLAGS[@]}" "${LONG[@]}" --out "$TMP/faulted" --bind "ipc://$TMP/ten.ipc" >"$TMP/faulted.log" 2>&1 &
+PIDS+=($!)
+run=$!
+wait_for rows_at_least "$TMP/faulted/islands/000/stats.csv" 6 || fail "the faulted run never wrote 6 generations"
+[ ! -f "$TMP/faulted/best.json" ] || fail "the faulted run finished before the kill: make it longer"
+kill -9 "$victim"
+start_worker w10-after "ipc://$TMP/ten.ipc"
+wait "$run" || fail "the run that lost a worker: $(tail -3 "$TMP/faulted.log")"
+[ "$(grep -cE "worker .* lost \(.*\): [0-9]+ evaluations re-queued" "$TMP/faulted.log")" = 1 ] ||
+  fail "expected the loss of one worker logged: $(grep lost "$TMP/faulted.log")"
+[ "$(grep -c ' joined (' "$TMP/faulted.log")" = 11 ] ||
+  fail "expected ten workers and the replacement to join: $(grep -c ' joined (' "$TMP/faulted.log")"
+same_islands "$TMP/whole" "$TMP/faulted"
+pass "a tenth of ten workers killed mid-run and replaced ($(grep -oE "[0-9]+ evaluations re-queued" "$TMP/faulted.log")): the same files as the run that never lost one"
+
 # 4. An island of a migrating run is not resumed alone.
 if "$MASTER" --resume "$TMP/one/islands/001" >"$TMP/alone.log" 2>&1; then fail "an island resumed alone"; fi
 grep -q "island 1 of 3 of the run decoupled-seed5" "$TMP/alone.log" || fail "no named refusal: $(cat "$TMP/alone.log")"
