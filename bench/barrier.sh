@@ -10,7 +10,10 @@
 # (in emulated time: x D), worker utilization (the sockets' busy time / (W x the run's wall time
 # from the last worker's hello to the end)), the master's CPU per evaluation, the real
 # evaluations per second and the real cores one master feeds (real evaluations/s x the cost
-# model's mean evaluation). At W = 1000 also rows at D = 4 and D = 1: a real cluster's pace.
+# model's mean evaluation). At W = 1000 also rows at D = 4 and D = 1: a real cluster's pace, and
+# the D = 4 run with a tenth of the sockets killed and restarted (its results compared with the
+# undisturbed run's). Then the all-in cost by socket count at D = 1 (W = 8, 64, 256, 1000; rows
+# "allin-", ALLIN_WS=... to choose the W).
 # Arguments: the W to run (e.g. `bash bench/barrier.sh 1000`); none: 16 64 256 1000.
 # BARRIER_ONLY=REGEX: only the rows whose name matches (e.g. 'islands128').
 # BENCH_QUICK=1: W = 16 and 64 only, fewer generations (a smoke run, not for the record).
@@ -40,21 +43,49 @@ print(f"cost model: {len(steps)} evaluations of the paper's protocol (decoupled,
       f"mean evaluation {sum(steps) * us_per_step / len(steps) / 1000:.2f} ms, longest {max(steps) * us_per_step / 1000:.2f} ms")
 PY
 
-# one NAME LABEL W D GA_FLAGS...: a master with W sleeping sockets (in processes of at most 250)
+# one NAME LABEL W D GA_FLAGS...: a master with W sleeping sockets (in processes of at most 100).
+# FAULT=REF NAME...: once island 0 has finished 2 generations, one worker process (a tenth of the
+# sockets at W = 1000) is killed (SIGKILL) and started again; the run's results are then compared
+# with row REF's, the same run undisturbed.
 one() {
   local name=$1 label=$2 w=$3 d=$4; shift 4
   [[ $name =~ ${BARRIER_ONLY:-.} ]] || return 0
   local ipc="ipc://$tmp/$name.ipc" wp=() left=$w
-  while [ "$left" -gt 0 ]; do
-    local n=$(( left > 250 ? 250 : left ))
-    "$worker" --connect "$ipc" --null-evaluation --connections "$n" --sleep-costs "$tmp/costs.txt" \
+  sockets() {  # sockets N: one worker process of N sockets
+    "$worker" --connect "$ipc" --null-evaluation --connections "$1" --sleep-costs "$tmp/costs.txt" \
       --time-dilation "$d" --log-level info >"$tmp/$name.w${#wp[@]}.log" 2>&1 & wp+=($!); pids+=($!)
+  }
+  while [ "$left" -gt 0 ]; do
+    local n=$(( left > 100 ? 100 : left ))
+    sockets "$n"
     left=$(( left - n ))
   done
   /usr/bin/time -f "%U %S" -o "$tmp/$name.time" "$master" --allow-null-workers --min-workers "$w" --bind "$ipc" \
-    --status-bind "" --log-level info --out "$tmp/$name" "$@" >"$tmp/$name.log" 2>&1
-  kill "${wp[@]}"; wait "${wp[@]}" 2>/dev/null || true
+    --status-bind "" --log-level info --out "$tmp/$name" "$@" >"$tmp/$name.log" 2>&1 &
+  local run=$!; pids+=($run)
+  if [ -n "${FAULT:-}" ]; then
+    until [ "$(wc -l 2>/dev/null < "$tmp/$name/islands/000/stats.csv" || echo 0)" -ge 3 ] || ! kill -0 "$run"; do
+      sleep 0.05
+    done
+    local victim=${wp[0]} first=$(( w > 100 ? 100 : w ))
+    kill -9 "$victim"; wait "$victim" 2>/dev/null || true
+    sleep 1
+    sockets "$first"
+  fi
+  wait "$run"
+  kill "${wp[@]}" 2>/dev/null || true; wait "${wp[@]}" 2>/dev/null || true
   echo "$name $w $d $label"
+  if [ -n "${FAULT:-}" ] && [ -d "$tmp/$FAULT" ]; then
+    local verdict="the same stats.csv, best.json and every island's stats.csv and generations/ as $FAULT"
+    cmp -s "$tmp/$FAULT/stats.csv" "$tmp/$name/stats.csv" && cmp -s "$tmp/$FAULT/best.json" "$tmp/$name/best.json" || verdict="DIFFERENT from $FAULT"
+    for island in "$tmp/$FAULT"/islands/*; do
+      local other=$tmp/$name/islands/$(basename "$island")
+      cmp -s "$island/stats.csv" "$other/stats.csv" && diff -r "$island/generations" "$other/generations" >/dev/null ||
+        verdict="DIFFERENT from $FAULT (island $(basename "$island"))"
+    done
+    echo "$name: $(grep -c ' lost (' "$tmp/$name.log") worker sockets lost, $(grep -oE '[0-9]+ evaluations re-queued' "$tmp/$name.log" |
+      awk '{n += $1} END {print n + 0}') evaluations re-queued; $verdict" >>"$tmp/faults.txt"
+  fi
 }
 
 # Population P: P/2 new genomes per generation; the rest of the flags in the paper's proportions.
@@ -95,11 +126,24 @@ for w in $ws; do
           "$w" "$dd" --population 200 --islands 128 --migration-interval 0 --generations "$(gens 6)" \
           --checkpoint-interval-s 60
       done
+      # Faults at that scale: the D = 4 run again, a tenth of its sockets killed and brought back.
+      FAULT=islands128d4-w$w one "islands128d4fault-w$w" "128 islands of 200, no migration, 6 generations, a tenth of the sockets killed and restarted" \
+        "$w" 4 --population 200 --islands 128 --migration-interval 0 --generations "$(gens 6)"
       for m in 1 5 30; do
         one "islands16m$m-w$w" "16 islands of 200, migration every $m" "$w" "$d" --population 200 --islands 16 \
           --migration-interval "$(every "$m" 30)" --migrants 5 --generations 30
       done
     fi
+  } >>"$tmp/rows.txt"
+done
+
+# The all-in cost by socket count, at a real cluster's pace (D = 1: the master's CPU is what
+# limits): 128 islands of 200 and one population of 20,000, at W = 8, 64, 256 and 1,000.
+for w in $([ "$quick" = 1 ] && echo "8 64" || echo "${ALLIN_WS:-8 64 256 1000}"); do
+  {
+    one "allin-islands128-w$w" "128 islands of 200, no migration, 6 generations" "$w" 1 --population 200 \
+      --islands 128 --migration-interval 0 --generations "$(gens 6)"
+    one "allin-single20000-w$w" "one population of 20,000, 2 generations" "$w" 1 --population 20000 --generations 2
   } >>"$tmp/rows.txt"
 done
 
@@ -129,3 +173,4 @@ for line in open(f"{tmp}/rows.txt"):
     print(f"| {shape} | {w} | {d} | {evaluations} | {real * d:,.0f} | {real:,.0f} | {busy / (w * wall):.1%} | "
           f"{(user + system) / evaluations * 1e6:.1f} us | {real * mean_cost:,.0f} |")
 PY
+[ ! -f "$tmp/faults.txt" ] || { echo; cat "$tmp/faults.txt"; }
