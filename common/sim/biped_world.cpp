@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <string>
 #include <stdexcept>
@@ -12,6 +13,28 @@ namespace bipedevo {
 namespace {
 
 Vec3 to_vec(const dReal* v) { return {v[0], v[1], v[2]}; }
+
+// The lowest point of a geom. A cylinder (centre c, unit axis a = its local z, radius r, length l):
+// c_z - (l / 2) |a_z| - r sqrt(1 - a_z^2); a box: c_z minus its half sides times how far each of
+// its axes points down; a sphere: c_z - r.
+double lowest_point(dGeomID geom) {
+  const dReal* r = dGeomGetRotation(geom);
+  const double z = dGeomGetPosition(geom)[2];
+  switch (dGeomGetClass(geom)) {
+    case dCylinderClass: {
+      dReal radius = 0, length = 0;
+      dGeomCylinderGetParams(geom, &radius, &length);
+      const double axis_z = std::clamp(static_cast<double>(r[10]), -1.0, 1.0);
+      return z - 0.5 * length * std::abs(axis_z) - radius * std::sqrt(1 - axis_z * axis_z);
+    }
+    case dBoxClass: {
+      dVector3 sides;
+      dGeomBoxGetLengths(geom, sides);
+      return z - 0.5 * (sides[0] * std::abs(r[8]) + sides[1] * std::abs(r[9]) + sides[2] * std::abs(r[10]));
+    }
+    default: return z - dGeomSphereGetRadius(geom);
+  }
+}
 
 }  // namespace
 
@@ -39,6 +62,7 @@ BipedWorld::BipedWorld(const BipedModel& model)
   for (const PlanBody& body : plan.bodies) bodies_.push_back(make_body(body));
   std::vector<dJointID> joints;
   for (const PlanJoint& joint : plan.joints) joints.push_back(make_joint(joint));
+  pose_at_start(plan, joints);
   waist_ = bodies_[0];
   // The waist's up at the start, in its own frame: the third row of its rotation.
   const dReal* start = dBodyGetRotation(waist_);
@@ -68,6 +92,64 @@ BipedWorld::BipedWorld(const BipedModel& model)
     body_mass_.push_back(mass.mass);
     total_mass_ += mass.mass;
   }
+}
+
+// The joints are made in the pose where every angle reads 0 (ODE measures a joint's angles from
+// the bodies' attitudes when its axes are set). A body whose joints start elsewhere (PlanJoint's
+// start angles; none of the paper's biped's) is then turned there: from the trunk out, each
+// joint's child and every body below it about the joint's axis through its anchor, after which the
+// whole body is raised or lowered so that its lowest shape is as high as in the zero pose.
+void BipedWorld::pose_at_start(const BodyPlan& plan, const std::vector<dJointID>& joints) {
+  if (std::all_of(plan.joints.begin(), plan.joints.end(), [](const PlanJoint& j) { return j.start1 == 0 && j.start2 == 0; })) {
+    return;
+  }
+  const double lowest = lowest_shape();
+  for (std::size_t k = 0; k < plan.joints.size(); ++k) {
+    const PlanJoint& joint = plan.joints[k];
+    // The joint's child and the bodies below it (the plan lists a joint before the joints below it).
+    std::vector<bool> below(bodies_.size(), false);
+    below[static_cast<std::size_t>(joint.child)] = true;
+    for (std::size_t n = k + 1; n < plan.joints.size(); ++n) {
+      if (below[static_cast<std::size_t>(plan.joints[n].parent)]) below[static_cast<std::size_t>(plan.joints[n].child)] = true;
+    }
+    for (int axis = 1; axis <= 2; ++axis) {
+      const double angle = axis == 1 ? joint.start1 : joint.start2;
+      if (angle == 0) continue;
+      dVector3 anchor, direction;
+      if (joint.kind == PlanJoint::Kind::kUniversal) {
+        dJointGetUniversalAnchor(joints[k], anchor);
+        (axis == 1 ? dJointGetUniversalAxis1 : dJointGetUniversalAxis2)(joints[k], direction);
+      } else {
+        dJointGetHingeAnchor(joints[k], anchor);
+        dJointGetHingeAxis(joints[k], direction);
+      }
+      // ODE reads a child turned right-handed by a about the axis as the angle -a.
+      dMatrix3 turn;
+      dRFromAxisAndAngle(turn, direction[0], direction[1], direction[2], -angle);
+      for (std::size_t b = 0; b < bodies_.size(); ++b) {
+        if (!below[b]) continue;
+        const dReal* p = dBodyGetPosition(bodies_[b]);
+        const dVector3 from{p[0] - anchor[0], p[1] - anchor[1], p[2] - anchor[2]};
+        dVector3 to;
+        dMultiply0_331(to, turn, from);
+        dBodySetPosition(bodies_[b], anchor[0] + to[0], anchor[1] + to[1], anchor[2] + to[2]);
+        dMatrix3 attitude;
+        dMultiply0_333(attitude, turn, dBodyGetRotation(bodies_[b]));
+        dBodySetRotation(bodies_[b], attitude);
+      }
+    }
+  }
+  const double rise = lowest - lowest_shape();
+  for (dBodyID body : bodies_) {
+    const dReal* p = dBodyGetPosition(body);
+    dBodySetPosition(body, p[0], p[1], p[2] + rise);
+  }
+}
+
+double BipedWorld::lowest_shape() const {
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const GeomHandle& geom : geoms_) lowest = std::min(lowest, lowest_point(geom.get()));
+  return lowest;
 }
 
 dGeomID BipedWorld::attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation) {
@@ -358,32 +440,6 @@ std::vector<GeomShape> BipedWorld::shapes() const {
   }
   return out;
 }
-
-namespace {
-
-// The lowest point of a geom. A cylinder (centre c, unit axis a = its local z, radius r, length l):
-// c_z - (l / 2) |a_z| - r sqrt(1 - a_z^2); a box: c_z minus its half sides times how far each of
-// its axes points down; a sphere: c_z - r.
-double lowest_point(dGeomID geom) {
-  const dReal* r = dGeomGetRotation(geom);
-  const double z = dGeomGetPosition(geom)[2];
-  switch (dGeomGetClass(geom)) {
-    case dCylinderClass: {
-      dReal radius = 0, length = 0;
-      dGeomCylinderGetParams(geom, &radius, &length);
-      const double axis_z = std::clamp(static_cast<double>(r[10]), -1.0, 1.0);
-      return z - 0.5 * length * std::abs(axis_z) - radius * std::sqrt(1 - axis_z * axis_z);
-    }
-    case dBoxClass: {
-      dVector3 sides;
-      dGeomBoxGetLengths(geom, sides);
-      return z - 0.5 * (sides[0] * std::abs(r[8]) + sides[1] * std::abs(r[9]) + sides[2] * std::abs(r[10]));
-    }
-    default: return z - dGeomSphereGetRadius(geom);
-  }
-}
-
-}  // namespace
 
 BipedState BipedWorld::state() const {
   BipedState s;

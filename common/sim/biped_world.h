@@ -105,6 +105,8 @@ class BipedWorld {
 
   dBodyID make_body(const PlanBody& plan);
   dJointID make_joint(const PlanJoint& plan);
+  void pose_at_start(const BodyPlan& plan, const std::vector<dJointID>& joints);
+  [[nodiscard]] double lowest_shape() const;
   dGeomID attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation);
   [[nodiscard]] double joint_angle(const Leg& leg, LegJoint joint) const;
   [[nodiscard]] double joint_velocity(const Leg& leg, LegJoint joint) const;

@@ -89,6 +89,10 @@ struct PlanJoint {
   // The motors' torque ceilings about axis 1 and axis 2 (URDF: the limit's effort) when a body's
   // joints differ; 0: the body's torque_max, as every joint of a body whose efforts are all one.
   double torque1 = 0, torque2 = 0;
+  // The angles the joint starts at, about axis 1 and axis 2 (URDF: 0, or the limit nearest it when
+  // 0 is outside the limits, as a real robot's knee that cannot straighten). The world is built in
+  // the pose where every angle is 0, then turned to these (BipedWorld).
+  double start1 = 0, start2 = 0;
   [[nodiscard]] double torque(int axis, double body_torque) const {
     const double own = axis == 1 ? torque1 : torque2;
     return own > 0 ? own : body_torque;
@@ -118,6 +122,11 @@ struct BodyPlan {
   std::vector<PlanJoint> joints;
   // Pair by pair, left then right: leg i is pair i / 2, side i % 2 (the biped: left, right).
   std::vector<PlanLeg> legs;
+  // Whose joint angles the file gives (its axes, limits and start): URDF's, where a joint at +q has
+  // turned its child by q right-handed about the axis, or ODE's (the project's bodies before this
+  // choice existed), where a hinge reads the opposite sign. The plan keeps ODE's: a URDF file's
+  // axes are read negated, which makes ODE's angle the file's.
+  bool urdf_joint_angles = false;
   double torque_max = 0;          // every motor's torque ceiling (URDF: the joints' effort; the
                                   // largest where they differ, each joint then carrying its own)
   friend bool operator==(const BodyPlan&, const BodyPlan&) = default;

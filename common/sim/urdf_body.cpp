@@ -120,6 +120,9 @@ double depth_below_centre(const PlanShape& shape) {
   return 0;
 }
 
+// -v, its zeros +0 (so that the text written and read back is the same).
+Vec3 flipped(const Vec3& v) { return {-v.x + 0.0, -v.y + 0.0, -v.z + 0.0}; }
+
 Vec3 scaled(const Vec3& v, double k) { return {k * v.x, k * v.y, k * v.z}; }
 
 // The inertia about a point D away from the centre of mass of M (parallel axes): I + M (|D|^2 E - D D^T),
@@ -167,6 +170,8 @@ class Reader {
     const TiXmlElement* start = section != nullptr ? section->FirstChildElement("start") : nullptr;
     if (start != nullptr && start->Attribute("xyz") == nullptr) fail("<bipedevo><start> has no xyz=\"...\"");
     const Vec3 trunk_frame = start != nullptr ? parse_vector(start->Attribute("xyz"), "<bipedevo><start xyz>") : Vec3{};
+    urdf_angles_ = joint_angles(section);
+    plan.urdf_joint_angles = urdf_angles_;
     std::vector<std::string> pairs;
     std::map<std::pair<std::string, int>, std::string> feet;  // (pair, side) -> link
     const TiXmlElement* first_foot = section != nullptr ? section->FirstChildElement("foot") : nullptr;
@@ -260,23 +265,23 @@ class Reader {
       leg.hip = static_cast<int>(plan.joints.size());
       if (split) {
         plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = roll->name, .parent = 0, .child = leg.hip_link,
-                               .origin = origin(roll), .axis1 = vec(roll->axis), .range1 = range(roll),
-                               .speed1 = roll->limits->velocity});
+                               .origin = origin(roll), .axis1 = axis(roll), .range1 = range(roll),
+                               .speed1 = roll->limits->velocity, .start1 = start_angle(roll)});
         leg.hip_pitch = static_cast<int>(plan.joints.size());
         plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = pitch->name, .parent = leg.hip_link,
-                               .child = leg.upper, .origin = origin(pitch), .axis1 = vec(pitch->axis),
-                               .range1 = range(pitch), .speed1 = pitch->limits->velocity});
+                               .child = leg.upper, .origin = origin(pitch), .axis1 = axis(pitch),
+                               .range1 = range(pitch), .speed1 = pitch->limits->velocity, .start1 = start_angle(pitch)});
       } else {
         plan.joints.push_back({.kind = PlanJoint::Kind::kUniversal, .name = roll->name, .name2 = pitch->name,
                                .between = between->name, .parent = 0, .child = leg.upper, .origin = origin(roll),
-                               .axis1 = vec(roll->axis), .axis2 = vec(pitch->axis), .range1 = range(roll),
+                               .axis1 = axis(roll), .axis2 = axis(pitch), .range1 = range(roll),
                                .range2 = range(pitch), .speed1 = roll->limits->velocity,
-                               .speed2 = pitch->limits->velocity});
+                               .speed2 = pitch->limits->velocity, .start1 = start_angle(roll), .start2 = start_angle(pitch)});
       }
       leg.knee = static_cast<int>(plan.joints.size());
       plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = knee->name, .parent = leg.upper,
-                             .child = leg.lower, .origin = origin(knee), .axis1 = vec(knee->axis),
-                             .range1 = range(knee), .speed1 = knee->limits->velocity});
+                             .child = leg.lower, .origin = origin(knee), .axis1 = axis(knee),
+                             .range1 = range(knee), .speed1 = knee->limits->velocity, .start1 = start_angle(knee)});
       if (foot->collision_array.size() != 1) fail("the " + side + " foot '" + foot->name + "' must have one collision shape");
       const auto& shapes = plan.bodies.back().shapes;
       for (std::size_t k = 0; k < shapes.size(); ++k) {
@@ -314,6 +319,16 @@ class Reader {
  private:
   [[noreturn]] void fail(const std::string& what) const { throw std::invalid_argument(source_ + ": " + what); }
 
+  // A file's joint angles are URDF's unless its <bipedevo> element says joint_angles="ode", or
+  // has no joint_angles at all (the project's files written before the attribute existed).
+  bool joint_angles(const TiXmlElement* section) const {
+    if (section == nullptr) return true;
+    const char* angles = section->Attribute("joint_angles");
+    if (angles == nullptr || std::string(angles) == "ode") return false;
+    if (std::string(angles) != "urdf") fail("<bipedevo joint_angles> must be \"urdf\" or \"ode\", not \"" + std::string(angles) + "\"");
+    return true;
+  }
+
   Vec3 parse_vector(const char* text, const std::string& what) const {
     urdf::Vector3 v;
     try {
@@ -331,9 +346,10 @@ class Reader {
     return vec(joint->parent_to_joint_origin_transform.position);
   }
 
-  // The feet of a file that names none: every leaf link with a collision shape, on the left (+y) or
-  // the right of the root where it starts, in pairs from front (+x) to back: one pair for two feet
-  // (the paper's biped), "front" and "hind" for four, "front", "middle" and "hind" for six.
+  // The feet of a file that names none: every leaf link with a collision shape at a limb's end, on
+  // the left (+y) or the right of the root where it starts, in pairs from front (+x) to back: one
+  // pair for two feet (the paper's biped), "front" and "hind" for four, "front", "middle" and
+  // "hind" for six.
   void found_feet(std::vector<std::string>& pairs, std::map<std::pair<std::string, int>, std::string>& feet) const {
     struct Found {
       std::string link;
@@ -343,7 +359,7 @@ class Reader {
     std::vector<urdf::LinkSharedPtr> links;
     model_->getLinks(links);
     for (const auto& link : links) {
-      if (!link->child_joints.empty() || link->collision_array.empty() || link == model_->getRoot()) continue;
+      if (!link->child_joints.empty() || link->collision_array.empty() || !at_a_limbs_end(link)) continue;
       Vec3 at{};
       for (urdf::LinkConstSharedPtr l = link; l->parent_joint; l = l->getParent()) at = at + origin(l->parent_joint);
       found.push_back({link->name, at});
@@ -366,6 +382,15 @@ class Reader {
              "'): name them in a <bipedevo> element");
       }
     }
+  }
+
+  // A link fixed (through none or more fixed joints) to a body that moves and carries nothing that
+  // moves: the end of a limb. A shape fixed to the trunk or to a link partway down a leg (a sensor's
+  // box, a shoulder's cover) is not a foot.
+  bool at_a_limbs_end(const urdf::LinkConstSharedPtr& link) const {
+    urdf::LinkConstSharedPtr body = link;
+    while (body->parent_joint && body->parent_joint->type == urdf::Joint::FIXED) body = body->getParent();
+    return body->parent_joint != nullptr && moving_children(body).empty();
   }
 
   // A body with no start given: raised (or lowered) so that its lowest collision shape touches the
@@ -411,8 +436,20 @@ class Reader {
     return joint;
   }
 
+  // A joint's axis as the plan keeps it: the file's, negated when its angles are URDF's (ODE reads a
+  // child turned right-handed about an axis as a negative angle). Zeros stay +0.
+  Vec3 axis(const urdf::JointConstSharedPtr& joint) const {
+    const Vec3 a = vec(joint->axis);
+    return urdf_angles_ ? flipped(a) : a;
+  }
+
   static JointRange range(const urdf::JointConstSharedPtr& joint) {
     return {.min_rad = joint->limits->lower, .max_rad = joint->limits->upper};
+  }
+
+  // Where a joint starts: at 0, or at the limit nearest 0 when 0 is outside its limits.
+  static double start_angle(const urdf::JointConstSharedPtr& joint) {
+    return std::clamp(0.0, joint->limits->lower, std::max(joint->limits->lower, joint->limits->upper));
   }
 
   // The collisions' rpy attributes of a link, in document order.
@@ -491,6 +528,7 @@ class Reader {
   urdf::ModelInterfaceSharedPtr model_;
   std::set<std::string> used_links_;
   std::set<double> efforts_;
+  bool urdf_angles_ = true;
 };
 
 }  // namespace
@@ -499,7 +537,8 @@ std::string to_urdf(const BodyPlan& plan) {
   plan.validate();
   std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n<!-- Written by bipedevo (bipedevo-worker --export-urdf); read with --body. -->\n"
-      << "<robot name=\"" << plan.name << "\">\n  <bipedevo>\n    <start xyz=\"" << triple(plan.bodies[0].frame)
+      << "<robot name=\"" << plan.name << "\">\n  <bipedevo" << (plan.urdf_joint_angles ? " joint_angles=\"urdf\"" : "")
+      << ">\n    <start xyz=\"" << triple(plan.bodies[0].frame)
       << "\"/>\n";
   for (const PlanLeg& leg : plan.legs) {
     out << "    <foot side=\"" << (leg.side == 0 ? "left" : "right") << "\" link=\""
@@ -509,15 +548,16 @@ std::string to_urdf(const BodyPlan& plan) {
   }
   out << "  </bipedevo>\n";
   for (const PlanBody& b : plan.bodies) write_body(out, b);
+  const auto axis = [&](const Vec3& a) { return plan.urdf_joint_angles ? flipped(a) : a; };
   for (const PlanJoint& j : plan.joints) {
     const std::string& parent = plan.body(j.parent).name;
     const std::string& child = plan.body(j.child).name;
     if (j.kind == PlanJoint::Kind::kUniversal) {
       out << "  <link name=\"" << j.between << "\"/>\n";
-      write_revolute(out, j.name, parent, j.between, j.origin, j.axis1, j.range1, j.speed1, j.torque(1, plan.torque_max));
-      write_revolute(out, j.name2, j.between, child, {}, j.axis2, j.range2, j.speed2, j.torque(2, plan.torque_max));
+      write_revolute(out, j.name, parent, j.between, j.origin, axis(j.axis1), j.range1, j.speed1, j.torque(1, plan.torque_max));
+      write_revolute(out, j.name2, j.between, child, {}, axis(j.axis2), j.range2, j.speed2, j.torque(2, plan.torque_max));
     } else {
-      write_revolute(out, j.name, parent, child, j.origin, j.axis1, j.range1, j.speed1, j.torque(1, plan.torque_max));
+      write_revolute(out, j.name, parent, child, j.origin, axis(j.axis1), j.range1, j.speed1, j.torque(1, plan.torque_max));
     }
   }
   out << "</robot>\n";

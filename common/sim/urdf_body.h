@@ -1,20 +1,22 @@
 // Bodies as URDF files (liburdfdom): the paper's biped written out, and a body of pairs of the
-// paper's legs read in. A URDF file names its feet and where its trunk starts in a <bipedevo>
-// element (URDF readers ignore it):
+// paper's legs read in, such as a robot's maker ships it. A <bipedevo> element (URDF readers ignore
+// it) may say where the trunk starts, which links are the feet, and whose joint angles the file
+// gives; what it does not say is found (docs/MODEL.md, "Bodies from URDF"):
 //
 //   <robot name="...">
-//     <bipedevo><start xyz="0 0 3.6"/><foot side="left" link="left_foot"/><foot side="right" .../></bipedevo>
+//     <bipedevo joint_angles="urdf"><start xyz="0 0 3.6"/><foot side="left" link="left_foot"/>...</bipedevo>
 //     <link>s and <joint>s
 //   </robot>
 //
 // A body of more than one pair of legs names each foot's pair: <foot pair="front" side="left" ...>;
 // the legs are read pair by pair (in the order the pairs first appear), left then right.
-// Read as: the root link is the trunk; each leg is, from the trunk to its foot link, two revolute
-// joints joined by a link without mass or shape (one ODE universal joint: roll, then pitch, with
-// the same origin), then a link with mass (the upper leg), a revolute joint (the knee), a link with
-// mass (the lower leg), and links fixed to it (their shapes join the lower leg; they carry no
-// mass). Joint origins are translations (no rpy); collision shapes are spheres, cylinders or
-// boxes; each revolute joint's limit gives its stops and its effort the motors' torque.
+// Read as: the root link is the trunk (or the link a massless root frame is fixed to); each leg is,
+// from the trunk to its foot link, two revolute joints (the hip: one ODE universal joint when the
+// link between them has no mass or shape, else two hinges around that link), a link with mass (the
+// upper leg), a revolute joint (the knee), a link with mass (the lower leg); links fixed to a body
+// join it (their shapes, and their masses merged exactly). Joint origins are translations (no
+// rpy); collision shapes are spheres, cylinders or boxes; each revolute joint's limit gives its
+// stops, its start (0, or the limit nearest 0) and its effort the motor's torque.
 #pragma once
 
 #include <optional>

@@ -112,3 +112,32 @@ grep -q "the monolithic controller drives the paper's biped only" <<<"$out" || f
 out=$("$MASTER" --body "$QUAD" --algorithm map-elites --local-threads 1 --out "$TMP/quad-map" 2>&1) && fail "a MAP-Elites quadruped ran"
 grep -q "the gait descriptors are a biped's" <<<"$out" || fail "a MAP-Elites quadruped says: $out"
 pass "the quadruped: 2 workers and 2 threads byte-identical (decoupled, contralateral), 117 / 149 genes, evaluated and described on its body only; monolithic and MAP-Elites refused"
+
+# 7. A robot as its maker ships it (the Unitree A1's URDF, unchanged: docs/bodies/unitree-a1): real
+# workers evolve it as threads do, its best re-evaluates on it, and it replays with its shapes.
+A1="$TOP/docs/bodies/unitree-a1/a1.urdf"
+AFLAGS=(--seed 3 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 "${SHORT_GA[@]}" --body "$A1")
+start_worker w5 "ipc://$TMP/a1.ipc"
+start_worker w6 "ipc://$TMP/a1.ipc"
+timeout 120 "$MASTER" "${AFLAGS[@]}" --generations 3 --out "$TMP/a1" --bind "ipc://$TMP/a1.ipc" >"$TMP/a1.log" 2>&1 ||
+  fail "a run on the A1 with workers: $(tail -3 "$TMP/a1.log")"
+timeout 120 "$MASTER" "${AFLAGS[@]}" --generations 3 --out "$TMP/a1-local" --local-threads 2 >"$TMP/a1-local.log" 2>&1 ||
+  fail "a run on the A1 in-process: $(tail -3 "$TMP/a1-local.log")"
+same_results "$TMP/a1" "$TMP/a1-local"
+no_errors "$TMP/a1.log"
+recorded=$(python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["fitness"]))' "$TMP/a1/best.json")
+again=$("$WORKER" --eval "$TMP/a1/best.json" --body "$A1" --replay "$TMP/a1.html" |
+  python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))')
+[[ "$again" == "$recorded" ]] || fail "the A1's best re-evaluated: $again, recorded $recorded"
+python3 - "$TMP/a1.html" "$TMP/a1/config.json" <<'EOF2' || fail "the A1's replay or record"
+import base64, json, re, struct, sys
+html = open(sys.argv[1]).read()
+payload = base64.b64decode(re.search(r'<script id="replay-data" type="application/octet-stream">([^<]*)</script>', html)[1])
+header = json.loads(payload[4:4 + struct.unpack_from("<I", payload)[0]])
+assert header["legs"] == ["front_left", "front_right", "hind_left", "hind_right"], header["legs"]
+assert sum(shape["foot"] for shape in header["shapes"]) == 4, "the replay should draw four feet"
+assert header["bodies"] == 13, f"the A1 is 13 bodies (a trunk and 3 per leg), not {header['bodies']}"
+body = json.load(open(sys.argv[2]))["body"]
+assert body["name"] == "a1" and 'joint_angles="urdf"' in body["urdf"], body["name"]
+EOF2
+pass "the Unitree A1 as shipped: 2 workers and 2 threads byte-identical, its best re-evaluates on it, a replay with its four feet"

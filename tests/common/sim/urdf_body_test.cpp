@@ -1,10 +1,15 @@
 // Bodies as URDF: the paper's biped written and read back is the same body, its world walks the
 // same walk, and every file that is not a body of the paper's topology is refused by name.
+#include <cmath>
+#include <sstream>
 #include <string>
+
+#include <fmt/format.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/sim/biped_world.h"
 #include "common/sim/evaluation.h"
 #include "common/sim/urdf_body.h"
 #include "tests/common/sim/sim_test_support.h"
@@ -223,6 +228,64 @@ TEST(UrdfBody, WithoutABipedevoElementTheFeetAreFoundFromTheTreeAndTheStartFromT
   std::string midline = without_element(paper_urdf());
   EXPECT_NE(refusal(edited("<origin xyz=\"0 0.80000000000000004 0\"/>\n    <axis", "<origin xyz=\"0 0 0\"/>\n    <axis", midline))
                 .find("starts on the trunk's midline: name the feet in a <bipedevo> element"), std::string::npos);
+}
+
+// A file's joint angles are URDF's (a joint at +q has turned its child by q right-handed about its
+// axis), where ODE reads such a turn as -q: the plan keeps ODE's, the file's axes negated. The
+// paper's biped written with its axes negated and joint_angles="urdf" is the same plan.
+TEST(UrdfBody, AURDFFilesAnglesAreURDFsTheSameBodyAsODEsWithItsAxesNegated) {
+  const std::string ode = paper_urdf();
+  std::string urdf = edited("<bipedevo>", "<bipedevo joint_angles=\"urdf\">", ode);
+  int axes = 0;
+  for (std::size_t at = urdf.find("<axis xyz=\""); at != std::string::npos; at = urdf.find("<axis xyz=\"", at + 1)) {
+    const std::size_t from = at + 11, to = urdf.find('"', from);
+    std::istringstream in(urdf.substr(from, to - from));
+    std::string negated;
+    for (double v = 0; in >> v;) negated += (negated.empty() ? "" : " ") + fmt::format("{:.17g}", -v + 0.0);
+    urdf.replace(from, to - from, negated);
+    ++axes;
+  }
+  EXPECT_EQ(axes, 6);
+  BodyPlan read = body_from_urdf(urdf, "robot.urdf");
+  EXPECT_TRUE(read.urdf_joint_angles);
+  EXPECT_EQ(to_urdf(read), urdf) << "written back, the file is not the same text";
+  read.urdf_joint_angles = false;
+  EXPECT_TRUE(read == body_from_urdf(ode, "robot.urdf"));
+  EXPECT_NE(refusal(edited("<bipedevo>", "<bipedevo joint_angles=\"degrees\">", ode))
+                .find("<bipedevo joint_angles> must be \"urdf\" or \"ode\", not \"degrees\""),
+            std::string::npos);
+}
+
+// The Unitree A1 as its maker ships it (docs/bodies/unitree-a1): its feet are the four leaf links at
+// the legs' ends (not the IMU's box on the trunk nor the shoulders' covers on the hip links), each
+// leg three hinges, and each joint starts at 0 or at the limit nearest 0: the knees (-2.70 to
+// -0.92 rad) at -0.92. A knee turned by -0.92 rad about +y (URDF's sense) puts the foot, 0.2 m
+// below it in the zero pose, 0.2 sin(0.92) ahead of it; the hip pitch at 0 keeps the knee below the
+// hip; and the feet are on the ground.
+TEST(UrdfBody, TheUnitreeA1ReadsAsItsMakerShipsItAndStartsWithinItsLimits) {
+  const BodyPlan a1 = load_urdf_body(std::string(BIPEDEVO_BODIES_DIR) + "/unitree-a1/a1.urdf");
+  ASSERT_EQ(a1.leg_count(), 4);
+  std::vector<std::string> feet;
+  for (const PlanLeg& leg : a1.legs) feet.push_back(a1.body(leg.lower).shapes[static_cast<std::size_t>(leg.foot_shape)].link);
+  EXPECT_EQ(feet, (std::vector<std::string>{"FL_foot", "FR_foot", "RL_foot", "RR_foot"}));
+  EXPECT_EQ(a1.legs[0].name(), "front_left");
+  EXPECT_GE(a1.legs[0].hip_link, 0) << "the abduction link has mass: two hinges";
+  EXPECT_EQ(a1.torque_max, 33.5);
+  const double knee = -0.916297857297;
+  EXPECT_EQ(a1.knee(0).start1, knee);
+  EXPECT_EQ(a1.hip(0).start1, 0);
+  const BipedModel model = BipedModel::from_plan(ModelConfig{}, a1);
+  const BipedWorld world(model);
+  const BipedState state = world.state();
+  for (int leg = 0; leg < 4; ++leg) {
+    const auto& angle = state.angle_rad[static_cast<std::size_t>(leg)];
+    EXPECT_NEAR(angle[static_cast<int>(LegJoint::kKnee)], knee, 1e-12) << leg;
+    EXPECT_NEAR(angle[static_cast<int>(LegJoint::kHipPitch)], 0, 1e-12) << leg;
+    EXPECT_NEAR(angle[static_cast<int>(LegJoint::kHipRoll)], 0, 1e-12) << leg;
+    const double hip_x = leg < 2 ? 0.1805 : -0.1805;
+    EXPECT_NEAR(state.foot[static_cast<std::size_t>(leg)].x - hip_x, 0.2 * std::sin(-knee), 1e-9) << leg;
+    EXPECT_NEAR(state.foot_clearance[static_cast<std::size_t>(leg)], 0, 1e-9) << leg;
+  }
 }
 
 // A real robot's motors differ (its abduction, hip and knee): each joint its own effort. Knees of
