@@ -24,7 +24,8 @@ add_library(bipedevo_sim STATIC
   sim/matsuoka.cpp
   sim/rhythm_generator.cpp
   sim/trace_csv.cpp
-  sim/urdf_body.cpp)
+  sim/urdf_body.cpp
+  sim/urdf_frames.cpp)
 add_library(bipedevo::sim ALIAS bipedevo_sim)
 target_link_libraries(bipedevo_sim PUBLIC bipedevo::util PkgConfig::ODE PkgConfig::URDFDOM Eigen3::Eigen Threads::Threads
   PRIVATE bipedevo_warnings)

@@ -209,10 +209,14 @@ dJointID BipedWorld::make_joint(const PlanJoint& plan) {
     dJointSetUniversalAxis2(joint, plan.axis2.x, plan.axis2.y, plan.axis2.z);
     dJointSetUniversalAxis1(joint, plan.axis1.x, plan.axis1.y, plan.axis1.z);
     dJointSetUniversalAxis2(joint, plan.axis2.x, plan.axis2.y, plan.axis2.z);
-    dJointSetUniversalParam(joint, dParamLoStop, plan.range1.min_rad);
-    dJointSetUniversalParam(joint, dParamHiStop, plan.range1.max_rad);
-    dJointSetUniversalParam(joint, dParamLoStop2, plan.range2.min_rad);
-    dJointSetUniversalParam(joint, dParamHiStop2, plan.range2.max_rad);
+    if (!plan.continuous1) {
+      dJointSetUniversalParam(joint, dParamLoStop, plan.range1.min_rad);
+      dJointSetUniversalParam(joint, dParamHiStop, plan.range1.max_rad);
+    }
+    if (!plan.continuous2) {
+      dJointSetUniversalParam(joint, dParamLoStop2, plan.range2.min_rad);
+      dJointSetUniversalParam(joint, dParamHiStop2, plan.range2.max_rad);
+    }
     dJointSetUniversalParam(joint, dParamBounce, c.stop_bounce);
     dJointSetUniversalParam(joint, dParamBounce2, c.stop_bounce);
     dJointSetUniversalParam(joint, dParamFudgeFactor, c.stop_fudge_factor);
@@ -228,8 +232,10 @@ dJointID BipedWorld::make_joint(const PlanJoint& plan) {
     dJointAttach(joint, parent, child);
     dJointSetHingeAnchor(joint, anchor.x, anchor.y, anchor.z);
     dJointSetHingeAxis(joint, plan.axis1.x, plan.axis1.y, plan.axis1.z);
-    dJointSetHingeParam(joint, dParamLoStop, plan.range1.min_rad);
-    dJointSetHingeParam(joint, dParamHiStop, plan.range1.max_rad);
+    if (!plan.continuous1) {
+      dJointSetHingeParam(joint, dParamLoStop, plan.range1.min_rad);
+      dJointSetHingeParam(joint, dParamHiStop, plan.range1.max_rad);
+    }
     dJointSetHingeParam(joint, dParamBounce, c.stop_bounce);
     dJointSetHingeParam(joint, dParamFudgeFactor, c.stop_fudge_factor);
     dJointSetHingeParam(joint, dParamFMax, plan.torque(1, torque));

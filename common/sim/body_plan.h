@@ -93,6 +93,8 @@ struct PlanJoint {
   // 0 is outside the limits, as a real robot's knee that cannot straighten). The world is built in
   // the pose where every angle is 0, then turned to these (BipedWorld).
   double start1 = 0, start2 = 0;
+  // Axes without stops (URDF: a continuous joint); the networks then map onto -pi..pi (range1/2).
+  bool continuous1 = false, continuous2 = false;
   [[nodiscard]] double torque(int axis, double body_torque) const {
     const double own = axis == 1 ? torque1 : torque2;
     return own > 0 ? own : body_torque;

@@ -5,6 +5,7 @@
 #include <limits>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -16,6 +17,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/sim/urdf_frames.h"
 #include "common/util/digest.h"
 
 namespace bipedevo {
@@ -41,14 +43,16 @@ void write_shape(std::ostringstream& out, const PlanShape& s) {
   out << "</geometry>\n    </collision>\n";
 }
 
+// A revolute joint, or a continuous one (no stops: no lower and upper).
 void write_revolute(std::ostringstream& out, const std::string& name, const std::string& parent,
                     const std::string& child, const Vec3& origin, const Vec3& axis, const JointRange& range,
-                    double speed, double torque) {
+                    bool continuous, double speed, double torque) {
   // velocity 0: no speed limit, the paper's motor (Eq. 1).
-  out << "  <joint name=\"" << name << "\" type=\"revolute\">\n    <parent link=\"" << parent << "\"/>\n    <child link=\""
-      << child << "\"/>\n    <origin xyz=\"" << triple(origin) << "\"/>\n    <axis xyz=\"" << triple(axis)
-      << "\"/>\n    <limit lower=\"" << number(range.min_rad) << "\" upper=\"" << number(range.max_rad) << "\" effort=\""
-      << number(torque) << "\" velocity=\"" << number(speed) << "\"/>\n  </joint>\n";
+  out << "  <joint name=\"" << name << "\" type=\"" << (continuous ? "continuous" : "revolute") << "\">\n    <parent link=\""
+      << parent << "\"/>\n    <child link=\"" << child << "\"/>\n    <origin xyz=\"" << triple(origin) << "\"/>\n    <axis xyz=\""
+      << triple(axis) << "\"/>\n    <limit ";
+  if (!continuous) out << "lower=\"" << number(range.min_rad) << "\" upper=\"" << number(range.max_rad) << "\" ";
+  out << "effort=\"" << number(torque) << "\" velocity=\"" << number(speed) << "\"/>\n  </joint>\n";
 }
 
 void write_body(std::ostringstream& out, const PlanBody& b) {
@@ -100,10 +104,6 @@ class Messages final : public console_bridge::OutputHandler {
   std::string text_;
 };
 
-Vec3 vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
-
-bool unrotated(const urdf::Rotation& r) { return r.x == 0 && r.y == 0 && r.z == 0 && r.w == 1; }
-
 // How far a shape reaches below its centre, turned by its rpy (bodies start unturned).
 double depth_below_centre(const PlanShape& shape) {
   urdf::Rotation r;
@@ -118,30 +118,6 @@ double depth_below_centre(const PlanShape& shape) {
       return std::abs(zz) * shape.length / 2 + shape.radius * std::sqrt(std::max(0.0, 1 - zz * zz));
   }
   return 0;
-}
-
-// -v, its zeros +0 (so that the text written and read back is the same).
-Vec3 flipped(const Vec3& v) { return {-v.x + 0.0, -v.y + 0.0, -v.z + 0.0}; }
-
-Vec3 scaled(const Vec3& v, double k) { return {k * v.x, k * v.y, k * v.z}; }
-
-// The inertia about a point D away from the centre of mass of M (parallel axes): I + M (|D|^2 E - D D^T),
-// in PlanMass's order (I11, I22, I33, I12, I13, I23).
-std::array<double, 6> shifted(const std::array<double, 6>& i, double m, const Vec3& d) {
-  return {i[0] + m * (d.y * d.y + d.z * d.z), i[1] + m * (d.x * d.x + d.z * d.z), i[2] + m * (d.x * d.x + d.y * d.y),
-          i[3] - m * d.x * d.y, i[4] - m * d.x * d.z, i[5] - m * d.y * d.z};
-}
-
-// BODY with a rigidly attached mass MASS (inertia about its own centre, body axes) whose centre is
-// at CENTRE from the body's frame: one rigid body, its mass, centre and inertia combined exactly.
-void merge_mass(PlanBody& body, const PlanMass& mass, const Vec3& centre) {
-  const double total = body.mass.mass + mass.mass;
-  const Vec3 joint = scaled(scaled(body.centre_of_mass, body.mass.mass) + scaled(centre, mass.mass), 1 / total);
-  const std::array<double, 6> a = shifted(body.mass.inertia, body.mass.mass, body.centre_of_mass - joint);
-  const std::array<double, 6> b = shifted(mass.inertia, mass.mass, centre - joint);
-  for (std::size_t k = 0; k < a.size(); ++k) body.mass.inertia[k] = a[k] + b[k];
-  body.mass.mass = total;
-  body.centre_of_mass = joint;
 }
 
 class Reader {
@@ -172,6 +148,16 @@ class Reader {
     const Vec3 trunk_frame = start != nullptr ? parse_vector(start->Attribute("xyz"), "<bipedevo><start xyz>") : Vec3{};
     urdf_angles_ = joint_angles(section);
     plan.urdf_joint_angles = urdf_angles_;
+    // liburdfdom keeps the last of a link's parent joints: a loop is found here.
+    std::map<std::string, std::string> parent_joint;
+    for (const auto& [name, joint] : model_->joints_) {
+      const auto [seen, first] = parent_joint.emplace(joint->child_link_name, name);
+      if (!first) {
+        fail("link '" + joint->child_link_name + "' is the child of two joints ('" + seen->second + "', '" + name +
+             "'): a loop in the kinematic tree");
+      }
+    }
+    find_turns(model_->getRoot(), urdf::Rotation());
     std::vector<std::string> pairs;
     std::map<std::pair<std::string, int>, std::string> feet;  // (pair, side) -> link
     const TiXmlElement* first_foot = section != nullptr ? section->FirstChildElement("foot") : nullptr;
@@ -206,15 +192,6 @@ class Reader {
                " (<foot side=... link=.../>)");
         }
         order.push_back({pair, side, foot->second});
-      }
-    }
-    // liburdfdom keeps the last of a link's parent joints: a loop is found here.
-    std::map<std::string, std::string> parent_joint;
-    for (const auto& [name, joint] : model_->joints_) {
-      const auto [seen, first] = parent_joint.emplace(joint->child_link_name, name);
-      if (!first) {
-        fail("link '" + joint->child_link_name + "' is the child of two joints ('" + seen->second + "', '" + name +
-             "'): a loop in the kinematic tree");
       }
     }
     // The trunk: the root link, or, when the root is a massless frame with no shape fixed to one
@@ -266,22 +243,26 @@ class Reader {
       if (split) {
         plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = roll->name, .parent = 0, .child = leg.hip_link,
                                .origin = origin(roll), .axis1 = axis(roll), .range1 = range(roll),
-                               .speed1 = roll->limits->velocity, .start1 = start_angle(roll)});
+                               .speed1 = roll->limits->velocity, .start1 = start_angle(roll),
+                               .continuous1 = continuous(roll)});
         leg.hip_pitch = static_cast<int>(plan.joints.size());
         plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = pitch->name, .parent = leg.hip_link,
                                .child = leg.upper, .origin = origin(pitch), .axis1 = axis(pitch),
-                               .range1 = range(pitch), .speed1 = pitch->limits->velocity, .start1 = start_angle(pitch)});
+                               .range1 = range(pitch), .speed1 = pitch->limits->velocity, .start1 = start_angle(pitch),
+                               .continuous1 = continuous(pitch)});
       } else {
         plan.joints.push_back({.kind = PlanJoint::Kind::kUniversal, .name = roll->name, .name2 = pitch->name,
                                .between = between->name, .parent = 0, .child = leg.upper, .origin = origin(roll),
                                .axis1 = axis(roll), .axis2 = axis(pitch), .range1 = range(roll),
                                .range2 = range(pitch), .speed1 = roll->limits->velocity,
-                               .speed2 = pitch->limits->velocity, .start1 = start_angle(roll), .start2 = start_angle(pitch)});
+                               .speed2 = pitch->limits->velocity, .start1 = start_angle(roll), .start2 = start_angle(pitch),
+                               .continuous1 = continuous(roll), .continuous2 = continuous(pitch)});
       }
       leg.knee = static_cast<int>(plan.joints.size());
       plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = knee->name, .parent = leg.upper,
                              .child = leg.lower, .origin = origin(knee), .axis1 = axis(knee),
-                             .range1 = range(knee), .speed1 = knee->limits->velocity, .start1 = start_angle(knee)});
+                             .range1 = range(knee), .speed1 = knee->limits->velocity, .start1 = start_angle(knee),
+                             .continuous1 = continuous(knee)});
       if (foot->collision_array.size() != 1) fail("the " + side + " foot '" + foot->name + "' must have one collision shape");
       const auto& shapes = plan.bodies.back().shapes;
       for (std::size_t k = 0; k < shapes.size(); ++k) {
@@ -339,11 +320,19 @@ class Reader {
     return vec(v);
   }
 
-  Vec3 origin(const urdf::JointConstSharedPtr& joint) const {
-    if (!unrotated(joint->parent_to_joint_origin_transform.rotation)) {
-      fail("joint '" + joint->name + "': a rotated joint origin (rpy) is not supported");
+  // Each link's attitude in the zero pose: its parent's turned by its joint's origin (the root's: the world's).
+  void find_turns(const urdf::LinkConstSharedPtr& link, const urdf::Rotation& turn) {
+    turns_[link->name] = turn;
+    for (const auto& j : link->child_joints) {
+      find_turns(model_->getLink(j->child_link_name), composed(turn, j->parent_to_joint_origin_transform.rotation));
     }
-    return vec(joint->parent_to_joint_origin_transform.position);
+  }
+
+  const urdf::Rotation& turn_of(const std::string& link) const { return turns_.at(link); }
+
+  // Where a joint's child's frame is from its parent's, in the world's axes.
+  Vec3 origin(const urdf::JointConstSharedPtr& joint) const {
+    return turned(turn_of(joint->parent_link_name), vec(joint->parent_to_joint_origin_transform.position));
   }
 
   // The feet of a file that names none: every leaf link with a collision shape at a limb's end, on
@@ -406,12 +395,17 @@ class Reader {
            link->child_joints.size() == 1 && link->child_joints.front()->type == urdf::Joint::FIXED;
   }
 
-  // A link's own mass, about its centre (URDF's inertial origin: unrotated), or none.
+  // A link's own mass, its inertia about its centre in the world's axes, or none.
   PlanMass mass_of(const urdf::LinkConstSharedPtr& link) const {
     if (!link->inertial || link->inertial->mass == 0) return {};
     const urdf::Inertial& i = *link->inertial;
-    if (!unrotated(i.origin.rotation)) fail("link '" + link->name + "': a rotated inertial origin (rpy) is not supported");
-    return {.mass = i.mass, .inertia = {i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz}};
+    return {.mass = i.mass,
+            .inertia = turned(composed(turn_of(link->name), i.origin.rotation), {i.ixx, i.iyy, i.izz, i.ixy, i.ixz, i.iyz})};
+  }
+
+  // A link's centre of mass from its frame, in the world's axes.
+  Vec3 centre_of(const urdf::LinkConstSharedPtr& link) const {
+    return turned(turn_of(link->name), vec(link->inertial->origin.position));
   }
 
   std::vector<urdf::JointConstSharedPtr> moving_children(const urdf::LinkConstSharedPtr& link) const {
@@ -425,12 +419,11 @@ class Reader {
   urdf::JointConstSharedPtr revolute(const urdf::JointConstSharedPtr& joint, const std::string& what) {
     if (!joint) fail("no joint for " + what);
     switch (joint->type) {
-      case urdf::Joint::REVOLUTE: break;
-      case urdf::Joint::CONTINUOUS:
-        fail("joint '" + joint->name + "': a continuous joint has no limits, and the networks map onto the limits");
-      default: fail("joint '" + joint->name + "': its type is not supported (revolute and fixed joints are)");
+      case urdf::Joint::REVOLUTE:
+      case urdf::Joint::CONTINUOUS: break;
+      default: fail("joint '" + joint->name + "': its type is not supported (revolute, continuous and fixed joints are)");
     }
-    if (!joint->limits) fail("joint '" + joint->name + "': no <limit>");
+    if (!joint->limits) fail("joint '" + joint->name + "': no <limit> (its effort is the motor's torque ceiling)");
     if (!(joint->limits->effort > 0)) fail("joint '" + joint->name + "': its effort (the motor's torque ceiling) must be positive");
     efforts_.insert(joint->limits->effort);
     return joint;
@@ -439,17 +432,22 @@ class Reader {
   // A joint's axis as the plan keeps it: the file's, negated when its angles are URDF's (ODE reads a
   // child turned right-handed about an axis as a negative angle). Zeros stay +0.
   Vec3 axis(const urdf::JointConstSharedPtr& joint) const {
-    const Vec3 a = vec(joint->axis);
+    const Vec3 a = turned(turn_of(joint->child_link_name), vec(joint->axis));
     return urdf_angles_ ? flipped(a) : a;
   }
 
+  static bool continuous(const urdf::JointConstSharedPtr& joint) { return joint->type == urdf::Joint::CONTINUOUS; }
+
+  // The stops, and the range the networks map onto: a continuous joint's is -pi..pi.
   static JointRange range(const urdf::JointConstSharedPtr& joint) {
+    if (continuous(joint)) return {.min_rad = -std::numbers::pi, .max_rad = std::numbers::pi};
     return {.min_rad = joint->limits->lower, .max_rad = joint->limits->upper};
   }
 
   // Where a joint starts: at 0, or at the limit nearest 0 when 0 is outside its limits.
   static double start_angle(const urdf::JointConstSharedPtr& joint) {
-    return std::clamp(0.0, joint->limits->lower, std::max(joint->limits->lower, joint->limits->upper));
+    const JointRange r = range(joint);
+    return std::clamp(0.0, r.min_rad, std::max(r.min_rad, r.max_rad));
   }
 
   // The collisions' rpy attributes of a link, in document order.
@@ -471,11 +469,13 @@ class Reader {
     if (rpy.size() != link->collision_array.size()) fail("link '" + link->name + "': its collisions could not be read");
     for (std::size_t k = 0; k < rpy.size(); ++k) {
       const urdf::Collision& c = *link->collision_array[k];
-      PlanShape shape{.link = link->name, .link_offset = link_offset, .origin = vec(c.origin.position)};
+      const urdf::Rotation& turn = turn_of(link->name);
+      PlanShape shape{.link = link->name, .link_offset = link_offset, .origin = turned(turn, vec(c.origin.position))};
       if (rpy[k] != nullptr) {
         const Vec3 r = parse_vector(rpy[k], "link '" + link->name + "' collision rpy");
         if (!(r == Vec3{})) shape.rpy = r;
       }
+      shape.rpy = turned(turn, shape.rpy);
       if (!c.geometry) fail("link '" + link->name + "': a collision without geometry");
       switch (c.geometry->type) {
         case urdf::Geometry::SPHERE:
@@ -504,7 +504,7 @@ class Reader {
       const urdf::LinkConstSharedPtr child = model_->getLink(j->child_link_name);
       const Vec3 offset = link_offset + origin(j);
       if (const PlanMass mass = mass_of(child); mass.mass != 0) {
-        merge_mass(body, mass, offset + vec(child->inertial->origin.position));
+        merge_mass(body, mass, offset + centre_of(child));
       }
       used_links_.insert(child->name);
       add_shapes(body, child, offset);
@@ -513,7 +513,7 @@ class Reader {
 
   int add_body(BodyPlan& plan, const urdf::LinkConstSharedPtr& link, const Vec3& frame) {
     PlanBody body{.name = link->name, .frame = frame, .mass = mass_of(link)};
-    if (body.mass.mass != 0) body.centre_of_mass = vec(link->inertial->origin.position);
+    if (body.mass.mass != 0) body.centre_of_mass = centre_of(link);
     used_links_.insert(link->name);
     add_shapes(body, link, {});
     if (!(body.mass.mass > 0)) {
@@ -529,6 +529,7 @@ class Reader {
   std::set<std::string> used_links_;
   std::set<double> efforts_;
   bool urdf_angles_ = true;
+  std::map<std::string, urdf::Rotation> turns_;  // each link's attitude in the zero pose
 };
 
 }  // namespace
@@ -554,10 +555,10 @@ std::string to_urdf(const BodyPlan& plan) {
     const std::string& child = plan.body(j.child).name;
     if (j.kind == PlanJoint::Kind::kUniversal) {
       out << "  <link name=\"" << j.between << "\"/>\n";
-      write_revolute(out, j.name, parent, j.between, j.origin, axis(j.axis1), j.range1, j.speed1, j.torque(1, plan.torque_max));
-      write_revolute(out, j.name2, j.between, child, {}, axis(j.axis2), j.range2, j.speed2, j.torque(2, plan.torque_max));
+      write_revolute(out, j.name, parent, j.between, j.origin, axis(j.axis1), j.range1, j.continuous1, j.speed1, j.torque(1, plan.torque_max));
+      write_revolute(out, j.name2, j.between, child, {}, axis(j.axis2), j.range2, j.continuous2, j.speed2, j.torque(2, plan.torque_max));
     } else {
-      write_revolute(out, j.name, parent, child, j.origin, axis(j.axis1), j.range1, j.speed1, j.torque(1, plan.torque_max));
+      write_revolute(out, j.name, parent, child, j.origin, axis(j.axis1), j.range1, j.continuous1, j.speed1, j.torque(1, plan.torque_max));
     }
   }
   out << "</robot>\n";

@@ -14,9 +14,10 @@
 // from the trunk to its foot link, two revolute joints (the hip: one ODE universal joint when the
 // link between them has no mass or shape, else two hinges around that link), a link with mass (the
 // upper leg), a revolute joint (the knee), a link with mass (the lower leg); links fixed to a body
-// join it (their shapes, and their masses merged exactly). Joint origins are translations (no
-// rpy); collision shapes are spheres, cylinders or boxes; each revolute joint's limit gives its
-// stops, its start (0, or the limit nearest 0) and its effort the motor's torque.
+// join it (their shapes, and their masses merged exactly). Joint and inertial origins may turn
+// (rpy): the plan holds everything in the world's axes of the zero pose. Collision shapes are
+// spheres, cylinders or boxes; each revolute joint's limit gives its stops, its start (0, or the
+// limit nearest 0) and its effort the motor's torque; a continuous joint has no stops.
 #pragma once
 
 #include <optional>

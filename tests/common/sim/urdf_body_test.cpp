@@ -1,6 +1,7 @@
 // Bodies as URDF: the paper's biped written and read back is the same body, its world walks the
 // same walk, and every file that is not a body of the paper's topology is refused by name.
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -288,6 +289,97 @@ TEST(UrdfBody, TheUnitreeA1ReadsAsItsMakerShipsItAndStartsWithinItsLimits) {
   }
 }
 
+// Near: two plans of one body written in different frames (their numbers within 1e-12).
+void expect_near(const BodyPlan& a, const BodyPlan& b) {
+  ASSERT_EQ(a.bodies.size(), b.bodies.size());
+  auto near = [](const Vec3& u, const Vec3& v, const std::string& what) {
+    EXPECT_NEAR(u.x, v.x, 1e-12) << what;
+    EXPECT_NEAR(u.y, v.y, 1e-12) << what;
+    EXPECT_NEAR(u.z, v.z, 1e-12) << what;
+  };
+  for (std::size_t k = 0; k < a.bodies.size(); ++k) {
+    const PlanBody &x = a.bodies[k], &y = b.bodies[k];
+    near(x.frame, y.frame, x.name + " frame");
+    near(x.centre_of_mass, y.centre_of_mass, x.name + " centre");
+    EXPECT_EQ(x.mass.mass, y.mass.mass) << x.name;
+    for (std::size_t i = 0; i < 6; ++i) EXPECT_NEAR(x.mass.inertia[i], y.mass.inertia[i], 1e-12) << x.name << " inertia " << i;
+    ASSERT_EQ(x.shapes.size(), y.shapes.size()) << x.name;
+    for (std::size_t i = 0; i < x.shapes.size(); ++i) near(x.offset(x.shapes[i]), y.offset(y.shapes[i]), x.name + " shape");
+  }
+  ASSERT_EQ(a.joints.size(), b.joints.size());
+  for (std::size_t k = 0; k < a.joints.size(); ++k) {
+    near(a.joints[k].origin, b.joints[k].origin, a.joints[k].name + " origin");
+    near(a.joints[k].axis1, b.joints[k].axis1, a.joints[k].name + " axis 1");
+    near(a.joints[k].axis2, b.joints[k].axis2, a.joints[k].name + " axis 2");
+  }
+}
+
+// A joint origin or an inertial origin with an rpy turns what it places: the plan is the same body
+// as the file written without the turn. The left knee's frame turned half a turn about z (its axis
+// written in the turned frame, +y for -y; the lower leg's shapes and foot lie on the turned z, so
+// they stay), and the waist's inertia written about axes turned a quarter about z (ixx and iyy
+// swapped): the same bodies, joints and shapes within 1e-12, and the same walk within 1e-9 rad.
+TEST(UrdfBody, RotatedJointAndInertialOriginsTurnWhatTheyPlace) {
+  const std::string plain = paper_urdf(kOddMorphology);
+  std::string turned = edited("<origin xyz=\"0 0 -1.6000000000000001\"/>\n    <axis xyz=\"0 -1 0\"/>",
+                              "<origin xyz=\"0 0 -1.6000000000000001\" rpy=\"0 0 3.141592653589793\"/>\n    <axis xyz=\"0 1 0\"/>",
+                              plain);
+  const BodyPlan a = body_from_urdf(plain, "plain.urdf");
+  const PlanBody waist = a.bodies[0];
+  const std::string inertia = fmt::format("ixx=\"{:.17g}\" iyy=\"{:.17g}\"", waist.mass.inertia[0], waist.mass.inertia[1]);
+  ASSERT_NE(turned.find(inertia), std::string::npos);
+  turned = edited(inertia, fmt::format("ixx=\"{:.17g}\" iyy=\"{:.17g}\"", waist.mass.inertia[1], waist.mass.inertia[0]), turned);
+  const std::string centre = "<origin xyz=\"" + fmt::format("{:.17g} {:.17g} {:.17g}", waist.centre_of_mass.x,
+                                                             waist.centre_of_mass.y, waist.centre_of_mass.z) + "\"";
+  turned = edited(centre + "/>\n      <mass", centre + " rpy=\"0 0 1.5707963267948966\"/>\n      <mass", turned);
+  const BodyPlan b = body_from_urdf(turned, "turned.urdf");
+  EXPECT_NE(to_urdf(b), plain) << "nothing was turned";
+  expect_near(a, b);
+  EXPECT_TRUE(body_from_urdf(to_urdf(b), "again.urdf") == b) << "written back in the world's axes, not the same plan";
+  FixedCommands bend;
+  bend.targets[0][static_cast<int>(LegJoint::kKnee)] = -0.6;
+  bend.targets[1][static_cast<int>(LegJoint::kHipPitch)] = 0.3;
+  Recorder x, y;
+  simulate(BipedModel::from_plan(ModelConfig{}, a), bend, 300, &x);
+  simulate(BipedModel::from_plan(ModelConfig{}, b), bend, 300, &y);
+  ASSERT_EQ(x.rows.size(), y.rows.size());
+  for (std::size_t k = 0; k < x.rows.size(); ++k) {
+    for (int leg = 0; leg < 2; ++leg) {
+      for (int j = 0; j < 3; ++j) {
+        EXPECT_NEAR(x.rows[k].state.angle_rad[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)],
+                    y.rows[k].state.angle_rad[static_cast<std::size_t>(leg)][static_cast<std::size_t>(j)], 1e-9);
+      }
+    }
+  }
+  EXPECT_LT(x.rows.back().state.angle_rad[0][static_cast<int>(LegJoint::kKnee)], -0.3) << "the knee did not bend";
+}
+
+// A continuous joint has no stops; the networks map onto -pi..pi. The paper's knees made continuous
+// (a target of +0.5 rad, past the straight knee where the revolute knee stops at 0) reach it, and the
+// file written back says continuous.
+TEST(UrdfBody, AContinuousJointTurnsPastWhereALimitWouldStopIt) {
+  std::string text = paper_urdf();
+  for (const char* knee : {"left_knee", "right_knee"}) {
+    const std::string from = std::string("name=\"") + knee + "\" type=\"revolute\"";
+    text = edited(from, std::string("name=\"") + knee + "\" type=\"continuous\"", text);
+  }
+  const BodyPlan free = body_from_urdf(text, "robot.urdf");
+  EXPECT_TRUE(free.knee(0).continuous1);
+  EXPECT_EQ(free.knee(1).range1.max_rad, std::numbers::pi);
+  EXPECT_EQ(free.knee(0).range1.min_rad, -std::numbers::pi);
+  EXPECT_NE(to_urdf(free).find("name=\"left_knee\" type=\"continuous\""), std::string::npos);
+  EXPECT_TRUE(body_from_urdf(to_urdf(free), "again.urdf") == free);
+  const auto knee_after = [](const BodyPlan& body) {
+    FixedCommands straight;
+    for (auto& leg : straight.targets) leg[static_cast<int>(LegJoint::kKnee)] = 0.5;
+    Recorder trace;
+    simulate(BipedModel::from_plan(ModelConfig{}, body), straight, 300, &trace);
+    return trace.rows.back().state.angle_rad[0][static_cast<int>(LegJoint::kKnee)];
+  };
+  EXPECT_GT(knee_after(free), 0.3);
+  EXPECT_LT(knee_after(body_from_urdf(paper_urdf(), "robot.urdf")), 0.05);
+}
+
 // A real robot's motors differ (its abduction, hip and knee): each joint its own effort. Knees of
 // effort 5 let a bent knee sink on a standing biped whose hips keep 150; at 150 everywhere it holds
 // (as Biped.StandsAndHoldsABentKneeAtTheScreensLevels finds for the built-in biped at 5 and 20).
@@ -324,10 +416,8 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
             "robot.urdf: <bipedevo> must name a left and a right foot (<foot side=... link=.../>)");
   EXPECT_EQ(refusal(edited("link=\"left_foot\"/>", "link=\"toe\"/>")),
             "robot.urdf: the left foot names a link that is not there: 'toe'");
-  EXPECT_EQ(refusal(edited("name=\"left_knee\" type=\"revolute\"", "name=\"left_knee\" type=\"continuous\"")),
-            "robot.urdf: joint 'left_knee': a continuous joint has no limits, and the networks map onto the limits");
   EXPECT_EQ(refusal(edited("name=\"left_knee\" type=\"revolute\"", "name=\"left_knee\" type=\"prismatic\"")),
-            "robot.urdf: joint 'left_knee': its type is not supported (revolute and fixed joints are)");
+            "robot.urdf: joint 'left_knee': its type is not supported (revolute, continuous and fixed joints are)");
   const std::string upper = "<link name=\"left_upper_leg\">\n    <inertial>";
   const std::string text = paper_urdf();
   const std::size_t from = text.find(upper) + upper.size() - 10;
@@ -336,9 +426,6 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
             "robot.urdf: link 'left_upper_leg' needs an <inertial> with a mass (its own, or of a link fixed to it)");
   EXPECT_EQ(refusal(edited("<geometry><sphere radius=\"0.20000000000000001\"/>", "<geometry><mesh filename=\"a.stl\"/>")),
             "robot.urdf: link 'waist': a mesh collision is not supported (sphere, cylinder, box are)");
-  EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"tail\" type=\"fixed\"><parent link=\"waist\"/><child link=\"tail\"/>"
-                                       "<origin xyz=\"0 0 1\" rpy=\"0 0.2 0\"/></joint>\n  <link name=\"tail\"/>\n</robot>")),
-            "robot.urdf: joint 'tail': a rotated joint origin (rpy) is not supported");
   EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"arm\" type=\"revolute\"><parent link=\"waist\"/><child link=\"arm\"/>"
                                        "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"0\"/></joint>\n  <link name=\"arm\"/>\n</robot>")),
             "robot.urdf: the trunk 'waist' must have one moving child (a hip) per foot named, 2, not 3");
@@ -347,8 +434,6 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
             "or the link between them must have a mass (two hinges)");
   EXPECT_EQ(refusal(edited("effort=\"150\"", "effort=\"0\"")),
             "robot.urdf: joint 'left_hip_roll': its effort (the motor's torque ceiling) must be positive");
-  EXPECT_EQ(refusal(edited("<origin xyz=\"0 0.80000000000000004 0\"/>\n    <axis", "<origin xyz=\"0 0.80000000000000004 0\" rpy=\"0 0 0.1\"/>\n    <axis")),
-            "robot.urdf: joint 'left_hip_roll': a rotated joint origin (rpy) is not supported");
   EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"loop\" type=\"fixed\"><parent link=\"right_foot\"/><child link=\"left_foot\"/></joint>\n</robot>")),
             "robot.urdf: link 'left_foot' is the child of two joints ('left_foot_fixed', 'loop'): a loop in the kinematic tree");
   EXPECT_EQ(error_of([] { (void)load_urdf_body("/nonexistent/robot.urdf"); }), "/nonexistent/robot.urdf: cannot be read");
