@@ -268,6 +268,11 @@ MasterOptions add_master_options(CLI::App& app, MasterConfig& c, std::string& re
                  "bipedevo-worker --export-urdf writes one) instead of the paper's biped built from each genome's "
                  "morphology genes")
       ->group("Model: body, world and controller (the paper's Table 1, the simulator)");
+  app.add_option("--feet", c.body_feet,
+                 "with --body: the links that are the feet, comma-separated (sided by where they start, paired "
+                 "front to back), when the file's tree does not make them plain")
+      ->delimiter(',')
+      ->group("Model: body, world and controller (the paper's Table 1, the simulator)");
   add_model_options(app, c.evaluation.model, /*selection_policy=*/true);
   return options;
 }
@@ -346,8 +351,11 @@ std::string results_fingerprint(const MasterConfig& config) {
 }
 
 void read_body(MasterConfig& config) {
-  if (config.body_file.empty()) return;
-  config.evaluation.body = std::make_shared<const BodyPlan>(load_urdf_body(config.body_file));
+  if (config.body_file.empty()) {
+    if (!config.body_feet.empty()) throw std::invalid_argument("--feet names the feet of a --body file, and none is given");
+    return;
+  }
+  config.evaluation.body = std::make_shared<const BodyPlan>(load_urdf_body(config.body_file, config.body_feet));
 }
 
 void read_initial_population(MasterConfig& config) {

@@ -11,7 +11,7 @@ trap 'rm -rf "$tmp"' EXIT
 mkdir -p "$out"
 while read -r name flags; do
   # shellcheck disable=SC2086
-  "$top/build/worker/bipedevo-worker" --eval "$walker" --steps 1500 $flags --replay "$tmp/$name.html" 2>/dev/null |
+  "$top/build/worker/bipedevo-worker" --eval "$walker" --steps 1500 $flags --replay "$tmp/terrain-$name.html" 2>/dev/null |
     python3 -c 'import json, sys; d = json.load(sys.stdin); print(sys.argv[1], round(d["fitness"], 3), "ul,", d["stop"], "at", d["steps"])' "$name"
 done <<'TERRAINS'
 slope --terrain slope --slope-deg 2
@@ -19,5 +19,5 @@ bumps --terrain bumps --bump-height-ul 0.1
 steps --terrain steps --step-height-ul 0.04
 bars --terrain bars --bar-height-ul 0.008
 TERRAINS
-node "$top/tools/terrain_pictures.mjs" "$out" 400 "$tmp"/{slope,bumps,steps,bars}.html
+node "$top/tools/replay_stills.mjs" "$out" 400 "$tmp"/terrain-{slope,bumps,steps,bars}.html
 echo "terrain pictures: $out/terrain-{slope,bumps,steps,bars}.png"

@@ -38,6 +38,7 @@ struct EvalOutputs {
   std::string video;   // .mp4 or .gif, rendered headless from the replay
   VideoOptions video_options;
   std::string body;    // a URDF file to evaluate the genome's controller on
+  std::vector<std::string> feet;  // --feet: its foot links
 };
 
 // The settings a genome file is evaluated, described or exported under: those it records, changed
@@ -78,7 +79,7 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   std::optional<ReplayRecorder> replay;
   if (!outputs.replay.empty() || !outputs.video.empty()) sinks.add(replay.emplace(model.time_step_s));
   EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model};
-  if (!outputs.body.empty()) settings.body = std::make_shared<const BodyPlan>(load_urdf_body(outputs.body));
+  if (!outputs.body.empty()) settings.body = std::make_shared<const BodyPlan>(load_urdf_body(outputs.body, outputs.feet));
   // The gait descriptors are a biped's.
   settings.descriptors = !settings.body || settings.body->leg_count() == 2;
   require_its_body(genome, path, settings.body.get(), outputs.body);
@@ -135,6 +136,11 @@ void add_file_commands(CLI::App& app, CLI::Option* connect, FileCommands& c) {
   c.body_option = app.add_option("--body", c.outputs.body,
                                  "with --eval or --describe: the genome's controller on the body of this URDF "
                                  "file (a trunk and pairs of legs; the morphology genes are then not used)");
+  app.add_option("--feet", c.outputs.feet,
+                 "with --body: the links that are the feet, comma-separated (sided by where they start, paired front "
+                 "to back), when the file's tree does not make them plain")
+      ->delimiter(',')
+      ->needs(c.body_option);
   c.steps_option = app.add_option("--steps", c.steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
   app.add_option("--trace", c.outputs.trace, "with --eval: write a per-step CSV trace here");
   app.add_option("--replay", c.outputs.replay, "with --eval: write a self-contained HTML 3D replay here (opens offline)");
@@ -178,7 +184,7 @@ std::optional<int> run_file_command(const FileCommands& c, const ModelConfig& mo
     const GenomeFile genome = load_genome_file(c.describe);
     const ModelConfig settings = settings_of(genome, model, model_options);
     std::optional<BodyPlan> body;
-    if (!c.outputs.body.empty()) body = load_urdf_body(c.outputs.body);
+    if (!c.outputs.body.empty()) body = load_urdf_body(c.outputs.body, c.outputs.feet);
     require_its_body(genome, c.describe, body ? &*body : nullptr, c.outputs.body);
     std::cout << describe_genome(genome, settings, body ? &*body : nullptr).dump(2) << std::endl;
     return 0;

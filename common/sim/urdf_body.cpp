@@ -122,7 +122,8 @@ double depth_below_centre(const PlanShape& shape) {
 
 class Reader {
  public:
-  Reader(const std::string& text, std::string source) : source_(std::move(source)) {
+  Reader(const std::string& text, std::string source, std::vector<std::string> feet)
+      : source_(std::move(source)), named_feet_(std::move(feet)) {
     // The document as XML first: its errors with their line, and the <bipedevo> element and the
     // collisions' rpy text, which liburdfdom does not keep (it keeps a normalised quaternion).
     xml_.Parse(text.c_str());
@@ -161,7 +162,12 @@ class Reader {
     std::vector<std::string> pairs;
     std::map<std::pair<std::string, int>, std::string> feet;  // (pair, side) -> link
     const TiXmlElement* first_foot = section != nullptr ? section->FirstChildElement("foot") : nullptr;
-    if (first_foot == nullptr) found_feet(pairs, feet);
+    if (!named_feet_.empty()) {
+      paired(named_feet_, "--feet names " + std::to_string(named_feet_.size()), pairs, feet);
+      first_foot = nullptr;
+    } else if (first_foot == nullptr) {
+      found_feet(pairs, feet);
+    }
     for (const TiXmlElement* f = first_foot; f != nullptr; f = f->NextSiblingElement("foot")) {
       const char* side = f->Attribute("side");
       const char* link = f->Attribute("link");
@@ -340,26 +346,38 @@ class Reader {
   // pair for two feet (the paper's biped), "front" and "hind" for four, "front", "middle" and
   // "hind" for six.
   void found_feet(std::vector<std::string>& pairs, std::map<std::pair<std::string, int>, std::string>& feet) const {
+    std::vector<std::string> found;
+    std::vector<urdf::LinkSharedPtr> links;
+    model_->getLinks(links);
+    for (const auto& link : links) {
+      if (link->child_joints.empty() && !link->collision_array.empty() && at_a_limbs_end(link)) found.push_back(link->name);
+    }
+    paired(found, "the tree has " + std::to_string(found.size()) + " leaf links with a collision shape at a limb's end",
+           pairs, feet);
+  }
+
+  // FEET (link names, as found or as --feet gives them) sided by where they start (+y: left) and
+  // paired from front (+x) to back. WHAT says where they came from, for the refusals.
+  void paired(const std::vector<std::string>& feet_links, const std::string& what, std::vector<std::string>& pairs,
+              std::map<std::pair<std::string, int>, std::string>& feet) const {
     struct Found {
       std::string link;
       Vec3 at;  // its frame from the root's, at the start
     };
     std::vector<Found> found;
-    std::vector<urdf::LinkSharedPtr> links;
-    model_->getLinks(links);
-    for (const auto& link : links) {
-      if (!link->child_joints.empty() || link->collision_array.empty() || !at_a_limbs_end(link)) continue;
+    for (const std::string& name : feet_links) {
+      const urdf::LinkConstSharedPtr link = model_->getLink(name);
+      if (!link) fail("foot '" + name + "' is not a link of the file");
       Vec3 at{};
       for (urdf::LinkConstSharedPtr l = link; l->parent_joint; l = l->getParent()) at = at + origin(l->parent_joint);
-      found.push_back({link->name, at});
+      found.push_back({name, at});
     }
-    std::sort(found.begin(), found.end(), [](const Found& a, const Found& b) { return a.at.x > b.at.x; });
+    std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) { return a.at.x > b.at.x; });
     static const std::map<std::size_t, std::vector<std::string>> kNames = {
         {2, {""}}, {4, {"front", "hind"}}, {6, {"front", "middle", "hind"}}};
     const auto names = kNames.find(found.size());
     if (names == kNames.end()) {
-      fail("no <bipedevo> element names its feet, and the tree has " + std::to_string(found.size()) +
-           " leaf links with a collision shape (2, 4 or 6 feet are found; name them otherwise)");
+      fail("no feet named in a <bipedevo> element, and " + what + " (2, 4 or 6 feet are paired; name them with --feet)");
     }
     for (std::size_t k = 0; k < found.size(); ++k) {
       const Found& foot = found[k];
@@ -367,7 +385,7 @@ class Reader {
       const std::string& pair = names->second[k / 2];
       if (k % 2 == 0) pairs.push_back(pair);
       if (!feet.emplace(std::pair{pair, foot.at.y > 0 ? 0 : 1}, foot.link).second) {
-        fail("the feet found from the tree do not pair left and right from front to back ('" + foot.link +
+        fail("the feet do not pair left and right from front to back ('" + foot.link +
              "'): name them in a <bipedevo> element");
       }
     }
@@ -524,6 +542,7 @@ class Reader {
   }
 
   std::string source_;
+  std::vector<std::string> named_feet_;  // --feet: these links are the feet, whatever the file says
   TiXmlDocument xml_;
   urdf::ModelInterfaceSharedPtr model_;
   std::set<std::string> used_links_;
@@ -572,7 +591,9 @@ std::optional<BodyReference> body_reference(const BodyPlan* body) {
   return BodyReference{body->name, body_digest(*body)};
 }
 
-BodyPlan body_from_urdf(const std::string& text, const std::string& source) { return Reader(text, source).read(); }
+BodyPlan body_from_urdf(const std::string& text, const std::string& source, const std::vector<std::string>& feet) {
+  return Reader(text, source, feet).read();
+}
 
 BodyPlan recorded_body(const nlohmann::json& record, const std::string& source) {
   if (!record.is_object() || !record.contains("urdf") || !record["urdf"].is_string() || !record.contains("digest") ||
@@ -586,12 +607,12 @@ BodyPlan recorded_body(const nlohmann::json& record, const std::string& source) 
   return body;
 }
 
-BodyPlan load_urdf_body(const std::string& path) {
+BodyPlan load_urdf_body(const std::string& path, const std::vector<std::string>& feet) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot be read");
   std::stringstream text;
   text << in.rdbuf();
-  return body_from_urdf(text.str(), path);
+  return body_from_urdf(text.str(), path, feet);
 }
 
 double lowest_point(const BodyPlan& plan) {

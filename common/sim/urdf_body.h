@@ -22,6 +22,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -46,9 +47,12 @@ namespace bipedevo {
 // its left or right foot, a topology other than pairs of the paper's legs). Feet and the start
 // not named in a <bipedevo> element are found: the leaf links with a collision shape, the start
 // with the lowest shape on the ground.
-[[nodiscard]] BodyPlan body_from_urdf(const std::string& text, const std::string& source);
+// FEET, when given (--feet), are the feet's links, sided and paired as found feet are, whatever the
+// file's <bipedevo> element names.
+[[nodiscard]] BodyPlan body_from_urdf(const std::string& text, const std::string& source,
+                                      const std::vector<std::string>& feet = {});
 // The same for a file.
-[[nodiscard]] BodyPlan load_urdf_body(const std::string& path);
+[[nodiscard]] BodyPlan load_urdf_body(const std::string& path, const std::vector<std::string>& feet = {});
 
 // The height of the body's lowest collision shape at the start (world z; the ground is at 0). A
 // file that gives no <bipedevo><start> is placed with this at 0.

@@ -140,4 +140,9 @@ assert header["bodies"] == 13, f"the A1 is 13 bodies (a trunk and 3 per leg), no
 body = json.load(open(sys.argv[2]))["body"]
 assert body["name"] == "a1" and 'joint_angles="urdf"' in body["urdf"], body["name"]
 EOF2
-pass "the Unitree A1 as shipped: 2 workers and 2 threads byte-identical, its best re-evaluates on it, a replay with its four feet"
+named=$("$WORKER" --eval "$TMP/a1/best.json" --body "$A1" --feet RR_foot,FL_foot,RL_foot,FR_foot |
+  python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))')
+[[ "$named" == "$recorded" ]] || fail "the A1's feet named with --feet: $named, recorded $recorded"
+out=$("$MASTER" --feet a,b --local-threads 1 --out "$TMP/feet" 2>&1) && fail "--feet without --body ran"
+grep -q "\-\-feet names the feet of a --body file, and none is given" <<<"$out" || fail "--feet without --body says: $out"
+pass "the Unitree A1 as shipped: 2 workers and 2 threads byte-identical, its best re-evaluates on it (its feet found or named with --feet), a replay with its four feet"

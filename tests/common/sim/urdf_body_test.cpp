@@ -272,6 +272,19 @@ TEST(UrdfBody, TheUnitreeA1ReadsAsItsMakerShipsItAndStartsWithinItsLimits) {
   EXPECT_EQ(a1.legs[0].name(), "front_left");
   EXPECT_GE(a1.legs[0].hip_link, 0) << "the abduction link has mass: two hinges";
   EXPECT_EQ(a1.torque_max, 33.5);
+  // Named on the command line (--feet), in any order: the same legs; a link that is not there, or
+  // feet that do not pair, refused by name.
+  const std::string text = read_file(std::string(BIPEDEVO_BODIES_DIR) + "/unitree-a1/a1.urdf");
+  EXPECT_TRUE(body_from_urdf(text, "a1.urdf", {"RR_foot", "FL_foot", "RL_foot", "FR_foot"}) == a1);
+  EXPECT_EQ(error_of([&] { (void)body_from_urdf(text, "a1.urdf", {"FL_foot", "FR_foot", "RL_foot", "RR_toe"}); }),
+            "a1.urdf: foot 'RR_toe' is not a link of the file");
+  EXPECT_EQ(error_of([&] { (void)body_from_urdf(text, "a1.urdf", {"FL_foot", "FR_foot", "RL_foot"}); }),
+            "a1.urdf: no feet named in a <bipedevo> element, and --feet names 3 (2, 4 or 6 feet are paired; name "
+            "them with --feet)");
+  EXPECT_EQ(error_of([&] { (void)body_from_urdf(text, "a1.urdf", {"FL_foot", "RL_foot"}); }),
+            "a1.urdf: the feet do not pair left and right from front to back ('RL_foot'): name them in a <bipedevo> element");
+  EXPECT_EQ(error_of([&] { (void)body_from_urdf(text, "a1.urdf", {"FL_foot", "FR_foot", "FL_calf", "FR_calf"}); }),
+            "a1.urdf: link 'RL_calf' is not part of the topology (a trunk and the legs of the feet named)");
   const double knee = -0.916297857297;
   EXPECT_EQ(a1.knee(0).start1, knee);
   EXPECT_EQ(a1.hip(0).start1, 0);

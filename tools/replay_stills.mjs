@@ -1,5 +1,5 @@
-// node terrain_pictures.mjs OUT_DIR FRAME REPLAY.html...: each replay (opened from file://, no
-// network) posed at FRAME and photographed to OUT_DIR/terrain-NAME.png (NAME: the file's name).
+// node replay_stills.mjs OUT_DIR FRAME REPLAY.html...: each replay (opened from file://, no
+// network) posed at FRAME and photographed to OUT_DIR/NAME.png (NAME: the file's name).
 import path from 'node:path';
 import { launch, guardedPage } from '../tests/browser/browser.mjs';
 
@@ -12,7 +12,7 @@ try {
     await page.waitForFunction(() => window.bipedevoReplay !== undefined, null, { timeout: 30000 });
     await page.evaluate((f) => window.bipedevoReplay.seek(f), Number(frame));
     await page.waitForTimeout(500);
-    await page.screenshot({ path: `${out}/terrain-${path.basename(replay, '.html')}.png` });
+    await page.screenshot({ path: `${out}/${path.basename(replay, '.html')}.png` });
     await context.close();
     if (errors.length > 0) throw new Error(`${replay}: ${errors.join('; ')}`);
   }
