@@ -149,7 +149,51 @@ class Reader {
     const Vec3 trunk_frame = start != nullptr ? parse_vector(start->Attribute("xyz"), "<bipedevo><start xyz>") : Vec3{};
     urdf_angles_ = joint_angles(section);
     plan.urdf_joint_angles = urdf_angles_;
-    // liburdfdom keeps the last of a link's parent joints: a loop is found here.
+    check_tree();
+    find_turns(model_->getRoot(), urdf::Rotation());
+    const std::vector<Foot> order = feet_in_order(section);
+    // The trunk: the root link, or, when the root is a massless frame with no shape fixed to one
+    // link (a ROS robot's base / base_link), that link, its frame placed by the fixed joint.
+    urdf::LinkConstSharedPtr root = model_->getRoot();
+    Vec3 root_frame = trunk_frame;
+    if (massless_frame(root)) {
+      const urdf::JointConstSharedPtr fixed = root->child_joints.front();
+      used_links_.insert(root->name);
+      root_frame = trunk_frame + origin(fixed);
+      root = model_->getLink(fixed->child_link_name);
+    }
+    add_body(plan, root, root_frame);
+    const std::vector<urdf::JointConstSharedPtr> hips = moving_children(root);
+    for (const Foot& limb : order) add_leg(plan, limb, root);
+    if (hips.size() != plan.legs.size()) {
+      fail("the trunk '" + root->name + "' must have one moving child (a hip) per foot named, " +
+           std::to_string(plan.legs.size()) + ", not " + std::to_string(hips.size()));
+    }
+    std::vector<urdf::LinkSharedPtr> links;
+    model_->getLinks(links);
+    for (const auto& link : links) {
+      if (!used_links_.contains(link->name)) fail("link '" + link->name + "' is not part of the topology (a trunk and the legs of the feet named)");
+    }
+    set_efforts(plan);
+    if (start == nullptr) on_the_ground(plan);
+    try {
+      plan.validate();
+    } catch (const std::invalid_argument& error) {
+      fail(error.what());
+    }
+    return plan;
+  }
+
+ private:
+  // A foot: its pair ("" for one pair), its side (0 left, 1 right) and its link.
+  struct Foot {
+    std::string pair;
+    int side = 0;
+    std::string link;
+  };
+
+  // liburdfdom keeps the last of a link's parent joints: a loop is found here.
+  void check_tree() const {
     std::map<std::string, std::string> parent_joint;
     for (const auto& [name, joint] : model_->joints_) {
       const auto [seen, first] = parent_joint.emplace(joint->child_link_name, name);
@@ -158,7 +202,11 @@ class Reader {
              "'): a loop in the kinematic tree");
       }
     }
-    find_turns(model_->getRoot(), urdf::Rotation());
+  }
+
+  // The feet (named by --feet, by the <bipedevo> element, or found), grouped into pairs in the order
+  // the pairs first appear, each pair left then right.
+  std::vector<Foot> feet_in_order(const TiXmlElement* section) const {
     std::vector<std::string> pairs;
     std::map<std::pair<std::string, int>, std::string> feet;  // (pair, side) -> link
     const TiXmlElement* first_foot = section != nullptr ? section->FirstChildElement("foot") : nullptr;
@@ -183,12 +231,6 @@ class Reader {
     }
     if (feet.empty()) fail("no feet: no leaf link with a collision shape, and no <bipedevo><foot side=... link=.../>");
     if (static_cast<int>(feet.size()) > kMaxLegs) fail("more than " + std::to_string(kMaxLegs) + " feet");
-    // The feet, grouped into pairs (in the order the pairs first appear), each pair left then right.
-    struct Foot {
-      std::string pair;
-      int side = 0;
-      std::string link;
-    };
     std::vector<Foot> order;
     for (const std::string& pair : pairs) {
       for (int side = 0; side < 2; ++side) {
@@ -200,93 +242,78 @@ class Reader {
         order.push_back({pair, side, foot->second});
       }
     }
-    // The trunk: the root link, or, when the root is a massless frame with no shape fixed to one
-    // link (a ROS robot's base / base_link), that link, its frame placed by the fixed joint.
-    urdf::LinkConstSharedPtr root = model_->getRoot();
-    Vec3 root_frame = trunk_frame;
-    if (massless_frame(root)) {
-      const urdf::JointConstSharedPtr fixed = root->child_joints.front();
-      used_links_.insert(root->name);
-      root_frame = trunk_frame + origin(fixed);
-      root = model_->getLink(fixed->child_link_name);
-    }
-    add_body(plan, root, root_frame);
-    const std::vector<urdf::JointConstSharedPtr> hips = moving_children(root);
-    for (const Foot& limb : order) {
-      PlanLeg& leg = plan.legs.emplace_back();
-      leg.side = limb.side;
-      leg.pair = limb.pair;
-      const std::string side = leg.name();
-      // From the foot up to the trunk.
-      const urdf::LinkConstSharedPtr foot = model_->getLink(limb.link);
-      urdf::LinkConstSharedPtr lower = foot;
-      while (lower->parent_joint && lower->parent_joint->type == urdf::Joint::FIXED) lower = lower->getParent();
-      const urdf::JointConstSharedPtr knee = revolute(lower->parent_joint, "the knee above the foot");
-      const urdf::LinkConstSharedPtr upper = lower->getParent();
-      const urdf::JointConstSharedPtr pitch = revolute(upper->parent_joint, "the hip pitch above the knee");
-      const urdf::LinkConstSharedPtr between = upper->getParent();
-      const urdf::JointConstSharedPtr roll = revolute(between->parent_joint, "the hip roll above the hip pitch");
-      if (between->getParent() != root) fail("the " + side + " leg's hip roll '" + roll->name + "' is not on the trunk");
-      // A link between the hip's joints with a mass or a shape (a real robot's hip link) is a body,
-      // the hip two hinges; one with neither is the paper's universal joint.
-      const bool split = (between->inertial && between->inertial->mass != 0) || !between->collision_array.empty();
-      if (split ? moving_children(between).size() != 1 : between->child_joints.size() != 1) {
-        fail("link '" + between->name + "' between the hip's two joints must have no other moving child" +
-             (split ? "" : " (and, with no mass, no child at all)"));
-      }
-      if (!split && !(vec(pitch->parent_to_joint_origin_transform.position) == Vec3{})) {
-        fail("joint '" + pitch->name + "': the hip's two joints must share their origin (one universal joint), "
-             "or the link between them must have a mass (two hinges)");
-      }
-      if (moving_children(upper).size() != 1) fail("link '" + upper->name + "' must have one moving child (the knee)");
-      if (!moving_children(lower).empty()) fail("link '" + lower->name + "' below the knee must have no moving children");
+    return order;
+  }
 
-      const Vec3 hip_frame = plan.bodies[0].frame + origin(roll);
-      if (split) leg.hip_link = add_body(plan, between, hip_frame);
-      leg.upper = add_body(plan, upper, hip_frame + origin(pitch));
-      leg.lower = add_body(plan, lower, plan.bodies.back().frame + origin(knee));
-      leg.hip = static_cast<int>(plan.joints.size());
-      if (split) {
-        plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = roll->name, .parent = 0, .child = leg.hip_link,
-                               .origin = origin(roll), .axis1 = axis(roll), .range1 = range(roll),
-                               .speed1 = roll->limits->velocity, .start1 = start_angle(roll),
-                               .continuous1 = continuous(roll)});
-        leg.hip_pitch = static_cast<int>(plan.joints.size());
-        plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = pitch->name, .parent = leg.hip_link,
-                               .child = leg.upper, .origin = origin(pitch), .axis1 = axis(pitch),
-                               .range1 = range(pitch), .speed1 = pitch->limits->velocity, .start1 = start_angle(pitch),
-                               .continuous1 = continuous(pitch)});
-      } else {
-        plan.joints.push_back({.kind = PlanJoint::Kind::kUniversal, .name = roll->name, .name2 = pitch->name,
-                               .between = between->name, .parent = 0, .child = leg.upper, .origin = origin(roll),
-                               .axis1 = axis(roll), .axis2 = axis(pitch), .range1 = range(roll),
-                               .range2 = range(pitch), .speed1 = roll->limits->velocity,
-                               .speed2 = pitch->limits->velocity, .start1 = start_angle(roll), .start2 = start_angle(pitch),
-                               .continuous1 = continuous(roll), .continuous2 = continuous(pitch)});
-      }
-      leg.knee = static_cast<int>(plan.joints.size());
-      plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = knee->name, .parent = leg.upper,
-                             .child = leg.lower, .origin = origin(knee), .axis1 = axis(knee),
-                             .range1 = range(knee), .speed1 = knee->limits->velocity, .start1 = start_angle(knee),
-                             .continuous1 = continuous(knee)});
-      if (foot->collision_array.size() != 1) fail("the " + side + " foot '" + foot->name + "' must have one collision shape");
-      const auto& shapes = plan.bodies.back().shapes;
-      for (std::size_t k = 0; k < shapes.size(); ++k) {
-        if (shapes[k].link == foot->name) leg.foot_shape = static_cast<int>(k);
-      }
-      used_links_.insert(between->name);
+  // One leg, from its foot up to the trunk: its bodies and joints added to the plan.
+  void add_leg(BodyPlan& plan, const Foot& limb, const urdf::LinkConstSharedPtr& root) {
+    PlanLeg& leg = plan.legs.emplace_back();
+    leg.side = limb.side;
+    leg.pair = limb.pair;
+    const std::string side = leg.name();
+    // From the foot up to the trunk.
+    const urdf::LinkConstSharedPtr foot = model_->getLink(limb.link);
+    urdf::LinkConstSharedPtr lower = foot;
+    while (lower->parent_joint && lower->parent_joint->type == urdf::Joint::FIXED) lower = lower->getParent();
+    const urdf::JointConstSharedPtr knee = revolute(lower->parent_joint, "the knee above the foot");
+    const urdf::LinkConstSharedPtr upper = lower->getParent();
+    const urdf::JointConstSharedPtr pitch = revolute(upper->parent_joint, "the hip pitch above the knee");
+    const urdf::LinkConstSharedPtr between = upper->getParent();
+    const urdf::JointConstSharedPtr roll = revolute(between->parent_joint, "the hip roll above the hip pitch");
+    if (between->getParent() != root) fail("the " + side + " leg's hip roll '" + roll->name + "' is not on the trunk");
+    // A link between the hip's joints with a mass or a shape (a real robot's hip link) is a body,
+    // the hip two hinges; one with neither is the paper's universal joint.
+    const bool split = (between->inertial && between->inertial->mass != 0) || !between->collision_array.empty();
+    if (split ? moving_children(between).size() != 1 : between->child_joints.size() != 1) {
+      fail("link '" + between->name + "' between the hip's two joints must have no other moving child" +
+           (split ? "" : " (and, with no mass, no child at all)"));
     }
-    if (hips.size() != plan.legs.size()) {
-      fail("the trunk '" + root->name + "' must have one moving child (a hip) per foot named, " +
-           std::to_string(plan.legs.size()) + ", not " + std::to_string(hips.size()));
+    if (!split && !(vec(pitch->parent_to_joint_origin_transform.position) == Vec3{})) {
+      fail("joint '" + pitch->name + "': the hip's two joints must share their origin (one universal joint), "
+           "or the link between them must have a mass (two hinges)");
     }
-    std::vector<urdf::LinkSharedPtr> links;
-    model_->getLinks(links);
-    for (const auto& link : links) {
-      if (!used_links_.contains(link->name)) fail("link '" + link->name + "' is not part of the topology (a trunk and the legs of the feet named)");
+    if (moving_children(upper).size() != 1) fail("link '" + upper->name + "' must have one moving child (the knee)");
+    if (!moving_children(lower).empty()) fail("link '" + lower->name + "' below the knee must have no moving children");
+
+    const Vec3 hip_frame = plan.bodies[0].frame + origin(roll);
+    if (split) leg.hip_link = add_body(plan, between, hip_frame);
+    leg.upper = add_body(plan, upper, hip_frame + origin(pitch));
+    leg.lower = add_body(plan, lower, plan.bodies.back().frame + origin(knee));
+    leg.hip = static_cast<int>(plan.joints.size());
+    if (split) {
+      plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = roll->name, .parent = 0, .child = leg.hip_link,
+                             .origin = origin(roll), .axis1 = axis(roll), .range1 = range(roll),
+                             .speed1 = roll->limits->velocity, .start1 = start_angle(roll),
+                             .continuous1 = continuous(roll)});
+      leg.hip_pitch = static_cast<int>(plan.joints.size());
+      plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = pitch->name, .parent = leg.hip_link,
+                             .child = leg.upper, .origin = origin(pitch), .axis1 = axis(pitch),
+                             .range1 = range(pitch), .speed1 = pitch->limits->velocity, .start1 = start_angle(pitch),
+                             .continuous1 = continuous(pitch)});
+    } else {
+      plan.joints.push_back({.kind = PlanJoint::Kind::kUniversal, .name = roll->name, .name2 = pitch->name,
+                             .between = between->name, .parent = 0, .child = leg.upper, .origin = origin(roll),
+                             .axis1 = axis(roll), .axis2 = axis(pitch), .range1 = range(roll),
+                             .range2 = range(pitch), .speed1 = roll->limits->velocity,
+                             .speed2 = pitch->limits->velocity, .start1 = start_angle(roll), .start2 = start_angle(pitch),
+                             .continuous1 = continuous(roll), .continuous2 = continuous(pitch)});
     }
-    // One effort for every joint: the body's torque_max. Efforts that differ (a real robot's
-    // abduction, hip and knee motors): each joint its own, torque_max the largest.
+    leg.knee = static_cast<int>(plan.joints.size());
+    plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = knee->name, .parent = leg.upper,
+                           .child = leg.lower, .origin = origin(knee), .axis1 = axis(knee),
+                           .range1 = range(knee), .speed1 = knee->limits->velocity, .start1 = start_angle(knee),
+                           .continuous1 = continuous(knee)});
+    if (foot->collision_array.size() != 1) fail("the " + side + " foot '" + foot->name + "' must have one collision shape");
+    const auto& shapes = plan.bodies.back().shapes;
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+      if (shapes[k].link == foot->name) leg.foot_shape = static_cast<int>(k);
+    }
+    used_links_.insert(between->name);
+  }
+
+  // One effort for every joint: the body's torque_max. Efforts that differ (a real robot's
+  // abduction, hip and knee motors): each joint its own, torque_max the largest.
+  void set_efforts(BodyPlan& plan) const {
     plan.torque_max = *efforts_.rbegin();
     if (efforts_.size() > 1) {
       for (PlanJoint& j : plan.joints) {
@@ -294,16 +321,8 @@ class Reader {
         if (j.kind == PlanJoint::Kind::kUniversal) j.torque2 = model_->getJoint(j.name2)->limits->effort;
       }
     }
-    if (start == nullptr) on_the_ground(plan);
-    try {
-      plan.validate();
-    } catch (const std::invalid_argument& error) {
-      fail(error.what());
-    }
-    return plan;
   }
 
- private:
   [[noreturn]] void fail(const std::string& what) const { throw std::invalid_argument(source_ + ": " + what); }
 
   // A file's joint angles are URDF's unless its <bipedevo> element says joint_angles="ode", or
