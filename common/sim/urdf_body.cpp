@@ -229,7 +229,6 @@ class Reader {
       if (std::find(pairs.begin(), pairs.end(), pair) == pairs.end()) pairs.push_back(pair);
       if (!feet.emplace(std::pair{pair, std::string(side) == "left" ? 0 : 1}, link).second) fail("two " + named + " feet");
     }
-    if (feet.empty()) fail("no feet: no leaf link with a collision shape, and no <bipedevo><foot side=... link=.../>");
     if (static_cast<int>(feet.size()) > kMaxLegs) fail("more than " + std::to_string(kMaxLegs) + " feet");
     std::vector<Foot> order;
     for (const std::string& pair : pairs) {

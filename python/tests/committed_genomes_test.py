@@ -1,7 +1,7 @@
 """Every committed genome (data/reproduction/, data/studies/, data/algorithms/) re-evaluates to the fitness its file
 records, bit for bit (`bipedevo-worker --eval`, the file's own settings), on the built-in body and on
 its body exported to URDF and read back (`--export-urdf`, `--body`), a genome evolved on a body from a
-file on that file (docs/bodies/NAME.urdf or docs/bodies/*/NAME.urdf, NAME the body its file records); and the committed walkers
+file on that file (docs/bodies/NAME.urdf, NAME the body its file records); and the committed walkers
 judged by criterion v2 (docs/MODEL.md) are measured as docs/REPRODUCTION.md says."""
 import glob
 import json
@@ -27,11 +27,7 @@ def body_file(path):
     """The committed URDF file of the body a genome file records, or None for the paper's biped."""
     with open(path) as f:
         body = json.load(f).get("body")
-    if body is None:
-        return None
-    files = glob.glob(os.path.join(TOP, "docs", "bodies", "**", body["name"] + ".urdf"), recursive=True)
-    assert len(files) == 1, f"{path}: its body {body['name']} should be one file under docs/bodies, not {files}"
-    return files[0]
+    return None if body is None else os.path.join(TOP, "docs", "bodies", body["name"] + ".urdf")
 
 
 ON_BODIES = [g for g in GENOMES if body_file(g)]

@@ -1,0 +1,1 @@
+unitree-a1/a1.urdf
