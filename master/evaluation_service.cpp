@@ -138,7 +138,8 @@ std::string refusal_of(const wire::ClientBatch& request, EvaluationSettings& set
   const std::span<const double> genes(request.genes);
   for (std::size_t k = 0; k < count; ++k) {
     try {
-      validate_genes(genes.subspan(k * length, length), settings.controller, genome_layout(settings).pairs);
+      validate_genes(genes.subspan(k * length, length), settings.controller, genome_layout(settings).pairs,
+                     genome_layout(settings).leg_joints);
     } catch (const std::exception& error) {
       return "genome " + std::to_string(k) + ": " + error.what();
     }

@@ -363,7 +363,7 @@ void read_initial_population(MasterConfig& config) {
   config.initial_population = std::filesystem::absolute(config.initial_population);
   config.initial_genes =
       load_initial_population(config.initial_population, config.evaluation.controller,
-                              genome_layout(config.evaluation).pairs, config.ga.population);
+                              genome_layout(config.evaluation), config.ga.population);
 }
 
 std::string run_id(const MasterConfig& config) {

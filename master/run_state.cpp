@@ -158,7 +158,7 @@ RunState load_checkpoint(const std::filesystem::path& path) {
 }
 
 std::vector<std::vector<double>> load_initial_population(const std::filesystem::path& path, Controller controller,
-                                                         int pairs, int population) {
+                                                         const GenomeLayout& layout, int population) {
   const std::filesystem::path file = std::filesystem::is_directory(path) ? path / "checkpoint.json" : path;
   auto fail = [&](const std::string& why) {
     return std::invalid_argument("--initial-population " + path.string() + ": " + why);
@@ -180,7 +180,7 @@ std::vector<std::vector<double>> load_initial_population(const std::filesystem::
       throw fail("a " + to_string(genome.controller) + " genome, not a " + to_string(controller) + " one");
     }
     try {
-      validate_genes(genome.genes, controller, pairs);
+      validate_genes(genome.genes, controller, layout.pairs, layout.leg_joints);
     } catch (const std::exception& error) {
       throw fail(error.what());
     }
@@ -201,7 +201,7 @@ std::vector<std::vector<double>> load_initial_population(const std::filesystem::
   genes.reserve(state.population.size());
   for (Individual& individual : state.population) {
     try {
-      validate_genes(individual.genes, controller, pairs);
+      validate_genes(individual.genes, controller, layout.pairs, layout.leg_joints);
     } catch (const std::exception& error) {
       throw fail("genome " + std::to_string(individual.id) + ": " + error.what());
     }

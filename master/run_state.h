@@ -92,6 +92,6 @@ RunState load_checkpoint(const std::filesystem::path& path);
 // naming the path and the problem: neither a checkpoint nor a genome file, a genome that is not
 // the controller's (on a body with `pairs` pairs of legs), more genomes than `population`.
 std::vector<std::vector<double>> load_initial_population(const std::filesystem::path& path, Controller controller,
-                                                         int pairs, int population);
+                                                         const GenomeLayout& layout, int population);
 
 }  // namespace bipedevo

@@ -57,7 +57,8 @@ ValidatedRequest RequestValidator::validate(const wire::Request& request, const 
   }
   for (const wire::Genome& genome : request.genomes) {
     try {
-      validate_genes(genome.genes, shared->controller, genome_layout(*shared).pairs);
+      const GenomeLayout layout = genome_layout(*shared);
+      validate_genes(genome.genes, shared->controller, layout.pairs, layout.leg_joints);
     } catch (const std::exception& error) {
       out.refused.push_back(wire::Result{.genome_id = genome.genome_id, .worker_id = worker_id,
                                          .error = std::string("bad request: ") + error.what()});

@@ -155,7 +155,7 @@ void add_file_commands(CLI::App& app, CLI::Option* connect, FileCommands& c) {
 void print_controllers() {
   nlohmann::json kinds = nlohmann::json::array();
   for (const ControllerKind& kind : controller_kinds()) {
-    kinds.push_back({{"name", kind.name}, {"help", kind.help}, {"genes", kind.layout(1).genes()}});
+    kinds.push_back({{"name", kind.name}, {"help", kind.help}, {"genes", kind.layout(1, 3).genes()}});
   }
   std::cout << kinds.dump(2) << std::endl;
 }

@@ -39,16 +39,23 @@ nlohmann::json ground_json(const BipedWorld& world) {
   return ground;
 }
 
-constexpr std::array<const char*, 3> kJointNames{"hip roll", "hip pitch", "knee"};
-
 }  // namespace
 
 void ReplayRecorder::begin(const BipedWorld& world) {
   shapes_ = world.shapes();
   bodies_ = static_cast<int>(world.model().body.bodies.size());
   legs_ = world.model().legs();
+  joints_ = world.model().leg_joints;
   leg_names_.clear();
-  for (const PlanLeg& leg : world.model().body.legs) leg_names_.push_back(leg.name());
+  joint_names_.clear();
+  const BodyPlan& body = world.model().body;
+  for (int k = 0; k < body.leg_count(); ++k) {
+    leg_names_.push_back(body.legs[static_cast<std::size_t>(k)].name());
+    for (std::string name : body.axis_labels(k)) {
+      std::replace(name.begin(), name.end(), '_', ' ');
+      joint_names_.push_back(name);
+    }
+  }
   waist_height_ = world.state().waist.z;
   ground_ = ground_json(world);
   data_.clear();
@@ -64,8 +71,8 @@ void ReplayRecorder::record(const TraceRow& row) {
     for (double q : pose.quaternion) put(q);
   }
   for (int i = 0; i < legs_; ++i) put(row.state.contact[i] ? 1 : 0);
-  for (int i = 0; i < legs_; ++i) for (double a : row.state.angle_rad[i]) put(a);
-  for (int i = 0; i < legs_; ++i) for (double m : row.motor[i]) put(m);
+  for (int i = 0; i < legs_; ++i) for (int a = 0; a < joints_; ++a) put(row.state.angle_rad[i][a]);
+  for (int i = 0; i < legs_; ++i) for (int a = 0; a < joints_; ++a) put(row.motor[i][a]);
 }
 
 std::size_t ReplayRecorder::frames() const { return stride() > 0 ? data_.size() / stride() : 0; }
@@ -86,16 +93,8 @@ std::string ReplayRecorder::payload(const nlohmann::json& about) const {
     j["side"] = s.side;
     shapes.push_back(std::move(j));
   }
-  nlohmann::json joint_names = nlohmann::json::array();
-  nlohmann::json leg_names = nlohmann::json::array();
-  for (const std::string& leg : leg_names_) {
-    leg_names.push_back(leg);
-    for (LegJoint joint : kLegJoints) {
-      std::string name = leg;
-      std::replace(name.begin(), name.end(), '_', ' ');
-      joint_names.push_back(fmt::format("{} {}", name, kJointNames[static_cast<std::size_t>(joint)]));
-    }
-  }
+  const nlohmann::json joint_names = joint_names_;
+  const nlohmann::json leg_names = leg_names_;
   const int contact = 1 + 7 * bodies_;
   const nlohmann::json header = {
       {"format", "bipedevo-replay-1"},
@@ -105,7 +104,7 @@ std::string ReplayRecorder::payload(const nlohmann::json& about) const {
       {"time_step_s", time_step_s_},
       {"waist_height", waist_height_},
       {"offsets", {{"time", 0}, {"bodies", 1}, {"contact", contact}, {"angle", contact + legs_},
-                   {"motor", contact + 4 * legs_}}},
+                   {"motor", contact + (1 + joints_) * legs_}}},
       {"joint_names", joint_names},
       {"shapes", shapes},
       {"ground", ground_},

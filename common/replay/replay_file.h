@@ -5,8 +5,9 @@
 //
 // Payload: u32 little-endian length L, L bytes of JSON header, zero padding to a multiple of 4,
 // then frames of header.stride float32 values: time, per body (position xyz, quaternion wxyz),
-// per leg its contact (1/0), per leg 3 joint angles, per leg 3 motor outputs (roll, pitch, knee);
-// the biped's: 5 bodies, legs left and right, stride 50.
+// per leg its contact (1/0), per leg its J joint angles, per leg its J motor outputs (the paper's
+// leg: J = 3, roll, pitch, knee; header.joint_names names them, leg by leg); the biped's: 5 bodies,
+// legs left and right, stride 50.
 #pragma once
 
 #include <filesystem>
@@ -31,14 +32,16 @@ class ReplayRecorder final : public TraceSink {
   // the header as "about".
   [[nodiscard]] std::string payload(const nlohmann::json& about) const;
 
-  // Floats per frame: 1 + 7 per body + 7 per leg.
-  [[nodiscard]] int stride() const { return 1 + 7 * bodies_ + 7 * legs_; }
+  // Floats per frame: 1 + 7 per body + (1 + 2 J) per leg.
+  [[nodiscard]] int stride() const { return 1 + 7 * bodies_ + (1 + 2 * joints_) * legs_; }
 
  private:
   double time_step_s_;
   int bodies_ = 0;
   int legs_ = 0;
+  int joints_ = 3;  // per leg
   std::vector<std::string> leg_names_;
+  std::vector<std::string> joint_names_;  // leg by leg
   std::vector<GeomShape> shapes_;
   double waist_height_ = 0;
   nlohmann::json ground_;  // the terrain as the viewer draws it

@@ -143,6 +143,7 @@ BodyPlan paper_biped(const BipedModel& m) {
                            .origin = {0, 0, m.knee_height_ul - m.waist_height_ul},
                            .axis1 = {0, -1, 0},
                            .range1 = m.range(LegJoint::kKnee)});
+    leg.chain = {leg.hip, leg.knee};
   }
   return plan;
 }
@@ -163,9 +164,9 @@ BipedModel BipedModel::build(const ModelConfig& config, const Morphology& morpho
   return model;
 }
 
-JointRange BipedModel::command_range(LegJoint joint) const {
-  JointRange commanded = range(joint);
-  if (joint == LegJoint::kKnee && config.knee_command_overshoot_rad > 0) {
+JointRange BipedModel::command_range(int axis) const {
+  JointRange commanded = range(axis);
+  if (leg_joints == 3 && axis == static_cast<int>(LegJoint::kKnee) && config.knee_command_overshoot_rad > 0) {
     commanded.max_rad += config.knee_command_overshoot_rad;
   }
   return commanded;
@@ -176,14 +177,14 @@ BipedModel BipedModel::from_plan(const ModelConfig& config, BodyPlan body) {
   BipedModel model{.config = config};
   const Vec3 left_hip = body.body(body.legs[0].upper).frame;
   const Vec3 right_hip = body.body(body.legs[1].upper).frame;
-  const Vec3 knee = body.body(body.legs[0].lower).frame;
+  const Vec3 knee = body.body(body.knee(0).child).frame;
   model.waist_height_ul = body.bodies[0].frame.z;
   model.knee_height_ul = knee.z;
   model.limb_length_ul = left_hip.z - knee.z;
   model.waist_width_ul = left_hip.y - right_hip.y;
-  model.joint_ranges[static_cast<int>(LegJoint::kHipRoll)] = body.hip(0).range1;
-  model.joint_ranges[static_cast<int>(LegJoint::kHipPitch)] = body.hip_pitch_range(0);
-  model.joint_ranges[static_cast<int>(LegJoint::kKnee)] = body.knee(0).range1;
+  const std::vector<LegAxis> axes = body.axes(0);
+  model.leg_joints = static_cast<int>(axes.size());
+  for (std::size_t a = 0; a < axes.size(); ++a) model.joint_ranges[a] = body.range(axes[a]);
   model.body = std::move(body);
   return model;
 }

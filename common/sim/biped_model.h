@@ -28,14 +28,19 @@ struct BipedModel {
   // Heights of the waist centre and the knee sockets in the initial upright posture.
   double waist_height_ul = 0;
   double knee_height_ul = 0;
-  std::array<JointRange, 3> joint_ranges;  // indexed by LegJoint
+  // Each leg's joint axes (BodyPlan::axes; every leg the same), and their ranges in that order (the
+  // paper's leg: indexed by LegJoint).
+  int leg_joints = 3;
+  std::array<JointRange, kMaxLegJoints> joint_ranges;
   BodyPlan body;  // what the world is built from
 
   [[nodiscard]] int legs() const { return body.leg_count(); }
-  [[nodiscard]] const JointRange& range(LegJoint joint) const { return joint_ranges[static_cast<int>(joint)]; }
-  // The angles a command in [-1, 1] maps to: the joint's range, the knee's reaching
+  [[nodiscard]] const JointRange& range(int axis) const { return joint_ranges[static_cast<std::size_t>(axis)]; }
+  [[nodiscard]] const JointRange& range(LegJoint joint) const { return range(static_cast<int>(joint)); }
+  // The angles a command in [-1, 1] maps to: the axis's range, the paper's knee's reaching
   // knee_command_overshoot_rad past its straight stop.
-  [[nodiscard]] JointRange command_range(LegJoint joint) const;
+  [[nodiscard]] JointRange command_range(int axis) const;
+  [[nodiscard]] JointRange command_range(LegJoint joint) const { return command_range(static_cast<int>(joint)); }
   // +1 for the left leg, -1 for the right (its lateral offset sign).
   [[nodiscard]] static double lateral_sign(Side side) { return side == Side::kLeft ? 1.0 : -1.0; }
   // The same for leg `leg` of the body (pair by pair, left then right).

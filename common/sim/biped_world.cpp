@@ -69,20 +69,22 @@ BipedWorld::BipedWorld(const BipedModel& model)
   waist_up_ = {start[8], start[9], start[10]};
   for (int k = 0; k < plan.leg_count(); ++k) {
     const PlanLeg& leg = plan.legs[static_cast<std::size_t>(k)];
-    legs_.push_back({.hip = joints[static_cast<std::size_t>(leg.hip)],
-                     .hip_pitch = leg.hip_link >= 0 ? joints[static_cast<std::size_t>(leg.hip_pitch)] : nullptr,
-                     .knee = joints[static_cast<std::size_t>(leg.knee)],
-                     .foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)],
-                     .speed_limit = {plan.hip(k).speed1, plan.hip_pitch_speed(k), plan.knee(k).speed1}});
+    Leg& made = legs_.emplace_back();
+    for (const LegAxis& a : plan.axes(k)) {
+      const bool universal = plan.joints[static_cast<std::size_t>(a.joint)].kind == PlanJoint::Kind::kUniversal;
+      made.axes.push_back({.joint = joints[static_cast<std::size_t>(a.joint)], .universal = universal ? a.axis : 0,
+                           .speed_limit = plan.speed(a)});
+    }
+    made.foot_geom = body_geoms_[static_cast<std::size_t>(leg.lower)][static_cast<std::size_t>(leg.foot_shape)];
   }
   contact_buffer_.resize(static_cast<std::size_t>(c.max_contacts_per_geom));
   if (c.fitness == FitnessMeasure::kDistancePerEnergy) {
     // The joints report their forces (joint_power); this changes nothing of the motion.
-    feedback_.resize(3 * legs_.size());
+    feedback_.resize(plan.joints.size());
     std::size_t next = 0;
     for (const Leg& leg : legs_) {
-      for (dJointID joint : {leg.hip, leg.hip_pitch, leg.knee}) {
-        if (joint != nullptr) dJointSetFeedback(joint, &feedback_[next++]);
+      for (const Axis& axis : leg.axes) {
+        if (axis.universal != 2) dJointSetFeedback(axis.joint, &feedback_[next++]);
       }
     }
   }
@@ -244,13 +246,20 @@ dJointID BipedWorld::make_joint(const PlanJoint& plan) {
   return joint;
 }
 
-double BipedWorld::joint_angle(const Leg& leg, LegJoint joint) const {
-  switch (joint) {
-    case LegJoint::kHipRoll: return leg.hip_pitch ? dJointGetHingeAngle(leg.hip) : dJointGetUniversalAngle1(leg.hip);
-    case LegJoint::kHipPitch: return leg.hip_pitch ? dJointGetHingeAngle(leg.hip_pitch) : dJointGetUniversalAngle2(leg.hip);
-    case LegJoint::kKnee: return dJointGetHingeAngle(leg.knee);
+double BipedWorld::joint_angle(const Axis& axis) {
+  switch (axis.universal) {
+    case 1: return dJointGetUniversalAngle1(axis.joint);
+    case 2: return dJointGetUniversalAngle2(axis.joint);
+    default: return dJointGetHingeAngle(axis.joint);
   }
-  return 0;
+}
+
+double BipedWorld::joint_velocity(const Axis& axis) {
+  switch (axis.universal) {
+    case 1: return dJointGetUniversalAngle1Rate(axis.joint);
+    case 2: return dJointGetUniversalAngle2Rate(axis.joint);
+    default: return dJointGetHingeAngleRate(axis.joint);
+  }
 }
 
 namespace {
@@ -274,69 +283,63 @@ double hinge_power(dJointID hinge) {
   return std::abs(axis_torque(hinge, anchor, axis) * dJointGetHingeAngleRate(hinge));
 }
 
+// |torque x relative angular speed| of one axis over the last step.
+double axis_power(dJointID joint, int universal) {
+  if (universal == 0) return hinge_power(joint);
+  dVector3 anchor, axis;
+  dJointGetUniversalAnchor(joint, anchor);
+  (universal == 1 ? dJointGetUniversalAxis1 : dJointGetUniversalAxis2)(joint, axis);
+  return std::abs(axis_torque(joint, anchor, axis) *
+                  (universal == 1 ? dJointGetUniversalAngle1Rate : dJointGetUniversalAngle2Rate)(joint));
+}
+
 }  // namespace
 
 double BipedWorld::joint_power() const {
   if (feedback_.empty()) return 0;
   double power = 0;
   for (const Leg& leg : legs_) {
-    if (leg.hip_pitch) {
-      power += hinge_power(leg.hip) + hinge_power(leg.hip_pitch);
-    } else {
-      dVector3 anchor, axis1, axis2;
-      dJointGetUniversalAnchor(leg.hip, anchor);
-      dJointGetUniversalAxis1(leg.hip, axis1);
-      dJointGetUniversalAxis2(leg.hip, axis2);
-      power += std::abs(axis_torque(leg.hip, anchor, axis1) * dJointGetUniversalAngle1Rate(leg.hip)) +
-               std::abs(axis_torque(leg.hip, anchor, axis2) * dJointGetUniversalAngle2Rate(leg.hip));
+    // A leg's first two axes (the paper's hip) are summed before they are added.
+    const std::size_t n = leg.axes.size();
+    if (n >= 2) {
+      power += axis_power(leg.axes[0].joint, leg.axes[0].universal) + axis_power(leg.axes[1].joint, leg.axes[1].universal);
     }
-    power += hinge_power(leg.knee);
+    for (std::size_t a = n >= 2 ? 2 : 0; a < n; ++a) power += axis_power(leg.axes[a].joint, leg.axes[a].universal);
   }
   return power;
 }
 
-double BipedWorld::joint_velocity(const Leg& leg, LegJoint joint) const {
-  switch (joint) {
-    case LegJoint::kHipRoll: return leg.hip_pitch ? dJointGetHingeAngleRate(leg.hip) : dJointGetUniversalAngle1Rate(leg.hip);
-    case LegJoint::kHipPitch:
-      return leg.hip_pitch ? dJointGetHingeAngleRate(leg.hip_pitch) : dJointGetUniversalAngle2Rate(leg.hip);
-    case LegJoint::kKnee: return dJointGetHingeAngleRate(leg.knee);
-  }
-  return 0;
-}
-
 void BipedWorld::command(const JointTargets& targets, const BipedState& now) {
   const double k = model_->config.motor_gain_per_s;
+  const double damping = model_->config.joint_damping;
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     const Leg& leg = legs_[i];
     const auto& t = targets[i];
     // Eq. (1): velocity proportional to the angle error; ODE caps the torque at FMax (and, for
     // the compliant motor, makes it I times the velocity error).
     const auto& angle = now.angle_rad[i];
-    // A body's joint with a speed limit (URDF velocity) caps the target velocity at it.
-    auto velocity = [&](LegJoint j) {
-      const double v = k * (t[static_cast<int>(j)] - angle[static_cast<int>(j)]);
-      const double limit = leg.speed_limit[static_cast<std::size_t>(j)];
-      return limit > 0 ? std::clamp(v, -limit, limit) : v;
-    };
-    if (leg.hip_pitch) {
-      dJointSetHingeParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
-      dJointSetHingeParam(leg.hip_pitch, dParamVel, velocity(LegJoint::kHipPitch));
-    } else {
-      dJointSetUniversalParam(leg.hip, dParamVel, velocity(LegJoint::kHipRoll));
-      dJointSetUniversalParam(leg.hip, dParamVel2, velocity(LegJoint::kHipPitch));
-    }
-    dJointSetHingeParam(leg.knee, dParamVel, velocity(LegJoint::kKnee));
-    if (const double c = model_->config.joint_damping; c > 0) {
-      const auto& spin = now.velocity_rad_s[i];
-      if (leg.hip_pitch) {
-        dJointAddHingeTorque(leg.hip, -c * spin[static_cast<int>(LegJoint::kHipRoll)]);
-        dJointAddHingeTorque(leg.hip_pitch, -c * spin[static_cast<int>(LegJoint::kHipPitch)]);
+    for (std::size_t a = 0; a < leg.axes.size(); ++a) {
+      const Axis& axis = leg.axes[a];
+      double v = k * (t[a] - angle[a]);
+      // A body's joint with a speed limit (URDF velocity) caps the target velocity at it.
+      if (axis.speed_limit > 0) v = std::clamp(v, -axis.speed_limit, axis.speed_limit);
+      if (axis.universal == 0) {
+        dJointSetHingeParam(axis.joint, dParamVel, v);
       } else {
-        dJointAddUniversalTorques(leg.hip, -c * spin[static_cast<int>(LegJoint::kHipRoll)],
-                                  -c * spin[static_cast<int>(LegJoint::kHipPitch)]);
+        dJointSetUniversalParam(axis.joint, axis.universal == 1 ? dParamVel : dParamVel2, v);
       }
-      dJointAddHingeTorque(leg.knee, -c * spin[static_cast<int>(LegJoint::kKnee)]);
+    }
+    if (damping > 0) {
+      const auto& spin = now.velocity_rad_s[i];
+      for (std::size_t a = 0; a < leg.axes.size(); ++a) {
+        const Axis& axis = leg.axes[a];
+        if (axis.universal == 0) {
+          dJointAddHingeTorque(axis.joint, -damping * spin[a]);
+        } else if (axis.universal == 1) {
+          // A universal joint's two axes in one call (axis 2 follows axis 1).
+          dJointAddUniversalTorques(axis.joint, -damping * spin[a], -damping * spin[a + 1]);
+        }
+      }
     }
   }
 }
@@ -450,11 +453,12 @@ std::vector<GeomShape> BipedWorld::shapes() const {
 BipedState BipedWorld::state() const {
   BipedState s;
   s.legs = static_cast<int>(legs_.size());
+  s.leg_joints = model_->leg_joints;
   for (std::size_t i = 0; i < legs_.size(); ++i) {
     const Leg& leg = legs_[i];
-    for (LegJoint joint : kLegJoints) {
-      s.angle_rad[i][static_cast<int>(joint)] = joint_angle(leg, joint);
-      s.velocity_rad_s[i][static_cast<int>(joint)] = joint_velocity(leg, joint);
+    for (std::size_t a = 0; a < leg.axes.size(); ++a) {
+      s.angle_rad[i][a] = joint_angle(leg.axes[a]);
+      s.velocity_rad_s[i][a] = joint_velocity(leg.axes[a]);
     }
     s.contact[i] = contact_[i];
     s.foot[i] = to_vec(dGeomGetPosition(leg.foot_geom));

@@ -17,14 +17,20 @@ namespace bipedevo {
 template <typename T>
 using PerLeg = std::array<T, kMaxLegs>;
 
-// Desired angles, [leg][LegJoint], radians.
-using JointTargets = PerLeg<std::array<double, 3>>;
+// Per joint axis of a leg, trunk to foot (BodyPlan::axes; the paper's leg: LegJoint's order); the
+// first BipedModel::leg_joints are used.
+template <typename T>
+using PerAxis = std::array<T, kMaxLegJoints>;
+
+// Desired angles, [leg][axis], radians.
+using JointTargets = PerLeg<PerAxis<double>>;
 
 // What the sensors and the evaluation read after a step.
 struct BipedState {
   int legs = 2;                                 // how many of the per-leg entries are the body's
-  PerLeg<std::array<double, 3>> angle_rad{};    // [leg][LegJoint]
-  PerLeg<std::array<double, 3>> velocity_rad_s{};
+  int leg_joints = 3;                           // how many of the per-axis entries are the leg's
+  PerLeg<PerAxis<double>> angle_rad{};          // [leg][axis]
+  PerLeg<PerAxis<double>> velocity_rad_s{};
   PerLeg<bool> contact{};                       // foot touches the ground, this step
   PerLeg<Vec3> foot{};                          // foot centres
   PerLeg<double> foot_clearance{};              // the foot's lowest point above the ground
@@ -94,12 +100,15 @@ class BipedWorld {
   [[nodiscard]] const Ground& ground() const { return ground_; }
 
  private:
+  // One joint axis of a leg: a hinge's, or axis 1 or 2 of a universal joint.
+  struct Axis {
+    dJointID joint = nullptr;
+    int universal = 0;         // 0: a hinge; 1 or 2: that axis of a universal joint
+    double speed_limit = 0;    // rad/s; 0: none
+  };
   struct Leg {
-    dJointID hip = nullptr;   // universal: axis 1 roll, axis 2 pitch; with hip_pitch: the roll hinge
-    dJointID hip_pitch = nullptr;  // a hip of two hinges: the pitch hinge
-    dJointID knee = nullptr;  // hinge
+    std::vector<Axis> axes;    // trunk to foot (BodyPlan::axes)
     dGeomID foot_geom = nullptr;
-    std::array<double, 3> speed_limit{};  // [LegJoint], rad/s; 0: none
   };
   unsigned long quickstep_random_ = 0;  // this world's state of ODE's generator (--solver quickstep)
 
@@ -108,8 +117,8 @@ class BipedWorld {
   void pose_at_start(const BodyPlan& plan, const std::vector<dJointID>& joints);
   [[nodiscard]] double lowest_shape() const;
   dGeomID attach_geom(GeomHandle geom, dBodyID body, const Vec3& offset, const dMatrix3* rotation);
-  [[nodiscard]] double joint_angle(const Leg& leg, LegJoint joint) const;
-  [[nodiscard]] double joint_velocity(const Leg& leg, LegJoint joint) const;
+  [[nodiscard]] static double joint_angle(const Axis& axis);
+  [[nodiscard]] static double joint_velocity(const Axis& axis);
   // Contact joints between `geom` and the ground geom `ground`; true when they touch.
   bool collide(dGeomID geom, dGeomID ground);
 

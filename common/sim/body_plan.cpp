@@ -72,9 +72,36 @@ void BodyPlan::validate() const {
     for (int other = 0; other < side - side % 2; other += 2) {
       check(legs[static_cast<std::size_t>(other)].pair != leg.pair, limb + "two pairs named '" + leg.pair + "'");
     }
+    const int first = leg.chain.empty() ? -1 : leg.chain.front();
+    bool joined = !leg.chain.empty() && leg.lower > 0 && leg.lower < body_count;
+    for (std::size_t k = 0; joined && k < leg.chain.size(); ++k) {
+      const int j = leg.chain[k];
+      joined = j >= 0 && j < joint_count &&
+               joints[static_cast<std::size_t>(j)].parent == (k == 0 ? 0 : joints[static_cast<std::size_t>(leg.chain[k - 1])].child);
+    }
+    check(joined && joints[static_cast<std::size_t>(leg.chain.back())].child == leg.lower,
+          limb + "its joints must join the trunk to its foot's link, one after the other");
+    check(leg.foot_shape >= 0 && leg.foot_shape < static_cast<int>(body(leg.lower).shapes.size()),
+          limb + "its foot is not a shape of its lower leg");
+    const std::vector<LegAxis> own = axes(side);
+    check(static_cast<int>(own.size()) <= kMaxLegJoints,
+          limb + "it has " + std::to_string(own.size()) + " joint axes, more than " + std::to_string(kMaxLegJoints));
+    const std::vector<LegAxis> firsts = axes(0);
+    bool same = own.size() == firsts.size();
+    for (std::size_t a = 0; same && a < own.size(); ++a) same = range(own[a]) == range(firsts[a]);
+    check(same, limb + "its joint " + (own.size() == firsts.size() ? "limits" : "count") + " differ" +
+                    (own.size() == firsts.size() ? "" : "s") + " from the " + legs[0].name() +
+                    " leg's (the networks map every leg onto the same ranges)");
+    if (own.size() != 3) {
+      check(leg.hip == first && leg.hip_link < 0 && leg.hip_pitch < 0 &&
+                std::all_of(leg.chain.begin(), leg.chain.end(),
+                            [&](int j) { return joints[static_cast<std::size_t>(j)].kind == PlanJoint::Kind::kHinge; }),
+            limb + "a leg of other than three axes must be a chain of hinges");
+      continue;
+    }
     const bool split = leg.hip_link >= 0;
-    check(leg.upper > 0 && leg.upper < body_count && leg.lower > 0 && leg.lower < body_count && leg.hip >= 0 &&
-              leg.hip < joint_count && leg.knee >= 0 && leg.knee < joint_count &&
+    check(leg.upper > 0 && leg.upper < body_count && leg.hip >= 0 && leg.hip < joint_count && leg.knee >= 0 &&
+              leg.knee < joint_count &&
               (!split || (leg.hip_link > 0 && leg.hip_link < body_count && leg.hip_pitch >= 0 && leg.hip_pitch < joint_count)),
           limb + "names links or joints that are not there");
     if (split) {
@@ -88,12 +115,45 @@ void BodyPlan::validate() const {
     }
     check(knee(side).kind == PlanJoint::Kind::kHinge && knee(side).parent == leg.upper && knee(side).child == leg.lower,
           limb + "its knee must be a revolute joint from the upper to the lower leg");
-    check(leg.foot_shape >= 0 && leg.foot_shape < static_cast<int>(body(leg.lower).shapes.size()),
-          limb + "its foot is not a shape of its lower leg");
-    check(hip(side).range1 == hip(0).range1 && hip_pitch_range(side) == hip_pitch_range(0) && knee(side).range1 == knee(0).range1,
-          limb + "its joint limits differ from the " + legs[0].name() +
-              " leg's (the networks map every leg onto the same ranges)");
+    check(leg.chain == (split ? std::vector<int>{leg.hip, leg.hip_pitch, leg.knee} : std::vector<int>{leg.hip, leg.knee}),
+          limb + "its chain must be its hip's joints and its knee");
   }
+}
+
+std::vector<LegAxis> BodyPlan::axes(int leg) const {
+  std::vector<LegAxis> out;
+  for (int j : legs[static_cast<std::size_t>(leg)].chain) {
+    out.push_back({j, 1});
+    if (joints[static_cast<std::size_t>(j)].kind == PlanJoint::Kind::kUniversal) out.push_back({j, 2});
+  }
+  return out;
+}
+
+const JointRange& BodyPlan::range(const LegAxis& a) const {
+  const PlanJoint& j = joints[static_cast<std::size_t>(a.joint)];
+  return a.axis == 1 ? j.range1 : j.range2;
+}
+
+double BodyPlan::speed(const LegAxis& a) const {
+  const PlanJoint& j = joints[static_cast<std::size_t>(a.joint)];
+  return a.axis == 1 ? j.speed1 : j.speed2;
+}
+
+const std::string& BodyPlan::joint_name(const LegAxis& a) const {
+  const PlanJoint& j = joints[static_cast<std::size_t>(a.joint)];
+  return a.axis == 1 ? j.name : j.name2;
+}
+
+std::vector<std::string> BodyPlan::axis_labels(int leg) const {
+  const std::vector<LegAxis> own = axes(leg);
+  std::vector<std::string> out;
+  if (own.size() == 3) {
+    const std::string name = legs[static_cast<std::size_t>(leg)].name();
+    for (const char* joint : {"_hip_roll", "_hip_pitch", "_knee"}) out.push_back(name + joint);
+  } else {
+    for (const LegAxis& a : own) out.push_back(joint_name(a));
+  }
+  return out;
 }
 
 const JointRange& BodyPlan::hip_pitch_range(int leg) const {

@@ -5,8 +5,10 @@
 // written to URDF and read back is the same body, bit for bit.
 //
 // The topology: a trunk and pairs of legs (one pair for the paper's biped, two for a quadruped, up
-// to kMaxLegs legs), each leg a hip (universal: roll, then pitch) and a knee (hinge) ending in a
-// foot shape, every leg on the trunk.
+// to kMaxLegs legs), every leg on the trunk, each a chain of joints ending in a foot shape. The
+// paper's leg has three axes: a hip (universal: roll, then pitch, or two hinges around a hip link)
+// and a knee (hinge). A leg of any other number of axes (1 to kMaxLegJoints: a humanoid's hip yaw,
+// roll, pitch, knee and ankle) is a chain of hinges, every link between them a body.
 #pragma once
 
 #include <array>
@@ -103,13 +105,26 @@ struct PlanJoint {
 };
 
 inline constexpr int kMaxLegs = 6;
+// The most joint axes a leg may have.
+inline constexpr int kMaxLegJoints = 6;
+
+// One joint axis of a leg: axis 1 or 2 of joint `joint` (index into BodyPlan::joints).
+struct LegAxis {
+  int joint = 0;
+  int axis = 1;
+  friend bool operator==(const LegAxis&, const LegAxis&) = default;
+};
 
 // One leg: its bodies, its joints and its foot (a shape of the lower body).
 struct PlanLeg {
-  int upper = 0, lower = 0;  // body indices
-  int hip = 0, knee = 0;     // joint indices (a hip of two hinges: hip is the roll, from the trunk)
+  int upper = 0, lower = 0;  // body indices: the knee's parent; the foot's body (the paper's leg: the knee's child)
+  int hip = 0, knee = 0;     // joint indices (a hip of two hinges: hip is the roll, from the trunk;
+                             // a chain: its first joint, and the one nearest halfway down the leg)
   int hip_link = -1;         // a hip of two hinges: the body between them; -1: one universal joint
   int hip_pitch = -1;        // a hip of two hinges: the pitch's joint index, to the upper body
+  // The leg's joints from the trunk to the foot's body, in the order their axes are the networks'
+  // (the paper's leg: hip, knee; with a hip link: hip, hip_pitch, knee; a chain: every hinge).
+  std::vector<int> chain;
   int foot_shape = 0;        // index into the lower body's shapes
   int side = 0;              // 0 left, 1 right
   std::string pair;          // the pair of mirrored legs it belongs to ("" for the paper's biped)
@@ -139,12 +154,24 @@ struct BodyPlan {
   [[nodiscard]] const JointRange& hip_pitch_range(int leg) const;
   [[nodiscard]] double hip_pitch_speed(int leg) const;
   [[nodiscard]] int leg_count() const { return static_cast<int>(legs.size()); }
+  // A leg's joint axes, trunk to foot (the paper's leg: hip roll, hip pitch, knee).
+  [[nodiscard]] std::vector<LegAxis> axes(int leg) const;
+  // How many joint axes each leg has (every leg the same): 3 for the paper's leg.
+  [[nodiscard]] int leg_joints() const { return legs.empty() ? 3 : static_cast<int>(axes(0).size()); }
+  // An axis's stops and speed limit, and its URDF joint's name.
+  [[nodiscard]] const JointRange& range(const LegAxis& a) const;
+  [[nodiscard]] double speed(const LegAxis& a) const;
+  [[nodiscard]] const std::string& joint_name(const LegAxis& a) const;
+  // What traces and replays call a leg's axes: the paper's leg's LEG_hip_roll, LEG_hip_pitch and
+  // LEG_knee (LEG its name()), any other leg's its URDF joints' names.
+  [[nodiscard]] std::vector<std::string> axis_labels(int leg) const;
   [[nodiscard]] int pairs() const { return leg_count() / 2; }
   [[nodiscard]] const PlanBody& body(int index) const { return bodies[static_cast<std::size_t>(index)]; }
   // Throws std::invalid_argument naming what is wrong: a joint or leg naming bodies that are not
   // there, a body without positive mass and inertia, a shape without size, a child's frame that is
   // not its parent's plus the joint's origin, a leg whose joints do not join its bodies, a limit
-  // whose lower bound is above its upper bound, legs not in pairs (left, right) or more than kMaxLegs.
+  // whose lower bound is above its upper bound, legs not in pairs (left, right) or more than kMaxLegs,
+  // legs whose axes differ in number or limits.
   void validate() const;
 };
 

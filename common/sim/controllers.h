@@ -17,9 +17,9 @@ namespace bipedevo {
 struct ControllerKind {
   std::string name;
   std::string help;
-  // Its genome layout on a body of `pairs` pairs of legs; throws std::invalid_argument naming why
-  // it cannot drive such a body.
-  std::function<GenomeLayout(int pairs)> layout;
+  // Its genome layout on a body of `pairs` pairs of legs of `leg_joints` joint axes each; throws
+  // std::invalid_argument naming why it cannot drive such a body.
+  std::function<GenomeLayout(int pairs, int leg_joints)> layout;
   // What drives the joints in one evaluation of `genes` (of layout(model's pairs)'s length) on `model`.
   std::function<std::unique_ptr<CommandSource>(const BipedModel& model, std::span<const double> genes,
                                                Controller self)>

@@ -35,9 +35,18 @@ StopReason stop_reason_from_string(const std::string& text) {
 
 MotorOutputs initial_commands(const BipedModel& model, std::span<const double> genes, const GenomeLayout& layout) {
   // Leg by leg: a left leg's knee, hip roll, hip pitch; a right leg's hip pitch, hip roll, knee
-  // (the paper's order for the biped).
+  // (the paper's order for the biped); a leg of other than three joints trunk to foot.
   MotorOutputs initial{};
   const int offset = layout.initial_commands_offset();
+  if (model.leg_joints != 3) {
+    const int n = model.leg_joints;
+    for (int leg = 0; leg < model.legs(); ++leg) {
+      for (int a = 0; a < n; ++a) {
+        initial[static_cast<std::size_t>(leg)][static_cast<std::size_t>(a)] = genes[static_cast<std::size_t>(offset + n * leg + a)];
+      }
+    }
+    return initial;
+  }
   constexpr std::array<LegJoint, 3> kLeftOrder{LegJoint::kKnee, LegJoint::kHipRoll, LegJoint::kHipPitch};
   constexpr std::array<LegJoint, 3> kRightOrder{LegJoint::kHipPitch, LegJoint::kHipRoll, LegJoint::kKnee};
   for (int leg = 0; leg < model.legs(); ++leg) {
@@ -53,10 +62,7 @@ MotorOutputs initial_commands(const BipedModel& model, std::span<const double> g
 JointTargets joint_targets(const BipedModel& model, const MotorOutputs& outputs) {
   JointTargets targets{};
   for (int i = 0; i < model.legs(); ++i) {
-    for (LegJoint joint : kLegJoints) {
-      const int k = static_cast<int>(joint);
-      targets[i][k] = model.command_range(joint).from_unit(outputs[i][k]);
-    }
+    for (int k = 0; k < model.leg_joints; ++k) targets[i][k] = model.command_range(k).from_unit(outputs[i][k]);
   }
   return targets;
 }
@@ -65,10 +71,15 @@ NetworkController::NetworkController(const BipedModel& model, std::span<const do
     : model_(&model), controller_(controller) {
   const double scale = model.config.weight_scale;
   const int legs = model.legs();
-  const GenomeLayout layout = layout_for(controller, legs / 2);
+  const GenomeLayout layout = layout_for(controller, legs / 2, model.leg_joints);
   if (layout.networks == 1) {
     body_weights_.emplace(MonolithicWeights::decode(genes, layout, 0, scale));
     body_.emplace(*body_weights_);
+  } else if (layout.outputs != 3) {
+    for (int set = 0; set < layout.weight_sets(); ++set) {
+      chain_weights_.push_back(LegNetworkWeights::decode(genes, layout, set, scale));
+    }
+    for (int leg = 0; leg < legs; ++leg) chain_legs_.emplace_back(chain_weights_[static_cast<std::size_t>(leg / 2)]);
   } else {
     // One weight block per pair of legs; every leg runs its own network of its pair's weights.
     for (int set = 0; set < layout.weight_sets(); ++set) {
@@ -79,8 +90,8 @@ NetworkController::NetworkController(const BipedModel& model, std::span<const do
   initial_ = initial_commands(model, genes, layout);
 }
 
-double NetworkController::unit_angle(const BipedState& state, int leg, LegJoint joint) const {
-  return model_->range(joint).to_unit(state.angle_rad[leg][static_cast<int>(joint)]);
+double NetworkController::unit_angle(const BipedState& state, int leg, int axis) const {
+  return model_->range(axis).to_unit(state.angle_rad[leg][axis]);
 }
 
 JointTargets NetworkController::commands(int step, const BipedState& state, MotorOutputs& outputs) {
@@ -88,8 +99,10 @@ JointTargets NetworkController::commands(int step, const BipedState& state, Moto
     outputs = initial_;
   } else if (body_) {
     step_monolithic(state, outputs);
+  } else if (!chain_legs_.empty()) {
+    step_legs(chain_legs_, state, outputs);
   } else {
-    step_legs(state, outputs);
+    step_legs(legs_, state, outputs);
   }
   return joint_targets(*model_, outputs);
 }
@@ -98,7 +111,7 @@ void NetworkController::step_monolithic(const BipedState& state, MotorOutputs& o
   std::array<double, 8> in{};
   for (Side side : kSides) {
     const int i = static_cast<int>(side);
-    for (LegJoint joint : kLegJoints) in[3 * i + static_cast<int>(joint)] = unit_angle(state, i, joint);
+    for (int k = 0; k < 3; ++k) in[3 * i + k] = unit_angle(state, i, k);
     in[6 + i] = state.contact[i] ? 1.0 : -1.0;
   }
   const MonolithicNetwork::Outputs o = body_->step(in);
@@ -107,25 +120,26 @@ void NetworkController::step_monolithic(const BipedState& state, MotorOutputs& o
   }
 }
 
-void NetworkController::global_inputs(const BipedState& state, int i, double feet_x, std::array<double, 7>& in) const {
+void NetworkController::global_inputs(const BipedState& state, int i, double feet_x, std::span<double> in) const {
   const double limit = model_->config.twist_limit_rad;
   if (model_->config.heading_input == HeadingInput::kMirrored) {
     const double towards_own_side = model_->lateral_sign(i) * state.heading_rad;  // + = left turn
-    in[4] = std::clamp(towards_own_side, -limit, limit);
+    in[0] = std::clamp(towards_own_side, -limit, limit);
   } else {
-    in[4] = std::min(std::abs(state.heading_rad), limit);
+    in[0] = std::min(std::abs(state.heading_rad), limit);
   }
   const double gain = model_->config.global_position_gain;
   if (model_->config.global_position_frame == PositionFrame::kBody) {
-    in[5] = gain * (state.waist.x - feet_x);
-    in[6] = gain * (state.foot[i].x - state.waist.x);
+    in[1] = gain * (state.waist.x - feet_x);
+    in[2] = gain * (state.foot[i].x - state.waist.x);
   } else {
-    in[5] = gain * state.waist.x;
-    in[6] = gain * state.foot[i].x;
+    in[1] = gain * state.waist.x;
+    in[2] = gain * state.foot[i].x;
   }
 }
 
-void NetworkController::step_legs(const BipedState& state, MotorOutputs& outputs) {
+template <typename Network>
+void NetworkController::step_legs(std::vector<Network>& networks, const BipedState& state, MotorOutputs& outputs) {
   const int legs = state.legs;
   // The other legs' hidden outputs of the previous step, their mean (read only by contralateral
   // networks; for the biped, the other leg's).
@@ -136,7 +150,7 @@ void NetworkController::step_legs(const BipedState& state, MotorOutputs& outputs
       int count = 0;
       for (int j = 0; j < legs; ++j) {
         if (j == i) continue;
-        others[i] = count == 0 ? legs_[j].hidden() : RhythmGenerator::Hidden(others[i] + legs_[j].hidden());
+        others[i] = count == 0 ? networks[j].hidden() : RhythmGenerator::Hidden(others[i] + networks[j].hidden());
         ++count;
       }
       if (count > 1) others[i] *= 1.0 / count;
@@ -147,19 +161,21 @@ void NetworkController::step_legs(const BipedState& state, MotorOutputs& outputs
   for (int i = 1; i < legs; ++i) feet_x += state.foot[i].x;
   feet_x *= 1.0 / legs;
   for (int i = 0; i < legs; ++i) {
-    // Inputs: hip roll, hip pitch, knee (scaled to [-1, 1]), foot contact (+1 / -1), and with
-    // global sensing: waist orientation (heading_input), waist and own foot sagittal position.
-    std::array<double, 7> in{};
-    for (LegJoint joint : kLegJoints) in[static_cast<int>(joint)] = unit_angle(state, i, joint);
-    in[3] = state.contact[i] ? 1.0 : -1.0;
-    std::size_t n = 4;
+    // Inputs: the leg's joint angles (the paper's: hip roll, hip pitch, knee), scaled to [-1, 1],
+    // foot contact (+1 / -1), and with global sensing: waist orientation (heading_input), waist
+    // and own foot sagittal position.
+    const int joints = model_->leg_joints;
+    std::array<double, kMaxLegJoints + 4> in{};
+    for (int k = 0; k < joints; ++k) in[static_cast<std::size_t>(k)] = unit_angle(state, i, k);
+    in[static_cast<std::size_t>(joints)] = state.contact[i] ? 1.0 : -1.0;
+    std::size_t n = static_cast<std::size_t>(joints) + 1;
     if (controller_ == Controller::kGlobal) {
-      global_inputs(state, i, feet_x, in);
-      n = 7;
+      global_inputs(state, i, feet_x, std::span<double>(in.data() + n, 3));
+      n += 3;
     }
-    const RhythmGenerator::Outputs o = legs_[static_cast<std::size_t>(i)].step(
+    const typename Network::Outputs o = networks[static_cast<std::size_t>(i)].step(
         std::span<const double>(in.data(), n), contralateral ? &others[i] : nullptr);
-    for (int k = 0; k < 3; ++k) outputs[i][k] = o[k];
+    for (int k = 0; k < joints; ++k) outputs[i][k] = o[k];
   }
 }
 
@@ -335,7 +351,7 @@ EvaluationResult evaluate_genome(std::span<const double> genes, const Evaluation
   const Controller controller = settings.controller;
   const ModelConfig& config = settings.model;
   const int steps = settings.steps;
-  validate_genes(genes, controller, settings.body ? settings.body->pairs() : 1);
+  validate_genes(genes, controller, settings.body ? settings.body->pairs() : 1, settings.body ? settings.body->leg_joints() : 3);
   config.validate();
   if (settings.descriptors && settings.body && settings.body->leg_count() != 2) {
     throw std::invalid_argument("the gait descriptors are a biped's; body '" + settings.body->name + "' has " +
@@ -411,7 +427,8 @@ EvaluationResult simulate_trials(const BipedModel& model, std::span<const double
 }  // namespace
 
 GenomeLayout genome_layout(const EvaluationSettings& settings) {
-  return layout_for(settings.controller, settings.body ? settings.body->pairs() : 1);
+  return layout_for(settings.controller, settings.body ? settings.body->pairs() : 1,
+                    settings.body ? settings.body->leg_joints() : 3);
 }
 
 EvaluationSettings evaluation_settings(const std::string& controller, std::int64_t steps, ModelConfig model) {

@@ -76,8 +76,8 @@ struct EvaluationResult {
   std::optional<GaitDescriptors> descriptors;
 };
 
-// Motor neuron outputs in [-1, 1], [leg][LegJoint] (the initial commands during the first steps).
-using MotorOutputs = PerLeg<std::array<double, 3>>;
+// Motor neuron outputs in [-1, 1], [leg][axis] (the initial commands during the first steps).
+using MotorOutputs = PerLeg<PerAxis<double>>;
 
 // What drives the joints each step: the genome's networks, or an open-loop pattern in tests.
 class CommandSource {
@@ -87,7 +87,7 @@ class CommandSource {
   virtual JointTargets commands(int step, const BipedState& state, MotorOutputs& outputs) = 0;
 };
 
-// The genome's initial commands as unit values, [leg][LegJoint] (what every kind drives the joints
+// The genome's initial commands as unit values, [leg][axis] (what every kind drives the joints
 // with for the first initial_command_steps steps).
 [[nodiscard]] MotorOutputs initial_commands(const BipedModel& model, std::span<const double> genes,
                                             const GenomeLayout& layout);
@@ -105,23 +105,28 @@ class NetworkController final : public CommandSource {
   JointTargets commands(int step, const BipedState& state, MotorOutputs& outputs) override;
 
  private:
-  // A joint's angle scaled to [-1, 1].
-  [[nodiscard]] double unit_angle(const BipedState& state, int leg, LegJoint joint) const;
+  // A joint axis's angle scaled to [-1, 1].
+  [[nodiscard]] double unit_angle(const BipedState& state, int leg, int axis) const;
   // The monolithic network's step: the six joint angles (left leg, then right), the two contacts.
   void step_monolithic(const BipedState& state, MotorOutputs& outputs);
   // The legs' networks' step, each with its own inputs (and the global or contralateral ones).
-  void step_legs(const BipedState& state, MotorOutputs& outputs);
-  // Global sensing's inputs 4-6 of leg i: waist orientation, waist and own foot sagittal position.
-  void global_inputs(const BipedState& state, int leg, double feet_x, std::array<double, 7>& in) const;
+  template <typename Network>
+  void step_legs(std::vector<Network>& networks, const BipedState& state, MotorOutputs& outputs);
+  // Global sensing's three inputs of leg i, after its joints and contact (the paper's 4-6): waist
+  // orientation, waist and own foot sagittal position.
+  void global_inputs(const BipedState& state, int leg, double feet_x, std::span<double> in) const;
   const BipedModel* model_;
   Controller controller_;
   // One rhythm generator per leg (decoupled, global, contralateral), the weights one per pair, or
   // one monolithic network.
   std::vector<RhythmGeneratorWeights> leg_weights_;  // not resized once the legs point at it
   std::vector<RhythmGenerator> legs_;
+  // Legs of other than three joints: the same, with as many outputs as joints.
+  std::vector<LegNetworkWeights> chain_weights_;
+  std::vector<LegNetwork> chain_legs_;
   std::optional<MonolithicWeights> body_weights_;
   std::optional<MonolithicNetwork> body_;
-  MotorOutputs initial_{};  // initial commands as unit values, [leg][LegJoint]
+  MotorOutputs initial_{};  // initial commands as unit values, [leg][axis]
 };
 
 // One row per simulated step: everything the paper's figures 7-10 need.

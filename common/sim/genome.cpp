@@ -28,10 +28,11 @@ Morphology decode_morphology(std::span<const double> genes, Controller controlle
 
 double round_gene(double value) { return std::round(value * 100.0) / 100.0; }
 
-void validate_genes(std::span<const double> genes, Controller controller, int pairs) {
-  const int expected = layout_for(controller, pairs).genes();
+void validate_genes(std::span<const double> genes, Controller controller, int pairs, int leg_joints) {
+  const int expected = layout_for(controller, pairs, leg_joints).genes();
   if (static_cast<int>(genes.size()) != expected) {
-    const std::string body = pairs == 1 ? "" : " on a body with " + std::to_string(pairs) + " pairs of legs";
+    std::string body = pairs == 1 ? "" : " on a body with " + std::to_string(pairs) + " pairs of legs";
+    if (leg_joints != 3) body += (body.empty() ? " on legs of " : " of ") + std::to_string(leg_joints) + " joints";
     throw std::invalid_argument("genome for controller " + to_string(controller) + body + " must have " +
                                 std::to_string(expected) + " genes, got " + std::to_string(genes.size()));
   }

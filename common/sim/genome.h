@@ -21,6 +21,12 @@
 // commands per leg, leg by leg, a left leg's as knee, hip roll, hip pitch and a right leg's as
 // hip pitch, hip roll, knee (for P = 1 the paper's order). A quadruped, decoupled: 2 x 51 + 3 +
 // 12 = 117 genes. The monolithic network is the paper's biped's only.
+//
+// A body whose legs have J joint axes other than 3 (a humanoid's five: body_plan.h): each leg's
+// network reads its J joint angles and its contact (decoupled and contralateral: n = J + 1; global:
+// J + 4) and drives its J joints (o = J); J initial commands per leg, leg by leg, trunk to foot.
+// Legs of five (a humanoid's), decoupled: a block of h (n + 1) + h h + o (h + 1) = 28 + 16 + 25 = 69
+// genes, 69 + 3 + 10 = 82 in all.
 #pragma once
 
 #include <array>
@@ -71,6 +77,8 @@ struct GenomeLayout {
   bool contralateral = false;  // hidden layer also fed by the other leg's hidden layer
   int networks = 2;            // 2: one per leg, a pair's legs the same weights; 1: one for the whole body
   int pairs = 1;               // pairs of legs; per-limb controllers: one weight block per pair
+  int leg_joints = 3;          // joint axes per leg: a leg's initial commands (and, for the rhythm
+                               // generators, its joint-angle inputs and its outputs)
   // A kind whose weight block is not the rhythm generator's: its genes per weight set (0: the
   // network's, from the sizes above).
   int block_genes = 0;
@@ -90,14 +98,15 @@ struct GenomeLayout {
   [[nodiscard]] int weights() const { return weight_sets() * network_weights(); }
   [[nodiscard]] int morphology_offset() const { return weights(); }
   [[nodiscard]] int initial_commands_offset() const { return weights() + kMorphology; }
-  [[nodiscard]] int initial_commands() const { return 3 * legs(); }
+  [[nodiscard]] int initial_commands() const { return leg_joints * legs(); }
   [[nodiscard]] int genes() const { return initial_commands_offset() + initial_commands(); }
 };
 
-// The paper's biped (pairs 1) or a body with `pairs` pairs of legs, as the kind lays it out
-// (controllers.cpp). Throws std::invalid_argument for a body the kind cannot drive (the monolithic
-// controller on a body other than a biped) or pairs outside [1, kMaxLegs / 2].
-[[nodiscard]] GenomeLayout layout_for(Controller controller, int pairs = 1);
+// The paper's biped (pairs 1, 3 joint axes a leg) or a body with `pairs` pairs of legs of
+// `leg_joints` axes each, as the kind lays it out (controllers.cpp). Throws std::invalid_argument
+// for a body the kind cannot drive (the monolithic controller on a body other than a biped) or
+// pairs outside [1, kMaxLegs / 2], leg_joints outside [1, kMaxLegJoints].
+[[nodiscard]] GenomeLayout layout_for(Controller controller, int pairs = 1, int leg_joints = 3);
 
 // The 3 morphology genes decoded: radius and mass of each evolved link.
 struct Morphology {
@@ -120,8 +129,8 @@ struct Morphology {
 [[nodiscard]] double round_gene(double value);
 
 // Throws std::invalid_argument naming the first problem: wrong length for the controller (on a
-// body with `pairs` pairs of legs), or gene i not finite or outside [-1, 1].
-void validate_genes(std::span<const double> genes, Controller controller, int pairs = 1);
+// body with `pairs` pairs of legs of `leg_joints` axes), or gene i not finite or outside [-1, 1].
+void validate_genes(std::span<const double> genes, Controller controller, int pairs = 1, int leg_joints = 3);
 // The values only (a genome file of a body from a file: its length is checked against the body).
 void validate_gene_values(std::span<const double> genes);
 

@@ -9,9 +9,10 @@ namespace bipedevo {
 
 nlohmann::json describe_genome(const GenomeFile& genome, const ModelConfig& model, const BodyPlan* body_file) {
   const int pairs = body_file != nullptr ? body_file->pairs() : 1;
-  validate_genes(genome.genes, genome.controller, pairs);
+  const int joints = body_file != nullptr ? body_file->leg_joints() : 3;
+  validate_genes(genome.genes, genome.controller, pairs, joints);
   model.validate();
-  const GenomeLayout layout = layout_for(genome.controller, pairs);
+  const GenomeLayout layout = layout_for(genome.controller, pairs, joints);
   const BipedModel body = body_file != nullptr
                               ? BipedModel::from_plan(model, *body_file)
                               : BipedModel::build(model, decode_morphology(genome.genes, genome.controller, model));
@@ -21,7 +22,17 @@ nlohmann::json describe_genome(const GenomeFile& genome, const ModelConfig& mode
   constexpr std::array<std::pair<const char*, LegJoint>, 3> kRight{
       {{"hip_pitch", LegJoint::kHipPitch}, {"hip_roll", LegJoint::kHipRoll}, {"knee", LegJoint::kKnee}}};
   nlohmann::json commands = nlohmann::json::array();
-  for (int leg = 0; leg < body.legs(); ++leg) {
+  for (int leg = 0; leg < body.legs() && joints != 3; ++leg) {
+    // Trunk to foot, each named by its URDF joint.
+    const std::vector<LegAxis> axes = body.body.axes(leg);
+    for (int k = 0; k < joints; ++k) {
+      const double unit = genome.genes[static_cast<std::size_t>(layout.initial_commands_offset() + joints * leg + k)];
+      commands.push_back({{"command", body.body.joint_name(axes[static_cast<std::size_t>(k)])},
+                          {"gene", unit},
+                          {"angle_rad", body.command_range(k).from_unit(unit)}});
+    }
+  }
+  for (int leg = 0; leg < body.legs() && joints == 3; ++leg) {
     const auto& order = body.lateral_sign(leg) > 0 ? kLeft : kRight;
     for (int k = 0; k < 3; ++k) {
       const double unit = genome.genes[static_cast<std::size_t>(layout.initial_commands_offset() + 3 * leg + k)];
@@ -45,7 +56,8 @@ nlohmann::json describe_genome(const GenomeFile& genome, const ModelConfig& mode
       {"layout",
        {{"inputs", layout.inputs}, {"hidden", layout.hidden}, {"outputs", layout.outputs},
         {"networks", layout.networks}, {"contralateral", layout.contralateral}, {"weights", layout.weights()},
-        {"pairs", layout.pairs}, {"network_weights", layout.network_weights()}, {"weight_blocks", weight_blocks},
+        {"pairs", layout.pairs}, {"leg_joints", layout.leg_joints}, {"network_weights", layout.network_weights()},
+        {"weight_blocks", weight_blocks},
         {"morphology_offset", layout.weights()}, {"initial_commands_offset", layout.initial_commands_offset()}}},
       {"initial_commands", commands},
       {"settings", model},

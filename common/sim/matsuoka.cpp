@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <memory>
+#include <stdexcept>
 
 #include "common/sim/controllers.h"
 
@@ -68,10 +69,9 @@ class MatsuokaController final : public CommandSource {
     const double dt = model_->config.time_step_s;
     for (int leg = 0; leg < state.legs; ++leg) {
       const auto last = out_[leg];
-      for (LegJoint joint : kLegJoints) {
-        const int j = static_cast<int>(joint);
+      for (int j = 0; j < 3; ++j) {
         const Oscillator& o = oscillators_[leg][j];
-        double f = o.k_angle * model_->range(joint).to_unit(state.angle_rad[leg][j]) +
+        double f = o.k_angle * model_->range(j).to_unit(state.angle_rad[leg][j]) +
                    o.k_contact * (state.contact[leg] ? 1.0 : -1.0);
         for (int c = 0, other = 0; other < 3; ++other) {
           if (other != j) f += o.coupling[static_cast<std::size_t>(c++)] * last[other];
@@ -107,7 +107,12 @@ ControllerKind matsuoka_kind() {
   return {"matsuoka",
           "beyond the paper: a Matsuoka half-centre oscillator per joint, the leg's joint angles and foot contact as "
           "feedback, the legs decoupled",
-          [](int pairs) { return GenomeLayout{.inputs = 4, .hidden = 0, .outputs = 3, .pairs = pairs, .block_genes = kGenesPerLeg}; },
+          [](int pairs, int leg_joints) {
+            if (leg_joints != 3) {
+              throw std::invalid_argument("the matsuoka controller drives legs of three joints, not " + std::to_string(leg_joints));
+            }
+            return GenomeLayout{.inputs = 4, .hidden = 0, .outputs = 3, .pairs = pairs, .block_genes = kGenesPerLeg};
+          },
           [](const BipedModel& model, std::span<const double> genes, Controller self) -> std::unique_ptr<CommandSource> {
             return std::make_unique<MatsuokaController>(model, genes, layout_for(self, model.legs() / 2));
           }};

@@ -10,11 +10,12 @@ double neuron_output(double activation) { return 2.0 / (1.0 + std::exp(-activati
 template <int H, int O>
 NetworkWeights<H, O> NetworkWeights<H, O>::decode(std::span<const double> genes, const GenomeLayout& layout, int set,
                                                   double scale) {
-  if (layout.hidden != H || layout.outputs != O || set < 0 || set >= layout.weight_sets()) {
+  if (layout.hidden != H || (O != Eigen::Dynamic && layout.outputs != O) || set < 0 || set >= layout.weight_sets()) {
     throw std::logic_error("a genome layout that does not use this network size or weight block");
   }
   NetworkWeights w;
   w.input.resize(H, layout.inputs + 1);
+  if constexpr (O == Eigen::Dynamic) w.output.resize(layout.outputs, H + 1);
   const std::size_t first = static_cast<std::size_t>(set * layout.network_weights());
   std::size_t g = first;
   // Row j of each block is neuron j's incoming weights, in the documented order.
@@ -30,7 +31,7 @@ NetworkWeights<H, O> NetworkWeights<H, O>::decode(std::span<const double> genes,
       for (int i = 0; i < H; ++i) w.contralateral(j, i) = scale * genes[g++];
     }
   }
-  for (int k = 0; k < O; ++k) {
+  for (int k = 0; k < layout.outputs; ++k) {
     for (int i = 0; i <= H; ++i) w.output(k, i) = scale * genes[g++];
   }
   if (static_cast<int>(g - first) != layout.network_weights()) throw std::logic_error("network weight count mismatch");
@@ -61,8 +62,10 @@ typename RecurrentNetwork<H, O>::Outputs RecurrentNetwork<H, O>::step(std::span<
 }
 
 template struct NetworkWeights<4, 3>;
+template struct NetworkWeights<4, Eigen::Dynamic>;
 template struct NetworkWeights<3, 6>;
 template class RecurrentNetwork<4, 3>;
+template class RecurrentNetwork<4, Eigen::Dynamic>;
 template class RecurrentNetwork<3, 6>;
 
 }  // namespace bipedevo

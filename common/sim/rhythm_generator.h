@@ -3,6 +3,8 @@
 //  - RhythmGenerator (4 hidden, 3 outputs: hip roll, hip pitch, knee): one leg's network. Both
 //    legs run one instance each of the same weights; for the contralateral controller each
 //    hidden layer is also fed by the other leg's (previous step), otherwise nothing links them.
+//  - LegNetwork (4 hidden, as many outputs as the leg has joints): the same for a leg of other
+//    than three joints (O = Eigen::Dynamic: its output rows are the layout's).
 //  - MonolithicNetwork (3 hidden, 6 outputs): Paul & Bongard (2001)'s one network for the body.
 #pragma once
 
@@ -24,7 +26,8 @@ struct NetworkWeights {
   Eigen::Matrix<double, O, H + 1> output;  // last column B2
 
   // Reads weight block `set` (0 for the paper's biped) of a validated genome of `layout` (see
-  // genome.h for the order), times scale. Throws std::logic_error if the layout's network is not H x O.
+  // genome.h for the order), times scale. Throws std::logic_error if the layout's network is not H x O
+  // (any number of outputs for O = Eigen::Dynamic).
   static NetworkWeights decode(std::span<const double> genes, const GenomeLayout& layout, int set, double scale);
 };
 
@@ -54,12 +57,16 @@ class RecurrentNetwork {
 
 using RhythmGeneratorWeights = NetworkWeights<4, 3>;
 using RhythmGenerator = RecurrentNetwork<4, 3>;
+using LegNetworkWeights = NetworkWeights<4, Eigen::Dynamic>;
+using LegNetwork = RecurrentNetwork<4, Eigen::Dynamic>;
 using MonolithicWeights = NetworkWeights<3, 6>;
 using MonolithicNetwork = RecurrentNetwork<3, 6>;
 
 extern template struct NetworkWeights<4, 3>;
+extern template struct NetworkWeights<4, Eigen::Dynamic>;
 extern template struct NetworkWeights<3, 6>;
 extern template class RecurrentNetwork<4, 3>;
+extern template class RecurrentNetwork<4, Eigen::Dynamic>;
 extern template class RecurrentNetwork<3, 6>;
 
 }  // namespace bipedevo

@@ -14,22 +14,26 @@ constexpr std::array<const char*, 3> kJointNames{"hip_roll", "hip_pitch", "knee"
 
 }  // namespace
 
-std::string TraceCsvWriter::header(const std::vector<std::string>& legs) {
+std::string TraceCsvWriter::header(const std::vector<std::string>& legs, const std::vector<std::vector<std::string>>& axes) {
+  std::vector<std::vector<std::string>> labels = axes;
+  if (labels.empty()) {
+    for (const std::string& leg : legs) {
+      std::vector<std::string>& own = labels.emplace_back();
+      for (const char* joint : kJointNames) own.push_back(leg + "_" + joint);
+    }
+  }
   std::string h = "step,time,waist_sagittal,waist_lateral,waist_height,waist_heading,com_sagittal,com_lateral,com_height";
-  for (const std::string& leg : legs) {
-    for (const char* joint : kJointNames) h += fmt::format(",{}_{}", leg, joint);
-  }
-  for (const std::string& leg : legs) {
-    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_vel", leg, joint);
-  }
+  const auto columns = [&](const char* suffix) {
+    for (const auto& own : labels) {
+      for (const std::string& axis : own) h += fmt::format(",{}{}", axis, suffix);
+    }
+  };
+  columns("");
+  columns("_vel");
   for (const std::string& leg : legs) h += fmt::format(",{}_contact", leg);
   for (const std::string& leg : legs) h += fmt::format(",{0}_foot_x,{0}_foot_y,{0}_foot_z", leg);
-  for (const std::string& leg : legs) {
-    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_motor", leg, joint);
-  }
-  for (const std::string& leg : legs) {
-    for (const char* joint : kJointNames) h += fmt::format(",{}_{}_target", leg, joint);
-  }
+  columns("_motor");
+  columns("_target");
   for (const std::string& leg : legs) h += fmt::format(",{}_foot_clearance", leg);
   return h;
 }
@@ -39,10 +43,16 @@ TraceCsvWriter::TraceCsvWriter(const std::filesystem::path& path) : out_(path) {
 }
 
 void TraceCsvWriter::begin(const BipedWorld& world) {
+  const BodyPlan& body = world.model().body;
   std::vector<std::string> legs;
-  for (const PlanLeg& leg : world.model().body.legs) legs.push_back(leg.name());
+  std::vector<std::vector<std::string>> axes;
+  for (int k = 0; k < body.leg_count(); ++k) {
+    legs.push_back(body.legs[static_cast<std::size_t>(k)].name());
+    axes.push_back(body.axis_labels(k));
+  }
   legs_ = static_cast<int>(legs.size());
-  out_ << header(legs) << '\n';
+  joints_ = world.model().leg_joints;
+  out_ << header(legs, axes) << '\n';
 }
 
 void TraceCsvWriter::record(const TraceRow& row) {
@@ -53,18 +63,18 @@ void TraceCsvWriter::record(const TraceRow& row) {
                                  s.centre_of_mass.y, s.centre_of_mass.z);
   const int n = legs_;
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", s.angle_rad[i][k]);
+    for (int k = 0; k < joints_; ++k) line += fmt::format(",{:.9g}", s.angle_rad[i][k]);
   }
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", s.velocity_rad_s[i][k]);
+    for (int k = 0; k < joints_; ++k) line += fmt::format(",{:.9g}", s.velocity_rad_s[i][k]);
   }
   for (int i = 0; i < n; ++i) line += s.contact[i] ? ",1" : ",-1";
   for (int i = 0; i < n; ++i) line += fmt::format(",{:.9g},{:.9g},{:.9g}", s.foot[i].x, s.foot[i].y, s.foot[i].z);
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", row.motor[i][k]);
+    for (int k = 0; k < joints_; ++k) line += fmt::format(",{:.9g}", row.motor[i][k]);
   }
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k < 3; ++k) line += fmt::format(",{:.9g}", row.targets[i][k]);
+    for (int k = 0; k < joints_; ++k) line += fmt::format(",{:.9g}", row.targets[i][k]);
   }
   for (int i = 0; i < n; ++i) line += fmt::format(",{:.9g}", s.foot_clearance[i]);
   out_ << line << '\n';

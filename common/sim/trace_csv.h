@@ -19,12 +19,15 @@ class TraceCsvWriter final : public TraceSink {
   void record(const TraceRow& row) override;
 
   // The header line (without newline): step,time,waist_*, joints, *_vel, contacts, feet, motors,
-  // targets, the feet's clearance, each per leg (named as PlanLeg::name: the biped's left, right).
-  static std::string header(const std::vector<std::string>& legs = {"left", "right"});
+  // targets, the feet's clearance, each per leg (named as PlanLeg::name: the biped's left, right),
+  // the joints by BodyPlan::axis_labels (AXES; none: the paper's legs' LEG_hip_roll, ...).
+  static std::string header(const std::vector<std::string>& legs = {"left", "right"},
+                            const std::vector<std::vector<std::string>>& axes = {});
 
  private:
   std::ofstream out_;
   int legs_ = 2;
+  int joints_ = 3;
 };
 
 }  // namespace bipedevo

@@ -162,12 +162,16 @@ class Reader {
       root_frame = trunk_frame + origin(fixed);
       root = model_->getLink(fixed->child_link_name);
     }
+    std::vector<std::vector<urdf::JointConstSharedPtr>> paths;
+    for (const Foot& limb : order) paths.push_back(path_of(limb, root));
+    lock_the_rest();
     add_body(plan, root, root_frame);
-    const std::vector<urdf::JointConstSharedPtr> hips = moving_children(root);
-    for (const Foot& limb : order) add_leg(plan, limb, root);
-    if (hips.size() != plan.legs.size()) {
-      fail("the trunk '" + root->name + "' must have one moving child (a hip) per foot named, " +
-           std::to_string(plan.legs.size()) + ", not " + std::to_string(hips.size()));
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      if (paths[k].size() == 3) {
+        add_leg(plan, order[k], root);
+      } else {
+        add_chain(plan, order[k], paths[k]);
+      }
     }
     std::vector<urdf::LinkSharedPtr> links;
     model_->getLinks(links);
@@ -244,7 +248,97 @@ class Reader {
     return order;
   }
 
-  // One leg, from its foot up to the trunk: its bodies and joints added to the plan.
+  // The moving joints from the trunk ROOT to a foot's body (the link the foot is fixed to), each
+  // joint's parent a body's own link. Every joint on it is marked as a leg's: a joint on two legs'
+  // paths (two feet on one limb) is refused, naming it.
+  std::vector<urdf::JointConstSharedPtr> path_of(const Foot& limb, const urdf::LinkConstSharedPtr& root) {
+    std::vector<urdf::JointConstSharedPtr> path;
+    urdf::LinkConstSharedPtr link = model_->getLink(limb.link);
+    while (link != root) {
+      while (link->parent_joint && link->parent_joint->type == urdf::Joint::FIXED && link->getParent() != root) {
+        if (!path.empty()) {
+          fail("joint '" + path.back()->name + "' of the foot '" + limb.link +
+               "''s leg is on a link fixed to another, not on a body's own link");
+        }
+        link = link->getParent();
+      }
+      if (!link->parent_joint || link->parent_joint->type == urdf::Joint::FIXED) {
+        fail("foot '" + limb.link + "' is not on a limb that moves from the trunk '" + root->name + "'");
+      }
+      path.push_back(revolute(link->parent_joint, "the foot '" + limb.link + "''s leg"));
+      link = link->getParent();
+    }
+    std::reverse(path.begin(), path.end());
+    if (path.empty() || static_cast<int>(path.size()) > kMaxLegJoints) {
+      fail("the leg of foot '" + limb.link + "' has " + std::to_string(path.size()) + " joints (1 to " +
+           std::to_string(kMaxLegJoints) + " are read)");
+    }
+    for (const auto& joint : path) {
+      if (!on_legs_.insert(joint->name).second) {
+        fail("joint '" + joint->name + "' is on two feet's legs (name one foot a limb with --feet)");
+      }
+    }
+    return path;
+  }
+
+  // Every moving joint on no leg (an arm's, a spine's, a head's) is held where the joints start: at
+  // 0, which must be within its limits. Its child then joins its parent's body as a fixed link's does.
+  void lock_the_rest() {
+    for (const auto& [name, joint] : model_->joints_) {
+      if (joint->type == urdf::Joint::FIXED || on_legs_.contains(name)) continue;
+      if (joint->type != urdf::Joint::REVOLUTE && joint->type != urdf::Joint::CONTINUOUS &&
+          joint->type != urdf::Joint::PRISMATIC) {
+        fail("joint '" + name + "' is on no leg and of a type that cannot be held (revolute, continuous and prismatic can)");
+      }
+      if (joint->type != urdf::Joint::CONTINUOUS && joint->limits &&
+          !(joint->limits->lower <= 0 && 0 <= joint->limits->upper)) {
+        fail("joint '" + name + "' is on no leg: it is held at 0, which is outside its limits");
+      }
+      locked_.insert(name);
+    }
+  }
+
+  // A leg of other than three joints: a hinge per joint, each child link a body (with mass).
+  void add_chain(BodyPlan& plan, const Foot& limb, const std::vector<urdf::JointConstSharedPtr>& path) {
+    PlanLeg& leg = plan.legs.emplace_back();
+    leg.side = limb.side;
+    leg.pair = limb.pair;
+    int parent = 0;
+    for (const auto& joint : path) {
+      if (joint->parent_link_name != plan.body(parent).name) {
+        fail("joint '" + joint->name + "' must hang from the link '" + plan.body(parent).name + "' itself");
+      }
+      const int child = add_body(plan, model_->getLink(joint->child_link_name), plan.body(parent).frame + origin(joint));
+      leg.chain.push_back(static_cast<int>(plan.joints.size()));
+      plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = joint->name, .parent = parent, .child = child,
+                             .origin = origin(joint), .axis1 = axis(joint), .range1 = range(joint),
+                             .speed1 = joint->limits->velocity, .start1 = start_angle(joint),
+                             .continuous1 = continuous(joint)});
+      parent = child;
+    }
+    leg.lower = parent;
+    leg.hip = leg.chain.front();
+    // The knee: the joint nearest halfway from the first joint down to the foot's link.
+    const double top = plan.body(plan.joints[static_cast<std::size_t>(leg.hip)].child).frame.z;
+    const double halfway = (top + plan.body(leg.lower).frame.z) / 2;
+    leg.knee = leg.hip;
+    for (int j : leg.chain) {
+      const auto height = [&](int k) { return plan.body(plan.joints[static_cast<std::size_t>(k)].child).frame.z; };
+      if (std::abs(height(j) - halfway) < std::abs(height(leg.knee) - halfway)) leg.knee = j;
+    }
+    leg.upper = plan.joints[static_cast<std::size_t>(leg.knee)].parent;
+    set_foot(plan, leg, model_->getLink(limb.link));
+  }
+
+  void set_foot(BodyPlan& plan, PlanLeg& leg, const urdf::LinkConstSharedPtr& foot) const {
+    if (foot->collision_array.size() != 1) fail("the " + leg.name() + " foot '" + foot->name + "' must have one collision shape");
+    const auto& shapes = plan.body(leg.lower).shapes;
+    for (std::size_t k = 0; k < shapes.size(); ++k) {
+      if (shapes[k].link == foot->name) leg.foot_shape = static_cast<int>(k);
+    }
+  }
+
+  // One leg of three joints, from its foot up to the trunk: its bodies and joints added to the plan.
   void add_leg(BodyPlan& plan, const Foot& limb, const urdf::LinkConstSharedPtr& root) {
     PlanLeg& leg = plan.legs.emplace_back();
     leg.side = limb.side;
@@ -302,11 +396,8 @@ class Reader {
                            .child = leg.lower, .origin = origin(knee), .axis1 = axis(knee),
                            .range1 = range(knee), .speed1 = knee->limits->velocity, .start1 = start_angle(knee),
                            .continuous1 = continuous(knee)});
-    if (foot->collision_array.size() != 1) fail("the " + side + " foot '" + foot->name + "' must have one collision shape");
-    const auto& shapes = plan.bodies.back().shapes;
-    for (std::size_t k = 0; k < shapes.size(); ++k) {
-      if (shapes[k].link == foot->name) leg.foot_shape = static_cast<int>(k);
-    }
+    leg.chain = split ? std::vector<int>{leg.hip, leg.hip_pitch, leg.knee} : std::vector<int>{leg.hip, leg.knee};
+    set_foot(plan, leg, foot);
     used_links_.insert(between->name);
   }
 
@@ -359,19 +450,57 @@ class Reader {
     return turned(turn_of(joint->parent_link_name), vec(joint->parent_to_joint_origin_transform.position));
   }
 
-  // The feet of a file that names none: every leaf link with a collision shape at a limb's end, on
-  // the left (+y) or the right of the root where it starts, in pairs from front (+x) to back: one
-  // pair for two feet (the paper's biped), "front" and "hind" for four, "front", "middle" and
-  // "hind" for six.
+  // The feet of a file that names none: every leaf link with a collision shape at a limb's end that
+  // reaches down to within a tenth of the body's height of its lowest such end (a humanoid's hands
+  // are limbs' ends too, held high), on the left (+y) or the right of the root where it starts, in
+  // pairs from front (+x) to back: one pair for two feet (the paper's biped), "front" and "hind" for
+  // four, "front", "middle" and "hind" for six.
   void found_feet(std::vector<std::string>& pairs, std::map<std::pair<std::string, int>, std::string>& feet) const {
-    std::vector<std::string> found;
+    std::vector<std::pair<std::string, double>> ends;  // link, how low it reaches
     std::vector<urdf::LinkSharedPtr> links;
     model_->getLinks(links);
+    double lowest = std::numeric_limits<double>::infinity();
     for (const auto& link : links) {
-      if (link->child_joints.empty() && !link->collision_array.empty() && at_a_limbs_end(link)) found.push_back(link->name);
+      if (link->child_joints.empty() && !link->collision_array.empty() && at_a_limbs_end(link)) {
+        ends.emplace_back(link->name, reach(link));
+        lowest = std::min(lowest, ends.back().second);
+      }
     }
-    paired(found, "the tree has " + std::to_string(found.size()) + " leaf links with a collision shape at a limb's end",
+    const double height = -lowest;  // the root's frame is at 0
+    std::vector<std::string> found;
+    for (const auto& [link, low] : ends) {
+      if (low <= lowest + height / 10) found.push_back(link);
+    }
+    paired(found, "the tree has " + std::to_string(found.size()) + " leaf links with a collision shape at a limb's end" +
+                      (found.size() == ends.size() ? "" : " that reach the ground"),
            pairs, feet);
+  }
+
+  // A link's frame from the root's, in the zero pose.
+  Vec3 from_root(urdf::LinkConstSharedPtr link) const {
+    Vec3 at{};
+    for (; link->parent_joint; link = link->getParent()) at = at + origin(link->parent_joint);
+    return at;
+  }
+
+  // About how low a link's collision shapes reach from the root's frame, in the zero pose (each
+  // shape's centre less its largest half size).
+  double reach(const urdf::LinkConstSharedPtr& link) const {
+    double low = std::numeric_limits<double>::infinity();
+    for (const auto& c : link->collision_array) {
+      double half = 0;
+      if (c->geometry && c->geometry->type == urdf::Geometry::SPHERE) half = static_cast<const urdf::Sphere&>(*c->geometry).radius;
+      if (c->geometry && c->geometry->type == urdf::Geometry::CYLINDER) {
+        const auto& g = static_cast<const urdf::Cylinder&>(*c->geometry);
+        half = std::max(g.radius, g.length / 2);
+      }
+      if (c->geometry && c->geometry->type == urdf::Geometry::BOX) {
+        const auto& d = static_cast<const urdf::Box&>(*c->geometry).dim;
+        half = std::max({d.x, d.y, d.z}) / 2;
+      }
+      low = std::min(low, (from_root(link) + turned(turn_of(link->name), vec(c->origin.position))).z - half);
+    }
+    return low;
   }
 
   // FEET (link names, as found or as --feet gives them) sided by where they start (+y: left) and
@@ -386,9 +515,7 @@ class Reader {
     for (const std::string& name : feet_links) {
       const urdf::LinkConstSharedPtr link = model_->getLink(name);
       if (!link) fail("foot '" + name + "' is not a link of the file");
-      Vec3 at{};
-      for (urdf::LinkConstSharedPtr l = link; l->parent_joint; l = l->getParent()) at = at + origin(l->parent_joint);
-      found.push_back({name, at});
+      found.push_back({name, from_root(link)});
     }
     std::stable_sort(found.begin(), found.end(), [](const Found& a, const Found& b) { return a.at.x > b.at.x; });
     static const std::map<std::size_t, std::vector<std::string>> kNames = {
@@ -536,7 +663,7 @@ class Reader {
     // Links fixed to this one join the body: their shapes, and their mass merged into the body's
     // (centre and inertia combined exactly; a massless one changes nothing).
     for (const auto& j : link->child_joints) {
-      if (j->type != urdf::Joint::FIXED) continue;
+      if (j->type != urdf::Joint::FIXED && !locked_.contains(j->name)) continue;
       const urdf::LinkConstSharedPtr child = model_->getLink(j->child_link_name);
       const Vec3 offset = link_offset + origin(j);
       if (const PlanMass mass = mass_of(child); mass.mass != 0) {
@@ -564,6 +691,8 @@ class Reader {
   TiXmlDocument xml_;
   urdf::ModelInterfaceSharedPtr model_;
   std::set<std::string> used_links_;
+  std::set<std::string> on_legs_;  // the joints of the legs' paths
+  std::set<std::string> locked_;   // the moving joints on no leg, held at 0
   std::set<double> efforts_;
   bool urdf_angles_ = true;
   std::map<std::string, urdf::Rotation> turns_;  // each link's attitude in the zero pose

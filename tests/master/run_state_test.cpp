@@ -124,19 +124,19 @@ TEST_F(CheckpointTest, RefusesAMissingCheckpointNamingThePath) {
 TEST_F(CheckpointTest, AnInitialPopulationIsTheCheckpointsBestFirstAndItsRefusalsAreNamed) {
   const RunState state = sample();  // decoupled genomes, fitness rising with the id
   save_checkpoint(dir_ / "checkpoint.json", state);
-  const auto genes = load_initial_population(dir_, Controller::kDecoupled, 1, 6);
+  const auto genes = load_initial_population(dir_, Controller::kDecoupled, layout_for(Controller::kDecoupled), 6);
   ASSERT_EQ(genes.size(), 6u);
   EXPECT_EQ(genes.front(), state.population.back().genes);
   EXPECT_EQ(genes.back(), state.population.front().genes);
   try {
-    (void)load_initial_population(dir_, Controller::kGlobal, 1, 6);
+    (void)load_initial_population(dir_, Controller::kGlobal, layout_for(Controller::kGlobal), 6);
     FAIL() << "another controller's genomes accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_THAT(error.what(), HasSubstr("--initial-population " + dir_.string() + ": genome 5: genome for "
                                         "controller global must have 72 genes, got 60"));
   }
   try {
-    (void)load_initial_population(dir_ / "checkpoint.json", Controller::kDecoupled, 1, 4);
+    (void)load_initial_population(dir_ / "checkpoint.json", Controller::kDecoupled, layout_for(Controller::kDecoupled), 4);
     FAIL() << "more genomes than the population accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_THAT(error.what(), HasSubstr("6 genomes, more than --population 4"));
@@ -149,10 +149,10 @@ TEST_F(CheckpointTest, AnInitialPopulationFromAGenomeFileIsItsOneGenome) {
   const RunState state = sample();
   const GenomeFile best{.controller = Controller::kDecoupled, .genes = state.population[2].genes, .fitness = 1.5};
   save_genome_file(dir_ / "best.json", best);
-  EXPECT_EQ(load_initial_population(dir_ / "best.json", Controller::kDecoupled, 1, 6),
+  EXPECT_EQ(load_initial_population(dir_ / "best.json", Controller::kDecoupled, layout_for(Controller::kDecoupled), 6),
             std::vector<std::vector<double>>{best.genes});
   try {
-    (void)load_initial_population(dir_ / "best.json", Controller::kGlobal, 1, 6);
+    (void)load_initial_population(dir_ / "best.json", Controller::kGlobal, layout_for(Controller::kGlobal), 6);
     FAIL() << "another controller's genome file accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_THAT(error.what(), HasSubstr("--initial-population " + (dir_ / "best.json").string() +
@@ -160,7 +160,7 @@ TEST_F(CheckpointTest, AnInitialPopulationFromAGenomeFileIsItsOneGenome) {
   }
   std::ofstream(dir_ / "other.json") << R"({"generation": 3})";
   try {
-    (void)load_initial_population(dir_ / "other.json", Controller::kDecoupled, 1, 6);
+    (void)load_initial_population(dir_ / "other.json", Controller::kDecoupled, layout_for(Controller::kDecoupled), 6);
     FAIL() << "a file that is neither a genome file nor a checkpoint accepted";
   } catch (const std::invalid_argument& error) {
     EXPECT_THAT(error.what(), HasSubstr("not a bipedevo checkpoint"));

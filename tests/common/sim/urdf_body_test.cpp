@@ -148,7 +148,8 @@ TEST(UrdfBody, AMasslessRootFrameFixedToTheTrunkIsTheTrunksFrame) {
   EXPECT_EQ(body_digest(body), body_digest(plain));
   // A root with a mass, or with a shape, is the trunk itself, as before.
   EXPECT_NE(refusal(edited("<link name=\"base_link\"/>", "<link name=\"base_link\"><collision><geometry><sphere radius=\"0.1\"/>"
-                           "</geometry></collision></link>", text)).find("is not on the trunk"), std::string::npos);
+                           "</geometry></collision></link>", text)).find("is not on a limb that moves from the trunk 'base_link'"),
+            std::string::npos);
 }
 
 // A real robot's hip: the link between the abduction and the pitch joint has a mass (here 0.02 um,
@@ -284,7 +285,7 @@ TEST(UrdfBody, TheUnitreeA1ReadsAsItsMakerShipsItAndStartsWithinItsLimits) {
   EXPECT_EQ(error_of([&] { (void)body_from_urdf(text, "a1.urdf", {"FL_foot", "RL_foot"}); }),
             "a1.urdf: the feet do not pair left and right from front to back ('RL_foot'): name them in a <bipedevo> element");
   EXPECT_EQ(error_of([&] { (void)body_from_urdf(text, "a1.urdf", {"FL_foot", "FR_foot", "FL_calf", "FR_calf"}); }),
-            "a1.urdf: link 'RL_calf' is not part of the topology (a trunk and the legs of the feet named)");
+            "a1.urdf: joint 'FL_hip_joint' is on two feet's legs (name one foot a limb with --feet)");
   const double knee = -0.916297857297;
   EXPECT_EQ(a1.knee(0).start1, knee);
   EXPECT_EQ(a1.hip(0).start1, 0);
@@ -439,9 +440,13 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
             "robot.urdf: link 'left_upper_leg' needs an <inertial> with a mass (its own, or of a link fixed to it)");
   EXPECT_EQ(refusal(edited("<geometry><sphere radius=\"0.20000000000000001\"/>", "<geometry><mesh filename=\"a.stl\"/>")),
             "robot.urdf: link 'waist': a mesh collision is not supported (sphere, cylinder, box are)");
-  EXPECT_EQ(refusal(edited("</robot>", "  <joint name=\"arm\" type=\"revolute\"><parent link=\"waist\"/><child link=\"arm\"/>"
-                                       "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"0\"/></joint>\n  <link name=\"arm\"/>\n</robot>")),
-            "robot.urdf: the trunk 'waist' must have one moving child (a hip) per foot named, 2, not 3");
+  // A joint on no leg (an arm's) is held at 0, its link joining the trunk; where 0 is outside its
+  // limits it cannot be, and is refused by name.
+  const std::string arm = "  <joint name=\"arm\" type=\"revolute\"><parent link=\"waist\"/><child link=\"arm\"/>"
+                          "<limit lower=\"0\" upper=\"1\" effort=\"1\" velocity=\"0\"/></joint>\n  <link name=\"arm\"/>\n</robot>";
+  EXPECT_TRUE(body_from_urdf(edited("</robot>", arm), "robot.urdf") == body_from_urdf(paper_urdf(), "robot.urdf"));
+  EXPECT_EQ(refusal(edited("</robot>", std::string(arm).replace(arm.find("lower=\"0\""), 9, "lower=\"0.5\""))),
+            "robot.urdf: joint 'arm' is on no leg: it is held at 0, which is outside its limits");
   EXPECT_EQ(refusal(edited("<origin xyz=\"0 0 0\"/>\n    <axis xyz=\"0 -1 0\"/>", "<origin xyz=\"0 0 0.1\"/>\n    <axis xyz=\"0 -1 0\"/>")),
             "robot.urdf: joint 'left_hip_pitch': the hip's two joints must share their origin (one universal joint), "
             "or the link between them must have a mass (two hinges)");
