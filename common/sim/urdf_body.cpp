@@ -275,7 +275,7 @@ class Reader {
     }
     for (const auto& joint : path) {
       if (!on_legs_.insert(joint->name).second) {
-        fail("joint '" + joint->name + "' is on two feet's legs (name one foot a limb with --feet)");
+        fail("joint '" + joint->name + "' is on two feet's legs (each foot needs a limb of its own from the trunk)");
       }
     }
     return path;
@@ -660,17 +660,16 @@ class Reader {
       }
       body.shapes.push_back(shape);
     }
-    // Links fixed to this one join the body: their shapes, and their mass merged into the body's
-    // (centre and inertia combined exactly; a massless one changes nothing).
+  }
+
+  // The links fixed to LINK (through fixed joints, or joints held because they are on no leg), each
+  // with its frame from the body's, depth first.
+  void fixed_to(const urdf::LinkConstSharedPtr& link, const Vec3& offset,
+                std::vector<std::pair<urdf::LinkConstSharedPtr, Vec3>>& out) const {
     for (const auto& j : link->child_joints) {
       if (j->type != urdf::Joint::FIXED && !locked_.contains(j->name)) continue;
-      const urdf::LinkConstSharedPtr child = model_->getLink(j->child_link_name);
-      const Vec3 offset = link_offset + origin(j);
-      if (const PlanMass mass = mass_of(child); mass.mass != 0) {
-        merge_mass(body, mass, offset + centre_of(child));
-      }
-      used_links_.insert(child->name);
-      add_shapes(body, child, offset);
+      out.emplace_back(model_->getLink(j->child_link_name), offset + origin(j));
+      fixed_to(out.back().first, out.back().second, out);
     }
   }
 
@@ -679,6 +678,17 @@ class Reader {
     if (body.mass.mass != 0) body.centre_of_mass = centre_of(link);
     used_links_.insert(link->name);
     add_shapes(body, link, {});
+    // Links fixed to this one join the body: their shapes, and their mass merged into the body's
+    // (centre and inertia combined exactly; a massless one changes nothing), in the order of their
+    // names, so that the body written out (its fixed links side by side) reads back the same.
+    std::vector<std::pair<urdf::LinkConstSharedPtr, Vec3>> fixed;
+    fixed_to(link, {}, fixed);
+    std::stable_sort(fixed.begin(), fixed.end(), [](const auto& a, const auto& b) { return a.first->name < b.first->name; });
+    for (const auto& [child, offset] : fixed) {
+      if (const PlanMass mass = mass_of(child); mass.mass != 0) merge_mass(body, mass, offset + centre_of(child));
+      used_links_.insert(child->name);
+      add_shapes(body, child, offset);
+    }
     if (!(body.mass.mass > 0)) {
       fail("link '" + link->name + "' needs an <inertial> with a mass (its own, or of a link fixed to it)");
     }

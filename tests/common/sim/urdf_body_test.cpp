@@ -285,7 +285,7 @@ TEST(UrdfBody, TheUnitreeA1ReadsAsItsMakerShipsItAndStartsWithinItsLimits) {
   EXPECT_EQ(error_of([&] { (void)body_from_urdf(text, "a1.urdf", {"FL_foot", "RL_foot"}); }),
             "a1.urdf: the feet do not pair left and right from front to back ('RL_foot'): name them in a <bipedevo> element");
   EXPECT_EQ(error_of([&] { (void)body_from_urdf(text, "a1.urdf", {"FL_foot", "FR_foot", "FL_calf", "FR_calf"}); }),
-            "a1.urdf: joint 'FL_hip_joint' is on two feet's legs (name one foot a limb with --feet)");
+            "a1.urdf: joint 'FL_hip_joint' is on two feet's legs (each foot needs a limb of its own from the trunk)");
   const double knee = -0.916297857297;
   EXPECT_EQ(a1.knee(0).start1, knee);
   EXPECT_EQ(a1.hip(0).start1, 0);
@@ -301,6 +301,65 @@ TEST(UrdfBody, TheUnitreeA1ReadsAsItsMakerShipsItAndStartsWithinItsLimits) {
     EXPECT_NEAR(state.foot[static_cast<std::size_t>(leg)].x - hip_x, 0.2 * std::sin(-knee), 1e-9) << leg;
     EXPECT_NEAR(state.foot_clearance[static_cast<std::size_t>(leg)], 0, 1e-9) << leg;
   }
+}
+
+// The Unitree H1 as its maker ships it (docs/bodies/unitree-h1): legs of five joints (hip yaw,
+// roll, pitch, knee, ankle), each a chain of hinges with every link a body; its torso and arms on
+// no leg, held at 0, so their links join the pelvis with their masses (30.974 kg in all, the file's
+// pelvis, torso and eight arm links); the feet found as the two limb ends that reach the ground (the
+// elbows are limb ends too). Written out and read back it is the same body, and its networks read
+// and drive five joints a leg.
+TEST(UrdfBody, TheUnitreeH1ReadsAsLegsOfFiveHingesWithItsArmsHeld) {
+  const BodyPlan h1 = load_urdf_body(std::string(BIPEDEVO_BODIES_DIR) + "/unitree-h1/h1.urdf");
+  ASSERT_EQ(h1.leg_count(), 2);
+  EXPECT_EQ(h1.leg_joints(), 5);
+  EXPECT_EQ(h1.bodies.size(), 11u);
+  EXPECT_EQ(h1.bodies[0].name, "pelvis");
+  EXPECT_NEAR(h1.bodies[0].mass.mass, 30.974, 1e-12);
+  EXPECT_EQ(h1.axis_labels(0), (std::vector<std::string>{"left_hip_yaw_joint", "left_hip_roll_joint", "left_hip_pitch_joint",
+                                                         "left_knee_joint", "left_ankle_joint"}));
+  EXPECT_EQ(h1.knee(1).name, "right_knee_joint") << "the joint nearest halfway down the leg";
+  std::vector<std::string> feet;
+  for (const PlanLeg& leg : h1.legs) feet.push_back(h1.body(leg.lower).shapes[static_cast<std::size_t>(leg.foot_shape)].link);
+  EXPECT_EQ(feet, (std::vector<std::string>{"left_ankle_link", "right_ankle_link"}));
+  const BodyPlan written = body_from_urdf(to_urdf(h1), "h1-written.urdf");
+  EXPECT_EQ(to_urdf(written), to_urdf(h1));
+  EXPECT_TRUE(written.legs == h1.legs);
+  EXPECT_TRUE(written.joints == h1.joints);
+  EXPECT_TRUE(written.bodies == h1.bodies);
+  EXPECT_TRUE(written == h1);
+  const BipedModel model = BipedModel::from_plan(ModelConfig{}, h1);
+  EXPECT_EQ(model.leg_joints, 5);
+  EXPECT_EQ(model.range(3).max_rad, 2.05) << "the knee's limits";
+  const BipedWorld world(model);
+  const BipedState state = world.state();
+  for (int leg = 0; leg < 2; ++leg) {
+    for (int a = 0; a < 5; ++a) EXPECT_NEAR(state.angle_rad[static_cast<std::size_t>(leg)][static_cast<std::size_t>(a)], 0, 1e-12);
+    EXPECT_NEAR(state.foot_clearance[static_cast<std::size_t>(leg)], 0, 1e-9) << leg;
+  }
+  // Genomes laid out from the body: n = 5 + 1 inputs, 5 outputs, 5 initial commands a leg.
+  EXPECT_EQ(layout_for(Controller::kDecoupled, 1, 5).genes(), 69 + 3 + 10);
+  EXPECT_EQ(layout_for(Controller::kContralateral, 1, 5).genes(), 69 + 16 + 3 + 10);
+  EXPECT_EQ(layout_for(Controller::kGlobal, 1, 5).genes(), 4 * 10 + 16 + 25 + 3 + 10);
+  EXPECT_EQ(error_of([] { (void)layout_for(Controller::kMonolithic, 1, 5); }),
+            "the monolithic controller drives the paper's biped only (one pair of legs), not legs of 5 joints");
+  EXPECT_EQ(error_of([] { (void)layout_for(controller_from_string("matsuoka"), 1, 5); }),
+            "the matsuoka controller drives legs of three joints, not 5");
+  EXPECT_EQ(error_of([] { (void)layout_for(Controller::kDecoupled, 1, 7); }), "a leg has 1 to 6 joint axes, not 7");
+  // Each leg's five targets follow its network: a step of commands moves every joint axis.
+  std::vector<double> genes(static_cast<std::size_t>(layout_for(Controller::kDecoupled, 1, 5).genes()), 0.5);
+  NetworkController controller(model, genes, Controller::kDecoupled);
+  MotorOutputs outputs{};
+  const JointTargets targets = controller.commands(model.config.initial_command_steps, state, outputs);
+  for (int a = 0; a < 5; ++a) {
+    EXPECT_NE(outputs[0][static_cast<std::size_t>(a)], 0) << a;
+    EXPECT_EQ(targets[0][static_cast<std::size_t>(a)], model.command_range(a).from_unit(outputs[0][static_cast<std::size_t>(a)]));
+  }
+  EXPECT_EQ(outputs[0][5], 0) << "no sixth axis";
+  // The hands named as feet: the arms share the torso's joint, so they are not two limbs from the trunk.
+  EXPECT_EQ(error_of([] { (void)load_urdf_body(std::string(BIPEDEVO_BODIES_DIR) + "/unitree-h1/h1.urdf", {"left_elbow_link", "right_elbow_link"}); }),
+            std::string(BIPEDEVO_BODIES_DIR) + "/unitree-h1/h1.urdf: joint 'torso_joint' is on two feet's legs (each foot needs a "
+            "limb of its own from the trunk)");
 }
 
 // Near: two plans of one body written in different frames (their numbers within 1e-12).

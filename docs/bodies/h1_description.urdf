@@ -1,0 +1,1 @@
+unitree-h1/h1.urdf
