@@ -123,10 +123,6 @@ def report(args):
     runs = sorted(d for d in os.listdir(args.docs) if os.path.exists(os.path.join(args.docs, d, "best.json")))
     if not runs:
         sys.exit(f"bipedevo quadruped: no runs under {args.docs}")
-    lines = [f"| run | fitness (ul, 2000 steps) | {args.steps} steps: distance (ul) | stop | gait (nearest, distance) | footfall phases FR, HL, HR (cycles) | "
-             "duty factor | steps per foot | clearance per foot (L) | knee front / hind (rad), trunk (L) | hip pitch swing front / hind (rad) | "
-             "bars failed (feet) | walks |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     walks = {}
     for d in runs:
         best = os.path.join(args.docs, d, "best.json")
@@ -135,6 +131,8 @@ def report(args):
         if again["fitness"] != recorded:
             sys.exit(f"bipedevo quadruped: {best} walks {again['fitness']!r}, not its recorded {recorded!r}")
         result, limbs, columns = walk(best, args.body, steps=args.steps)
+        if not walks:
+            lines = header_lines(limbs["legs"], args.steps)
         phases = ", ".join("-" if p is None else f"{p:.2f}" for p in limbs["phases"][1:])
         lines.append(f"| {d} | {recorded:.2f} | {result['fitness']:.2f} | {result['stop']} | {limbs['gait']}"
                      + ("" if limbs["gait_distance"] is None else f" ({limbs['gait_distance']:.2f})")
@@ -164,25 +162,60 @@ def report(args):
         figure(walks, args.figure)
 
 
+def header_lines(legs, steps):
+    """The first table's header for a body of LEGS (the quadruped's: footfall phases FR, HL, HR)."""
+    short = {"front_left": "FL", "front_right": "FR", "hind_left": "HL", "hind_right": "HR"}
+    others = ", ".join(short.get(leg, leg) for leg in legs[1:])
+    pairs = " / ".join(p for p in pair_names(legs) if p)
+    per_pair = f" {pairs}" if pairs else ""
+    return [f"| run | fitness (ul, 2000 steps) | {steps} steps: distance (ul) | stop | gait (nearest, distance) | footfall phases {others} (cycles) | "
+            f"duty factor | steps per foot | clearance per foot (L) | knee{per_pair} (rad), trunk (L) | hip pitch swing{per_pair} (rad) | "
+            "bars failed (feet) | walks |",
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+
+
+def pair_names(legs):
+    """What the report calls each pair of legs: front / hind for four, front / middle / hind for six,
+    nothing for two (a biped's one pair)."""
+    return {4: ("front", "hind"), 6: ("front", "middle", "hind")}.get(len(legs), ("",) * (len(legs) // 2))
+
+
+def joint_column(columns, leg, joint):
+    """LEG's JOINT angle column: LEG_JOINT (the paper's leg), or the leg's URDF joint whose name holds
+    JOINT (a leg of other than three joints: "left_knee_joint"); None when the leg has none."""
+    if f"{leg}_{joint}" in columns:
+        return columns[f"{leg}_{joint}"]
+    for name, values in columns.items():
+        if name.startswith(f"{leg}_") and joint in name and not name.endswith(("_vel", "_motor", "_target")):
+            return values
+    return None
+
+
 def posture_text(columns, legs):
-    """Mean knee angle of the front and of the hind pair, and trunk height / its standing height,
-    over the second half."""
+    """Mean knee angle of each pair (front / hind for four legs), and trunk height / its standing
+    height, over the second half."""
     half = len(columns["step"]) // 2
 
     def mean(values):
         return sum(values) / len(values)
 
-    knee = [mean([v for leg in legs[p:p + 2] for v in columns[f"{leg}_knee"][half:]]) for p in (0, 2)]
+    knees = []
+    for first in range(0, len(legs), 2):
+        angles = [joint_column(columns, leg, "knee") for leg in legs[first:first + 2]]
+        knees.append("-" if None in angles else f"{mean([v for a in angles for v in a[half:]]):.2f}")
     trunk = mean(columns["waist_height"][half:]) / columns["waist_height"][0]
-    return f"{knee[0]:.2f} / {knee[1]:.2f}, {trunk:.2f}"
+    return f"{' / '.join(knees)}, {trunk:.2f}"
 
 
 def swing_text(columns, legs):
     """Each pair's hip pitch swing over the second half: half its range, the smaller of the pair's two
-    legs (the biped's posture measure, criterion_v2's hip_pitch_swing_rad), front / hind."""
+    legs (the biped's posture measure, criterion_v2's hip_pitch_swing_rad), front / hind for four legs."""
     half = len(columns["step"]) // 2
-    swing = [gait.least_swing([columns[f"{leg}_hip_pitch"][half:] for leg in legs[first:first + 2]]) for first in (0, 2)]
-    return f"{swing[0]:.2f} / {swing[1]:.2f}"
+    swings = []
+    for first in range(0, len(legs), 2):
+        pitches = [joint_column(columns, leg, "hip_pitch") for leg in legs[first:first + 2]]
+        swings.append("-" if None in pitches else f"{gait.least_swing([p[half:] for p in pitches]):.2f}")
+    return " / ".join(swings)
 
 
 def failed_text(failed):
