@@ -146,3 +146,41 @@ named=$("$WORKER" --eval "$TMP/a1/best.json" --body "$A1" --feet RR_foot,FL_foot
 out=$("$MASTER" --feet a,b --local-threads 1 --out "$TMP/feet" 2>&1) && fail "--feet without --body ran"
 grep -q "\-\-feet names the feet of a --body file, and none is given" <<<"$out" || fail "--feet without --body says: $out"
 pass "the Unitree A1 as shipped: 2 workers and 2 threads byte-identical, its best re-evaluates on it (its feet found or named with --feet), a replay with its four feet"
+
+# 8. A humanoid as its maker ships it (the Unitree H1's URDF, unchanged: docs/bodies/unitree-h1): legs
+# of five joints, its torso and arms held; real workers and threads the same run, its best
+# re-evaluates, --describe lays the genome out from the body, the replay and the trace name its ten
+# joints.
+H1="$TOP/docs/bodies/unitree-h1/h1.urdf"
+HFLAGS=(--seed 2 --status-bind "" --heartbeat-interval-ms 200 --heartbeat-timeout-ms 1000 "${SHORT_GA[@]}" --body "$H1")
+start_worker w7 "ipc://$TMP/h1.ipc"
+start_worker w8 "ipc://$TMP/h1.ipc"
+timeout 120 "$MASTER" "${HFLAGS[@]}" --controller contralateral --generations 3 --out "$TMP/h1" --bind "ipc://$TMP/h1.ipc" >"$TMP/h1.log" 2>&1 ||
+  fail "a run on the H1 with workers: $(tail -3 "$TMP/h1.log")"
+timeout 120 "$MASTER" "${HFLAGS[@]}" --controller contralateral --generations 3 --out "$TMP/h1-local" --local-threads 2 >"$TMP/h1-local.log" 2>&1 ||
+  fail "a run on the H1 in-process: $(tail -3 "$TMP/h1-local.log")"
+same_results "$TMP/h1" "$TMP/h1-local"
+no_errors "$TMP/h1.log"
+recorded=$(python3 -c 'import json, sys; print(repr(json.load(open(sys.argv[1]))["fitness"]))' "$TMP/h1/best.json")
+again=$("$WORKER" --eval "$TMP/h1/best.json" --body "$H1" --replay "$TMP/h1.html" --trace "$TMP/h1.csv" |
+  python3 -c 'import json, sys; print(repr(json.load(sys.stdin)["fitness"]))')
+[[ "$again" == "$recorded" ]] || fail "the H1's best re-evaluated: $again, recorded $recorded"
+"$WORKER" --describe "$TMP/h1/best.json" --body "$H1" >"$TMP/h1-describe.json" || fail "--describe on the H1"
+python3 - "$TMP/h1.html" "$TMP/h1.csv" "$TMP/h1-describe.json" <<'EOF2' || fail "the H1's replay, trace or description"
+import base64, csv, json, re, struct, sys
+html = open(sys.argv[1]).read()
+payload = base64.b64decode(re.search(r'<script id="replay-data" type="application/octet-stream">([^<]*)</script>', html)[1])
+length = struct.unpack_from("<I", payload)[0]
+header = json.loads(payload[4:4 + length])
+assert header["legs"] == ["left", "right"] and header["bodies"] == 11, (header["legs"], header["bodies"])
+assert len(header["joint_names"]) == 10 and header["joint_names"][3] == "left knee joint", header["joint_names"]
+assert header["stride"] == 1 + 7 * 11 + (1 + 2 * 5) * 2, header["stride"]
+assert header["offsets"]["motor"] == header["offsets"]["angle"] + 10, header["offsets"]
+frames = (len(payload) - (4 + length + 3) // 4 * 4) // 4 // header["stride"]
+assert frames > 10, frames
+columns = next(csv.reader(open(sys.argv[2])))
+assert "right_ankle_joint" in columns and "right_ankle_joint_motor" in columns and "left_hip_yaw_joint_target" in columns, columns
+layout = json.load(open(sys.argv[3]))["layout"]
+assert (layout["leg_joints"], layout["inputs"], layout["outputs"]) == (5, 6, 5) and json.load(open(sys.argv[3]))["genes"] == 98, layout
+EOF2
+pass "the Unitree H1 as shipped: legs of five joints, 2 workers and 2 threads byte-identical, its best re-evaluates, its replay, trace and layout name and drive ten joints"
