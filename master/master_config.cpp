@@ -273,6 +273,11 @@ MasterOptions add_master_options(CLI::App& app, MasterConfig& c, std::string& re
                  "front to back), when the file's tree does not make them plain")
       ->delimiter(',')
       ->group("Model: body, world and controller (the paper's Table 1, the simulator)");
+  app.add_option("--body-units", c.body_units,
+                 "with --body: the file's units, \"si\" (metres and kilograms simulated as they are, gravity "
+                 "9.8 m/s^2) or LENGTH,MASS: ul per unit of its lengths, um per unit of its masses")
+      ->capture_default_str()
+      ->group("Model: body, world and controller (the paper's Table 1, the simulator)");
   add_model_options(app, c.evaluation.model, /*selection_policy=*/true);
   return options;
 }
@@ -353,9 +358,11 @@ std::string results_fingerprint(const MasterConfig& config) {
 void read_body(MasterConfig& config) {
   if (config.body_file.empty()) {
     if (!config.body_feet.empty()) throw std::invalid_argument("--feet names the feet of a --body file, and none is given");
+    if (config.body_units != "si") throw std::invalid_argument("--body-units gives the units of a --body file, and none is given");
     return;
   }
-  config.evaluation.body = std::make_shared<const BodyPlan>(load_urdf_body(config.body_file, config.body_feet));
+  config.evaluation.body = std::make_shared<const BodyPlan>(
+      load_urdf_body(config.body_file, config.body_feet, body_units_from_string(config.body_units)));
 }
 
 void read_initial_population(MasterConfig& config) {

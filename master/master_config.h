@@ -51,6 +51,7 @@ struct MasterConfig {
   // read_body); config.json keeps its text, so a resume needs no file and refuses another body.
   std::filesystem::path body_file;
   std::vector<std::string> body_feet;  // --feet: the body's foot links, when its tree does not make them plain
+  std::string body_units = "si";       // --body-units: the file's units of length and mass (urdf_body.h)
   int heartbeat_interval_ms = wire::kHeartbeatIntervalMs;
   int heartbeat_timeout_ms = wire::kHeartbeatTimeoutMs;  // a worker silent this long is gone; its work is re-sent
   int local_threads = 0;            // > 0: evaluate in this process, no workers

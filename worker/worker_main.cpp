@@ -39,6 +39,7 @@ struct EvalOutputs {
   VideoOptions video_options;
   std::string body;    // a URDF file to evaluate the genome's controller on
   std::vector<std::string> feet;  // --feet: its foot links
+  std::string units = "si";       // --body-units: its units of length and mass
 };
 
 // The settings a genome file is evaluated, described or exported under: those it records, changed
@@ -79,7 +80,7 @@ int evaluate_file(const std::string& path, std::optional<int> steps_flag, const 
   std::optional<ReplayRecorder> replay;
   if (!outputs.replay.empty() || !outputs.video.empty()) sinks.add(replay.emplace(model.time_step_s));
   EvaluationSettings settings{.controller = genome.controller, .steps = steps, .model = model};
-  if (!outputs.body.empty()) settings.body = std::make_shared<const BodyPlan>(load_urdf_body(outputs.body, outputs.feet));
+  if (!outputs.body.empty()) settings.body = std::make_shared<const BodyPlan>(load_urdf_body(outputs.body, outputs.feet, body_units_from_string(outputs.units)));
   // The gait descriptors are a biped's.
   settings.descriptors = !settings.body || settings.body->leg_count() == 2;
   require_its_body(genome, path, settings.body.get(), outputs.body);
@@ -141,6 +142,10 @@ void add_file_commands(CLI::App& app, CLI::Option* connect, FileCommands& c) {
                  "to back), when the file's tree does not make them plain")
       ->delimiter(',')
       ->needs(c.body_option);
+  app.add_option("--body-units", c.outputs.units,
+                 "with --body: the file's units, \"si\" (metres and kilograms as they are) or LENGTH,MASS: ul per "
+                 "unit of its lengths, um per unit of its masses")
+      ->needs(c.body_option);
   c.steps_option = app.add_option("--steps", c.steps, "with --eval: simulation steps (default: the file's evaluation_steps, else 2000)");
   app.add_option("--trace", c.outputs.trace, "with --eval: write a per-step CSV trace here");
   app.add_option("--replay", c.outputs.replay, "with --eval: write a self-contained HTML 3D replay here (opens offline)");
@@ -184,7 +189,7 @@ std::optional<int> run_file_command(const FileCommands& c, const ModelConfig& mo
     const GenomeFile genome = load_genome_file(c.describe);
     const ModelConfig settings = settings_of(genome, model, model_options);
     std::optional<BodyPlan> body;
-    if (!c.outputs.body.empty()) body = load_urdf_body(c.outputs.body, c.outputs.feet);
+    if (!c.outputs.body.empty()) body = load_urdf_body(c.outputs.body, c.outputs.feet, body_units_from_string(c.outputs.units));
     require_its_body(genome, c.describe, body ? &*body : nullptr, c.outputs.body);
     std::cout << describe_genome(genome, settings, body ? &*body : nullptr).dump(2) << std::endl;
     return 0;

@@ -764,12 +764,66 @@ BodyPlan recorded_body(const nlohmann::json& record, const std::string& source) 
   return body;
 }
 
-BodyPlan load_urdf_body(const std::string& path, const std::vector<std::string>& feet) {
+BodyUnits body_units_from_string(const std::string& text) {
+  if (text == "si") return {};
+  const std::size_t comma = text.find(',');
+  BodyUnits units;
+  try {
+    if (comma == std::string::npos) throw std::invalid_argument("no comma");
+    std::size_t used = 0, used2 = 0;
+    units.length = std::stod(text.substr(0, comma), &used);
+    units.mass = std::stod(text.substr(comma + 1), &used2);
+    if (used != comma || used2 != text.size() - comma - 1) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    units = {0, 0};
+  }
+  if (!(std::isfinite(units.length) && units.length > 0 && std::isfinite(units.mass) && units.mass > 0)) {
+    throw std::invalid_argument("--body-units must be \"si\" or LENGTH,MASS (two positive numbers: ul per unit of the "
+                                "file's lengths, um per unit of its masses), not \"" + text + "\"");
+  }
+  return units;
+}
+
+BodyPlan in_units(BodyPlan body, const BodyUnits& units) {
+  if (units == BodyUnits{}) return body;
+  const double l = units.length, m = units.mass, torque = m * l * l;
+  const auto scaled = [l](const Vec3& v) { return Vec3{v.x * l, v.y * l, v.z * l}; };
+  for (PlanBody& b : body.bodies) {
+    b.frame = scaled(b.frame);
+    b.centre_of_mass = scaled(b.centre_of_mass);
+    b.mass.mass *= m;
+    for (double& i : b.mass.inertia) i *= torque;
+    for (PlanShape& s : b.shapes) {
+      s.radius *= l;
+      s.length *= l;
+      s.sides = scaled(s.sides);
+      s.link_offset = scaled(s.link_offset);
+      s.origin = scaled(s.origin);
+    }
+  }
+  for (PlanJoint& j : body.joints) {
+    j.origin = scaled(j.origin);
+    j.torque1 *= torque;
+    j.torque2 *= torque;
+  }
+  body.torque_max *= torque;
+  // A child's frame is its parent's plus the joint's origin exactly, as the plan requires.
+  for (const PlanJoint& j : body.joints) body.bodies[static_cast<std::size_t>(j.child)].frame = body.body(j.parent).frame + j.origin;
+  body.validate();
+  return body;
+}
+
+BodyPlan load_urdf_body(const std::string& path, const std::vector<std::string>& feet, const BodyUnits& units) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot be read");
   std::stringstream text;
   text << in.rdbuf();
-  return body_from_urdf(text.str(), path, feet);
+  try {
+    return in_units(body_from_urdf(text.str(), path, feet), units);
+  } catch (const std::invalid_argument& error) {
+    if (units == BodyUnits{}) throw;
+    throw std::invalid_argument(path + " in --body-units " + fmt::format("{},{}", units.length, units.mass) + ": " + error.what());
+  }
 }
 
 double lowest_point(const BodyPlan& plan) {

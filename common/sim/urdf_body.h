@@ -51,8 +51,24 @@ namespace bipedevo {
 // file's <bipedevo> element names.
 [[nodiscard]] BodyPlan body_from_urdf(const std::string& text, const std::string& source,
                                       const std::vector<std::string>& feet = {});
-// The same for a file.
-[[nodiscard]] BodyPlan load_urdf_body(const std::string& path, const std::vector<std::string>& feet = {});
+// What one of a file's units of length and of mass are in the simulator's (ul, um); its time is in
+// seconds. SI (1, 1): a file in metres and kilograms is simulated in them as it is (gravity 9.8
+// ul/s^2 is 9.8 m/s^2).
+struct BodyUnits {
+  double length = 1;
+  double mass = 1;
+  friend bool operator==(const BodyUnits&, const BodyUnits&) = default;
+};
+// --body-units: "si", or "LENGTH,MASS" (two positive numbers: ul per file length unit, um per file
+// mass unit; "0.001,1" reads a file in millimetres). Throws std::invalid_argument naming the text.
+[[nodiscard]] BodyUnits body_units_from_string(const std::string& text);
+// The body in the simulator's units: lengths times units.length, masses times units.mass, inertias
+// and torques times mass length^2; angles and joint speeds as they are. SI returns it unchanged.
+[[nodiscard]] BodyPlan in_units(BodyPlan body, const BodyUnits& units);
+
+// The same for a file, in UNITS.
+[[nodiscard]] BodyPlan load_urdf_body(const std::string& path, const std::vector<std::string>& feet = {},
+                                      const BodyUnits& units = {});
 
 // The height of the body's lowest collision shape at the start (world z; the ground is at 0). A
 // file that gives no <bipedevo><start> is placed with this at 0.

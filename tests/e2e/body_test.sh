@@ -145,6 +145,13 @@ named=$("$WORKER" --eval "$TMP/a1/best.json" --body "$A1" --feet RR_foot,FL_foot
 [[ "$named" == "$recorded" ]] || fail "the A1's feet named with --feet: $named, recorded $recorded"
 out=$("$MASTER" --feet a,b --local-threads 1 --out "$TMP/feet" 2>&1) && fail "--feet without --body ran"
 grep -q "\-\-feet names the feet of a --body file, and none is given" <<<"$out" || fail "--feet without --body says: $out"
+out=$("$MASTER" --body-units 2,1 --local-threads 1 --out "$TMP/units" 2>&1) && fail "--body-units without --body ran"
+grep -q "\-\-body-units gives the units of a --body file, and none is given" <<<"$out" || fail "--body-units without --body says: $out"
+out=$("$WORKER" --eval "$TMP/a1/best.json" --body "$A1" --body-units inches 2>&1) && fail "--body-units inches ran"
+grep -q 'body-units must be "si" or LENGTH,MASS' <<<"$out" || fail "--body-units inches says: $out"
+# The A1 in millimetres is another body: refused for a genome evolved on the A1 in metres.
+out=$("$WORKER" --eval "$TMP/a1/best.json" --body "$A1" --body-units 0.001,1 2>&1) && fail "the A1 in millimetres ran its genome"
+grep -q "digest" <<<"$out" || fail "the A1 in millimetres says: $out"
 pass "the Unitree A1 as shipped: 2 workers and 2 threads byte-identical, its best re-evaluates on it (its feet found or named with --feet), a replay with its four feet"
 
 # 8. A humanoid as its maker ships it (the Unitree H1's URDF, unchanged: docs/bodies/unitree-h1): legs

@@ -19,6 +19,38 @@ TEST(GenomeLayout, DecoupledHas51WeightsAnd60Genes) {
   EXPECT_EQ(layout.genes(), 60);
 }
 
+// The network of a leg of any number of joints (LegNetwork, its outputs sized at run time) is the
+// rhythm generator's arithmetic: on a leg of three joints it steps to the same outputs, bit for bit,
+// and on a leg of five it reads 6 inputs and drives 5 outputs from the same gene order.
+TEST(LegNetwork, IsTheRhythmGeneratorForAnyNumberOfJoints) {
+  const GenomeLayout three = layout_for(Controller::kContralateral);
+  std::vector<double> genes(static_cast<std::size_t>(three.genes()));
+  for (std::size_t i = 0; i < genes.size(); ++i) genes[i] = std::round(100 * std::sin(1.7 * static_cast<double>(i))) / 100;
+  const RhythmGeneratorWeights fixed_weights = RhythmGeneratorWeights::decode(genes, three, 0, 2.5);
+  const LegNetworkWeights any_weights = LegNetworkWeights::decode(genes, three, 0, 2.5);
+  RhythmGenerator fixed(fixed_weights);
+  LegNetwork any(any_weights);
+  RhythmGenerator::Hidden other = RhythmGenerator::Hidden::Constant(0.3);
+  for (int step = 0; step < 200; ++step) {
+    const std::array<double, 4> in{std::sin(0.1 * step), std::cos(0.07 * step), 0.5 * std::sin(0.03 * step), step % 40 < 20 ? 1.0 : -1.0};
+    const RhythmGenerator::Outputs a = fixed.step(in, &other);
+    const LegNetwork::Outputs b = any.step(in, &other);
+    ASSERT_EQ(b.size(), 3);
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(a[k], b[k]) << "step " << step << ", output " << k;
+    other = fixed.hidden();
+  }
+  const GenomeLayout five = layout_for(Controller::kDecoupled, 1, 5);
+  EXPECT_EQ((std::array{five.inputs, five.outputs, five.network_weights(), five.initial_commands()}), (std::array{6, 5, 69, 10}));
+  std::vector<double> more(static_cast<std::size_t>(five.genes()), 0.0);
+  more[static_cast<std::size_t>(five.input_weights() + five.recurrent_weights() + 4 * 5 + 4)] = 0.5;  // output 4's B2
+  LegNetworkWeights w = LegNetworkWeights::decode(more, five, 0, 1.0);
+  LegNetwork net(w);
+  const LegNetwork::Outputs o = net.step(std::array<double, 6>{});
+  ASSERT_EQ(o.size(), 5);
+  EXPECT_EQ(o[4], 2.0 / (1.0 + std::exp(-0.5)) - 1.0);
+  EXPECT_EQ(o[3], 0.0);
+}
+
 TEST(GenomeLayout, GlobalSensingHas63WeightsAnd72Genes) {
   const GenomeLayout layout = layout_for(Controller::kGlobal);
   EXPECT_EQ(layout.weights(), 63);

@@ -1,6 +1,7 @@
 // Bodies as URDF: the paper's biped written and read back is the same body, its world walks the
 // same walk, and every file that is not a body of the paper's topology is refused by name.
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -360,6 +361,39 @@ TEST(UrdfBody, TheUnitreeH1ReadsAsLegsOfFiveHingesWithItsArmsHeld) {
   EXPECT_EQ(error_of([] { (void)load_urdf_body(std::string(BIPEDEVO_BODIES_DIR) + "/unitree-h1/h1.urdf", {"left_elbow_link", "right_elbow_link"}); }),
             std::string(BIPEDEVO_BODIES_DIR) + "/unitree-h1/h1.urdf: joint 'torso_joint' is on two feet's legs (each foot needs a "
             "limb of its own from the trunk)");
+}
+
+// --body-units: a file's lengths and masses in the simulator's units. SI is the file as it is; the
+// paper's biped read in LENGTH 2, MASS 8 has every length doubled, every mass times 8, inertias and
+// torques times 8 x 4, its joints' limits and speeds unchanged, a valid plan; bad texts are named.
+TEST(UrdfBody, BodyUnitsScaleLengthsMassesInertiasAndTorques) {
+  const std::string path = testing::TempDir() + "/units-biped.urdf";
+  {
+    std::ofstream out(path);
+    out << paper_urdf();
+  }
+  const BodyPlan si = load_urdf_body(path);
+  EXPECT_TRUE(load_urdf_body(path, {}, body_units_from_string("si")) == si);
+  EXPECT_TRUE(in_units(si, {}) == si);
+  const BodyPlan big = load_urdf_body(path, {}, body_units_from_string("2,8"));
+  ASSERT_EQ(big.bodies.size(), si.bodies.size());
+  for (std::size_t b = 0; b < si.bodies.size(); ++b) {
+    EXPECT_DOUBLE_EQ(big.bodies[b].frame.z, 2 * si.bodies[b].frame.z);
+    EXPECT_DOUBLE_EQ(big.bodies[b].centre_of_mass.z, 2 * si.bodies[b].centre_of_mass.z);
+    EXPECT_EQ(big.bodies[b].mass.mass, 8 * si.bodies[b].mass.mass);
+    EXPECT_EQ(big.bodies[b].mass.inertia[0], 32 * si.bodies[b].mass.inertia[0]);
+    EXPECT_EQ(big.bodies[b].shapes[0].radius, 2 * si.bodies[b].shapes[0].radius);
+  }
+  EXPECT_EQ(big.torque_max, 32 * si.torque_max);
+  EXPECT_TRUE(big.knee(0).range1 == si.knee(0).range1);
+  EXPECT_EQ(big.joints[0].origin.y, 2 * si.joints[0].origin.y);
+  EXPECT_NO_THROW(big.validate());
+  EXPECT_DOUBLE_EQ(lowest_point(big), 2 * lowest_point(si));
+  for (const std::string bad : {"mm", "2", "2,0", "-1,1", "1,2x", "nan,1"}) {
+    EXPECT_EQ(error_of([&] { (void)body_units_from_string(bad); }),
+              "--body-units must be \"si\" or LENGTH,MASS (two positive numbers: ul per unit of the file's lengths, um per "
+              "unit of its masses), not \"" + bad + "\"") << bad;
+  }
 }
 
 // Near: two plans of one body written in different frames (their numbers within 1e-12).
