@@ -219,7 +219,8 @@ export function createReplay(container, replay, options = {}) {
 
   // Footprints: one instanced mesh (a draw call for all of them), shown up to the current frame.
   const prints = footfalls(replay);
-  const printMesh = new THREE.InstancedMesh(new THREE.CircleGeometry(0.45, 20),
+  // A footprint's radius is an eighth of the waist's height (0.45 ul on the paper's 3.6 ul biped).
+  const printMesh = new THREE.InstancedMesh(new THREE.CircleGeometry(height / 8, 20),
     new THREE.MeshBasicMaterial({ transparent: true, opacity: 0.55 }), Math.max(1, prints.length));
   const place = new THREE.Matrix4();
   prints.forEach((p, i) => {
