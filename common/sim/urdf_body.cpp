@@ -152,6 +152,7 @@ class Reader {
     check_tree();
     find_turns(model_->getRoot(), urdf::Rotation());
     const std::vector<Foot> order = feet_in_order(section);
+    reach_the_ground(order);
     // The trunk: the root link, or, when the root is a massless frame with no shape fixed to one
     // link (a ROS robot's base / base_link), that link, its frame placed by the fixed joint.
     urdf::LinkConstSharedPtr root = model_->getRoot();
@@ -474,6 +475,25 @@ class Reader {
     paired(found, "the tree has " + std::to_string(found.size()) + " leaf links with a collision shape at a limb's end" +
                       (found.size() == ends.size() ? "" : " that reach the ground"),
            pairs, feet);
+  }
+
+  // Every foot reaches down to within a tenth of the body's height of its lowest shape, in the zero
+  // pose: a foot named high (a hand, a knee) would leave the body standing on something else.
+  void reach_the_ground(const std::vector<Foot>& feet) const {
+    std::vector<urdf::LinkSharedPtr> links;
+    model_->getLinks(links);
+    double lowest = std::numeric_limits<double>::infinity();
+    for (const auto& link : links) {
+      if (!link->collision_array.empty()) lowest = std::min(lowest, reach(link));
+    }
+    for (const Foot& foot : feet) {
+      const double low = reach(model_->getLink(foot.link));
+      if (low > lowest - lowest / 10) {
+        fail(fmt::format("foot '{}' does not reach the ground: its shapes end {:.3g} above the body's lowest, more than a "
+                         "tenth of its height",
+                         foot.link, low - lowest));
+      }
+    }
   }
 
   // A link's frame from the root's, in the zero pose.

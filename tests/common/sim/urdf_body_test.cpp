@@ -357,10 +357,10 @@ TEST(UrdfBody, TheUnitreeH1ReadsAsLegsOfFiveHingesWithItsArmsHeld) {
     EXPECT_EQ(targets[0][static_cast<std::size_t>(a)], model.command_range(a).from_unit(outputs[0][static_cast<std::size_t>(a)]));
   }
   EXPECT_EQ(outputs[0][5], 0) << "no sixth axis";
-  // The hands named as feet: the arms share the torso's joint, so they are not two limbs from the trunk.
+  // The hands named as feet: held 1.23 m above the soles, they do not reach the ground.
   EXPECT_EQ(error_of([] { (void)load_urdf_body(std::string(BIPEDEVO_BODIES_DIR) + "/unitree-h1/h1.urdf", {"left_elbow_link", "right_elbow_link"}); }),
-            std::string(BIPEDEVO_BODIES_DIR) + "/unitree-h1/h1.urdf: joint 'torso_joint' is on two feet's legs (each foot needs a "
-            "limb of its own from the trunk)");
+            std::string(BIPEDEVO_BODIES_DIR) + "/unitree-h1/h1.urdf: foot 'left_elbow_link' does not reach the ground: its shapes end "
+            "1.23 above the body's lowest, more than a tenth of its height");
 }
 
 // --body-units: a file's lengths and masses in the simulator's units. SI is the file as it is; the
