@@ -649,7 +649,11 @@ class Reader {
 
   void add_shapes(PlanBody& body, const urdf::LinkConstSharedPtr& link, const Vec3& link_offset) {
     const std::vector<const char*> rpy = collision_rpy(link->name);
-    if (rpy.size() != link->collision_array.size()) fail("link '" + link->name + "': its collisions could not be read");
+    if (rpy.size() != link->collision_array.size()) {
+      fail("link '" + link->name + "': " + std::to_string(rpy.size() - link->collision_array.size()) +
+           " of its collisions could not be read: a geometry URDF does not have (liburdfdom reads sphere, cylinder, box "
+           "and mesh; a capsule is a cylinder with two spheres)");
+    }
     for (std::size_t k = 0; k < rpy.size(); ++k) {
       const urdf::Collision& c = *link->collision_array[k];
       const urdf::Rotation& turn = turn_of(link->name);

@@ -533,6 +533,9 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
             "robot.urdf: link 'left_upper_leg' needs an <inertial> with a mass (its own, or of a link fixed to it)");
   EXPECT_EQ(refusal(edited("<geometry><sphere radius=\"0.20000000000000001\"/>", "<geometry><mesh filename=\"a.stl\"/>")),
             "robot.urdf: link 'waist': a mesh collision is not supported (sphere, cylinder, box are)");
+  EXPECT_EQ(refusal(edited("<geometry><sphere radius=\"0.20000000000000001\"/>", "<geometry><capsule radius=\"0.2\" length=\"1\"/>")),
+            "robot.urdf: link 'waist': 2 of its collisions could not be read: a geometry URDF does not have (liburdfdom reads "
+            "sphere, cylinder, box and mesh; a capsule is a cylinder with two spheres)");
   // A joint on no leg (an arm's) is held at 0, its link joining the trunk; where 0 is outside its
   // limits it cannot be, and is refused by name.
   const std::string arm = "  <joint name=\"arm\" type=\"revolute\"><parent link=\"waist\"/><child link=\"arm\"/>"
