@@ -258,15 +258,15 @@ class Reader {
     while (link != root) {
       while (link->parent_joint && link->parent_joint->type == urdf::Joint::FIXED && link->getParent() != root) {
         if (!path.empty()) {
-          fail("joint '" + path.back()->name + "' of the foot '" + limb.link +
-               "''s leg is on a link fixed to another, not on a body's own link");
+          fail("joint '" + path.back()->name + "' of the leg of foot '" + limb.link +
+               "' hangs from a link fixed to another, not from a body's own link");
         }
         link = link->getParent();
       }
       if (!link->parent_joint || link->parent_joint->type == urdf::Joint::FIXED) {
         fail("foot '" + limb.link + "' is not on a limb that moves from the trunk '" + root->name + "'");
       }
-      path.push_back(revolute(link->parent_joint, "the foot '" + limb.link + "''s leg"));
+      path.push_back(revolute(link->parent_joint, "the leg of foot '" + limb.link + "'"));
       link = link->getParent();
     }
     std::reverse(path.begin(), path.end());
@@ -457,41 +457,48 @@ class Reader {
   // pairs from front (+x) to back: one pair for two feet (the paper's biped), "front" and "hind" for
   // four, "front", "middle" and "hind" for six.
   void found_feet(std::vector<std::string>& pairs, std::map<std::pair<std::string, int>, std::string>& feet) const {
-    std::vector<std::pair<std::string, double>> ends;  // link, how low it reaches
+    std::vector<std::string> found;
+    std::size_t ends = 0;
     std::vector<urdf::LinkSharedPtr> links;
     model_->getLinks(links);
-    double lowest = std::numeric_limits<double>::infinity();
     for (const auto& link : links) {
       if (link->child_joints.empty() && !link->collision_array.empty() && at_a_limbs_end(link)) {
-        ends.emplace_back(link->name, reach(link));
-        lowest = std::min(lowest, ends.back().second);
+        ++ends;
+        if (above_the_ground(link) <= 0) found.push_back(link->name);
       }
     }
-    const double height = -lowest;  // the root's frame is at 0
-    std::vector<std::string> found;
-    for (const auto& [link, low] : ends) {
-      if (low <= lowest + height / 10) found.push_back(link);
-    }
     paired(found, "the tree has " + std::to_string(found.size()) + " leaf links with a collision shape at a limb's end" +
-                      (found.size() == ends.size() ? "" : " that reach the ground"),
+                      (found.size() == ends ? "" : " that reach the ground"),
            pairs, feet);
   }
 
-  // Every foot reaches down to within a tenth of the body's height of its lowest shape, in the zero
-  // pose: a foot named high (a hand, a knee) would leave the body standing on something else.
-  void reach_the_ground(const std::vector<Foot>& feet) const {
+  // The lowest any of the body's shapes reaches from the root's frame, in the zero pose.
+  double lowest_reach() const {
     std::vector<urdf::LinkSharedPtr> links;
     model_->getLinks(links);
     double lowest = std::numeric_limits<double>::infinity();
-    for (const auto& link : links) {
-      if (!link->collision_array.empty()) lowest = std::min(lowest, reach(link));
+    for (const auto& l : links) {
+      if (!l->collision_array.empty()) lowest = std::min(lowest, reach(l));
     }
+    return lowest;
+  }
+
+  // How far a link's shapes end above the body's lowest shape, in the zero pose, less a tenth of the
+  // body's height (from the root's frame down to that lowest): at most 0 for a foot.
+  double above_the_ground(const urdf::LinkConstSharedPtr& link) const {
+    const double lowest = lowest_reach();
+    return reach(link) - lowest - std::abs(lowest) / 10;
+  }
+
+  // Every foot reaches the ground (above_the_ground): a foot named high (a hand, a knee) would
+  // leave the body standing on something else.
+  void reach_the_ground(const std::vector<Foot>& feet) const {
     for (const Foot& foot : feet) {
-      const double low = reach(model_->getLink(foot.link));
-      if (low > lowest - lowest / 10) {
+      const urdf::LinkConstSharedPtr link = model_->getLink(foot.link);
+      if (above_the_ground(link) > 0) {
         fail(fmt::format("foot '{}' does not reach the ground: its shapes end {:.3g} above the body's lowest, more than a "
                          "tenth of its height",
-                         foot.link, low - lowest));
+                         foot.link, reach(link) - lowest_reach()));
       }
     }
   }
