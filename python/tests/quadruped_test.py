@@ -41,12 +41,13 @@ class QuadrupedStudy(unittest.TestCase):
 
 class LaterQuadrupedStudies(unittest.TestCase):
     """The pages of the studies after the first (the 300-generation extension, the headed body chosen
-    by the pilot, the headed body judged over 20000 steps, the Unitree A1 as shipped): their tables are what the report
+    by the pilot, the headed body judged over 20000 steps, the Unitree A1 and H1 as shipped): their tables are what the report
     measures of their committed runs, on their body, over each length the page reports."""
     PAGES = (("quadruped-300.md", "quadruped-300", "quadruped.urdf", (5000,)),
              ("quadruped-headed.md", "quadruped-headed", "quadruped-headed.urdf", (5000,)),
              ("quadruped-20000.md", "quadruped-20000", "quadruped-headed.urdf", (20000, 5000)),
-             ("unitree-a1.md", "unitree-a1", "unitree-a1/a1.urdf", (5000,)))
+             ("unitree-a1.md", "unitree-a1", "unitree-a1/a1.urdf", (5000,)),
+             ("unitree-h1.md", "unitree-h1", "unitree-h1/h1.urdf", (5000,)))
 
     def test_each_page_holds_the_tables_its_committed_runs_give(self):
         for page_name, docs, body, lengths in self.PAGES:
