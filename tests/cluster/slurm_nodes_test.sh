@@ -173,7 +173,10 @@ exp_started=$(date +%s)
 in_login "$top/build/venv/bin/bipedevo" experiment "${EXP[@]}" >"$TMP/exp1.log" 2>&1 || { cat "$TMP/exp1.log"; fail "experiment.py --slurm"; }
 victim_job=$(python3 -c "import json, sys; print(json.load(open(sys.argv[1]))['runs']['global-seed2'])" "$TMP/exp/runs/slurm-jobs.json")
 first_report=$(tail -1 "$TMP/exp1.log")
-wait_for rows_at_least "$TMP/exp/runs/global-seed2/stats.csv" 4 || fail "global seed 2 made no progress"
+# Its job may queue behind the other three on a loaded machine: up to 3 minutes (3 x wait_for's 60 s).
+progressed=false
+for _ in 1 2 3; do wait_for rows_at_least "$TMP/exp/runs/global-seed2/stats.csv" 4 && { progressed=true; break; }; done
+$progressed || fail "global seed 2 made no progress in 3 minutes: $(in_login squeue 2>&1 | tail -5)"
 in_login scancel "$victim_job"
 cluster_wait "$victim_job" 60 || fail "cancelled run job $victim_job stayed"
 rows_at_least "$TMP/exp/runs/global-seed2/stats.csv" 41 && fail "global seed 2 finished before it was cancelled"
