@@ -22,24 +22,21 @@ nlohmann::json describe_genome(const GenomeFile& genome, const ModelConfig& mode
   constexpr std::array<std::pair<const char*, LegJoint>, 3> kRight{
       {{"hip_pitch", LegJoint::kHipPitch}, {"hip_roll", LegJoint::kHipRoll}, {"knee", LegJoint::kKnee}}};
   nlohmann::json commands = nlohmann::json::array();
-  for (int leg = 0; leg < body.legs() && joints != 3; ++leg) {
-    // Trunk to foot, each named by its URDF joint.
+  // The paper's leg in its gene order (kLeft, kRight); a leg of other than three joints trunk to
+  // foot, each command named by its URDF joint.
+  for (int leg = 0; leg < body.legs(); ++leg) {
+    const auto& order = body.lateral_sign(leg) > 0 ? kLeft : kRight;
     const std::vector<LegAxis> axes = body.body.axes(leg);
     for (int k = 0; k < joints; ++k) {
       const double unit = genome.genes[static_cast<std::size_t>(layout.initial_commands_offset() + joints * leg + k)];
-      commands.push_back({{"command", body.body.joint_name(axes[static_cast<std::size_t>(k)])},
-                          {"gene", unit},
-                          {"angle_rad", body.command_range(k).from_unit(unit)}});
-    }
-  }
-  for (int leg = 0; leg < body.legs() && joints == 3; ++leg) {
-    const auto& order = body.lateral_sign(leg) > 0 ? kLeft : kRight;
-    for (int k = 0; k < 3; ++k) {
-      const double unit = genome.genes[static_cast<std::size_t>(layout.initial_commands_offset() + 3 * leg + k)];
-      const auto& [name, joint] = order[static_cast<std::size_t>(k)];
-      commands.push_back({{"command", body.body.legs[static_cast<std::size_t>(leg)].name() + "_" + name},
-                          {"gene", unit},
-                          {"angle_rad", body.command_range(joint).from_unit(unit)}});
+      std::string command = body.body.joint_name(axes[static_cast<std::size_t>(k)]);
+      int axis = k;
+      if (joints == 3) {
+        const auto& [name, joint] = order[static_cast<std::size_t>(k)];
+        command = body.body.legs[static_cast<std::size_t>(leg)].name() + "_" + name;
+        axis = static_cast<int>(joint);
+      }
+      commands.push_back({{"command", command}, {"gene", unit}, {"angle_rad", body.command_range(axis).from_unit(unit)}});
     }
   }
   nlohmann::json weight_blocks = nlohmann::json::array();

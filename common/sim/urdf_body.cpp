@@ -306,9 +306,6 @@ class Reader {
     leg.pair = limb.pair;
     int parent = 0;
     for (const auto& joint : path) {
-      if (joint->parent_link_name != plan.body(parent).name) {
-        fail("joint '" + joint->name + "' must hang from the link '" + plan.body(parent).name + "' itself");
-      }
       const int child = add_body(plan, model_->getLink(joint->child_link_name), plan.body(parent).frame + origin(joint));
       leg.chain.push_back(static_cast<int>(plan.joints.size()));
       plan.joints.push_back({.kind = PlanJoint::Kind::kHinge, .name = joint->name, .parent = parent, .child = child,
@@ -459,12 +456,13 @@ class Reader {
   void found_feet(std::vector<std::string>& pairs, std::map<std::pair<std::string, int>, std::string>& feet) const {
     std::vector<std::string> found;
     std::size_t ends = 0;
+    const double lowest = lowest_reach();
     std::vector<urdf::LinkSharedPtr> links;
     model_->getLinks(links);
     for (const auto& link : links) {
       if (link->child_joints.empty() && !link->collision_array.empty() && at_a_limbs_end(link)) {
         ++ends;
-        if (above_the_ground(link) <= 0) found.push_back(link->name);
+        if (above_the_ground(link, lowest) <= 0) found.push_back(link->name);
       }
     }
     paired(found, "the tree has " + std::to_string(found.size()) + " leaf links with a collision shape at a limb's end" +
@@ -483,22 +481,23 @@ class Reader {
     return lowest;
   }
 
-  // How far a link's shapes end above the body's lowest shape, in the zero pose, less a tenth of the
-  // body's height (from the root's frame down to that lowest): at most 0 for a foot.
-  double above_the_ground(const urdf::LinkConstSharedPtr& link) const {
-    const double lowest = lowest_reach();
+  // How far a link's shapes end above the body's lowest shape (LOWEST, lowest_reach), in the zero
+  // pose, less a tenth of the body's height (from the root's frame down to that lowest): at most 0
+  // for a foot.
+  double above_the_ground(const urdf::LinkConstSharedPtr& link, double lowest) const {
     return reach(link) - lowest - std::abs(lowest) / 10;
   }
 
   // Every foot reaches the ground (above_the_ground): a foot named high (a hand, a knee) would
   // leave the body standing on something else.
   void reach_the_ground(const std::vector<Foot>& feet) const {
+    const double lowest = lowest_reach();
     for (const Foot& foot : feet) {
       const urdf::LinkConstSharedPtr link = model_->getLink(foot.link);
-      if (above_the_ground(link) > 0) {
+      if (above_the_ground(link, lowest) > 0) {
         fail(fmt::format("foot '{}' does not reach the ground: its shapes end {:.3g} above the body's lowest, more than a "
                          "tenth of its height",
-                         foot.link, reach(link) - lowest_reach()));
+                         foot.link, reach(link) - lowest));
       }
     }
   }
@@ -513,6 +512,7 @@ class Reader {
   // About how low a link's collision shapes reach from the root's frame, in the zero pose (each
   // shape's centre less its largest half size).
   double reach(const urdf::LinkConstSharedPtr& link) const {
+    const Vec3 frame = from_root(link);
     double low = std::numeric_limits<double>::infinity();
     for (const auto& c : link->collision_array) {
       double half = 0;
@@ -525,7 +525,7 @@ class Reader {
         const auto& d = static_cast<const urdf::Box&>(*c->geometry).dim;
         half = std::max({d.x, d.y, d.z}) / 2;
       }
-      low = std::min(low, (from_root(link) + turned(turn_of(link->name), vec(c->origin.position))).z - half);
+      low = std::min(low, (frame + turned(turn_of(link->name), vec(c->origin.position))).z - half);
     }
     return low;
   }

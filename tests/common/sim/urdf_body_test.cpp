@@ -543,6 +543,8 @@ TEST(UrdfBody, RefusesWhatIsNotABodyOfThePaperTopologyNamingTheProblem) {
   EXPECT_TRUE(body_from_urdf(edited("</robot>", arm), "robot.urdf") == body_from_urdf(paper_urdf(), "robot.urdf"));
   EXPECT_EQ(refusal(edited("</robot>", std::string(arm).replace(arm.find("lower=\"0\""), 9, "lower=\"0.5\""))),
             "robot.urdf: joint 'arm' is on no leg: it is held at 0, which is outside its limits");
+  EXPECT_EQ(refusal(edited("</robot>", std::string(arm).replace(arm.find("type=\"revolute\""), 15, "type=\"planar\""))),
+            "robot.urdf: joint 'arm' is on no leg and of a type that cannot be held (revolute, continuous and prismatic can)");
   EXPECT_EQ(refusal(edited("<origin xyz=\"0 0 0\"/>\n    <axis xyz=\"0 -1 0\"/>", "<origin xyz=\"0 0 0.1\"/>\n    <axis xyz=\"0 -1 0\"/>")),
             "robot.urdf: joint 'left_hip_pitch': the hip's two joints must share their origin (one universal joint), "
             "or the link between them must have a mass (two hinges)");
